@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.22)
+project(paa_suite VERSION 0.1.0 LANGUAGES C CXX)
+
+# PAA Suite: pneumatic adaptive absorber simulation, optimisation, studies and diagnosis.
+# Every dependency comes from Debian's packages (scripts/install-deps.sh); nothing is
+# downloaded at build time.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PAA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PAA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(PAA_BENCH "Build the Google Benchmark targets" ON)
+option(PAA_MPI "Build the MPI study runner (OpenMPI)" OFF)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(PAA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+if(PAA_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(optim)
+add_subdirectory(studies)
+
+enable_testing()
+find_package(GTest REQUIRED)
+add_subdirectory(tests)
+if(PAA_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(PAA_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,80 @@
+// config.h: TOML -> device, initial state, controller and test (RECORDINGS.md tables and keys,
+// plus the [test] drive table of the kernel issue).
+//
+// Every key is checked: an unknown table or key, a wrong type, a missing required key or a
+// non-physical value throws ConfigError whose message names the file, the key and the rule
+// broken, e.g.
+//   "design.toml: [device] volume_C0 = -1e-05: must be > 0".
+// Nothing is half-read: a Config is returned whole or an exception is thrown.
+//
+// Two levels of strictness:
+// - The project's own files (parse_config, load_config): every TABLE is optional and an absent
+//   one keeps default_config()'s values; a table that is present must be complete: its keys
+//   are required as in a recording (only piston_area, the per-chamber initial values,
+//   sample_period, delay, note, impact max_time and kinematic recording are optional). No table
+//   is ever half-defaulted.
+// - A recording's NAME.toml (parse_config_strict, used by load_recording): every table is
+//   required too, [test] drive must be "kinematic" and takes no `recording` key (z(t) is always
+//   the NAME.csv beside it).
+// Tables and keys are those of RECORDINGS.md, with [test] drive = "sine" (amplitude, frequency,
+// cycles) | "triangle" (amplitude, speed, cycles) | "impact" (mass, speed, max_time = 10) |
+// "kinematic" (recording = "file.csv" relative to the toml's folder; default: the csv beside
+// the toml with the same stem, read with parse_recording_csv into a table drive of (t, z)).
+// Integers are accepted for floating values; cycles must be an integer in [1, 100000].
+// Rules: bore, piston_area (default pi bore^2 / 4), volumes, stroke > 0; 0 < rod_area <
+// piston_area; volume_C0 - piston_area * stroke > 0; valve_area >= 0 (0 = sealed gas spring);
+// 0 < discharge_coefficient <= 1; friction, heat_transfer_coefficient >= 0; R, cv, cp > 0;
+// kappa > 1; ambient and initial pressures and temperatures > 0; force_ref, hysteresis,
+// sample_period, delay >= 0 and hysteresis > 0 when sample_period = 0 and valve_area > 0;
+// drive amplitude, frequency, speed, mass, max_time > 0 and 2 amplitude <= stroke.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "core/device.h"
+#include "core/drives.h"
+
+namespace paa {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Config {
+  Device device;
+  InitialState initial;
+  Controller controller;
+  DriveSpec drive;
+  std::string note;    // [test] note
+  std::string source;  // the file it came from, "<built-in default>" otherwise
+};
+
+// The paper's device (MODEL.md table) on the default impact: M = 5 kg, v0 = 5 m/s,
+// F_ref = 600 N, dF = 10 N, p_init = 0.5 MPa and T = 292 K in both chambers.
+Config default_config();
+
+// Parses TOML text; `source` names it in messages. `base_dir` resolves a relative
+// [test] recording path. Throws ConfigError.
+Config parse_config(std::string_view toml_text, const std::string& source,
+                    const std::string& base_dir = ".");
+
+// As parse_config, for a recording's NAME.toml (RECORDINGS.md): every table and every key it
+// marks required must be present, and [test] drive must be "kinematic"; the table drive is read
+// from base_dir/<stem of source>.csv. Throws ConfigError.
+Config parse_config_strict(std::string_view toml_text, const std::string& source,
+                           const std::string& base_dir);
+
+// Reads and parses a file. A kinematic test without `recording` uses the csv beside it with
+// the same stem. Throws ConfigError (also for an unreadable file).
+Config load_config(const std::string& path);
+
+// Serialises a Config back to TOML that parse_config accepts (for design.toml and the like):
+// every table and key, floats in shortest round-trip form, so parsing the text gives back the
+// same values exactly. A table drive is written as drive = "kinematic" with
+// `recording = <recording_path>` (no recording key when the path is empty: the csv beside).
+std::string to_toml(const Config& config, const std::string& recording_path = "");
+
+}  // namespace paa

@@ -1,0 +1,286 @@
+#include "core/fast_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace paa {
+
+const char* integrator_name(IntegratorKind kind) {
+  return kind == IntegratorKind::kFast ? "fast" : "cvode";
+}
+
+namespace {
+
+// Dormand-Prince 5(4) tableau (Hairer, Norsett, Wanner, Solving ODEs I, Table 5.2).
+constexpr double c2 = 0.2, c3 = 0.3, c4 = 0.8, c5 = 8.0 / 9.0;
+constexpr double a21 = 0.2;
+constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                 a54 = -212.0 / 729.0;
+constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                 a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+constexpr double a71 = 35.0 / 384.0, a73 = 500.0 / 1113.0, a74 = 125.0 / 192.0,
+                 a75 = -2187.0 / 6784.0, a76 = 11.0 / 84.0;
+// Error coefficients: 5th-order minus embedded 4th-order weights.
+constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                 e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+// Dense output (Hairer's CONTD5).
+constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                 d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                 d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
+constexpr double kSafety = 0.9;
+constexpr double kFacMin = 0.2;   // largest decrease 1/kFacMax... (Hairer's facc1 = 1/fac1)
+constexpr double kFacMax = 10.0;  // largest increase
+constexpr double kBeta = 0.04;    // PI stabilisation
+constexpr double kExpo1 = 0.2 - kBeta * 0.75;
+
+}  // namespace
+
+FastIntegrator::FastIntegrator(const OdeSystem& system, const IntegratorSettings& settings)
+    : system_(system), settings_(settings), n_(system.size()), n_events_(system.num_events()) {
+  if (n_ > 16 || n_events_ > 8) throw std::invalid_argument("FastIntegrator: system too large");
+  system_.scales(scale_);
+}
+
+void FastIntegrator::reset(double t, const double* y) {
+  t_ = t_prev_ = t;
+  std::memcpy(y_, y, sizeof(double) * n_);
+  if (!system_.rhs(t, y_, k1_)) {
+    // A restart from a state the model rejects: the step loop will fail on it.
+    std::fill(k1_, k1_ + n_, 0.0);
+  }
+  ++stats_.rhs_evaluations;
+  system_.events(t_, y_, g0_);
+  ++stats_.event_evaluations;
+  ++stats_.restarts;
+  dense_ready_ = false;
+  if (!have_h_) initial_step_size();
+}
+
+void FastIntegrator::initial_step_size() {
+  // Hairer's HINIT: h from ||y||/||f|| and an estimate of the second derivative.
+  double d0 = 0, d1s = 0;
+  double sc[16];
+  for (int i = 0; i < n_; ++i) {
+    sc[i] = settings_.rtol * (scale_[i] + std::abs(y_[i]));
+    d0 += (y_[i] / sc[i]) * (y_[i] / sc[i]);
+    d1s += (k1_[i] / sc[i]) * (k1_[i] / sc[i]);
+  }
+  d0 = std::sqrt(d0 / n_);
+  d1s = std::sqrt(d1s / n_);
+  double h0 = (d0 < 1e-10 || d1s < 1e-10) ? 1e-6 : 0.01 * d0 / d1s;
+  for (int i = 0; i < n_; ++i) ystage_[i] = y_[i] + h0 * k1_[i];
+  double d2 = 0;
+  if (system_.rhs(t_ + h0, ystage_, k2_)) {
+    for (int i = 0; i < n_; ++i) {
+      const double d = (k2_[i] - k1_[i]) / sc[i];
+      d2 += d * d;
+    }
+    d2 = std::sqrt(d2 / n_) / h0;
+  }
+  ++stats_.rhs_evaluations;
+  const double dmax = std::max(d1s, d2);
+  const double h1 = dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 0.2);
+  h_ = std::min(100.0 * h0, h1);
+  if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
+  have_h_ = true;
+}
+
+StepResult FastIntegrator::step(double t_stop) {
+  root_ = -1;
+  if (stats_.steps >= settings_.max_steps) {
+    failure_ = "fast integrator: more than " + std::to_string(settings_.max_steps) + " steps";
+    return StepResult::kFailure;
+  }
+  const double span = t_stop - t_;
+  if (!(span > 0.0)) return StepResult::kStop;
+  const double h_min = 1e-14 * std::max(1.0, std::abs(t_));
+  while (true) {
+    double h = h_;
+    bool clamped = false;
+    if (h >= span * (1.0 - 1e-12)) {
+      h = span;
+      clamped = true;
+    } else if (h > 0.5 * span && h < span) {
+      // Avoid leaving a sliver before the stop: take two halves instead.
+      h = 0.5 * span;
+    }
+    if (h < h_min) {
+      failure_ = "fast integrator: step size " + std::to_string(h) + " s too small at t = " +
+                 std::to_string(t_) + " s";
+      return StepResult::kFailure;
+    }
+    const double t = t_;
+    const double* y = y_;
+    bool ok = true;
+    for (int i = 0; i < n_; ++i) ystage_[i] = y[i] + h * a21 * k1_[i];
+    ok = ok && system_.rhs(t + c2 * h, ystage_, k2_);
+    if (ok) {
+      for (int i = 0; i < n_; ++i) ystage_[i] = y[i] + h * (a31 * k1_[i] + a32 * k2_[i]);
+      ok = system_.rhs(t + c3 * h, ystage_, k3_);
+    }
+    if (ok) {
+      for (int i = 0; i < n_; ++i)
+        ystage_[i] = y[i] + h * (a41 * k1_[i] + a42 * k2_[i] + a43 * k3_[i]);
+      ok = system_.rhs(t + c4 * h, ystage_, k4_);
+    }
+    if (ok) {
+      for (int i = 0; i < n_; ++i)
+        ystage_[i] = y[i] + h * (a51 * k1_[i] + a52 * k2_[i] + a53 * k3_[i] + a54 * k4_[i]);
+      ok = system_.rhs(t + c5 * h, ystage_, k5_);
+    }
+    if (ok) {
+      for (int i = 0; i < n_; ++i)
+        ystage_[i] = y[i] + h * (a61 * k1_[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] +
+                                 a65 * k5_[i]);
+      ok = system_.rhs(t + h, ystage_, k6_);
+    }
+    if (ok) {
+      for (int i = 0; i < n_; ++i)
+        y1_[i] = y[i] + h * (a71 * k1_[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] +
+                             a76 * k6_[i]);
+      ok = system_.rhs(t + h, y1_, k7_);
+    }
+    stats_.rhs_evaluations += 6;
+    if (!ok) {
+      // A trial state the model calls non-physical: shrink and try again.
+      ++stats_.rejected_steps;
+      h_ = 0.25 * h;
+      continue;
+    }
+    double err = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double sc = settings_.rtol * (scale_[i] + std::max(std::abs(y[i]), std::abs(y1_[i])));
+      const double e = h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] +
+                            e7 * k7_[i]) / sc;
+      err += e * e;
+    }
+    err = std::sqrt(err / n_);
+    const double fac11 = std::pow(std::max(err, 1e-16), kExpo1);
+    if (err <= 1.0) {
+      double fac = fac11 / std::pow(fac_old_, kBeta);
+      fac = std::clamp(fac / kSafety, 1.0 / kFacMax, 1.0 / kFacMin);
+      const double h_new = h / fac;
+      fac_old_ = std::max(err, 1e-4);
+      // A step cut short by the stop keeps the controller's own proposal.
+      h_ = clamped ? std::max(h_, h_new) : h_new;
+      if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
+      ++stats_.steps;
+      t_prev_ = t;
+      t_step0_ = t;
+      h_last_ = h;
+      std::memcpy(y0_, y_, sizeof(double) * n_);
+      std::memcpy(kstart_, k1_, sizeof(double) * n_);
+      std::memcpy(kend_, k7_, sizeof(double) * n_);
+      std::memcpy(ydot_end_, k7_, sizeof(double) * n_);
+      t_ = clamped ? t_stop : t + h;
+      std::memcpy(y_, y1_, sizeof(double) * n_);
+      std::memcpy(k1_, k7_, sizeof(double) * n_);  // first same as last
+      dense_ready_ = false;
+      // Events: the first rising crossing inside the step.
+      if (n_events_ > 0) {
+        system_.events(t_, y_, g1_);
+        ++stats_.event_evaluations;
+        double t_root = t_ + 1.0;
+        for (int i = 0; i < n_events_; ++i) {
+          if (g0_[i] < 0.0 && g1_[i] >= 0.0) {
+            const double tr = locate_root(i, g0_[i], g1_[i]);
+            if (tr < t_root) {
+              t_root = tr;
+              root_ = i;
+            }
+          }
+        }
+        if (root_ >= 0) {
+          // Shorten the step to the root; the interpolant of the whole step stays valid.
+          double yr[16];
+          interpolate(t_root, yr, ydot_end_);
+          std::memcpy(y_, yr, sizeof(double) * n_);
+          t_ = t_root;
+          return StepResult::kRoot;  // the caller resets after handling the event
+        }
+        std::memcpy(g0_, g1_, sizeof(double) * n_events_);
+      }
+      return clamped ? StepResult::kStop : StepResult::kStep;
+    }
+    ++stats_.rejected_steps;
+    h_ = h / std::min(1.0 / kFacMin, fac11 / kSafety);
+  }
+}
+
+void FastIntegrator::build_dense() const {
+  // Hairer's CONTD5 coefficients of the 4th-order continuous extension.
+  const double h = h_last_;
+  for (int i = 0; i < n_; ++i) {
+    const double ydiff = y1_[i] - y0_[i];
+    const double bspl = h * kstart_[i] - ydiff;
+    dense_[0][i] = y0_[i];
+    dense_[1][i] = ydiff;
+    dense_[2][i] = bspl;
+    dense_[3][i] = ydiff - h * kend_[i] - bspl;
+    dense_[4][i] = h * (d1 * kstart_[i] + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] +
+                        d6 * k6_[i] + d7 * kend_[i]);
+  }
+  dense_ready_ = true;
+}
+
+void FastIntegrator::evaluate_dense(double theta, double* y, double* ydot) const {
+  if (!dense_ready_) build_dense();
+  const double s = 1.0 - theta;
+  for (int i = 0; i < n_; ++i) {
+    const double A = dense_[1][i], B = dense_[2][i], C = dense_[3][i], D = dense_[4][i];
+    const double inner = C + s * D;
+    const double mid = B + theta * inner;
+    const double outer = A + s * mid;
+    if (y) y[i] = dense_[0][i] + theta * outer;
+    if (ydot) {
+      const double dmid = C + (1.0 - 2.0 * theta) * D;
+      const double douter = -mid + s * dmid;
+      ydot[i] = (outer + theta * douter) / h_last_;
+    }
+  }
+}
+
+void FastIntegrator::interpolate(double t, double* y, double* ydot) const {
+  const double theta = h_last_ > 0.0 ? (t - t_step0_) / h_last_ : 0.0;
+  evaluate_dense(std::clamp(theta, 0.0, 1.0), y, ydot);
+}
+
+void FastIntegrator::end_derivatives(double* ydot_start, double* ydot_end) const {
+  if (ydot_start) std::memcpy(ydot_start, kstart_, sizeof(double) * n_);
+  if (ydot_end) std::memcpy(ydot_end, ydot_end_, sizeof(double) * n_);
+}
+
+double FastIntegrator::locate_root(int index, double g_lo, double g_hi) const {
+  // Illinois (modified regula falsi) on g_index(interpolant(t)) over the step.
+  double lo = t_step0_, hi = t_step0_ + h_last_;
+  if (t_ < hi) hi = t_;
+  double y[16], g[8];
+  const double tol = 4e-16 * std::max(1.0, std::abs(hi)) + 1e-18;
+  int side = 0;
+  for (int it = 0; it < 100 && hi - lo > tol; ++it) {
+    double tm = hi - g_hi * (hi - lo) / (g_hi - g_lo);
+    if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+    interpolate(tm, y, nullptr);
+    system_.events(tm, y, g);
+    const double gm = g[index];
+    if (gm >= 0.0) {
+      hi = tm;
+      g_hi = gm;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = tm;
+      g_lo = gm;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    }
+  }
+  return hi;  // the first time at which the event function is >= 0
+}
+
+}  // namespace paa

@@ -1,0 +1,57 @@
+// fast_integrator.h: the fast path. Explicit Dormand-Prince 5(4) (Hairer's DOPRI5
+// coefficients), first-same-as-last, PI step-size control on the weighted RMS norm, Hairer's
+// 4th-order dense output, and event location by the Illinois method on that interpolant.
+//
+// Contract: see integrator.h. Nothing allocates after construction; a restart after a
+// discontinuity costs one right-hand side evaluation and keeps the last step-size proposal.
+#pragma once
+
+#include "core/integrator.h"
+
+namespace paa {
+
+class FastIntegrator final : public Integrator {
+ public:
+  FastIntegrator(const OdeSystem& system, const IntegratorSettings& settings);
+
+  void reset(double t, const double* y) override;
+  StepResult step(double t_stop) override;
+  int root_index() const override { return root_; }
+  void interpolate(double t, double* y, double* ydot) const override;
+  void end_derivatives(double* ydot_start, double* ydot_end) const override;
+  IntegratorStats stats() const override { return stats_; }
+  double step_proposal() const override { return h_; }
+  void set_step_proposal(double h) override {
+    if (h > 0.0) {
+      h_ = h;
+      have_h_ = true;
+    }
+  }
+
+ private:
+  void initial_step_size();
+  void build_dense() const;
+  void evaluate_dense(double theta, double* y, double* ydot) const;
+  double locate_root(int i, double g_lo, double g_hi) const;
+
+  const OdeSystem& system_;
+  IntegratorSettings settings_;
+  int n_;
+  int n_events_;
+  double scale_[16];
+  double h_ = 0.0;          // next step size proposal
+  double fac_old_ = 1e-4;   // PI controller memory
+  bool have_h_ = false;
+  int root_ = -1;
+  double y0_[16], k1_[16], k2_[16], k3_[16], k4_[16], k5_[16], k6_[16], k7_[16];
+  double ystage_[16], y1_[16];
+  double kstart_[16], kend_[16], ydot_end_[16];  // the last step's end derivatives
+  double g0_[8], g1_[8];
+  double h_last_ = 0.0;     // the last accepted step (before a root shortened it)
+  double t_step0_ = 0.0;    // start of the last accepted step
+  mutable double dense_[5][16];
+  mutable bool dense_ready_ = false;
+  IntegratorStats stats_;
+};
+
+}  // namespace paa

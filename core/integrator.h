@@ -1,0 +1,80 @@
+// integrator.h: what the event loop (simulate.h) asks of an integration path.
+//
+// Contract: an Integrator advances an OdeSystem one internal step at a time, never beyond the
+// stop time it is given, locates the first rising zero crossing of the system's event
+// functions inside a step, and interpolates the state (and its derivative) inside the last
+// step. It never throws for a numerical failure: step() returns kFailure and failure_reason()
+// says why. Two implementations: CvodeIntegrator (the SUNDIALS reference) and
+// FastIntegrator (explicit Dormand-Prince 5(4) with dense output).
+#pragma once
+
+#include <string>
+
+namespace paa {
+
+// The hybrid system as the integrators see it: a right-hand side for the current mode and
+// event functions that trigger when they rise through zero.
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual int num_events() const = 0;
+  // Returns false for a non-physical state: the integrator rejects the trial step.
+  virtual bool rhs(double t, const double* y, double* ydot) const = 0;
+  virtual void events(double t, const double* y, double* g) const = 0;
+  // Per-component absolute tolerances are rtol * scale[i].
+  virtual void scales(double* scale) const = 0;
+};
+
+struct IntegratorStats {
+  long steps = 0;             // accepted steps
+  long rejected_steps = 0;    // error-test and non-physical rejections
+  long rhs_evaluations = 0;   // every call of the right-hand side (Jacobian ones included)
+  long event_evaluations = 0; // calls of the event functions
+  long restarts = 0;          // resets after a discontinuity
+};
+
+enum class StepResult {
+  kStep,     // an ordinary step, t() < t_stop
+  kStop,     // reached t_stop exactly
+  kRoot,     // an event function crossed zero at t() (<= t_stop); see root_index()
+  kFailure,  // see failure_reason()
+};
+
+enum class IntegratorKind { kFast, kCvode };
+const char* integrator_name(IntegratorKind kind);
+
+struct IntegratorSettings {
+  double rtol = 1e-8;          // relative tolerance; absolute ones are rtol * scale
+  double max_step = 0.0;       // [s] 0 = unbounded
+  long max_steps = 20'000'000; // accepted steps over the whole simulation
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // (Re)starts at (t, y): the right-hand side may have changed (a valve switch, a new mode).
+  virtual void reset(double t, const double* y) = 0;
+  virtual StepResult step(double t_stop) = 0;
+  // The interval of the last step (shortened to the root on kRoot).
+  double t() const { return t_; }
+  double t_previous() const { return t_prev_; }
+  const double* y() const { return y_; }
+  virtual int root_index() const = 0;
+  // State and derivative at t in [t_previous(), t()] (ydot may be null).
+  virtual void interpolate(double t, double* y, double* ydot) const = 0;
+  // Derivative of the solution at t_previous() and t() (the interpolant's, exact at nodes).
+  virtual void end_derivatives(double* ydot_start, double* ydot_end) const = 0;
+  virtual IntegratorStats stats() const = 0;
+  // The size the next step will try, and a way to set it before a reset (0 = no opinion).
+  virtual double step_proposal() const { return 0.0; }
+  virtual void set_step_proposal(double h) {}
+  const std::string& failure_reason() const { return failure_; }
+
+ protected:
+  double t_ = 0.0, t_prev_ = 0.0;
+  double y_[16] = {};
+  std::string failure_;
+};
+
+}  // namespace paa

@@ -1,0 +1,262 @@
+#include "core/model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace paa {
+
+Model::Model(const Device& device, const Effects& effects, const ModelOptions& options,
+             const DriveSpec& drive)
+    : device_(device),
+      effects_(effects),
+      options_(options),
+      geom_(chamber_geometry(device, effects)),
+      flow_(device.gas.kappa, device.gas.R, options.linear_flow_ratio),
+      impact_(drive.kind == DriveKind::kImpact),
+      r_over_cv_(device.gas.R / device.gas.cv) {
+  params_[kPValveArea] = device.valve_area;
+  params_[kPDischarge] = device.discharge_coefficient;
+  params_[kPFriction] = device.friction;
+  params_[kPHeatTransfer] = device.heat_transfer_coefficient;
+  params_[kPVolumeC0] = geom_.VC0;
+  params_[kPVolumeD0] = geom_.VD0;
+  params_[kPSealLeak] = effects.seal_leak_area;
+  params_[kPRodLeak] = effects.rod_leak_area;
+  params_[kPViscous] = effects.viscous_damping;
+  params_[kPPistonMass] = effects.piston_mass;
+  params_[kPConvective] = effects.convective_speed_coefficient;
+  params_[kPBodyMass] = impact_ ? drive.impact.mass : 0.0;
+  impact_speed_ = impact_ ? drive.impact.speed : 0.0;
+  if (!impact_) motion_ = std::make_shared<const KinematicMotion>(drive);
+}
+
+void Model::kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
+                       double* zddot) const {
+  if (impact_) {
+    *z = y[kPosition];
+    *zdot = y[kVelocity];
+    *zddot = 0.0;  // filled by the force balance where needed
+  } else {
+    motion_->evaluate(t, z, zdot, zddot, &mode.table_hint);
+  }
+}
+
+bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
+  const Gas& gas = device_.gas;
+  const double* p = params_.data();
+  double z, zdot, zddot;
+  kinematics(t, y, mode, &z, &zdot, &zddot);
+
+  // eqs (8, 9): chamber volumes and their rates.
+  const double V_C = p[kPVolumeC0] - geom_.A1 * z;
+  const double V_D = p[kPVolumeD0] + geom_.AD * z;
+  const double dV_C = -geom_.A1 * zdot;
+  const double dV_D = geom_.AD * zdot;
+  const double m_C = y[kMassC], m_D = y[kMassD];
+  if (!(V_C > 0.0 && V_D > 0.0 && m_C > 0.0 && m_D > 0.0 && y[kGasC] > 0.0 && y[kGasD] > 0.0))
+    return false;
+
+  const bool energy = options_.gas_model == GasModel::kEnergy;
+  double p_C, p_D, T_C, T_D;
+  if (energy) {
+    // Ideal gas: U = m c_v T, p = m R T / V = (R / c_v) U / V.
+    T_C = y[kGasC] / (m_C * gas.cv);
+    T_D = y[kGasD] / (m_D * gas.cv);
+    p_C = r_over_cv_ * y[kGasC] / V_C;
+    p_D = r_over_cv_ * y[kGasD] / V_D;
+  } else {
+    p_C = y[kGasC];
+    p_D = y[kGasD];
+    T_C = p_C * V_C / (m_C * gas.R);
+    T_D = p_D * V_D / (m_D * gas.R);
+  }
+
+  // eqs (19, 20): valve and seal leak in parallel (same law, areas add: C_d A_v + A_leak).
+  const double valve_area = (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
+  double T_in_C = T_C, T_in_D = T_D;
+  if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(T_C, T_D);  // paper eq 19
+  const double mdot = orifice_flow(flow_, valve_area, p_C, T_in_C, p_D, T_in_D);
+  // rod_leakage: D <-> ambient. Assumed: gas that leaks in is nitrogen at T_a.
+  const double T_a = device_.ambient.temperature, p_a = device_.ambient.pressure;
+  const double mdot_rod = orifice_flow(flow_, p[kPRodLeak], p_D, T_D, p_a, T_a);
+
+  ydot[kMassC] = -mdot;
+  ydot[kMassD] = mdot - mdot_rod;
+
+  // Heat to the walls, eq (12), with the wetted areas of MODEL.md 2.
+  double Q_C = 0.0, Q_D = 0.0;
+  if (energy) {
+    const double alpha = p[kPHeatTransfer] + p[kPConvective] * std::abs(zdot);
+    const double L_C = V_C / geom_.A1, L_D = V_D / geom_.AD;
+    const double A_C = M_PI * geom_.bore * L_C + 2.0 * geom_.A1;
+    const double A_D = M_PI * geom_.bore * L_D + 2.0 * geom_.AD + M_PI * geom_.rod_diameter * L_D;
+    Q_C = alpha * A_C * (T_C - T_a);
+    Q_D = alpha * A_D * (T_D - T_a);
+    // Energy balances, eqs (10-18): the enthalpy is the upstream chamber's (eq 17).
+    const double h = gas.cp * (mdot >= 0.0 ? T_C : T_D);
+    const double h_rod = gas.cp * (mdot_rod >= 0.0 ? T_D : T_a);
+    ydot[kGasC] = -p_C * dV_C - Q_C - mdot * h;
+    ydot[kGasD] = -p_D * dV_D - Q_D + mdot * h - mdot_rod * h_rod;
+  } else {
+    // Constant-polytropic comparison model: dp/dt = n p (mdot_k/m_k - Vdot_k/V_k).
+    const double n = options_.polytropic_exponent;
+    ydot[kGasC] = n * p_C * (ydot[kMassC] / m_C - dV_C / V_C);
+    ydot[kGasD] = n * p_D * (ydot[kMassD] / m_D - dV_D / V_D);
+  }
+
+  // Forces, eqs (1-5).
+  const double F_gas = p_C * geom_.A1 - p_D * geom_.AD - p_a * geom_.A2;
+  double F_f;
+  if (impact_) {
+    F_f = p[kPFriction] * mode.friction_sign;
+  } else if (options_.friction_smoothing_speed > 0.0) {
+    F_f = p[kPFriction] * std::tanh(zdot / options_.friction_smoothing_speed);
+  } else {
+    F_f = zdot > 0.0 ? p[kPFriction] : (zdot < 0.0 ? -p[kPFriction] : 0.0);
+  }
+  F_f += p[kPViscous] * zdot;
+  ydot[kWorkGas] = F_gas * zdot;
+  ydot[kWorkFriction] = F_f * zdot;
+  ydot[kHeat] = Q_C + Q_D;
+  if (impact_) {
+    ydot[kPosition] = zdot;
+    ydot[kVelocity] = -(F_gas + F_f) / (p[kPBodyMass] + p[kPPistonMass]);  // MODEL.md 6
+  }
+  return true;
+}
+
+Observables Model::observe(double t, const double* y, const Mode& mode) const {
+  Observables o;
+  kinematics(t, y, mode, &o.z, &o.zdot, &o.zddot);
+  const Gas& gas = device_.gas;
+  const double* p = params_.data();
+  o.V_C = p[kPVolumeC0] - geom_.A1 * o.z;
+  o.V_D = p[kPVolumeD0] + geom_.AD * o.z;
+  o.m_C = y[kMassC];
+  o.m_D = y[kMassD];
+  if (options_.gas_model == GasModel::kEnergy) {
+    o.p_C = r_over_cv_ * y[kGasC] / o.V_C;
+    o.p_D = r_over_cv_ * y[kGasD] / o.V_D;
+    o.T_C = y[kGasC] / (o.m_C * gas.cv);
+    o.T_D = y[kGasD] / (o.m_D * gas.cv);
+  } else {
+    o.p_C = y[kGasC];
+    o.p_D = y[kGasD];
+    o.T_C = o.p_C * o.V_C / (o.m_C * gas.R);
+    o.T_D = o.p_D * o.V_D / (o.m_D * gas.R);
+  }
+  const double p_a = device_.ambient.pressure;
+  o.F_gas = o.p_C * geom_.A1 - o.p_D * geom_.AD - p_a * geom_.A2;
+  if (impact_) {
+    o.F_friction = p[kPFriction] * mode.friction_sign;
+  } else if (options_.friction_smoothing_speed > 0.0) {
+    o.F_friction = p[kPFriction] * std::tanh(o.zdot / options_.friction_smoothing_speed);
+  } else {
+    o.F_friction = o.zdot > 0.0 ? p[kPFriction] : (o.zdot < 0.0 ? -p[kPFriction] : 0.0);
+  }
+  o.F_friction += p[kPViscous] * o.zdot;
+  if (impact_) o.zddot = -(o.F_gas + o.F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
+  o.F_inertia = p[kPPistonMass] * o.zddot;
+  o.F_e = o.F_gas + o.F_friction + o.F_inertia;
+  double T_in_C = o.T_C, T_in_D = o.T_D;
+  if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(o.T_C, o.T_D);
+  const double area = (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
+  o.mdot_valve = orifice_flow(flow_, area, o.p_C, T_in_C, o.p_D, T_in_D);
+  o.mdot_rod = orifice_flow(flow_, p[kPRodLeak], o.p_D, o.T_D, p_a, device_.ambient.temperature);
+  return o;
+}
+
+ForceState Model::forces(double t, const double* y, const Mode& mode) const {
+  ForceState f;
+  double zddot;
+  kinematics(t, y, mode, &f.z, &f.zdot, &zddot);
+  const double* p = params_.data();
+  const double V_C = p[kPVolumeC0] - geom_.A1 * f.z;
+  const double V_D = p[kPVolumeD0] + geom_.AD * f.z;
+  if (options_.gas_model == GasModel::kEnergy) {
+    f.p_C = r_over_cv_ * y[kGasC] / V_C;
+    f.p_D = r_over_cv_ * y[kGasD] / V_D;
+  } else {
+    f.p_C = y[kGasC];
+    f.p_D = y[kGasD];
+  }
+  f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
+  if (impact_) {
+    f.F_friction = p[kPFriction] * mode.friction_sign;
+  } else if (options_.friction_smoothing_speed > 0.0) {
+    f.F_friction = p[kPFriction] * std::tanh(f.zdot / options_.friction_smoothing_speed);
+  } else {
+    f.F_friction = f.zdot > 0.0 ? p[kPFriction] : (f.zdot < 0.0 ? -p[kPFriction] : 0.0);
+  }
+  f.F_friction += p[kPViscous] * f.zdot;
+  return f;
+}
+
+void Model::pressure_rates(double t, const double* y, const double* ydot, const Mode& mode,
+                           double* dp_C, double* dp_D) const {
+  if (options_.gas_model != GasModel::kEnergy) {
+    *dp_C = ydot[kGasC];
+    *dp_D = ydot[kGasD];
+    return;
+  }
+  double z, zdot, zddot;
+  kinematics(t, y, mode, &z, &zdot, &zddot);
+  const double V_C = params_[kPVolumeC0] - geom_.A1 * z;
+  const double V_D = params_[kPVolumeD0] + geom_.AD * z;
+  // p = (R/c_v) U / V  =>  dp/dt = (R/c_v) (dU/dt - U dV/dt / V) / V.
+  *dp_C = r_over_cv_ * (ydot[kGasC] + y[kGasC] * geom_.A1 * zdot / V_C) / V_C;
+  *dp_D = r_over_cv_ * (ydot[kGasD] - y[kGasD] * geom_.AD * zdot / V_D) / V_D;
+}
+
+double Model::internal_energy(double t, const double* y, const Mode& mode) const {
+  if (options_.gas_model == GasModel::kEnergy) return y[kGasC] + y[kGasD];
+  const Observables o = observe(t, y, mode);
+  const double k = device_.gas.cv / device_.gas.R;
+  return k * (o.p_C * o.V_C + o.p_D * o.V_D);
+}
+
+void Model::initial_state(const InitialState& initial, double t0, double* y) const {
+  Mode mode;
+  double z = 0.0, zdot = impact_speed_, zddot = 0.0;
+  if (!impact_) motion_->evaluate(t0, &z, &zdot, &zddot, &mode.table_hint);
+  const Gas& gas = device_.gas;
+  const double V_C = params_[kPVolumeC0] - geom_.A1 * z;
+  const double V_D = params_[kPVolumeD0] + geom_.AD * z;
+  if (!(V_C > 0.0 && V_D > 0.0))
+    throw std::invalid_argument("initial displacement empties a chamber");
+  y[kMassC] = initial.pressure_C * V_C / (gas.R * initial.temperature_C);
+  y[kMassD] = initial.pressure_D * V_D / (gas.R * initial.temperature_D);
+  if (options_.gas_model == GasModel::kEnergy) {
+    y[kGasC] = y[kMassC] * gas.cv * initial.temperature_C;
+    y[kGasD] = y[kMassD] * gas.cv * initial.temperature_D;
+  } else {
+    y[kGasC] = initial.pressure_C;
+    y[kGasD] = initial.pressure_D;
+  }
+  y[kWorkGas] = y[kWorkFriction] = y[kHeat] = 0.0;
+  if (impact_) {
+    y[kPosition] = 0.0;
+    y[kVelocity] = impact_speed_;
+  }
+}
+
+void Model::state_scales(const double* y0, double* scale) const {
+  const double m = y0[kMassC] + y0[kMassD];
+  const double gas_scale = y0[kGasC] + y0[kGasD];
+  // Energy scale: the internal energy of the gas, or the kinetic energy of the impact.
+  double energy = options_.gas_model == GasModel::kEnergy ? gas_scale : 0.0;
+  if (energy == 0.0) {
+    const double p0 = std::max(y0[kGasC], y0[kGasD]);
+    energy = p0 * (geom_.VC0 + geom_.VD0) * device_.gas.cv / device_.gas.R;
+  }
+  if (impact_) energy = std::max(energy, 0.5 * params_[kPBodyMass] * impact_speed_ * impact_speed_);
+  scale[kMassC] = scale[kMassD] = m;
+  scale[kGasC] = scale[kGasD] = gas_scale;
+  scale[kWorkGas] = scale[kWorkFriction] = scale[kHeat] = energy;
+  if (impact_) {
+    scale[kPosition] = device_.geometry.stroke;
+    scale[kVelocity] = impact_speed_;
+  }
+}
+
+}  // namespace paa

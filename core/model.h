@@ -1,0 +1,146 @@
+// model.h: the state layout and the one right-hand side of the absorber (MODEL.md 2-6).
+//
+// Contract: a Model is built once per simulation from the immutable Device, Effects,
+// ModelOptions and drive; it is then const. Everything that changes during a simulation is
+// either the continuous state y (layout below) or the discrete Mode (valve, friction
+// direction). rhs() allocates nothing and returns false for a non-physical state (mass,
+// energy or volume not positive) so that an integrator can reject the trial step.
+//
+// The parameters the right-hand side reads are kept in one flat array (params()), so that a
+// forward-sensitivity solver (CVODES) or a least-squares fit can perturb them in place.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "core/device.h"
+#include "core/drives.h"
+#include "core/valve_flow.h"
+
+namespace paa {
+
+// State layout. Energy model: kGasC/kGasD hold the internal energies U_C, U_D [J];
+// constant-polytropic model: the pressures p_C, p_D [Pa].
+enum StateIndex : int {
+  kMassC = 0,       // [kg] m_C
+  kMassD = 1,       // [kg] m_D
+  kGasC = 2,        // [J] U_C or [Pa] p_C
+  kGasD = 3,        // [J] U_D or [Pa] p_D
+  kWorkGas = 4,     // [J] int F_gas zdot dt: work done on the gas force by the drive
+  kWorkFriction = 5,  // [J] int F_friction zdot dt (Coulomb and viscous)
+  kHeat = 6,        // [J] int (Q_C + Q_D) dt: heat given to the walls
+  kPosition = 7,    // [m] z, impact drive only
+  kVelocity = 8,    // [m/s] zdot, impact drive only
+};
+constexpr int kKinematicStates = 7;
+constexpr int kImpactStates = 9;
+constexpr int kMaxStates = 9;
+
+// Parameters the right-hand side reads (indices into Model::params()).
+enum ParamIndex : int {
+  kPValveArea = 0,       // [m^2] A_v
+  kPDischarge,           // [-] C_d
+  kPFriction,            // [N] f_f
+  kPHeatTransfer,        // [W/(m^2 K)] alpha
+  kPVolumeC0,            // [m^3] V_C0 (dead volume included)
+  kPVolumeD0,            // [m^3] V_D0 (dead volume included)
+  kPSealLeak,            // [m^2] seal leakage area (C_d = 1)
+  kPRodLeak,             // [m^2] rod leakage area (C_d = 1)
+  kPViscous,             // [N s/m] viscous damping
+  kPPistonMass,          // [kg] piston and rod mass
+  kPConvective,          // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
+  kPBodyMass,            // [kg] impact: body mass M
+  kNumParams
+};
+
+// The discrete state of the hybrid system.
+struct Mode {
+  bool valve_open = false;  // the valve itself (A_v applied), after any dead time
+  int friction_sign = 1;    // impact: +1 moving in, -1 moving out (exact Coulomb law)
+  mutable size_t table_hint = 0;  // kinematic table lookup cache (no physical meaning)
+};
+
+// Everything derived from a state at one instant, for events, outputs and figures.
+struct Observables {
+  double z = 0, zdot = 0, zddot = 0;  // [m], [m/s], [m/s^2]
+  double V_C = 0, V_D = 0;            // [m^3]
+  double p_C = 0, p_D = 0;            // [Pa]
+  double T_C = 0, T_D = 0;            // [K]
+  double m_C = 0, m_D = 0;            // [kg]
+  double F_gas = 0;                   // [N] eq (1-5): p_C A1 - p_D (A1 - A2) - p_a A2
+  double F_friction = 0;              // [N] Coulomb (+ viscous)
+  double F_inertia = 0;               // [N] piston mass times zddot (piston_inertia effect)
+  double F_e = 0;                     // [N] reaction force F_gas + F_f (+ inertia)
+  double mdot_valve = 0;              // [kg/s] C -> D through valve and seal leak
+  double mdot_rod = 0;                // [kg/s] D -> ambient
+};
+
+// The cheap subset of Observables the event functions and peak monitors need (no flows).
+struct ForceState {
+  double z = 0, zdot = 0;    // [m], [m/s]
+  double p_C = 0, p_D = 0;   // [Pa]
+  double F_gas = 0;          // [N]
+  double F_friction = 0;     // [N] Coulomb (+ viscous), as in Observables
+};
+
+class Model {
+ public:
+  Model(const Device& device, const Effects& effects, const ModelOptions& options,
+        const DriveSpec& drive);
+
+  bool is_impact() const { return impact_; }
+  int size() const { return impact_ ? kImpactStates : kKinematicStates; }
+  const Device& device() const { return device_; }
+  const Effects& effects() const { return effects_; }
+  const ModelOptions& options() const { return options_; }
+  const ChamberGeometry& geometry() const { return geom_; }
+  const KinematicMotion* motion() const { return motion_.get(); }
+  double body_mass() const { return params_[kPBodyMass]; }
+  double impact_speed() const { return impact_speed_; }
+
+  std::array<double, kNumParams>& params() { return params_; }
+  const std::array<double, kNumParams>& params() const { return params_; }
+
+  // Initial state: both chambers at their initial pressure and temperature, z and zdot from
+  // the drive (impact: z = 0, zdot = v0), the work and heat integrals at zero.
+  void initial_state(const InitialState& initial, double t0, double* y) const;
+
+  // dy/dt. Returns false (ydot unspecified) for a non-physical state.
+  bool rhs(double t, const double* y, const Mode& mode, double* ydot) const;
+
+  // The observables of a state (no derivative needed except zddot of the impact, computed
+  // from the force balance).
+  Observables observe(double t, const double* y, const Mode& mode) const;
+
+  // z, zdot, pressures and forces only: what events and monitors evaluate many times a step.
+  ForceState forces(double t, const double* y, const Mode& mode) const;
+
+  // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
+  // inside a step), from a state and its derivative.
+  void pressure_rates(double t, const double* y, const double* ydot, const Mode& mode,
+                      double* dp_C, double* dp_D) const;
+
+  // Total internal energy U_C + U_D [J] (energy model; for the polytropic model the same
+  // formula m c_v T evaluated from the gas law).
+  double internal_energy(double t, const double* y, const Mode& mode) const;
+
+  // Per-component magnitudes for the integrators' absolute tolerances.
+  void state_scales(const double* y0, double* scale) const;
+
+ private:
+  void kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
+                  double* zddot) const;
+
+  Device device_;
+  Effects effects_;
+  ModelOptions options_;
+  ChamberGeometry geom_;
+  FlowConstants flow_;
+  std::array<double, kNumParams> params_{};
+  bool impact_ = false;
+  double impact_speed_ = 0.0;
+  std::shared_ptr<const KinematicMotion> motion_;  // null for the impact drive
+  double r_over_cv_ = 0.0;                         // R / c_v = kappa' - 1
+};
+
+}  // namespace paa

@@ -1,0 +1,63 @@
+// recording.h: test-stand recordings, RECORDINGS.md format v1 (NAME.csv + NAME.toml).
+//
+// Read strictly: a malformed file throws RecordingError naming the file, the line (and column)
+// and the rule, e.g. "a.csv:17: column 't': time must be strictly increasing (0.31 <= 0.31)".
+// Missing samples (empty cells) are simply absent from a channel; unknown columns are kept out
+// and reported in `warnings`.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config.h"
+
+namespace paa {
+
+class RecordingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One measured signal: the samples that are present, at their times.
+struct Channel {
+  std::vector<double> t;      // [s] strictly increasing
+  std::vector<double> value;  // SI unit of the channel
+};
+
+struct Recording {
+  std::string name;        // the stem, e.g. "tri_300N"
+  std::string csv_path;
+  std::string toml_path;
+  std::vector<double> t;   // [s] every row's time
+  std::vector<double> z;   // [m] displacement, one per row (z is required in every row)
+  // Optional channels by RECORDINGS.md name: "F", "p_C", "p_D", "T_C", "T_D", "valve".
+  std::map<std::string, Channel> channels;
+  Config config;           // device, initial state, controller, drive = table of (t, z)
+  bool has_initial_temperature = false;  // [initial] temperature keys were given
+  std::vector<std::string> warnings;     // e.g. ignored columns
+
+  bool has(const std::string& channel) const { return channels.count(channel) != 0; }
+};
+
+// The known optional columns, in RECORDINGS.md order.
+const std::vector<std::string>& recording_channel_names();
+
+// Parses the csv text (`source` names it in messages) into t, z and channels.
+void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out);
+
+// Reads NAME.csv and NAME.toml (path may name either, or the stem). Throws RecordingError or
+// ConfigError.
+Recording load_recording(const std::string& path);
+
+// Every NAME.csv/NAME.toml pair of a folder, sorted by name. A csv without its toml (or the
+// reverse) is an error. Throws if the folder holds no recording.
+std::vector<Recording> load_recording_set(const std::string& dir);
+
+// Writes a recording pair atomically (write to temporary files, then rename). Channels are
+// written at the rows of `t` where they have a sample; absent samples are empty cells.
+void write_recording(const Recording& recording, const std::string& dir);
+
+}  // namespace paa
