@@ -1,0 +1,86 @@
+#include "studies/summary.h"
+
+#include "studies/io.h"
+
+namespace paa {
+
+nlohmann::json summary_json(const SimulationResult& r) {
+  nlohmann::json j;
+  j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s";
+  j["status"] = status_name(r.status);
+  if (!r.ok()) j["message"] = r.message;
+  j["drive"] = r.impact ? "impact" : "kinematic";
+  if (r.impact) {
+    const ImpactFigures& f = r.impact_figures;
+    j["impact_end"] = impact_end_name(r.impact_end);
+    j["stroke_used"] = f.stroke_used;
+    j["peak_deceleration"] = f.peak_deceleration;
+    j["peak_force"] = f.peak_force;
+    j["rebound_speed"] = f.rebound_speed;
+    j["dissipated_energy"] = f.dissipated_energy;
+    j["absorbed_fraction"] = f.absorbed_fraction;
+    j["force_stroke_efficiency"] = f.force_stroke_efficiency;
+    j["bottomed_out"] = f.bottomed_out;
+    j["peak_pressure"] = f.peak_pressure;
+    j["work_to_stop"] = f.work_to_stop;
+    j["contact_time"] = f.duration;
+    if (f.bottomed_out) j["speed_at_end_stop"] = f.speed_at_end_stop;
+  } else {
+    const KinematicFigures& k = r.kinematic_figures;
+    j["peak_force"] = k.peak_force;
+    j["min_force"] = k.min_force;
+    j["peak_pressure_C"] = k.peak_pressure_C;
+    j["peak_pressure_D"] = k.peak_pressure_D;
+    j["energy_per_cycle"] = k.energy_per_cycle;
+  }
+  j["valve_switches"] = r.valve_switches;
+  j["steps"] = r.stats.steps;
+  j["rhs_evaluations"] = r.stats.rhs_evaluations;
+  return j;
+}
+
+std::vector<std::pair<std::string, double>> figure_columns(const SimulationResult& r) {
+  std::vector<std::pair<std::string, double>> c;
+  if (r.impact) {
+    const ImpactFigures& f = r.impact_figures;
+    c = {{"stroke_used", f.stroke_used},
+         {"peak_deceleration", f.peak_deceleration},
+         {"peak_force", f.peak_force},
+         {"rebound_speed", f.rebound_speed},
+         {"dissipated_energy", f.dissipated_energy},
+         {"absorbed_fraction", f.absorbed_fraction},
+         {"force_stroke_efficiency", f.force_stroke_efficiency},
+         {"bottomed_out", f.bottomed_out ? 1.0 : 0.0},
+         {"peak_pressure", f.peak_pressure}};
+  } else {
+    const KinematicFigures& k = r.kinematic_figures;
+    c = {{"peak_force", k.peak_force},
+         {"min_force", k.min_force},
+         {"peak_pressure_C", k.peak_pressure_C},
+         {"peak_pressure_D", k.peak_pressure_D}};
+    double sum = 0;
+    for (size_t i = 0; i < k.energy_per_cycle.size(); ++i) {
+      c.emplace_back("energy_cycle_" + std::to_string(i + 1), k.energy_per_cycle[i]);
+      sum += k.energy_per_cycle[i];
+    }
+    c.emplace_back("energy_per_cycle_mean",
+                   k.energy_per_cycle.empty() ? 0.0 : sum / k.energy_per_cycle.size());
+  }
+  c.emplace_back("valve_switches", static_cast<double>(r.valve_switches));
+  c.emplace_back("steps", static_cast<double>(r.stats.steps));
+  c.emplace_back("rhs_evaluations", static_cast<double>(r.stats.rhs_evaluations));
+  return c;
+}
+
+std::string timeseries_csv(const Trajectory& trajectory) {
+  CsvTable t({"t", "z", "zdot", "F_e", "p_C", "p_D", "T_C", "T_D", "m_C", "m_D", "valve"});
+  for (const Sample& s : trajectory.samples) {
+    t.add_row({format_number(s.t), format_number(s.z), format_number(s.zdot),
+               format_number(s.F_e), format_number(s.p_C), format_number(s.p_D),
+               format_number(s.T_C), format_number(s.T_D), format_number(s.m_C),
+               format_number(s.m_D), std::to_string(s.valve)});
+  }
+  return t.str();
+}
+
+}  // namespace paa
