@@ -1,0 +1,48 @@
+#include "tests/reference_problems.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace paa::testing {
+
+Scenario reference_impact() {
+  Scenario s;
+  s.controller.force_ref = 600.0;
+  s.controller.hysteresis = 10.0;
+  s.initial = {0.5e6, 0.5e6, 292.0, 292.0};
+  s.drive.kind = DriveKind::kImpact;
+  s.drive.impact = {5.0, 5.0, 10.0};
+  return s;
+}
+
+Scenario reference_triangle() {
+  Scenario s = reference_impact();
+  s.controller.force_ref = 300.0;
+  s.drive.kind = DriveKind::kTriangle;
+  s.drive.triangle = {0.04, 0.25, 2};
+  return s;
+}
+
+Scenario reference_sine() {
+  Scenario s = reference_triangle();
+  s.drive.kind = DriveKind::kSine;
+  s.drive.sine = {0.04, 0.5 / (2.0 * M_PI * 0.04), 2};
+  return s;
+}
+
+Scenario sealed_spring() {
+  Scenario s = reference_sine();
+  s.device.valve_area = 0.0;
+  return s;
+}
+
+std::string source_dir() {
+  if (const char* dir = std::getenv("PAA_SOURCE_DIR")) return dir;
+#ifdef PAA_SOURCE_DIR
+  return PAA_SOURCE_DIR;
+#else
+  return ".";
+#endif
+}
+
+}  // namespace paa::testing
