@@ -100,12 +100,12 @@ StepResult FastIntegrator::step(double t_stop) {
   if (!(span > 0.0)) return StepResult::kStop;
   const double h_min = 1e-14 * std::max(1.0, std::abs(t_));
   while (true) {
-    double h = h_;
+    double h = settings_.fixed_step > 0.0 ? settings_.fixed_step : h_;
     bool clamped = false;
     if (h >= span * (1.0 - 1e-12)) {
       h = span;
       clamped = true;
-    } else if (h > 0.5 * span && h < span) {
+    } else if (settings_.fixed_step <= 0.0 && h > 0.5 * span && h < span) {
       // Avoid leaving a sliver before the stop: take two halves instead.
       h = 0.5 * span;
     }
@@ -160,6 +160,7 @@ StepResult FastIntegrator::step(double t_stop) {
       err += e * e;
     }
     err = std::sqrt(err / n_);
+    if (settings_.fixed_step > 0.0) err = 0.0;  // fixed steps: accept every step
     const double fac11 = std::pow(std::max(err, 1e-16), kExpo1);
     if (err <= 1.0) {
       double fac = fac11 / std::pow(fac_old_, kBeta);

@@ -48,6 +48,9 @@ struct IntegratorSettings {
   double rtol = 1e-8;          // relative tolerance; absolute ones are rtol * scale
   double max_step = 0.0;       // [s] 0 = unbounded
   long max_steps = 20'000'000; // accepted steps over the whole simulation
+  // Fast path only: > 0 switches error control off and steps with this size (still ending
+  // at every stop time); used to measure the observed order of convergence.
+  double fixed_step = 0.0;     // [s]
 };
 
 class Integrator {
