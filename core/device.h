@@ -11,34 +11,34 @@
 namespace paa {
 
 struct Gas {
-  double R = 296.8;      // [J/(kg K)] specific gas constant (Table 1)
-  double cv = 743.0;     // [J/(kg K)] specific heat at constant volume
-  double cp = 1039.0;    // [J/(kg K)] specific heat at constant pressure
-  double kappa = 1.4;    // [-] isentropic exponent used in the valve law only (MODEL.md 3)
+  double R = 296.8;    // [J/(kg K)] specific gas constant (Table 1)
+  double cv = 743.0;   // [J/(kg K)] specific heat at constant volume
+  double cp = 1039.0;  // [J/(kg K)] specific heat at constant pressure
+  double kappa = 1.4;  // [-] isentropic exponent used in the valve law only (MODEL.md 3)
   // kappa' = 1 + R/cv: the adiabatic exponent of the energy model (MODEL.md 2).
   double kappa_energy() const { return 1.0 + R / cv; }
 };
 
 struct Ambient {
-  double pressure = 100e3;    // [Pa] absolute
-  double temperature = 292.0; // [K] the walls stay at this temperature
+  double pressure = 100e3;     // [Pa] absolute
+  double temperature = 292.0;  // [K] the walls stay at this temperature
 };
 
 // MODEL.md section 1, Table 1 defaults.
 struct Geometry {
-  double bore = 0.032;          // [m] D
+  double bore = 0.032;            // [m] D
   double piston_area = 8.042e-4;  // [m^2] A1
-  double rod_area = 7.854e-5;   // [m^2] A2
-  double volume_C0 = 9.402e-5;  // [m^3] head-side chamber C at z = 0
-  double volume_D0 = 1.165e-5;  // [m^3] rod-side chamber D at z = 0
-  double stroke = 0.1;          // [m] usable stroke s, z in [0, s]
+  double rod_area = 7.854e-5;     // [m^2] A2
+  double volume_C0 = 9.402e-5;    // [m^3] head-side chamber C at z = 0
+  double volume_D0 = 1.165e-5;    // [m^3] rod-side chamber D at z = 0
+  double stroke = 0.1;            // [m] usable stroke s, z in [0, s]
 };
 
 struct Device {
   Geometry geometry;
-  double valve_area = 3.0e-6;            // [m^2] A_v when open (assumed, MODEL.md 1); 0 = sealed
-  double discharge_coefficient = 0.6;    // [-] C_d
-  double friction = 15.0;                // [N] Coulomb seal friction f_f (assumed)
+  double valve_area = 3.0e-6;               // [m^2] A_v when open (assumed, MODEL.md 1); 0 = sealed
+  double discharge_coefficient = 0.6;       // [-] C_d
+  double friction = 15.0;                   // [N] Coulomb seal friction f_f (assumed)
   double heat_transfer_coefficient = 20.0;  // [W/(m^2 K)] alpha
   Gas gas;
   Ambient ambient;
@@ -46,34 +46,34 @@ struct Device {
 
 // Relay with hysteresis on |F_gas| (MODEL.md 5).
 struct Controller {
-  double force_ref = 300.0;     // [N] F_ref ("CTRL")
-  double hysteresis = 10.0;     // [N] Delta F: opens above F_ref + dF, closes below F_ref - dF
-  double sample_period = 0.0;   // [s] T_s; 0 = ideal continuous relay
-  double delay = 0.0;           // [s] tau, valve dead time after its command
+  double force_ref = 300.0;    // [N] F_ref ("CTRL")
+  double hysteresis = 10.0;    // [N] Delta F: opens above F_ref + dF, closes below F_ref - dF
+  double sample_period = 0.0;  // [s] T_s; 0 = ideal continuous relay
+  double delay = 0.0;          // [s] tau, valve dead time after its command
 };
 
 // Initial gas state of both chambers (absolute pressure, temperature).
 struct InitialState {
-  double pressure_C = 0.5e6;    // [Pa]
-  double pressure_D = 0.5e6;    // [Pa]
-  double temperature_C = 292.0; // [K]
-  double temperature_D = 292.0; // [K]
+  double pressure_C = 0.5e6;     // [Pa]
+  double pressure_D = 0.5e6;     // [Pa]
+  double temperature_C = 292.0;  // [K]
+  double temperature_D = 292.0;  // [K]
 };
 
 // The physics the baseline leaves out (RECORDINGS.md effect ids). Every field at its
 // default switches the effect off, so a default Effects is the MODEL.md baseline.
 struct Effects {
-  double seal_leak_area = 0.0;        // [m^2] seal_leakage, C <-> D, orifice law with C_d = 1
-  double rod_leak_area = 0.0;         // [m^2] rod_leakage, D <-> ambient, C_d = 1
-  double valve_delay = 0.0;           // [s] valve_delay, added to Controller::delay
-  double viscous_damping = 0.0;       // [N s/m] viscous_friction
-  double dead_volume_C = 0.0;         // [m^3] dead_volume, unswept volume added to C
-  double dead_volume_D = 0.0;         // [m^3] dead_volume, unswept volume added to D
+  double seal_leak_area = 0.0;   // [m^2] seal_leakage, C <-> D, orifice law with C_d = 1
+  double rod_leak_area = 0.0;    // [m^2] rod_leakage, D <-> ambient, C_d = 1
+  double valve_delay = 0.0;      // [s] valve_delay, added to Controller::delay
+  double viscous_damping = 0.0;  // [N s/m] viscous_friction
+  double dead_volume_C = 0.0;    // [m^3] dead_volume, unswept volume added to C
+  double dead_volume_D = 0.0;    // [m^3] dead_volume, unswept volume added to D
   double temperature_sensor_time_constant = 0.0;  // [s] temperature_sensor_lag (outputs only)
-  double piston_mass = 0.0;           // [kg] piston_inertia
-  double channel_delay_p = 0.0;       // [s] channel_delay of both pressure channels (outputs)
-  double channel_delay_F = 0.0;       // [s] channel_delay of the force channel (outputs)
-  double channel_delay_T = 0.0;       // [s] channel_delay of the temperature channels (outputs)
+  double piston_mass = 0.0;                       // [kg] piston_inertia
+  double channel_delay_p = 0.0;  // [s] channel_delay of both pressure channels (outputs)
+  double channel_delay_F = 0.0;  // [s] channel_delay of the force channel (outputs)
+  double channel_delay_T = 0.0;  // [s] channel_delay of the temperature channels (outputs)
   double convective_speed_coefficient = 0.0;  // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
 };
 
@@ -99,12 +99,12 @@ struct ModelOptions {
 
 // Chamber volumes and wetted areas (MODEL.md 1-2), derived once from a Device.
 struct ChamberGeometry {
-  double A1 = 0.0;       // [m^2] piston area
-  double A2 = 0.0;       // [m^2] rod area
-  double AD = 0.0;       // [m^2] annulus A1 - A2
-  double VC0 = 0.0;      // [m^3] C at z = 0, dead volume included
-  double VD0 = 0.0;      // [m^3] D at z = 0, dead volume included
-  double bore = 0.0;     // [m]
+  double A1 = 0.0;            // [m^2] piston area
+  double A2 = 0.0;            // [m^2] rod area
+  double AD = 0.0;            // [m^2] annulus A1 - A2
+  double VC0 = 0.0;           // [m^3] C at z = 0, dead volume included
+  double VD0 = 0.0;           // [m^3] D at z = 0, dead volume included
+  double bore = 0.0;          // [m]
   double rod_diameter = 0.0;  // [m] sqrt(4 A2 / pi)
 };
 

@@ -101,8 +101,9 @@ void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
     }
     case DriveKind::kTriangle: {
       const double half = 2.0 * triangle_.amplitude / triangle_.speed;
-      double phase = std::fmod(t - t0_, 2.0 * half);
-      if (phase < 0.0) phase += 2.0 * half;
+      const double period = 2.0 * half;
+      const double q = (t - t0_) / period;
+      double phase = (q - std::floor(q)) * period;  // cheaper than fmod in the hot path
       // Ties at a reversal go to the stroke that starts there: the integrators evaluate a
       // step that begins at a knot from its right.
       if (phase < half) {
@@ -133,7 +134,8 @@ void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
       const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
       const double m0 = m_[i], m1 = m_[i + 1];
       *z = a * z_[i] + b * z_[i + 1] + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-      *zdot = (z_[i + 1] - z_[i]) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
+      *zdot =
+          (z_[i + 1] - z_[i]) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
       *zddot = a * m0 + b * m1;
       return;
     }

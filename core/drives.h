@@ -31,9 +31,9 @@ struct TableDrive {
 };
 
 struct ImpactDrive {
-  double mass = 5.0;        // [kg] M
-  double speed = 5.0;       // [m/s] v0 > 0 at first contact
-  double max_time = 10.0;   // [s] give up (status kTimeLimit) if the impact has not ended
+  double mass = 5.0;       // [kg] M
+  double speed = 5.0;      // [m/s] v0 > 0 at first contact
+  double max_time = 10.0;  // [s] give up (status kTimeLimit) if the impact has not ended
 };
 
 enum class DriveKind { kSine, kTriangle, kTable, kImpact };

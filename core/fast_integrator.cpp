@@ -44,6 +44,7 @@ FastIntegrator::FastIntegrator(const OdeSystem& system, const IntegratorSettings
     : system_(system), settings_(settings), n_(system.size()), n_events_(system.num_events()) {
   if (n_ > 16 || n_events_ > 8) throw std::invalid_argument("FastIntegrator: system too large");
   system_.scales(scale_);
+  n_event_components_ = system.event_components(event_index_);
 }
 
 void FastIntegrator::reset(double t, const double* y) {
@@ -110,8 +111,8 @@ StepResult FastIntegrator::step(double t_stop) {
       h = 0.5 * span;
     }
     if (h < h_min) {
-      failure_ = "fast integrator: step size " + std::to_string(h) + " s too small at t = " +
-                 std::to_string(t_) + " s";
+      failure_ = "fast integrator: step size " + std::to_string(h) +
+                 " s too small at t = " + std::to_string(t_) + " s";
       return StepResult::kFailure;
     }
     const double t = t_;
@@ -135,14 +136,14 @@ StepResult FastIntegrator::step(double t_stop) {
     }
     if (ok) {
       for (int i = 0; i < n_; ++i)
-        ystage_[i] = y[i] + h * (a61 * k1_[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] +
-                                 a65 * k5_[i]);
+        ystage_[i] =
+            y[i] + h * (a61 * k1_[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] + a65 * k5_[i]);
       ok = system_.rhs(t + h, ystage_, k6_);
     }
     if (ok) {
       for (int i = 0; i < n_; ++i)
-        y1_[i] = y[i] + h * (a71 * k1_[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] +
-                             a76 * k6_[i]);
+        y1_[i] =
+            y[i] + h * (a71 * k1_[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] + a76 * k6_[i]);
       ok = system_.rhs(t + h, y1_, k7_);
     }
     stats_.rhs_evaluations += 6;
@@ -155,8 +156,9 @@ StepResult FastIntegrator::step(double t_stop) {
     double err = 0.0;
     for (int i = 0; i < n_; ++i) {
       const double sc = settings_.rtol * (scale_[i] + std::max(std::abs(y[i]), std::abs(y1_[i])));
-      const double e = h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] +
-                            e7 * k7_[i]) / sc;
+      const double e =
+          h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]) /
+          sc;
       err += e * e;
     }
     err = std::sqrt(err / n_);
@@ -223,8 +225,8 @@ void FastIntegrator::build_dense() const {
     dense_[1][i] = ydiff;
     dense_[2][i] = bspl;
     dense_[3][i] = ydiff - h * kend_[i] - bspl;
-    dense_[4][i] = h * (d1 * kstart_[i] + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] +
-                        d6 * k6_[i] + d7 * kend_[i]);
+    dense_[4][i] = h * (d1 * kstart_[i] + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] + d6 * k6_[i] +
+                        d7 * kend_[i]);
   }
   dense_ready_ = true;
 }
@@ -256,20 +258,38 @@ void FastIntegrator::end_derivatives(double* ydot_start, double* ydot_end) const
   if (ydot_end) std::memcpy(ydot_end, ydot_end_, sizeof(double) * n_);
 }
 
+void FastIntegrator::interpolate_events(double theta, double* y) const {
+  if (n_event_components_ < 0) {
+    evaluate_dense(theta, y, nullptr);
+    return;
+  }
+  if (!dense_ready_) build_dense();
+  const double s = 1.0 - theta;
+  for (int k = 0; k < n_event_components_; ++k) {
+    const int i = event_index_[k];
+    y[i] = dense_[0][i] +
+           theta * (dense_[1][i] + s * (dense_[2][i] + theta * (dense_[3][i] + s * dense_[4][i])));
+  }
+}
+
 double FastIntegrator::locate_root(int index, double g_lo, double g_hi) const {
   // Illinois (modified regula falsi) on g_index(interpolant(t)) over the step.
   double lo = t_step0_, hi = t_step0_ + h_last_;
   if (t_ < hi) hi = t_;
   double y[16], g[8];
-  const double tol = 4e-16 * std::max(1.0, std::abs(hi)) + 1e-18;
+  std::memcpy(y, y_, sizeof(double) * n_);  // components events() does not read stay finite
+  // The crossing time to 1e-12 of the step (and a few ulps): far below any effect on the
+  // solution, since the state changes by O(h) over the whole step.
+  const double tol = 1e-12 * (hi - lo) + 4e-16 * std::max(1.0, std::abs(hi));
   int side = 0;
   for (int it = 0; it < 100 && hi - lo > tol; ++it) {
     double tm = hi - g_hi * (hi - lo) / (g_hi - g_lo);
     if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
-    interpolate(tm, y, nullptr);
+    interpolate_events((tm - t_step0_) / h_last_, y);
     system_.events(tm, y, g);
     const double gm = g[index];
-    if (gm >= 0.0) {
+    if (gm == 0.0) return tm;
+    if (gm > 0.0) {
       hi = tm;
       g_hi = gm;
       if (side == 1) g_lo *= 0.5;

@@ -33,22 +33,25 @@ class FastIntegrator final : public Integrator {
   void build_dense() const;
   void evaluate_dense(double theta, double* y, double* ydot) const;
   double locate_root(int i, double g_lo, double g_hi) const;
+  void interpolate_events(double theta, double* y) const;
 
   const OdeSystem& system_;
   IntegratorSettings settings_;
   int n_;
   int n_events_;
+  int event_index_[16];
+  int n_event_components_;  // -1: events read the whole state
   double scale_[16];
-  double h_ = 0.0;          // next step size proposal
-  double fac_old_ = 1e-4;   // PI controller memory
+  double h_ = 0.0;         // next step size proposal
+  double fac_old_ = 1e-4;  // PI controller memory
   bool have_h_ = false;
   int root_ = -1;
   double y0_[16], k1_[16], k2_[16], k3_[16], k4_[16], k5_[16], k6_[16], k7_[16];
   double ystage_[16], y1_[16];
   double kstart_[16], kend_[16], ydot_end_[16];  // the last step's end derivatives
   double g0_[8], g1_[8];
-  double h_last_ = 0.0;     // the last accepted step (before a root shortened it)
-  double t_step0_ = 0.0;    // start of the last accepted step
+  double h_last_ = 0.0;   // the last accepted step (before a root shortened it)
+  double t_step0_ = 0.0;  // start of the last accepted step
   mutable double dense_[5][16];
   mutable bool dense_ready_ = false;
   IntegratorStats stats_;

@@ -22,16 +22,19 @@ class OdeSystem {
   // Returns false for a non-physical state: the integrator rejects the trial step.
   virtual bool rhs(double t, const double* y, double* ydot) const = 0;
   virtual void events(double t, const double* y, double* g) const = 0;
+  // The state components events() reads (so that root location interpolates only those);
+  // returns their count, or -1 for "all of them".
+  virtual int event_components(int* index) const { return -1; }
   // Per-component absolute tolerances are rtol * scale[i].
   virtual void scales(double* scale) const = 0;
 };
 
 struct IntegratorStats {
-  long steps = 0;             // accepted steps
-  long rejected_steps = 0;    // error-test and non-physical rejections
-  long rhs_evaluations = 0;   // every call of the right-hand side (Jacobian ones included)
-  long event_evaluations = 0; // calls of the event functions
-  long restarts = 0;          // resets after a discontinuity
+  long steps = 0;              // accepted steps
+  long rejected_steps = 0;     // error-test and non-physical rejections
+  long rhs_evaluations = 0;    // every call of the right-hand side (Jacobian ones included)
+  long event_evaluations = 0;  // calls of the event functions
+  long restarts = 0;           // resets after a discontinuity
 };
 
 enum class StepResult {
@@ -45,12 +48,12 @@ enum class IntegratorKind { kFast, kCvode };
 const char* integrator_name(IntegratorKind kind);
 
 struct IntegratorSettings {
-  double rtol = 1e-8;          // relative tolerance; absolute ones are rtol * scale
-  double max_step = 0.0;       // [s] 0 = unbounded
-  long max_steps = 20'000'000; // accepted steps over the whole simulation
+  double rtol = 1e-8;           // relative tolerance; absolute ones are rtol * scale
+  double max_step = 0.0;        // [s] 0 = unbounded
+  long max_steps = 20'000'000;  // accepted steps over the whole simulation
   // Fast path only: > 0 switches error control off and steps with this size (still ending
   // at every stop time); used to measure the observed order of convergence.
-  double fixed_step = 0.0;     // [s]
+  double fixed_step = 0.0;  // [s]
 };
 
 class Integrator {

@@ -72,7 +72,8 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
   }
 
   // eqs (19, 20): valve and seal leak in parallel (same law, areas add: C_d A_v + A_leak).
-  const double valve_area = (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
+  const double valve_area =
+      (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
   double T_in_C = T_C, T_in_D = T_D;
   if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(T_C, T_D);  // paper eq 19
   const double mdot = orifice_flow(flow_, valve_area, p_C, T_in_C, p_D, T_in_D);

@@ -22,15 +22,15 @@ namespace paa {
 // State layout. Energy model: kGasC/kGasD hold the internal energies U_C, U_D [J];
 // constant-polytropic model: the pressures p_C, p_D [Pa].
 enum StateIndex : int {
-  kMassC = 0,       // [kg] m_C
-  kMassD = 1,       // [kg] m_D
-  kGasC = 2,        // [J] U_C or [Pa] p_C
-  kGasD = 3,        // [J] U_D or [Pa] p_D
-  kWorkGas = 4,     // [J] int F_gas zdot dt: work done on the gas force by the drive
+  kMassC = 0,         // [kg] m_C
+  kMassD = 1,         // [kg] m_D
+  kGasC = 2,          // [J] U_C or [Pa] p_C
+  kGasD = 3,          // [J] U_D or [Pa] p_D
+  kWorkGas = 4,       // [J] int F_gas zdot dt: work done on the gas force by the drive
   kWorkFriction = 5,  // [J] int F_friction zdot dt (Coulomb and viscous)
-  kHeat = 6,        // [J] int (Q_C + Q_D) dt: heat given to the walls
-  kPosition = 7,    // [m] z, impact drive only
-  kVelocity = 8,    // [m/s] zdot, impact drive only
+  kHeat = 6,          // [J] int (Q_C + Q_D) dt: heat given to the walls
+  kPosition = 7,      // [m] z, impact drive only
+  kVelocity = 8,      // [m/s] zdot, impact drive only
 };
 constexpr int kKinematicStates = 7;
 constexpr int kImpactStates = 9;
@@ -38,25 +38,25 @@ constexpr int kMaxStates = 9;
 
 // Parameters the right-hand side reads (indices into Model::params()).
 enum ParamIndex : int {
-  kPValveArea = 0,       // [m^2] A_v
-  kPDischarge,           // [-] C_d
-  kPFriction,            // [N] f_f
-  kPHeatTransfer,        // [W/(m^2 K)] alpha
-  kPVolumeC0,            // [m^3] V_C0 (dead volume included)
-  kPVolumeD0,            // [m^3] V_D0 (dead volume included)
-  kPSealLeak,            // [m^2] seal leakage area (C_d = 1)
-  kPRodLeak,             // [m^2] rod leakage area (C_d = 1)
-  kPViscous,             // [N s/m] viscous damping
-  kPPistonMass,          // [kg] piston and rod mass
-  kPConvective,          // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
-  kPBodyMass,            // [kg] impact: body mass M
+  kPValveArea = 0,  // [m^2] A_v
+  kPDischarge,      // [-] C_d
+  kPFriction,       // [N] f_f
+  kPHeatTransfer,   // [W/(m^2 K)] alpha
+  kPVolumeC0,       // [m^3] V_C0 (dead volume included)
+  kPVolumeD0,       // [m^3] V_D0 (dead volume included)
+  kPSealLeak,       // [m^2] seal leakage area (C_d = 1)
+  kPRodLeak,        // [m^2] rod leakage area (C_d = 1)
+  kPViscous,        // [N s/m] viscous damping
+  kPPistonMass,     // [kg] piston and rod mass
+  kPConvective,     // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
+  kPBodyMass,       // [kg] impact: body mass M
   kNumParams
 };
 
 // The discrete state of the hybrid system.
 struct Mode {
-  bool valve_open = false;  // the valve itself (A_v applied), after any dead time
-  int friction_sign = 1;    // impact: +1 moving in, -1 moving out (exact Coulomb law)
+  bool valve_open = false;        // the valve itself (A_v applied), after any dead time
+  int friction_sign = 1;          // impact: +1 moving in, -1 moving out (exact Coulomb law)
   mutable size_t table_hint = 0;  // kinematic table lookup cache (no physical meaning)
 };
 
@@ -77,10 +77,10 @@ struct Observables {
 
 // The cheap subset of Observables the event functions and peak monitors need (no flows).
 struct ForceState {
-  double z = 0, zdot = 0;    // [m], [m/s]
-  double p_C = 0, p_D = 0;   // [Pa]
-  double F_gas = 0;          // [N]
-  double F_friction = 0;     // [N] Coulomb (+ viscous), as in Observables
+  double z = 0, zdot = 0;   // [m], [m/s]
+  double p_C = 0, p_D = 0;  // [Pa]
+  double F_gas = 0;         // [N]
+  double F_friction = 0;    // [N] Coulomb (+ viscous), as in Observables
 };
 
 class Model {
@@ -117,8 +117,8 @@ class Model {
 
   // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
   // inside a step), from a state and its derivative.
-  void pressure_rates(double t, const double* y, const double* ydot, const Mode& mode,
-                      double* dp_C, double* dp_D) const;
+  void pressure_rates(double t, const double* y, const double* ydot, const Mode& mode, double* dp_C,
+                      double* dp_D) const;
 
   // Total internal energy U_C + U_D [J] (energy model; for the polytropic model the same
   // formula m c_v T evaluated from the gas law).

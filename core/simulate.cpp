@@ -51,8 +51,7 @@ enum EventIndex : int { kEventRelay = 0, kEventBottom = 1, kEventStop = 2, kEven
 // The model with its discrete state, as the integrators see it.
 class HybridSystem final : public OdeSystem {
  public:
-  HybridSystem(const Model& model, const Controller& controller, bool ideal_relay,
-               const double* y0)
+  HybridSystem(const Model& model, const Controller& controller, bool ideal_relay, const double* y0)
       : model_(model), controller_(controller), ideal_relay_(ideal_relay) {
     model_.state_scales(y0, scale_);
   }
@@ -62,13 +61,19 @@ class HybridSystem final : public OdeSystem {
   bool rhs(double t, const double* y, double* ydot) const override {
     return model_.rhs(t, y, mode, ydot);
   }
-  void scales(double* scale) const override {
-    std::copy(scale_, scale_ + model_.size(), scale);
-  }
+  void scales(double* scale) const override { std::copy(scale_, scale_ + model_.size(), scale); }
 
   // F_gas and the pressures of a state (the cheap part of Model::observe).
-  double gas_force(double t, const double* y) const {
-    return model_.forces(t, y, mode).F_gas;
+  double gas_force(double t, const double* y) const { return model_.forces(t, y, mode).F_gas; }
+
+  int event_components(int* index) const override {
+    // Model::forces() reads the two gas states and, in an impact, z and zdot.
+    index[0] = kGasC;
+    index[1] = kGasD;
+    if (!model_.is_impact()) return 2;
+    index[2] = kPosition;
+    index[3] = kVelocity;
+    return 4;
   }
 
   void events(double t, const double* y, double* g) const override {
@@ -220,9 +225,8 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     if (!opt.output_times.empty()) {
       out_times = opt.output_times;
     } else {
-      const double dt = opt.output_interval > 0.0
-                            ? opt.output_interval
-                            : (impact ? 1e-5 : (t_end - t0) / 2000.0);
+      const double dt =
+          opt.output_interval > 0.0 ? opt.output_interval : (impact ? 1e-5 : (t_end - t0) / 2000.0);
       const long count = std::min<long>(static_cast<long>((t_end - t0) / dt) + 1, 5'000'000);
       for (long i = 1; i < count; ++i) out_times.push_back(t0 + i * dt);
       if (!impact) out_times.push_back(t_end);
@@ -281,34 +285,33 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     ext_Fe.add(reaction_force(t, state, o, sign));
     if (impact) ext_Fdec.add(o.F_gas + friction_of(o, sign));
   };
-  // Interior extremum of one scalar of the interpolated state on [ta, tb].
-  auto refine = [&](double ta, double tb, bool maximum, auto&& value) {
-    const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
-    double a = ta, b = tb;
-    double c = b - gr * (b - a), d = a + gr * (b - a);
-    double yc[16], yd[16];
-    integ->interpolate(c, yc, nullptr);
-    integ->interpolate(d, yd, nullptr);
-    double fc = value(c, yc), fd = value(d, yd);
-    for (int it = 0; it < 60 && b - a > 1e-15 * std::max(1.0, std::abs(b)); ++it) {
-      const bool left = maximum ? fc > fd : fc < fd;
-      if (left) {
-        b = d;
-        d = c;
-        fd = fc;
-        c = b - gr * (b - a);
-        integ->interpolate(c, yc, nullptr);
-        fc = value(c, yc);
+  // Interior extremum of a scalar s of the state on [ta, tb], where its rate ds/dt changes
+  // sign: the zero of ds/dt located by the Illinois method on the interpolant (superlinear,
+  // a handful of interpolations). `rate` maps (t, y, ydot) to ds/dt.
+  auto refine = [&](double ta, double tb, double ra, double rb, auto&& rate) {
+    double lo = ta, hi = tb;
+    int side = 0;
+    double ys[16], yds[16];
+    const double tol = 1e-9 * (tb - ta);
+    for (int it = 0; it < 60 && hi - lo > tol; ++it) {
+      double tm = hi - rb * (hi - lo) / (rb - ra);
+      if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+      integ->interpolate(tm, ys, yds);
+      const double rm = rate(tm, ys, yds);
+      if (rm == 0.0) return tm;
+      if ((rm > 0.0) == (rb > 0.0)) {
+        hi = tm;
+        rb = rm;
+        if (side == 1) ra *= 0.5;
+        side = 1;
       } else {
-        a = c;
-        c = d;
-        fc = fd;
-        d = a + gr * (b - a);
-        integ->interpolate(d, yd, nullptr);
-        fd = value(d, yd);
+        lo = tm;
+        ra = rm;
+        if (side == -1) rb *= 0.5;
+        side = -1;
       }
     }
-    return 0.5 * (a + b);
+    return 0.5 * (lo + hi);
   };
   auto process_interval = [&](double ta, double tb) {
     const double* yb = integ->y();
@@ -327,13 +330,26 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
         integ->interpolate(t, ys, nullptr);
         add_point(t, ys, sign);
       };
-      auto pC = [&](double t, const double* s) { return model.forces(t, s, sys.mode).p_C; };
-      auto pD = [&](double t, const double* s) { return model.forces(t, s, sys.mode).p_D; };
-      auto Fg = [&](double t, const double* s) { return model.forces(t, s, sys.mode).F_gas; };
-      if (dpCa > 0.0 && dpCb < 0.0) at(refine(ta, tb, true, pC));
-      if (dpDa > 0.0 && dpDb < 0.0) at(refine(ta, tb, true, pD));
-      if (dFa > 0.0 && dFb < 0.0) at(refine(ta, tb, true, Fg));
-      if (dFa < 0.0 && dFb > 0.0) at(refine(ta, tb, false, Fg));
+      const double A1 = g.A1, AD = g.AD;
+      auto rate_pC = [&](double t, const double* s, const double* sd) {
+        double a, b;
+        model.pressure_rates(t, s, sd, sys.mode, &a, &b);
+        return a;
+      };
+      auto rate_pD = [&](double t, const double* s, const double* sd) {
+        double a, b;
+        model.pressure_rates(t, s, sd, sys.mode, &a, &b);
+        return b;
+      };
+      auto rate_F = [&](double t, const double* s, const double* sd) {
+        double a, b;
+        model.pressure_rates(t, s, sd, sys.mode, &a, &b);
+        return A1 * a - AD * b;
+      };
+      if (dpCa > 0.0 && dpCb < 0.0) at(refine(ta, tb, dpCa, dpCb, rate_pC));
+      if (dpDa > 0.0 && dpDb < 0.0) at(refine(ta, tb, dpDa, dpDb, rate_pD));
+      if ((dFa > 0.0 && dFb < 0.0) || (dFa < 0.0 && dFb > 0.0))
+        at(refine(ta, tb, dFa, dFb, rate_F));
     }
     if (traj) {
       while (out_index < out_times.size() && out_times[out_index] <= tb) {
@@ -470,16 +486,17 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     } else {
       fig.rebound_speed = std::abs(v);
     }
-    if (res.impact_end == ImpactEnd::kTimeLimit) fig.stroke_used = std::max(fig.stroke_used, y[kPosition]);
+    if (res.impact_end == ImpactEnd::kTimeLimit)
+      fig.stroke_used = std::max(fig.stroke_used, y[kPosition]);
     const double v_end = res.impact_end == ImpactEnd::kBottomedOut ? v : fig.rebound_speed;
     fig.dissipated_energy = 0.5 * M * (v0 * v0 - v_end * v_end);
     fig.absorbed_fraction = kinetic0 > 0 ? fig.dissipated_energy / kinetic0 : 0.0;
     fig.peak_force = ext_Fe.max;
     fig.peak_deceleration = ext_Fdec.max / (M + model.params()[kPPistonMass]);
     fig.peak_pressure = std::max(ext_pC.max, ext_pD.max);
-    fig.force_stroke_efficiency =
-        fig.peak_force > 0 && fig.stroke_used > 0 ? kinetic0 / (fig.peak_force * fig.stroke_used)
-                                                  : 0.0;
+    fig.force_stroke_efficiency = fig.peak_force > 0 && fig.stroke_used > 0
+                                      ? kinetic0 / (fig.peak_force * fig.stroke_used)
+                                      : 0.0;
     fig.duration = t - t0;
   } else {
     KinematicFigures& k = res.kinematic_figures;

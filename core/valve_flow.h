@@ -17,12 +17,12 @@ namespace paa {
 struct FlowConstants {
   double kappa = 1.4;
   double R = 296.8;
-  double critical_ratio = 0.0;     // r_cr = (2/(kappa+1))^(kappa/(kappa-1))
-  double inv_kappa = 0.0;          // 1/kappa
-  double choked_factor = 0.0;      // sqrt(kappa/R) (2/(kappa+1))^((kappa+1)/(2(kappa-1)))
-  double subsonic_factor = 0.0;    // 2 kappa / ((kappa-1) R), under the square root
-  double linear_ratio = 0.999;     // r above which the flow is linear in (1 - r)
-  double linear_slope = 0.0;       // psi(linear_ratio)/(1 - linear_ratio), psi: flow function
+  double critical_ratio = 0.0;   // r_cr = (2/(kappa+1))^(kappa/(kappa-1))
+  double inv_kappa = 0.0;        // 1/kappa
+  double choked_factor = 0.0;    // sqrt(kappa/R) (2/(kappa+1))^((kappa+1)/(2(kappa-1)))
+  double subsonic_factor = 0.0;  // 2 kappa / ((kappa-1) R), under the square root
+  double linear_ratio = 0.999;   // r above which the flow is linear in (1 - r)
+  double linear_slope = 0.0;     // psi(linear_ratio)/(1 - linear_ratio), psi: flow function
 
   FlowConstants() = default;
   FlowConstants(double kappa_in, double R_in, double linear_ratio_in) {
@@ -37,9 +37,10 @@ struct FlowConstants {
     linear_slope = linear_ratio < 1.0 ? subsonic_psi(linear_ratio) / (1.0 - linear_ratio) : 0.0;
   }
 
-  // Subsonic flow function psi(r) = sqrt(2 kappa/((kappa-1) R) (r^(2/kappa) - r^((kappa+1)/kappa))),
-  // the closed form of eq 20's Ma (1 + (kappa-1)/2 Ma^2)^(-(kappa+1)/(2(kappa-1))) sqrt(kappa/R):
-  // with q = r^(1/kappa), (1 + (kappa-1)/2 Ma^2) = q/r, and the product reduces to q (q - r).
+  // Subsonic flow function psi(r) = sqrt(2 kappa/((kappa-1) R) (r^(2/kappa) -
+  // r^((kappa+1)/kappa))), the closed form of eq 20's Ma (1 + (kappa-1)/2
+  // Ma^2)^(-(kappa+1)/(2(kappa-1))) sqrt(kappa/R): with q = r^(1/kappa), (1 + (kappa-1)/2 Ma^2) =
+  // q/r, and the product reduces to q (q - r).
   double subsonic_psi(double r) const {
     const double q = std::pow(r, inv_kappa);
     return std::sqrt(subsonic_factor * q * (q - r));
@@ -47,9 +48,9 @@ struct FlowConstants {
 
   // Mass-flow density |mdot| / (C_d A p_u / sqrt(T_u)) at pressure ratio r in [0, 1].
   double psi(double r) const {
-    if (r <= critical_ratio) return choked_factor;                   // eq 20: Ma = 1, choked
-    if (r < linear_ratio) return subsonic_psi(r);                    // eq 20: subsonic
-    return linear_slope * (1.0 - r);                                 // regularised near r = 1
+    if (r <= critical_ratio) return choked_factor;  // eq 20: Ma = 1, choked
+    if (r < linear_ratio) return subsonic_psi(r);   // eq 20: subsonic
+    return linear_slope * (1.0 - r);                // regularised near r = 1
   }
 };
 
@@ -73,7 +74,8 @@ inline double orifice_flow_reference(double kappa, double R, double cda, double 
   const double r = p_d / p_u;
   const double r_cr = std::pow(2.0 / (kappa + 1.0), kappa / (kappa - 1.0));
   const double mach =
-      r <= r_cr ? 1.0 : std::sqrt(2.0 / (kappa - 1.0) * (std::pow(r, -(kappa - 1.0) / kappa) - 1.0));
+      r <= r_cr ? 1.0
+                : std::sqrt(2.0 / (kappa - 1.0) * (std::pow(r, -(kappa - 1.0) / kappa) - 1.0));
   return cda * p_u * std::sqrt(kappa / (R * T_u)) * mach *
          std::pow(1.0 + 0.5 * (kappa - 1.0) * mach * mach, -(kappa + 1.0) / (2.0 * (kappa - 1.0)));
 }

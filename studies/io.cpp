@@ -24,8 +24,8 @@ void make_directories(const std::string& dir) {
 void write_file_atomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path tmp = parent / ("." + target.filename().string() + ".tmp" +
-                                 std::to_string(::getpid()));
+  const fs::path tmp =
+      parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot write (" + tmp.string() + ")");
@@ -139,8 +139,7 @@ bool run_gnuplot(const std::string& dir, const std::string& name, const std::str
 namespace {
 std::mutex progress_mutex;
 double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
 

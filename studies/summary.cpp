@@ -75,10 +75,10 @@ std::vector<std::pair<std::string, double>> figure_columns(const SimulationResul
 std::string timeseries_csv(const Trajectory& trajectory) {
   CsvTable t({"t", "z", "zdot", "F_e", "p_C", "p_D", "T_C", "T_D", "m_C", "m_D", "valve"});
   for (const Sample& s : trajectory.samples) {
-    t.add_row({format_number(s.t), format_number(s.z), format_number(s.zdot),
-               format_number(s.F_e), format_number(s.p_C), format_number(s.p_D),
-               format_number(s.T_C), format_number(s.T_D), format_number(s.m_C),
-               format_number(s.m_D), std::to_string(s.valve)});
+    t.add_row({format_number(s.t), format_number(s.z), format_number(s.zdot), format_number(s.F_e),
+               format_number(s.p_C), format_number(s.p_D), format_number(s.T_C),
+               format_number(s.T_D), format_number(s.m_C), format_number(s.m_D),
+               std::to_string(s.valve)});
   }
   return t.str();
 }
