@@ -21,6 +21,7 @@ class FastIntegrator final : public Integrator {
   void end_derivatives(double* ydot_start, double* ydot_end) const override;
   IntegratorStats stats() const override { return stats_; }
   double step_proposal() const override { return h_; }
+  double last_step() const override { return h_last_; }
   void set_step_proposal(double h) override {
     if (h > 0.0) {
       h_ = h;

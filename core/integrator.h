@@ -75,6 +75,8 @@ class Integrator {
   // The size the next step will try, and a way to set it before a reset (0 = no opinion).
   virtual double step_proposal() const { return 0.0; }
   virtual void set_step_proposal(double h) {}
+  // The size of the last accepted step (before any root shortened it; 0 = unknown).
+  virtual double last_step() const { return 0.0; }
   const std::string& failure_reason() const { return failure_; }
 
  protected:

@@ -13,3 +13,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paa_main.cpp)
   target_link_libraries(paa PRIVATE paa_studies)
   set_target_properties(paa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+# Optional MPI study runner (paa sweep under mpirun): -DPAA_MPI=ON.
+if(PAA_MPI)
+  target_compile_definitions(paa_studies PUBLIC PAA_WITH_MPI)
+  target_link_libraries(paa_studies PUBLIC MPI::MPI_CXX)
+endif()

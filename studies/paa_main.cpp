@@ -4,10 +4,24 @@
 
 #include "studies/commands.h"
 
+#ifdef PAA_WITH_MPI
+#include <mpi.h>
+// MPI runs (paa sweep under mpirun): initialised for the whole process, finalised on exit.
+struct MpiSession {
+  MpiSession(int* argc, char*** argv) { MPI_Init(argc, argv); }
+  ~MpiSession() { MPI_Finalize(); }
+};
+#endif
+
 int main(int argc, char** argv) {
+#ifdef PAA_WITH_MPI
+  MpiSession mpi_session(&argc, &argv);
+#endif
   CLI::App app{"PAA Suite: simulate, optimise, study and diagnose pneumatic adaptive absorbers"};
   app.require_subcommand(1);
   paa::register_simulate(app);
+  paa::register_paper(app);
+  paa::register_sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -36,6 +36,23 @@ Scenario sealed_spring() {
   return s;
 }
 
+Scenario reference_table_from_sine() {
+  Scenario s = reference_sine();
+  const SineDrive sine = s.drive.sine;
+  const double t_end = sine.cycles / sine.frequency;  // [s]
+  const double dt = 1e-3;                             // [s] 1 kHz
+  TableDrive table;
+  table.source = "reference sine sampled at 1 kHz";
+  for (long i = 0; i * dt < t_end; ++i) table.t.push_back(i * dt);
+  if (t_end - table.t.back() < 0.5 * dt) table.t.back() = t_end;
+  else table.t.push_back(t_end);
+  for (double t : table.t)
+    table.z.push_back(sine.amplitude * (1.0 - std::cos(2.0 * M_PI * sine.frequency * t)));
+  s.drive.kind = DriveKind::kTable;
+  s.drive.table = table;
+  return s;
+}
+
 std::string source_dir() {
   if (const char* dir = std::getenv("PAA_SOURCE_DIR")) return dir;
 #ifdef PAA_SOURCE_DIR

@@ -21,6 +21,10 @@ Scenario reference_sine();
 // A sealed double-chamber gas spring (valve_area = 0) under the reference sine.
 Scenario sealed_spring();
 
+// The reference sine as a recorded table: z(t) sampled at 1 kHz over its two cycles (the
+// last sample at the sine's end), driven through the natural cubic spline of the table drive.
+Scenario reference_table_from_sine();
+
 // The folder of the source tree (for data files the tests read).
 std::string source_dir();
 
