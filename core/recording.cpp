@@ -1,0 +1,362 @@
+// recording.cpp: RECORDINGS.md format v1, read strictly and written atomically.
+#include "core/recording.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <system_error>
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;  // 1 GiB: refuse anything larger
+
+[[noreturn]] void fail(const std::string& message) { throw RecordingError(message); }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+// A C-locale decimal taking the whole cell; nan, inf, hex and garbage are refused.
+enum class NumberStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
+
+NumberStatus parse_number(std::string_view cell, double* value) {
+  std::string_view s = cell;
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+    if (!s.empty() && s.front() == '-') return NumberStatus::kNotANumber;
+  }
+  if (s.empty()) return NumberStatus::kNotANumber;
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(first, last, *value, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
+  if (ec != std::errc() || ptr != last) return NumberStatus::kNotANumber;
+  if (!std::isfinite(*value)) return NumberStatus::kNotFinite;
+  return NumberStatus::kOk;
+}
+
+std::vector<std::string_view> split(std::string_view line, char sep) {
+  std::vector<std::string_view> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t end = line.find(sep, start);
+    if (end == std::string_view::npos) {
+      cells.push_back(line.substr(start));
+      return cells;
+    }
+    cells.push_back(line.substr(start, end - start));
+    start = end + 1;
+  }
+}
+
+std::string read_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(fmt::format("{}: missing", path.string()));
+  if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: not a regular file", path.string()));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(fmt::format("{}: cannot open", path.string()));
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      fail(fmt::format("{}: larger than {} bytes", path.string(), kMaxFileBytes));
+    }
+  }
+  if (in.bad()) fail(fmt::format("{}: cannot read", path.string()));
+  return text;
+}
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) fail(fmt::format("{}: cannot create", tmp.string()));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) fail(fmt::format("{}: write failed", tmp.string()));
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    fail(fmt::format("{}: cannot rename the temporary file into place", path.string()));
+  }
+}
+
+bool must_be_positive(const std::string& name) {
+  return name == "p_C" || name == "p_D" || name == "T_C" || name == "T_D";
+}
+
+}  // namespace
+
+const std::vector<std::string>& recording_channel_names() {
+  static const std::vector<std::string> names = {"F", "p_C", "p_D", "T_C", "T_D", "valve"};
+  return names;
+}
+
+void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out) {
+  std::vector<std::string_view> lines = split(csv_text, '\n');
+  for (std::string_view& l : lines) {
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+  }
+  if (!lines.empty() && lines[0].substr(0, 3) == "\xEF\xBB\xBF") lines[0].remove_prefix(3);
+  // Blank lines are allowed only at the very end.
+  size_t n_lines = lines.size();
+  while (n_lines > 0 && trim(lines[n_lines - 1]).empty()) --n_lines;
+  if (n_lines == 0)
+    fail(fmt::format("{}:1: empty file: expected a header with columns t and z", source));
+
+  // Header. Column roles: -1 ignored, 0 t, 1 z, 2 + k channel k of recording_channel_names().
+  const std::vector<std::string>& known = recording_channel_names();
+  std::vector<std::string> names;
+  std::vector<int> role;
+  std::vector<std::string> warnings;
+  int t_col = -1, z_col = -1;
+  for (std::string_view raw : split(lines[0], ',')) {
+    const std::string name(trim(raw));
+    const int col = static_cast<int>(names.size());
+    if (name.empty()) fail(fmt::format("{}:1: column {}: empty column name", source, col + 1));
+    for (int j = 0; j < col; ++j) {
+      if (names[j] == name) {
+        fail(fmt::format("{}:1: column '{}' appears twice (columns {} and {})", source, name, j + 1,
+                         col + 1));
+      }
+    }
+    int r = -1;
+    if (name == "t") {
+      r = 0;
+      t_col = col;
+    } else if (name == "z") {
+      r = 1;
+      z_col = col;
+    } else {
+      for (size_t k = 0; k < known.size(); ++k) {
+        if (known[k] == name) r = 2 + static_cast<int>(k);
+      }
+      if (r < 0) {
+        warnings.push_back(fmt::format(
+            "{}: column '{}' is not a RECORDINGS.md channel (t z F p_C p_D T_C T_D valve): ignored",
+            source, name));
+      }
+    }
+    names.push_back(name);
+    role.push_back(r);
+  }
+  if (t_col < 0) fail(fmt::format("{}:1: required column 't' missing", source));
+  if (z_col < 0) fail(fmt::format("{}:1: required column 'z' missing", source));
+
+  std::vector<double> t, z;
+  std::vector<Channel> channels(known.size());
+  std::vector<bool> channel_column(known.size(), false);
+  for (int r : role) {
+    if (r >= 2) channel_column[r - 2] = true;
+  }
+  for (size_t i = 1; i < n_lines; ++i) {
+    const size_t line_no = i + 1;
+    if (trim(lines[i]).empty()) {
+      fail(fmt::format("{}:{}: empty line inside the data (only allowed at the end)", source,
+                       line_no));
+    }
+    const std::vector<std::string_view> cells = split(lines[i], ',');
+    if (cells.size() != names.size()) {
+      fail(fmt::format("{}:{}: {} cells, the header has {} columns", source, line_no, cells.size(),
+                       names.size()));
+    }
+    double row_t = 0.0;
+    for (size_t col = 0; col < cells.size(); ++col) {
+      const int r = role[col];
+      if (r < 0) continue;
+      const std::string& name = names[col];
+      const std::string_view cell = trim(cells[col]);
+      if (cell.empty()) {
+        if (r <= 1) {
+          fail(fmt::format("{}:{}: column '{}': empty cell: t and z are required in every row",
+                           source, line_no, name));
+        }
+        continue;  // a missing sample
+      }
+      double v = 0.0;
+      switch (parse_number(cell, &v)) {
+        case NumberStatus::kOk:
+          break;
+        case NumberStatus::kNotFinite:
+          fail(fmt::format(
+              "{}:{}: column '{}': '{}' is not a finite number (nan and inf are errors)", source,
+              line_no, name, cell));
+        case NumberStatus::kOutOfRange:
+          fail(fmt::format("{}:{}: column '{}': '{}' is out of the range of a double", source,
+                           line_no, name, cell));
+        case NumberStatus::kNotANumber:
+          fail(fmt::format("{}:{}: column '{}': '{}' is not a number (C locale decimal expected)",
+                           source, line_no, name, cell));
+      }
+      if (r == 0) {
+        if (!t.empty() && !(v > t.back())) {
+          fail(fmt::format("{}:{}: column 't': time must be strictly increasing ({} <= {})", source,
+                           line_no, v, t.back()));
+        }
+        row_t = v;
+      } else if (r == 1) {
+        z.push_back(v);
+      } else {
+        const std::string& channel = known[r - 2];
+        if (channel == "valve" && v != 0.0 && v != 1.0) {
+          fail(fmt::format("{}:{}: column 'valve': {}: must be 0 or 1", source, line_no, cell));
+        }
+        if (must_be_positive(channel) && !(v > 0)) {
+          fail(fmt::format("{}:{}: column '{}': {}: must be > 0 (absolute {})", source, line_no,
+                           channel, cell, channel[0] == 'p' ? "pressure" : "temperature"));
+        }
+        channels[r - 2].value.push_back(v);
+      }
+    }
+    // Channel times are filled once the row's t is known (t may come after them in the row).
+    t.push_back(row_t);
+    for (size_t col = 0; col < cells.size(); ++col) {
+      const int r = role[col];
+      if (r >= 2 && channels[r - 2].value.size() > channels[r - 2].t.size()) {
+        channels[r - 2].t.push_back(row_t);
+      }
+    }
+  }
+  if (t.size() < 2) {
+    fail(fmt::format("{}: {} data row(s): at least 2 are needed", source, t.size()));
+  }
+
+  Recording& rec = *out;
+  rec.t = std::move(t);
+  rec.z = std::move(z);
+  rec.channels.clear();
+  for (size_t k = 0; k < known.size(); ++k) {
+    if (!channel_column[k]) continue;
+    if (channels[k].t.empty()) {
+      warnings.push_back(
+          fmt::format("{}: column '{}' has no sample: channel ignored", source, known[k]));
+      continue;
+    }
+    rec.channels[known[k]] = std::move(channels[k]);
+  }
+  rec.warnings.insert(rec.warnings.end(), warnings.begin(), warnings.end());
+}
+
+Recording load_recording(const std::string& path) {
+  fs::path stem(path);
+  if (stem.extension() == ".csv" || stem.extension() == ".toml") stem.replace_extension();
+  fs::path csv = stem, toml = stem;
+  csv += ".csv";
+  toml += ".toml";
+  std::error_code ec;
+  for (const fs::path& p : {csv, toml}) {
+    if (!fs::exists(p, ec)) {
+      fail(fmt::format("{}: missing (a recording is NAME.csv + NAME.toml side by side)",
+                       p.string()));
+    }
+  }
+  Recording rec;
+  rec.name = stem.filename().string();
+  rec.csv_path = csv.string();
+  rec.toml_path = toml.string();
+  const std::string csv_text = read_file(csv);
+  const std::string toml_text = read_file(toml);
+  parse_recording_csv(csv_text, rec.csv_path, &rec);
+  const fs::path dir = stem.parent_path();
+  rec.config = parse_config_strict(toml_text, rec.toml_path, dir.empty() ? "." : dir.string());
+  rec.config.drive.kind = DriveKind::kTable;
+  rec.config.drive.table.t = rec.t;
+  rec.config.drive.table.z = rec.z;
+  rec.config.drive.table.source = rec.csv_path;
+  rec.has_initial_temperature = true;  // [initial] temperature is required in a recording
+  return rec;
+}
+
+std::vector<Recording> load_recording_set(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) fail(fmt::format("{}: not a folder", dir));
+  std::map<std::string, std::pair<bool, bool>> stems;  // name -> (csv, toml)
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file(ec)) continue;
+    const fs::path& p = entry.path();
+    if (p.extension() == ".csv") stems[p.stem().string()].first = true;
+    if (p.extension() == ".toml") stems[p.stem().string()].second = true;
+  }
+  if (ec) fail(fmt::format("{}: cannot list the folder: {}", dir, ec.message()));
+  for (const auto& [name, has] : stems) {
+    if (!has.first || !has.second) {
+      const fs::path present = fs::path(dir) / (name + (has.first ? ".csv" : ".toml"));
+      fail(fmt::format("{}: orphan: {} is missing (a recording is NAME.csv + NAME.toml)",
+                       present.string(), name + (has.first ? ".toml" : ".csv")));
+    }
+  }
+  if (stems.empty()) {
+    fail(fmt::format("{}: no recording in the folder (expected NAME.csv + NAME.toml pairs)", dir));
+  }
+  std::vector<Recording> set;
+  for (const auto& [name, has] : stems)
+    set.push_back(load_recording((fs::path(dir) / name).string()));
+  return set;
+}
+
+void write_recording(const Recording& rec, const std::string& dir) {
+  if (rec.name.empty()) fail("write_recording: the recording has no name");
+  if (rec.z.size() != rec.t.size()) {
+    fail(fmt::format("{}: write_recording: {} times but {} displacements", rec.name, rec.t.size(),
+                     rec.z.size()));
+  }
+  std::vector<const Channel*> columns;
+  std::vector<std::string> header = {"t", "z"};
+  for (const std::string& name : recording_channel_names()) {
+    auto it = rec.channels.find(name);
+    if (it == rec.channels.end()) continue;
+    if (it->second.t.size() != it->second.value.size()) {
+      fail(fmt::format("{}: write_recording: channel '{}' has {} times but {} values", rec.name,
+                       name, it->second.t.size(), it->second.value.size()));
+    }
+    columns.push_back(&it->second);
+    header.push_back(name);
+  }
+  std::string csv = fmt::format("{}\n", fmt::join(header, ","));
+  std::vector<size_t> next(columns.size(), 0);
+  for (size_t i = 0; i < rec.t.size(); ++i) {
+    // t in shortest round-trip form (exact, so it stays strictly increasing); values "{:.10g}".
+    csv += fmt::format("{},{:.10g}", rec.t[i], rec.z[i]);
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const Channel& ch = *columns[c];
+      csv += ',';
+      if (next[c] < ch.t.size() && ch.t[next[c]] == rec.t[i]) {
+        csv += fmt::format("{:.10g}", ch.value[next[c]]);
+        ++next[c];
+      }
+    }
+    csv += '\n';
+  }
+  for (size_t c = 0; c < columns.size(); ++c) {
+    if (next[c] != columns[c]->t.size()) {
+      fail(
+          fmt::format("{}: write_recording: channel '{}' has a sample at t = {} that is not a "
+                      "row time",
+                      rec.name, header[2 + c], columns[c]->t[next[c]]));
+    }
+  }
+  Config config = rec.config;
+  config.drive.kind = DriveKind::kTable;  // z(t) is the csv beside the toml
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) fail(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
+  write_atomically(fs::path(dir) / (rec.name + ".csv"), csv);
+  write_atomically(fs::path(dir) / (rec.name + ".toml"), to_toml(config));
+}
+
+}  // namespace paa
