@@ -218,20 +218,36 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
   }
 
   // --- outputs --------------------------------------------------------------------------
-  std::vector<double> out_times;
-  size_t out_index = 0;
+  // Output times: the caller's list, or a uniform grid generated as the run goes (an impact's
+  // end is not known in advance, so nothing is allocated for the whole time limit).
+  const std::vector<double>& out_list = opt.output_times;
+  const bool out_grid = traj && out_list.empty();
+  const double out_dt =
+      opt.output_interval > 0.0 ? opt.output_interval : (impact ? 1e-5 : (t_end - t0) / 2000.0);
+  size_t out_index = 0;  // next entry of out_list, or next grid index
+  auto next_output = [&](double* t_out) {
+    if (!traj) return false;
+    if (!out_grid) {
+      if (out_index >= out_list.size()) return false;
+      *t_out = out_list[out_index];
+      return true;
+    }
+    const double snap = 1e-9 * out_dt;
+    *t_out = t0 + static_cast<double>(out_index) * out_dt;
+    if (*t_out > t_end - snap) {
+      if (impact && *t_out > t_end) return false;
+      // A kinematic run always ends with a sample at its last instant, once.
+      if (out_index > 0 && t0 + static_cast<double>(out_index - 1) * out_dt >= t_end - snap)
+        return false;
+      *t_out = std::min(*t_out, t_end);
+    }
+    return true;
+  };
   if (traj) {
     traj->samples.clear();
-    if (!opt.output_times.empty()) {
-      out_times = opt.output_times;
-    } else {
-      const double dt =
-          opt.output_interval > 0.0 ? opt.output_interval : (impact ? 1e-5 : (t_end - t0) / 2000.0);
-      const long count = std::min<long>(static_cast<long>((t_end - t0) / dt) + 1, 5'000'000);
-      for (long i = 1; i < count; ++i) out_times.push_back(t0 + i * dt);
-      if (!impact) out_times.push_back(t_end);
-    }
-    while (out_index < out_times.size() && out_times[out_index] <= t0) ++out_index;
+    traj->switch_times.clear();
+    double t_out;
+    while (next_output(&t_out) && t_out <= t0) ++out_index;
   }
   auto friction_of = [&](const ForceState& o, int sign) {
     // Friction over an interval with a constant direction of motion (sign), plus viscous.
@@ -352,10 +368,11 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
         at(refine(ta, tb, dFa, dFb, rate_F));
     }
     if (traj) {
-      while (out_index < out_times.size() && out_times[out_index] <= tb) {
+      double t_out;
+      while (next_output(&t_out) && t_out <= tb) {
         double ys[16];
-        integ->interpolate(out_times[out_index], ys, nullptr);
-        record(out_times[out_index], ys);
+        integ->interpolate(t_out, ys, nullptr);
+        record(t_out, ys);
         ++out_index;
       }
     }
@@ -470,6 +487,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
   }
 
   res.t_end = t;
+  if (out_grid && (traj->samples.empty() || traj->samples.back().t < t)) record(t, y);  // the end
   res.stats = integ->stats();
   res.mass_end = y[kMassC] + y[kMassD];
   res.energy_end = model.internal_energy(t, y, sys.mode);
