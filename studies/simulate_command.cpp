@@ -1,0 +1,197 @@
+#include "studies/simulate_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/config.h"
+#include "studies/commands.h"
+#include "studies/io.h"
+#include "studies/plots.h"
+#include "studies/summary.h"
+
+namespace paa {
+
+namespace {
+
+std::string gas_model_name(GasModel m) {
+  return m == GasModel::kPolytropic ? "polytropic" : "energy";
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// The key figures with units, for a human.
+std::string human_summary(const SimulateSetup& setup, const SimulationResult& r, double run_time) {
+  std::ostringstream o;
+  o << "paa simulate: " << setup.config.source << " (" << drive_name(setup.scenario.drive.kind)
+    << " drive, " << gas_model_name(setup.scenario.options.gas_model) << " model, "
+    << integrator_name(setup.options.integrator) << " integrator, rtol "
+    << format_number(setup.options.settings.rtol) << ")\n";
+  o << "  status                   " << status_name(r.status);
+  if (!r.ok()) o << ": " << r.message;
+  o << "\n";
+  if (r.impact) {
+    const ImpactFigures& f = r.impact_figures;
+    o << "  impact end               " << impact_end_name(r.impact_end) << "\n";
+    o << "  stroke used              " << fixed(f.stroke_used * 1e3, 3) << " mm\n";
+    o << "  peak force               " << fixed(f.peak_force, 1) << " N\n";
+    o << "  peak deceleration        " << fixed(f.peak_deceleration, 1) << " m/s^2\n";
+    o << "  rebound speed            " << fixed(f.rebound_speed, 4) << " m/s\n";
+    o << "  dissipated energy        " << fixed(f.dissipated_energy, 4) << " J\n";
+    o << "  absorbed fraction        " << fixed(f.absorbed_fraction, 4) << "\n";
+    o << "  force-stroke efficiency  " << fixed(f.force_stroke_efficiency, 4) << "\n";
+    o << "  bottomed out             " << (f.bottomed_out ? "yes" : "no") << "\n";
+    o << "  peak pressure            " << fixed(f.peak_pressure * 1e-6, 4) << " MPa (abs)\n";
+  } else {
+    const KinematicFigures& k = r.kinematic_figures;
+    o << "  peak force               " << fixed(k.peak_force, 1) << " N\n";
+    o << "  min force                " << fixed(k.min_force, 1) << " N\n";
+    o << "  peak pressure C          " << fixed(k.peak_pressure_C * 1e-6, 4) << " MPa (abs)\n";
+    o << "  peak pressure D          " << fixed(k.peak_pressure_D * 1e-6, 4) << " MPa (abs)\n";
+    o << "  energy per cycle         ";
+    for (size_t i = 0; i < k.energy_per_cycle.size(); ++i)
+      o << (i ? ", " : "") << fixed(k.energy_per_cycle[i], 4);
+    o << " J\n";
+  }
+  o << "  valve switches           " << r.valve_switches << "\n";
+  o << "  steps / rhs evaluations  " << r.stats.steps << " / " << r.stats.rhs_evaluations << "\n";
+  o << "  run time (1 simulation)  " << fixed(run_time * 1e3, 3) << " ms\n";
+  return o.str();
+}
+
+}  // namespace
+
+SimulateSetup simulate_setup(const SimulateArgs& args) {
+  SimulateSetup s;
+  // Rules of the flags, checked before anything is read or written.
+  if (!(args.rtol > 0.0 && args.rtol < 1.0))
+    throw ConfigError("--rtol " + format_number(args.rtol) + ": must be in (0, 1)");
+  if (args.points < 0)
+    throw ConfigError("--points " + std::to_string(args.points) + ": must be >= 0");
+  if (args.max_steps < 0)
+    throw ConfigError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 0");
+  const bool polytropic = args.gas_model && *args.gas_model == GasModel::kPolytropic;
+  if (args.polytropic_exponent && !polytropic)
+    throw ConfigError("--polytropic-exponent: needs --model polytropic");
+  if (args.polytropic_exponent &&
+      !(*args.polytropic_exponent > 0.0 && std::isfinite(*args.polytropic_exponent)))
+    throw ConfigError("--polytropic-exponent " + format_number(*args.polytropic_exponent) +
+                      ": must be > 0");
+
+  s.config = args.config_path.empty() ? default_config() : load_config(args.config_path);
+  s.scenario = make_scenario(s.config);
+  if (polytropic) {
+    s.scenario.options.gas_model = GasModel::kPolytropic;
+    // Assumption: without an explicit exponent the polytropic model uses kappa' = 1 + R/c_v,
+    // the adiabatic exponent of the energy model (MODEL.md 2), not the valve law's kappa.
+    s.scenario.options.polytropic_exponent =
+        args.polytropic_exponent ? *args.polytropic_exponent : s.scenario.device.gas.kappa_energy();
+  }
+  s.scenario.options.inlet_temperature_max = args.inlet_temperature_max;
+  s.options.integrator = args.integrator;
+  s.options.settings.rtol = args.rtol;
+  if (args.max_steps > 0) s.options.settings.max_steps = args.max_steps;
+  return s;
+}
+
+int run_simulate(const SimulateArgs& args, std::ostream& out) {
+  const SimulateSetup setup = simulate_setup(args);  // throws before anything is written
+
+  // A first run without a trajectory: its wall time is the simulation's cost, and it gives
+  // the run's length (an impact ends on an event), over which the trajectory run then takes
+  // `points` intervals. The trajectory only interpolates the same steps: same figures.
+  SimulationOptions options = setup.options;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationResult probe = simulate(setup.scenario, options);
+  const double run_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Trajectory trajectory;
+  SimulationResult result = probe;
+  if (probe.ok()) {
+    if (args.points > 0 && probe.t_end > probe.t_start)
+      options.output_interval = (probe.t_end - probe.t_start) / static_cast<double>(args.points);
+    result = simulate(setup.scenario, options, &trajectory);
+  }
+
+  nlohmann::json summary = summary_json(result);
+  summary["config_source"] = setup.config.source;
+  summary["integrator"] = integrator_name(setup.options.integrator);
+  summary["rtol"] = setup.options.settings.rtol;
+  summary["gas_model"] = gas_model_name(setup.scenario.options.gas_model);
+  if (setup.scenario.options.gas_model == GasModel::kPolytropic)
+    summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
+  summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;
+  summary["run_time_s"] = run_time;  // wall time of one simulation without trajectory output
+
+  make_directories(args.out_dir);
+  const std::string dir = args.out_dir;
+  if (!result.ok()) {
+    write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+    out << human_summary(setup, result, run_time);
+    out << "  wrote " << dir << "/summary.json (failed simulation: no time series, no plots)\n";
+    return 2;
+  }
+  write_file_atomic(dir + "/timeseries.csv", timeseries_csv(trajectory));
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  out << human_summary(setup, result, run_time);
+  out << "  wrote " << dir << "/timeseries.csv (" << trajectory.samples.size() << " rows), " << dir
+      << "/summary.json";
+  if (args.plots) {
+    std::string error;
+    std::vector<std::string> written;
+    const std::string title =
+        setup.config.source + " (" + drive_name(setup.scenario.drive.kind) + ")";
+    plot_timeseries(dir, "timeseries.csv", "", title, &error, &written);
+    for (const std::string& w : written) out << ", " << dir << "/" << w;
+    out << "\n";
+    if (!error.empty()) std::cerr << "paa simulate: warning: plots: " << error << "\n";
+  } else {
+    out << "\n";
+  }
+  return 0;
+}
+
+void register_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto integrator = std::make_shared<std::string>("fast");
+  auto model = std::make_shared<std::string>("energy");
+  auto exponent = std::make_shared<double>(0.0);
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Simulate one configuration (TOML; the built-in default without CONFIG)");
+  cmd->add_option("config", args->config_path, "configuration file (TOML, RECORDINGS.md keys)");
+  cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--integrator", *integrator, "integration path")
+      ->check(CLI::IsMember({"fast", "cvode"}))
+      ->capture_default_str();
+  cmd->add_option("--rtol", args->rtol, "relative tolerance")->capture_default_str();
+  cmd->add_option("--model", *model, "gas model")
+      ->check(CLI::IsMember({"energy", "polytropic"}))
+      ->capture_default_str();
+  CLI::Option* exp_opt = cmd->add_option("--polytropic-exponent", *exponent,
+                                         "n of the polytropic model (default kappa' = 1 + R/cv)");
+  cmd->add_flag("--inlet-temperature-max", args->inlet_temperature_max,
+                "valve law with T_0 = max(T_C, T_D) (paper eq 19)");
+  cmd->add_option("--points", args->points,
+                  "trajectory intervals over the run (0 = simulate()'s default sampling)")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", args->max_steps, "accepted steps allowed (0 = default)")
+      ->capture_default_str();
+  cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
+  cmd->callback([args, integrator, model, exponent, exp_opt]() {
+    SimulateArgs a = *args;
+    a.integrator = *integrator == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kFast;
+    if (*model == "polytropic") a.gas_model = GasModel::kPolytropic;
+    if (*model == "energy") a.gas_model = GasModel::kEnergy;
+    if (exp_opt->count() > 0) a.polytropic_exponent = *exponent;
+    const int code = run_simulate(a, std::cout);
+    if (code != 0) std::exit(code);
+  });
+}
+
+}  // namespace paa

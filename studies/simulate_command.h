@@ -1,0 +1,61 @@
+// simulate_command.h: `paa simulate [CONFIG] [--out DIR] ...`, one simulation of one
+// configuration with its outputs.
+//
+//   paa simulate [CONFIG] [--out DIR] [--integrator fast|cvode] [--rtol X]
+//                [--model energy|polytropic] [--polytropic-exponent N]
+//                [--inlet-temperature-max] [--points N] [--max-steps N] [--no-plots]
+//
+// Without CONFIG the built-in default (core/config.h default_config(): the paper's device,
+// impact M = 5 kg, v0 = 5 m/s, F_ref = 600 N, dF = 10 N, p_init = 0.5 MPa) is simulated.
+// Writes, in DIR (default out/simulate):
+//   timeseries.csv   t, z, zdot, F_e, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units),
+//                    --points N intervals over the run (default 2000)
+//   summary.json     summary_json() (studies/summary.h) plus config_source, integrator,
+//                    rtol, gas_model, polytropic_exponent (polytropic only),
+//                    inlet_temperature_max, run_time_s (one run without trajectory output);
+//                    SI units, stated in the file
+//   displacement.png, force.png, pressures.png, force_displacement.png (plots.h)
+// and a short human summary on stdout.
+// Errors: a bad CONFIG (or an inconsistent flag) throws ConfigError naming the file / flag and
+// the rule, before anything is written (paa prints "paa: error: ..." and exits 1). A failed
+// simulation writes summary.json with its status and message only and returns exit code 2.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "core/device.h"
+#include "core/integrator.h"
+#include "core/scenario.h"
+
+namespace paa {
+
+struct SimulateArgs {
+  std::string config_path;  // empty: default_config()
+  std::string out_dir = "out/simulate";
+  IntegratorKind integrator = IntegratorKind::kFast;
+  double rtol = 1e-8;                 // [-] IntegratorSettings::rtol
+  std::optional<GasModel> gas_model;  // absent: energy model (baseline)
+  // [-] n of the polytropic model; absent: kappa' = 1 + R/c_v of the configured gas.
+  std::optional<double> polytropic_exponent;
+  bool inlet_temperature_max = false;  // paper eq 19: T_0 = max(T_C, T_D)
+  long points = 2000;  // trajectory intervals over the run; 0 = simulate()'s default sampling
+  long max_steps = 0;  // accepted steps allowed; 0 = IntegratorSettings' default
+  bool plots = true;   // make the PNG plots
+};
+
+// The scenario and options run_simulate() simulates (exposed for tests and other studies).
+// Throws ConfigError for a bad file or inconsistent flags.
+struct SimulateSetup {
+  Config config;
+  Scenario scenario;
+  SimulationOptions options;  // no trajectory sampling set (run_simulate() adds it)
+};
+SimulateSetup simulate_setup(const SimulateArgs& args);
+
+// Runs the command; returns the process exit code (0 ok, 2 failed simulation). Human summary
+// on `out`. Throws ConfigError (nothing written) or std::runtime_error (an output failed).
+int run_simulate(const SimulateArgs& args, std::ostream& out);
+
+}  // namespace paa

@@ -1,0 +1,120 @@
+// paper_test.cpp: the paper reproduction (studies/paper.h). The test definitions follow
+// MODEL.md 7 (amplitude and speed kept, f = v / (2 pi a)); a regression test recomputes three
+// cheap tests and compares their key figures with the committed results/paper/figures.json.
+#include "studies/paper.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "studies/io.h"
+#include "tests/reference_problems.h"
+
+namespace paa {
+namespace {
+
+// Relative tolerance of the regression against the committed figures: the fast path is
+// deterministic, so only a change of the model, the integrator or the compiler's arithmetic
+// moves them; 1e-6 is the agreement of the fast path with CVODE at rtol 1e-9 (figures.md).
+constexpr double kRegressionTol = 1e-6;
+
+const PaperTest& find_test(const std::vector<PaperTest>& tests, const std::string& name) {
+  for (const PaperTest& t : tests)
+    if (t.name == name) return t;
+  throw std::runtime_error("no paper test " + name);
+}
+
+TEST(PaperTests, FollowModelSection7AndTheIssue) {
+  const std::vector<PaperTest> tests = paper_tests();
+  ASSERT_EQ(tests.size(), 15u);  // 3 (Fig 9) + 2 (Fig 10) + 5 (Fig 11) + 5 (Fig 12)
+  for (const PaperTest& t : tests) {
+    EXPECT_EQ(t.amplitude, 0.04) << t.name;
+    EXPECT_EQ(t.cycles, 2) << t.name;
+    EXPECT_EQ(t.hysteresis, 10.0) << t.name;
+  }
+  // Sine frequency f = v / (2 pi a): about 1 Hz and 2 Hz, peak speed 2 pi f a = v.
+  const PaperTest& slow = find_test(tests, "fig10_sine_v0.25");
+  EXPECT_NEAR(slow.frequency(), 0.9947, 1e-4);
+  EXPECT_NEAR(2 * M_PI * slow.frequency() * slow.amplitude, 0.25, 1e-15);
+  EXPECT_NEAR(find_test(tests, "fig9_energy").frequency(), 1.9894, 1e-4);
+  // Figure 9: n = 1 and n = kappa' = 1 + R/c_v against the energy model.
+  EXPECT_EQ(find_test(tests, "fig9_polytropic_n1").gas_model, GasModel::kPolytropic);
+  EXPECT_EQ(find_test(tests, "fig9_polytropic_n1").polytropic_exponent, 1.0);
+  EXPECT_NEAR(find_test(tests, "fig9_polytropic_kappa").polytropic_exponent, 1.39946, 1e-5);
+  // Figures 11 and 12: triangle 0.25 m/s, p_init 0.3 / 0.5 MPa, CTRL 100 to 500 N.
+  const PaperTest& t11 = find_test(tests, "fig11_ctrl400");
+  EXPECT_EQ(t11.drive, DriveKind::kTriangle);
+  EXPECT_EQ(t11.p_init, 0.3e6);
+  EXPECT_EQ(t11.force_ref, 400.0);
+  EXPECT_EQ(find_test(tests, "fig12_ctrl100").p_init, 0.5e6);
+
+  // The scenario of fig9_energy is the shared reference sine of the tests.
+  const Scenario s = paper_scenario(find_test(tests, "fig9_energy"));
+  const Scenario ref = testing::reference_sine();
+  EXPECT_EQ(s.drive.kind, ref.drive.kind);
+  EXPECT_DOUBLE_EQ(s.drive.sine.frequency, ref.drive.sine.frequency);
+  EXPECT_EQ(s.controller.force_ref, ref.controller.force_ref);
+  EXPECT_EQ(s.initial.pressure_C, ref.initial.pressure_C);
+}
+
+TEST(PaperTests, MaxRelativeDifferenceFindsTheWorstFigure) {
+  SimulationResult a, b;
+  a.kinematic_figures = {100.0, -100.0, 1e6, 2e6, {10.0, 20.0}};
+  b = a;
+  b.kinematic_figures.energy_per_cycle[1] = 20.2;  // 0.99 % off
+  std::string worst;
+  EXPECT_NEAR(max_relative_difference(a, b, &worst), 0.2 / 20.2, 1e-15);
+  EXPECT_EQ(worst, "energy_cycle_2");
+  b.status = Status::kIntegratorFailure;
+  EXPECT_TRUE(std::isinf(max_relative_difference(a, b)));
+}
+
+// The committed results/paper/figures.json, recomputed for three cheap tests.
+TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
+  const std::string path = testing::source_dir() + "/results/paper/figures.json";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": run `paa paper --out results/paper`";
+  const nlohmann::json committed = nlohmann::json::parse(read_file(path));
+  const double rtol = committed.at("rtol").get<double>();
+  EXPECT_EQ(rtol, 1e-9);
+  EXPECT_LE(committed.at("max_relative_difference_fast_vs_cvode").get<double>(), 1e-5);
+  const std::vector<PaperTest> tests = paper_tests();
+  ASSERT_EQ(committed.at("tests").size(), tests.size());
+
+  int compared = 0;
+  for (const char* name : {"fig9_polytropic_n1", "fig9_polytropic_kappa", "fig11_ctrl500"}) {
+    const PaperTest& test = find_test(tests, name);
+    const nlohmann::json* row = nullptr;
+    for (const nlohmann::json& r : committed.at("tests"))
+      if (r.at("name") == name) row = &r;
+    ASSERT_NE(row, nullptr) << name;
+    const nlohmann::json& fast = row->at("fast");
+    ASSERT_EQ(fast.at("status"), "ok") << name;
+
+    const SimulationResult r = run_paper_test(test, IntegratorKind::kFast, rtol);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const KinematicFigures& k = r.kinematic_figures;
+    auto expect_rel = [&](const char* key, double value) {
+      const double ref = fast.at(key).get<double>();
+      EXPECT_NEAR(value, ref, kRegressionTol * std::abs(ref)) << name << " " << key;
+    };
+    expect_rel("peak_force", k.peak_force);
+    expect_rel("min_force", k.min_force);
+    expect_rel("peak_pressure_C", k.peak_pressure_C);
+    expect_rel("peak_pressure_D", k.peak_pressure_D);
+    const nlohmann::json& energy = fast.at("energy_per_cycle");
+    ASSERT_EQ(energy.size(), k.energy_per_cycle.size()) << name;
+    for (size_t i = 0; i < energy.size(); ++i)
+      EXPECT_NEAR(k.energy_per_cycle[i], energy[i].get<double>(),
+                  kRegressionTol * std::abs(energy[i].get<double>()))
+          << name << " cycle " << i + 1;
+    EXPECT_EQ(r.valve_switches, fast.at("valve_switches").get<long>()) << name;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3);
+}
+
+}  // namespace
+}  // namespace paa

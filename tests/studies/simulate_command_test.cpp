@@ -1,0 +1,220 @@
+// simulate_command_test.cpp: `paa simulate` (studies/simulate_command.h) run in-process into
+// a temporary folder: the files it writes, summary.json against a direct simulate() call, the
+// flags, a bad configuration (ConfigError naming the file, nothing written) and a failed
+// simulation (exit code 2, summary.json with the status).
+#include "studies/simulate_command.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "core/config.h"
+#include "studies/io.h"
+#include "studies/summary.h"
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir() {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(testing::TempDir()) / "paa_simulate_command_test" /
+                 (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+// A small triangle test: one cycle of 2 x 0.01 m at 0.25 m/s, CTRL 100 N; the other tables
+// keep default_config()'s values.
+const char* kTriangleToml = R"([initial]
+pressure = 0.3e6
+temperature = 292.0
+
+[controller]
+force_ref = 100.0
+hysteresis = 10.0
+sample_period = 0.0
+delay = 0.0
+
+[test]
+drive = "triangle"
+amplitude = 0.01
+speed = 0.25
+cycles = 2
+)";
+
+nlohmann::json read_json(const fs::path& path) {
+  return nlohmann::json::parse(read_file(path.string()));
+}
+
+// Every key of the direct call's summary_json is in the file with the same value.
+void expect_summary_matches(const nlohmann::json& file, const SimulationResult& direct) {
+  const nlohmann::json expected = summary_json(direct);
+  for (const auto& [key, value] : expected.items()) {
+    ASSERT_TRUE(file.contains(key)) << key;
+    EXPECT_EQ(file[key], value) << key;
+  }
+}
+
+TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
+  const fs::path dir = fresh_dir() / "out";
+  SimulateArgs args;
+  args.out_dir = dir.string();
+  std::ostringstream out;
+  ASSERT_EQ(run_simulate(args, out), 0);
+  for (const char* f : {"timeseries.csv", "summary.json", "displacement.png", "force.png",
+                        "pressures.png", "force_displacement.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // A PNG file starts with its signature.
+  const std::string png = read_file((dir / "force.png").string());
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+
+  const nlohmann::json s = read_json(dir / "summary.json");
+  for (const char* key :
+       {"stroke_used", "peak_deceleration", "peak_force", "rebound_speed", "dissipated_energy",
+        "absorbed_fraction", "force_stroke_efficiency", "bottomed_out", "peak_pressure",
+        "valve_switches", "steps", "rhs_evaluations", "units", "status", "config_source",
+        "integrator", "rtol", "gas_model"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["config_source"], "<built-in default>");
+  EXPECT_EQ(s["integrator"], "fast");
+  EXPECT_EQ(s["rtol"], 1e-8);
+  EXPECT_EQ(s["status"], "ok");
+
+  // The same scenario called directly: the built-in default, fast path, rtol 1e-8.
+  SimulationOptions o;
+  o.integrator = IntegratorKind::kFast;
+  o.settings.rtol = 1e-8;
+  const SimulationResult direct = simulate(make_scenario(default_config()), o);
+  ASSERT_TRUE(direct.ok());
+  expect_summary_matches(s, direct);
+  // The default impact stops the body inside the stroke (MODEL.md 6 figures are sensible).
+  EXPECT_FALSE(s["bottomed_out"].get<bool>());
+  EXPECT_GT(s["stroke_used"].get<double>(), 0.0);
+  EXPECT_LT(s["stroke_used"].get<double>(), 0.1);
+
+  // The time series: the issue's columns, starting at rest on the rod at z = 0 with v0.
+  const std::string csv = read_file((dir / "timeseries.csv").string());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,z,zdot,F_e,p_C,p_D,T_C,T_D,m_C,m_D,valve");
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 100);
+  EXPECT_NE(out.str().find("peak force"), std::string::npos);
+  EXPECT_NE(out.str().find(" N\n"), std::string::npos);
+}
+
+TEST(SimulateCommand, TriangleConfigFileOnCvodeWithThePolytropicModel) {
+  const fs::path root = fresh_dir();
+  const fs::path config = root / "triangle.toml";
+  write_text(config, kTriangleToml);
+  SimulateArgs args;
+  args.config_path = config.string();
+  args.out_dir = (root / "out").string();
+  args.integrator = IntegratorKind::kCvode;
+  args.rtol = 1e-7;
+  args.gas_model = GasModel::kPolytropic;
+  args.points = 500;
+  args.plots = false;
+  std::ostringstream out;
+  ASSERT_EQ(run_simulate(args, out), 0);
+  EXPECT_TRUE(fs::exists(root / "out" / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(root / "out" / "force.png"));  // --no-plots
+
+  const nlohmann::json s = read_json(root / "out" / "summary.json");
+  for (const char* key : {"peak_force", "min_force", "peak_pressure_C", "peak_pressure_D",
+                          "energy_per_cycle", "valve_switches", "steps", "rhs_evaluations"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["integrator"], "cvode");
+  EXPECT_EQ(s["gas_model"], "polytropic");
+  EXPECT_EQ(s["config_source"], config.string());
+  ASSERT_EQ(s["energy_per_cycle"].size(), 2u);
+
+  // Direct call: the polytropic exponent defaults to kappa' = 1 + R/c_v.
+  Scenario sc = make_scenario(load_config(config.string()));
+  sc.options.gas_model = GasModel::kPolytropic;
+  sc.options.polytropic_exponent = 1.0 + 296.8 / 743.0;
+  EXPECT_EQ(s["polytropic_exponent"], sc.options.polytropic_exponent);
+  SimulationOptions o;
+  o.integrator = IntegratorKind::kCvode;
+  o.settings.rtol = 1e-7;
+  const SimulationResult direct = simulate(sc, o);
+  ASSERT_TRUE(direct.ok());
+  ASSERT_EQ(direct.kinematic_figures.energy_per_cycle.size(), 2u);
+  expect_summary_matches(s, direct);
+  // The relay holds |F_gas| within F_ref + dF: F_e within that plus the friction (15 N).
+  EXPECT_LE(s["peak_force"].get<double>(), 100.0 + 10.0 + 15.0 + 1e-6);
+  EXPECT_GT(s["valve_switches"].get<long>(), 0);
+
+  // 500 intervals over the run: 501 samples (the start included) plus the header.
+  const std::string csv = read_file((root / "out" / "timeseries.csv").string());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 502);
+}
+
+TEST(SimulateCommand, BadConfigThrowsNamingTheFileAndWritesNothing) {
+  const fs::path root = fresh_dir();
+  const fs::path config = root / "broken.toml";
+  write_text(config, std::string(kTriangleToml) + "\n[device]\nvolume_C0 = -1e-5\n");
+  SimulateArgs args;
+  args.config_path = config.string();
+  args.out_dir = (root / "out").string();
+  std::ostringstream out;
+  try {
+    run_simulate(args, out);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.toml"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "out"));
+  EXPECT_TRUE(out.str().empty());
+
+  // A missing file is a ConfigError naming it too.
+  args.config_path = (root / "absent.toml").string();
+  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_FALSE(fs::exists(root / "out"));
+}
+
+TEST(SimulateCommand, InconsistentFlagsAreConfigErrors) {
+  const fs::path root = fresh_dir();
+  SimulateArgs args;
+  args.out_dir = (root / "out").string();
+  args.polytropic_exponent = 1.2;  // without --model polytropic
+  std::ostringstream out;
+  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  args.gas_model = GasModel::kPolytropic;
+  args.polytropic_exponent = -1.0;
+  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  args.polytropic_exponent.reset();
+  args.rtol = 0.0;
+  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_FALSE(fs::exists(root / "out"));
+}
+
+TEST(SimulateCommand, FailedSimulationWritesItsStatusAndReturnsTwo) {
+  const fs::path dir = fresh_dir() / "out";
+  SimulateArgs args;
+  args.out_dir = dir.string();
+  args.max_steps = 3;  // the default impact needs some 35 accepted steps
+  std::ostringstream out;
+  EXPECT_EQ(run_simulate(args, out), 2);
+  const nlohmann::json s = read_json(dir / "summary.json");
+  EXPECT_NE(s["status"], "ok");
+  EXPECT_TRUE(s.contains("message"));
+  EXPECT_FALSE(s["message"].get<std::string>().empty());
+  EXPECT_FALSE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(dir / "force.png"));
+}
+
+}  // namespace
+}  // namespace paa
