@@ -87,8 +87,8 @@ KinematicMotion::KinematicMotion(const DriveSpec& spec) : kind_(spec.kind) {
   }
 }
 
-void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
-                               size_t* hint) const {
+void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot, size_t* hint,
+                               int segment) const {
   switch (kind_) {
     case DriveKind::kSine: {
       // z = a (1 - cos 2 pi f t)  (MODEL.md 6)
@@ -101,6 +101,15 @@ void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
     }
     case DriveKind::kTriangle: {
       const double half = 2.0 * triangle_.amplitude / triangle_.speed;
+      if (segment >= 0) {
+        // Stroke `segment` starts at segment * half: even strokes go in, odd ones out.
+        const double tau = t - t0_ - segment * half;
+        const bool in = segment % 2 == 0;
+        *z = in ? triangle_.speed * tau : 2.0 * triangle_.amplitude - triangle_.speed * tau;
+        *zdot = in ? triangle_.speed : -triangle_.speed;
+        *zddot = 0.0;
+        return;
+      }
       const double period = 2.0 * half;
       const double q = (t - t0_) / period;
       double phase = (q - std::floor(q)) * period;  // cheaper than fmod in the hot path

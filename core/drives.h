@@ -61,7 +61,11 @@ class KinematicMotion {
   const std::vector<double>& cycle_bounds() const { return cycles_; }
 
   // z [m], zdot [m/s], zddot [m/s^2] at time t; `hint` speeds up the table search.
-  void evaluate(double t, double* z, double* zdot, double* zddot, size_t* hint = nullptr) const;
+  // `segment` >= 0 names the piece between knots that t belongs to (the integrators never
+  // step across a knot, so a step that ends at a reversal is still evaluated on its own
+  // stroke there); -1 decides from t alone (a reversal belongs to the stroke it starts).
+  void evaluate(double t, double* z, double* zdot, double* zddot, size_t* hint = nullptr,
+                int segment = -1) const;
 
  private:
   DriveKind kind_;

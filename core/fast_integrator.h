@@ -31,6 +31,9 @@ class FastIntegrator final : public Integrator {
 
  private:
   void initial_step_size();
+  // The six stages of one Dormand-Prince step of size h from (t, y) with y'(t) = k1: the
+  // 5th-order result in y1 and its derivative in k7. False for a non-physical stage.
+  bool stages(double t, const double* y, const double* k1, double h, double* y1, double* k7);
   void build_dense() const;
   void evaluate_dense(double theta, double* y, double* ydot) const;
   double locate_root(int i, double g_lo, double g_hi) const;

@@ -37,7 +37,7 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
     *zdot = y[kVelocity];
     *zddot = 0.0;  // filled by the force balance where needed
   } else {
-    motion_->evaluate(t, z, zdot, zddot, &mode.table_hint);
+    motion_->evaluate(t, z, zdot, zddot, &mode.table_hint, mode.drive_segment);
   }
 }
 
@@ -242,17 +242,22 @@ void Model::initial_state(const InitialState& initial, double t0, double* y) con
 }
 
 void Model::state_scales(const double* y0, double* scale) const {
+  // Each chamber on its own scale (a small chamber D is not integrated at the precision of the
+  // whole gas), floored at 1 % of the total so that a chamber that starts nearly empty still
+  // has a meaningful absolute tolerance; the weights also grow with |y| (integrators).
   const double m = y0[kMassC] + y0[kMassD];
   const double gas_scale = y0[kGasC] + y0[kGasD];
-  // Energy scale: the internal energy of the gas, or the kinetic energy of the impact.
   double energy = options_.gas_model == GasModel::kEnergy ? gas_scale : 0.0;
   if (energy == 0.0) {
     const double p0 = std::max(y0[kGasC], y0[kGasD]);
     energy = p0 * (geom_.VC0 + geom_.VD0) * device_.gas.cv / device_.gas.R;
   }
+  // Work and heat integrals: the energy of the gas, or the kinetic energy of the impact.
   if (impact_) energy = std::max(energy, 0.5 * params_[kPBodyMass] * impact_speed_ * impact_speed_);
-  scale[kMassC] = scale[kMassD] = m;
-  scale[kGasC] = scale[kGasD] = gas_scale;
+  scale[kMassC] = std::max(y0[kMassC], 0.01 * m);
+  scale[kMassD] = std::max(y0[kMassD], 0.01 * m);
+  scale[kGasC] = std::max(y0[kGasC], 0.01 * gas_scale);
+  scale[kGasD] = std::max(y0[kGasD], 0.01 * gas_scale);
   scale[kWorkGas] = scale[kWorkFriction] = scale[kHeat] = energy;
   if (impact_) {
     scale[kPosition] = device_.geometry.stroke;

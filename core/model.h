@@ -57,6 +57,7 @@ enum ParamIndex : int {
 struct Mode {
   bool valve_open = false;        // the valve itself (A_v applied), after any dead time
   int friction_sign = 1;          // impact: +1 moving in, -1 moving out (exact Coulomb law)
+  int drive_segment = -1;         // kinematic: the piece of the drive between knots (-1: from t)
   mutable size_t table_hint = 0;  // kinematic table lookup cache (no physical meaning)
 };
 

@@ -379,6 +379,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     std::copy(yb, yb + n, y_prev);
   };
 
+  if (knots_discontinuous) sys.mode.drive_segment = 0;
   integ->reset(t0, y);
   if (traj) record(t0, y);
   add_point(t0, y, impact ? 1 : direction(t0, knots.empty() ? t_end : knots.front()));
@@ -457,6 +458,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
       if (knots_discontinuous) need_reset = true;
       ++knot_index;
     }
+    if (knots_discontinuous) sys.mode.drive_segment = static_cast<int>(knot_index);
     if (cycle_bounds) {
       while (cycle_index < cycle_bounds->size() && (*cycle_bounds)[cycle_index] <= t + eps_t) {
         cycle_work.push_back(y[kWorkGas] + y[kWorkFriction]);

@@ -44,8 +44,10 @@ Scenario reference_table_from_sine() {
   TableDrive table;
   table.source = "reference sine sampled at 1 kHz";
   for (long i = 0; i * dt < t_end; ++i) table.t.push_back(i * dt);
-  if (t_end - table.t.back() < 0.5 * dt) table.t.back() = t_end;
-  else table.t.push_back(t_end);
+  if (t_end - table.t.back() < 0.5 * dt)
+    table.t.back() = t_end;
+  else
+    table.t.push_back(t_end);
   for (double t : table.t)
     table.z.push_back(sine.amplitude * (1.0 - std::cos(2.0 * M_PI * sine.frequency * t)));
   s.drive.kind = DriveKind::kTable;

@@ -1,0 +1,434 @@
+// kernel_bench.cpp: Google Benchmark targets of the simulation kernel (issue 2, "What shows
+// it"), and the program that writes results/bench.md.
+//
+//   BM_Impact_Fast / BM_Impact_Cvode      the reference impact (tests/reference_problems.h:
+//                                         M 5 kg, v0 5 m/s, F_ref 600 N, dF 10 N, 0.5 MPa)
+//   BM_Triangle_Fast / BM_Triangle_Cvode  the two-cycle triangle (0.25 m/s, CTRL 300 N)
+//   BM_Rhs_Impact / BM_Rhs_Triangle       one right-hand-side evaluation (what limits it)
+//
+// Each path runs at the loosest rtol of the grid 1e-3, 3e-4, ..., 1e-11 at which it, and
+// every tighter rtol of the grid, puts the issue's figures within kFigureTol = 1e-6 relative
+// of a CVODE rtol 1e-10 reference run (impact: dissipated energy, stroke, peak pressure;
+// triangle: both peak pressures, the energy of each cycle, and the same valve switch count).
+// The rtols are chosen at start-up by the same code in both modes, so the timed runs are the
+// runs whose accuracy results/bench.md reports.
+//
+// Usage:
+//   kernel_bench [google benchmark flags]
+//   kernel_bench --write-report results/bench.md [google benchmark flags]
+// The report mode adds --benchmark_repetitions=15 and --benchmark_report_aggregates_only
+// unless given, and takes the medians.
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/model.h"
+#include "core/simulate.h"
+#include "studies/io.h"
+#include "tests/reference_problems.h"
+
+namespace {
+
+using paa::IntegratorKind;
+using paa::Scenario;
+using paa::SimulationOptions;
+using paa::SimulationResult;
+
+constexpr double kReferenceRtol = 1e-10;   // CVODE reference of the issue
+constexpr double kFigureTol = 1e-6;        // relative, the issue's accuracy target
+constexpr double kImpactTarget = 10.0;     // [us] fast path, issue 2
+constexpr double kTriangleTarget = 300.0;  // [us] fast path, issue 2
+
+struct Figure {
+  std::string name;
+  double value;
+};
+
+// The issue's figures of a run: impact (dissipated energy, stroke, peak pressure) or triangle
+// (peak pressures, energy per cycle, valve switches).
+std::vector<Figure> figures_of(const SimulationResult& r) {
+  std::vector<Figure> f;
+  if (r.impact) {
+    f.push_back({"dissipated_energy [J]", r.impact_figures.dissipated_energy});
+    f.push_back({"stroke_used [m]", r.impact_figures.stroke_used});
+    f.push_back({"peak_pressure [Pa]", r.impact_figures.peak_pressure});
+  } else {
+    f.push_back({"peak_pressure_C [Pa]", r.kinematic_figures.peak_pressure_C});
+    f.push_back({"peak_pressure_D [Pa]", r.kinematic_figures.peak_pressure_D});
+    const auto& e = r.kinematic_figures.energy_per_cycle;
+    for (size_t i = 0; i < e.size(); ++i)
+      f.push_back({fmt::format("energy_per_cycle[{}] [J]", i), e[i]});
+  }
+  f.push_back({"valve_switches", static_cast<double>(r.valve_switches)});
+  return f;
+}
+
+// Largest relative difference of the figures; infinity when a run failed or differs in kind.
+double figure_error(const SimulationResult& a, const SimulationResult& ref) {
+  if (!a.ok() || !ref.ok()) return INFINITY;
+  const auto fa = figures_of(a), fr = figures_of(ref);
+  if (fa.size() != fr.size()) return INFINITY;
+  double worst = 0.0;
+  for (size_t i = 0; i < fa.size(); ++i) {
+    const double d = std::abs(fa[i].value - fr[i].value);
+    worst = std::max(worst, fr[i].value != 0.0 ? d / std::abs(fr[i].value) : d);
+  }
+  return worst;
+}
+
+SimulationOptions options(IntegratorKind kind, double rtol) {
+  SimulationOptions o;
+  o.integrator = kind;
+  o.settings.rtol = rtol;
+  return o;
+}
+
+struct Case {
+  std::string name;  // "Impact" or "Triangle"
+  Scenario scenario;
+  SimulationResult reference;  // CVODE rtol 1e-10
+  SimulationResult tight;      // CVODE rtol 1e-12: the reference's own error
+};
+
+struct PathChoice {
+  double rtol = 0.0;
+  std::vector<std::pair<double, double>> scan;  // (rtol, figure error), tight to loose
+  SimulationResult result;                      // the run at `rtol`
+};
+
+// The loosest grid rtol at which this and every tighter grid rtol meet kFigureTol.
+PathChoice choose_rtol(const Case& c, IntegratorKind kind) {
+  const std::vector<double> grid = {1e-11, 3e-11, 1e-10, 3e-10, 1e-9, 3e-9, 1e-8, 3e-8, 1e-7,
+                                    3e-7,  1e-6,  3e-6,  1e-5,  3e-5, 1e-4, 3e-4, 1e-3};
+  PathChoice p;
+  for (double rtol : grid) {
+    const SimulationResult r = paa::simulate(c.scenario, options(kind, rtol));
+    const double e = figure_error(r, c.reference);
+    p.scan.emplace_back(rtol, e);
+    if (!(e <= kFigureTol)) break;
+    p.rtol = rtol;
+    p.result = r;
+  }
+  return p;
+}
+
+std::vector<Case> g_cases;
+std::map<std::string, PathChoice> g_choice;  // "Impact/fast" -> choice
+
+void bench_simulate(benchmark::State& state, const Scenario* sc, SimulationOptions o) {
+  SimulationResult r;
+  for (auto _ : state) {
+    r = paa::simulate(*sc, o);
+    benchmark::DoNotOptimize(r.impact_figures.dissipated_energy);
+  }
+  if (!r.ok()) state.SkipWithError(r.message.c_str());
+  state.counters["rhs_evaluations"] = static_cast<double>(r.stats.rhs_evaluations);
+  state.counters["steps"] = static_cast<double>(r.stats.steps);
+  state.counters["rejected_steps"] = static_cast<double>(r.stats.rejected_steps);
+  state.counters["valve_switches"] = static_cast<double>(r.valve_switches);
+  state.counters["rtol"] = o.settings.rtol;
+}
+
+// One right-hand side at a mid-stroke state with the valve open (the common case).
+void bench_rhs(benchmark::State& state, const Scenario* sc) {
+  const paa::Model model(sc->device, sc->effects, sc->options, sc->drive);
+  double y[16] = {}, ydot[16] = {};
+  const double t = model.is_impact() ? 0.0 : 0.1;
+  model.initial_state({0.6e6, 0.4e6, 300.0, 290.0}, t, y);
+  if (model.is_impact()) y[paa::kPosition] = 0.03;
+  paa::Mode mode;
+  mode.valve_open = true;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(y);
+    benchmark::DoNotOptimize(model.rhs(t, y, mode, ydot));
+    benchmark::ClobberMemory();
+  }
+}
+
+void register_benchmarks() {
+  for (const Case& c : g_cases) {
+    for (IntegratorKind kind : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
+      const std::string path = kind == IntegratorKind::kFast ? "Fast" : "Cvode";
+      const PathChoice& p = g_choice[c.name + "/" + paa::integrator_name(kind)];
+      const double rtol = p.rtol > 0.0 ? p.rtol : kReferenceRtol;
+      benchmark::RegisterBenchmark(("BM_" + c.name + "_" + path).c_str(), bench_simulate,
+                                   &c.scenario, options(kind, rtol))
+          ->Unit(benchmark::kMicrosecond);
+    }
+    benchmark::RegisterBenchmark(("BM_Rhs_" + c.name).c_str(), bench_rhs, &c.scenario)
+        ->Unit(benchmark::kNanosecond);
+  }
+}
+
+// Captures every run for the report while printing as usual.
+class CaptureReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) runs_.push_back(r);
+  }
+  // Median (or the single run) of one benchmark.
+  const Run* find(const std::string& name) const {
+    const Run* single = nullptr;
+    for (const Run& r : runs_) {
+      if (r.run_name.function_name != name) continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") return &r;
+      if (r.run_type == Run::RT_Iteration) single = &r;
+    }
+    return single;
+  }
+
+ private:
+  std::vector<Run> runs_;
+};
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return buf;
+}
+
+std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.2e}", v) : "failed"; }
+
+std::string write_report(const CaptureReporter& rep, const std::string& command,
+                         const std::string& load_before) {
+  std::ostringstream md;
+  md << "# Kernel benchmarks\n\n"
+     << "Written by `" << command << "` (bench/kernel_bench.cpp); do not edit by hand.\n\n"
+     << "## Machine\n\n";
+  paa::MarkdownTable machine({"item", "value"});
+  machine.add_row({"CPU", cpu_model()});
+  machine.add_row({"cores", std::to_string(std::thread::hardware_concurrency())});
+  machine.add_row({"compiler", std::string("GCC-compatible ") + __VERSION__});
+  machine.add_row({"date", utc_now()});
+  machine.add_row(
+      {"load average before / after (1, 5, 15 min)", load_before + " / " + load_average()});
+  md << machine.str() << "\n"
+     << "Each benchmark runs on one thread; the times are medians over the repetitions "
+        "(Google Benchmark). The machine is shared: the load average above says how busy it "
+        "was.\n\n";
+
+  md << "## Tolerances\n\n"
+     << "Each path runs at the loosest rtol of the grid (1e-11, 3e-11, ..., 1e-3) at which it "
+        "and every tighter grid value keep every figure within "
+     << sci(kFigureTol)
+     << " relative of a CVODE rtol 1e-10 reference run (impact: dissipated energy, stroke, "
+        "peak pressure; triangle: both peak pressures, energy of each cycle; both: the same "
+        "number of valve switches). The scan (largest relative figure error at each rtol, from "
+        "tight to loose, up to the first that fails):\n\n";
+  paa::MarkdownTable scan({"case", "path", "chosen rtol", "scan: rtol -> error"});
+  for (const Case& c : g_cases) {
+    for (const char* path : {"fast", "cvode"}) {
+      const PathChoice& p = g_choice.at(c.name + "/" + path);
+      std::string s;
+      for (const auto& [rtol, e] : p.scan) s += fmt::format("{:.0e} -> {}; ", rtol, sci(e));
+      scan.add_row({c.name, path, p.rtol > 0 ? fmt::format("{:.0e}", p.rtol) : "none met", s});
+    }
+  }
+  md << scan.str() << "\n";
+  md << "The reference's own error (largest relative figure difference between CVODE at rtol "
+        "1e-10 and at rtol 1e-12), which bounds what the scan can resolve:\n\n";
+  paa::MarkdownTable own({"case", "CVODE 1e-10 vs 1e-12"});
+  for (const Case& c : g_cases) own.add_row({c.name, sci(figure_error(c.reference, c.tight))});
+  md << own.str() << "\n";
+
+  md << "## Times and work\n\n";
+  paa::MarkdownTable times({"benchmark", "rtol", "median real time [us]", "median CPU time [us]",
+                            "rhs evaluations", "steps", "rejected steps", "valve switches"});
+  double rhs_ns[2] = {0, 0};
+  for (size_t i = 0; i < g_cases.size(); ++i) {
+    if (const auto* r = rep.find("BM_Rhs_" + g_cases[i].name)) rhs_ns[i] = r->GetAdjustedCPUTime();
+  }
+  std::map<std::string, double> median_us;
+  for (const Case& c : g_cases) {
+    for (const char* path : {"Fast", "Cvode"}) {
+      const std::string name = "BM_" + c.name + "_" + path;
+      const auto* r = rep.find(name);
+      if (!r) continue;
+      auto counter = [&](const char* k) {
+        const auto it = r->counters.find(k);
+        return it == r->counters.end() ? 0.0 : it->second.value;
+      };
+      median_us[name] = r->GetAdjustedCPUTime();
+      times.add_row({name, fmt::format("{:.0e}", counter("rtol")),
+                     fmt::format("{:.2f}", r->GetAdjustedRealTime()),
+                     fmt::format("{:.2f}", r->GetAdjustedCPUTime()),
+                     fmt::format("{:.0f}", counter("rhs_evaluations")),
+                     fmt::format("{:.0f}", counter("steps")),
+                     fmt::format("{:.0f}", counter("rejected_steps")),
+                     fmt::format("{:.0f}", counter("valve_switches"))});
+    }
+  }
+  md << times.str() << "\n";
+  paa::MarkdownTable rhs({"benchmark", "median CPU time per rhs [ns]"});
+  for (size_t i = 0; i < g_cases.size(); ++i)
+    rhs.add_row({"BM_Rhs_" + g_cases[i].name, fmt::format("{:.1f}", rhs_ns[i])});
+  md << rhs.str() << "\n";
+
+  md << "## Accuracy against CVODE at rtol 1e-10\n\n"
+     << "Relative error of each figure of the timed run (at the rtol above) against the "
+        "reference run.\n\n";
+  paa::MarkdownTable acc(
+      {"case", "figure", "reference", "fast", "fast rel. error", "cvode", "cvode rel. error"});
+  for (const Case& c : g_cases) {
+    const auto fr = figures_of(c.reference);
+    const auto ff = figures_of(g_choice.at(c.name + "/fast").result);
+    const auto fc = figures_of(g_choice.at(c.name + "/cvode").result);
+    for (size_t i = 0; i < fr.size(); ++i) {
+      auto err = [&](const std::vector<Figure>& f) {
+        if (f.size() != fr.size()) return std::string("n/a");
+        const double d = std::abs(f[i].value - fr[i].value);
+        return sci(fr[i].value != 0 ? d / std::abs(fr[i].value) : d);
+      };
+      auto val = [&](const std::vector<Figure>& f) {
+        return f.size() == fr.size() ? fmt::format("{:.10g}", f[i].value) : std::string("n/a");
+      };
+      acc.add_row({c.name, fr[i].name, fmt::format("{:.10g}", fr[i].value), val(ff), err(ff),
+                   val(fc), err(fc)});
+    }
+  }
+  md << acc.str() << "\n";
+
+  md << "## Targets of issue 2 (fast path, one core, figures within 1e-6 of the reference)\n\n";
+  md << "Measured as the median CPU time of the benchmark thread (on a shared machine the real "
+        "time also counts the time other processes hold the core).\n\n";
+  paa::MarkdownTable targets({"target", "median CPU time [us]", "accuracy met", "status"});
+  auto target_row = [&](const std::string& name, const std::string& case_name, double limit) {
+    const auto it = median_us.find(name);
+    const PathChoice& p = g_choice.at(case_name + "/fast");
+    const bool accurate = p.rtol > 0.0;
+    if (it == median_us.end()) {
+      targets.add_row({fmt::format("{} < {:.0f} us", name, limit), "not run",
+                       accurate ? "yes" : "no", "not met"});
+      return;
+    }
+    const bool met = accurate && it->second < limit;
+    targets.add_row({fmt::format("{} < {:.0f} us", name, limit), fmt::format("{:.2f}", it->second),
+                     accurate ? "yes" : "no", met ? "met" : "not met"});
+  };
+  target_row("BM_Impact_Fast", "Impact", kImpactTarget);
+  target_row("BM_Triangle_Fast", "Triangle", kTriangleTarget);
+  md << targets.str() << "\n";
+
+  md << "## What limits it\n\n";
+  for (size_t i = 0; i < g_cases.size(); ++i) {
+    const std::string name = "BM_" + g_cases[i].name + "_Fast";
+    const auto* r = rep.find(name);
+    if (!r || rhs_ns[i] <= 0) continue;
+    const double rhs_count = r->counters.find("rhs_evaluations")->second.value;
+    const double rhs_us = rhs_count * rhs_ns[i] * 1e-3;
+    md << fmt::format(
+        "- {}: {:.0f} rhs evaluations x {:.1f} ns = {:.2f} us of {:.2f} us ({:.0f} %); the rest "
+        "is the event loop (event functions, root location, peak refinement, restarts at "
+        "valve switches).\n",
+        name, rhs_count, rhs_ns[i], rhs_us, r->GetAdjustedCPUTime(),
+        100.0 * rhs_us / r->GetAdjustedCPUTime());
+    const double steps = r->counters.find("steps")->second.value;
+    const double rejected = r->counters.find("rejected_steps")->second.value;
+    md << fmt::format("  {:.0f} of {:.0f} attempted steps were rejected ({:.0f} %).\n", rejected,
+                      steps + rejected, 100.0 * rejected / (steps + rejected));
+  }
+  {
+    // The reversals of the triangle alone: the same drive with a sealed device (no events).
+    Scenario sealed = paa::testing::reference_triangle();
+    sealed.device.valve_area = 0.0;
+    const double rtol = g_choice.at("Triangle/fast").rtol;
+    const SimulationResult r =
+        paa::simulate(sealed, options(IntegratorKind::kFast, rtol > 0 ? rtol : kReferenceRtol));
+    md << fmt::format(
+        "- The triangle's 3 reversals alone (same drive, sealed device, fast path at the same "
+        "rtol): {} steps and {} rejected steps, {} rhs evaluations.\n",
+        r.stats.steps, r.stats.rejected_steps, r.stats.rhs_evaluations);
+  }
+  md << "\n";
+  return md.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string report_path;
+  std::vector<char*> args;
+  std::string command = "kernel_bench";
+  bool has_reps = false, has_aggr = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i > 0) command += " " + a;
+    if (a == "--write-report" && i + 1 < argc) {
+      report_path = argv[++i];
+      command += std::string(" ") + argv[i];
+      continue;
+    }
+    if (a.rfind("--benchmark_repetitions", 0) == 0) has_reps = true;
+    if (a.rfind("--benchmark_report_aggregates_only", 0) == 0) has_aggr = true;
+    args.push_back(argv[i]);
+  }
+  std::string reps = "--benchmark_repetitions=15", aggr = "--benchmark_report_aggregates_only=true";
+  if (!report_path.empty()) {
+    if (!has_reps) args.push_back(reps.data());
+    if (!has_aggr) args.push_back(aggr.data());
+  }
+  const std::string load_before = load_average();
+
+  g_cases.push_back({"Impact", paa::testing::reference_impact(), {}, {}});
+  g_cases.push_back({"Triangle", paa::testing::reference_triangle(), {}, {}});
+  for (Case& c : g_cases) {
+    c.reference = paa::simulate(c.scenario, options(IntegratorKind::kCvode, kReferenceRtol));
+    if (!c.reference.ok()) {
+      fmt::print(stderr, "kernel_bench: the CVODE reference of {} failed: {}\n", c.name,
+                 c.reference.message);
+      return 1;
+    }
+    c.tight = paa::simulate(c.scenario, options(IntegratorKind::kCvode, 1e-12));
+    for (IntegratorKind kind : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
+      PathChoice p = choose_rtol(c, kind);
+      fmt::print(stderr,
+                 "kernel_bench: {} {}: rtol {:.0e} (figures within {:.0e} of CVODE 1e-10)\n",
+                 c.name, paa::integrator_name(kind), p.rtol, kFigureTol);
+      g_choice[c.name + "/" + paa::integrator_name(kind)] = std::move(p);
+    }
+  }
+  register_benchmarks();
+
+  int bargc = static_cast<int>(args.size());
+  benchmark::Initialize(&bargc, args.data());
+  if (benchmark::ReportUnrecognizedArguments(bargc, args.data())) return 1;
+  CaptureReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  if (!report_path.empty()) {
+    paa::write_file_atomic(report_path, write_report(reporter, command, load_before));
+    fmt::print(stderr, "kernel_bench: wrote {}\n", report_path);
+  }
+  return 0;
+}

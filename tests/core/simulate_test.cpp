@@ -1,0 +1,492 @@
+// simulate_test.cpp: the event loop of core/simulate.h on both integration paths: the
+// invariants of MODEL.md 2 (mass, energy with alpha = 0, p V^kappa' sealed and adiabatic,
+// equalisation through an open valve), the relay's hysteresis (MODEL.md 5), the sampled and
+// delayed controller, valve replay, the sealed device, the impact's energy bookkeeping and end
+// conditions (MODEL.md 6), and CVODE against the fast path on every drive.
+#include "core/simulate.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tests/reference_problems.h"
+
+namespace paa {
+namespace {
+
+SimulationOptions options_for(IntegratorKind kind, double rtol) {
+  SimulationOptions o;
+  o.integrator = kind;
+  o.settings.rtol = rtol;
+  return o;
+}
+
+double rel(double a, double b, double floor = 0.0) {
+  return std::abs(a - b) / std::max(std::abs(b), floor);
+}
+
+class SimulateTest : public ::testing::TestWithParam<IntegratorKind> {
+ protected:
+  IntegratorKind kind() const { return GetParam(); }
+};
+
+// --- MODEL.md 2 invariants -------------------------------------------------------------------
+
+TEST_P(SimulateTest, MassConservedUnderSineWithSwitching) {
+  const Scenario sc = testing::reference_sine();
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, options_for(kind(), 1e-10), &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.valve_switches, 20);  // the valve really switches
+  // m_C + m_D is a linear invariant of the rhs (dm_C = -dm_D exactly): every Runge-Kutta
+  // stage, every BDF/Newton iterate and both interpolants preserve it up to rounding, which
+  // accumulates like sqrt(steps) eps: 1e-12 relative at ~1e4 steps.
+  constexpr double kMassTol = 1e-12;  // relative
+  EXPECT_NEAR(r.mass_end, r.mass_start, kMassTol * r.mass_start);
+  for (const Sample& s : traj.samples)
+    ASSERT_NEAR(s.m_C + s.m_D, r.mass_start, kMassTol * r.mass_start) << "t = " << s.t;
+}
+
+TEST_P(SimulateTest, EnergyClosedWithoutHeatTransfer) {
+  // alpha = 0: d(U_C + U_D)/dt = (p_C A1 - p_D (A1 - A2)) zdot = (F_gas + p_a A2) zdot, the
+  // enthalpy flux leaving one chamber enters the other (eq 17), so along the trajectory
+  //   U(t) - U(0) = work_gas(t) + p_a A2 (z(t) - z(0)),   work_gas = int F_gas zdot dt,
+  // whatever the valve does.
+  Scenario sc = testing::reference_sine();
+  sc.device.heat_transfer_coefficient = 0.0;
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, options_for(kind(), 1e-10), &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.valve_switches, 20);
+  const double p_a = sc.device.ambient.pressure, A2 = sc.device.geometry.rod_area;
+  const Sample& s0 = traj.samples.front();
+  double swing = 0.0;  // [J] the largest excursion of U, the scale of the closure error
+  for (const Sample& s : traj.samples)
+    swing = std::max(swing, std::abs(s.internal_energy - s0.internal_energy));
+  ASSERT_GT(swing, 1.0);
+  // The closure is an identity of the exact solution; the integrators do not preserve it
+  // (the work is a separate state), so it holds to the global error, ~1e2 rtol: 1e-8.
+  constexpr double kEnergyTol = 1e-8;  // relative to the swing of U, rtol 1e-10 run
+  double worst = 0.0;
+  for (const Sample& s : traj.samples) {
+    const double closure =
+        (s.internal_energy - s0.internal_energy) - (s.work_gas + p_a * A2 * (s.z - s0.z));
+    worst = std::max(worst, std::abs(closure) / swing);
+  }
+  EXPECT_LT(worst, kEnergyTol);
+  EXPECT_EQ(r.heat, 0.0);
+  // The same on the run's own bookkeeping (the sine returns to z(0) = 0 at its end).
+  const Sample& s1 = traj.samples.back();
+  EXPECT_NEAR(r.energy_end - r.energy_start, r.work_gas + p_a * A2 * (s1.z - s0.z),
+              kEnergyTol * swing);
+}
+
+TEST_P(SimulateTest, SealedAdiabaticFollowsPoisson) {
+  // Valve closed, alpha = 0: each chamber p V^kappa' = const, kappa' = 1 + R/c_v (MODEL.md 2).
+  Scenario sc = testing::sealed_spring();
+  sc.device.heat_transfer_coefficient = 0.0;
+  // rtol 1e-12: chamber D's absolute tolerance is rtol (U_C + U_D) (Model::state_scales), ~10x
+  // its own energy, and the samples come from the interpolants: measured worst 1.2e-9 (fast)
+  // and 3.3e-9 (CVODE) on D at rtol 1e-12, 6e-8 / 1e-7 at rtol 1e-10.
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, options_for(kind(), 1e-12), &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.valve_switches, 0);
+  const double k = sc.device.gas.kappa_energy();
+  const Geometry& g = sc.device.geometry;
+  auto invariant_C = [&](const Sample& s) {
+    return s.p_C * std::pow(g.volume_C0 - g.piston_area * s.z, k);
+  };
+  auto invariant_D = [&](const Sample& s) {
+    return s.p_D * std::pow(g.volume_D0 + (g.piston_area - g.rod_area) * s.z, k);
+  };
+  const double c0 = invariant_C(traj.samples.front()), d0 = invariant_D(traj.samples.front());
+  constexpr double kPoissonTol = 1e-8;  // relative, rtol 1e-12 run (see above)
+  double z_max = 0.0, worst = 0.0;
+  for (const Sample& s : traj.samples) {
+    worst = std::max({worst, rel(invariant_C(s), c0), rel(invariant_D(s), d0)});
+    z_max = std::max(z_max, s.z);
+  }
+  EXPECT_GT(traj.samples.size(), 1000u);
+  EXPECT_GT(z_max, 0.079);  // the full 2a stroke was swept
+  EXPECT_LT(worst, kPoissonTol);
+}
+
+// A piston held still at z = 0.02 m (a constant table drive) with p_C != p_D, the relay at
+// F_ref = 0 and a tiny dF so that it opens at once and never closes.
+Scenario still_piston_open_valve(double alpha, double duration) {
+  Scenario sc = testing::reference_sine();
+  sc.drive.kind = DriveKind::kTable;
+  sc.drive.table.t = {0.0, 0.5 * duration, duration};
+  sc.drive.table.z = {0.02, 0.02, 0.02};
+  sc.drive.table.source = "still piston";
+  sc.controller.force_ref = 0.0;
+  sc.controller.hysteresis = 1e-3;
+  sc.initial = {0.6e6, 0.3e6, 292.0, 292.0};
+  sc.device.heat_transfer_coefficient = alpha;
+  return sc;
+}
+
+TEST_P(SimulateTest, OpenValveEqualisesPressures) {
+  for (double alpha : {0.0, 20.0}) {
+    // alpha = 20: the walls' time constant m c_v / (alpha A) is ~1.6 s, so 15 s leaves
+    // exp(-9) ~ 1e-4 of the initial temperature deviation (tens of K): below 0.05 K.
+    const double duration = alpha > 0 ? 15.0 : 1.0;
+    const Scenario sc = still_piston_open_valve(alpha, duration);
+    Trajectory traj;
+    SimulationOptions o = options_for(kind(), 1e-9);
+    o.output_times = {0.001, 0.5, duration};
+    const SimulationResult r = simulate(sc, o, &traj);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.valve_switches, 1) << "opens at t = 0 and stays open";
+    ASSERT_EQ(traj.samples.size(), 4u);
+    const Sample& early = traj.samples[1];
+    EXPECT_GT(early.p_C - early.p_D, 1e4);  // not yet equal after 1 ms
+    const Sample& end = traj.samples.back();
+    // Pressure relaxation time ~1 ms in the linear flow region. With alpha = 0 nothing else
+    // moves, so the pressures are equal to the global error by 0.5 s; with alpha > 0 the walls
+    // keep changing the chambers' pressures (dp/dt ~ 1e4 Pa/s at first) and the valve follows
+    // with its ~1 ms lag, so they are equal only once the temperatures have relaxed (end).
+    constexpr double kEqualTol = 1e-7;  // relative, rtol 1e-9
+    if (alpha == 0.0) {
+      EXPECT_NEAR(traj.samples[2].p_C, traj.samples[2].p_D, kEqualTol * end.p_C) << alpha;
+    }
+    EXPECT_NEAR(end.p_C, end.p_D, kEqualTol * end.p_C) << alpha;
+    EXPECT_NEAR(r.mass_end, r.mass_start, 1e-12 * r.mass_start);
+    if (alpha > 0) {
+      constexpr double kWallTol = 0.05;  // [K] see the time constant above
+      EXPECT_NEAR(end.T_C, sc.device.ambient.temperature, kWallTol);
+      EXPECT_NEAR(end.T_D, sc.device.ambient.temperature, kWallTol);
+      // And the pressure of the whole gas at T_a: p = (m_C + m_D) R T_a / (V_C + V_D).
+      const Geometry& g = sc.device.geometry;
+      const double V = g.volume_C0 + g.volume_D0 - g.rod_area * 0.02;
+      const double p = r.mass_end * sc.device.gas.R * sc.device.ambient.temperature / V;
+      EXPECT_NEAR(end.p_C, p, 2e-4 * p);  // 0.05 K of 292 K
+    } else {
+      // Adiabatic: the total energy is unchanged (the piston does no work), so the mixed
+      // state at equal pressure has p (V_C + V_D) = (R / c_v) U_0 = p_C0 V_C + p_D0 V_D.
+      const Geometry& g = sc.device.geometry;
+      const double VC = g.volume_C0 - g.piston_area * 0.02;
+      const double VD = g.volume_D0 + (g.piston_area - g.rod_area) * 0.02;
+      const double p = (0.6e6 * VC + 0.3e6 * VD) / (VC + VD);
+      EXPECT_NEAR(end.p_C, p, 1e-8 * p);
+      EXPECT_GT(std::abs(end.T_C - end.T_D), 1.0);  // nothing relaxes the temperatures
+    }
+  }
+}
+
+// --- MODEL.md 5: the controller -----------------------------------------------------------
+
+// Samples the run again at `times` (a second run: output times do not change the steps).
+Trajectory resample(const Scenario& sc, SimulationOptions o, const std::vector<double>& times) {
+  o.output_times = times;
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, o, &traj);
+  EXPECT_TRUE(r.ok()) << r.message;
+  return traj;
+}
+
+TEST_P(SimulateTest, RelaySwitchesAtItsThresholds) {
+  const Scenario sc = testing::reference_triangle();
+  const SimulationOptions o = options_for(kind(), 1e-10);
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, o, &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  // The issue: "the two-cycle triangle (about 400 valve switches)".
+  EXPECT_GE(r.valve_switches, 380);
+  EXPECT_LE(r.valve_switches, 420);
+  ASSERT_EQ(traj.switch_times.size(), static_cast<size_t>(r.valve_switches));
+  ASSERT_TRUE(std::is_sorted(traj.switch_times.begin(), traj.switch_times.end()));
+  const Trajectory at = resample(sc, o, traj.switch_times);
+  ASSERT_EQ(at.samples.size(), traj.switch_times.size() + 1);  // plus t = 0
+  const double open_at = sc.controller.force_ref + sc.controller.hysteresis;
+  const double close_at = sc.controller.force_ref - sc.controller.hysteresis;
+  // The crossing is located on the interpolant to ~1e-15 s; |dF/dt| <= ~1e5 N/s here, and the
+  // recorded state is the same interpolant: 1e-6 N.
+  constexpr double kThresholdTol = 1e-6;  // [N]
+  for (size_t i = 0; i < traj.switch_times.size(); ++i) {
+    const Sample& s = at.samples[i + 1];
+    ASSERT_EQ(s.t, traj.switch_times[i]);
+    // The relay starts closed: even switches open the valve, odd ones close it. The sample
+    // at a switch time holds the state just before the switch.
+    const bool opens = i % 2 == 0;
+    EXPECT_EQ(s.valve, opens ? 0 : 1) << "switch " << i;
+    EXPECT_NEAR(std::abs(s.F_gas), opens ? open_at : close_at, kThresholdTol)
+        << "switch " << i << " at t = " << s.t;
+  }
+}
+
+TEST_P(SimulateTest, SampledControllerSwitchesOnTicks) {
+  for (double delay : {0.0, 3e-4}) {
+    Scenario sc = testing::reference_triangle();
+    sc.controller.sample_period = 1e-3;
+    sc.controller.delay = delay;
+    Trajectory traj;
+    const SimulationResult r = simulate(sc, options_for(kind(), 1e-9), &traj);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_GT(r.valve_switches, 20);
+    const double T_s = sc.controller.sample_period;
+    for (double t : traj.switch_times) {
+      const double k = (t - delay) / T_s;
+      EXPECT_NEAR(k, std::round(k), 1e-9) << "switch at t = " << t << ", delay " << delay;
+    }
+  }
+}
+
+TEST_P(SimulateTest, DelayShiftsSwitchesBehindTheCommand) {
+  Scenario sc = testing::reference_triangle();
+  const double tau = 5e-4;  // [s]
+  sc.controller.delay = tau;
+  const SimulationOptions o = options_for(kind(), 1e-10);
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, o, &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.valve_switches, 20);
+  // Each valve transition comes tau after a command, and each command is a threshold
+  // crossing of the ideal relay: |F_gas(t_switch - tau)| = F_ref +- dF.
+  std::vector<double> commands;
+  for (double t : traj.switch_times) commands.push_back(t - tau);
+  const Trajectory at = resample(sc, o, commands);
+  ASSERT_EQ(at.samples.size(), commands.size() + 1);
+  const double open_at = sc.controller.force_ref + sc.controller.hysteresis;
+  const double close_at = sc.controller.force_ref - sc.controller.hysteresis;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    const Sample& s = at.samples[i + 1];
+    const double F = std::abs(s.F_gas);
+    // 1e-6 N as in RelaySwitchesAtItsThresholds, plus the rounding of t - tau (1e-16 s).
+    EXPECT_TRUE(std::abs(F - open_at) < 1e-6 || std::abs(F - close_at) < 1e-6)
+        << "switch " << i << " at " << traj.switch_times[i] << ": |F_gas| = " << F
+        << " a dead time earlier";
+  }
+  // Without the delay the run differs (the valve acts late): the delay is really applied.
+  Scenario ideal = sc;
+  ideal.controller.delay = 0.0;
+  Trajectory traj0;
+  ASSERT_TRUE(simulate(ideal, o, &traj0).ok());
+  EXPECT_GT(std::abs(traj0.switch_times[1] - traj.switch_times[1]), 0.5 * tau);
+}
+
+TEST_P(SimulateTest, ValveReplayReproducesTheRelay) {
+  const Scenario sc = testing::reference_triangle();
+  const SimulationOptions o = options_for(kind(), 1e-10);
+  Trajectory relay;
+  const SimulationResult r = simulate(sc, o, &relay);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ValveSchedule vs;
+  vs.t.push_back(0.0);
+  vs.command.push_back(0);
+  for (size_t i = 0; i < relay.switch_times.size(); ++i) {
+    vs.t.push_back(relay.switch_times[i]);
+    vs.command.push_back(i % 2 == 0 ? 1 : 0);
+  }
+  Scenario replay_sc = sc;
+  replay_sc.valve_replay = vs;
+  Trajectory replay;
+  const SimulationResult p = simulate(replay_sc, o, &replay);
+  ASSERT_TRUE(p.ok()) << p.message;
+  EXPECT_EQ(p.valve_switches, r.valve_switches);
+  ASSERT_EQ(replay.switch_times.size(), relay.switch_times.size());
+  for (size_t i = 0; i < relay.switch_times.size(); ++i)
+    EXPECT_NEAR(replay.switch_times[i], relay.switch_times[i], 1e-12) << i;
+  // Same valve state at every sample, and the same figures to the global error: both runs
+  // stop at the same switch times, only the steps in between differ (rtol 1e-10 runs).
+  ASSERT_EQ(replay.samples.size(), relay.samples.size());
+  for (size_t i = 0; i < relay.samples.size(); ++i) {
+    ASSERT_EQ(replay.samples[i].valve, relay.samples[i].valve) << "t = " << relay.samples[i].t;
+    ASSERT_NEAR(replay.samples[i].p_C, relay.samples[i].p_C, 1e-6 * relay.samples[i].p_C);
+  }
+  constexpr double kReplayTol = 1e-6;  // relative on the figures
+  const KinematicFigures &a = r.kinematic_figures, &b = p.kinematic_figures;
+  EXPECT_LT(rel(b.peak_pressure_C, a.peak_pressure_C), kReplayTol);
+  EXPECT_LT(rel(b.peak_pressure_D, a.peak_pressure_D), kReplayTol);
+  EXPECT_LT(rel(b.peak_force, a.peak_force), kReplayTol);
+  ASSERT_EQ(b.energy_per_cycle.size(), a.energy_per_cycle.size());
+  for (size_t i = 0; i < a.energy_per_cycle.size(); ++i)
+    EXPECT_LT(rel(b.energy_per_cycle[i], a.energy_per_cycle[i]), kReplayTol);
+}
+
+TEST_P(SimulateTest, SealedDeviceIsValid) {
+  for (Scenario sc : {testing::sealed_spring(), testing::reference_impact()}) {
+    sc.device.valve_area = 0.0;
+    Trajectory traj;
+    const SimulationResult r = simulate(sc, options_for(kind(), 1e-9), &traj);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.valve_switches, 0);
+    EXPECT_TRUE(traj.switch_times.empty());
+    for (const Sample& s : traj.samples) ASSERT_EQ(s.valve, 0);
+    EXPECT_EQ(r.mass_end, r.mass_start);  // nothing flows: each mass is constant exactly
+  }
+}
+
+// --- MODEL.md 6: the impact -----------------------------------------------------------------
+
+// The impact runs at rtol 1e-11: CVODE's global error on the work integrals is ~1e2 rtol
+// (measured 1.2e-8 relative at rtol 1e-10, 2.5e-9 at 1e-11; the fast path 5e-10 and 1e-10).
+constexpr double kImpactRtol = 1e-11;
+constexpr double kImpactEnergyTol = 1e-8;  // relative to 1/2 M v0^2
+
+TEST_P(SimulateTest, ImpactEnergyBookkeeping) {
+  // M v dv/dt = -(F_gas + F_f) v: up to the stop, 1/2 M v0^2 = int (F_gas + F_f) dz, and up
+  // to the end, 1/2 M (v0^2 - v_r^2) = the absorber's work over the whole contact.
+  struct Case {
+    double mass, speed;
+  };
+  for (const Case c : {Case{5.0, 5.0}, Case{2.0, 8.0}, Case{10.0, 3.0}, Case{20.0, 2.0}}) {
+    Scenario sc = testing::reference_impact();
+    sc.drive.impact.mass = c.mass;
+    sc.drive.impact.speed = c.speed;
+    const SimulationResult r = simulate(sc, options_for(kind(), kImpactRtol));
+    ASSERT_TRUE(r.ok()) << r.message;
+    const ImpactFigures& f = r.impact_figures;
+    ASSERT_FALSE(f.bottomed_out) << c.mass << " kg at " << c.speed << " m/s";
+    ASSERT_NE(r.impact_end, ImpactEnd::kTimeLimit);
+    const double kinetic = 0.5 * c.mass * c.speed * c.speed;
+    EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic)
+        << c.mass << " kg at " << c.speed << " m/s";
+    EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+    EXPECT_NEAR(f.absorbed_fraction, f.dissipated_energy / kinetic, 1e-15);
+    EXPECT_GT(f.stroke_used, 0.0);
+    EXPECT_LT(f.stroke_used, sc.device.geometry.stroke);
+    EXPECT_GT(r.valve_switches, 0);
+  }
+}
+
+TEST_P(SimulateTest, ImpactBottomsOut) {
+  Scenario sc = testing::reference_impact();
+  sc.device.valve_area = 1e-4;  // a huge valve: the chambers stay near equal pressure
+  sc.controller.force_ref = 1.0;
+  sc.controller.hysteresis = 0.5;
+  const SimulationResult r = simulate(sc, options_for(kind(), kImpactRtol));
+  ASSERT_TRUE(r.ok()) << r.message;
+  const ImpactFigures& f = r.impact_figures;
+  EXPECT_TRUE(f.bottomed_out);
+  EXPECT_EQ(r.impact_end, ImpactEnd::kBottomedOut);
+  EXPECT_EQ(f.stroke_used, sc.device.geometry.stroke);
+  EXPECT_GT(f.speed_at_end_stop, 1.0);
+  // The energy the absorber took before the end stop: 1/2 M (v0^2 - v_end^2).
+  const double M = sc.drive.impact.mass, v0 = sc.drive.impact.speed;
+  const double taken = 0.5 * M * (v0 * v0 - f.speed_at_end_stop * f.speed_at_end_stop);
+  EXPECT_NEAR(f.work_to_stop, taken, kImpactEnergyTol * 0.5 * M * v0 * v0);
+  EXPECT_NEAR(f.dissipated_energy, taken, 1e-12 * taken);
+  EXPECT_LT(f.absorbed_fraction, 0.5);
+}
+
+TEST_P(SimulateTest, ImpactSeparatesWhenTheGasForceFallsBelowFriction) {
+  // Sealed spring at 0.25 MPa: at z = 0 the gas force (p - p_a) A2 = 11.8 N is below the
+  // seal friction (15 N), so on the way out the contact force F_gas - f_f reaches zero
+  // before the rod is back at z = 0: the body separates.
+  Scenario sc = testing::reference_impact();
+  sc.device.valve_area = 0.0;
+  sc.initial = {0.25e6, 0.25e6, 292.0, 292.0};
+  sc.drive.impact = {2.0, 4.0, 10.0};
+  const SimulationResult r = simulate(sc, options_for(kind(), kImpactRtol));
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.impact_end, ImpactEnd::kSeparated) << impact_end_name(r.impact_end);
+  const ImpactFigures& f = r.impact_figures;
+  EXPECT_GT(f.rebound_speed, 0.5);
+  EXPECT_LT(f.rebound_speed, 4.0);
+  EXPECT_GT(f.absorbed_fraction, 0.0);
+  EXPECT_LT(f.absorbed_fraction, 1.0);
+  const double kinetic = 0.5 * 2.0 * 16.0;
+  EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+}
+
+TEST_P(SimulateTest, ImpactReturnsToZeroWithAStrongSpring) {
+  // Sealed and adiabatic at 0.5 MPa: the gas returns to its initial state at z = 0, where
+  // (p - p_a) A2 = 31 N > f_f, so contact is kept all the way out. (With alpha = 20 the
+  // compressed chamber C loses heat and the expanded D gains it: F_gas at z = 0 drops below
+  // f_f and the body separates first; ImpactSeparates... covers that end.)
+  Scenario sc = testing::reference_impact();
+  sc.device.valve_area = 0.0;
+  sc.device.heat_transfer_coefficient = 0.0;
+  sc.drive.impact = {2.0, 4.0, 10.0};
+  const SimulationResult r = simulate(sc, options_for(kind(), kImpactRtol));
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.impact_end, ImpactEnd::kReturned) << impact_end_name(r.impact_end);
+  const ImpactFigures& f = r.impact_figures;
+  EXPECT_GT(f.rebound_speed, 1.0);
+  const double kinetic = 0.5 * 2.0 * 16.0;
+  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+  // The gas spring gives back all it took: the loss is the seal friction, in and out.
+  EXPECT_NEAR(r.work_gas, 0.0, kImpactEnergyTol * kinetic);
+  // This one combines two event-located quantities (z_max at the stop, v_r at z = 0), each
+  // read from the integrator's interpolant: measured 1.4e-8 relative on CVODE, so 3x.
+  EXPECT_NEAR(f.dissipated_energy, 2.0 * sc.device.friction * f.stroke_used,
+              3.0 * kImpactEnergyTol * kinetic);
+}
+
+TEST_P(SimulateTest, ImpactComesToRestWhenFrictionHolds) {
+  // At p_a with a huge open valve the gas force stays a few N: a slow body (0.02 J) is
+  // stopped by the seal friction in ~1.3 mm and friction (15 N > F_gas) holds it there.
+  Scenario sc = testing::reference_impact();
+  sc.device.valve_area = 1e-4;
+  sc.controller.force_ref = 0.0;
+  sc.controller.hysteresis = 1e-3;
+  sc.initial = {1e5, 1e5, 292.0, 292.0};
+  sc.drive.impact = {1.0, 0.2, 10.0};
+  const SimulationResult r = simulate(sc, options_for(kind(), kImpactRtol));
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.impact_end, ImpactEnd::kAtRest) << impact_end_name(r.impact_end);
+  const ImpactFigures& f = r.impact_figures;
+  EXPECT_EQ(f.rebound_speed, 0.0);
+  EXPECT_EQ(f.absorbed_fraction, 1.0);
+  EXPECT_NEAR(f.work_to_stop, 0.02, kImpactEnergyTol * 0.02);
+  // Friction does nearly all of it: z_max ~ E / f_f.
+  EXPECT_NEAR(f.stroke_used, 0.02 / 15.0, 0.1 * 0.02 / 15.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
+                         ::testing::Values(IntegratorKind::kFast, IntegratorKind::kCvode),
+                         [](const ::testing::TestParamInfo<IntegratorKind>& info) {
+                           return std::string(integrator_name(info.param));
+                         });
+
+// --- the two paths agree on every drive ------------------------------------------------------
+
+// The same scenario on both paths at rtol 1e-9: the global errors are ~1e2 rtol, so the
+// figures agree to 1e-6 relative (the tolerance the issue asks of the fast path).
+constexpr double kPathRtol = 1e-9;
+constexpr double kPathAgreement = 1e-6;  // relative on every figure
+
+void expect_paths_agree(const Scenario& sc, const std::string& what) {
+  const SimulationResult a = simulate(sc, options_for(IntegratorKind::kFast, kPathRtol));
+  const SimulationResult b = simulate(sc, options_for(IntegratorKind::kCvode, kPathRtol));
+  ASSERT_TRUE(a.ok()) << what << ": " << a.message;
+  ASSERT_TRUE(b.ok()) << what << ": " << b.message;
+  EXPECT_EQ(a.valve_switches, b.valve_switches) << what;
+  EXPECT_GT(a.valve_switches, 0) << what;
+  if (sc.drive.kind == DriveKind::kImpact) {
+    const ImpactFigures &f = a.impact_figures, &g = b.impact_figures;
+    EXPECT_EQ(a.impact_end, b.impact_end) << what;
+    EXPECT_LT(rel(f.stroke_used, g.stroke_used), kPathAgreement) << what;
+    EXPECT_LT(rel(f.dissipated_energy, g.dissipated_energy), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure, g.peak_pressure), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
+    EXPECT_LT(rel(f.rebound_speed, g.rebound_speed, sc.drive.impact.speed), kPathAgreement) << what;
+    EXPECT_LT(rel(f.duration, g.duration), kPathAgreement) << what;
+  } else {
+    const KinematicFigures &f = a.kinematic_figures, &g = b.kinematic_figures;
+    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
+    EXPECT_LT(rel(f.min_force, g.min_force), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_C, g.peak_pressure_C), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_D, g.peak_pressure_D), kPathAgreement) << what;
+    ASSERT_EQ(f.energy_per_cycle.size(), g.energy_per_cycle.size()) << what;
+    for (size_t i = 0; i < f.energy_per_cycle.size(); ++i)
+      EXPECT_LT(rel(f.energy_per_cycle[i], g.energy_per_cycle[i]), kPathAgreement)
+          << what << " cycle " << i;
+  }
+}
+
+TEST(PathsAgree, Impact) { expect_paths_agree(testing::reference_impact(), "impact"); }
+TEST(PathsAgree, Sine) { expect_paths_agree(testing::reference_sine(), "sine"); }
+TEST(PathsAgree, Triangle) { expect_paths_agree(testing::reference_triangle(), "triangle"); }
+TEST(PathsAgree, TableFromSine) {
+  expect_paths_agree(testing::reference_table_from_sine(), "table (sine at 1 kHz)");
+}
+
+}  // namespace
+}  // namespace paa
