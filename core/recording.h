@@ -28,14 +28,14 @@ struct Channel {
 };
 
 struct Recording {
-  std::string name;        // the stem, e.g. "tri_300N"
+  std::string name;  // the stem, e.g. "tri_300N"
   std::string csv_path;
   std::string toml_path;
-  std::vector<double> t;   // [s] every row's time
-  std::vector<double> z;   // [m] displacement, one per row (z is required in every row)
+  std::vector<double> t;  // [s] every row's time
+  std::vector<double> z;  // [m] displacement, one per row (z is required in every row)
   // Optional channels by RECORDINGS.md name: "F", "p_C", "p_D", "T_C", "T_D", "valve".
   std::map<std::string, Channel> channels;
-  Config config;           // device, initial state, controller, drive = table of (t, z)
+  Config config;  // device, initial state, controller, drive = table of (t, z)
   bool has_initial_temperature = false;  // [initial] temperature keys were given
   std::vector<std::string> warnings;     // e.g. ignored columns
 
