@@ -1,0 +1,212 @@
+// paa sweep: a point equals a direct simulate(), a resumed sweep equals an uninterrupted one
+// byte for byte, the Latin hypercube is seeded and stratified, bad study keys are refused.
+#include "studies/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/scenario.h"
+#include "core/simulate.h"
+#include "studies/io.h"
+#include "studies/summary.h"
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kStudy = R"(
+[controller]
+force_ref = 400.0
+hysteresis = 10.0
+
+[test]
+drive = "impact"
+mass = 3.0
+speed = 5.0
+
+[sweep]
+chunk_size = 4
+
+[[sweep.parameter]]
+name = "test.speed"
+values = [3.0, 5.0]
+
+[[sweep.parameter]]
+name = "initial.pressure"
+min = 2e5
+max = 6e5
+points = 3
+
+[[sweep.parameter]]
+name = "device.valve_area"
+min = 1e-6
+max = 5e-6
+points = 3
+
+[sweep.limits]
+stroke_used = { max = 0.06 }
+)";
+
+std::string temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("paa_sweep_test_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+TEST(Sweep, PointEqualsDirectSimulation) {
+  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
+  const auto points = sweep_points(s);
+  ASSERT_EQ(points.size(), 18u);
+  // Point 13 = speed 5 (second block of 9), pressure index 1, valve area index 1.
+  EXPECT_EQ(points[13], (std::vector<double>{5.0, 4e5, 3e-6}));
+  const std::vector<std::string> row = sweep_row(s, 13, points[13]);
+  // The same inputs set by hand on the default config.
+  Config c = default_config();
+  c.controller.force_ref = 400;
+  c.controller.hysteresis = 10;
+  c.drive.impact.mass = 3;
+  c.drive.impact.speed = 5;
+  c.initial.pressure_C = c.initial.pressure_D = 4e5;
+  c.device.valve_area = 3e-6;
+  const SimulationResult r = simulate(make_scenario(c));
+  ASSERT_TRUE(r.ok());
+  const auto figures = figure_columns(r);
+  const std::vector<std::string> header = sweep_header(s);
+  ASSERT_EQ(row.size(), header.size());
+  ASSERT_EQ(header.size(), 1 + 3 + 1 + figures.size());
+  for (size_t i = 0; i < figures.size(); ++i) {
+    EXPECT_EQ(header[5 + i], figures[i].first);
+    EXPECT_EQ(row[5 + i], format_number(figures[i].second)) << figures[i].first;
+  }
+  const bool over = r.impact_figures.stroke_used > 0.06;
+  EXPECT_EQ(row[4], r.impact_figures.bottomed_out ? "bottomed_out"
+                    : over                        ? "limit_broken: stroke_used > 0.06"
+                                                  : "ok");
+}
+
+TEST(Sweep, ResumedEqualsUninterrupted) {
+  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
+  SweepRunOptions o;
+  o.plots = false;
+  o.quiet = true;
+  o.threads = 2;
+  o.out_dir = temp_dir("full");
+  const SweepRunReport full = run_sweep(s, o);
+  EXPECT_EQ(full.points, 18);
+  EXPECT_EQ(full.chunks, 5);
+  EXPECT_EQ(full.computed, 18);
+  const std::string reference = read_file(o.out_dir + "/sweep.csv");
+  // 18 rows + header, every status present in the allowed set.
+  EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 19);
+
+  // "Interrupted": two chunks and the merged file lost.
+  SweepRunOptions r = o;
+  r.out_dir = temp_dir("resumed");
+  r.threads = 1;
+  run_sweep(s, r);
+  fs::remove(r.out_dir + "/parts/chunk_000001.csv");
+  fs::remove(r.out_dir + "/parts/chunk_000004.csv");
+  fs::remove(r.out_dir + "/sweep.csv");
+  const SweepRunReport resumed = run_sweep(s, r);
+  EXPECT_EQ(resumed.chunks_skipped, 3);
+  EXPECT_EQ(resumed.computed, 4 + 2);  // chunk 1 (4 points) and chunk 4 (the last 2)
+  EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
+  // Nothing left to do: a third run computes nothing and writes the same file.
+  const SweepRunReport again = run_sweep(s, r);
+  EXPECT_EQ(again.computed, 0);
+  EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
+  // A changed study file is refused (its parts would mix) unless restarted.
+  std::string changed = kStudy;
+  changed.replace(changed.find("force_ref = 400.0"), 17, "force_ref = 500.0");
+  const SweepStudy s2 = read_sweep_study(parse_study(changed, "test2.toml", {"sweep"}));
+  EXPECT_THROW(run_sweep(s2, r), StudyError);
+  SweepRunOptions rr = r;
+  rr.restart = true;
+  EXPECT_EQ(run_sweep(s2, rr).computed, 18);
+  fs::remove_all(o.out_dir);
+  fs::remove_all(r.out_dir);
+}
+
+TEST(Sweep, LatinHypercubeSeededAndStratified) {
+  std::string text = kStudy;
+  const std::string lhs = R"(
+[sweep]
+design = "lhs"
+samples = 10
+seed = 42
+[[sweep.parameter]]
+name = "test.speed"
+values = [3.0, 5.0]
+[[sweep.parameter]]
+name = "initial.pressure"
+min = 2e5
+max = 6e5
+[[sweep.parameter]]
+name = "device.valve_area"
+min = 1e-6
+max = 5e-6
+)";
+  text = text.substr(0, text.find("[sweep]")) + lhs;
+  const SweepStudy s = read_sweep_study(parse_study(text, "lhs.toml", {"sweep"}));
+  const auto p = sweep_points(s);
+  ASSERT_EQ(p.size(), 20u);
+  EXPECT_EQ(p, sweep_points(s));
+  for (int speed = 0; speed < 2; ++speed) {
+    std::vector<int> count_p(10, 0), count_a(10, 0);
+    for (int i = 0; i < 10; ++i) {
+      const auto& x = p[speed * 10 + i];
+      EXPECT_EQ(x[0], speed ? 5.0 : 3.0);
+      ++count_p[static_cast<int>((x[1] - 2e5) / 4e5 * 10)];
+      ++count_a[static_cast<int>((x[2] - 1e-6) / 4e-6 * 10)];
+    }
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(count_p[k], 1) << k;
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(count_a[k], 1) << k;
+  }
+  std::string other = text;
+  other.replace(other.find("seed = 42"), 9, "seed = 43");
+  EXPECT_NE(sweep_points(read_sweep_study(parse_study(other, "lhs.toml", {"sweep"}))), p);
+}
+
+TEST(Sweep, StudyErrorsNameFileTableAndKey) {
+  auto message = [](const std::string& text) {
+    try {
+      read_sweep_study(parse_study(text, "bad.toml", {"sweep"}));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string base = kStudy;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = base;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  EXPECT_NE(message(with("chunk_size = 4", "chunk_sise = 4"))
+                .find("bad.toml: [sweep] chunk_sise: unknown key"),
+            std::string::npos);
+  EXPECT_NE(message(with("chunk_size = 4", "chunk_size = \"4\""))
+                .find("[sweep] chunk_size: must be an integer"),
+            std::string::npos);
+  EXPECT_NE(message(with("points = 3\n\n[[sweep.parameter]]\nname = \"device.valve_area\"",
+                         "points = 1\n\n[[sweep.parameter]]\nname = \"device.valve_area\""))
+                .find("points: = 1: must be in [2, 100000]"),
+            std::string::npos);
+  EXPECT_NE(
+      message(with("name = \"test.speed\"", "name = \"device.colour\"")).find("unknown parameter"),
+      std::string::npos);
+  EXPECT_NE(message(with("min = 2e5", "min = -2e5")).find("breaks a config rule"),
+            std::string::npos);
+  EXPECT_NE(message(with("[sweep.limits]", "[sweep.limit]")).find("[sweep] limit: unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      message(with("[controller]", "[controler]")).find("bad.toml: [controler]: unknown table"),
+      std::string::npos);
+  // A config rule is still the config reader's, with its message.
+  EXPECT_NE(message(with("mass = 3.0", "mass = -3.0")).find("[test] mass"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace paa
