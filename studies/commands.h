@@ -6,12 +6,13 @@
 
 namespace paa {
 
-void register_simulate(CLI::App& app);     // studies/simulate_command.cpp
-void register_paper(CLI::App& app);        // studies/paper.cpp
-void register_optimize(CLI::App& app);     // studies/optimize_command.cpp
-void register_sweep(CLI::App& app);        // studies/sweep.cpp
-void register_thresholds(CLI::App& app);   // studies/thresholds.cpp
-void register_sensitivity(CLI::App& app);  // studies/sensitivity.cpp
-void register_diagnose(CLI::App& app);     // studies/diagnose_command.cpp
+void register_simulate(CLI::App& app);         // studies/simulate_command.cpp
+void register_paper(CLI::App& app);            // studies/paper.cpp
+void register_optimize(CLI::App& app);         // studies/optimize_command.cpp
+void register_sweep(CLI::App& app);            // studies/sweep.cpp
+void register_thresholds(CLI::App& app);       // studies/thresholds.cpp
+void register_sensitivity(CLI::App& app);      // studies/sensitivity.cpp
+void register_diagnose(CLI::App& app);         // studies/diagnose_command.cpp
+void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
 
 }  // namespace paa

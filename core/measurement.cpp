@@ -1,0 +1,135 @@
+#include "core/measurement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace paa {
+
+const char* quantity_name(Quantity q) {
+  switch (q) {
+    case Quantity::kForce:
+      return "F";
+    case Quantity::kPressureC:
+      return "p_C";
+    case Quantity::kPressureD:
+      return "p_D";
+    case Quantity::kTemperatureC:
+      return "T_C";
+    case Quantity::kTemperatureD:
+      return "T_D";
+  }
+  return "?";
+}
+
+Quantity quantity_of(const std::string& column) {
+  if (column == "F") return Quantity::kForce;
+  if (column == "p_C") return Quantity::kPressureC;
+  if (column == "p_D") return Quantity::kPressureD;
+  if (column == "T_C") return Quantity::kTemperatureC;
+  if (column == "T_D") return Quantity::kTemperatureD;
+  throw std::invalid_argument("quantity_of: '" + column + "' is not a measured channel");
+}
+
+double true_value(const Sample& s, Quantity q) {
+  switch (q) {
+    case Quantity::kForce:
+      return s.F_e;
+    case Quantity::kPressureC:
+      return s.p_C;
+    case Quantity::kPressureD:
+      return s.p_D;
+    case Quantity::kTemperatureC:
+      return s.T_C;
+    case Quantity::kTemperatureD:
+      return s.T_D;
+  }
+  return 0.0;
+}
+
+double channel_delay(const Effects& e, Quantity q) {
+  switch (q) {
+    case Quantity::kForce:
+      return e.channel_delay_F;
+    case Quantity::kPressureC:
+    case Quantity::kPressureD:
+      return e.channel_delay_p;
+    case Quantity::kTemperatureC:
+    case Quantity::kTemperatureD:
+      return e.channel_delay_T;
+  }
+  return 0.0;
+}
+
+std::vector<double> measurement_times(const std::vector<double>& times, double delay, double t0,
+                                      double t_end) {
+  std::vector<double> out;
+  out.reserve(delay > 0.0 ? 2 * times.size() : times.size());
+  for (double t : times) {
+    if (t > t0 && t <= t_end) out.push_back(t);
+    if (delay > 0.0) {
+      const double s = t - delay;
+      if (s > t0 && s <= t_end) out.push_back(s);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<double> first_order_lag(const std::vector<double>& t, const std::vector<double>& x,
+                                    double tau) {
+  if (t.size() != x.size()) throw std::invalid_argument("first_order_lag: t and x sizes differ");
+  if (tau <= 0.0 || x.empty()) return x;
+  std::vector<double> y(x.size());
+  y[0] = x[0];  // assumed: sensor in equilibrium at the first sample
+  for (size_t k = 0; k + 1 < x.size(); ++k) {
+    const double h = t[k + 1] - t[k];
+    if (h <= 0.0) {
+      y[k + 1] = y[k];
+      continue;
+    }
+    // tau y' = x - y with x = x_k + s (t - t_k): y(t_k + h) = x_{k+1} - s tau
+    //   + (y_k - x_k + s tau) exp(-h / tau), the exact solution for piecewise-linear x.
+    const double s = (x[k + 1] - x[k]) / h;
+    const double e = std::exp(-h / tau);
+    y[k + 1] = x[k + 1] - s * tau + (y[k] - x[k] + s * tau) * e;
+  }
+  return y;
+}
+
+double interpolate_linear(const std::vector<double>& t, const std::vector<double>& x, double at,
+                          size_t* hint) {
+  if (t.empty()) throw std::invalid_argument("interpolate_linear: empty table");
+  if (at <= t.front()) return x.front();
+  if (at >= t.back()) return x.back();
+  size_t i = hint ? *hint : 0;
+  if (i >= t.size() - 1 || t[i] > at) {
+    i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin()) - 1;
+  } else {
+    while (i + 1 < t.size() - 1 && t[i + 1] <= at) ++i;
+  }
+  if (hint) *hint = i;
+  const double w = (at - t[i]) / (t[i + 1] - t[i]);
+  return x[i] + w * (x[i + 1] - x[i]);
+}
+
+std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
+                                    const std::vector<double>& times, const Effects& effects) {
+  if (samples.empty()) throw std::invalid_argument("measure_channel: empty trajectory");
+  std::vector<double> ts(samples.size()), xs(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    ts[i] = samples[i].t;
+    xs[i] = true_value(samples[i], q);
+  }
+  if (q == Quantity::kTemperatureC || q == Quantity::kTemperatureD)
+    xs = first_order_lag(ts, xs, effects.temperature_sensor_time_constant);
+  const double delay = channel_delay(effects, q);
+  std::vector<double> out(times.size());
+  size_t hint = 0;
+  for (size_t i = 0; i < times.size(); ++i)
+    out[i] = interpolate_linear(ts, xs, times[i] - delay, &hint);
+  return out;
+}
+
+}  // namespace paa

@@ -1,0 +1,60 @@
+// measurement.h: the output-side effects of RECORDINGS.md, applied to a simulated trajectory.
+//
+// Contract: the simulation gives the true signals (F_e, p_C, p_D, T_C, T_D) at the sample
+// times of its Trajectory; measure_channel() turns them into what a sensor with the
+// measurement effects of an Effects would read at given times:
+//   temperature_sensor_lag: the temperature sensors read T_m with tau dT_m/dt = T - T_m, solved
+//     exactly between trajectory samples for a true signal that is linear between them;
+//     assumed: the sensor is in equilibrium with the gas at the first sample (T_m(t0) = T(t0)).
+//   channel_delay: the channel at t reads the (lagged) true signal at t - delay, linearly
+//     interpolated between trajectory samples (exact when t - delay is itself a sample time:
+//     measurement_times() lists those times so that the simulation outputs them); assumed:
+//     before the first sample the channel reads the first sample's value.
+// Pure functions, no allocation beyond the returned vectors; the other effects (seal leakage,
+// valve delay, ...) act inside the right-hand side (core/model.h) and are not handled here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/device.h"
+#include "core/simulate.h"
+
+namespace paa {
+
+// The measured quantities of a recording (RECORDINGS.md column names F, p_C, p_D, T_C, T_D).
+enum class Quantity { kForce, kPressureC, kPressureD, kTemperatureC, kTemperatureD };
+
+// The RECORDINGS.md column name ("F", "p_C", ...) and back; quantity_of throws
+// std::invalid_argument for any other name.
+const char* quantity_name(Quantity q);
+Quantity quantity_of(const std::string& column);
+
+// The true value of a quantity in one trajectory sample: F_e [N], p [Pa] or T [K].
+double true_value(const Sample& sample, Quantity q);
+
+// The channel delay [s] that applies to a quantity (Effects::channel_delay_p/F/T).
+double channel_delay(const Effects& effects, Quantity q);
+
+// The times the simulation must output so that measure_channel() is exact at `times`:
+// `times` and `times - delay` (clipped to [t0, t_end]) for the quantity's delay, sorted, without
+// duplicates, all > t0 (a trajectory always holds its start). `times` must be sorted.
+std::vector<double> measurement_times(const std::vector<double>& times, double delay, double t0,
+                                      double t_end);
+
+// First-order lag (time constant tau [s] >= 0) of a signal x at sorted times t, exact for x
+// linear between samples; tau = 0 returns x.
+std::vector<double> first_order_lag(const std::vector<double>& t, const std::vector<double>& x,
+                                    double tau);
+
+// Linear interpolation of (t, x) at time `at`, held constant outside [t.front(), t.back()].
+// `hint` (optional) is an index cache for increasing queries.
+double interpolate_linear(const std::vector<double>& t, const std::vector<double>& x, double at,
+                          size_t* hint = nullptr);
+
+// What the sensor of quantity q reads at `times` (sorted) from a trajectory sampled densely
+// enough (ideally at measurement_times()): the lag for temperatures, then the channel delay.
+std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
+                                    const std::vector<double>& times, const Effects& effects);
+
+}  // namespace paa

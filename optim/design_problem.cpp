@@ -1,0 +1,771 @@
+// design_problem.cpp: problem TOML, scenario of a design, evaluation over the speed range.
+#include "optim/design_problem.h"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include "core/scenario.h"
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& message) { throw DesignProblemError(message); }
+
+std::string num(double x) { return fmt::format("{}", x); }
+
+const char* node_type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
+  }
+}
+
+// A number (integer or float), finite, or an error naming file, table and key.
+double as_number(const toml::node& node, const std::string& where) {
+  double v = 0.0;
+  if (auto i = node.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else if (auto f = node.as_floating_point()) {
+    v = f->get();
+  } else {
+    fail(fmt::format("{}: must be a number, got {}", where, node_type_name(node)));
+  }
+  if (!std::isfinite(v)) fail(fmt::format("{} = {}: must be finite", where, v));
+  return v;
+}
+
+// Lower bounds of the variables (a [design] value below it is an error): all strictly
+// positive except force_ref (>= 0, a valve that opens at once).
+bool variable_value_ok(int index, double v) { return index == kVarForceRef ? v >= 0.0 : v > 0.0; }
+
+std::string toml_float(double x) {
+  std::string s = fmt::format("{}", x);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+const char* design_variable_name(int index) {
+  static const char* const names[kNumDesignVariables] = {
+      "volume_C0", "volume_D0", "initial_pressure", "valve_area", "force_ref", "hysteresis"};
+  return names[index];
+}
+
+const char* design_variable_unit(int index) {
+  static const char* const units[kNumDesignVariables] = {"m^3", "m^3", "Pa", "m^2", "N", "N"};
+  return units[index];
+}
+
+const char* objective_name(Objective objective) {
+  switch (objective) {
+    case Objective::kMinAbsorbed:
+      return "min_absorbed";
+    case Objective::kMeanAbsorbed:
+      return "mean_absorbed";
+    case Objective::kMaxSpeed:
+      return "max_speed";
+  }
+  return "unknown";
+}
+
+DesignProblem default_design_problem() {
+  DesignProblem p;
+  p.base = default_config();
+  p.mass = 3.0;
+  p.speeds.clear();
+  for (int i = 0; i < 9; ++i) p.speeds.push_back(1.0 + 0.5 * i);  // 1..5 m/s, 9 points
+  p.stroke_limit = 0.09;
+  p.deceleration_limit = 15.0 * kStandardGravity;
+  p.pressure_limit = 3.0e6;
+  const Geometry& g = p.base.device.geometry;
+  const double swept = g.piston_area * g.stroke;  // [m^3] A1 s
+  // Assumption (issue 3 leaves it to us): V_C0 in [1.1, 5] A1 s keeps >= 10 % of the swept
+  // volume in C at the end stop; V_D0 in [2e-6, 5e-5] m^3 (D grows with z, never empties).
+  p.bounds[kVarVolumeC0] = {1.1 * swept, 5.0 * swept};
+  p.bounds[kVarVolumeD0] = {2e-6, 5e-5};
+  p.bounds[kVarInitialPressure] = {0.15e6, 1.0e6};
+  p.bounds[kVarValveArea] = {0.5e-6, 40e-6};
+  p.bounds[kVarForceRef] = {20.0, 1500.0};
+  p.bounds[kVarHysteresis] = {1.0, 100.0};
+  p.objective = Objective::kMinAbsorbed;
+  p.source = "<built-in default>";
+  return p;
+}
+
+DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
+                                   const std::string& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    fail(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
+                     e.source().begin.column, e.description()));
+  }
+  const toml::node* problem_node = root.get("problem");
+  const toml::node* design_node = root.get("design");
+  if (problem_node == nullptr) fail(fmt::format("{}: [problem]: missing table (required)", source));
+  if (!problem_node->is_table()) {
+    fail(
+        fmt::format("{}: problem: must be a table, got {}", source, node_type_name(*problem_node)));
+  }
+  if (design_node != nullptr && !design_node->is_table()) {
+    fail(fmt::format("{}: design: must be a table, got {}", source, node_type_name(*design_node)));
+  }
+  if (root.get("test") != nullptr) {
+    fail(
+        fmt::format("{}: [test]: not allowed in a design problem (the impacts come from "
+                    "[problem] mass and speeds)",
+                    source));
+  }
+  // The device tables go to core/config.h's reader unchanged (same rules, same messages).
+  toml::table device_tables;
+  for (auto&& [key, node] : root) {
+    if (key.str() == "problem" || key.str() == "design") continue;
+    device_tables.insert(key, node);
+  }
+  std::ostringstream device_text;
+  device_text << toml::toml_formatter(device_tables);
+  DesignProblem p;
+  p.base = parse_config(device_text.str(), source, base_dir);
+  p.source = source;
+  const toml::table& pt = *problem_node->as_table();
+
+  auto where = [&](std::string_view table, std::string_view key) {
+    return fmt::format("{}: [{}] {}", source, table, key);
+  };
+  static const std::vector<std::string_view> kProblemKeys = {
+      "mass",           "speed_min",    "speed_max",
+      "speeds",         "stroke_limit", "deceleration_limit",
+      "pressure_limit", "objective",    "max_valve_switches",
+      "rtol",           "safety_margin"};
+  for (auto&& [key, node] : pt) {
+    if (std::find(kProblemKeys.begin(), kProblemKeys.end(), key.str()) == kProblemKeys.end()) {
+      fail(
+          fmt::format("{}: unknown key (allowed: mass, speed_min, speed_max, speeds, "
+                      "stroke_limit, deceleration_limit, pressure_limit, objective, "
+                      "max_valve_switches, rtol, safety_margin)",
+                      where("problem", key.str())));
+    }
+  }
+  auto required = [&](std::string_view key) {
+    const toml::node* n = pt.get(key);
+    if (n == nullptr) fail(fmt::format("{}: missing (required key)", where("problem", key)));
+    return as_number(*n, where("problem", key));
+  };
+  auto positive = [&](std::string_view key, double v) {
+    if (!(v > 0)) fail(fmt::format("{} = {}: must be > 0", where("problem", key), num(v)));
+    return v;
+  };
+  p.mass = positive("mass", required("mass"));
+  p.stroke_limit = positive("stroke_limit", required("stroke_limit"));
+  p.deceleration_limit = positive("deceleration_limit", required("deceleration_limit"));
+  p.pressure_limit = positive("pressure_limit", required("pressure_limit"));
+  const double stroke = p.base.device.geometry.stroke;
+  if (p.stroke_limit > stroke) {
+    fail(fmt::format("{} = {}: must be <= [device] stroke = {}", where("problem", "stroke_limit"),
+                     num(p.stroke_limit), num(stroke)));
+  }
+
+  // Speeds: a count with speed_min/speed_max, or an explicit list.
+  const toml::node* speeds = pt.get("speeds");
+  if (speeds == nullptr)
+    fail(fmt::format("{}: missing (required key)", where("problem", "speeds")));
+  if (const toml::array* list = speeds->as_array()) {
+    if (pt.get("speed_min") != nullptr || pt.get("speed_max") != nullptr) {
+      fail(fmt::format("{}: an explicit list of speeds takes no speed_min / speed_max",
+                       where("problem", "speeds")));
+    }
+    if (list->empty())
+      fail(fmt::format("{}: must list at least one speed", where("problem", "speeds")));
+    for (size_t i = 0; i < list->size(); ++i) {
+      const std::string w = fmt::format("{}[{}]", where("problem", "speeds"), i);
+      const double v = as_number(*list->get(i), w);
+      if (!(v > 0)) fail(fmt::format("{} = {}: must be > 0", w, num(v)));
+      if (!p.speeds.empty() && !(v > p.speeds.back())) {
+        fail(fmt::format("{} = {}: speeds must be strictly increasing", w, num(v)));
+      }
+      p.speeds.push_back(v);
+    }
+  } else if (auto count = speeds->as_integer()) {
+    const std::int64_t n = count->get();
+    if (n < 1 || n > 1000) {
+      fail(fmt::format("{} = {}: must be an integer in [1, 1000] or a list of speeds",
+                       where("problem", "speeds"), n));
+    }
+    const double lo = positive("speed_min", required("speed_min"));
+    const double hi = positive("speed_max", required("speed_max"));
+    if (hi < lo) {
+      fail(fmt::format("{} = {}: must be >= [problem] speed_min = {}",
+                       where("problem", "speed_max"), num(hi), num(lo)));
+    }
+    if (n == 1 && hi != lo) {
+      fail(fmt::format("{} = 1: needs speed_min = speed_max (one speed)",
+                       where("problem", "speeds")));
+    }
+    if (n > 1 && hi == lo) {
+      fail(fmt::format("{} = {}: speed_min = speed_max needs speeds = 1",
+                       where("problem", "speeds"), n));
+    }
+    for (std::int64_t i = 0; i < n; ++i) {
+      p.speeds.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (n - 1));
+    }
+  } else {
+    fail(fmt::format("{}: must be an integer count or a list of numbers, got {}",
+                     where("problem", "speeds"), node_type_name(*speeds)));
+  }
+
+  if (const toml::node* n = pt.get("objective")) {
+    auto s = n->as_string();
+    if (!s) {
+      fail(fmt::format("{}: must be a string, got {}", where("problem", "objective"),
+                       node_type_name(*n)));
+    }
+    const std::string v = s->get();
+    if (v == "min_absorbed") {
+      p.objective = Objective::kMinAbsorbed;
+    } else if (v == "mean_absorbed") {
+      p.objective = Objective::kMeanAbsorbed;
+    } else if (v == "max_speed") {
+      p.objective = Objective::kMaxSpeed;
+    } else {
+      fail(
+          fmt::format("{} = \"{}\": must be one of \"min_absorbed\", \"mean_absorbed\", "
+                      "\"max_speed\"",
+                      where("problem", "objective"), v));
+    }
+  }
+  if (const toml::node* n = pt.get("max_valve_switches")) {
+    auto i = n->as_integer();
+    if (!i) {
+      fail(fmt::format("{}: must be an integer, got {}", where("problem", "max_valve_switches"),
+                       node_type_name(*n)));
+    }
+    if (i->get() < 1) {
+      fail(fmt::format("{} = {}: must be >= 1", where("problem", "max_valve_switches"), i->get()));
+    }
+    p.max_valve_switches = i->get();
+  }
+  if (const toml::node* n = pt.get("rtol")) {
+    p.rtol = as_number(*n, where("problem", "rtol"));
+    if (!(p.rtol > 0 && p.rtol <= 1e-3)) {
+      fail(fmt::format("{} = {}: must be in (0, 1e-3]", where("problem", "rtol"), num(p.rtol)));
+    }
+  }
+
+  if (const toml::node* n = pt.get("safety_margin")) {
+    p.safety_margin = as_number(*n, where("problem", "safety_margin"));
+    if (!(p.safety_margin >= 0 && p.safety_margin <= 0.1)) {
+      fail(fmt::format("{} = {}: must be in [0, 0.1]", where("problem", "safety_margin"),
+                       num(p.safety_margin)));
+    }
+  }
+
+  // [design]: a number fixes a variable, [min, max] frees it; absent: fixed at the device
+  // tables' value.
+  const Config& c = p.base;
+  const DesignPoint device_values = {c.device.geometry.volume_C0, c.device.geometry.volume_D0,
+                                     c.initial.pressure_C,        c.device.valve_area,
+                                     c.controller.force_ref,      c.controller.hysteresis};
+  for (int i = 0; i < kNumDesignVariables; ++i) p.bounds[i] = {device_values[i], device_values[i]};
+  if (design_node != nullptr) {
+    for (auto&& [key, node] : *design_node->as_table()) {
+      int index = -1;
+      for (int i = 0; i < kNumDesignVariables; ++i) {
+        if (key.str() == design_variable_name(i)) index = i;
+      }
+      const std::string w = where("design", key.str());
+      if (index < 0) {
+        fail(
+            fmt::format("{}: unknown key (allowed: volume_C0, volume_D0, initial_pressure, "
+                        "valve_area, force_ref, hysteresis)",
+                        w));
+      }
+      VariableBounds b;
+      if (const toml::array* a = node.as_array()) {
+        if (a->size() != 2) {
+          fail(
+              fmt::format("{}: must be a number (fixed) or [min, max] (free), got an array of "
+                          "{} elements",
+                          w, a->size()));
+        }
+        b.min = as_number(*a->get(0), w + "[0]");
+        b.max = as_number(*a->get(1), w + "[1]");
+        if (b.min > b.max) {
+          fail(fmt::format("{} = [{}, {}]: min must be <= max", w, num(b.min), num(b.max)));
+        }
+      } else {
+        b.min = b.max = as_number(node, w);
+      }
+      if (!variable_value_ok(index, b.min)) {
+        fail(fmt::format("{}: {} = {}: must be {}", w, b.free() ? "min" : "value", num(b.min),
+                         index == kVarForceRef ? ">= 0" : "> 0"));
+      }
+      p.bounds[index] = b;
+    }
+  }
+  // Geometry rule of core/config.h for every admissible V_C0: C must not empty at z = s.
+  const double swept = c.device.geometry.piston_area * c.device.geometry.stroke;
+  if (!(p.bounds[kVarVolumeC0].min > swept)) {
+    fail(
+        fmt::format("{}: volume_C0 min = {}: must be > [device] piston_area * stroke = {} "
+                    "(chamber C would empty)",
+                    where("design", "volume_C0"), num(p.bounds[kVarVolumeC0].min), num(swept)));
+  }
+  // A sealed gas spring (valve_area = 0) is valid, an ideal relay with dF = 0 is not: the
+  // hysteresis rule of core/config.h for the variables.
+  if (c.controller.sample_period == 0 && p.bounds[kVarValveArea].max > 0 &&
+      !(p.bounds[kVarHysteresis].min > 0)) {
+    fail(
+        fmt::format("{}: must be > 0 when [controller] sample_period = 0 (an ideal relay with "
+                    "zero hysteresis switches infinitely often)",
+                    where("design", "hysteresis")));
+  }
+  return p;
+}
+
+DesignProblem load_design_problem(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: problem file does not exist", path));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(fmt::format("{}: cannot open the problem file", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const fs::path dir = fs::path(path).parent_path();
+  return parse_design_problem(buffer.str(), path, dir.empty() ? "." : dir.string());
+}
+
+std::string design_problem_toml(const DesignProblem& p) {
+  // Device tables via core/config.h's writer, without its [test] table.
+  std::string device = to_toml(p.base);
+  device = device.substr(0, device.find("\n[test]"));
+  std::string out = device + "\n\n[problem]\n";
+  out += fmt::format("mass = {}\n", toml_float(p.mass));
+  out += "speeds = [";
+  for (size_t i = 0; i < p.speeds.size(); ++i) {
+    out += (i ? ", " : "") + toml_float(p.speeds[i]);
+  }
+  out += "]  # [m/s]\n";
+  out += fmt::format("stroke_limit = {}  # [m]\n", toml_float(p.stroke_limit));
+  out += fmt::format("deceleration_limit = {}  # [m/s^2]\n", toml_float(p.deceleration_limit));
+  out += fmt::format("pressure_limit = {}  # [Pa] absolute\n", toml_float(p.pressure_limit));
+  out += fmt::format("objective = \"{}\"\n", objective_name(p.objective));
+  out += fmt::format("max_valve_switches = {}\n", p.max_valve_switches);
+  out += fmt::format("rtol = {}\n", toml_float(p.rtol));
+  out += fmt::format("safety_margin = {}  # [-] kept on every limit on the fast path\n",
+                     toml_float(p.safety_margin));
+  out += "\n[design]  # a number fixes a variable, [min, max] frees it\n";
+  for (int i = 0; i < kNumDesignVariables; ++i) {
+    const VariableBounds& b = p.bounds[i];
+    if (b.free()) {
+      out += fmt::format("{} = [{}, {}]  # [{}]\n", design_variable_name(i), toml_float(b.min),
+                         toml_float(b.max), design_variable_unit(i));
+    } else {
+      out += fmt::format("{} = {}  # [{}]\n", design_variable_name(i), toml_float(b.min),
+                         design_variable_unit(i));
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> infeasibility_reasons(const DesignProblem& p) {
+  std::vector<std::string> reasons;
+  // Every sampled speed must keep the limits, except with the max_speed objective, which only
+  // needs the lowest one.
+  const double v = p.objective == Objective::kMaxSpeed ? p.speeds.front() : p.speeds.back();
+  // MODEL.md 6: the ideal rectangular force-stroke curve is the least peak force that stops
+  // the body within the stroke, a = v^2 / (2 s).
+  const double ideal = v * v / (2.0 * p.stroke_limit);
+  if (p.deceleration_limit < ideal) {
+    reasons.push_back(fmt::format(
+        "deceleration_limit = {:.6g} m/s^2 ({:.4g} g) cannot be met: stopping {:.6g} m/s within "
+        "stroke_limit = {:.6g} m needs at least v^2/(2 s) = {:.6g} m/s^2 ({:.4g} g), {:.4g} % more "
+        "than the limit (ideal rectangular force; any real absorber needs more)",
+        p.deceleration_limit, p.deceleration_limit / kStandardGravity, v, p.stroke_limit, ideal,
+        ideal / kStandardGravity, 100.0 * (ideal / p.deceleration_limit - 1.0)));
+  }
+  const double p0 = p.bounds[kVarInitialPressure].min;
+  if (p.pressure_limit < p0) {
+    reasons.push_back(fmt::format(
+        "pressure_limit = {:.6g} Pa cannot be met: the smallest admissible initial pressure is "
+        "{:.6g} Pa, {:.4g} % above the limit",
+        p.pressure_limit, p0, 100.0 * (p0 / p.pressure_limit - 1.0)));
+  }
+  return reasons;
+}
+
+Config design_config(const DesignProblem& p, const DesignPoint& x, double speed) {
+  Config c = p.base;
+  c.device.geometry.volume_C0 = x[kVarVolumeC0];
+  c.device.geometry.volume_D0 = x[kVarVolumeD0];
+  c.initial.pressure_C = c.initial.pressure_D = x[kVarInitialPressure];
+  c.device.valve_area = x[kVarValveArea];
+  c.controller.force_ref = x[kVarForceRef];
+  c.controller.hysteresis = x[kVarHysteresis];
+  c.drive = DriveSpec{};
+  c.drive.kind = DriveKind::kImpact;
+  c.drive.impact.mass = p.mass;
+  c.drive.impact.speed = speed;
+  return c;
+}
+
+Scenario design_scenario(const DesignProblem& p, const DesignPoint& x, double speed) {
+  return make_scenario(design_config(p, x, speed));
+}
+
+DesignPoint initial_point(const DesignProblem& p) {
+  DesignPoint x;
+  for (int i = 0; i < kNumDesignVariables; ++i) x[i] = 0.5 * (p.bounds[i].min + p.bounds[i].max);
+  return x;
+}
+
+double SpeedEvaluation::violation() const {
+  if (feasible) return 0.0;
+  const double r = required_margin;
+  double v = std::max(0.0, r - margin_stroke) + std::max(0.0, r - margin_deceleration) +
+             std::max(0.0, r - margin_pressure);
+  if (status != Status::kOk) return v + 3.0;  // failed run: every margin counts as -1
+  if (figures.bottomed_out) v += 1.0 + figures.speed_at_end_stop / speed;
+  // Feasible margins but a time-limit end (still in contact): a unit violation.
+  return v > 0.0 ? v : 1.0;
+}
+
+// ---------------------------------------------------------------------------------------
+// WorkerPool
+
+struct WorkerPool::State {
+  std::mutex mutex;
+  std::condition_variable start, done;
+  const std::function<void(int)>* fn = nullptr;
+  int n = 0;
+  std::atomic<int> next{0};
+  int running = 0;      // workers still in the current batch
+  long generation = 0;  // batch counter
+  bool stop = false;
+};
+
+WorkerPool::WorkerPool(unsigned threads) : state_(std::make_unique<State>()) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned k = 1; k < threads; ++k) {
+    workers_.emplace_back([s = state_.get()] {
+      long seen = 0;
+      for (;;) {
+        std::unique_lock<std::mutex> lock(s->mutex);
+        s->start.wait(lock, [&] { return s->stop || s->generation != seen; });
+        if (s->stop) return;
+        seen = s->generation;
+        const std::function<void(int)>* fn = s->fn;
+        const int n = s->n;
+        lock.unlock();
+        for (int i = s->next.fetch_add(1); i < n; i = s->next.fetch_add(1)) (*fn)(i);
+        lock.lock();
+        if (--s->running == 0) s->done.notify_all();
+      }
+    });
+  }
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->stop = true;
+  }
+  state_->start.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void WorkerPool::parallel_for(int n, const std::function<void(int)>& fn) {
+  if (workers_.empty() || n <= 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  State* s = state_.get();
+  {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    s->fn = &fn;
+    s->n = n;
+    s->next = 0;
+    s->running = static_cast<int>(workers_.size());
+    ++s->generation;
+  }
+  s->start.notify_all();
+  for (int i = s->next.fetch_add(1); i < n; i = s->next.fetch_add(1)) fn(i);
+  std::unique_lock<std::mutex> lock(s->mutex);
+  s->done.wait(lock, [&] { return s->running == 0; });
+}
+
+// ---------------------------------------------------------------------------------------
+// DesignEvaluator
+
+DesignEvaluator::DesignEvaluator(const DesignProblem& problem, unsigned threads,
+                                 IntegratorKind integrator)
+    : problem_(problem),
+      integrator_(integrator),
+      required_margin_(integrator == IntegratorKind::kFast ? problem.safety_margin : 0.0),
+      pool_(std::make_unique<WorkerPool>(threads)) {}
+
+DesignEvaluator::~DesignEvaluator() = default;
+
+SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double speed,
+                                                Trajectory* trajectory) const {
+  SpeedEvaluation e;
+  e.speed = speed;
+  e.force_ref = x[kVarForceRef];
+  e.required_margin = required_margin_;
+  const Scenario sc = design_scenario(problem_, x, speed);
+  SimulationOptions opt;
+  opt.integrator = integrator_;
+  opt.settings.rtol =
+      integrator_ == IntegratorKind::kCvode ? std::min(problem_.rtol, 1e-9) : problem_.rtol;
+  opt.max_valve_switches = problem_.max_valve_switches;
+  const double t0 = now_seconds();
+  const SimulationResult r = simulate(sc, opt, trajectory);
+  counters_.microseconds += static_cast<long>(1e6 * (now_seconds() - t0));
+  ++counters_.simulations;
+  e.status = r.status;
+  e.valve_switches = r.valve_switches;
+  if (!r.ok()) {
+    ++counters_.failures;
+    if (r.status == Status::kTooManySwitches) ++counters_.too_many_switches;
+    return e;  // margins stay -1: infeasible, never NaN
+  }
+  e.figures = r.impact_figures;
+  e.margin_stroke = (problem_.stroke_limit - e.figures.stroke_used) / problem_.stroke_limit;
+  e.margin_deceleration =
+      (problem_.deceleration_limit - e.figures.peak_deceleration) / problem_.deceleration_limit;
+  e.margin_pressure = (problem_.pressure_limit - e.figures.peak_pressure) / problem_.pressure_limit;
+  // A time limit (still in contact after max_time) is not a stop: treat as failed.
+  e.feasible = !e.figures.bottomed_out && r.impact_end != ImpactEnd::kTimeLimit &&
+               e.margin_stroke >= required_margin_ && e.margin_deceleration >= required_margin_ &&
+               e.margin_pressure >= required_margin_;
+  return e;
+}
+
+void DesignEvaluator::aggregate(DesignEvaluation* ev) const {
+  const auto& s = ev->speeds;
+  ev->violation = 0.0;
+  for (const SpeedEvaluation& e : s) ev->violation += e.violation();
+  ev->feasible = ev->violation == 0.0;
+  auto absorbed = [](const SpeedEvaluation& e) {
+    return e.status == Status::kOk ? e.figures.absorbed_fraction : 0.0;
+  };
+  switch (problem_.objective) {
+    case Objective::kMinAbsorbed: {
+      double m = std::numeric_limits<double>::infinity();
+      for (const SpeedEvaluation& e : s) m = std::min(m, absorbed(e));
+      ev->objective = m;
+      break;
+    }
+    case Objective::kMeanAbsorbed: {
+      double sum = 0.0;
+      for (const SpeedEvaluation& e : s) sum += absorbed(e);
+      ev->objective = sum / static_cast<double>(s.size());
+      break;
+    }
+    case Objective::kMaxSpeed: {
+      // The largest sampled speed up to which every impact keeps every limit, plus a slope
+      // towards the next speed: spacing * 1 / (1 + its violation), so that the optimiser sees
+      // progress before the next speed is reached (a value in [v_k, v_k+1)).
+      double best = 0.0;
+      size_t k = 0;
+      while (k < s.size() && s[k].feasible) best = s[k++].speed;
+      if (k < s.size()) {
+        const double previous = k == 0 ? 0.0 : s[k - 1].speed;
+        best = previous + 0.5 * (s[k].speed - previous) / (1.0 + s[k].violation());
+      }
+      ev->objective = best;
+      ev->violation = 0.0;  // no constraint: the objective measures the limits
+      ev->feasible = !s.empty() && s[0].feasible;
+      break;
+    }
+  }
+}
+
+DesignEvaluation DesignEvaluator::evaluate_fixed(const DesignPoint& x) const {
+  DesignEvaluation ev;
+  ev.speeds.resize(problem_.speeds.size());
+  pool_->parallel_for(static_cast<int>(ev.speeds.size()),
+                      [&](int i) { ev.speeds[i] = evaluate_speed(x, problem_.speeds[i]); });
+  aggregate(&ev);
+  return ev;
+}
+
+DesignEvaluation DesignEvaluator::evaluate_schedule(const DesignPoint& x,
+                                                    const std::vector<double>& force_refs) const {
+  DesignEvaluation ev;
+  ev.speeds.resize(problem_.speeds.size());
+  pool_->parallel_for(static_cast<int>(ev.speeds.size()), [&](int i) {
+    DesignPoint xi = x;
+    xi[kVarForceRef] = force_refs.at(i);
+    ev.speeds[i] = evaluate_speed(xi, problem_.speeds[i]);
+  });
+  aggregate(&ev);
+  return ev;
+}
+
+DesignEvaluation DesignEvaluator::evaluate_adaptive(const DesignPoint& x) const {
+  DesignEvaluation ev;
+  ev.speeds.resize(problem_.speeds.size());
+  pool_->parallel_for(static_cast<int>(ev.speeds.size()),
+                      [&](int i) { ev.speeds[i] = best_force_ref(x, problem_.speeds[i]); });
+  aggregate(&ev);
+  return ev;
+}
+
+namespace {
+// Inner-search score: feasible runs by absorbed fraction, infeasible ones below every
+// feasible one by their violation.
+double inner_score(const SpeedEvaluation& e) {
+  return e.feasible ? e.figures.absorbed_fraction : -1.0 - e.violation();
+}
+double outer_score(const DesignEvaluation& e) {
+  return e.feasible ? e.objective : -1.0 - e.violation;
+}
+
+// The 1-D search over force_ref shared by both inner searches (design_problem.h,
+// best_force_ref): `score(f)` evaluates a threshold and keeps its own best; the scan is over
+// [b.min, b.max] and over the window [lo, hi].
+void search_force_ref(const VariableBounds& b, double lo, double hi, int scan_points,
+                      int golden_steps, const std::function<double(double)>& score) {
+  const int n = std::max(3, scan_points);
+  double best_f = b.min, best_s = -std::numeric_limits<double>::infinity();
+  auto run = [&](double f) {
+    const double s = score(f);
+    if (s > best_s || (s == best_s && f < best_f)) {
+      best_s = s;
+      best_f = f;
+    }
+    return s;
+  };
+  double spacing = (b.max - b.min) / (n - 1);
+  for (int k = 0; k < n; ++k) run(b.min + (b.max - b.min) * k / (n - 1));
+  if (hi > lo) {
+    for (int k = 0; k < n; ++k) run(lo + (hi - lo) * k / (n - 1));
+    spacing = std::min(spacing, (hi - lo) / (n - 1));
+  }
+  // Two rounds of 8 points within +- spacing around the best so far.
+  for (int round = 0; round < 2; ++round) {
+    const double centre = best_f;
+    for (int k = 0; k < 8; ++k) {
+      const double f = centre - spacing + 2.0 * spacing * (k + 0.5) / 8.0;
+      if (f >= b.min && f <= b.max) run(f);
+    }
+    spacing /= 4.0;
+  }
+  // Golden section on [best - 2 spacing, best + 2 spacing] (the best seen overall is kept).
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = std::max(b.min, best_f - 2 * spacing);
+  double c = std::min(b.max, best_f + 2 * spacing);
+  double x1 = c - phi * (c - a), x2 = a + phi * (c - a);
+  double s1 = run(x1), s2 = run(x2);
+  for (int it = 0; it < golden_steps; ++it) {
+    if (s1 >= s2) {
+      c = x2;
+      x2 = x1;
+      s2 = s1;
+      x1 = c - phi * (c - a);
+      s1 = run(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      s1 = s2;
+      x2 = a + phi * (c - a);
+      s2 = run(x2);
+    }
+  }
+}
+}  // namespace
+
+std::pair<double, double> DesignEvaluator::force_window(const DesignPoint& x, double speed) const {
+  const VariableBounds b = problem_.bounds[kVarForceRef];
+  // Window where an ideal force lies: at least the mean force that stops v within the stroke
+  // limit (friction helps, the relay band is 2 dF wide), at most the force of the deceleration
+  // limit. Assumption: the gas force settles into the relay band [F_ref - dF, F_ref + dF].
+  const double f_f = problem_.base.device.friction;
+  const double dF = x[kVarHysteresis];
+  const double lo = problem_.mass * speed * speed / (2.0 * problem_.stroke_limit) - f_f - 3 * dF;
+  const double hi = problem_.mass * problem_.deceleration_limit - f_f + dF;
+  return {std::clamp(lo, b.min, b.max), std::clamp(hi, b.min, b.max)};
+}
+
+SpeedEvaluation DesignEvaluator::best_force_ref(const DesignPoint& x, double speed) const {
+  const VariableBounds b = problem_.bounds[kVarForceRef];
+  DesignPoint xi = x;
+  if (!b.free()) {
+    xi[kVarForceRef] = b.min;
+    return evaluate_speed(xi, speed);
+  }
+  SpeedEvaluation best;
+  bool have = false;
+  const auto [lo, hi] = force_window(x, speed);
+  search_force_ref(b, lo, hi, scan_points, golden_steps, [&](double f) {
+    xi[kVarForceRef] = f;
+    SpeedEvaluation e = evaluate_speed(xi, speed);
+    const double s = inner_score(e);
+    if (!have || s > inner_score(best) || (s == inner_score(best) && f < best.force_ref)) {
+      best = e;
+      have = true;
+    }
+    return s;
+  });
+  return best;
+}
+
+DesignEvaluation DesignEvaluator::best_shared_force_ref(const DesignPoint& x,
+                                                        DesignPoint* best_point) const {
+  const VariableBounds b = problem_.bounds[kVarForceRef];
+  DesignPoint xi = x;
+  DesignEvaluation best;
+  double best_s = 0.0;
+  bool have = false;
+  auto consider = [&](double f) {
+    xi[kVarForceRef] = f;
+    DesignEvaluation e = evaluate_fixed(xi);
+    const double s = outer_score(e);
+    if (!have || s > best_s || (s == best_s && f < best.speeds.front().force_ref)) {
+      best = std::move(e);
+      best_s = s;
+      have = true;
+      if (best_point) *best_point = xi;
+    }
+    return s;
+  };
+  if (!b.free()) {
+    consider(b.min);
+    return best;
+  }
+  // The top speed's window: the hardest impact of the range.
+  const auto [lo, hi] = force_window(x, problem_.speeds.back());
+  search_force_ref(b, lo, hi, scan_points, golden_steps, consider);
+  return best;
+}
+
+}  // namespace paa

@@ -1,0 +1,236 @@
+// design_problem.h: the design problem of issue 3 (a device that stops a body over a range of
+// impact speeds within limits) and the evaluation of one design on the kernel's fast path.
+//
+// Contract:
+// - A DesignProblem is plain data: the device tables (a Config: gas, ambient, friction, the
+//   values of fixed variables), the impacts (body mass, sampled speeds), the limits every
+//   sampled impact must keep, the six design variables (free within bounds, or fixed) and the
+//   objective. parse_design_problem() reads it from TOML ([problem] and [design] beside the
+//   device tables of core/config.h) with the same strictness as a device config: unknown key,
+//   wrong type, bad bounds -> DesignProblemError (a ConfigError) naming the file, the
+//   [table] key and the rule.
+// - DesignEvaluator runs simulate() (IntegratorKind::kFast unless told otherwise) for every
+//   sampled speed, on a small pool of worker threads (each simulate() call owns its state, so
+//   the only shared data is the const problem). A failed simulation (status != kOk, including
+//   kTooManySwitches when the relay chatters past the problem's cap) is an infeasible impact:
+//   its margins are set to -1, never NaN, and it is counted.
+// - Margins are normalised: margin = (limit - value) / limit, >= 0 when the limit is kept.
+//   A design is feasible when every sampled impact ran, did not bottom out, and kept every
+//   margin >= required_margin() (the problem's safety_margin on the fast path, 0 on CVODE).
+// - Adaptive threshold mode: the hardware is shared, force_ref is chosen per speed by
+//   best_force_ref() (an inner 1-D search, see there).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "core/config.h"
+#include "core/simulate.h"
+
+namespace paa {
+
+class DesignProblemError : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+};
+
+// The six design variables, in this order everywhere (TOML keys of [design]).
+enum DesignVariable : int {
+  kVarVolumeC0 = 0,         // [m^3] volume_C0
+  kVarVolumeD0 = 1,         // [m^3] volume_D0
+  kVarInitialPressure = 2,  // [Pa] initial_pressure (absolute, both chambers)
+  kVarValveArea = 3,        // [m^2] valve_area
+  kVarForceRef = 4,         // [N] force_ref
+  kVarHysteresis = 5,       // [N] hysteresis
+};
+constexpr int kNumDesignVariables = 6;
+const char* design_variable_name(int index);  // the [design] key
+const char* design_variable_unit(int index);  // "m^3", "Pa", ...
+
+struct VariableBounds {
+  double min = 0.0;  // [unit of the variable]
+  double max = 0.0;  // [unit of the variable]; min == max: the variable is fixed
+  bool free() const { return max > min; }
+};
+
+enum class Objective {
+  kMinAbsorbed,   // the smallest absorbed fraction over the sampled speeds (robust; default)
+  kMeanAbsorbed,  // the mean absorbed fraction over the sampled speeds
+  kMaxSpeed,      // the largest sampled speed up to which every impact keeps every limit
+};
+const char* objective_name(Objective objective);  // the [problem] objective value
+
+using DesignPoint = std::array<double, kNumDesignVariables>;  // physical values, units above
+
+struct DesignProblem {
+  Config base;                 // device tables; [controller] sample_period and delay apply
+  double mass = 3.0;           // [kg] body mass M
+  std::vector<double> speeds;  // [m/s] impact speeds, strictly increasing, > 0
+  double stroke_limit = 0.09;  // [m] the body must stop before this (<= device stroke)
+  double deceleration_limit = 15.0 * 9.80665;  // [m/s^2] peak (F_gas + F_f) / M
+  double pressure_limit = 3.0e6;               // [Pa] peak absolute chamber pressure
+  std::array<VariableBounds, kNumDesignVariables> bounds;
+  Objective objective = Objective::kMinAbsorbed;
+  // Assumption: a relay that switches more than this in one impact (tens of kHz over a
+  // 20-50 ms impact) is no buildable valve: kTooManySwitches, infeasible, counted.
+  long max_valve_switches = 1000;  // [-] per impact
+  double rtol = 1e-7;              // [-] fast-path relative tolerance
+  // [-] margin the optimiser keeps on every limit on the fast path, so that the design still
+  // keeps them on the CVODE reference (the two paths agree to ~1e-6 relative at rtol 1e-7).
+  double safety_margin = 1e-4;
+  std::string source = "<built-in default>";
+};
+
+constexpr double kStandardGravity = 9.80665;  // [m/s^2]
+
+// The built-in default problem of issue 3: the paper's bore and rod (default_config()),
+// M = 3 kg, 1..5 m/s at 9 points, stroke limit 0.09 m, 15 g, 3 MPa; bounds p_init 0.15..1 MPa,
+// valve area 0.5..40 mm^2, force_ref 20..1500 N, hysteresis 1..100 N; volume_C0 from
+// 1.1 A1 s to 5 A1 s (s = device stroke: chamber C keeps at least 10 % of A1 s at the end
+// stop, so it never empties) and volume_D0 from 2e-6 to 5e-5 m^3 (chamber D only grows).
+DesignProblem default_design_problem();
+
+// TOML: [problem] and [design] tables beside the device tables of core/config.h ([test] is
+// not allowed: the impacts come from [problem]). Throws DesignProblemError / ConfigError.
+//   [problem] mass, stroke_limit, deceleration_limit [m/s^2], pressure_limit [Pa]  (required)
+//             speeds = N (integer >= 1, with speed_min and speed_max) or a list of speeds
+//             objective = "min_absorbed" | "mean_absorbed" | "max_speed" (optional)
+//             max_valve_switches (optional integer >= 1), rtol (optional, in (0, 1e-3]),
+//             safety_margin (optional, in [0, 0.1])
+//   [design]  each of the six variables: a number (fixed) or [min, max] (free); an absent
+//             variable is fixed at the device tables' value.
+DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
+                                   const std::string& base_dir = ".");
+DesignProblem load_design_problem(const std::string& path);
+// The problem written back as TOML that parse_design_problem() accepts.
+std::string design_problem_toml(const DesignProblem& problem);
+
+// A limit that no design can meet, found before optimising (empty when none is known).
+// Rule: the ideal rectangular force stops v_max within stroke_limit at a = v_max^2 /
+// (2 stroke_limit) (MODEL.md 6); no absorber decelerates less. (Objective max_speed: v_min,
+// the only speed that must be stopped.) Also: a pressure limit below
+// the smallest initial pressure.
+std::vector<std::string> infeasibility_reasons(const DesignProblem& problem);
+
+// The scenario of one impact of a design (force_ref taken from the point).
+Scenario design_scenario(const DesignProblem& problem, const DesignPoint& point, double speed);
+// The design as a Config (impact drive at `speed`), loadable by `paa simulate` via to_toml.
+Config design_config(const DesignProblem& problem, const DesignPoint& point, double speed);
+
+// The middle of the bounds (free variables) / the fixed values.
+DesignPoint initial_point(const DesignProblem& problem);
+
+struct SpeedEvaluation {
+  double speed = 0.0;      // [m/s]
+  double force_ref = 0.0;  // [N] the threshold used at this speed
+  Status status = Status::kOk;
+  ImpactFigures figures;
+  long valve_switches = 0;
+  double margin_stroke = -1.0;        // [-] (limit - stroke_used) / limit
+  double margin_deceleration = -1.0;  // [-]
+  double margin_pressure = -1.0;      // [-]
+  bool feasible = false;
+  // Sum of the constraint violations below the required margin (>= 0; a failed run adds 3,
+  // bottoming adds 1 + the speed hitting the end stop / v0): 0 when feasible. Gives the
+  // penalised objective a slope.
+  double violation() const;
+  double required_margin = 0.0;  // [-] the evaluator's required_margin()
+};
+
+struct DesignEvaluation {
+  std::vector<SpeedEvaluation> speeds;
+  double objective = 0.0;  // [-] or [m/s] for kMaxSpeed, larger is better
+  double violation = 0.0;  // [-] sum over speeds (0 for kMaxSpeed: no constraint)
+  bool feasible = false;
+};
+
+// Counts of what the evaluator ran (thread-safe).
+struct EvaluationCounters {
+  std::atomic<long> simulations{0};
+  std::atomic<long> too_many_switches{0};  // runs that hit max_valve_switches
+  std::atomic<long> failures{0};           // every status != kOk (too many switches included)
+  std::atomic<long> microseconds{0};       // CPU-side wall time inside simulate(), summed
+};
+
+class WorkerPool;
+
+class DesignEvaluator {
+ public:
+  // threads = 0: std::thread::hardware_concurrency().
+  explicit DesignEvaluator(const DesignProblem& problem, unsigned threads = 0,
+                           IntegratorKind integrator = IntegratorKind::kFast);
+  ~DesignEvaluator();
+
+  const DesignProblem& problem() const { return problem_; }
+  const EvaluationCounters& counters() const { return counters_; }
+
+  // One impact.
+  SpeedEvaluation evaluate_speed(const DesignPoint& point, double speed,
+                                 Trajectory* trajectory = nullptr) const;
+  // Fixed threshold: the point's force_ref at every speed (speeds in parallel).
+  DesignEvaluation evaluate_fixed(const DesignPoint& point) const;
+  // Given thresholds, one per sampled speed.
+  DesignEvaluation evaluate_schedule(const DesignPoint& point,
+                                     const std::vector<double>& force_refs) const;
+  // Adaptive threshold: best_force_ref() at every speed (speeds in parallel).
+  DesignEvaluation evaluate_adaptive(const DesignPoint& point) const;
+
+  // The inner 1-D search of the adaptive mode at one speed: the force_ref within its bounds
+  // that maximises the absorbed fraction with every limit kept (or, when none keeps them, the
+  // one of least violation). The absorbed fraction is a sawtooth in force_ref (jumps where the
+  // number of switches changes), so: a scan of `scan_points` uniform over the bounds plus as
+  // many over the window where the ideal force lies ([M v^2/(2 s_lim) - f_f - 3 dF,
+  // M a_lim - f_f + dF] clipped to the bounds), then two rounds of 8 points around the best,
+  // then a golden-section refinement inside the last bracket. Deterministic.
+  SpeedEvaluation best_force_ref(const DesignPoint& point, double speed) const;
+
+  // Fixed threshold, nested: the one force_ref shared by every speed that maximises the
+  // objective (feasible first, then least violation), by the same 1-D search with the window
+  // of the top speed. `best_point` (optional) receives x with that force_ref.
+  DesignEvaluation best_shared_force_ref(const DesignPoint& point,
+                                         DesignPoint* best_point = nullptr) const;
+  // [lo, hi] of the physics window of the inner search at one speed, within the bounds.
+  std::pair<double, double> force_window(const DesignPoint& point, double speed) const;
+
+  // Objective and total violation from per-speed results (problem's objective).
+  void aggregate(DesignEvaluation* evaluation) const;
+
+  // Smallest normalised margin counted as feasible: problem.safety_margin on the fast path,
+  // 0 on the CVODE path (the check of a returned design against the true limits).
+  double required_margin() const { return required_margin_; }
+
+  int scan_points = 24;   // [-] per half of the inner scan
+  int golden_steps = 10;  // [-] golden-section iterations of the inner search
+
+ private:
+  DesignProblem problem_;
+  IntegratorKind integrator_;
+  double required_margin_ = 0.0;
+  std::unique_ptr<WorkerPool> pool_;
+  mutable EvaluationCounters counters_;
+};
+
+// A fixed-size pool of threads running parallel_for(n, fn): fn(i) for i in [0, n), the
+// calling thread included; returns when all are done. Exceptions in fn terminate (fn must not
+// throw: simulate() does not).
+class WorkerPool {
+ public:
+  explicit WorkerPool(unsigned threads);
+  ~WorkerPool();
+  void parallel_for(int n, const std::function<void(int)>& fn);
+  unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace paa

@@ -1,0 +1,1458 @@
+#include "optim/diagnosis.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "core/measurement.h"
+#include "core/scenario.h"
+#include "core/simulate.h"
+#include "optim/least_squares.h"
+
+namespace paa {
+
+// ------------------------------------------------------------------------------------------
+// Noise and windows
+// ------------------------------------------------------------------------------------------
+
+double estimate_noise(const std::vector<double>& t, const std::vector<double>& x) {
+  // 5 consecutive samples, local quadratic: measured on the proof recordings against 3-point
+  // linear, 7-point quadratic, 9-point cubic and 7-point quartic stencils, the narrowest
+  // quadratic is least inflated by the real fast content of F and p (relay switching) and of
+  // the 100 Hz temperatures, and it is unbiased on white noise (leverage correction).
+  constexpr int kHalf = 2;
+  constexpr int kDegree = 2;
+  const int n = static_cast<int>(x.size());
+  if (n < 2 * kHalf + 1 || t.size() != x.size()) return 0.0;
+  std::vector<double> scaled;
+  scaled.reserve(n);
+  using Mat = Eigen::Matrix<double, kDegree + 1, kDegree + 1>;
+  using Vec = Eigen::Matrix<double, kDegree + 1, 1>;
+  for (int i = kHalf; i < n - kHalf; ++i) {
+    // Least-squares polynomial in s = (t - t_i) / span through the 5 samples; residual at i.
+    const double span = std::max(t[i + kHalf] - t[i - kHalf], 1e-300);
+    Mat A = Mat::Zero();
+    Vec b = Vec::Zero();
+    for (int j = i - kHalf; j <= i + kHalf; ++j) {
+      const double s = (t[j] - t[i]) / span;
+      Vec phi;
+      double p = 1.0;
+      for (int d = 0; d <= kDegree; ++d, p *= s) phi[d] = p;
+      A += phi * phi.transpose();
+      b += phi * x[j];
+    }
+    const Mat Ainv = A.inverse();
+    const Vec coef = Ainv * b;
+    const double leverage = Ainv(0, 0);  // phi(t_i) = (1, 0, ...): h_ii = (A^-1)_00
+    if (!(leverage < 1.0)) continue;
+    scaled.push_back((x[i] - coef[0]) / std::sqrt(1.0 - leverage));
+  }
+  if (scaled.empty()) return 0.0;
+  for (double& v : scaled) v = std::abs(v);
+  std::nth_element(scaled.begin(), scaled.begin() + scaled.size() / 2, scaled.end());
+  return 1.4826 * scaled[scaled.size() / 2];  // MAD of a normal variable -> sigma
+}
+
+std::vector<double> smooth_quadratic(const std::vector<double>& t, const std::vector<double>& x,
+                                     int points) {
+  const int n = static_cast<int>(x.size());
+  const int half = points / 2;
+  if (half < 1 || n < 2 * half + 1) return x;
+  std::vector<double> out(n);
+  for (int i = 0; i < n; ++i) {
+    const int a = std::clamp(i - half, 0, n - 2 * half - 1), b = a + 2 * half;
+    const double span = std::max(t[b] - t[a], 1e-300);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (int j = a; j <= b; ++j) {
+      const double s = (t[j] - t[i]) / span;
+      const Eigen::Vector3d phi(1.0, s, s * s);
+      A += phi * phi.transpose();
+      rhs += phi * x[j];
+    }
+    out[i] = A.ldlt().solve(rhs)[0];
+  }
+  return out;
+}
+
+std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
+                                         const std::vector<double>& residual, double noise,
+                                         const WindowOptions& opt) {
+  std::vector<MismatchWindow> out;
+  const int n = static_cast<int>(residual.size());
+  const int w = std::max(1, opt.smoothing_points);
+  if (n < w || noise <= 0.0) return out;
+  // Centred moving average over w samples (truncated at the ends).
+  std::vector<double> prefix(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + residual[i];
+  std::vector<double> smooth(n);
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - w / 2), b = std::min(n, a + w);
+    const int a2 = std::max(0, b - w);
+    smooth[i] = (prefix[b] - prefix[a2]) / (b - a2);
+  }
+  // White noise: the smoothed residual has standard deviation noise / sqrt(w). A window starts
+  // where |smooth| exceeds `level`, extends (hysteresis) while it stays above level / 2 with
+  // the same sign, and windows of one sign closer than w samples are merged.
+  const double level = opt.threshold * noise / std::sqrt(static_cast<double>(w));
+  struct Run {
+    int a, b, sign;
+  };
+  std::vector<Run> runs;
+  int i = 0;
+  while (i < n) {
+    if (std::abs(smooth[i]) <= level) {
+      ++i;
+      continue;
+    }
+    const int sign = smooth[i] > 0 ? 1 : -1;
+    int a = i, b = i;
+    while (a > 0 && sign * smooth[a - 1] > 0.5 * level) --a;
+    while (b + 1 < n && sign * smooth[b + 1] > 0.5 * level) ++b;
+    if (!runs.empty() && runs.back().sign == sign && a - runs.back().b <= w) {
+      runs.back().b = std::max(runs.back().b, b);
+    } else {
+      runs.push_back({a, b, sign});
+    }
+    i = b + 1;
+  }
+  for (const Run& r : runs) {
+    if (r.b - r.a + 1 < w) continue;  // structured: at least as long as the smoothing itself
+    double peak = 0.0;
+    for (int k = r.a; k <= r.b; ++k) peak = std::max(peak, std::abs(smooth[k]));
+    MismatchWindow win;
+    win.t_start = t[r.a];
+    win.t_end = t[r.b];
+    win.size = peak;
+    win.size_in_noise = peak / noise;
+    out.push_back(win);
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// The effects and the parameters of a fit
+// ------------------------------------------------------------------------------------------
+
+const std::vector<std::string>& effect_ids() {
+  static const std::vector<std::string> ids = {"channel_delay",
+                                               "seal_leakage",
+                                               "rod_leakage",
+                                               "valve_delay",
+                                               "viscous_friction",
+                                               "dead_volume",
+                                               "temperature_sensor_lag",
+                                               "piston_inertia",
+                                               "convective_heat_transfer"};
+  return ids;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum class Target {
+  kHeatTransfer,
+  kDischarge,
+  kFriction,
+  kSealLeak,
+  kRodLeak,
+  kValveDelay,
+  kViscous,
+  kDeadC,
+  kDeadD,
+  kSensorLag,
+  kPistonMass,
+  kDelayP,
+  kDelayF,
+  kDelayT,
+  kConvective,
+  kInitialTC,
+  kInitialTD,
+};
+
+struct Param {
+  std::string effect;  // "" for a nominal parameter
+  std::string name;    // RECORDINGS.md parameter name
+  Target target;
+  double lower, upper;  // bounds, SI
+  double scale;         // typical size, SI (LM variable scaling and difference step)
+  int recording = -1;   // per-recording parameter (initial temperatures)
+};
+
+struct ChannelData {
+  Quantity q;
+  std::string name;
+  std::vector<double> t, y;
+  double noise = 1.0;
+};
+
+struct Prepared {
+  std::string file;
+  Scenario scenario;
+  std::vector<ChannelData> channels;
+  double t0 = 0.0, t_end = 0.0;
+  bool fit_temperature = false;
+  std::vector<double> rz_t, zdot;  // smoothed speed at the rows, for phases
+  Channel valve;                   // recorded command (may be empty)
+  long samples = 0;
+};
+
+// The model a parameter vector describes.
+struct ModelPoint {
+  Device device;
+  Effects effects;
+  std::vector<InitialState> initial;  // per recording
+};
+
+void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoint* m) {
+  for (size_t i = 0; i < params.size(); ++i) {
+    const double v = x[static_cast<long>(i)];
+    switch (params[i].target) {
+      case Target::kHeatTransfer:
+        m->device.heat_transfer_coefficient = v;
+        break;
+      case Target::kDischarge:
+        m->device.discharge_coefficient = v;
+        break;
+      case Target::kFriction:
+        m->device.friction = v;
+        break;
+      case Target::kSealLeak:
+        m->effects.seal_leak_area = v;
+        break;
+      case Target::kRodLeak:
+        m->effects.rod_leak_area = v;
+        break;
+      case Target::kValveDelay:
+        m->effects.valve_delay = v;
+        break;
+      case Target::kViscous:
+        m->effects.viscous_damping = v;
+        break;
+      case Target::kDeadC:
+        m->effects.dead_volume_C = v;
+        break;
+      case Target::kDeadD:
+        m->effects.dead_volume_D = v;
+        break;
+      case Target::kSensorLag:
+        m->effects.temperature_sensor_time_constant = v;
+        break;
+      case Target::kPistonMass:
+        m->effects.piston_mass = v;
+        break;
+      case Target::kDelayP:
+        m->effects.channel_delay_p = v;
+        break;
+      case Target::kDelayF:
+        m->effects.channel_delay_F = v;
+        break;
+      case Target::kDelayT:
+        m->effects.channel_delay_T = v;
+        break;
+      case Target::kConvective:
+        m->effects.convective_speed_coefficient = v;
+        break;
+      case Target::kInitialTC:
+        m->initial[params[i].recording].temperature_C = v;
+        break;
+      case Target::kInitialTD:
+        m->initial[params[i].recording].temperature_D = v;
+        break;
+    }
+  }
+}
+
+// Runs `count` jobs on up to `threads` threads.
+void parallel_for(int count, int threads, const std::function<void(int)>& job) {
+  const int workers = std::max(1, std::min(threads, count));
+  if (workers == 1) {
+    for (int i = 0; i < count; ++i) job(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) {
+    pool.emplace_back([&] {
+      for (int i = next++; i < count; i = next++) job(i);
+    });
+  }
+  for (auto& th : pool) th.join();
+}
+
+struct Evaluation {
+  bool ok = false;
+  std::vector<std::vector<double>> prediction;  // per channel, at its sample times
+  std::vector<int> valve;                       // simulated valve at the rows (phases)
+};
+
+class Problem {
+ public:
+  Problem(const std::vector<Recording>& recs, const DiagnosisOptions& opt) : opt_(opt) {
+    for (const Recording& r : recs) prepare(r);
+    for (const Prepared& p : prep_) samples_ += p.samples;
+  }
+
+  const std::vector<Prepared>& prepared() const { return prep_; }
+  long samples() const { return samples_; }
+  long simulations() const { return simulations_.load(); }
+  int size() const { return static_cast<int>(prep_.size()); }
+  bool has_temperature() const {
+    for (const Prepared& p : prep_)
+      for (const ChannelData& c : p.channels)
+        if (c.q == Quantity::kTemperatureC || c.q == Quantity::kTemperatureD) return true;
+    return false;
+  }
+  bool has_group(char g) const {
+    for (const Prepared& p : prep_)
+      for (const ChannelData& c : p.channels) {
+        if (g == 'p' && (c.q == Quantity::kPressureC || c.q == Quantity::kPressureD)) return true;
+        if (g == 'F' && c.q == Quantity::kForce) return true;
+        if (g == 'T' && (c.q == Quantity::kTemperatureC || c.q == Quantity::kTemperatureD))
+          return true;
+      }
+    return false;
+  }
+  bool has_valve() const { return prep_.front().scenario.device.valve_area > 0.0; }
+
+  ModelPoint nominal() const {
+    ModelPoint m;
+    m.device = prep_.front().scenario.device;
+    for (const Prepared& p : prep_) m.initial.push_back(p.scenario.initial);
+    return m;
+  }
+
+  // One simulation of recording k at a model point; extra_times are also output (scans).
+  Evaluation evaluate(int k, const ModelPoint& m, const std::vector<double>& extra_times = {},
+                      std::vector<Sample>* dense = nullptr) const {
+    ++simulations_;
+    const Prepared& p = prep_[k];
+    Scenario sc = p.scenario;
+    sc.device = m.device;
+    sc.effects = m.effects;
+    sc.initial = m.initial[k];
+    std::vector<double> times = extra_times;
+    for (const ChannelData& c : p.channels) {
+      const std::vector<double> mt =
+          measurement_times(c.t, channel_delay(m.effects, c.q), p.t0, p.t_end);
+      times.insert(times.end(), mt.begin(), mt.end());
+    }
+    const std::vector<double> rows = measurement_times(p.rz_t, 0.0, p.t0, p.t_end);
+    times.insert(times.end(), rows.begin(), rows.end());
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    while (!times.empty() && times.front() <= p.t0) times.erase(times.begin());
+    SimulationOptions so;
+    so.integrator = IntegratorKind::kFast;
+    so.settings.rtol = opt_.rtol;
+    so.output_times = times;
+    Trajectory traj;
+    Evaluation ev;
+    const SimulationResult res = simulate(sc, so, &traj);
+    if (!res.ok() || traj.samples.size() != times.size() + 1) return ev;
+    ev.prediction.resize(p.channels.size());
+    for (size_t c = 0; c < p.channels.size(); ++c) {
+      ev.prediction[c] = measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, m.effects);
+      for (double v : ev.prediction[c])
+        if (!std::isfinite(v)) return ev;
+    }
+    // The simulated valve at the rows (for phases when no valve channel was recorded).
+    ev.valve.reserve(p.rz_t.size());
+    size_t j = 0;
+    for (double tr : p.rz_t) {
+      while (j + 1 < traj.samples.size() && traj.samples[j + 1].t <= tr) ++j;
+      ev.valve.push_back(traj.samples[j].valve);
+    }
+    if (dense) *dense = std::move(traj.samples);
+    ev.ok = true;
+    return ev;
+  }
+
+  // Noise-scaled residuals of recording k (model - measured) / noise.
+  void scaled_residual(int k, const Evaluation& ev, Eigen::VectorXd* r) const {
+    const Prepared& p = prep_[k];
+    r->resize(p.samples);
+    long i = 0;
+    for (size_t c = 0; c < p.channels.size(); ++c)
+      for (size_t s = 0; s < p.channels[c].t.size(); ++s)
+        (*r)[i++] = (ev.prediction[c][s] - p.channels[c].y[s]) / p.channels[c].noise;
+  }
+
+  // Batch residuals over a subset of recordings, in parallel over (point, recording).
+  ResidualBatch batch(const std::vector<Param>& params, const ModelPoint& base,
+                      const std::vector<int>& subset) const {
+    return [this, params, base, subset](const std::vector<Eigen::VectorXd>& pts,
+                                        std::vector<Eigen::VectorXd>* res, std::vector<bool>* ok) {
+      const int np = static_cast<int>(pts.size()), nr = static_cast<int>(subset.size());
+      std::vector<Eigen::VectorXd> parts(np * nr);
+      std::vector<char> good(np * nr, 0);
+      parallel_for(np * nr, opt_.threads, [&](int job) {
+        const int ip = job / nr, ir = job % nr;
+        ModelPoint m = base;
+        apply(params, pts[ip], &m);
+        const Evaluation ev = evaluate(subset[ir], m);
+        if (!ev.ok) return;
+        scaled_residual(subset[ir], ev, &parts[job]);
+        good[job] = 1;
+      });
+      res->assign(np, Eigen::VectorXd());
+      ok->assign(np, true);
+      for (int ip = 0; ip < np; ++ip) {
+        long total = 0;
+        for (int ir = 0; ir < nr; ++ir) {
+          if (!good[ip * nr + ir]) (*ok)[ip] = false;
+          total += parts[ip * nr + ir].size();
+        }
+        if (!(*ok)[ip]) continue;
+        (*res)[ip].resize(total);
+        long off = 0;
+        for (int ir = 0; ir < nr; ++ir) {
+          const Eigen::VectorXd& v = parts[ip * nr + ir];
+          (*res)[ip].segment(off, v.size()) = v;
+          off += v.size();
+        }
+      }
+    };
+  }
+
+ private:
+  void prepare(const Recording& r) {
+    Prepared p;
+    p.file = r.name + ".csv";
+    p.scenario = make_scenario(r.config);
+    if (r.has("valve")) {
+      // Replay the controller's recorded command (zero-order hold, RECORDINGS.md).
+      const Channel& v = r.channels.at("valve");
+      ValveSchedule vs;
+      vs.t = v.t;
+      for (double c : v.value) vs.command.push_back(c > 0.5 ? 1 : 0);
+      p.scenario.valve_replay = vs;
+      p.valve = v;
+    }
+    // Assumed (DiagnosisOptions): the recorded z is smoothed before it drives the model, and
+    // Coulomb friction is smoothed, since the noisy z's speed has a random sign at standstill.
+    p.scenario.options.friction_smoothing_speed = opt_.friction_smoothing_speed;
+    if (opt_.drive_smoothing_points > 1)
+      p.scenario.drive.table.z = smooth_quadratic(r.t, r.z, opt_.drive_smoothing_points);
+    p.t0 = r.t.front();
+    p.t_end = r.t.back();
+    p.rz_t = r.t;
+    // Speed for phase labels: central difference over +-5 rows (noise of z averaged out).
+    const size_t n = r.t.size();
+    p.zdot.assign(n, 0.0);
+    for (size_t i = 0; i < n; ++i) {
+      const size_t a = i >= 5 ? i - 5 : 0, b = std::min(n - 1, i + 5);
+      if (b > a) p.zdot[i] = (r.z[b] - r.z[a]) / (r.t[b] - r.t[a]);
+    }
+    bool has_t = false;
+    for (const char* name : {"F", "p_C", "p_D", "T_C", "T_D"}) {
+      if (!r.has(name)) continue;
+      ChannelData c;
+      c.q = quantity_of(name);
+      c.name = name;
+      const Channel& ch = r.channels.at(name);
+      // The first sample is the simulation's initial state, which the fit cannot move.
+      for (size_t i = 0; i < ch.t.size(); ++i) {
+        if (ch.t[i] < p.t0 || ch.t[i] > p.t_end) continue;
+        c.t.push_back(ch.t[i]);
+        c.y.push_back(ch.value[i]);
+      }
+      if (c.t.size() < 8) continue;
+      c.noise = estimate_noise(c.t, c.y);
+      if (!(c.noise > 0.0)) {
+        // A noiseless (or quantised to a constant) channel: assumed resolution 1e-6 of its
+        // range so that the scaled residuals stay finite.
+        const auto [lo, hi] = std::minmax_element(c.y.begin(), c.y.end());
+        c.noise = std::max(1e-6 * (*hi - *lo), 1e-12);
+      }
+      if (c.q == Quantity::kTemperatureC || c.q == Quantity::kTemperatureD) has_t = true;
+      p.samples += static_cast<long>(c.t.size());
+      p.channels.push_back(std::move(c));
+    }
+    if (p.channels.empty())
+      throw std::invalid_argument(r.csv_path + ": no measured channel (F, p_C, p_D, T_C, T_D)");
+    // RECORDINGS.md: without a temperature channel the initial chamber temperatures are unknown.
+    p.fit_temperature = !has_t;
+    prep_.push_back(std::move(p));
+  }
+
+  const DiagnosisOptions& opt_;
+  std::vector<Prepared> prep_;
+  long samples_ = 0;
+  mutable std::atomic<long> simulations_{0};
+};
+
+std::vector<Param> nominal_params(const Problem& pb) {
+  const Device& d = pb.prepared().front().scenario.device;
+  std::vector<Param> ps;
+  // Bounds: physically plausible ranges around any device (assumed): alpha 0..500,
+  // C_d 0.05..1, friction 0..20 times nominal + 200 N.
+  ps.push_back({"", "heat_transfer_coefficient", Target::kHeatTransfer, 0.0, 500.0,
+                std::max(5.0, d.heat_transfer_coefficient), -1});
+  if (pb.has_valve())
+    ps.push_back({"", "discharge_coefficient", Target::kDischarge, 0.05, 1.0, 0.1, -1});
+  ps.push_back({"", "friction", Target::kFriction, 0.0, 20.0 * d.friction + 200.0,
+                std::max(2.0, 0.5 * d.friction), -1});
+  for (int k = 0; k < pb.size(); ++k) {
+    if (!pb.prepared()[k].fit_temperature) continue;
+    const double Ta = d.ambient.temperature;
+    ps.push_back({"", "temperature_C0:" + pb.prepared()[k].file, Target::kInitialTC, Ta - 60.0,
+                  Ta + 120.0, 5.0, k});
+    ps.push_back({"", "temperature_D0:" + pb.prepared()[k].file, Target::kInitialTD, Ta - 60.0,
+                  Ta + 120.0, 5.0, k});
+  }
+  return ps;
+}
+
+// The parameters of an effect and a few starting sizes (each a vector over those params).
+struct EffectSpec {
+  std::vector<Param> params;
+  std::vector<std::vector<double>> starts;
+  bool scan_delays = false;  // channel_delay: starts from a delay scan instead
+};
+
+bool effect_spec(const std::string& id, const Problem& pb, EffectSpec* spec) {
+  const Device& d = pb.prepared().front().scenario.device;
+  double duration = 1e9;
+  for (const Prepared& p : pb.prepared()) duration = std::min(duration, p.t_end - p.t0);
+  const double Av = std::max(d.valve_area, 1e-6);
+  const double V0 = d.geometry.volume_C0, VD = d.geometry.volume_D0;
+  auto P = [&](const std::string& name, Target t, double lo, double hi, double scale) {
+    spec->params.push_back({id, name, t, lo, hi, scale, -1});
+  };
+  // Bounds and starts: assumed plausible ranges for a cylinder of this size.
+  if (id == "seal_leakage") {
+    P("leak_area", Target::kSealLeak, 0.0, 0.5 * Av, 0.02 * Av);
+    spec->starts = {{0.003 * Av}, {0.02 * Av}, {0.1 * Av}};
+  } else if (id == "rod_leakage") {
+    P("leak_area", Target::kRodLeak, 0.0, 0.05 * Av, 0.002 * Av);
+    spec->starts = {{0.0005 * Av}, {0.003 * Av}, {0.015 * Av}};
+  } else if (id == "valve_delay") {
+    if (!pb.has_valve()) return false;
+    P("delay", Target::kValveDelay, 0.0, std::min(0.05, 0.2 * duration), 2e-3);
+    spec->starts = {{0.5e-3}, {2e-3}, {6e-3}};
+  } else if (id == "viscous_friction") {
+    P("damping", Target::kViscous, 0.0, 5000.0, 100.0);
+    spec->starts = {{30.0}, {150.0}, {600.0}};
+  } else if (id == "dead_volume") {
+    P("volume_C", Target::kDeadC, 0.0, 1.0 * V0, 0.05 * V0);
+    P("volume_D", Target::kDeadD, 0.0, 2.0 * VD, 0.1 * VD);
+    spec->starts = {
+        {0.05 * V0, 0.0}, {0.0, 0.2 * VD}, {0.1 * V0, 0.2 * VD}, {0.02 * V0, 0.05 * VD}};
+  } else if (id == "temperature_sensor_lag") {
+    if (!pb.has_temperature()) return false;
+    P("time_constant", Target::kSensorLag, 0.0, std::min(2.0, duration), 0.05);
+    spec->starts = {{0.01}, {0.05}, {0.2}};
+  } else if (id == "piston_inertia") {
+    P("mass", Target::kPistonMass, 0.0, 50.0, 1.0);
+    spec->starts = {{0.3}, {1.5}, {6.0}};
+  } else if (id == "channel_delay") {
+    const double dmax = std::min(0.5, 0.25 * duration);
+    if (pb.has_group('p')) P("delay_p", Target::kDelayP, 0.0, dmax, 2e-3);
+    if (pb.has_group('F')) P("delay_F", Target::kDelayF, 0.0, dmax, 2e-3);
+    if (pb.has_group('T')) P("delay_T", Target::kDelayT, 0.0, dmax, 2e-3);
+    spec->scan_delays = true;
+  } else if (id == "convective_heat_transfer") {
+    P("speed_coefficient", Target::kConvective, 0.0, 5000.0, 50.0);
+    spec->starts = {{20.0}, {100.0}, {400.0}};
+  } else {
+    throw std::invalid_argument("unknown effect id '" + id + "' (RECORDINGS.md effect table)");
+  }
+  return !spec->params.empty();
+}
+
+struct Fit {
+  std::vector<Param> params;
+  Eigen::VectorXd x, sigma;
+  double cost = std::numeric_limits<double>::infinity();
+  std::string status = "failed";
+  bool ok = false;
+  double bic(long N) const {
+    return cost + static_cast<double>(params.size()) * std::log(static_cast<double>(N));
+  }
+  double aic() const { return cost + 2.0 * static_cast<double>(params.size()); }
+};
+
+std::vector<int> all_recordings(const Problem& pb) {
+  std::vector<int> v(pb.size());
+  std::iota(v.begin(), v.end(), 0);
+  return v;
+}
+
+Eigen::VectorXd vec(const std::vector<Param>& ps, double Param::*field) {
+  Eigen::VectorXd v(static_cast<long>(ps.size()));
+  for (size_t i = 0; i < ps.size(); ++i) v[static_cast<long>(i)] = ps[i].*field;
+  return v;
+}
+
+Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>& params,
+            const Eigen::VectorXd& x0, const std::vector<int>& subset, int iterations,
+            const DiagnosisOptions& opt) {
+  Fit f;
+  f.params = params;
+  LeastSquaresOptions lo;
+  lo.max_iterations = iterations;
+  lo.relative_step = opt.relative_step;
+  const LeastSquaresResult r =
+      solve_least_squares(pb.batch(params, base, subset), x0, vec(params, &Param::lower),
+                          vec(params, &Param::upper), vec(params, &Param::scale), lo);
+  f.status = least_squares_status_name(r.status);
+  if (!r.ok()) return f;
+  f.ok = true;
+  f.x = r.x;
+  f.sigma = r.sigma;
+  f.cost = r.cost;
+  return f;
+}
+
+// Cost (chi^2) of each point over a subset, in one parallel batch (infinity when failed).
+std::vector<double> costs(const Problem& pb, const ModelPoint& base,
+                          const std::vector<Param>& params, const std::vector<Eigen::VectorXd>& pts,
+                          const std::vector<int>& subset) {
+  std::vector<Eigen::VectorXd> res;
+  std::vector<bool> ok;
+  pb.batch(params, base, subset)(pts, &res, &ok);
+  std::vector<double> c(pts.size(), std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (ok[i]) c[i] = res[i].squaredNorm();
+  return c;
+}
+
+// Per-channel RMSE over the set [channel unit] and the chi^2 of a model point.
+std::map<std::string, double> rmse_of(const Problem& pb, const std::vector<Evaluation>& evs,
+                                      double* chi2) {
+  std::map<std::string, double> sum;
+  std::map<std::string, long> count;
+  double c2 = 0.0;
+  for (int k = 0; k < pb.size(); ++k) {
+    const Prepared& p = pb.prepared()[k];
+    if (!evs[k].ok) continue;
+    for (size_t c = 0; c < p.channels.size(); ++c) {
+      const ChannelData& ch = p.channels[c];
+      for (size_t s = 0; s < ch.t.size(); ++s) {
+        const double e = evs[k].prediction[c][s] - ch.y[s];
+        sum[ch.name] += e * e;
+        count[ch.name] += 1;
+        c2 += (e / ch.noise) * (e / ch.noise);
+      }
+    }
+  }
+  if (chi2) *chi2 = c2;
+  std::map<std::string, double> out;
+  for (auto& [name, s] : sum) out[name] = std::sqrt(s / static_cast<double>(count[name]));
+  return out;
+}
+
+std::vector<Evaluation> evaluate_all(const Problem& pb, const ModelPoint& m, int threads) {
+  std::vector<Evaluation> evs(pb.size());
+  parallel_for(pb.size(), threads, [&](int k) { evs[k] = pb.evaluate(k, m); });
+  return evs;
+}
+
+std::string phase_label(const Prepared& p, const Evaluation& ev, double ta, double tb) {
+  const auto& t = p.rz_t;
+  const size_t a = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), ta) - t.begin());
+  size_t b = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), tb) - t.begin());
+  if (b <= a) b = std::min(t.size(), a + 1);
+  double vmax = 0.0;
+  for (double v : p.zdot) vmax = std::max(vmax, std::abs(v));
+  int open = 0, total = 0, pos = 0, neg = 0, still = 0;
+  for (size_t i = a; i < b && i < t.size(); ++i) {
+    int valve = 0;
+    if (!p.valve.t.empty()) {
+      valve = interpolate_linear(p.valve.t, p.valve.value, t[i]) > 0.5 ? 1 : 0;
+    } else if (i < ev.valve.size()) {
+      valve = ev.valve[i];
+    }
+    open += valve;
+    ++total;
+    const double v = p.zdot[i];
+    if (std::abs(v) < 0.05 * vmax) {
+      ++still;
+    } else if (v > 0) {
+      ++pos;
+    } else {
+      ++neg;
+    }
+  }
+  std::string label;
+  if (p.scenario.device.valve_area > 0.0) {
+    if (open == 0)
+      label = "valve closed";
+    else if (open == total)
+      label = "valve open";
+    else
+      label = 2 * open > total ? "valve mostly open" : "valve mostly closed";
+    label += ", ";
+  }
+  // z increasing shrinks chamber C (V_C = V_C0 - A1 z): compression.
+  if (still * 2 > total)
+    label += "dwell";
+  else if (pos > 0 && neg > 0)
+    label += "reversal";
+  else
+    label += pos > 0 ? "compression" : "expansion";
+  return label;
+}
+
+std::vector<MismatchWindow> windows_of(const Problem& pb, const std::vector<Evaluation>& evs,
+                                       const WindowOptions& wo) {
+  std::vector<MismatchWindow> all;
+  for (int k = 0; k < pb.size(); ++k) {
+    const Prepared& p = pb.prepared()[k];
+    if (!evs[k].ok) continue;
+    for (size_t c = 0; c < p.channels.size(); ++c) {
+      const ChannelData& ch = p.channels[c];
+      std::vector<double> r(ch.t.size());
+      for (size_t s = 0; s < r.size(); ++s) r[s] = evs[k].prediction[c][s] - ch.y[s];
+      for (MismatchWindow w : find_windows(ch.t, r, ch.noise, wo)) {
+        w.recording = p.file;
+        w.channel = ch.name;
+        w.phase = phase_label(p, evs[k], w.t_start, w.t_end);
+        all.push_back(w);
+      }
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const MismatchWindow& a, const MismatchWindow& b) {
+    return a.size_in_noise > b.size_in_noise;
+  });
+  return all;
+}
+
+// Starting delays from a scan of the calibrated model's dense trajectory: the measurement
+// effects need no new simulation, only a shifted interpolation (grid step 0.5 ms).
+std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
+                                const std::vector<Param>& delay_params, int threads) {
+  std::vector<std::vector<Sample>> dense(pb.size());
+  parallel_for(pb.size(), threads, [&](int k) {
+    const Prepared& p = pb.prepared()[k];
+    std::vector<double> grid;
+    for (double t = p.t0 + 5e-4; t < p.t_end; t += 5e-4) grid.push_back(t);
+    pb.evaluate(k, m, grid, &dense[k]);
+  });
+  std::vector<double> out;
+  for (const Param& dp : delay_params) {
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) {
+      Effects e = m.effects;
+      e.channel_delay_p = e.channel_delay_F = e.channel_delay_T = d;
+      double cost = 0.0;
+      for (int k = 0; k < pb.size(); ++k) {
+        if (dense[k].empty()) continue;
+        for (const ChannelData& ch : pb.prepared()[k].channels) {
+          const bool in_group = (dp.target == Target::kDelayP &&
+                                 (ch.q == Quantity::kPressureC || ch.q == Quantity::kPressureD)) ||
+                                (dp.target == Target::kDelayF && ch.q == Quantity::kForce) ||
+                                (dp.target == Target::kDelayT && (ch.q == Quantity::kTemperatureC ||
+                                                                  ch.q == Quantity::kTemperatureD));
+          if (!in_group) continue;
+          const std::vector<double> y = measure_channel(dense[k], ch.q, ch.t, e);
+          for (size_t s = 0; s < y.size(); ++s) {
+            const double r = (y[s] - ch.y[s]) / ch.noise;
+            cost += r * r;
+          }
+        }
+      }
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = d;
+      }
+    }
+    out.push_back(best);
+  }
+  return out;
+}
+
+std::map<std::string, double> named_values(const std::vector<Param>& ps, const Eigen::VectorXd& x) {
+  std::map<std::string, double> out;
+  for (size_t i = 0; i < ps.size(); ++i) out[ps[i].name] = x[static_cast<long>(i)];
+  return out;
+}
+
+const char* effect_phrase(const std::string& id) {
+  if (id == "seal_leakage") return "gas leaks past the piston seal between C and D";
+  if (id == "rod_leakage") return "gas escapes from D to ambient past the rod seal";
+  if (id == "valve_delay") return "the valve follows its command late";
+  if (id == "viscous_friction") return "there is friction proportional to speed";
+  if (id == "dead_volume") return "the chambers hold unswept dead volume";
+  if (id == "temperature_sensor_lag") return "the temperature sensors lag the gas";
+  if (id == "piston_inertia") return "the moving mass adds m z'' to the force";
+  if (id == "channel_delay") return "recorded channels lag the displacement";
+  if (id == "convective_heat_transfer") return "wall heat transfer grows with the gas motion";
+  return "?";
+}
+
+std::string unit_of(const std::string& param) {
+  if (param == "leak_area") return "m^2";
+  if (param == "delay" || param.rfind("delay_", 0) == 0 || param == "time_constant") return "s";
+  if (param == "damping") return "N s/m";
+  if (param.rfind("volume_", 0) == 0) return "m^3";
+  if (param == "mass") return "kg";
+  if (param == "speed_coefficient") return "W/(m^2 K) per m/s";
+  if (param == "heat_transfer_coefficient") return "W/(m^2 K)";
+  if (param == "friction") return "N";
+  if (param.rfind("temperature_", 0) == 0) return "K";
+  return "-";
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// The pipeline
+// ------------------------------------------------------------------------------------------
+
+DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
+                         const std::function<void(const std::string&)>& log_fn) {
+  const auto start = Clock::now();
+  auto log = [&](const std::string& s) {
+    if (log_fn) log_fn(s);
+  };
+  if (recordings.empty()) throw std::invalid_argument("diagnose: the recording set is empty");
+  std::vector<std::string> ids = opt.candidates.empty() ? effect_ids() : opt.candidates;
+  for (const std::string& id : ids)
+    if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end())
+      throw std::invalid_argument("diagnose: unknown effect id '" + id +
+                                  "' (RECORDINGS.md effect table)");
+
+  Problem pb(recordings, opt);
+  DiagnosisReport rep;
+  rep.samples = pb.samples();
+  for (const Prepared& p : pb.prepared()) {
+    rep.recordings.push_back(p.file);
+    for (const ChannelData& c : p.channels) rep.noise[p.file][c.name] = c.noise;
+  }
+  const long N = pb.samples();
+  const std::vector<int> everyone = all_recordings(pb);
+
+  // 2. Baseline: the nominal device of the toml.
+  const ModelPoint nominal = pb.nominal();
+  const std::vector<Evaluation> base_ev = evaluate_all(pb, nominal, opt.threads);
+  for (const Evaluation& e : base_ev)
+    if (!e.ok) throw std::runtime_error("diagnose: the baseline simulation of a recording failed");
+  rep.baseline_rmse = rmse_of(pb, base_ev, &rep.baseline_chi2);
+  // 3. Mismatch windows of the baseline.
+  rep.mismatch = windows_of(pb, base_ev, opt.windows);
+  log(fmt::format("baseline chi2/N = {:.3g}, {} mismatch windows", rep.baseline_chi2 / N,
+                  rep.mismatch.size()));
+
+  // 4. Recalibration of the nominal parameters.
+  const std::vector<Param> nom = nominal_params(pb);
+  Eigen::VectorXd x0(static_cast<long>(nom.size()));
+  for (size_t i = 0; i < nom.size(); ++i) {
+    const Device& d = nominal.device;
+    double v = 0.0;
+    switch (nom[i].target) {
+      case Target::kHeatTransfer:
+        v = d.heat_transfer_coefficient;
+        break;
+      case Target::kDischarge:
+        v = d.discharge_coefficient;
+        break;
+      case Target::kFriction:
+        v = d.friction;
+        break;
+      case Target::kInitialTC:
+        v = nominal.initial[nom[i].recording].temperature_C;
+        break;
+      case Target::kInitialTD:
+        v = nominal.initial[nom[i].recording].temperature_D;
+        break;
+      default:
+        break;
+    }
+    x0[static_cast<long>(i)] = v;
+  }
+  Fit current = run_fit(pb, nominal, nom, x0, everyone, opt.max_iterations, opt);
+  if (!current.ok) throw std::runtime_error("diagnose: the recalibration could not start");
+  {
+    ModelPoint m = nominal;
+    apply(current.params, current.x, &m);
+    rep.calibrated_rmse = rmse_of(pb, evaluate_all(pb, m, opt.threads), &rep.calibrated_chi2);
+    for (size_t i = 0; i < nom.size(); ++i) {
+      rep.calibrated_parameters[nom[i].name] = current.x[static_cast<long>(i)];
+      rep.calibrated_uncertainty[nom[i].name] = current.sigma[static_cast<long>(i)];
+    }
+  }
+  log(fmt::format("calibrated chi2/N = {:.4g} ({})", current.cost / N, current.status));
+
+  // Leave-one-out held-out cost of a parameter set, warm-started from its full-set fit.
+  auto heldout_costs = [&](const Fit& f) {
+    std::vector<double> out(pb.size(), std::numeric_limits<double>::infinity());
+    for (int j = 0; j < pb.size(); ++j) {
+      std::vector<int> train;
+      for (int k = 0; k < pb.size(); ++k)
+        if (k != j) train.push_back(k);
+      const Fit ft = run_fit(pb, nominal, f.params, f.x, train, opt.validation_iterations, opt);
+      if (!ft.ok) continue;
+      out[j] = costs(pb, nominal, f.params, {ft.x}, {j})[0];
+    }
+    return out;
+  };
+  std::vector<double> current_heldout;
+  const bool can_validate = opt.validate && pb.size() >= 2;
+
+  std::vector<std::string> named;
+  std::vector<FittedEffect> effects;
+  auto try_candidate = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
+    EffectSpec spec;
+    if (!effect_spec(id, pb, &spec)) return std::nullopt;
+    std::vector<Param> params = on.params;
+    params.insert(params.end(), spec.params.begin(), spec.params.end());
+    const long n0 = on.x.size(), ne = static_cast<long>(spec.params.size());
+    std::vector<Eigen::VectorXd> starts;
+    if (spec.scan_delays) {
+      ModelPoint m = nominal;
+      apply(on.params, on.x, &m);
+      const std::vector<double> d = scan_delays(pb, m, spec.params, opt.threads);
+      Eigen::VectorXd s(n0 + ne);
+      s << on.x, Eigen::Map<const Eigen::VectorXd>(d.data(), ne);
+      starts.push_back(s);
+    } else {
+      for (const auto& st : spec.starts) {
+        Eigen::VectorXd s(n0 + ne);
+        s << on.x, Eigen::Map<const Eigen::VectorXd>(st.data(), ne);
+        starts.push_back(s);
+      }
+    }
+    size_t best = 0;
+    if (starts.size() > 1) {
+      const std::vector<double> c = costs(pb, nominal, params, starts, everyone);
+      best = static_cast<size_t>(std::min_element(c.begin(), c.end()) - c.begin());
+    }
+    Fit f = run_fit(pb, nominal, params, starts[best], everyone, opt.max_iterations, opt);
+    if (!f.ok) return std::nullopt;
+    return f;
+  };
+
+  auto record_candidate = [&](const std::string& id, const Fit* f, const Fit& on) {
+    CandidateScore cs;
+    cs.id = id;
+    cs.on_top_of = named;
+    if (f) {
+      cs.status = f->status;
+      cs.cost = f->cost;
+      cs.bic = f->bic(N);
+      cs.aic = f->aic();
+      cs.delta_bic = on.bic(N) - cs.bic;
+      cs.parameters = named_values(f->params, f->x);
+      ModelPoint m = nominal;
+      apply(f->params, f->x, &m);
+      cs.rmse = rmse_of(pb, evaluate_all(pb, m, opt.threads), nullptr);
+    } else {
+      cs.status = "failed";
+    }
+    rep.candidates.push_back(cs);
+    return rep.candidates.size() - 1;
+  };
+
+  // Accepts a fit as a named effect when the held-out recordings confirm it.
+  auto validate_and_accept = [&](const std::string& id, const Fit& f, size_t cand_index) {
+    CandidateScore& cs = rep.candidates[cand_index];
+    if (cs.delta_bic <= opt.significance) return false;
+    if (can_validate) {
+      if (current_heldout.empty()) current_heldout = heldout_costs(current);
+      const std::vector<double> h = heldout_costs(f);
+      double gain = 0.0;
+      bool any_worse = false;
+      for (int j = 0; j < pb.size(); ++j) {
+        const double g = current_heldout[j] - h[j];
+        if (!std::isfinite(g)) {
+          any_worse = true;
+          continue;
+        }
+        gain += g;
+        if (g < -opt.significance) any_worse = true;
+      }
+      cs.heldout_gain = std::isfinite(gain) ? gain : 0.0;
+      cs.validated = gain > opt.significance && !any_worse;
+      log(fmt::format("  {}: held-out gain {:.4g}{}", id, gain, cs.validated ? "" : " (rejected)"));
+      if (!cs.validated) return false;
+      current_heldout = h;
+    } else {
+      cs.validated = true;
+    }
+    FittedEffect fe;
+    fe.id = id;
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      if (f.params[i].effect != id) continue;
+      fe.parameters[f.params[i].name] = f.x[static_cast<long>(i)];
+      fe.uncertainty[f.params[i].name] = f.sigma[static_cast<long>(i)];
+    }
+    fe.evidence = fmt::format(
+        "BIC lower by {:.4g} than without it (chi2 {:.6g} -> {:.6g} over N = {}){}", cs.delta_bic,
+        current.cost, f.cost, N,
+        can_validate ? fmt::format("; held-out chi2 lower by {:.4g} over {} leave-one-out fits",
+                                   cs.heldout_gain, pb.size())
+                     : std::string("; no held-out validation (one recording)"));
+    effects.push_back(fe);
+    named.push_back(id);
+    current = f;
+    return true;
+  };
+
+  // 5a. Timing first: channel_delay.
+  if (std::find(ids.begin(), ids.end(), "channel_delay") != ids.end()) {
+    const Fit on = current;
+    const std::optional<Fit> f = try_candidate("channel_delay", on);
+    const size_t ci = record_candidate("channel_delay", f ? &*f : nullptr, on);
+    log(fmt::format("channel_delay: dBIC {:.4g}", rep.candidates[ci].delta_bic));
+    if (f) validate_and_accept("channel_delay", *f, ci);
+  }
+  // 5b. Greedy forward selection over the gas-physics effects.
+  for (int round = 0; round < opt.max_effects; ++round) {
+    const Fit on = current;
+    std::optional<Fit> best;
+    std::string best_id;
+    size_t best_index = 0;
+    for (const std::string& id : ids) {
+      if (id == "channel_delay" || std::find(named.begin(), named.end(), id) != named.end())
+        continue;
+      const std::optional<Fit> f = try_candidate(id, on);
+      const size_t ci = record_candidate(id, f ? &*f : nullptr, on);
+      log(fmt::format("round {} {}: dBIC {:.4g} ({})", round + 1, id, rep.candidates[ci].delta_bic,
+                      rep.candidates[ci].status));
+      if (f && (!best || f->bic(N) < best->bic(N))) {
+        best = f;
+        best_id = id;
+        best_index = ci;
+      }
+    }
+    if (!best || !validate_and_accept(best_id, *best, best_index)) break;
+  }
+
+  // 5c. Backward elimination: an effect named early (channel_delay above all, which is tried
+  // first) may only have stood in for one named later; refit without each named effect and
+  // drop it when the BIC without it is not worse by more than `significance`.
+  for (size_t e = 0; e < named.size() && named.size() > 1;) {
+    const std::string id = named[e];
+    std::vector<Param> params;
+    std::vector<double> xs;
+    for (size_t i = 0; i < current.params.size(); ++i) {
+      if (current.params[i].effect == id) continue;
+      params.push_back(current.params[i]);
+      xs.push_back(current.x[static_cast<long>(i)]);
+    }
+    const Fit without =
+        run_fit(pb, nominal, params, Eigen::Map<const Eigen::VectorXd>(xs.data(), xs.size()),
+                everyone, opt.max_iterations, opt);
+    const double worse = without.ok ? without.bic(N) - current.bic(N) : 1e300;
+    log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
+    if (without.ok && worse < opt.significance) {
+      current = without;
+      effects.erase(effects.begin() + static_cast<long>(e));
+      named.erase(named.begin() + static_cast<long>(e));
+      current_heldout.clear();
+      e = 0;
+      continue;
+    }
+    ++e;
+  }
+  // The named effects' sizes and uncertainties from the final joint fit.
+  for (FittedEffect& fe : effects) {
+    for (size_t i = 0; i < current.params.size(); ++i) {
+      if (current.params[i].effect != fe.id) continue;
+      fe.parameters[current.params[i].name] = current.x[static_cast<long>(i)];
+      fe.uncertainty[current.params[i].name] = current.sigma[static_cast<long>(i)];
+    }
+  }
+
+  // 6. Final model, remaining windows and the verdict.
+  ModelPoint final_point = nominal;
+  apply(current.params, current.x, &final_point);
+  const std::vector<Evaluation> final_ev = evaluate_all(pb, final_point, opt.threads);
+  rep.final_rmse = rmse_of(pb, final_ev, &rep.final_chi2);
+  for (auto& [ch, v] : rep.final_rmse) {
+    const double b = rep.baseline_rmse[ch];
+    rep.improvement[ch] = b > 0 ? 1.0 - v / b : 0.0;
+  }
+  for (size_t i = 0; i < current.params.size(); ++i)
+    if (current.params[i].effect.empty())
+      rep.final_parameters[current.params[i].name] = current.x[static_cast<long>(i)];
+  rep.remaining = windows_of(pb, final_ev, opt.windows);
+  rep.effects = effects;
+  // Unexplained: a remaining window whose bias an engineer sees on the plot (above
+  // `unexplained_size` noise sigmas); smaller structured windows are listed but not decisive.
+  rep.unexplained = false;
+  for (const MismatchWindow& w : rep.remaining)
+    if (w.size_in_noise >= opt.windows.unexplained_size) rep.unexplained = true;
+
+  // Traces for the plots.
+  ModelPoint calibrated_point = nominal;
+  {
+    Eigen::VectorXd xc(static_cast<long>(nom.size()));
+    for (size_t i = 0; i < nom.size(); ++i)
+      xc[static_cast<long>(i)] = rep.calibrated_parameters[nom[i].name];
+    apply(nom, xc, &calibrated_point);
+  }
+  const std::vector<Evaluation> cal_ev = evaluate_all(pb, calibrated_point, opt.threads);
+  for (int k = 0; k < pb.size(); ++k) {
+    const Prepared& p = pb.prepared()[k];
+    for (size_t c = 0; c < p.channels.size(); ++c) {
+      ChannelTrace tr;
+      tr.recording = p.file;
+      tr.channel = p.channels[c].name;
+      tr.noise = p.channels[c].noise;
+      tr.t = p.channels[c].t;
+      tr.measured = p.channels[c].y;
+      if (base_ev[k].ok) tr.baseline = base_ev[k].prediction[c];
+      if (cal_ev[k].ok) tr.calibrated = cal_ev[k].prediction[c];
+      if (final_ev[k].ok) tr.final_model = final_ev[k].prediction[c];
+      rep.traces.push_back(std::move(tr));
+    }
+  }
+
+  // The verdict, one sentence.
+  auto pct = [](double v) { return fmt::format("{:.0f} %", 100.0 * v); };
+  std::string changes;
+  for (const auto& [ch, v] : rep.improvement) {
+    if (!changes.empty()) changes += ", ";
+    changes += fmt::format("{} {}", ch, pct(v));
+  }
+  if (!effects.empty()) {
+    std::string what;
+    for (size_t i = 0; i < effects.size(); ++i) {
+      const FittedEffect& e = effects[i];
+      if (i) what += "; and ";
+      what += fmt::format("{} ({}:", e.id, effect_phrase(e.id));
+      bool first = true;
+      for (const auto& [name, v] : e.parameters) {
+        what += fmt::format("{} {} = {:.3g} +- {:.2g} {}", first ? "" : ",", name, v,
+                            e.uncertainty.at(name), unit_of(name));
+        first = false;
+      }
+      what += ")";
+    }
+    rep.verdict = fmt::format(
+        "Missing from the model: {}; named because it lowers the BIC by more than {} and holds "
+        "on held-out recordings; with it the RMSE falls against the nominal baseline by {}{}.",
+        what, opt.significance, changes,
+        rep.unexplained
+            ? fmt::format(", but {} structured mismatch windows remain unexplained "
+                          "(largest {:.3g} noise sigmas, {} of {})",
+                          rep.remaining.size(), rep.remaining.front().size_in_noise,
+                          rep.remaining.front().channel, rep.remaining.front().recording)
+            : "");
+  } else if (!rep.unexplained) {
+    // (Windows below unexplained_size may remain; they are listed in the report.)
+    rep.verdict = fmt::format(
+        "No missing effect: the baseline with its nominal parameters recalibrated ({}) explains "
+        "the recordings within their noise (chi2/N = {:.3f}, no structured mismatch above {} noise "
+        "sigmas left).",
+        [&] {
+          std::string s;
+          for (const auto& [name, v] : rep.calibrated_parameters) {
+            if (name.rfind("temperature_", 0) == 0) continue;
+            if (!s.empty()) s += ", ";
+            const std::string u = unit_of(name);
+            s += fmt::format("{} = {:.3g}{}", name, v, u == "-" ? "" : " " + u);
+          }
+          return s;
+        }(),
+        rep.final_chi2 / N, opt.windows.unexplained_size);
+  } else {
+    rep.verdict = fmt::format(
+        "Unexplained: {} structured mismatch windows remain after recalibration (largest: {} "
+        "of {} in {}, {:.3g} noise sigmas) and no candidate effect removes them significantly.",
+        rep.remaining.size(), rep.remaining.front().channel, rep.remaining.front().recording,
+        rep.remaining.front().phase, rep.remaining.front().size_in_noise);
+  }
+  rep.simulations = pb.simulations();
+  rep.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  log(fmt::format("done in {:.1f} s, {} simulations", rep.seconds, rep.simulations));
+  return rep;
+}
+
+// ------------------------------------------------------------------------------------------
+// Reports
+// ------------------------------------------------------------------------------------------
+
+namespace {
+nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const MismatchWindow& w : ws) {
+    a.push_back({{"recording", w.recording},
+                 {"channel", w.channel},
+                 {"t_start", w.t_start},
+                 {"t_end", w.t_end},
+                 {"phase", w.phase},
+                 {"size", w.size},
+                 {"size_in_noise", w.size_in_noise}});
+  }
+  return a;
+}
+}  // namespace
+
+std::string report_json(const DiagnosisReport& r) {
+  nlohmann::json j;
+  j["format"] = "paa-diagnosis/1";
+  j["recordings"] = r.recordings;
+  j["baseline"] = {{"rmse", r.baseline_rmse}};
+  j["calibrated"] = {{"parameters", r.calibrated_parameters},
+                     {"uncertainty", r.calibrated_uncertainty},
+                     {"rmse", r.calibrated_rmse}};
+  j["mismatch"] = windows_json(r.mismatch);
+  nlohmann::json effects = nlohmann::json::array();
+  for (const FittedEffect& e : r.effects) {
+    effects.push_back({{"id", e.id},
+                       {"parameters", e.parameters},
+                       {"uncertainty", e.uncertainty},
+                       {"evidence", e.evidence}});
+  }
+  j["effects"] = effects;
+  j["final"] = {
+      {"rmse", r.final_rmse}, {"improvement", r.improvement}, {"parameters", r.final_parameters}};
+  nlohmann::json cands = nlohmann::json::array();
+  for (const CandidateScore& c : r.candidates) {
+    cands.push_back({{"id", c.id},
+                     {"score", c.bic},
+                     {"rmse", c.rmse},
+                     {"aic", c.aic},
+                     {"delta_bic", c.delta_bic},
+                     {"chi2", c.cost},
+                     {"status", c.status},
+                     {"on_top_of", c.on_top_of},
+                     {"validated", c.validated},
+                     {"heldout_gain", c.heldout_gain},
+                     {"parameters", c.parameters}});
+  }
+  j["candidates"] = cands;
+  j["unexplained"] = r.unexplained;
+  j["remaining"] = windows_json(r.remaining);
+  j["noise"] = r.noise;
+  j["verdict"] = r.verdict;
+  j["statistics"] = {{"samples", r.samples},
+                     {"baseline_chi2", r.baseline_chi2},
+                     {"calibrated_chi2", r.calibrated_chi2},
+                     {"final_chi2", r.final_chi2},
+                     {"simulations", r.simulations},
+                     {"seconds", r.seconds}};
+  return j.dump(2) + "\n";
+}
+
+std::string report_markdown(const DiagnosisReport& r) {
+  std::string s = "# Diagnosis\n\n**Verdict.** " + r.verdict + "\n\n";
+  s += fmt::format("Recordings: {}. Samples N = {}; {} simulations in {:.1f} s.\n\n",
+                   fmt::join(r.recordings, ", "), r.samples, r.simulations, r.seconds);
+  s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"
+       "|---|---|---|---|---|\n";
+  for (const auto& [ch, b] : r.baseline_rmse) {
+    s += fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.1f} % |\n", ch, b,
+                     r.calibrated_rmse.count(ch) ? r.calibrated_rmse.at(ch) : 0.0,
+                     r.final_rmse.count(ch) ? r.final_rmse.at(ch) : 0.0,
+                     100.0 * (r.improvement.count(ch) ? r.improvement.at(ch) : 0.0));
+  }
+  s += "\nUnits: F in N, p in Pa, T in K.\n\n## Effects named\n\n";
+  if (r.effects.empty()) s += "None.\n";
+  for (const FittedEffect& e : r.effects) {
+    s += fmt::format("- **{}**: ", e.id);
+    for (const auto& [name, v] : e.parameters)
+      s +=
+          fmt::format("{} = {:.4g} +- {:.2g} {}; ", name, v, e.uncertainty.at(name), unit_of(name));
+    s += e.evidence + "\n";
+  }
+  s += "\nUncertainties are one sigma from the Gauss-Newton covariance of the noise-scaled "
+       "residuals: they hold for the noise only, not for model-form error (the proof study, "
+       "results/diagnosis/proof.md, shows the actual errors).\n";
+  s += "\n## Nominal parameters\n\n| parameter | nominal recalibrated alone | final model |\n"
+       "|---|---|---|\n";
+  for (const auto& [name, v] : r.calibrated_parameters) {
+    const std::string u = unit_of(name);
+    s += fmt::format("| {}{} | {:.4g} +- {:.2g} | {} |\n", name, u == "-" ? "" : " [" + u + "]", v,
+                     r.calibrated_uncertainty.at(name),
+                     r.final_parameters.count(name)
+                         ? fmt::format("{:.4g}", r.final_parameters.at(name))
+                         : std::string("-"));
+  }
+  s += "\n## Candidates (BIC = chi2 + k ln N; dBIC > 0 is better than the model it was added "
+       "to)\n\n| id | on top of | chi2 | dBIC | validated | status |\n|---|---|---|---|---|---|\n";
+  for (const CandidateScore& c : r.candidates) {
+    s += fmt::format("| {} | {} | {:.6g} | {:.4g} | {} | {} |\n", c.id,
+                     c.on_top_of.empty() ? "-" : fmt::format("{}", fmt::join(c.on_top_of, "+")),
+                     c.cost, c.delta_bic, c.validated ? "yes" : "-", c.status);
+  }
+  auto table = [&](const std::vector<MismatchWindow>& ws, size_t limit) {
+    std::string t =
+        "| recording | channel | t_start [s] | t_end [s] | phase | size | size/noise |\n"
+        "|---|---|---|---|---|---|---|\n";
+    for (size_t i = 0; i < ws.size() && i < limit; ++i) {
+      const MismatchWindow& w = ws[i];
+      t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {} | {:.4g} | {:.3g} |\n", w.recording,
+                       w.channel, w.t_start, w.t_end, w.phase, w.size, w.size_in_noise);
+    }
+    if (ws.size() > limit) t += fmt::format("\n({} more in report.json)\n", ws.size() - limit);
+    return t;
+  };
+  s += fmt::format("\n## Mismatch of the nominal baseline ({} windows, largest first)\n\n",
+                   r.mismatch.size());
+  s += r.mismatch.empty() ? std::string("None.\n") : table(r.mismatch, 15);
+  s += fmt::format("\n## Mismatch left by the final model ({} windows)\n\n", r.remaining.size());
+  s += r.remaining.empty() ? std::string("None.\n") : table(r.remaining, 15);
+  s += "\n## Noise estimated from the data (1 sigma)\n\n";
+  for (const auto& [rec, chans] : r.noise) {
+    s += "- " + rec + ":";
+    for (const auto& [ch, v] : chans) s += fmt::format(" {} {:.3g};", ch, v);
+    s += "\n";
+  }
+  return s;
+}
+
+// ------------------------------------------------------------------------------------------
+// Synthetic recordings
+// ------------------------------------------------------------------------------------------
+
+Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
+                               const Device& truth_device, const Effects& truth_effects,
+                               const ModelOptions& truth_options, const SyntheticNoise& noise,
+                               std::mt19937_64& rng) {
+  const double h = noise.row_period;
+  // The imposed motion z(t), piecewise: rise, dwell at the top, fall, dwell at the bottom.
+  std::vector<double> t, z;
+  const double a = test.amplitude;
+  auto push = [&](double zz) {
+    t.push_back(static_cast<double>(t.size()) * h);  // rows i h: the controller's ticks
+    z.push_back(zz);
+  };
+  if (test.sine) {
+    push(0.0);
+    const double period = 1.0 / test.frequency;
+    const long n = std::lround(test.cycles * period / h);
+    for (long i = 1; i <= n; ++i) {
+      const double ti = static_cast<double>(i) * h;
+      push(a * (1.0 - std::cos(2.0 * M_PI * test.frequency * ti)));
+    }
+    const long nd = std::lround(test.dwell / h);
+    for (long i = 0; i < nd; ++i) push(0.0);
+  } else {
+    // Velocity: +v, 0 (dwell), -v, 0 per cycle; every change of speed a linear ramp at the
+    // stand's acceleration, centred on the sharp profile's corner so that the displacement
+    // of each leg (2a) is kept. z is its exact integral (piecewise quadratic).
+    const double v = test.speed, ramp = 2.0 * a / v;
+    std::vector<std::pair<double, double>> corners;  // (time, speed after)
+    double tc = 0.0;
+    for (int c = 0; c < test.cycles; ++c) {
+      corners.push_back({tc, v});
+      tc += ramp;
+      corners.push_back({tc, 0.0});
+      tc += test.dwell;
+      corners.push_back({tc, -v});
+      tc += ramp;
+      corners.push_back({tc, 0.0});
+      tc += test.dwell;
+    }
+    const double tau0 = v / test.acceleration;  // ramp duration of a 0 <-> v change
+    // Shift by half a ramp so that the first one starts at t = 0 from rest.
+    const double shift = 0.5 * tau0;
+    auto speed = [&](double tt) {
+      double sp = 0.0, prev = 0.0;
+      for (const auto& [t_c, after] : corners) {
+        const double tau = std::abs(after - prev) / test.acceleration;
+        const double s0 = t_c + shift - 0.5 * tau, s1 = t_c + shift + 0.5 * tau;
+        if (tt >= s1)
+          sp = after;
+        else if (tt > s0)
+          sp = prev + (after - prev) * (tt - s0) / tau;
+        else
+          break;
+        prev = after;
+      }
+      return sp;
+    };
+    const double t_total = tc + 2.0 * shift;
+    const long n = std::lround(t_total / h);
+    double zz = 0.0;
+    push(0.0);
+    constexpr int kSub = 40;  // trapezoid sub-steps: exact up to the ramps' ends inside a row
+    for (long i = 1; i <= n; ++i) {
+      const double ta = static_cast<double>(i - 1) * h;
+      for (int k = 0; k < kSub; ++k) {
+        const double s0 = ta + h * k / kSub, s1 = ta + h * (k + 1) / kSub;
+        zz += 0.5 * (speed(s0) + speed(s1)) * (s1 - s0);
+      }
+      push(zz);
+    }
+  }
+  Scenario truth;
+  truth.device = truth_device;
+  truth.effects = truth_effects;
+  truth.options = truth_options;
+  truth.controller.force_ref = test.force_ref;
+  truth.controller.hysteresis = 10.0;
+  truth.controller.sample_period = h;  // the stand's microcontroller, one decision per row
+  truth.controller.delay = 0.0;
+  truth.initial.pressure_C = truth.initial.pressure_D = test.pressure;
+  truth.initial.temperature_C = truth.initial.temperature_D = truth_device.ambient.temperature;
+  truth.drive.kind = DriveKind::kTable;
+  truth.drive.table.t = t;
+  truth.drive.table.z = z;  // the true motion; the recording gets it with noise
+  truth.drive.table.source = test.name + " (truth)";
+
+  std::vector<double> out_times;
+  for (double d : {0.0, truth_effects.channel_delay_p, truth_effects.channel_delay_F,
+                   truth_effects.channel_delay_T}) {
+    const std::vector<double> mt = measurement_times(t, d, t.front(), t.back());
+    out_times.insert(out_times.end(), mt.begin(), mt.end());
+  }
+  std::sort(out_times.begin(), out_times.end());
+  out_times.erase(std::unique(out_times.begin(), out_times.end()), out_times.end());
+  SimulationOptions so;
+  so.settings.rtol = 1e-10;
+  so.output_times = out_times;
+  Trajectory traj;
+  const SimulationResult res = simulate(truth, so, &traj);
+  if (!res.ok()) throw std::runtime_error(test.name + ": truth simulation failed: " + res.message);
+
+  Recording rec;
+  rec.name = test.name;
+  rec.t = t;
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (double zz : z) rec.z.push_back(zz + noise.z * gauss(rng));
+  for (Quantity q : {Quantity::kForce, Quantity::kPressureC, Quantity::kPressureD,
+                     Quantity::kTemperatureC, Quantity::kTemperatureD}) {
+    const bool temperature = q == Quantity::kTemperatureC || q == Quantity::kTemperatureD;
+    std::vector<double> times;
+    for (size_t i = 0; i < t.size(); ++i)
+      if (!temperature || i % static_cast<size_t>(noise.temperature_every) == 0)
+        times.push_back(t[i]);
+    const std::vector<double> v = measure_channel(traj.samples, q, times, truth_effects);
+    const double sd = q == Quantity::kForce ? noise.F : (temperature ? noise.T : noise.p);
+    Channel ch;
+    ch.t = times;
+    for (double x : v) ch.value.push_back(x + sd * gauss(rng));
+    rec.channels[quantity_name(q)] = ch;
+  }
+  // The command decided at row i is held until row i + 1; a trajectory sample at a tick shows
+  // the command before that tick's decision, so the command of row i is sample i + 1's.
+  Channel valve;
+  size_t j = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double next = i + 1 < t.size() ? t[i + 1] : t[i];
+    while (j + 1 < traj.samples.size() && traj.samples[j].t < next) ++j;
+    valve.t.push_back(t[i]);
+    valve.value.push_back(traj.samples[j].command);
+  }
+  rec.channels["valve"] = valve;
+
+  Config& c = rec.config;
+  c = default_config();
+  c.device = nominal;
+  c.initial = truth.initial;
+  c.controller = truth.controller;
+  c.drive.kind = DriveKind::kTable;
+  c.drive.table.t = rec.t;
+  c.drive.table.z = rec.z;
+  c.drive.table.source = test.name + ".csv";
+  c.note = "synthetic recording of paa diagnosis-proof";
+  rec.has_initial_temperature = true;
+  return rec;
+}
+
+}  // namespace paa

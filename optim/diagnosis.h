@@ -1,0 +1,210 @@
+// diagnosis.h: `paa diagnose` as a library. Where and why do recordings (RECORDINGS.md) and
+// the baseline model (MODEL.md) differ, which effect of the RECORDINGS.md table explains it,
+// with what size and uncertainty, and how much better the fit becomes.
+//
+// Pipeline (issue 5 items 2-6), all on the one kernel model (core/simulate.h with
+// paa::Effects switched on; measurement effects by core/measurement.h):
+//  1. Each recording is simulated with its recorded z as the drive (natural cubic spline,
+//     the integrator stops at every sample knot), the nominal device of its toml, and its
+//     recorded valve command replayed where it has one (relay in closed loop otherwise). Fast
+//     path at rtol 1e-9 by default: the integration error (~1e-9 relative, < 1 Pa) stays far
+//     below the noise and the cost is smooth in the parameters (RECORDINGS.md, last section).
+//  2. Noise per channel from the data alone: the residual of a local quadratic fit over 5
+//     neighbouring samples, scaled by sqrt(1 - h_ii), robustly by 1.4826 MAD (estimate_noise).
+//  3. Mismatch windows: residual smoothed over `smoothing_points` samples, kept where it exceeds
+//     `threshold` times its own white-noise standard deviation sigma/sqrt(w) for at least w
+//     samples; labelled with the phase of the cycle and ranked by size (find_windows).
+//  4. Recalibration of heat_transfer_coefficient, discharge_coefficient and friction jointly
+//     over all recordings (plus the initial chamber temperatures of a recording without a
+//     temperature channel), by bounded Levenberg-Marquardt (optim/least_squares.h) on the
+//     residuals scaled by each channel's noise.
+//  5. Candidates: channel_delay first (timing before gas physics); then every other effect id,
+//     each fitted together with the nominal parameters, from the best of a few starting sizes.
+//     Score: BIC = chi^2 + k ln N on the noise-scaled residuals (chi^2 = sum of squares, N
+//     samples, k fitted parameters). An effect is named only when it lowers the BIC of the
+//     model it is added to by more than `significance` AND it lowers the summed cost of the
+//     recordings held out of the fit (leave-one-out) by more than `significance` too. Greedy
+//     forward selection then tries a second (and further, up to max_effects) effect on top.
+//     Backward elimination then drops a named effect whose removal costs less than
+//     `significance` in BIC (an early channel_delay that only stood in for a later effect).
+//  6. Verdict: the named effects; or none when the recalibrated model leaves no mismatch
+//     window above `unexplained_size` noise sigmas; or "unexplained" when such windows remain
+//     on the final model (with them listed).
+// Assumptions (stated where they are made in diagnosis.cpp too): noise is white per channel;
+// the toml's initial pressures are right; a recording's per-recording parameters (initial
+// temperatures) keep their full-set values when it is held out.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/recording.h"
+
+namespace paa {
+
+// Noise standard deviation [unit of x] of a sampled signal (t sorted, uneven allowed) from the
+// signal itself: the residual of a local least-squares quadratic through 5 consecutive
+// samples at the middle one, divided by sqrt(1 - h) (h its leverage), then 1.4826 median
+// |residual|. A smooth signal contributes its third-derivative bias only; real fast content
+// (relay switching, kinks) inflates it: on the proof recordings F and p come out 0-25 % and
+// the 100 Hz temperatures 10-70 % above the true noise. Needs >= 5 samples (else 0).
+double estimate_noise(const std::vector<double>& t, const std::vector<double>& x);
+
+// Local least-squares quadratic smoothing (Savitzky-Golay on uneven times) over `points`
+// samples (odd, truncated at the ends): exact for any quadratic signal.
+std::vector<double> smooth_quadratic(const std::vector<double>& t, const std::vector<double>& x,
+                                     int points);
+
+struct WindowOptions {
+  int smoothing_points = 15;  // [-] w: moving-average length and minimum window length
+  double threshold = 4.0;     // [-] |smoothed residual| > threshold * noise / sqrt(w)
+  // [-] a window of the final model makes the verdict "unexplained" when its peak smoothed
+  // residual exceeds this many noise sigmas (a bias an engineer sees on the plot); smaller
+  // structured windows are reported but do not decide.
+  double unexplained_size = 2.0;
+};
+
+struct MismatchWindow {
+  std::string recording;       // csv file name
+  std::string channel;         // F, p_C, p_D, T_C, T_D
+  double t_start = 0.0;        // [s]
+  double t_end = 0.0;          // [s]
+  std::string phase;           // e.g. "valve closed, compression"
+  double size = 0.0;           // [channel unit] largest |smoothed residual| inside the window
+  double size_in_noise = 0.0;  // [-] size / noise
+};
+
+// The windows of a residual (model - measured) at times t where it is larger than noise and
+// structured (see WindowOptions), sorted by time; recording, channel and phase left empty.
+std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
+                                         const std::vector<double>& residual, double noise,
+                                         const WindowOptions& options = {});
+
+struct DiagnosisOptions {
+  double rtol = 1e-9;              // [-] fast path tolerance of every simulation
+  int threads = 2;                 // simulations run in parallel
+  double relative_step = 1e-3;     // [-] finite-difference step / parameter scale
+  int max_iterations = 25;         // LM iterations of a full fit
+  int validation_iterations = 10;  // LM iterations of a held-out (warm-started) fit
+  double significance = 10.0;      // [-] BIC units (and held-out chi^2 units) to name an effect
+  int max_effects = 2;             // greedy forward selection depth (besides channel_delay)
+  bool validate = true;            // leave-one-out validation (needs >= 2 recordings)
+  std::vector<std::string> candidates;  // effect ids to try; empty = every id
+  WindowOptions windows;
+  // Modelling choices for kinematic recordings (assumed, stated in diagnosis.cpp):
+  // Coulomb friction smoothed as f tanh(zdot / v_s), since at standstill the sign of the
+  // noisy recorded speed is meaningless; and the recorded z smoothed by a local quadratic
+  // (Savitzky-Golay) over this many samples before it becomes the drive (0 or 1 = raw z).
+  double friction_smoothing_speed = 0.02;  // [m/s] v_s
+  int drive_smoothing_points = 11;         // [-] odd
+};
+
+struct FittedEffect {
+  std::string id;
+  std::map<std::string, double> parameters;   // SI, RECORDINGS.md parameter names
+  std::map<std::string, double> uncertainty;  // one sigma, same units
+  std::string evidence;
+};
+
+struct CandidateScore {
+  std::string id;                      // effect id tried
+  std::vector<std::string> on_top_of;  // effects already named when it was tried
+  std::string status;                  // LM status, or "failed"
+  double cost = 0.0;                   // chi^2
+  double bic = 0.0;                    // chi^2 + k ln N
+  double aic = 0.0;                    // chi^2 + 2 k
+  double delta_bic = 0.0;     // BIC of the model it was added to minus its own (> 0 better)
+  double heldout_gain = 0.0;  // held-out chi^2 decrease (only for the stage's best)
+  bool validated = false;
+  std::map<std::string, double> parameters;  // effect and nominal parameters
+  std::map<std::string, double> rmse;        // per channel over the set
+};
+
+// A channel of a recording with the measured and modelled values (for plots).
+struct ChannelTrace {
+  std::string recording, channel;
+  double noise = 0.0;  // [channel unit]
+  std::vector<double> t, measured, baseline, calibrated, final_model;
+};
+
+struct DiagnosisReport {
+  std::vector<std::string> recordings;          // csv file names
+  std::map<std::string, double> baseline_rmse;  // per channel over the set
+  std::map<std::string, double> calibrated_rmse;
+  std::map<std::string, double> final_rmse;
+  std::map<std::string, double> improvement;  // 1 - final / baseline
+  std::map<std::string, double> calibrated_parameters;
+  std::map<std::string, double> calibrated_uncertainty;
+  std::map<std::string, double> final_parameters;  // the nominal ones in the final model
+  std::map<std::string, std::map<std::string, double>> noise;  // recording -> channel -> sigma
+  std::vector<MismatchWindow> mismatch;   // on the nominal baseline, ranked by size
+  std::vector<MismatchWindow> remaining;  // on the final model, ranked by size
+  std::vector<FittedEffect> effects;
+  std::vector<CandidateScore> candidates;
+  bool unexplained = false;
+  double baseline_chi2 = 0, calibrated_chi2 = 0, final_chi2 = 0;  // [-] noise-scaled
+  long samples = 0;                                               // N, residuals over the set
+  long simulations = 0;
+  double seconds = 0.0;  // wall time of diagnose()
+  std::string verdict;   // one sentence
+  std::vector<ChannelTrace> traces;
+};
+
+// Every effect id of RECORDINGS.md, in the order the diagnosis tries them.
+const std::vector<std::string>& effect_ids();
+
+// Runs the pipeline on a recording set (one device). Throws std::invalid_argument for an
+// empty set or an unknown candidate id; a failed simulation is a status, never a throw.
+// `log` (optional) receives progress lines.
+DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& options,
+                         const std::function<void(const std::string&)>& log = {});
+inline DiagnosisReport diagnose(const std::vector<Recording>& recordings) {
+  return diagnose(recordings, DiagnosisOptions{});
+}
+
+// RECORDINGS.md "paa-diagnosis/1" JSON, and the Markdown report (verdict first).
+std::string report_json(const DiagnosisReport& report);
+std::string report_markdown(const DiagnosisReport& report);
+
+// ------------------------------------------------------------------------------------------
+// Synthetic recordings (the proof study and the identification tests): the project's own
+// simulator with effects switched on in the truth, written as a stand would record it.
+// ------------------------------------------------------------------------------------------
+
+struct SyntheticTest {
+  std::string name;         // recording stem
+  bool sine = false;        // false: triangle
+  double amplitude = 0.04;  // [m] a: triangle 0 -> 2a -> 0; sine z = a (1 - cos 2 pi f t)
+  double speed = 0.25;      // [m/s] triangle speed
+  double frequency = 1.0;   // [Hz] sine
+  int cycles = 1;           // [-]
+  double dwell = 0.15;      // [s] z held at the top (triangle) and at the end of a cycle
+  // [m/s^2] triangle reversals and stops are blended with this constant acceleration (a
+  // stand's actuator cannot turn sharp corners); the corner times and amplitude are kept.
+  double acceleration = 20.0;
+  double force_ref = 300.0;  // [N] CTRL
+  double pressure = 0.5e6;   // [Pa] initial pressure of both chambers
+};
+
+struct SyntheticNoise {
+  double z = 20e-6;            // [m] standard deviations of white Gaussian noise
+  double F = 3.0;              // [N]
+  double p = 2e3;              // [Pa]
+  double T = 0.3;              // [K]
+  int temperature_every = 10;  // [-] temperature sampled every n-th row (empty cells between)
+  double row_period = 1e-3;    // [s] stand sampling period of z, F, p (and of the controller)
+};
+
+// Simulates the truth (truth_device with truth_effects, the relay sampled every row period as
+// a microcontroller runs it, recorded valve command), samples it as RECORDINGS.md columns t,
+// z, F, p_C, p_D, T_C, T_D, valve with noise from `rng`, and returns the recording whose toml
+// holds the nominal device. Throws std::runtime_error when the truth simulation fails.
+Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
+                               const Device& truth_device, const Effects& truth_effects,
+                               const ModelOptions& truth_options, const SyntheticNoise& noise,
+                               std::mt19937_64& rng);
+
+}  // namespace paa

@@ -1,0 +1,47 @@
+set terminal pngcairo size 1200,1100 noenhanced font ',11'
+set output 'sine_300N_p5.png'
+set datafile separator ','
+set datafile columnheaders
+set grid
+set key top right font ',9'
+set multiplot layout 5,2 title 'sine_300N_p5.csv: measured, baseline and final model; residuals (model - measured) with mismatch windows shaded'
+unset object
+set ylabel 'F [N]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_F.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.64, graph 0 to 0.862, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual F [N]'
+plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'p_C [kPa]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_p_C.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.715, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.309, graph 0 to 0.6920000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual p_C [kPa]'
+plot 'traces/sine_300N_p5_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'p_D [kPa]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.356, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual p_D [kPa]'
+plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'T_C [K]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.73, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.51, graph 0 to 0.72, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0, graph 0 to 0.49, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual T_C [K]'
+plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'T_D [K]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.17, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0, graph 0 to 0.16, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual T_D [K]'
+plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset multiplot

@@ -1,0 +1,65 @@
+set terminal pngcairo size 1200,1100 noenhanced font ',11'
+set output 'sine_300N_p5.png'
+set datafile separator ','
+set datafile columnheaders
+set grid
+set key top right font ',9'
+set multiplot layout 5,2 title 'sine_300N_p5.csv: measured, baseline and final model; residuals (model - measured) with mismatch windows shaded'
+unset object
+set ylabel 'F [N]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_F.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.96, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.456, graph 0 to 0.846, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.93, graph 0 to 0.9440000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.13, graph 0 to 0.225, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 5 rect from 0.232, graph 0 to 0.29, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 6 rect from 0.297, graph 0 to 0.332, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 7 rect from 0.426, graph 0 to 0.441, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual F [N]'
+plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'p_C [kPa]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_p_C.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.455, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.426, graph 0 to 0.441, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.13, graph 0 to 0.311, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.318, graph 0 to 0.332, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual p_C [kPa]'
+plot 'traces/sine_300N_p5_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'p_D [kPa]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.9590000000000001, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.93, graph 0 to 0.9450000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.749, graph 0 to 0.766, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.13, graph 0 to 0.148, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 5 rect from 0.159, graph 0 to 0.176, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 6 rect from 0.727, graph 0 to 0.744, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 7 rect from 0.773, graph 0 to 0.806, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 8 rect from 0.20800000000000002, graph 0 to 0.224, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 9 rect from 0.704, graph 0 to 0.721, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 10 rect from 0.185, graph 0 to 0.201, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 11 rect from 0.233, graph 0 to 0.248, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 12 rect from 0.254, graph 0 to 0.29, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 13 rect from 0.442, graph 0 to 0.456, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 14 rect from 0.459, graph 0 to 0.555, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual p_D [kPa]'
+plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'T_C [K]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.36, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual T_C [K]'
+plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set ylabel 'T_D [K]'
+set xlabel 't [s]'
+plot 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+set object 1 rect from 0.55, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set ylabel 'residual T_D [K]'
+plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset multiplot

@@ -1,0 +1,411 @@
+// The proof of `paa diagnose` on concealed effects (studies/diagnosis_proof.h), and the
+// report writer the diagnose command shares.
+#include "studies/diagnosis_proof.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "core/config.h"
+#include "core/recording.h"
+#include "studies/commands.h"
+#include "studies/io.h"
+#include "studies/plots.h"
+
+namespace paa {
+
+namespace {
+
+std::string stem_of(const std::string& file) {
+  const size_t dot = file.rfind('.');
+  return dot == std::string::npos ? file : file.substr(0, dot);
+}
+
+const char* unit_label(const std::string& ch) {
+  if (ch == "F") return "[N]";
+  if (ch == "p_C" || ch == "p_D") return "[kPa]";
+  return "[K]";
+}
+
+double display_scale(const std::string& ch) { return (ch == "p_C" || ch == "p_D") ? 1e-3 : 1.0; }
+
+}  // namespace
+
+std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, int max_plots) {
+  make_directories(dir);
+  write_file_atomic(dir + "/report.json", report_json(rep));
+  write_file_atomic(dir + "/report.md", report_markdown(rep));
+  make_directories(dir + "/traces");
+  std::string errors;
+  int plotted = 0;
+  for (const std::string& rec : rep.recordings) {
+    if (max_plots >= 0 && plotted >= max_plots) break;
+    ++plotted;
+    std::vector<const ChannelTrace*> traces;
+    for (const ChannelTrace& tr : rep.traces)
+      if (tr.recording == rec) traces.push_back(&tr);
+    if (traces.empty()) continue;
+    const std::string stem = stem_of(rec);
+    for (const ChannelTrace* tr : traces) {
+      CsvTable csv({"t", "measured", "baseline", "calibrated", "final", "residual_baseline",
+                    "residual_final"});
+      for (size_t i = 0; i < tr->t.size(); ++i) {
+        const double b = tr->baseline.empty() ? 0.0 : tr->baseline[i];
+        const double c = tr->calibrated.empty() ? 0.0 : tr->calibrated[i];
+        const double f = tr->final_model.empty() ? 0.0 : tr->final_model[i];
+        // 7 significant digits: far below the noise of every channel, a third of the size.
+        auto g = [](double v) { return fmt::format("{:.7g}", v); };
+        csv.add_row({format_number(tr->t[i]), g(tr->measured[i]), g(b), g(c), g(f),
+                     g(b - tr->measured[i]), g(f - tr->measured[i])});
+      }
+      write_file_atomic(dir + "/traces/" + stem + "_" + tr->channel + ".csv", csv.str());
+    }
+    // One image per recording: a row per channel, signals left, residuals right.
+    const int rows = static_cast<int>(traces.size());
+    std::string s = gnuplot_png_terminal(1200, 220 * rows);
+    s += "set output " + gnuplot_quote(stem + ".png") + "\n";
+    s += "set datafile separator ','\nset datafile columnheaders\nset grid\n";
+    s += "set key top right font ',9'\n";
+    s += fmt::format("set multiplot layout {},2 title {}\n", rows,
+                     gnuplot_quote(rec + ": measured, baseline and final model; residuals "
+                                         "(model - measured) with mismatch windows shaded"));
+    for (const ChannelTrace* tr : traces) {
+      const std::string file = gnuplot_quote("traces/" + stem + "_" + tr->channel + ".csv");
+      const double k = display_scale(tr->channel);
+      const std::string label = tr->channel + " " + unit_label(tr->channel);
+      s += "unset object\n";
+      s += "set ylabel " + gnuplot_quote(label) + "\nset xlabel 't [s]'\n";
+      s += fmt::format(
+          "plot {0} using 1:($2*{1}) with points pt 7 ps 0.25 lc rgb '#888888' title "
+          "'measured', {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#d62728' title "
+          "'baseline (nominal)', {0} using 1:($5*{1}) with lines lw 1.5 lc rgb '#1f77b4' title "
+          "'final model'\n",
+          file, format_number(k));
+      int obj = 1;
+      for (const MismatchWindow& w : rep.mismatch) {
+        if (w.recording != rec || w.channel != tr->channel) continue;
+        s += fmt::format(
+            "set object {} rect from {}, graph 0 to {}, graph 1 fc rgb '#ffd0d0' fs solid 0.5 "
+            "noborder behind\n",
+            obj++, format_number(w.t_start), format_number(w.t_end));
+      }
+      for (const MismatchWindow& w : rep.remaining) {
+        if (w.recording != rec || w.channel != tr->channel) continue;
+        s += fmt::format(
+            "set object {} rect from {}, graph 0 to {}, graph 1 fc rgb '#c0d0ff' fs solid 0.6 "
+            "noborder behind\n",
+            obj++, format_number(w.t_start), format_number(w.t_end));
+      }
+      s += "set ylabel " + gnuplot_quote("residual " + label) + "\n";
+      s += fmt::format(
+          "plot {0} using 1:($6*{1}) with lines lw 1 lc rgb '#d62728' title 'baseline "
+          "(windows: red)', {0} using 1:($7*{1}) with lines lw 1 lc rgb '#1f77b4' title "
+          "'final (windows left: blue)'\n",
+          file, format_number(k));
+    }
+    s += "unset multiplot\n";
+    std::string err;
+    if (!run_gnuplot(dir, stem, s, &err)) errors += err + "\n";
+  }
+  return errors;
+}
+
+namespace {
+
+// One proof set: which effects are on in the truth, and the mis-set nominal parameter.
+struct ProofSet {
+  std::string name;
+  std::vector<std::string> truth;  // effect ids
+  Effects effects;
+  double alpha = 25.0;     // [W/(m^2 K)] true heat transfer coefficient (nominal 20)
+  double friction = 15.0;  // [N] true friction (nominal 15)
+};
+
+// The true parameter values of the effects of a set, by (effect id, parameter name).
+std::map<std::pair<std::string, std::string>, double> truth_parameters(const ProofSet& s) {
+  std::map<std::pair<std::string, std::string>, double> t;
+  const Effects& e = s.effects;
+  for (const std::string& id : s.truth) {
+    if (id == "seal_leakage") t[{id, "leak_area"}] = e.seal_leak_area;
+    if (id == "rod_leakage") t[{id, "leak_area"}] = e.rod_leak_area;
+    if (id == "valve_delay") t[{id, "delay"}] = e.valve_delay;
+    if (id == "viscous_friction") t[{id, "damping"}] = e.viscous_damping;
+    if (id == "dead_volume") {
+      t[{id, "volume_C"}] = e.dead_volume_C;
+      t[{id, "volume_D"}] = e.dead_volume_D;
+    }
+    if (id == "temperature_sensor_lag")
+      t[{id, "time_constant"}] = e.temperature_sensor_time_constant;
+    if (id == "piston_inertia") t[{id, "mass"}] = e.piston_mass;
+    if (id == "channel_delay") t[{id, "delay_p"}] = e.channel_delay_p;
+    if (id == "convective_heat_transfer")
+      t[{id, "speed_coefficient"}] = e.convective_speed_coefficient;
+  }
+  return t;
+}
+
+// Effect sizes of the proof (physically plausible, clearly above the noise; see proof.md).
+std::vector<ProofSet> proof_sets() {
+  std::vector<ProofSet> v;
+  auto add = [&](const std::string& name, std::vector<std::string> ids, auto set_effects) {
+    ProofSet s;
+    s.name = name;
+    s.truth = std::move(ids);
+    set_effects(s);
+    v.push_back(s);
+  };
+  add("none", {}, [](ProofSet&) {});
+  add("none_friction", {}, [](ProofSet& s) {
+    s.alpha = 20.0;
+    s.friction = 18.0;
+  });
+  add("channel_delay", {"channel_delay"}, [](ProofSet& s) { s.effects.channel_delay_p = 0.01; });
+  add("seal_leakage", {"seal_leakage"}, [](ProofSet& s) { s.effects.seal_leak_area = 8e-8; });
+  add("rod_leakage", {"rod_leakage"}, [](ProofSet& s) { s.effects.rod_leak_area = 5e-9; });
+  add("valve_delay", {"valve_delay"}, [](ProofSet& s) { s.effects.valve_delay = 3e-3; });
+  add("viscous_friction", {"viscous_friction"},
+      [](ProofSet& s) { s.effects.viscous_damping = 200.0; });
+  add("dead_volume", {"dead_volume"}, [](ProofSet& s) {
+    s.effects.dead_volume_C = 1e-5;
+    s.effects.dead_volume_D = 3e-6;
+  });
+  add("temperature_sensor_lag", {"temperature_sensor_lag"},
+      [](ProofSet& s) { s.effects.temperature_sensor_time_constant = 0.05; });
+  add("piston_inertia", {"piston_inertia"}, [](ProofSet& s) { s.effects.piston_mass = 1.5; });
+  add("convective_heat_transfer", {"convective_heat_transfer"},
+      [](ProofSet& s) { s.effects.convective_speed_coefficient = 100.0; });
+  add("seal_leakage+valve_delay", {"seal_leakage", "valve_delay"}, [](ProofSet& s) {
+    s.effects.seal_leak_area = 8e-8;
+    s.effects.valve_delay = 3e-3;
+  });
+  return v;
+}
+
+// The four tests of every set.
+std::vector<SyntheticTest> proof_tests() {
+  std::vector<SyntheticTest> t(4);
+  t[0].name = "tri_300N_p5";
+  t[1].name = "tri_500N_p5";
+  t[1].force_ref = 500.0;
+  t[2].name = "tri_300N_p3";
+  t[2].pressure = 0.3e6;
+  t[3].name = "sine_300N_p5";
+  t[3].sine = true;
+  return t;
+}
+
+struct ProofArgs {
+  std::string out = "results/diagnosis";
+  unsigned long seed = 1;
+  std::string effects;  // comma-separated set names (default: all)
+  int threads = 2;
+};
+
+void run_proof(const ProofArgs& a) {
+  make_directories(a.out);
+  std::set<std::string> wanted;
+  std::stringstream ss(a.effects);
+  for (std::string id; std::getline(ss, id, ',');)
+    if (!id.empty()) wanted.insert(id);
+  std::vector<ProofSet> sets = proof_sets();
+  for (const std::string& w : wanted) {
+    bool found = false;
+    for (const ProofSet& s : sets) found = found || s.name == w;
+    if (!found) {
+      std::string names;
+      for (const ProofSet& s : sets) names += (names.empty() ? "" : ", ") + s.name;
+      throw std::invalid_argument("--effects: unknown set '" + w + "' (one of: " + names + ")");
+    }
+  }
+  const Device nominal = default_config().device;
+  const SyntheticNoise noise;
+  ModelOptions truth_options;
+  // Assumed: the truth uses the same smoothed Coulomb law as the diagnosis (DiagnosisOptions).
+  truth_options.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
+
+  CsvTable csv({"set", "seed", "true_effects", "named_effects", "correct", "parameters",
+                "max_parameter_error", "improvement_F", "improvement_p_C", "improvement_p_D",
+                "improvement_T_C", "improvement_T_D", "calibrated_alpha", "calibrated_friction",
+                "unexplained", "seconds", "simulations"});
+  MarkdownTable md({"set", "true effect", "named effect", "correct", "fitted vs true",
+                    "improvement F / p_C / p_D / T_C / T_D", "time [s]", "seed"});
+  int correct_count = 0, total = 0;
+  double worst_time = 0.0;
+  std::vector<std::string> set_names;
+  for (size_t k = 0; k < sets.size(); ++k) {
+    const ProofSet& ps = sets[k];
+    if (!wanted.empty() && !wanted.count(ps.name)) continue;
+    const unsigned long seed = a.seed + k;
+    std::fprintf(stderr, "== set %s (seed %lu)\n", ps.name.c_str(), seed);
+    std::mt19937_64 rng(seed);
+    Device truth = nominal;
+    truth.heat_transfer_coefficient = ps.alpha;
+    truth.friction = ps.friction;
+    const std::string set_dir = a.out + "/sets/" + ps.name;
+    const std::string rec_dir = set_dir + "/recordings";
+    std::filesystem::remove_all(rec_dir);
+    for (const SyntheticTest& t : proof_tests())
+      write_recording(
+          synthesize_recording(t, nominal, truth, ps.effects, truth_options, noise, rng), rec_dir);
+    // The diagnosis sees only what a stand would hand over: the folder.
+    const std::vector<Recording> recs = load_recording_set(rec_dir);
+    DiagnosisOptions opt;
+    opt.threads = a.threads;
+    const DiagnosisReport rep = diagnose(
+        recs, opt, [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); });
+    // Plots of the first recording of each set (all of them: paa diagnose on the folder).
+    const std::string plot_err = write_diagnosis(rep, set_dir, 1);
+    if (!plot_err.empty()) std::fprintf(stderr, "plots: %s\n", plot_err.c_str());
+
+    std::set<std::string> named;
+    for (const FittedEffect& e : rep.effects) named.insert(e.id);
+    const std::set<std::string> truth_ids(ps.truth.begin(), ps.truth.end());
+    double max_err = 0.0;
+    std::string params;
+    for (const auto& [key, tv] : truth_parameters(ps)) {
+      double fitted = NAN, sigma = 0.0;
+      for (const FittedEffect& e : rep.effects) {
+        if (e.id != key.first) continue;
+        fitted = e.parameters.at(key.second);
+        sigma = e.uncertainty.at(key.second);
+      }
+      const double err = std::isfinite(fitted) ? std::abs(fitted / tv - 1.0) : 1.0;
+      max_err = std::max(max_err, err);
+      params += fmt::format("{}{}.{} = {} (true {}, {:+.1f} %{})", params.empty() ? "" : "; ",
+                            key.first, key.second,
+                            std::isfinite(fitted) ? fmt::format("{:.4g} +- {:.2g}", fitted, sigma)
+                                                  : std::string("not named"),
+                            fmt::format("{:.4g}", tv),
+                            std::isfinite(fitted) ? 100.0 * (fitted / tv - 1.0) : -100.0, "");
+    }
+    // Other fitted parameters of the named effects (true value 0: e.g. delay_F of channel_delay).
+    for (const FittedEffect& e : rep.effects)
+      for (const auto& [name, v] : e.parameters)
+        if (!truth_parameters(ps).count({e.id, name}))
+          params +=
+              fmt::format("{}{}.{} = {:.3g} (true 0)", params.empty() ? "" : "; ", e.id, name, v);
+    const double alpha = rep.final_parameters.count("heat_transfer_coefficient")
+                             ? rep.final_parameters.at("heat_transfer_coefficient")
+                             : NAN;
+    const double fric =
+        rep.final_parameters.count("friction") ? rep.final_parameters.at("friction") : NAN;
+    params += fmt::format("{}alpha = {:.3g} (true {:.3g}); friction = {:.3g} (true {:.3g})",
+                          params.empty() ? "" : "; ", alpha, ps.alpha, fric, ps.friction);
+    const bool correct = named == truth_ids && max_err <= 0.25 && !rep.unexplained;
+    correct_count += correct ? 1 : 0;
+    ++total;
+    worst_time = std::max(worst_time, rep.seconds);
+    auto imp = [&](const char* ch) {
+      return rep.improvement.count(ch) ? rep.improvement.at(ch) : 0.0;
+    };
+    auto join = [](const std::set<std::string>& s) {
+      std::string o;
+      for (const std::string& x : s) o += (o.empty() ? "" : "+") + x;
+      return o.empty() ? std::string("none") : o;
+    };
+    csv.add_row({ps.name, std::to_string(seed), join(truth_ids), join(named),
+                 correct ? "yes" : "no", params, format_number(max_err), format_number(imp("F")),
+                 format_number(imp("p_C")), format_number(imp("p_D")), format_number(imp("T_C")),
+                 format_number(imp("T_D")), std::isfinite(alpha) ? format_number(alpha) : "",
+                 std::isfinite(fric) ? format_number(fric) : "", rep.unexplained ? "yes" : "no",
+                 format_number(rep.seconds), std::to_string(rep.simulations)});
+    md.add_row({"[" + ps.name + "](sets/" + ps.name + "/report.md)", join(truth_ids),
+                join(named) + (rep.unexplained ? " (unexplained left)" : ""),
+                correct ? "**yes**" : "NO", params,
+                fmt::format("{:.2f} / {:.2f} / {:.2f} / {:.2f} / {:.2f}", imp("F"), imp("p_C"),
+                            imp("p_D"), imp("T_C"), imp("T_D")),
+                fmt::format("{:.1f}", rep.seconds), std::to_string(seed)});
+    set_names.push_back(ps.name);
+  }
+  write_file_atomic(a.out + "/proof.csv", csv.str());
+  std::string text = fmt::format(
+      "# Diagnosis proof on concealed effects\n\n"
+      "Regenerate: `paa diagnosis-proof --out {} --seed {}{}` (seed of set k = seed + k).\n\n"
+      "**{} of {} sets diagnosed correctly** (correct = the named effects are exactly the true "
+      "ones, every true parameter within 25 %, and no unexplained mismatch left). Slowest "
+      "diagnosis of a four-recording set: {:.1f} s on this machine ({} threads).\n\n",
+      a.out, a.seed, a.effects.empty() ? "" : " --effects " + a.effects, correct_count, total,
+      worst_time, a.threads);
+  text += md.str();
+  text +=
+      "\n## How the recordings were made\n\n"
+      "- The project's own simulator (fast path, rtol 1e-10) with the effect switched on in the "
+      "truth (paa::Effects of core/device.h; output effects by core/measurement.h); the toml of "
+      "every recording keeps the nominal device (MODEL.md table).\n"
+      "- Mis-set nominal parameter: the true heat transfer coefficient is 25 W/(m^2 K) against "
+      "the nominal 20 in every set except `none_friction`, where alpha is right and the true "
+      "friction is 18 N against the nominal 15 N.\n"
+      "- Four tests per set, 1 kHz rows: triangles 0 -> 80 mm -> 0 at 0.25 m/s with 0.15 s "
+      "dwells at the top and bottom and 20 m/s^2 blends at every change of speed, at CTRL "
+      "300 N / 0.5 MPa, 500 N / 0.5 MPa and 300 N / 0.3 MPa; a sine z = 40 mm (1 - cos 2 pi t) "
+      "for one cycle at CTRL 300 N / 0.5 MPa, then a 0.15 s dwell.\n"
+      "- The relay (hysteresis 10 N) is sampled every 1 ms, as a stand's microcontroller runs it; "
+      "its command is recorded in the `valve` column and replayed by the diagnosis.\n"
+      "- White Gaussian noise: z 20 um, F 3 N, p 2 kPa, T 0.3 K; T_C and T_D every 10th row "
+      "(empty cells between). Written by core/recording.h write_recording and read back by "
+      "load_recording_set.\n"
+      "- Assumed in both truth and diagnosis: Coulomb friction smoothed as f tanh(zdot / 0.02 "
+      "m/s) (the sign of a noisy recorded speed at standstill is meaningless); the diagnosis "
+      "smooths the recorded z by an 11-sample local quadratic before it drives the model.\n\n"
+      "Effect sizes (chosen physically plausible and clearly above the noise):\n\n"
+      "| effect | truth |\n|---|---|\n"
+      "| channel_delay | pressure channels 10 ms late (F and T on time) |\n"
+      "| seal_leakage | 8e-8 m^2 (a 0.32 mm hole; 4 % of the open valve's C_d A_v) |\n"
+      "| rod_leakage | 5e-9 m^2 (a 0.08 mm hole) |\n"
+      "| valve_delay | 3 ms dead time of the valve after its command |\n"
+      "| viscous_friction | 200 N s/m (50 N at 0.25 m/s) |\n"
+      "| dead_volume | 10 cm^3 on C (11 % of V_C0), 3 cm^3 on D (26 % of V_D0) |\n"
+      "| temperature_sensor_lag | 50 ms time constant of both temperature sensors |\n"
+      "| piston_inertia | 1.5 kg moving mass (30 N at the 20 m/s^2 blends) |\n"
+      "| convective_heat_transfer | k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s) |\n"
+      "| seal_leakage+valve_delay | 8e-8 m^2 and 3 ms together |\n\n"
+      "## What this does not prove (honest limits)\n\n"
+      "- **piston_inertia is not identified.** The diagnosis does not name it (nor any other "
+      "effect): it reports `unexplained: true` with the force windows at the 20 m/s^2 blends "
+      "left. The inertia force m z'' needs the acceleration of the recorded z, and 20 um of "
+      "noise at 1 kHz makes that acceleration as noisy as the signal even after the 11-sample "
+      "smoothing, so the fit prefers a small mass. A longer smoothing was measured to bias the "
+      "volumes instead (21 samples made the valve_delay set name a spurious 0.05 ms channel "
+      "delay).\n"
+      "- The uncertainties are formal (Gauss-Newton, noise only). Model-form bias is larger: "
+      "viscous_friction comes out about 7 % high (and the Coulomb friction low), because "
+      "the smoothed Coulomb law and the viscous term share the low-speed force.\n"
+      "- Noise is estimated from the data alone; the 100 Hz temperatures come out 10-70 % "
+      "above the true 0.3 K and F, p up to 25 % above (their real fast content: relay "
+      "switching), which makes the test of significance conservative.\n"
+      "- Truth and diagnosis share the kernel, so the only model-form differences here are the "
+      "noise, the smoothing of z and the 1 ms sampling; real stand data will carry more, and "
+      "`paa diagnose --significance` may then need to be raised.\n\n"
+      "Columns of proof.csv: set, seed, true and named effects, correct, the fitted parameters "
+      "against the truth, the largest relative parameter error, the RMSE improvement per "
+      "channel (1 - final / nominal baseline), the recalibrated alpha and friction, whether "
+      "structured mismatch was left unexplained, the wall time and the number of simulations.\n";
+  write_file_atomic(a.out + "/proof.md", text);
+  std::printf("%d of %d sets correct; slowest %.1f s; %s/proof.md\n", correct_count, total,
+              worst_time, a.out.c_str());
+}
+
+}  // namespace
+
+void register_diagnosis_proof(CLI::App& app) {
+  auto args = std::make_shared<ProofArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "diagnosis-proof", "Prove `paa diagnose` on recording sets with concealed effects");
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the first set (set k uses seed + k)")
+      ->capture_default_str();
+  cmd->add_option("--effects", args->effects,
+                  "comma-separated set names (effect ids, none, none_friction, "
+                  "seal_leakage+valve_delay); default all");
+  cmd->add_option("--threads", args->threads, "parallel simulations")->capture_default_str();
+  cmd->callback([args]() { run_proof(*args); });
+}
+
+}  // namespace paa

@@ -1,0 +1,31 @@
+// optimize_command.h: `paa optimize` (studies/optimize_command.cpp states what it does and
+// writes) as a function, so that tests run it in-process.
+//
+// Contract: run_optimize() returns the process exit code: 0 done; 3 the problem is
+// infeasible before optimising (a message on stderr names the limit and by how much, nothing
+// is written); 4 no design kept every limit (report written, no design.toml). Bad problem files
+// throw DesignProblemError / ConfigError naming the file, the key and the rule.
+#pragma once
+
+#include <string>
+
+namespace paa {
+
+struct OptimizeArgs {
+  std::string problem_path;  // empty: the built-in default problem
+  std::string out_dir = "results/optimize";
+  unsigned long seed = 1;              // of the stochastic stages (printed)
+  long evaluations = 3000;             // fixed mode's global stage (COBYLA: N/5 per start)
+  long adaptive_evaluations = 300;     // adaptive mode's global stage (COBYLA: N/3)
+  std::string global = "GN_DIRECT_L";  // NLopt global algorithm
+  unsigned threads = 0;                // 0: all cores
+  bool plots = true;
+  bool bound = true;           // the Ipopt bound
+  bool compare_global = true;  // the measured comparison of the global algorithms
+  int bound_intervals = 100;   // collocation intervals of the bound
+  std::string write_problem;   // write the problem as TOML here and stop
+};
+
+int run_optimize(const OptimizeArgs& args);
+
+}  // namespace paa

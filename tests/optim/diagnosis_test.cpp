@@ -1,0 +1,242 @@
+// Tests of optim/diagnosis.h: the noise estimate, the window finder, and the identification
+// of concealed effects on short synthetic recording sets written and read back through
+// core/recording.h.
+#include "optim/diagnosis.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/config.h"
+#include "core/recording.h"
+
+namespace paa {
+namespace {
+
+TEST(EstimateNoise, RecoversSigmaOfWhiteNoiseOnASmoothSignal) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  for (double sigma : {0.3, 2e3}) {
+    std::vector<double> t, x;
+    double tt = 0.0;
+    for (int i = 0; i < 4000; ++i) {
+      tt += 1e-3 * jitter(rng);  // uneven sampling
+      t.push_back(tt);
+      x.push_back(5e5 * std::sin(2.0 * M_PI * 1.0 * tt) * sigma / 2e3 + sigma * g(rng));
+    }
+    const double est = estimate_noise(t, x);
+    EXPECT_NEAR(est / sigma, 1.0, 0.10) << "sigma " << sigma;
+  }
+}
+
+TEST(FindWindows, FindsAPlantedBumpAndNothingInPureNoise) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double sigma = 2.0;
+  std::vector<double> t, noise_only, bumped;
+  for (int i = 0; i < 3000; ++i) {
+    const double ti = i * 1e-3;
+    t.push_back(ti);
+    const double n = sigma * g(rng);
+    noise_only.push_back(n);
+    // A bump of 1.5 sigma height between 1.2 s and 1.4 s.
+    const double bump =
+        (ti > 1.2 && ti < 1.4) ? 1.5 * sigma * std::sin(M_PI * (ti - 1.2) / 0.2) : 0;
+    bumped.push_back(n + bump);
+  }
+  EXPECT_TRUE(find_windows(t, noise_only, sigma).empty());
+  const std::vector<MismatchWindow> w = find_windows(t, bumped, sigma);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_GT(w[0].t_start, 1.19);
+  EXPECT_LT(w[0].t_start, 1.27);
+  EXPECT_GT(w[0].t_end, 1.33);
+  EXPECT_LT(w[0].t_end, 1.41);
+  EXPECT_NEAR(w[0].size, 1.5 * sigma, 0.5 * sigma);
+}
+
+ModelOptions truth_options() {
+  ModelOptions o;
+  o.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
+  return o;
+}
+
+// A short set: two triangles and a sine, written and read back through the real reader.
+std::vector<Recording> short_set(const Effects& truth_effects, double truth_alpha, unsigned seed,
+                                 const std::string& dir) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = truth_alpha;
+  std::mt19937_64 rng(seed);
+  SyntheticNoise noise;
+  std::vector<SyntheticTest> tests(3);
+  tests[0].name = "tri_300N";
+  tests[1].name = "tri_500N_p3";
+  tests[1].force_ref = 500.0;
+  tests[1].pressure = 0.3e6;
+  tests[2].name = "sine";
+  tests[2].sine = true;
+  std::filesystem::remove_all(dir);
+  for (const SyntheticTest& st : tests)
+    write_recording(
+        synthesize_recording(st, nominal, truth, truth_effects, truth_options(), noise, rng), dir);
+  return load_recording_set(dir);
+}
+
+std::string temp_dir(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("paa_diag_" + name)).string();
+}
+
+struct IdentificationCase {
+  std::string id;  // effect id, "none" for no effect
+  Effects truth;
+  std::string parameter;  // the parameter checked within 25 %
+  double value;
+};
+
+std::vector<IdentificationCase> cases() {
+  std::vector<IdentificationCase> v;
+  auto add = [&](std::string id, std::string param, double value, auto set) {
+    IdentificationCase c{std::move(id), Effects{}, std::move(param), value};
+    set(c.truth);
+    v.push_back(c);
+  };
+  // The effect sizes of the proof study (results/diagnosis/proof.md).
+  add("none", "", 0.0, [](Effects&) {});
+  add("channel_delay", "delay_p", 0.01, [](Effects& e) { e.channel_delay_p = 0.01; });
+  add("seal_leakage", "leak_area", 8e-8, [](Effects& e) { e.seal_leak_area = 8e-8; });
+  add("rod_leakage", "leak_area", 5e-9, [](Effects& e) { e.rod_leak_area = 5e-9; });
+  add("valve_delay", "delay", 3e-3, [](Effects& e) { e.valve_delay = 3e-3; });
+  add("viscous_friction", "damping", 200.0, [](Effects& e) { e.viscous_damping = 200.0; });
+  add("dead_volume", "volume_C", 1e-5, [](Effects& e) {
+    e.dead_volume_C = 1e-5;
+    e.dead_volume_D = 3e-6;
+  });
+  add("temperature_sensor_lag", "time_constant", 0.05,
+      [](Effects& e) { e.temperature_sensor_time_constant = 0.05; });
+  add("convective_heat_transfer", "speed_coefficient", 100.0,
+      [](Effects& e) { e.convective_speed_coefficient = 100.0; });
+  add("piston_inertia", "mass", 1.5, [](Effects& e) { e.piston_mass = 1.5; });
+  return v;
+}
+
+class Identification : public ::testing::TestWithParam<IdentificationCase> {};
+
+TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
+  const IdentificationCase& c = GetParam();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto set =
+      short_set(c.truth, 25.0, 100 + static_cast<unsigned>(c.id.size()), temp_dir(c.id));
+  const DiagnosisReport r = diagnose(set);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%s: %s (%.1f s)\n", c.id.c_str(), r.verdict.c_str(), seconds);
+  // The heat transfer coefficient was mis-set (25 true, 20 nominal): recalibrated.
+  EXPECT_NEAR(r.final_parameters.at("heat_transfer_coefficient"), 25.0, 2.5);
+  if (c.id == "none") {
+    EXPECT_TRUE(r.effects.empty());
+    EXPECT_FALSE(r.unexplained);
+    return;
+  }
+  if (c.id == "piston_inertia") {
+    // Known limit (proof.md): the acceleration of the smoothed noisy z is too noisy for the
+    // inertia force to be fitted. What must hold: no false name, and the verdict says the
+    // structured force mismatch is unexplained.
+    EXPECT_TRUE(r.effects.empty() || (r.effects.size() == 1 && r.effects[0].id == c.id));
+    if (r.effects.empty()) {
+      EXPECT_TRUE(r.unexplained);
+      ASSERT_FALSE(r.remaining.empty());
+      EXPECT_EQ(r.remaining.front().channel, "F");
+    }
+    return;
+  }
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].id, c.id);
+  EXPECT_NEAR(r.effects[0].parameters.at(c.parameter) / c.value, 1.0, 0.25);
+  EXPECT_GT(r.effects[0].uncertainty.at(c.parameter), 0.0);
+  EXPECT_FALSE(r.unexplained);
+  for (const auto& [ch, imp] : r.improvement) EXPECT_GT(imp, -0.05) << ch;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryEffect, Identification, ::testing::ValuesIn(cases()),
+                         [](const auto& info) { return info.param.id; });
+
+TEST(Diagnose, FindsTwoEffectsAtOnce) {
+  Effects e;
+  e.seal_leak_area = 8e-8;
+  e.valve_delay = 3e-3;
+  // The candidates most easily confused with the pair (the full list runs in the proof).
+  DiagnosisOptions opt;
+  opt.candidates = {"channel_delay", "seal_leakage", "rod_leakage", "valve_delay", "dead_volume"};
+  const DiagnosisReport r = diagnose(short_set(e, 25.0, 5, temp_dir("two")), opt);
+  ASSERT_EQ(r.effects.size(), 2u) << r.verdict;
+  std::map<std::string, FittedEffect> by_id;
+  for (const FittedEffect& f : r.effects) by_id[f.id] = f;
+  ASSERT_TRUE(by_id.count("seal_leakage") && by_id.count("valve_delay")) << r.verdict;
+  EXPECT_NEAR(by_id["seal_leakage"].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
+  EXPECT_NEAR(by_id["valve_delay"].parameters.at("delay") / 3e-3, 1.0, 0.25);
+}
+
+TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
+  Effects e;
+  e.seal_leak_area = 8e-8;
+  DiagnosisOptions opt;
+  opt.candidates = {"seal_leakage", "rod_leakage"};
+  const DiagnosisReport r = diagnose(short_set(e, 25.0, 9, temp_dir("format")), opt);
+  const nlohmann::json j = nlohmann::json::parse(report_json(r));
+  EXPECT_EQ(j["format"], "paa-diagnosis/1");
+  EXPECT_EQ(j["recordings"].size(), 3u);
+  for (const char* key :
+       {"baseline", "calibrated", "mismatch", "effects", "final", "candidates", "unexplained"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["baseline"]["rmse"].contains("p_C"));
+  EXPECT_TRUE(j["calibrated"]["parameters"].contains("heat_transfer_coefficient"));
+  ASSERT_EQ(j["effects"].size(), 1u);
+  EXPECT_EQ(j["effects"][0]["id"], "seal_leakage");
+  EXPECT_TRUE(j["effects"][0]["uncertainty"].contains("leak_area"));
+  // improvement = 1 - final / baseline per channel.
+  const double imp = j["final"]["improvement"]["p_C"];
+  EXPECT_NEAR(imp, 1.0 - r.final_rmse.at("p_C") / r.baseline_rmse.at("p_C"), 1e-12);
+  // Mismatch windows of the baseline are labelled and ranked by size.
+  ASSERT_FALSE(r.mismatch.empty());
+  for (size_t i = 1; i < r.mismatch.size(); ++i)
+    EXPECT_GE(r.mismatch[i - 1].size_in_noise, r.mismatch[i].size_in_noise);
+  EXPECT_FALSE(r.mismatch[0].phase.empty());
+  EXPECT_EQ(report_markdown(r).rfind("# Diagnosis\n\n**Verdict.** Missing from the model: "
+                                     "seal_leakage",
+                                     0),
+            0u);
+  EXPECT_THROW(diagnose({}, opt), std::invalid_argument);
+  opt.candidates = {"warp_drive"};
+  EXPECT_THROW(diagnose(short_set(e, 25.0, 9, temp_dir("format")), opt), std::invalid_argument);
+}
+
+TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
+  // No T_C, T_D (the initial chamber temperatures become unknowns of the fit) and no
+  // valve column (the relay runs in closed loop from the toml's controller).
+  Effects e;
+  e.seal_leak_area = 8e-8;
+  std::vector<Recording> set = short_set(e, 25.0, 21, temp_dir("no_temperature"));
+  for (Recording& r : set) {
+    r.channels.erase("T_C");
+    r.channels.erase("T_D");
+    r.channels.erase("valve");
+  }
+  DiagnosisOptions opt;
+  opt.candidates = {"seal_leakage", "valve_delay"};
+  const DiagnosisReport r = diagnose(set, opt);
+  EXPECT_EQ(r.calibrated_parameters.count("temperature_C0:tri_300N.csv"), 1u);
+  EXPECT_NEAR(r.calibrated_parameters.at("temperature_C0:tri_300N.csv"), 292.0, 5.0);
+  EXPECT_EQ(r.baseline_rmse.count("T_C"), 0u);
+  ASSERT_FALSE(r.effects.empty()) << r.verdict;
+  EXPECT_EQ(r.effects[0].id, "seal_leakage");
+  EXPECT_NEAR(r.effects[0].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
+}
+
+}  // namespace
+}  // namespace paa

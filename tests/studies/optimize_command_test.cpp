@@ -1,0 +1,102 @@
+// optimize_command_test.cpp: `paa optimize` (studies/optimize_command.h) run in-process: an
+// infeasible problem ends with exit code 3 and writes nothing; a small problem end to end
+// writes a design that `paa simulate` can load and that keeps every limit on CVODE.
+#include "studies/optimize_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/config.h"
+#include "optim/design_problem.h"
+#include "studies/io.h"
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("paa_optimize_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
+  const fs::path dir = temp_dir("infeasible");
+  DesignProblem p = default_design_problem();
+  p.deceleration_limit = 10 * kStandardGravity;  // below v^2/(2 s) = 14.16 g at 5 m/s
+  const fs::path file = dir / "problem.toml";
+  write_file_atomic(file.string(), design_problem_toml(p));
+  OptimizeArgs a;
+  a.problem_path = file.string();
+  a.out_dir = (dir / "out").string();
+  ::testing::internal::CaptureStderr();
+  const int code = run_optimize(a);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, 3);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_NE(err.find("deceleration_limit"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot be met"), std::string::npos) << err;
+  EXPECT_NE(err.find("41.6"), std::string::npos) << err;  // 14.16 g / 10 g - 1 = 41.6 %
+}
+
+TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
+  const fs::path dir = temp_dir("bad");
+  const fs::path file = dir / "problem.toml";
+  write_file_atomic(file.string(),
+                    "[problem]\nmass = 3\nspeeds = [5.0]\nstroke_limit = 0.09\n"
+                    "deceleration_limit = 150\npressure_limit = 3e6\n"
+                    "[design]\nvalve_area = [4e-5, 1e-6]\n");
+  OptimizeArgs a;
+  a.problem_path = file.string();
+  a.out_dir = (dir / "out").string();
+  try {
+    run_optimize(a);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(file.string()), std::string::npos) << m;
+    EXPECT_NE(m.find("[design] valve_area"), std::string::npos) << m;
+    EXPECT_NE(m.find("min must be <= max"), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(OptimizeCommand, SmallProblemEndToEnd) {
+  const fs::path dir = temp_dir("small");
+  DesignProblem p = default_design_problem();
+  p.speeds = {2.0, 5.0};
+  const fs::path file = dir / "problem.toml";
+  write_file_atomic(file.string(), design_problem_toml(p));
+  OptimizeArgs a;
+  a.problem_path = file.string();
+  a.out_dir = (dir / "out").string();
+  a.evaluations = 400;
+  a.adaptive_evaluations = 20;
+  a.compare_global = false;
+  a.plots = false;
+  a.bound_intervals = 20;
+  ASSERT_EQ(run_optimize(a), 0);
+  const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
+  EXPECT_EQ(r["seed"], 1);
+  ASSERT_TRUE(r["fixed"]["evaluation"]["feasible"].get<bool>());
+  EXPECT_TRUE(r["fixed"]["cvode_all_limits_kept"].get<bool>());
+  EXPECT_GT(r["simulations"].get<long>(), 0);
+  EXPECT_GT(r["wall_time"].get<double>(), 0.0);
+  // design.toml loads with the device config reader and is the fixed design at 5 m/s.
+  const Config c = load_config((dir / "out" / "design.toml").string());
+  EXPECT_EQ(c.drive.kind, DriveKind::kImpact);
+  EXPECT_EQ(c.drive.impact.speed, 5.0);
+  EXPECT_EQ(c.drive.impact.mass, 3.0);
+  EXPECT_EQ(c.controller.force_ref, r["fixed"]["design"]["force_ref"].get<double>());
+  EXPECT_EQ(c.device.valve_area, r["fixed"]["design"]["valve_area"].get<double>());
+  for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  }
+}
+
+}  // namespace
+}  // namespace paa
