@@ -220,6 +220,53 @@ std::string utc_now() {
 
 std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.2e}", v) : "failed"; }
 
+// Throughput (issue 4): independent simulations per second on 1 and 2 threads, each thread
+// running its own simulate() calls on the shared const scenario (no locks). The impacts are
+// the reference device at the speeds of the default design problem (1 to 5 m/s, M = 3 kg),
+// fast path at rtol 1e-7; each thread count runs for at least 2 s of wall time.
+std::string throughput_section() {
+  std::vector<Scenario> impacts;
+  for (int i = 0; i < 9; ++i) {
+    Scenario sc = paa::testing::reference_impact();
+    sc.drive.impact.mass = 3.0;
+    sc.drive.impact.speed = 1.0 + 0.5 * i;
+    impacts.push_back(sc);
+  }
+  const SimulationOptions o = options(IntegratorKind::kFast, 1e-7);
+  paa::MarkdownTable table({"threads", "simulations", "wall time [s]", "simulations/s"});
+  double rate1 = 0.0, rate2 = 0.0;
+  for (int threads : {1, 2}) {
+    std::vector<long> counts(threads, 0);
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) {
+      pool.emplace_back([&, k] {
+        while (std::chrono::steady_clock::now() - start < std::chrono::seconds(2)) {
+          for (const Scenario& sc : impacts) {
+            benchmark::DoNotOptimize(paa::simulate(sc, o).impact_figures.dissipated_energy);
+            ++counts[k];
+          }
+        }
+      });
+    }
+    for (std::thread& t : pool) t.join();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    long total = 0;
+    for (long c : counts) total += c;
+    const double rate = total / wall;
+    (threads == 1 ? rate1 : rate2) = rate;
+    table.add_row({std::to_string(threads), std::to_string(total), fmt::format("{:.3f}", wall),
+                   fmt::format("{:.0f}", rate)});
+  }
+  return "## Throughput: simulations per second on 1 and 2 threads\n\n"
+         "Impacts of the reference device, M = 3 kg at 1, 1.5, ..., 5 m/s (the default design "
+         "problem's speeds), fast path at rtol 1e-7, each thread calling simulate() on its own "
+         "(the device is shared read-only). The sweep command measures the same on its own "
+         "study: results/studies/throughput.md.\n\n" +
+         table.str() + fmt::format("\nSpeed-up on 2 threads: {:.2f}.\n", rate2 / rate1);
+}
+
 std::string write_report(const CaptureReporter& rep, const std::string& command,
                          const std::string& load_before) {
   std::ostringstream md;
@@ -370,7 +417,7 @@ std::string write_report(const CaptureReporter& rep, const std::string& command,
         "rtol): {} steps and {} rejected steps, {} rhs evaluations.\n",
         r.stats.steps, r.stats.rejected_steps, r.stats.rhs_evaluations);
   }
-  md << "\n";
+  md << "\n" << throughput_section();
   return md.str();
 }
 

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Regenerates everything under results/ with the project's own commands (after a Release
+# build in build/ with the benchmarks: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release).
+# Each line is also listed in the README, where it says what it writes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PAA=./build/paa
+$PAA paper --out results/paper
+$PAA optimize --out results/optimize
+rm -rf results/studies/sweep/parts  # computed by an older build: start afresh
+$PAA sweep studies/sweep_default.toml --out results/studies/sweep
+$PAA thresholds studies/thresholds_default.toml --out results/studies/thresholds
+$PAA sensitivity studies/sensitivity_default.toml --out results/studies/sensitivity
+$PAA sweep studies/sweep_default.toml --out results/studies/sweep --throughput-report results/studies/throughput.md
+$PAA diagnosis-proof --out results/diagnosis --seed 1
+./build/kernel_bench --write-report results/bench.md
