@@ -41,6 +41,21 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
   }
 }
 
+double Model::friction_force(double zdot, const Mode& mode) const {
+  // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h), plus the
+  // viscous_friction effect.
+  const double f_f = params_[kPFriction];
+  double F_f;
+  if (impact_) {
+    F_f = f_f * mode.friction_sign;
+  } else if (options_.friction_smoothing_speed > 0.0) {
+    F_f = f_f * std::tanh(zdot / options_.friction_smoothing_speed);
+  } else {
+    F_f = zdot > 0.0 ? f_f : (zdot < 0.0 ? -f_f : 0.0);
+  }
+  return F_f + params_[kPViscous] * zdot;
+}
+
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
   const Gas& gas = device_.gas;
   const double* p = params_.data();
@@ -107,15 +122,7 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
 
   // Forces, eqs (1-5).
   const double F_gas = p_C * geom_.A1 - p_D * geom_.AD - p_a * geom_.A2;
-  double F_f;
-  if (impact_) {
-    F_f = p[kPFriction] * mode.friction_sign;
-  } else if (options_.friction_smoothing_speed > 0.0) {
-    F_f = p[kPFriction] * std::tanh(zdot / options_.friction_smoothing_speed);
-  } else {
-    F_f = zdot > 0.0 ? p[kPFriction] : (zdot < 0.0 ? -p[kPFriction] : 0.0);
-  }
-  F_f += p[kPViscous] * zdot;
+  const double F_f = friction_force(zdot, mode);
   ydot[kWorkGas] = F_gas * zdot;
   ydot[kWorkFriction] = F_f * zdot;
   ydot[kHeat] = Q_C + Q_D;
@@ -148,14 +155,7 @@ Observables Model::observe(double t, const double* y, const Mode& mode) const {
   }
   const double p_a = device_.ambient.pressure;
   o.F_gas = o.p_C * geom_.A1 - o.p_D * geom_.AD - p_a * geom_.A2;
-  if (impact_) {
-    o.F_friction = p[kPFriction] * mode.friction_sign;
-  } else if (options_.friction_smoothing_speed > 0.0) {
-    o.F_friction = p[kPFriction] * std::tanh(o.zdot / options_.friction_smoothing_speed);
-  } else {
-    o.F_friction = o.zdot > 0.0 ? p[kPFriction] : (o.zdot < 0.0 ? -p[kPFriction] : 0.0);
-  }
-  o.F_friction += p[kPViscous] * o.zdot;
+  o.F_friction = friction_force(o.zdot, mode);
   if (impact_) o.zddot = -(o.F_gas + o.F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
   o.F_inertia = p[kPPistonMass] * o.zddot;
   o.F_e = o.F_gas + o.F_friction + o.F_inertia;
@@ -182,14 +182,7 @@ ForceState Model::forces(double t, const double* y, const Mode& mode) const {
     f.p_D = y[kGasD];
   }
   f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
-  if (impact_) {
-    f.F_friction = p[kPFriction] * mode.friction_sign;
-  } else if (options_.friction_smoothing_speed > 0.0) {
-    f.F_friction = p[kPFriction] * std::tanh(f.zdot / options_.friction_smoothing_speed);
-  } else {
-    f.F_friction = f.zdot > 0.0 ? p[kPFriction] : (f.zdot < 0.0 ? -p[kPFriction] : 0.0);
-  }
-  f.F_friction += p[kPViscous] * f.zdot;
+  f.F_friction = friction_force(f.zdot, mode);
   return f;
 }
 

@@ -129,6 +129,8 @@ class Model {
   void state_scales(const double* y0, double* scale) const;
 
  private:
+  // F_f [N]: Coulomb (+ viscous) friction at speed zdot in the given mode.
+  double friction_force(double zdot, const Mode& mode) const;
   void kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                   double* zddot) const;
 
