@@ -193,7 +193,38 @@ struct ChannelData {
   std::string name;
   std::vector<double> t, y;
   double noise = 1.0;
+  // Force channel: the recorded z's acceleration at the samples [m/s^2] (local quadratic fit,
+  // see acceleration_at), for the piston_inertia effect's m z''.
+  std::vector<double> accel;
 };
+
+// z'' at each time of `at` from a least-squares quadratic through the `points` rows of the
+// recorded z nearest to it. Assumed: the inertia force of piston_inertia is m times this
+// estimate rather than the second derivative of the drive's spline, which follows the
+// recording's noise (20 um at 1 kHz gives ~50 m/s^2 of noise there, against ~1.4 m/s^2 from
+// an 11-row fit).
+std::vector<double> acceleration_at(const std::vector<double>& t, const std::vector<double>& z,
+                                    const std::vector<double>& at, int points) {
+  const int n = static_cast<int>(t.size());
+  const int half = std::max(1, points / 2);
+  std::vector<double> out(at.size(), 0.0);
+  if (n < 2 * half + 1) return out;
+  for (size_t k = 0; k < at.size(); ++k) {
+    const int i = static_cast<int>(std::lower_bound(t.begin(), t.end(), at[k]) - t.begin());
+    const int a = std::clamp(i - half, 0, n - 2 * half - 1), b = a + 2 * half;
+    const double span = std::max(t[b] - t[a], 1e-300);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (int j = a; j <= b; ++j) {
+      const double s = (t[j] - at[k]) / span;
+      const Eigen::Vector3d phi(1.0, s, s * s);
+      A += phi * phi.transpose();
+      rhs += phi * z[j];
+    }
+    out[k] = 2.0 * A.ldlt().solve(rhs)[2] / (span * span);
+  }
+  return out;
+}
 
 struct Prepared {
   std::string file;
@@ -339,6 +370,7 @@ class Problem {
     Scenario sc = p.scenario;
     sc.device = m.device;
     sc.effects = m.effects;
+    sc.effects.piston_mass = 0.0;  // m z'' is added to the force below, from the recorded z
     sc.initial = m.initial[k];
     std::vector<double> times = extra_times;
     for (const ChannelData& c : p.channels) {
@@ -362,6 +394,9 @@ class Problem {
     ev.prediction.resize(p.channels.size());
     for (size_t c = 0; c < p.channels.size(); ++c) {
       ev.prediction[c] = measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, m.effects);
+      if (p.channels[c].q == Quantity::kForce && m.effects.piston_mass != 0.0)
+        for (size_t s = 0; s < ev.prediction[c].size(); ++s)
+          ev.prediction[c][s] += m.effects.piston_mass * p.channels[c].accel[s];
       for (double v : ev.prediction[c])
         if (!std::isfinite(v)) return ev;
     }
@@ -467,6 +502,8 @@ class Problem {
         c.y.push_back(ch.value[i]);
       }
       if (c.t.size() < 8) continue;
+      if (c.q == Quantity::kForce)
+        c.accel = acceleration_at(r.t, r.z, c.t, opt_.drive_smoothing_points);
       c.noise = estimate_noise(c.t, c.y);
       if (!(c.noise > 0.0)) {
         // A noiseless (or quantised to a constant) channel: assumed resolution 1e-6 of its
@@ -970,7 +1007,11 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
           continue;
         }
         gain += g;
-        if (g < -opt.significance) any_worse = true;
+        // A held-out recording that the effect makes clearly worse vetoes it. "Clearly": by
+        // more than the significance and by more than 5 % of that recording's cost (assumed:
+        // an effect fitted on the other recordings may fit one test a few per cent worse where
+        // its own estimate is poorer, e.g. z'' near a recording's ends, without being false).
+        if (g < -std::max(opt.significance, 0.05 * current_heldout[j])) any_worse = true;
       }
       cs.heldout_gain = std::isfinite(gain) ? gain : 0.0;
       cs.validated = gain > opt.significance && !any_worse;

@@ -143,18 +143,6 @@ TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
     EXPECT_FALSE(r.unexplained);
     return;
   }
-  if (c.id == "piston_inertia") {
-    // Known limit (proof.md): the acceleration of the smoothed noisy z is too noisy for the
-    // inertia force to be fitted. What must hold: no false name, and the verdict says the
-    // structured force mismatch is unexplained.
-    EXPECT_TRUE(r.effects.empty() || (r.effects.size() == 1 && r.effects[0].id == c.id));
-    if (r.effects.empty()) {
-      EXPECT_TRUE(r.unexplained);
-      ASSERT_FALSE(r.remaining.empty());
-      EXPECT_EQ(r.remaining.front().channel, "F");
-    }
-    return;
-  }
   ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
   EXPECT_EQ(r.effects[0].id, c.id);
   EXPECT_NEAR(r.effects[0].parameters.at(c.parameter) / c.value, 1.0, 0.25);

@@ -15,11 +15,6 @@ set object 3 rect from 0.496, graph 0 to 0.511, graph 1 fc rgb '#ffd0d0' fs soli
 set object 4 rect from 0.445, graph 0 to 0.47900000000000004, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 5 rect from 0.554, graph 0 to 0.5730000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 6 rect from 0, graph 0 to 0.028, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 7 rect from 0.551, graph 0 to 0.5760000000000001, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 8 rect from 0.116, graph 0 to 0.138, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 9 rect from 0, graph 0 to 0.029, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 10 rect from 0.496, graph 0 to 0.511, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 11 rect from 0.049, graph 0 to 0.1, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
