@@ -186,10 +186,11 @@ bool is_bare_key_char(char c) {
 // errors before toml++ sees the text. Non-ASCII text is still fine in strings and comments.
 // Valid TOML refused: arrays and inline tables (no key of this format takes one), and a
 // line-ending backslash followed by a non-ASCII character; each message says so.
-void prescan_toml(std::string_view s, const std::string& source) {
+void prescan_toml(std::string_view s, const std::string& source, bool allow_arrays) {
   const size_t n = s.size();
   size_t i = 0, line = 1, line_start = 0;
   bool statement_start = true;  // at the start of a line outside any value
+  std::string brackets;         // open arrays and inline tables (allow_arrays only)
   bool in_header = false;
   bool in_value = false;  // after the '=' of a key-value line
   char prev = '\n';       // the last character outside strings, comments and blanks
@@ -283,7 +284,8 @@ void prescan_toml(std::string_view s, const std::string& source) {
     // A quote opens a string only where a key or a value starts; elsewhere (e.g. "60e'x") it
     // is part of a malformed token that toml++ reads on, character by character.
     const bool token_start =
-        statement_start || prev == '=' || (!in_value && (prev == '.' || prev == '['));
+        statement_start || prev == '=' || (!in_value && (prev == '.' || prev == '[')) ||
+        (allow_arrays && in_value && (prev == '[' || prev == ',' || prev == '{'));
     statement_start = false;
     if ((c == '"' || c == '\'') && token_start) {
       skip_string();
@@ -293,8 +295,14 @@ void prescan_toml(std::string_view s, const std::string& source) {
     prev = c;
     if (c == '=' && !in_header) in_value = true;
     if (!in_header && (c == '[' || c == '{')) {
-      // No key of this format takes one, and toml++ 3.3.0 asserts on malformed ones ("[}").
-      error(i, "an array or inline table: no key of this format takes one");
+      // toml++ 3.3.0 asserts on malformed ones ("[}"): where arrays are allowed, every
+      // bracket must close with its own kind.
+      if (!allow_arrays) error(i, "an array or inline table: no key of this format takes one");
+      brackets.push_back(c);
+    } else if (!in_header && allow_arrays && (c == ']' || c == '}')) {
+      if (brackets.empty() || brackets.back() != (c == ']' ? '[' : '{'))
+        error(i, "a bracket that closes nothing, or the wrong kind of bracket");
+      brackets.pop_back();
     }
     ++i;
   }
@@ -378,7 +386,7 @@ void check_amplitude(const Section& s, double amplitude, const Geometry& g) {
 
 Config parse(std::string_view toml_text, const std::string& source, const std::string& base_dir,
              bool strict) {
-  prescan_toml(toml_text, source);
+  prescan_toml(toml_text, source, false);
   toml::table root;
   try {
     root = toml::parse(toml_text, source);
@@ -653,6 +661,10 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
   }
   line("note", toml_string(config.note));
   return out;
+}
+
+void check_toml_text(std::string_view toml_text, const std::string& source) {
+  prescan_toml(toml_text, source, true);
 }
 
 }  // namespace paa

@@ -71,6 +71,12 @@ Config parse_config_strict(std::string_view toml_text, const std::string& source
 // the same stem. Throws ConfigError (also for an unreadable file).
 Config load_config(const std::string& path);
 
+// The guard against toml++ 3.3.0's crashes (see the top of this file) for other TOML files of
+// the project (study and problem files), which may hold arrays and inline tables: throws
+// ConfigError naming the file, line and column for non-ASCII text outside strings and
+// comments, malformed table headers and brackets that do not match.
+void check_toml_text(std::string_view toml_text, const std::string& source);
+
 // Serialises a Config back to TOML that parse_config accepts (for design.toml and the like):
 // every table and key, floats in shortest round-trip form, so parsing the text gives back the
 // same values exactly. A table drive is written as drive = "kinematic" with

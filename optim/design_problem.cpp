@@ -123,6 +123,11 @@ DesignProblem default_design_problem() {
 
 DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
                                    const std::string& base_dir) {
+  try {
+    check_toml_text(toml_text, source);
+  } catch (const ConfigError& e) {
+    fail(e.what());
+  }
   toml::table root;
   try {
     root = toml::parse(toml_text, source);

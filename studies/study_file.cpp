@@ -28,6 +28,11 @@ std::string join(const std::vector<std::string>& v) {
 
 StudyFile parse_study(const std::string& text, const std::string& source,
                       const std::vector<std::string>& study_tables) {
+  try {
+    check_toml_text(text, source);
+  } catch (const ConfigError& e) {
+    throw StudyError(e.what());
+  }
   toml::table root;
   try {
     root = toml::parse(text, source);
