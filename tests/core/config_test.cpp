@@ -657,3 +657,28 @@ TEST(Device, ChamberGeometryAddsDeadVolumes) {
 
 }  // namespace
 }  // namespace paa
+
+// The guard for the project's other TOML files (study and problem files): arrays and inline
+// tables pass, the inputs that crash toml++ 3.3.0 are refused with file, line and rule.
+TEST(CheckTomlText, AllowsArraysAndRefusesWhatCrashesTomlxx) {
+  EXPECT_NO_THROW(
+      paa::check_toml_text("[sweep]\nvalues = [1, 2.5, \"a\"]\nt = {a = [1]}\n", "s.toml"));
+  auto message = [](std::string_view text) {
+    try {
+      paa::check_toml_text(text, "s.toml");
+    } catch (const paa::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string bracket = message("[sweep]\na = [1, 2}\n");
+  EXPECT_NE(bracket.find("s.toml:2:"), std::string::npos) << bracket;
+  EXPECT_NE(bracket.find("bracket"), std::string::npos) << bracket;
+  const std::string ascii = message("[problem]\nmass = 3\xc3\xa9\n");
+  EXPECT_NE(ascii.find("s.toml:2:"), std::string::npos) << ascii;
+  EXPECT_NE(ascii.find("non-ASCII"), std::string::npos) << ascii;
+  EXPECT_NE(message("[[[a]]]\n").find("s.toml:1:"), std::string::npos);
+  // Non-ASCII text inside strings, also inside arrays, and in comments is fine.
+  EXPECT_NO_THROW(
+      paa::check_toml_text("note = \"\xc3\xa9\" # \xc3\xa9\nv = [\"\xc3\xa9\"]\n", "s.toml"));
+}
