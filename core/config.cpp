@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "core/recording.h"
+#include "core/toml_support.h"
 
 namespace paa {
 namespace {
@@ -27,30 +28,7 @@ constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;  // 1 GiB: refuse anything 
 // Shortest text that reads back to the same double.
 std::string num(double x) { return fmt::format("{}", x); }
 
-const char* type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-    default:
-      return "no value";
-  }
-}
+const char* type_name(const toml::node& node) { return toml_type_name(node); }
 
 std::string join(std::initializer_list<std::string_view> names) {
   std::string out;

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/scenario.h"
+#include "core/toml_support.h"
 
 namespace paa {
 namespace {
@@ -25,25 +26,6 @@ namespace fs = std::filesystem;
 
 std::string num(double x) { return fmt::format("{}", x); }
 
-const char* node_type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    default:
-      return "a date or time";
-  }
-}
-
 // A number (integer or float), finite, or an error naming file, table and key.
 double as_number(const toml::node& node, const std::string& where) {
   double v = 0.0;
@@ -52,7 +34,7 @@ double as_number(const toml::node& node, const std::string& where) {
   } else if (auto f = node.as_floating_point()) {
     v = f->get();
   } else {
-    fail(fmt::format("{}: must be a number, got {}", where, node_type_name(node)));
+    fail(fmt::format("{}: must be a number, got {}", where, toml_type_name(node)));
   }
   if (!std::isfinite(v)) fail(fmt::format("{} = {}: must be finite", where, v));
   return v;
@@ -140,10 +122,10 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   if (problem_node == nullptr) fail(fmt::format("{}: [problem]: missing table (required)", source));
   if (!problem_node->is_table()) {
     fail(
-        fmt::format("{}: problem: must be a table, got {}", source, node_type_name(*problem_node)));
+        fmt::format("{}: problem: must be a table, got {}", source, toml_type_name(*problem_node)));
   }
   if (design_node != nullptr && !design_node->is_table()) {
-    fail(fmt::format("{}: design: must be a table, got {}", source, node_type_name(*design_node)));
+    fail(fmt::format("{}: design: must be a table, got {}", source, toml_type_name(*design_node)));
   }
   if (root.get("test") != nullptr) {
     fail(
@@ -245,14 +227,14 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
     }
   } else {
     fail(fmt::format("{}: must be an integer count or a list of numbers, got {}",
-                     where("problem", "speeds"), node_type_name(*speeds)));
+                     where("problem", "speeds"), toml_type_name(*speeds)));
   }
 
   if (const toml::node* n = pt.get("objective")) {
     auto s = n->as_string();
     if (!s) {
       fail(fmt::format("{}: must be a string, got {}", where("problem", "objective"),
-                       node_type_name(*n)));
+                       toml_type_name(*n)));
     }
     const std::string v = s->get();
     if (v == "min_absorbed") {
@@ -272,7 +254,7 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
     auto i = n->as_integer();
     if (!i) {
       fail(fmt::format("{}: must be an integer, got {}", where("problem", "max_valve_switches"),
-                       node_type_name(*n)));
+                       toml_type_name(*n)));
     }
     if (i->get() < 1) {
       fail(fmt::format("{} = {}: must be >= 1", where("problem", "max_valve_switches"), i->get()));
