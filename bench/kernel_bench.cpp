@@ -59,12 +59,13 @@ struct Figure {
 std::vector<Figure> figures_of(const SimulationResult& r) {
   std::vector<Figure> f;
   if (r.impact) {
-    f.push_back({"dissipated_energy [J]", r.impact_figures.dissipated_energy});
-    f.push_back({"stroke_used [m]", r.impact_figures.stroke_used});
-    f.push_back({"peak_pressure [Pa]", r.impact_figures.peak_pressure});
+    // Undefined figures (a failed run) are NaN here: they never meet the accuracy test.
+    f.push_back({"dissipated_energy [J]", r.impact_figures.dissipated_energy.value_or(NAN)});
+    f.push_back({"stroke_used [m]", r.impact_figures.stroke_used.value_or(NAN)});
+    f.push_back({"peak_pressure [Pa]", r.impact_figures.peak_pressure.value_or(NAN)});
   } else {
-    f.push_back({"peak_pressure_C [Pa]", r.kinematic_figures.peak_pressure_C});
-    f.push_back({"peak_pressure_D [Pa]", r.kinematic_figures.peak_pressure_D});
+    f.push_back({"peak_pressure_C [Pa]", r.kinematic_figures.peak_pressure_C.value_or(NAN)});
+    f.push_back({"peak_pressure_D [Pa]", r.kinematic_figures.peak_pressure_D.value_or(NAN)});
     const auto& e = r.kinematic_figures.energy_per_cycle;
     for (size_t i = 0; i < e.size(); ++i)
       f.push_back({fmt::format("energy_per_cycle[{}] [J]", i), e[i]});

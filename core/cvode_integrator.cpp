@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/event_search.h"
+
 namespace paa {
 
 struct CvodeIntegrator::Impl {
@@ -29,7 +31,8 @@ struct CvodeIntegrator::Impl {
   int n_events = 0;
   bool initialised = false;
   std::string last_error;
-  IntegratorStats banked;  // counters of earlier CVodeReInit segments (ReInit zeroes them)
+  IntegratorStats banked;        // counters of earlier CVodeReInit segments (ReInit zeroes them)
+  long grazing_evaluations = 0;  // event-function evaluations of the grazing search
 
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
@@ -60,9 +63,10 @@ struct CvodeIntegrator::Impl {
       CVodeGetNumLinRhsEvals(mem, &lin);
       s.rhs_evaluations += lin;
     }
-    long fails = 0;
+    long fails = 0, nonlinear_fails = 0;
     CVodeGetNumErrTestFails(mem, &fails);
-    s.rejected_steps = fails;
+    CVodeGetNumNonlinSolvConvFails(mem, &nonlinear_fails);
+    s.rejected_steps = fails + nonlinear_fails;
     CVodeGetNumGEvals(mem, &v);
     s.event_evaluations = v;
     return s;
@@ -145,10 +149,21 @@ void CvodeIntegrator::reset(double t, const double* y) {
 StepResult CvodeIntegrator::step(double t_stop) {
   Impl& d = *impl_;
   root_ = -1;
+  if (!(d.settings.rtol > 0.0 && d.settings.rtol < 1.0)) {
+    return fail(FailureKind::kSettings,
+                "CVODE: rtol " + std::to_string(d.settings.rtol) + " is outside (0, 1)");
+  }
   if (!(t_stop > t_)) return StepResult::kStop;
-  if (stats().steps >= d.settings.max_steps) {
-    failure_ = "CVODE: more than " + std::to_string(d.settings.max_steps) + " steps";
-    return StepResult::kFailure;
+  const IntegratorStats work = stats();
+  if (work.steps + work.rejected_steps >= d.settings.max_steps) {
+    return fail(FailureKind::kWorkBudget,
+                "CVODE: work budget of " + std::to_string(d.settings.max_steps) +
+                    " steps (rejected ones included) used up at t = " + std::to_string(t_) + " s");
+  }
+  if (work.rhs_evaluations >= d.settings.max_rhs_evaluations) {
+    return fail(FailureKind::kWorkBudget,
+                "CVODE: work budget of " + std::to_string(d.settings.max_rhs_evaluations) +
+                    " right-hand-side evaluations used up at t = " + std::to_string(t_) + " s");
   }
   CVodeSetStopTime(d.mem, t_stop);
   realtype t_ret = t_;
@@ -156,6 +171,7 @@ StepResult CvodeIntegrator::step(double t_stop) {
   t_prev_ = t_;
   t_ = t_ret;
   std::memcpy(y_, N_VGetArrayPointer(d.y), sizeof(double) * d.n);
+  StepResult result = StepResult::kStep;
   if (flag == CV_ROOT_RETURN) {
     std::vector<int> info(d.n_events, 0);
     CVodeGetRootInfo(d.mem, info.data());
@@ -165,16 +181,46 @@ StepResult CvodeIntegrator::step(double t_stop) {
         break;
       }
     }
-    return root_ >= 0 ? StepResult::kRoot : StepResult::kStep;
-  }
-  if (flag == CV_TSTOP_RETURN) {
+    if (root_ >= 0) result = StepResult::kRoot;
+  } else if (flag == CV_TSTOP_RETURN) {
     t_ = t_stop;
-    return StepResult::kStop;
+    result = StepResult::kStop;
+  } else if (flag != CV_SUCCESS) {
+    return fail(FailureKind::kNumerical, "CVODE failed (flag " + std::to_string(flag) +
+                                             ") at t = " + std::to_string(t_) +
+                                             " s: " + d.last_error);
   }
-  if (flag == CV_SUCCESS) return StepResult::kStep;
-  failure_ = "CVODE failed (flag " + std::to_string(flag) + ") at t = " + std::to_string(t_) +
-             " s: " + d.last_error;
-  return StepResult::kFailure;
+  if (d.n_events > 0 && find_grazing()) return StepResult::kRoot;
+  return result;
+}
+
+bool CvodeIntegrator::find_grazing() {
+  // CVODE's root finding sees sign changes between the ends of its steps; an event function
+  // that rises through zero and falls back inside one step is found here, on the step's
+  // interpolant (event_search.h), and ends the step there like a root.
+  Impl& d = *impl_;
+  const int n = d.n;
+  double ya[16], yda[16], ydb[16], ga[8], gb[8], ra[8], rb[8];
+  interpolate(t_prev_, ya, yda);
+  interpolate(t_, nullptr, ydb);
+  d.system->events(t_prev_, ya, ga);
+  d.system->event_rates(t_prev_, ya, yda, ra);
+  d.system->events(t_, y_, gb);
+  d.system->event_rates(t_, y_, ydb, rb);
+  d.grazing_evaluations += 2;
+  double ys[16], yds[16], t_root = t_;
+  std::memcpy(ys, y_, sizeof(double) * n);
+  std::memcpy(yds, ydb, sizeof(double) * n);
+  const auto interp = [&](double t, double* y, double* ydot) { interpolate(t, y, ydot); };
+  const int i =
+      first_rising_crossing(*d.system, interp, t_prev_, t_, EventEnds{ga, gb, ra, rb},
+                            CrossingSearch::kGrazingOnly, ys, yds, &t_root, &d.grazing_evaluations);
+  if (i < 0 || !(t_root < t_)) return false;
+  // The caller restarts (reset) at the crossing: CVODE's own state past it is discarded.
+  interpolate(t_root, y_, nullptr);
+  t_ = t_root;
+  root_ = i;
+  return true;
 }
 
 void CvodeIntegrator::interpolate(double t, double* y, double* ydot) const {
@@ -200,7 +246,7 @@ IntegratorStats CvodeIntegrator::stats() const {
   s.steps += b.steps;
   s.rhs_evaluations += b.rhs_evaluations;
   s.rejected_steps += b.rejected_steps;
-  s.event_evaluations += b.event_evaluations;
+  s.event_evaluations += b.event_evaluations + impl_->grazing_evaluations;
   s.restarts = b.restarts;
   return s;
 }

@@ -1,9 +1,13 @@
 #include "core/fast_integrator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+
+#include "core/event_search.h"
 
 namespace paa {
 
@@ -37,6 +41,7 @@ constexpr double kFacMin = 0.2;   // largest decrease 1/kFacMax... (Hairer's fac
 constexpr double kFacMax = 10.0;  // largest increase
 constexpr double kBeta = 0.04;    // PI stabilisation
 constexpr double kExpo1 = 0.2 - kBeta * 0.75;
+const double kLogErrFloor = std::log(1e-4);  // Hairer's facold >= 1e-4
 
 }  // namespace
 
@@ -55,8 +60,11 @@ void FastIntegrator::reset(double t, const double* y) {
     std::fill(k1_, k1_ + n_, 0.0);
   }
   ++stats_.rhs_evaluations;
-  system_.events(t_, y_, g0_);
-  ++stats_.event_evaluations;
+  if (n_events_ > 0) {
+    system_.events(t_, y_, g0_);
+    system_.event_rates(t_, y_, k1_, gd0_);
+    ++stats_.event_evaluations;
+  }
   ++stats_.restarts;
   dense_ready_ = false;
   if (!have_h_) initial_step_size();
@@ -74,6 +82,7 @@ void FastIntegrator::initial_step_size() {
   d0 = std::sqrt(d0 / n_);
   d1s = std::sqrt(d1s / n_);
   double h0 = (d0 < 1e-10 || d1s < 1e-10) ? 1e-6 : 0.01 * d0 / d1s;
+  if (!std::isfinite(h0)) h0 = 1e-6;  // overflowing weights: the step loop decides
   for (int i = 0; i < n_; ++i) ystage_[i] = y_[i] + h0 * k1_[i];
   double d2 = 0;
   if (system_.rhs(t_ + h0, ystage_, k2_)) {
@@ -87,20 +96,37 @@ void FastIntegrator::initial_step_size() {
   const double dmax = std::max(d1s, d2);
   const double h1 = dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 0.2);
   h_ = std::min(100.0 * h0, h1);
+  if (!(h_ > 0.0 && std::isfinite(h_))) h_ = h0;  // NaN or 0 from overflowing weights
   if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
   have_h_ = true;
 }
 
 StepResult FastIntegrator::step(double t_stop) {
   root_ = -1;
-  if (stats_.steps >= settings_.max_steps) {
-    failure_ = "fast integrator: more than " + std::to_string(settings_.max_steps) + " steps";
-    return StepResult::kFailure;
+  if (!(settings_.rtol >= kFastRtolFloor && settings_.rtol < 1.0)) {
+    return fail(FailureKind::kSettings,
+                fmt::format("fast integrator: rtol {:g} is outside [{:g}, 1): below the floor "
+                            "(10 units of round-off, as Hairer's DOPRI5) no step can meet it",
+                            settings_.rtol, kFastRtolFloor));
   }
   const double span = t_stop - t_;
   if (!(span > 0.0)) return StepResult::kStop;
   const double h_min = 1e-14 * std::max(1.0, std::abs(t_));
+  // Attempts until one is accepted; each is counted against the work budget, so the loop ends
+  // (and every rejection shrinks h by at least 1/kFacMin... until h_min).
   while (true) {
+    if (stats_.steps + stats_.rejected_steps >= settings_.max_steps) {
+      return fail(FailureKind::kWorkBudget,
+                  fmt::format("fast integrator: work budget of {} steps (rejected ones included) "
+                              "used up at t = {:g} s",
+                              settings_.max_steps, t_));
+    }
+    if (stats_.rhs_evaluations >= settings_.max_rhs_evaluations) {
+      return fail(FailureKind::kWorkBudget,
+                  fmt::format("fast integrator: work budget of {} right-hand-side evaluations "
+                              "used up at t = {:g} s",
+                              settings_.max_rhs_evaluations, t_));
+    }
     double h = settings_.fixed_step > 0.0 ? settings_.fixed_step : h_;
     bool clamped = false;
     // Step to the stop when it is within reach, or when what would be left after this step is
@@ -112,28 +138,18 @@ StepResult FastIntegrator::step(double t_stop) {
       // Avoid leaving a sliver before the stop: take two halves instead.
       h = 0.5 * span;
     }
-    if (h < h_min) {
-      failure_ = "fast integrator: step size " + std::to_string(h) +
-                 " s too small at t = " + std::to_string(t_) + " s";
-      return StepResult::kFailure;
+    // Written so that NaN fails: a step size that is NaN, infinite or below h_min ends the run.
+    if (!(h >= h_min && std::isfinite(h))) {
+      return fail(FailureKind::kNumerical,
+                  fmt::format("fast integrator: step size {:g} s {} at t = {:g} s", h,
+                              std::isfinite(h) ? "too small" : "not finite", t_));
     }
     const double t = t_;
     const double* y = y_;
-    bool ok = stages(t, y, k1_, h, y1_, k7_);
+    const bool physical = stages(t, y, k1_, h, y1_, k7_);
     stats_.rhs_evaluations += 6;
-    if (!ok) {
-      ++stats_.rejected_steps;
-      if (settings_.fixed_step > 0.0) {
-        failure_ = "fast integrator: fixed step " + std::to_string(h) +
-                   " s reaches a non-physical state at t = " + std::to_string(t) + " s";
-        return StepResult::kFailure;
-      }
-      // A trial state the model calls non-physical: shrink and try again.
-      h_ = 0.25 * h;
-      continue;
-    }
     double err = 0.0;
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; physical && i < n_; ++i) {
       const double sc = settings_.rtol * (scale_[i] + std::max(std::abs(y[i]), std::abs(y1_[i])));
       const double e =
           h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]) /
@@ -141,60 +157,77 @@ StepResult FastIntegrator::step(double t_stop) {
       err += e * e;
     }
     err = std::sqrt(err / n_);
-    if (settings_.fixed_step > 0.0) err = 0.0;  // fixed steps: accept every step
-    const double fac11 = std::pow(std::max(err, 1e-16), kExpo1);
-    if (err <= 1.0) {
-      double fac = fac11 / std::pow(fac_old_, kBeta);
-      fac = std::clamp(fac / kSafety, 1.0 / kFacMax, 1.0 / kFacMin);
-      const double h_new = h / fac;
-      fac_old_ = std::max(err, 1e-4);
-      // A step cut short by the stop keeps the controller's own proposal.
-      h_ = clamped ? std::max(h_, h_new) : h_new;
-      if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
-      ++stats_.steps;
-      t_prev_ = t;
-      t_step0_ = t;
-      h_last_ = h;
-      std::memcpy(y0_, y_, sizeof(double) * n_);
-      std::memcpy(kstart_, k1_, sizeof(double) * n_);
-      std::memcpy(kend_, k7_, sizeof(double) * n_);
-      std::memcpy(ydot_end_, k7_, sizeof(double) * n_);
-      t_ = clamped ? t_stop : t + h;
-      std::memcpy(y_, y1_, sizeof(double) * n_);
-      std::memcpy(k1_, k7_, sizeof(double) * n_);  // first same as last
-      dense_ready_ = false;
-      // Events: the first rising crossing inside the step.
-      if (n_events_ > 0) {
-        system_.events(t_, y_, g1_);
-        ++stats_.event_evaluations;
-        double t_root = t_ + 1.0;
-        for (int i = 0; i < n_events_; ++i) {
-          if (g0_[i] < 0.0 && g1_[i] >= 0.0) {
-            const double tr = locate_root(i, g0_[i], g1_[i]);
-            if (tr < t_root) {
-              t_root = tr;
-              root_ = i;
-            }
-          }
-        }
-        if (root_ >= 0) {
-          // Shorten the step to the root: the state there comes from the dense output.
-          // (Measured: recomputing it by a Runge-Kutta step of the shortened length cuts the
-          // error of a run with 400 switches about tenfold at equal rtol, but costs 6 more
-          // right-hand sides per switch: no gain at equal cost, so it is not done.)
-          double yr[16];
-          interpolate(t_root, yr, ydot_end_);
-          std::memcpy(y_, yr, sizeof(double) * n_);
-          t_ = t_root;
-          return StepResult::kRoot;  // the caller resets after handling the event
-        }
-        std::memcpy(g0_, g1_, sizeof(double) * n_events_);
+    // A trial state the model calls non-physical, or an error estimate that is not finite
+    // (overflow): shrink by 4 and try again; fixed steps cannot, they fail.
+    const bool usable = physical && std::isfinite(err);
+    if (settings_.fixed_step > 0.0) {
+      if (!usable) {
+        ++stats_.rejected_steps;
+        return fail(FailureKind::kNumerical,
+                    fmt::format("fast integrator: fixed step {:g} s reaches a non-physical state "
+                                "at t = {:g} s",
+                                h, t));
       }
-      return clamped ? StepResult::kStop : StepResult::kStep;
+      err = 0.0;  // fixed steps: accept every step
     }
-    ++stats_.rejected_steps;
-    h_ = h / std::min(1.0 / kFacMin, fac11 / kSafety);
+    if (!(usable && err <= 1.0)) {
+      ++stats_.rejected_steps;
+      h_ = usable ? h / std::min(1.0 / kFacMin, std::pow(err, kExpo1) / kSafety) : 0.25 * h;
+      continue;
+    }
+    // Accepted. PI control (Hairer's DOPRI5): h_new = h / (err^expo1 / fac_old^beta / safety).
+    const double log_err = std::log(std::max(err, 1e-16));
+    double fac = std::exp(kExpo1 * log_err - kBeta * log_fac_old_);
+    fac = std::clamp(fac / kSafety, 1.0 / kFacMax, 1.0 / kFacMin);
+    const double h_new = h / fac;
+    log_fac_old_ = std::max(log_err, kLogErrFloor);
+    // A step cut short by the stop keeps the controller's own proposal.
+    h_ = clamped ? std::max(h_, h_new) : h_new;
+    if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
+    ++stats_.steps;
+    t_prev_ = t;
+    t_step0_ = t;
+    h_last_ = h;
+    std::memcpy(y0_, y_, sizeof(double) * n_);
+    std::memcpy(kstart_, k1_, sizeof(double) * n_);
+    std::memcpy(kend_, k7_, sizeof(double) * n_);
+    std::memcpy(ydot_end_, k7_, sizeof(double) * n_);
+    t_ = clamped ? t_stop : t + h;
+    std::memcpy(y_, y1_, sizeof(double) * n_);
+    std::memcpy(k1_, k7_, sizeof(double) * n_);  // first same as last
+    dense_ready_ = false;
+    if (n_events_ > 0 && find_root()) return StepResult::kRoot;
+    return clamped ? StepResult::kStop : StepResult::kStep;
   }
+}
+
+bool FastIntegrator::find_root() {
+  // Events: the first rising crossing inside the step, sign changes and grazing ones.
+  system_.events(t_, y_, g1_);
+  system_.event_rates(t_, y_, kend_, gd1_);
+  ++stats_.event_evaluations;
+  double t_root = t_;
+  double ys[16], yds[16];
+  std::memcpy(ys, y_, sizeof(double) * n_);  // components events() does not read stay finite
+  std::memcpy(yds, kend_, sizeof(double) * n_);
+  const auto interp = [&](double t, double* y, double* ydot) {
+    interpolate_events((t - t_step0_) / h_last_, y, ydot);
+  };
+  root_ = first_rising_crossing(system_, interp, t_prev_, t_, EventEnds{g0_, g1_, gd0_, gd1_},
+                                CrossingSearch::kAll, ys, yds, &t_root, &stats_.event_evaluations);
+  if (root_ >= 0) {
+    // Shorten the step to the root: the state there comes from the dense output.
+    // (Measured: recomputing it by a Runge-Kutta step of the shortened length cuts the error of
+    // a run with 400 switches about tenfold at equal rtol, but costs 6 more right-hand sides
+    // per switch: no gain at equal cost, so it is not done.) The caller resets after handling
+    // the event.
+    evaluate_dense((t_root - t_step0_) / h_last_, y_, ydot_end_);
+    t_ = t_root;
+    return true;
+  }
+  std::memcpy(g0_, g1_, sizeof(double) * n_events_);
+  std::memcpy(gd0_, gd1_, sizeof(double) * n_events_);
+  return false;
 }
 
 bool FastIntegrator::stages(double t, const double* y, const double* k1, double h, double* y1,
@@ -260,50 +293,25 @@ void FastIntegrator::end_derivatives(double* ydot_start, double* ydot_end) const
   if (ydot_end) std::memcpy(ydot_end, ydot_end_, sizeof(double) * n_);
 }
 
-void FastIntegrator::interpolate_events(double theta, double* y) const {
+void FastIntegrator::interpolate_events(double theta, double* y, double* ydot) const {
   if (n_event_components_ < 0) {
-    evaluate_dense(theta, y, nullptr);
+    evaluate_dense(theta, y, ydot);
     return;
   }
   if (!dense_ready_) build_dense();
   const double s = 1.0 - theta;
   for (int k = 0; k < n_event_components_; ++k) {
     const int i = event_index_[k];
-    y[i] = dense_[0][i] +
-           theta * (dense_[1][i] + s * (dense_[2][i] + theta * (dense_[3][i] + s * dense_[4][i])));
-  }
-}
-
-double FastIntegrator::locate_root(int index, double g_lo, double g_hi) const {
-  // Illinois (modified regula falsi) on g_index(interpolant(t)) over the step.
-  double lo = t_step0_, hi = t_step0_ + h_last_;
-  if (t_ < hi) hi = t_;
-  double y[16], g[8];
-  std::memcpy(y, y_, sizeof(double) * n_);  // components events() does not read stay finite
-  // The crossing time to 1e-12 of the step (and a few ulps): far below any effect on the
-  // solution, since the state changes by O(h) over the whole step.
-  const double tol = 1e-12 * (hi - lo) + 4e-16 * std::max(1.0, std::abs(hi));
-  int side = 0;
-  for (int it = 0; it < 100 && hi - lo > tol; ++it) {
-    double tm = hi - g_hi * (hi - lo) / (g_hi - g_lo);
-    if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
-    interpolate_events((tm - t_step0_) / h_last_, y);
-    system_.events(tm, y, g);
-    const double gm = g[index];
-    if (gm == 0.0) return tm;
-    if (gm > 0.0) {
-      hi = tm;
-      g_hi = gm;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
-    } else {
-      lo = tm;
-      g_lo = gm;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
+    const double A = dense_[1][i], B = dense_[2][i], C = dense_[3][i], D = dense_[4][i];
+    const double inner = C + s * D;
+    const double mid = B + theta * inner;
+    const double outer = A + s * mid;
+    y[i] = dense_[0][i] + theta * outer;
+    if (ydot) {
+      const double dmid = C + (1.0 - 2.0 * theta) * D;
+      ydot[i] = (outer + theta * (-mid + s * dmid)) / h_last_;
     }
   }
-  return hi;  // the first time at which the event function is >= 0
 }
 
 }  // namespace paa

@@ -1,14 +1,21 @@
 // fast_integrator.h: the fast path. Explicit Dormand-Prince 5(4) (Hairer's DOPRI5
 // coefficients), first-same-as-last, PI step-size control on the weighted RMS norm, Hairer's
-// 4th-order dense output, and event location by the Illinois method on that interpolant.
+// 4th-order dense output, and event location on that interpolant (event_search.h: sign
+// changes and grazing crossings, by the Illinois method of root_locator.h).
 //
-// Contract: see integrator.h. Nothing allocates after construction; a restart after a
-// discontinuity costs one right-hand side evaluation and keeps the last step-size proposal.
+// Contract: see integrator.h. Nothing allocates after construction (except a failure's
+// message); a restart after a discontinuity costs one right-hand side evaluation and keeps the
+// last step-size proposal (or the one set by set_step_proposal). An rtol outside
+// [kFastRtolFloor, 1) is refused: step() fails with FailureKind::kSettings.
 #pragma once
 
 #include "core/integrator.h"
 
 namespace paa {
+
+// The smallest rtol the fast path accepts: 10 units of double round-off, the floor of Hairer's
+// DOPRI5 (RTOL <= 10 UROUND is refused there too); below it no error test can pass.
+constexpr double kFastRtolFloor = 10.0 * 2.220446049250313e-16;
 
 class FastIntegrator final : public Integrator {
  public:
@@ -36,8 +43,11 @@ class FastIntegrator final : public Integrator {
   bool stages(double t, const double* y, const double* k1, double h, double* y1, double* k7);
   void build_dense() const;
   void evaluate_dense(double theta, double* y, double* ydot) const;
-  double locate_root(int i, double g_lo, double g_hi) const;
-  void interpolate_events(double theta, double* y) const;
+  // The event search at the end of an accepted step; true (and t_, y_ at the root) on a root.
+  bool find_root();
+  // The dense output (and its derivative, when ydot is not null) of the components the
+  // events read.
+  void interpolate_events(double theta, double* y, double* ydot) const;
 
   const OdeSystem& system_;
   IntegratorSettings settings_;
@@ -46,14 +56,15 @@ class FastIntegrator final : public Integrator {
   int event_index_[16];
   int n_event_components_;  // -1: events read the whole state
   double scale_[16];
-  double h_ = 0.0;         // next step size proposal
-  double fac_old_ = 1e-4;  // PI controller memory
+  double h_ = 0.0;                           // next step size proposal
+  double log_fac_old_ = -9.210340371976184;  // PI controller memory: log(1e-4)
   bool have_h_ = false;
   int root_ = -1;
   double y0_[16], k1_[16], k2_[16], k3_[16], k4_[16], k5_[16], k6_[16], k7_[16];
   double ystage_[16], y1_[16];
   double kstart_[16], kend_[16], ydot_end_[16];  // the last step's end derivatives
-  double g0_[8], g1_[8];
+  double g0_[8], g1_[8];                         // event functions at the start and end of the step
+  double gd0_[8], gd1_[8];                       // their rates
   double h_last_ = 0.0;   // the last accepted step (before a root shortened it)
   double t_step0_ = 0.0;  // start of the last accepted step
   mutable double dense_[5][16];

@@ -2,13 +2,18 @@
 //
 // Contract: an Integrator advances an OdeSystem one internal step at a time, never beyond the
 // stop time it is given, locates the first rising zero crossing of the system's event
-// functions inside a step, and interpolates the state (and its derivative) inside the last
-// step. It never throws for a numerical failure: step() returns kFailure and failure_reason()
-// says why. Two implementations: CvodeIntegrator (the SUNDIALS reference) and
-// FastIntegrator (explicit Dormand-Prince 5(4) with dense output).
+// functions inside a step (also one that rises through zero and falls back inside the step:
+// event_search.h), and interpolates the state (and its derivative) inside the last step. It
+// never throws for a numerical failure: step() returns kFailure, failure_reason() says why and
+// failure_kind() what kind. Every run ends: a step size that becomes NaN, infinite or too
+// small is a failure, and the work budget (IntegratorSettings: attempted steps, rejected ones
+// included, and right-hand-side evaluations) is checked before every attempt. Two
+// implementations: CvodeIntegrator (the SUNDIALS reference) and FastIntegrator (explicit
+// Dormand-Prince 5(4) with dense output).
 #pragma once
 
 #include <string>
+#include <utility>
 
 namespace paa {
 
@@ -22,6 +27,9 @@ class OdeSystem {
   // Returns false for a non-physical state: the integrator rejects the trial step.
   virtual bool rhs(double t, const double* y, double* ydot) const = 0;
   virtual void events(double t, const double* y, double* g) const = 0;
+  // The time derivatives dg/dt of the event functions along the solution, from a state and its
+  // derivative: the grazing test (event_search.h) looks for an interior maximum of g.
+  virtual void event_rates(double t, const double* y, const double* ydot, double* gdot) const = 0;
   // The state components events() reads (so that root location interpolates only those);
   // returns their count, or -1 for "all of them".
   virtual int event_components(int* index) const { return -1; }
@@ -47,10 +55,22 @@ enum class StepResult {
 enum class IntegratorKind { kFast, kCvode };
 const char* integrator_name(IntegratorKind kind);
 
+// Which kind of failure ended a run (kNone while it runs).
+enum class FailureKind {
+  kNone,
+  kWorkBudget,  // max_steps or max_rhs_evaluations reached
+  kSettings,    // a setting the integrator refuses (an rtol below its floor)
+  kNumerical,   // step size too small / not finite, a non-physical fixed step, a solver error
+};
+
 struct IntegratorSettings {
-  double rtol = 1e-8;           // relative tolerance; absolute ones are rtol * scale
-  double max_step = 0.0;        // [s] 0 = unbounded
-  long max_steps = 20'000'000;  // accepted steps over the whole simulation
+  double rtol = 1e-8;     // relative tolerance; absolute ones are rtol * scale
+  double max_step = 0.0;  // [s] 0 = unbounded
+  // The work budget of one simulation (every reset included). Assumption: the longest run the
+  // suite makes (a long recorded drive, some 1e6 knots) needs a few million steps; these
+  // bounds keep the worst case to seconds on the fast path (2e8 rhs x 13-45 ns).
+  long max_steps = 20'000'000;             // attempted steps, rejected ones included
+  long max_rhs_evaluations = 200'000'000;  // right-hand-side evaluations (Jacobian ones too)
   // Fast path only: > 0 switches error control off and steps with this size (still ending
   // at every stop time); used to measure the observed order of convergence.
   double fixed_step = 0.0;  // [s]
@@ -78,11 +98,20 @@ class Integrator {
   // The size of the last accepted step (before any root shortened it; 0 = unknown).
   virtual double last_step() const { return 0.0; }
   const std::string& failure_reason() const { return failure_; }
+  FailureKind failure_kind() const { return failure_kind_; }
 
  protected:
+  // Records a failure; step() then returns kFailure.
+  StepResult fail(FailureKind kind, std::string reason) {
+    failure_kind_ = kind;
+    failure_ = std::move(reason);
+    return StepResult::kFailure;
+  }
+
   double t_ = 0.0, t_prev_ = 0.0;
   double y_[16] = {};
   std::string failure_;
+  FailureKind failure_kind_ = FailureKind::kNone;
 };
 
 }  // namespace paa

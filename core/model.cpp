@@ -41,7 +41,7 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
   }
 }
 
-double Model::friction_force(double zdot, const Mode& mode) const {
+double Model::friction_force(double zdot, const Mode& mode, int direction) const {
   // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h), plus the
   // viscous_friction effect.
   const double f_f = params_[kPFriction];
@@ -50,10 +50,39 @@ double Model::friction_force(double zdot, const Mode& mode) const {
     F_f = f_f * mode.friction_sign;
   } else if (options_.friction_smoothing_speed > 0.0) {
     F_f = f_f * std::tanh(zdot / options_.friction_smoothing_speed);
+  } else if (direction != 0) {
+    F_f = f_f * direction;  // the one-sided limit at a reversal
   } else {
     F_f = zdot > 0.0 ? f_f : (zdot < 0.0 ? -f_f : 0.0);
   }
   return F_f + params_[kPViscous] * zdot;
+}
+
+double Model::reaction_force(double F_gas, double F_friction, double zddot) const {
+  // The impact's zddot comes from the force balance; the kinematic one from the drive.
+  const double* p = params_.data();
+  if (impact_) zddot = -(F_gas + F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
+  return F_gas + F_friction + p[kPPistonMass] * zddot;
+}
+
+int Model::direction_over(double ta, double tb, const Mode& mode) const {
+  if (impact_) return mode.friction_sign;
+  double z, zdot, zddot;
+  motion_->evaluate(0.5 * (ta + tb), &z, &zdot, &zddot, &mode.table_hint, mode.drive_segment);
+  return zdot > 0.0 ? 1 : (zdot < 0.0 ? -1 : 0);
+}
+
+double Model::gas_force_rate(double t, const double* y, const double* ydot,
+                             const Mode& mode) const {
+  double dp_C, dp_D;
+  pressure_rates(t, y, ydot, mode, &dp_C, &dp_D);
+  return geom_.A1 * dp_C - geom_.AD * dp_D;  // the ambient term p_a A2 is constant
+}
+
+double Model::contact_force_rate(double t, const double* y, const double* ydot,
+                                 const Mode& mode) const {
+  const double zddot = impact_ ? ydot[kVelocity] : 0.0;
+  return gas_force_rate(t, y, ydot, mode) + params_[kPViscous] * zddot;
 }
 
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
@@ -158,7 +187,7 @@ Observables Model::observe(double t, const double* y, const Mode& mode) const {
   o.F_friction = friction_force(o.zdot, mode);
   if (impact_) o.zddot = -(o.F_gas + o.F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
   o.F_inertia = p[kPPistonMass] * o.zddot;
-  o.F_e = o.F_gas + o.F_friction + o.F_inertia;
+  o.F_e = reaction_force(o.F_gas, o.F_friction, o.zddot);
   double T_in_C = o.T_C, T_in_D = o.T_D;
   if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(o.T_C, o.T_D);
   const double area = (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
@@ -167,7 +196,7 @@ Observables Model::observe(double t, const double* y, const Mode& mode) const {
   return o;
 }
 
-ForceState Model::forces(double t, const double* y, const Mode& mode) const {
+ForceState Model::forces(double t, const double* y, const Mode& mode, int direction) const {
   ForceState f;
   double zddot;
   kinematics(t, y, mode, &f.z, &f.zdot, &zddot);
@@ -182,7 +211,8 @@ ForceState Model::forces(double t, const double* y, const Mode& mode) const {
     f.p_D = y[kGasD];
   }
   f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
-  f.F_friction = friction_force(f.zdot, mode);
+  f.F_friction = friction_force(f.zdot, mode, direction);
+  f.F_e = reaction_force(f.F_gas, f.F_friction, zddot);
   return f;
 }
 

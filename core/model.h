@@ -82,6 +82,7 @@ struct ForceState {
   double p_C = 0, p_D = 0;  // [Pa]
   double F_gas = 0;         // [N]
   double F_friction = 0;    // [N] Coulomb (+ viscous), as in Observables
+  double F_e = 0;           // [N] reaction force, as in Observables
 };
 
 class Model {
@@ -114,7 +115,20 @@ class Model {
   Observables observe(double t, const double* y, const Mode& mode) const;
 
   // z, zdot, pressures and forces only: what events and monitors evaluate many times a step.
-  ForceState forces(double t, const double* y, const Mode& mode) const;
+  // `direction` (+1 / -1) takes the Coulomb law's one-sided limit for motion in that direction
+  // where the kinematic drive's zdot is zero at a reversal (a peak of F_e lies on one side of
+  // it); 0 takes sgn(zdot). The impact's direction is its mode (friction_sign).
+  ForceState forces(double t, const double* y, const Mode& mode, int direction = 0) const;
+
+  // The direction of motion over [ta, tb] inside which the drive does not reverse: the
+  // impact's mode, or the sign of the kinematic drive's zdot at the middle (+1, -1, 0).
+  int direction_over(double ta, double tb, const Mode& mode) const;
+
+  // dF_gas/dt along the solution, from a state and its derivative (eqs 1-5 and 8, 9).
+  double gas_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
+  // d(F_gas + F_f)/dt along an impact within one mode (Coulomb friction is constant there;
+  // the viscous part changes with zddot).
+  double contact_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
 
   // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
   // inside a step), from a state and its derivative.
@@ -129,8 +143,12 @@ class Model {
   void state_scales(const double* y0, double* scale) const;
 
  private:
-  // F_f [N]: Coulomb (+ viscous) friction at speed zdot in the given mode.
-  double friction_force(double zdot, const Mode& mode) const;
+  // F_f [N]: Coulomb (+ viscous) friction at speed zdot in the given mode (direction: see
+  // forces()).
+  double friction_force(double zdot, const Mode& mode, int direction = 0) const;
+  // F_e [N], eq (5): F_gas + F_f plus the piston's inertia m zddot (impact: the force balance
+  // (M + m) zddot = -(F_gas + F_f) gives F_e = (F_gas + F_f) M / (M + m)).
+  double reaction_force(double F_gas, double F_friction, double zddot) const;
   void kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                   double* zddot) const;
 

@@ -437,10 +437,14 @@ DesignPoint initial_point(const DesignProblem& p) {
 double SpeedEvaluation::violation() const {
   if (feasible) return 0.0;
   const double r = required_margin;
-  double v = std::max(0.0, r - margin_stroke) + std::max(0.0, r - margin_deceleration) +
-             std::max(0.0, r - margin_pressure);
-  if (status != Status::kOk) return v + 3.0;  // failed run: every margin counts as -1
-  if (figures.bottomed_out) v += 1.0 + figures.speed_at_end_stop / speed;
+  if (status != Status::kOk) return 3.0 * (r + 1.0) + 3.0;  // failed run: every margin -1
+  // The margins of the figures the run defines (figures.h: a bottomed-out or time-limited
+  // impact has no peak deceleration or pressure).
+  double v = 0.0;
+  if (figures.stroke_used) v += std::max(0.0, r - margin_stroke);
+  if (figures.peak_deceleration) v += std::max(0.0, r - margin_deceleration);
+  if (figures.peak_pressure) v += std::max(0.0, r - margin_pressure);
+  if (figures.bottomed_out) v += 1.0 + figures.speed_at_end_stop.value_or(speed) / speed;
   // Feasible margins but a time-limit end (still in contact): a unit violation.
   return v > 0.0 ? v : 1.0;
 }
@@ -538,6 +542,7 @@ SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double spe
   counters_.microseconds += static_cast<long>(1e6 * (now_seconds() - t0));
   ++counters_.simulations;
   e.status = r.status;
+  e.outcome = r.outcome;
   e.valve_switches = r.valve_switches;
   if (!r.ok()) {
     ++counters_.failures;
@@ -545,14 +550,17 @@ SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double spe
     return e;  // margins stay -1: infeasible, never NaN
   }
   e.figures = r.impact_figures;
-  e.margin_stroke = (problem_.stroke_limit - e.figures.stroke_used) / problem_.stroke_limit;
-  e.margin_deceleration =
-      (problem_.deceleration_limit - e.figures.peak_deceleration) / problem_.deceleration_limit;
-  e.margin_pressure = (problem_.pressure_limit - e.figures.peak_pressure) / problem_.pressure_limit;
-  // A time limit (still in contact after max_time) is not a stop: treat as failed.
-  e.feasible = !e.figures.bottomed_out && r.impact_end != ImpactEnd::kTimeLimit &&
-               e.margin_stroke >= required_margin_ && e.margin_deceleration >= required_margin_ &&
-               e.margin_pressure >= required_margin_;
+  // Normalised margins; an undefined figure (figures.h) leaves its margin at -1.
+  const auto margin = [](double limit, const std::optional<double>& value) {
+    return value ? (limit - *value) / limit : -1.0;
+  };
+  e.margin_stroke = margin(problem_.stroke_limit, e.figures.stroke_used);
+  e.margin_deceleration = margin(problem_.deceleration_limit, e.figures.peak_deceleration);
+  e.margin_pressure = margin(problem_.pressure_limit, e.figures.peak_pressure);
+  // Only an impact that stopped the body inside the stroke can be feasible (a bottomed-out or
+  // time-limited one is not a stop).
+  e.feasible = stopped_the_body(r.outcome) && e.margin_stroke >= required_margin_ &&
+               e.margin_deceleration >= required_margin_ && e.margin_pressure >= required_margin_;
   return e;
 }
 
@@ -562,7 +570,7 @@ void DesignEvaluator::aggregate(DesignEvaluation* ev) const {
   for (const SpeedEvaluation& e : s) ev->violation += e.violation();
   ev->feasible = ev->violation == 0.0;
   auto absorbed = [](const SpeedEvaluation& e) {
-    return e.status == Status::kOk ? e.figures.absorbed_fraction : 0.0;
+    return e.figures.absorbed_fraction.value_or(0.0);  // 0 where undefined (failed, bottomed)
   };
   switch (problem_.objective) {
     case Objective::kMinAbsorbed: {
@@ -631,7 +639,7 @@ namespace {
 // Inner-search score: feasible runs by absorbed fraction, infeasible ones below every
 // feasible one by their violation.
 double inner_score(const SpeedEvaluation& e) {
-  return e.feasible ? e.figures.absorbed_fraction : -1.0 - e.violation();
+  return e.feasible ? *e.figures.absorbed_fraction : -1.0 - e.violation();
 }
 double outer_score(const DesignEvaluation& e) {
   return e.feasible ? e.objective : -1.0 - e.violation;

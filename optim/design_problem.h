@@ -131,7 +131,8 @@ struct SpeedEvaluation {
   double speed = 0.0;      // [m/s]
   double force_ref = 0.0;  // [N] the threshold used at this speed
   Status status = Status::kOk;
-  ImpactFigures figures;
+  Outcome outcome = Outcome::kIntegratorFailure;  // what happened (core/figures.h)
+  ImpactFigures figures;  // undefined figures (core/figures.h) leave their margins at -1
   long valve_switches = 0;
   double margin_stroke = -1.0;        // [-] (limit - stroke_used) / limit
   double margin_deceleration = -1.0;  // [-]

@@ -61,24 +61,35 @@ double now_seconds() {
 
 std::string fx(double v, int digits) { return fmt::format("{:.{}f}", v, digits); }
 
+// A figure's margin exists where the figure does (core/figures.h): null otherwise.
+json margin_json(double margin, const std::optional<double>& figure) {
+  return figure ? json(margin) : json(nullptr);
+}
+
+// A figure in a Markdown cell with fixed digits, empty where undefined.
+std::string fx(const std::optional<double>& v, double scale, int digits) {
+  return figure_cell(v, scale, digits);
+}
+
 json speed_json(const SpeedEvaluation& e) {
   const ImpactFigures& f = e.figures;
   return json{{"speed", e.speed},
               {"force_ref", e.force_ref},
-              {"status", status_name(e.status)},
+              {"status", outcome_name(e.outcome)},
               {"feasible", e.feasible},
-              {"stroke_used", f.stroke_used},
-              {"peak_deceleration", f.peak_deceleration},
-              {"absorbed_fraction", f.absorbed_fraction},
-              {"force_stroke_efficiency", f.force_stroke_efficiency},
-              {"peak_pressure", f.peak_pressure},
-              {"peak_force", f.peak_force},
-              {"rebound_speed", f.rebound_speed},
+              {"stroke_used", figure_json(f.stroke_used)},
+              {"peak_deceleration", figure_json(f.peak_deceleration)},
+              {"absorbed_fraction", figure_json(f.absorbed_fraction)},
+              {"force_stroke_efficiency", figure_json(f.force_stroke_efficiency)},
+              {"peak_pressure", figure_json(f.peak_pressure)},
+              {"peak_force", figure_json(f.peak_force)},
+              {"rebound_speed", figure_json(f.rebound_speed)},
               {"bottomed_out", f.bottomed_out},
+              {"speed_at_end_stop", figure_json(f.speed_at_end_stop)},
               {"valve_switches", e.valve_switches},
-              {"margin_stroke", e.margin_stroke},
-              {"margin_deceleration", e.margin_deceleration},
-              {"margin_pressure", e.margin_pressure}};
+              {"margin_stroke", margin_json(e.margin_stroke, f.stroke_used)},
+              {"margin_deceleration", margin_json(e.margin_deceleration, f.peak_deceleration)},
+              {"margin_pressure", margin_json(e.margin_pressure, f.peak_pressure)}};
 }
 
 json evaluation_json(const DesignEvaluation& ev) {
@@ -106,13 +117,17 @@ std::string speed_table(const DesignEvaluation& ev) {
                    "margin pressure", "ok"});
   for (const SpeedEvaluation& e : ev.speeds) {
     const ImpactFigures& f = e.figures;
-    const bool ran = e.status == Status::kOk;
-    t.add_row({fx(e.speed, 2), fx(e.force_ref, 1), status_name(e.status),
-               ran ? fx(f.stroke_used * 1e3, 2) : "-",
-               ran ? fx(f.peak_deceleration / kStandardGravity, 3) : "-",
-               ran ? fx(f.absorbed_fraction, 4) : "-", ran ? fx(f.force_stroke_efficiency, 4) : "-",
-               ran ? fx(f.peak_pressure * 1e-6, 3) : "-", std::to_string(e.valve_switches),
-               fx(e.margin_stroke, 5), fx(e.margin_deceleration, 5), fx(e.margin_pressure, 5),
+    // Undefined figures and their margins are empty cells (core/figures.h).
+    auto margin = [](double m, const std::optional<double>& figure) {
+      return figure ? fx(m, 5) : std::string();
+    };
+    t.add_row({fx(e.speed, 2), fx(e.force_ref, 1), outcome_name(e.outcome),
+               fx(f.stroke_used, 1e3, 2), fx(f.peak_deceleration, 1.0 / kStandardGravity, 3),
+               fx(f.absorbed_fraction, 1.0, 4), fx(f.force_stroke_efficiency, 1.0, 4),
+               fx(f.peak_pressure, 1e-6, 3), std::to_string(e.valve_switches),
+               margin(e.margin_stroke, f.stroke_used),
+               margin(e.margin_deceleration, f.peak_deceleration),
+               margin(e.margin_pressure, f.peak_pressure),
                e.feasible ? "yes" : (f.bottomed_out ? "bottomed out" : "no")});
   }
   return t.str();
@@ -325,26 +340,27 @@ int run_optimize(const OptimizeArgs& a) {
       const double tb = now_seconds();
       const ValveBoundResult b = valve_control_bound(design_scenario(prob, x, v_top), bs);
       const double bound_time = now_seconds() - tb;
-      bound_json.push_back({{"hardware", name},
-                            {"speed", v_top},
-                            {"intervals", bs.intervals},
-                            {"status", b.status},
-                            {"solved", b.solved},
-                            {"peak_deceleration", b.peak_deceleration},
-                            {"final_time", b.final_time},
-                            {"final_stroke", b.final_stroke},
-                            {"iterations", b.iterations},
-                            {"relay_peak_deceleration", relay.figures.peak_deceleration},
-                            {"relay_stroke_used", relay.figures.stroke_used},
-                            {"ideal_peak_deceleration", ideal},
-                            {"wall_time", bound_time}});
+      bound_json.push_back(
+          {{"hardware", name},
+           {"speed", v_top},
+           {"intervals", bs.intervals},
+           {"status", b.status},
+           {"solved", b.solved},
+           {"peak_deceleration", b.peak_deceleration},
+           {"final_time", b.final_time},
+           {"final_stroke", b.final_stroke},
+           {"iterations", b.iterations},
+           {"relay_peak_deceleration", figure_json(relay.figures.peak_deceleration)},
+           {"relay_stroke_used", figure_json(relay.figures.stroke_used)},
+           {"ideal_peak_deceleration", ideal},
+           {"wall_time", bound_time}});
       t.add_row({name, "Ipopt bound: any valve opening u(t) in [0, 1]",
                  b.solved ? fx(b.peak_deceleration / kStandardGravity, 3) : "not solved",
                  b.solved ? fx(b.final_stroke * 1e3, 2) : "-", b.status,
                  std::to_string(b.iterations), fx(bound_time, 2)});
       t.add_row({name, fmt::format("relay, F_ref = {:.1f} N", force_ref),
-                 fx(relay.figures.peak_deceleration / kStandardGravity, 3),
-                 fx(relay.figures.stroke_used * 1e3, 2), "-", "-", "-"});
+                 fx(relay.figures.peak_deceleration, 1.0 / kStandardGravity, 3),
+                 fx(relay.figures.stroke_used, 1e3, 2), "-", "-", "-"});
     };
     bound_for("fixed design", problem, fixed_r.point, fixed_r.force_refs.back(),
               fixed_r.evaluation.speeds.back());
@@ -418,16 +434,16 @@ int run_optimize(const OptimizeArgs& a) {
     const ImpactFigures& f = fixed_r.evaluation.speeds[i].figures;
     const ImpactFigures& d = adaptive_r.evaluation.speeds[i].figures;
     const ImpactFigures& q = paper_own.speeds[i].figures;
-    sp.add_row({format_number(v), format_number(f.absorbed_fraction),
-                format_number(d.absorbed_fraction), format_number(q.absorbed_fraction),
-                format_number(f.peak_deceleration / kStandardGravity),
-                format_number(d.peak_deceleration / kStandardGravity),
-                format_number(q.peak_deceleration / kStandardGravity),
+    const double g = 1.0 / kStandardGravity;
+    sp.add_row({format_number(v), figure_cell(f.absorbed_fraction),
+                figure_cell(d.absorbed_fraction), figure_cell(q.absorbed_fraction),
+                figure_cell(f.peak_deceleration, g), figure_cell(d.peak_deceleration, g),
+                figure_cell(q.peak_deceleration, g),
                 format_number(v * v / (2 * problem.stroke_limit) / kStandardGravity),
                 format_number(problem.deceleration_limit / kStandardGravity),
-                format_number(f.stroke_used * 1e3), format_number(d.stroke_used * 1e3),
-                format_number(q.stroke_used * 1e3), format_number(problem.stroke_limit * 1e3),
-                format_number(f.force_stroke_efficiency), format_number(d.force_stroke_efficiency),
+                figure_cell(f.stroke_used, 1e3), figure_cell(d.stroke_used, 1e3),
+                figure_cell(q.stroke_used, 1e3), format_number(problem.stroke_limit * 1e3),
+                figure_cell(f.force_stroke_efficiency), figure_cell(d.force_stroke_efficiency),
                 format_number(fixed_r.force_refs[i]), format_number(adaptive_r.force_refs[i])});
   }
   write_file_atomic((fs::path(a.out_dir) / "speeds.csv").string(), sp.str());
@@ -619,12 +635,13 @@ int run_optimize(const OptimizeArgs& a) {
                      "a_peak adaptive [g]", "ideal v^2/(2 s_lim) [g]"});
     for (size_t i = 0; i < problem.speeds.size(); ++i) {
       const double v = problem.speeds[i];
-      const double af = fixed_r.evaluation.speeds[i].figures.absorbed_fraction;
-      const double aa = adaptive_r.evaluation.speeds[i].figures.absorbed_fraction;
+      const std::optional<double> af = fixed_r.evaluation.speeds[i].figures.absorbed_fraction;
+      const std::optional<double> aa = adaptive_r.evaluation.speeds[i].figures.absorbed_fraction;
+      const std::optional<double> gain = af && aa ? std::optional<double>(*aa - *af) : std::nullopt;
       t.add_row(
-          {fx(v, 2), fx(af, 4), fx(aa, 4), fx(aa - af, 4),
-           fx(fixed_r.evaluation.speeds[i].figures.peak_deceleration / kStandardGravity, 3),
-           fx(adaptive_r.evaluation.speeds[i].figures.peak_deceleration / kStandardGravity, 3),
+          {fx(v, 2), fx(af, 1.0, 4), fx(aa, 1.0, 4), fx(gain, 1.0, 4),
+           fx(fixed_r.evaluation.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity, 3),
+           fx(adaptive_r.evaluation.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity, 3),
            fx(v * v / (2 * problem.stroke_limit) / kStandardGravity, 3)});
     }
     md << "## Fixed against adaptive: what adaptivity buys\n\n" << t.str() << "\n";

@@ -128,7 +128,7 @@ std::vector<std::pair<std::string, double>> paper_figures(const SimulationResult
   std::vector<std::pair<std::string, double>> f;
   for (const auto& [name, value] : figure_columns(r)) {
     if (name == "steps" || name == "rhs_evaluations" || name == "energy_per_cycle_mean") continue;
-    f.emplace_back(name, value);
+    if (value) f.emplace_back(name, *value);  // an undefined figure (a failed run) is left out
   }
   return f;
 }
@@ -270,16 +270,13 @@ std::string figures_markdown(const std::vector<TestOutcome>& outcomes, const Pap
             : "triangle " + fixed(t.speed, 2) + " m/s, f = " + fixed(t.frequency(), 4) + " Hz";
     const SimulationResult& r = o.fast;
     const KinematicFigures& k = r.kinematic_figures;
-    if (r.ok()) {
-      table.add_row({t.name, drive, fixed(t.p_init * 1e-6, 1), fixed(t.force_ref, 0), t.model_label,
-                     fixed(k.peak_force, 2), fixed(k.min_force, 2),
-                     fixed(k.peak_pressure_C * 1e-6, 4), fixed(k.peak_pressure_D * 1e-6, 4),
-                     energy_list(r), std::to_string(r.valve_switches), "ok"});
-    } else {
-      table.add_row({t.name, drive, fixed(t.p_init * 1e-6, 1), fixed(t.force_ref, 0), t.model_label,
-                     "-", "-", "-", "-", "-", "-",
-                     std::string(status_name(r.status)) + ": " + r.message});
-    }
+    // Undefined figures (a failed run: core/figures.h) are empty cells.
+    std::string status = outcome_name(r.outcome);
+    if (!r.ok()) status += ": " + r.message;
+    table.add_row({t.name, drive, fixed(t.p_init * 1e-6, 1), fixed(t.force_ref, 0), t.model_label,
+                   figure_cell(k.peak_force, 1.0, 2), figure_cell(k.min_force, 1.0, 2),
+                   figure_cell(k.peak_pressure_C, 1e-6, 4), figure_cell(k.peak_pressure_D, 1e-6, 4),
+                   energy_list(r), std::to_string(r.valve_switches), status});
   }
   md += table.str();
   md +=

@@ -25,7 +25,8 @@ constexpr SensitivityParameter kAllParameters[] = {
     SensitivityParameter::kHeatTransfer,    SensitivityParameter::kForceRef,
     SensitivityParameter::kHysteresis};
 
-using FigureFn = std::function<double(const SimulationResult&)>;
+// A figure of a run; std::nullopt where core/figures.h leaves it undefined.
+using FigureFn = std::function<std::optional<double>(const SimulationResult&)>;
 
 struct LocalEntry {
   bool ok = false;                   // all three runs succeeded
@@ -46,7 +47,17 @@ LocalEntry local_fd(const Scenario& base, SensitivityParameter p, const FigureFn
     e.note = "simulation failed: " + (rp.ok() ? rm.message : rp.message);
     return e;
   }
-  const double y0 = fig(r0), yp = fig(rp), ym = fig(rm);
+  const std::optional<double> f0 = fig(r0), fp = fig(rp), fm = fig(rm);
+  if (!f0 || !fp || !fm) {
+    e.note = std::string("figure undefined (outcome ") +
+             outcome_name((!f0   ? r0
+                           : !fp ? rp
+                                 : rm)
+                              .outcome) +
+             ")";
+    return e;
+  }
+  const double y0 = *f0, yp = *fp, ym = *fm;
   if (y0 == 0) {
     e.note = "figure is 0 at the design point (no logarithmic sensitivity)";
     return e;
@@ -208,10 +219,12 @@ void register_sensitivity(CLI::App& app) {
       const int nc = static_cast<int>(ks.energy_per_cycle.size());
       double e_mean = 0;
       for (double e : ks.energy_per_cycle) e_mean += e / nc;
-      auto mean_energy = [](const SimulationResult& r) {
+      auto mean_energy = [](const SimulationResult& r) -> std::optional<double> {
+        const std::vector<double>& e = r.kinematic_figures.energy_per_cycle;
+        if (e.empty()) return std::nullopt;
         double s = 0;
-        for (double e : r.kinematic_figures.energy_per_cycle) s += e;
-        return s / r.kinematic_figures.energy_per_cycle.size();
+        for (double v : e) s += v;
+        return s / e.size();
       };
       SimulationOptions kopt = opt;
       kopt.integrator = IntegratorKind::kCvode;
@@ -252,10 +265,12 @@ void register_sensitivity(CLI::App& app) {
 
     // ---- Local, kinematic sine with the relay: FD.
     {
-      auto mean_energy = [](const SimulationResult& r) {
+      auto mean_energy = [](const SimulationResult& r) -> std::optional<double> {
+        const std::vector<double>& e = r.kinematic_figures.energy_per_cycle;
+        if (e.empty()) return std::nullopt;
         double s = 0;
-        for (double e : r.kinematic_figures.energy_per_cycle) s += e;
-        return s / r.kinematic_figures.energy_per_cycle.size();
+        for (double v : e) s += v;
+        return s / e.size();
       };
       const SimulationResult k0 = simulate(kin, opt);
       MarkdownTable md({"parameter", "d ln E / d ln p", "smooth"});
@@ -344,7 +359,11 @@ void register_sensitivity(CLI::App& app) {
           }
           const SimulationResult r = simulate(make_scenario(c), gopt);
           failed[i] = !r.ok();
-          for (size_t f = 0; f < impact_figs.size(); ++f) (*y)[f][i] = impact_figs[f].second(r);
+          for (size_t f = 0; f < impact_figs.size(); ++f) {
+            const std::optional<double> v = impact_figs[f].second(r);
+            if (!v) failed[i] = 1;  // undefined for this outcome (core/figures.h)
+            (*y)[f][i] = v.value_or(0.0);
+          }
           progress.advance();
         });
         progress.finish();

@@ -33,34 +33,41 @@ std::string human_summary(const SimulateSetup& setup, const SimulationResult& r,
     << " drive, " << gas_model_name(setup.scenario.options.gas_model) << " model, "
     << integrator_name(setup.options.integrator) << " integrator, rtol "
     << format_number(setup.options.settings.rtol) << ")\n";
-  o << "  status                   " << status_name(r.status);
+  o << "  status                   " << outcome_name(r.outcome);
   if (!r.ok()) o << ": " << r.message;
   o << "\n";
+  // An undefined figure (core/figures.h) reads "undefined", never a number.
+  auto figure = [](const std::optional<double>& v, double scale, int digits, const char* unit) {
+    return v ? fixed(*v * scale, digits) + unit : std::string("undefined");
+  };
   if (r.impact) {
     const ImpactFigures& f = r.impact_figures;
-    o << "  impact end               " << impact_end_name(r.impact_end) << "\n";
-    o << "  stroke used              " << fixed(f.stroke_used * 1e3, 3) << " mm\n";
-    o << "  peak force               " << fixed(f.peak_force, 1) << " N\n";
-    o << "  peak deceleration        " << fixed(f.peak_deceleration, 1) << " m/s^2\n";
-    o << "  rebound speed            " << fixed(f.rebound_speed, 4) << " m/s\n";
-    o << "  dissipated energy        " << fixed(f.dissipated_energy, 4) << " J\n";
-    o << "  absorbed fraction        " << fixed(f.absorbed_fraction, 4) << "\n";
-    o << "  force-stroke efficiency  " << fixed(f.force_stroke_efficiency, 4) << "\n";
+    o << "  stroke used              " << figure(f.stroke_used, 1e3, 3, " mm") << "\n";
+    o << "  peak force               " << figure(f.peak_force, 1.0, 1, " N") << "\n";
+    o << "  peak deceleration        " << figure(f.peak_deceleration, 1.0, 1, " m/s^2") << "\n";
+    o << "  rebound speed            " << figure(f.rebound_speed, 1.0, 4, " m/s") << "\n";
+    o << "  dissipated energy        " << figure(f.dissipated_energy, 1.0, 4, " J") << "\n";
+    o << "  absorbed fraction        " << figure(f.absorbed_fraction, 1.0, 4, "") << "\n";
+    o << "  force-stroke efficiency  " << figure(f.force_stroke_efficiency, 1.0, 4, "") << "\n";
     o << "  bottomed out             " << (f.bottomed_out ? "yes" : "no") << "\n";
-    o << "  peak pressure            " << fixed(f.peak_pressure * 1e-6, 4) << " MPa (abs)\n";
+    if (f.speed_at_end_stop)
+      o << "  speed at the end stop    " << figure(f.speed_at_end_stop, 1.0, 4, " m/s") << "\n";
+    o << "  peak pressure            " << figure(f.peak_pressure, 1e-6, 4, " MPa (abs)") << "\n";
   } else {
     const KinematicFigures& k = r.kinematic_figures;
-    o << "  peak force               " << fixed(k.peak_force, 1) << " N\n";
-    o << "  min force                " << fixed(k.min_force, 1) << " N\n";
-    o << "  peak pressure C          " << fixed(k.peak_pressure_C * 1e-6, 4) << " MPa (abs)\n";
-    o << "  peak pressure D          " << fixed(k.peak_pressure_D * 1e-6, 4) << " MPa (abs)\n";
+    o << "  peak force               " << figure(k.peak_force, 1.0, 1, " N") << "\n";
+    o << "  min force                " << figure(k.min_force, 1.0, 1, " N") << "\n";
+    o << "  peak pressure C          " << figure(k.peak_pressure_C, 1e-6, 4, " MPa (abs)") << "\n";
+    o << "  peak pressure D          " << figure(k.peak_pressure_D, 1e-6, 4, " MPa (abs)") << "\n";
     o << "  energy per cycle         ";
+    if (k.energy_per_cycle.empty()) o << "undefined";
     for (size_t i = 0; i < k.energy_per_cycle.size(); ++i)
       o << (i ? ", " : "") << fixed(k.energy_per_cycle[i], 4);
-    o << " J\n";
+    o << (k.energy_per_cycle.empty() ? "\n" : " J\n");
   }
   o << "  valve switches           " << r.valve_switches << "\n";
-  o << "  steps / rhs evaluations  " << r.stats.steps << " / " << r.stats.rhs_evaluations << "\n";
+  o << "  steps / rejected / rhs   " << r.stats.steps << " / " << r.stats.rejected_steps << " / "
+    << r.stats.rhs_evaluations << "\n";
   o << "  run time (1 simulation)  " << fixed(run_time * 1e3, 3) << " ms\n";
   return o.str();
 }
@@ -142,6 +149,8 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   out << human_summary(setup, result, run_time);
   out << "  wrote " << dir << "/timeseries.csv (" << trajectory.samples.size() << " rows), " << dir
       << "/summary.json";
+  // Exit code 3: the run ended, but not in a stop of the body (some figures are null).
+  const int code = result.impact && !stopped_the_body(result.outcome) ? 3 : 0;
   if (args.plots) {
     std::string error;
     std::vector<std::string> written;
@@ -154,7 +163,7 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   } else {
     out << "\n";
   }
-  return 0;
+  return code;
 }
 
 void register_simulate(CLI::App& app) {
@@ -180,7 +189,15 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--points", args->points,
                   "trajectory intervals over the run (0 = simulate()'s default sampling)")
       ->capture_default_str();
-  cmd->add_option("--max-steps", args->max_steps, "accepted steps allowed (0 = default)")
+  cmd->footer(
+      "Exit codes: 0 the run ended as it should (a kinematic drive completed; an impact "
+      "stopped the body: separated, returned or at_rest); 3 an impact that bottomed_out or hit "
+      "the time_limit (summary.json, time series and plots are written; the figures that are "
+      "undefined then are null); 2 the simulation failed (integrator_failure, "
+      "too_many_switches, non_physical, work_budget_exceeded: summary.json only); 1 bad input "
+      "or an output error (nothing written).");
+  cmd->add_option("--max-steps", args->max_steps,
+                  "work budget: steps allowed, rejected ones included (0 = default)")
       ->capture_default_str();
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
   cmd->callback([args, integrator, model, exponent, exp_opt]() {

@@ -18,7 +18,11 @@
 // and a short human summary on stdout.
 // Errors: a bad CONFIG (or an inconsistent flag) throws ConfigError naming the file / flag and
 // the rule, before anything is written (paa prints "paa: error: ..." and exits 1). A failed
-// simulation writes summary.json with its status and message only and returns exit code 2.
+// simulation (status integrator_failure, too_many_switches, non_physical,
+// work_budget_exceeded) writes summary.json with its status and message only and returns exit
+// code 2. An impact that bottomed out or hit its time limit writes everything and returns 3
+// (its undefined figures are null, core/figures.h). 0: a kinematic run completed, or an impact
+// stopped the body (separated, returned, at_rest).
 #pragma once
 
 #include <iosfwd>
@@ -41,7 +45,7 @@ struct SimulateArgs {
   std::optional<double> polytropic_exponent;
   bool inlet_temperature_max = false;  // paper eq 19: T_0 = max(T_C, T_D)
   long points = 2000;  // trajectory intervals over the run; 0 = simulate()'s default sampling
-  long max_steps = 0;  // accepted steps allowed; 0 = IntegratorSettings' default
+  long max_steps = 0;  // steps allowed, rejected ones included; 0 = IntegratorSettings' default
   bool plots = true;   // make the PNG plots
 };
 
@@ -54,7 +58,7 @@ struct SimulateSetup {
 };
 SimulateSetup simulate_setup(const SimulateArgs& args);
 
-// Runs the command; returns the process exit code (0 ok, 2 failed simulation). Human summary
+// Runs the command; returns the process exit code (0, 2 or 3, see above). Human summary
 // on `out`. Throws ConfigError (nothing written) or std::runtime_error (an output failed).
 int run_simulate(const SimulateArgs& args, std::ostream& out);
 

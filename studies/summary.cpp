@@ -1,46 +1,66 @@
 #include "studies/summary.h"
 
+#include <cstdio>
+
 #include "studies/io.h"
 
 namespace paa {
 
+nlohmann::json figure_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+std::string figure_cell(const std::optional<double>& value, double scale, int digits) {
+  if (!value) return "";
+  if (digits <= 0) return format_number(*value * scale);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, *value * scale);
+  return buf;
+}
+
 nlohmann::json summary_json(const SimulationResult& r) {
   nlohmann::json j;
   j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s";
-  j["status"] = status_name(r.status);
+  j["status"] = outcome_name(r.outcome);
   if (!r.ok()) j["message"] = r.message;
   j["drive"] = r.impact ? "impact" : "kinematic";
   if (r.impact) {
     const ImpactFigures& f = r.impact_figures;
-    j["impact_end"] = impact_end_name(r.impact_end);
-    j["stroke_used"] = f.stroke_used;
-    j["peak_deceleration"] = f.peak_deceleration;
-    j["peak_force"] = f.peak_force;
-    j["rebound_speed"] = f.rebound_speed;
-    j["dissipated_energy"] = f.dissipated_energy;
-    j["absorbed_fraction"] = f.absorbed_fraction;
-    j["force_stroke_efficiency"] = f.force_stroke_efficiency;
+    j["stroke_used"] = figure_json(f.stroke_used);
+    j["peak_deceleration"] = figure_json(f.peak_deceleration);
+    j["peak_force"] = figure_json(f.peak_force);
+    j["peak_gas_force"] = figure_json(f.peak_gas_force);
+    j["rebound_speed"] = figure_json(f.rebound_speed);
+    j["dissipated_energy"] = figure_json(f.dissipated_energy);
+    j["absorbed_fraction"] = figure_json(f.absorbed_fraction);
+    j["force_stroke_efficiency"] = figure_json(f.force_stroke_efficiency);
     j["bottomed_out"] = f.bottomed_out;
-    j["peak_pressure"] = f.peak_pressure;
-    j["work_to_stop"] = f.work_to_stop;
-    j["contact_time"] = f.duration;
-    if (f.bottomed_out) j["speed_at_end_stop"] = f.speed_at_end_stop;
+    j["peak_pressure"] = figure_json(f.peak_pressure);
+    j["work_to_stop"] = figure_json(f.work_to_stop);
+    j["contact_time"] = figure_json(f.contact_time);
+    j["speed_at_end_stop"] = figure_json(f.speed_at_end_stop);
   } else {
     const KinematicFigures& k = r.kinematic_figures;
-    j["peak_force"] = k.peak_force;
-    j["min_force"] = k.min_force;
-    j["peak_pressure_C"] = k.peak_pressure_C;
-    j["peak_pressure_D"] = k.peak_pressure_D;
-    j["energy_per_cycle"] = k.energy_per_cycle;
+    j["peak_force"] = figure_json(k.peak_force);
+    j["min_force"] = figure_json(k.min_force);
+    j["peak_gas_force"] = figure_json(k.peak_gas_force);
+    j["peak_pressure_C"] = figure_json(k.peak_pressure_C);
+    j["peak_pressure_D"] = figure_json(k.peak_pressure_D);
+    if (r.ok())
+      j["energy_per_cycle"] = k.energy_per_cycle;
+    else
+      j["energy_per_cycle"] = nullptr;
   }
   j["valve_switches"] = r.valve_switches;
   j["steps"] = r.stats.steps;
+  j["rejected_steps"] = r.stats.rejected_steps;
   j["rhs_evaluations"] = r.stats.rhs_evaluations;
   return j;
 }
 
-std::vector<std::pair<std::string, double>> figure_columns(const SimulationResult& r) {
-  std::vector<std::pair<std::string, double>> c;
+std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
+    const SimulationResult& r) {
+  std::vector<std::pair<std::string, std::optional<double>>> c;
   if (r.impact) {
     const ImpactFigures& f = r.impact_figures;
     c = {{"stroke_used", f.stroke_used},
@@ -58,13 +78,19 @@ std::vector<std::pair<std::string, double>> figure_columns(const SimulationResul
          {"min_force", k.min_force},
          {"peak_pressure_C", k.peak_pressure_C},
          {"peak_pressure_D", k.peak_pressure_D}};
+    const bool defined = static_cast<int>(k.energy_per_cycle.size()) == k.cycles;
     double sum = 0;
-    for (size_t i = 0; i < k.energy_per_cycle.size(); ++i) {
-      c.emplace_back("energy_cycle_" + std::to_string(i + 1), k.energy_per_cycle[i]);
-      sum += k.energy_per_cycle[i];
+    for (int i = 0; i < k.cycles; ++i) {
+      std::optional<double> e;
+      if (defined) {
+        e = k.energy_per_cycle[i];
+        sum += *e;
+      }
+      c.emplace_back("energy_cycle_" + std::to_string(i + 1), e);
     }
-    c.emplace_back("energy_per_cycle_mean",
-                   k.energy_per_cycle.empty() ? 0.0 : sum / k.energy_per_cycle.size());
+    std::optional<double> mean;
+    if (defined && k.cycles > 0) mean = sum / k.cycles;
+    c.emplace_back("energy_per_cycle_mean", mean);
   }
   c.emplace_back("valve_switches", static_cast<double>(r.valve_switches));
   c.emplace_back("steps", static_cast<double>(r.stats.steps));

@@ -1,13 +1,19 @@
 // summary.h: the figures of one simulation as summary.json (the `paa simulate` contract) and
 // as flat named columns (for sweep rows), and the trajectory as timeseries.csv.
 //
-// summary.json, impact: stroke_used, peak_deceleration, peak_force, rebound_speed,
-// dissipated_energy, absorbed_fraction, force_stroke_efficiency, bottomed_out, peak_pressure,
-// valve_switches; kinematic: peak_force, min_force, peak_pressure_C, peak_pressure_D,
-// energy_per_cycle (list), valve_switches; both: steps, rhs_evaluations, status. SI units.
+// summary.json: status (core/figures.h outcome_name: completed, separated, returned, at_rest,
+// bottomed_out, time_limit, integrator_failure, too_many_switches, non_physical,
+// work_budget_exceeded) and message (failed runs); impact: stroke_used, peak_deceleration,
+// peak_force, peak_gas_force, rebound_speed, dissipated_energy, absorbed_fraction,
+// force_stroke_efficiency, bottomed_out, peak_pressure, work_to_stop, contact_time,
+// speed_at_end_stop; kinematic: peak_force, min_force, peak_gas_force, peak_pressure_C,
+// peak_pressure_D, energy_per_cycle (list); both: valve_switches, steps, rejected_steps,
+// rhs_evaluations. SI units. A figure core/figures.h leaves undefined for the outcome is null,
+// never a number; in CSV and Markdown it is an empty cell (figure_cell()).
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,9 +24,16 @@ namespace paa {
 
 nlohmann::json summary_json(const SimulationResult& result);
 
+// A figure as JSON (null when undefined) and as a CSV / Markdown cell (empty when undefined;
+// `scale` multiplies it, `digits` > 0 gives fixed decimals instead of format_number()).
+nlohmann::json figure_json(const std::optional<double>& value);
+std::string figure_cell(const std::optional<double>& value, double scale = 1.0, int digits = 0);
+
 // The figures as (name, value) columns, in a fixed order for a given drive kind (impact or
-// kinematic). energy_per_cycle becomes energy_cycle_1..N plus energy_per_cycle_mean.
-std::vector<std::pair<std::string, double>> figure_columns(const SimulationResult& result);
+// kinematic; the same names whatever the outcome). energy_per_cycle becomes
+// energy_cycle_1..N plus energy_per_cycle_mean.
+std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
+    const SimulationResult& result);
 
 // timeseries.csv: t, z, zdot, F_e, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units).
 std::string timeseries_csv(const Trajectory& trajectory);

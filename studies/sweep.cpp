@@ -283,21 +283,21 @@ std::vector<std::string> sweep_row(const SweepStudy& s, long index,
   opt.settings.rtol = s.rtol;
   const SimulationResult r = simulate(make_scenario(c), opt);
   if (!r.ok()) {
-    row.push_back(one_line(fmt::format("failure: {}: {}", status_name(r.status), r.message)));
+    row.push_back(one_line(fmt::format("failure: {}: {}", outcome_name(r.outcome), r.message)));
     row.resize(row.size() + n_figures);
     return row;
   }
   const auto figures = figure_columns(r);
   std::string status = "ok";
-  if (r.impact && r.impact_figures.bottomed_out) {
-    status = "bottomed_out";
+  if (r.impact && !stopped_the_body(r.outcome)) {
+    status = outcome_name(r.outcome);  // bottomed_out or time_limit: some figures are empty
   } else {
     for (const FigureLimit& l : s.limits) {
       for (auto& [name, value] : figures) {
-        if (name != l.figure) continue;
-        if (value > l.max) {
+        if (name != l.figure || !value) continue;
+        if (*value > l.max) {
           status = fmt::format("limit_broken: {} > {}", name, format_number(l.max));
-        } else if (value < l.min) {
+        } else if (*value < l.min) {
           status = fmt::format("limit_broken: {} < {}", name, format_number(l.min));
         }
       }
@@ -306,7 +306,7 @@ std::vector<std::string> sweep_row(const SweepStudy& s, long index,
   }
   row.push_back(status);
   for (auto& [name, value] : figures) {
-    row.push_back(std::isfinite(value) ? format_number(value) : "");
+    row.push_back(value && std::isfinite(*value) ? format_number(*value) : "");
   }
   return row;
 }

@@ -30,8 +30,9 @@ Trial run(const Config& base, double force_ref, double hysteresis, const Thresho
   o.settings.rtol = s.rtol;
   t.result = simulate(make_scenario(c), o);
   const ImpactFigures& f = t.result.impact_figures;
-  t.feasible = t.result.ok() && !f.bottomed_out && f.stroke_used <= s.stroke_limit;
-  if (t.feasible) t.objective = f.peak_deceleration;
+  // Only a stop of the body defines the figures (core/figures.h).
+  t.feasible = stopped_the_body(t.result.outcome) && *f.stroke_used <= s.stroke_limit;
+  if (t.feasible) t.objective = *f.peak_deceleration;
   return t;
 }
 
@@ -104,11 +105,11 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
   if (std::isfinite(best)) {
     const ImpactFigures& f = best_trial.result.impact_figures;
     cell.feasible = true;
-    cell.peak_deceleration = f.peak_deceleration;
-    cell.stroke_used = f.stroke_used;
-    cell.peak_force = f.peak_force;
-    cell.absorbed_fraction = f.absorbed_fraction;
-    cell.rebound_speed = f.rebound_speed;
+    cell.peak_deceleration = *f.peak_deceleration;  // feasible: a stop, every figure defined
+    cell.stroke_used = *f.stroke_used;
+    cell.peak_force = *f.peak_force;
+    cell.absorbed_fraction = *f.absorbed_fraction;
+    cell.rebound_speed = *f.rebound_speed;
     cell.valve_switches = best_trial.result.valve_switches;
   }
   return cell;

@@ -300,9 +300,9 @@ TEST_P(SimulateTest, ValveReplayReproducesTheRelay) {
   }
   constexpr double kReplayTol = 1e-6;  // relative on the figures
   const KinematicFigures &a = r.kinematic_figures, &b = p.kinematic_figures;
-  EXPECT_LT(rel(b.peak_pressure_C, a.peak_pressure_C), kReplayTol);
-  EXPECT_LT(rel(b.peak_pressure_D, a.peak_pressure_D), kReplayTol);
-  EXPECT_LT(rel(b.peak_force, a.peak_force), kReplayTol);
+  EXPECT_LT(rel(b.peak_pressure_C.value(), a.peak_pressure_C.value()), kReplayTol);
+  EXPECT_LT(rel(b.peak_pressure_D.value(), a.peak_pressure_D.value()), kReplayTol);
+  EXPECT_LT(rel(b.peak_force.value(), a.peak_force.value()), kReplayTol);
   ASSERT_EQ(b.energy_per_cycle.size(), a.energy_per_cycle.size());
   for (size_t i = 0; i < a.energy_per_cycle.size(); ++i)
     EXPECT_LT(rel(b.energy_per_cycle[i], a.energy_per_cycle[i]), kReplayTol);
@@ -344,12 +344,13 @@ TEST_P(SimulateTest, ImpactEnergyBookkeeping) {
     ASSERT_FALSE(f.bottomed_out) << c.mass << " kg at " << c.speed << " m/s";
     ASSERT_NE(r.impact_end, ImpactEnd::kTimeLimit);
     const double kinetic = 0.5 * c.mass * c.speed * c.speed;
-    EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic)
+    EXPECT_NEAR(f.work_to_stop.value(), kinetic, kImpactEnergyTol * kinetic)
         << c.mass << " kg at " << c.speed << " m/s";
-    EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
-    EXPECT_NEAR(f.absorbed_fraction, f.dissipated_energy / kinetic, 1e-15);
-    EXPECT_GT(f.stroke_used, 0.0);
-    EXPECT_LT(f.stroke_used, sc.device.geometry.stroke);
+    EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+                kImpactEnergyTol * kinetic);
+    EXPECT_NEAR(f.absorbed_fraction.value(), f.dissipated_energy.value() / kinetic, 1e-15);
+    EXPECT_GT(f.stroke_used.value(), 0.0);
+    EXPECT_LT(f.stroke_used.value(), sc.device.geometry.stroke);
     EXPECT_GT(r.valve_switches, 0);
   }
 }
@@ -364,14 +365,23 @@ TEST_P(SimulateTest, ImpactBottomsOut) {
   const ImpactFigures& f = r.impact_figures;
   EXPECT_TRUE(f.bottomed_out);
   EXPECT_EQ(r.impact_end, ImpactEnd::kBottomedOut);
-  EXPECT_EQ(f.stroke_used, sc.device.geometry.stroke);
-  EXPECT_GT(f.speed_at_end_stop, 1.0);
+  EXPECT_EQ(f.stroke_used.value(), sc.device.geometry.stroke);
+  EXPECT_GT(f.speed_at_end_stop.value(), 1.0);
   // The energy the absorber took before the end stop: 1/2 M (v0^2 - v_end^2).
   const double M = sc.drive.impact.mass, v0 = sc.drive.impact.speed;
-  const double taken = 0.5 * M * (v0 * v0 - f.speed_at_end_stop * f.speed_at_end_stop);
-  EXPECT_NEAR(f.work_to_stop, taken, kImpactEnergyTol * 0.5 * M * v0 * v0);
-  EXPECT_NEAR(f.dissipated_energy, taken, 1e-12 * taken);
-  EXPECT_LT(f.absorbed_fraction, 0.5);
+  const double taken =
+      0.5 * M * (v0 * v0 - f.speed_at_end_stop.value() * f.speed_at_end_stop.value());
+  EXPECT_NEAR(f.work_to_stop.value(), taken, kImpactEnergyTol * 0.5 * M * v0 * v0);
+  EXPECT_LT(taken, 0.5 * 0.5 * M * v0 * v0);
+  // core/figures.h: the end-stop hit is not modelled, so every figure that would include it
+  // is undefined (the rebound, the energy dissipated, the peaks), never a number.
+  EXPECT_EQ(r.outcome, Outcome::kBottomedOut);
+  EXPECT_FALSE(f.dissipated_energy);
+  EXPECT_FALSE(f.absorbed_fraction);
+  EXPECT_FALSE(f.force_stroke_efficiency);
+  EXPECT_FALSE(f.rebound_speed);
+  EXPECT_FALSE(f.peak_deceleration);
+  EXPECT_FALSE(f.peak_force);
 }
 
 TEST_P(SimulateTest, ImpactSeparatesWhenTheGasForceFallsBelowFriction) {
@@ -386,13 +396,14 @@ TEST_P(SimulateTest, ImpactSeparatesWhenTheGasForceFallsBelowFriction) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kSeparated) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_GT(f.rebound_speed, 0.5);
-  EXPECT_LT(f.rebound_speed, 4.0);
-  EXPECT_GT(f.absorbed_fraction, 0.0);
-  EXPECT_LT(f.absorbed_fraction, 1.0);
+  EXPECT_GT(f.rebound_speed.value(), 0.5);
+  EXPECT_LT(f.rebound_speed.value(), 4.0);
+  EXPECT_GT(f.absorbed_fraction.value(), 0.0);
+  EXPECT_LT(f.absorbed_fraction.value(), 1.0);
   const double kinetic = 0.5 * 2.0 * 16.0;
-  EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic);
-  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.work_to_stop.value(), kinetic, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+              kImpactEnergyTol * kinetic);
 }
 
 TEST_P(SimulateTest, ImpactReturnsToZeroWithAStrongSpring) {
@@ -408,14 +419,15 @@ TEST_P(SimulateTest, ImpactReturnsToZeroWithAStrongSpring) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kReturned) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_GT(f.rebound_speed, 1.0);
+  EXPECT_GT(f.rebound_speed.value(), 1.0);
   const double kinetic = 0.5 * 2.0 * 16.0;
-  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+              kImpactEnergyTol * kinetic);
   // The gas spring gives back all it took: the loss is the seal friction, in and out.
   EXPECT_NEAR(r.work_gas, 0.0, kImpactEnergyTol * kinetic);
   // This one combines two event-located quantities (z_max at the stop, v_r at z = 0), each
   // read from the integrator's interpolant: measured 1.4e-8 relative on CVODE, so 3x.
-  EXPECT_NEAR(f.dissipated_energy, 2.0 * sc.device.friction * f.stroke_used,
+  EXPECT_NEAR(f.dissipated_energy.value(), 2.0 * sc.device.friction * f.stroke_used.value(),
               3.0 * kImpactEnergyTol * kinetic);
 }
 
@@ -432,11 +444,11 @@ TEST_P(SimulateTest, ImpactComesToRestWhenFrictionHolds) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kAtRest) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_EQ(f.rebound_speed, 0.0);
-  EXPECT_EQ(f.absorbed_fraction, 1.0);
-  EXPECT_NEAR(f.work_to_stop, 0.02, kImpactEnergyTol * 0.02);
+  EXPECT_EQ(f.rebound_speed.value(), 0.0);
+  EXPECT_EQ(f.absorbed_fraction.value(), 1.0);
+  EXPECT_NEAR(f.work_to_stop.value(), 0.02, kImpactEnergyTol * 0.02);
   // Friction does nearly all of it: z_max ~ E / f_f.
-  EXPECT_NEAR(f.stroke_used, 0.02 / 15.0, 0.1 * 0.02 / 15.0);
+  EXPECT_NEAR(f.stroke_used.value(), 0.02 / 15.0, 0.1 * 0.02 / 15.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
@@ -462,18 +474,21 @@ void expect_paths_agree(const Scenario& sc, const std::string& what) {
   if (sc.drive.kind == DriveKind::kImpact) {
     const ImpactFigures &f = a.impact_figures, &g = b.impact_figures;
     EXPECT_EQ(a.impact_end, b.impact_end) << what;
-    EXPECT_LT(rel(f.stroke_used, g.stroke_used), kPathAgreement) << what;
-    EXPECT_LT(rel(f.dissipated_energy, g.dissipated_energy), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure, g.peak_pressure), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.rebound_speed, g.rebound_speed, sc.drive.impact.speed), kPathAgreement) << what;
-    EXPECT_LT(rel(f.duration, g.duration), kPathAgreement) << what;
+    EXPECT_LT(rel(f.stroke_used.value(), g.stroke_used.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.dissipated_energy.value(), g.dissipated_energy.value()), kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.peak_pressure.value(), g.peak_pressure.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_force.value(), g.peak_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.rebound_speed.value(), g.rebound_speed.value(), sc.drive.impact.speed),
+              kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.contact_time.value(), g.contact_time.value()), kPathAgreement) << what;
   } else {
     const KinematicFigures &f = a.kinematic_figures, &g = b.kinematic_figures;
-    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.min_force, g.min_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure_C, g.peak_pressure_C), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure_D, g.peak_pressure_D), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_force.value(), g.peak_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.min_force.value(), g.min_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_C.value(), g.peak_pressure_C.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_D.value(), g.peak_pressure_D.value()), kPathAgreement) << what;
     ASSERT_EQ(f.energy_per_cycle.size(), g.energy_per_cycle.size()) << what;
     for (size_t i = 0; i < f.energy_per_cycle.size(); ++i)
       EXPECT_LT(rel(f.energy_per_cycle[i], g.energy_per_cycle[i]), kPathAgreement)

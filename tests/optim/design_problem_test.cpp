@@ -198,17 +198,19 @@ TEST(DesignEvaluator, MarginsMatchTheFigures) {
   double min_absorbed = 1.0;
   for (const SpeedEvaluation& e : d.speeds) {
     ASSERT_EQ(e.status, Status::kOk);
-    EXPECT_NEAR(e.margin_stroke, 1.0 - e.figures.stroke_used / 0.09, 1e-12);
-    EXPECT_NEAR(e.margin_deceleration, 1.0 - e.figures.peak_deceleration / (15 * 9.80665), 1e-12);
-    EXPECT_NEAR(e.margin_pressure, 1.0 - e.figures.peak_pressure / 3e6, 1e-12);
-    min_absorbed = std::min(min_absorbed, e.figures.absorbed_fraction);
+    EXPECT_NEAR(e.margin_stroke, 1.0 - e.figures.stroke_used.value() / 0.09, 1e-12);
+    EXPECT_NEAR(e.margin_deceleration, 1.0 - e.figures.peak_deceleration.value() / (15 * 9.80665),
+                1e-12);
+    EXPECT_NEAR(e.margin_pressure, 1.0 - e.figures.peak_pressure.value() / 3e6, 1e-12);
+    min_absorbed = std::min(min_absorbed, e.figures.absorbed_fraction.value());
   }
   EXPECT_EQ(d.objective, min_absorbed);
   // The same design single-threaded gives the same numbers (each simulate() owns its state).
   DesignEvaluator serial(p, 1);
   const DesignEvaluation s = serial.evaluate_fixed(x);
   for (size_t i = 0; i < d.speeds.size(); ++i) {
-    EXPECT_EQ(s.speeds[i].figures.absorbed_fraction, d.speeds[i].figures.absorbed_fraction);
+    EXPECT_EQ(s.speeds[i].figures.absorbed_fraction.value(),
+              d.speeds[i].figures.absorbed_fraction.value());
   }
 }
 
@@ -225,9 +227,9 @@ TEST(DesignEvaluator, InnerSearchBeatsAPlainScan) {
     DesignPoint xi = x;
     xi[kVarForceRef] = 20.0 + (1500.0 - 20.0) * k / 23.0;
     const SpeedEvaluation e = ev.evaluate_speed(xi, 4.0);
-    if (e.feasible) scan_best = std::max(scan_best, e.figures.absorbed_fraction);
+    if (e.feasible) scan_best = std::max(scan_best, e.figures.absorbed_fraction.value());
   }
-  EXPECT_GE(best.figures.absorbed_fraction, scan_best);
+  EXPECT_GE(best.figures.absorbed_fraction.value(), scan_best);
   EXPECT_GE(best.force_ref, 20.0);
   EXPECT_LE(best.force_ref, 1500.0);
 }
@@ -256,6 +258,8 @@ TEST(DesignEvaluator, ObjectivesAggregateTheSpeeds) {
     e.speed = v;
     e.feasible = feasible;
     e.figures.absorbed_fraction = absorbed;
+    // The margins below stand for figures that are defined (their values do not matter here).
+    e.figures.stroke_used = e.figures.peak_deceleration = e.figures.peak_pressure = 1.0;
     e.margin_stroke = e.margin_pressure = 0.5;
     e.margin_deceleration = feasible ? 0.5 : -0.2;  // violation 0.2 when infeasible
     return e;

@@ -33,11 +33,11 @@ TEST(NloptDriver, AdaptiveReachesTheIdealForceWithinFivePercent) {
   const OptimizationResult r = optimize_design(ev, ThresholdMode::kAdaptive, s);
   ASSERT_TRUE(r.evaluation.feasible) << "objective " << r.evaluation.objective;
   const SpeedEvaluation& e = r.evaluation.speeds.at(0);
-  EXPECT_GE(e.figures.peak_deceleration, ideal);  // nothing beats the ideal force
-  EXPECT_LE(e.figures.peak_deceleration, (1.0 + kOverIdeal) * ideal);
-  EXPECT_LE(e.figures.stroke_used, p.stroke_limit);
-  EXPECT_GE(e.figures.force_stroke_efficiency, 1.0 / (1.0 + kOverIdeal) - 1e-3);
-  EXPECT_GT(e.figures.absorbed_fraction, 0.9);
+  EXPECT_GE(e.figures.peak_deceleration.value(), ideal);  // nothing beats the ideal force
+  EXPECT_LE(e.figures.peak_deceleration.value(), (1.0 + kOverIdeal) * ideal);
+  EXPECT_LE(e.figures.stroke_used.value(), p.stroke_limit);
+  EXPECT_GE(e.figures.force_stroke_efficiency.value(), 1.0 / (1.0 + kOverIdeal) - 1e-3);
+  EXPECT_GT(e.figures.absorbed_fraction.value(), 0.9);
 }
 
 TEST(NloptDriver, SameSeedSameResult) {
@@ -90,12 +90,13 @@ TEST(NloptDriver, ReturnedDesignKeepsTheLimitsOnCvode) {
   for (size_t i = 0; i < c.speeds.size(); ++i) {
     const SpeedEvaluation& e = c.speeds[i];
     EXPECT_EQ(e.status, Status::kOk);
-    EXPECT_LE(e.figures.stroke_used, p.stroke_limit);
-    EXPECT_LE(e.figures.peak_deceleration, p.deceleration_limit);
-    EXPECT_LE(e.figures.peak_pressure, p.pressure_limit);
+    EXPECT_LE(e.figures.stroke_used.value(), p.stroke_limit);
+    EXPECT_LE(e.figures.peak_deceleration.value(), p.deceleration_limit);
+    EXPECT_LE(e.figures.peak_pressure.value(), p.pressure_limit);
     EXPECT_FALSE(e.figures.bottomed_out);
     // The paths agree far inside the safety margin (1e-4 relative).
-    EXPECT_NEAR(e.figures.peak_deceleration, r.evaluation.speeds[i].figures.peak_deceleration,
+    EXPECT_NEAR(e.figures.peak_deceleration.value(),
+                r.evaluation.speeds[i].figures.peak_deceleration.value(),
                 1e-5 * p.deceleration_limit);
   }
 }

@@ -81,7 +81,7 @@ TEST(ValveBound, LiesBetweenTheIdealForceAndTheRelay) {
   const SimulationResult relay = simulate(sc, opt);
   ASSERT_TRUE(relay.ok());
   // The relay's own stroke as the limit: the relay is then one admissible u(t).
-  const double stroke_limit = relay.impact_figures.stroke_used;
+  const double stroke_limit = relay.impact_figures.stroke_used.value();
   ASSERT_NEAR(stroke_limit, kStrokeLimit, 1e-3);
   ValveBoundSettings s;
   s.intervals = 40;
@@ -91,7 +91,7 @@ TEST(ValveBound, LiesBetweenTheIdealForceAndTheRelay) {
   const double ideal = 5.0 * 5.0 / (2 * stroke_limit);
   // Trapezoidal collocation error on 40 intervals: allow 0.5 % below the ideal force.
   EXPECT_GE(b.peak_deceleration, 0.995 * ideal);
-  EXPECT_LE(b.peak_deceleration, relay.impact_figures.peak_deceleration);
+  EXPECT_LE(b.peak_deceleration, relay.impact_figures.peak_deceleration.value());
   EXPECT_LE(b.final_stroke, stroke_limit * (1 + 1e-6));
   EXPECT_NEAR(b.v.back(), 0.0, 1e-9);
   EXPECT_EQ(b.t.size(), 41u);

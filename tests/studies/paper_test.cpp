@@ -62,7 +62,12 @@ TEST(PaperTests, FollowModelSection7AndTheIssue) {
 
 TEST(PaperTests, MaxRelativeDifferenceFindsTheWorstFigure) {
   SimulationResult a, b;
-  a.kinematic_figures = {100.0, -100.0, 1e6, 2e6, {10.0, 20.0}};
+  a.kinematic_figures.peak_force = 100.0;
+  a.kinematic_figures.min_force = -100.0;
+  a.kinematic_figures.peak_pressure_C = 1e6;
+  a.kinematic_figures.peak_pressure_D = 2e6;
+  a.kinematic_figures.energy_per_cycle = {10.0, 20.0};
+  a.kinematic_figures.cycles = 2;
   b = a;
   b.kinematic_figures.energy_per_cycle[1] = 20.2;  // 0.99 % off
   std::string worst;
@@ -91,7 +96,9 @@ TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
       if (r.at("name") == name) row = &r;
     ASSERT_NE(row, nullptr) << name;
     const nlohmann::json& fast = row->at("fast");
-    ASSERT_EQ(fast.at("status"), "ok") << name;
+    // "completed" (core/figures.h outcome names); "ok" in results written before them.
+    const std::string status = fast.at("status").get<std::string>();
+    ASSERT_TRUE(status == "completed" || status == "ok") << name << ": " << status;
 
     const SimulationResult r = run_paper_test(test, IntegratorKind::kFast, rtol);
     ASSERT_TRUE(r.ok()) << name << ": " << r.message;
@@ -100,10 +107,10 @@ TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
       const double ref = fast.at(key).get<double>();
       EXPECT_NEAR(value, ref, kRegressionTol * std::abs(ref)) << name << " " << key;
     };
-    expect_rel("peak_force", k.peak_force);
-    expect_rel("min_force", k.min_force);
-    expect_rel("peak_pressure_C", k.peak_pressure_C);
-    expect_rel("peak_pressure_D", k.peak_pressure_D);
+    expect_rel("peak_force", k.peak_force.value());
+    expect_rel("min_force", k.min_force.value());
+    expect_rel("peak_pressure_C", k.peak_pressure_C.value());
+    expect_rel("peak_pressure_D", k.peak_pressure_D.value());
     const nlohmann::json& energy = fast.at("energy_per_cycle");
     ASSERT_EQ(energy.size(), k.energy_per_cycle.size()) << name;
     for (size_t i = 0; i < energy.size(); ++i)

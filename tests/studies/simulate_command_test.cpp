@@ -93,7 +93,7 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   EXPECT_EQ(s["config_source"], "<built-in default>");
   EXPECT_EQ(s["integrator"], "fast");
   EXPECT_EQ(s["rtol"], 1e-8);
-  EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["status"], "separated");  // the default impact stops the body and rebounds
 
   // The same scenario called directly: the built-in default, fast path, rtol 1e-8.
   SimulationOptions o;

@@ -78,9 +78,9 @@ TEST(Sweep, PointEqualsDirectSimulation) {
   ASSERT_EQ(header.size(), 1 + 3 + 1 + figures.size());
   for (size_t i = 0; i < figures.size(); ++i) {
     EXPECT_EQ(header[5 + i], figures[i].first);
-    EXPECT_EQ(row[5 + i], format_number(figures[i].second)) << figures[i].first;
+    EXPECT_EQ(row[5 + i], figure_cell(figures[i].second)) << figures[i].first;
   }
-  const bool over = r.impact_figures.stroke_used > 0.06;
+  const bool over = r.impact_figures.stroke_used.value() > 0.06;
   EXPECT_EQ(row[4], r.impact_figures.bottomed_out ? "bottomed_out"
                     : over                        ? "limit_broken: stroke_used > 0.06"
                                                   : "ok");

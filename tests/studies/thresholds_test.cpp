@@ -31,8 +31,8 @@ TEST(Thresholds, FindsTheBruteForceBest) {
       c.controller.hysteresis = 10.0;
       const SimulationResult r = simulate(make_scenario(c));
       const ImpactFigures& f = r.impact_figures;
-      if (!r.ok() || f.bottomed_out || f.stroke_used > s.stroke_limit) continue;
-      if (f.peak_deceleration < best) best = f.peak_deceleration, best_f = i;
+      if (!stopped_the_body(r.outcome) || f.stroke_used.value() > s.stroke_limit) continue;
+      if (f.peak_deceleration.value() < best) best = f.peak_deceleration.value(), best_f = i;
     }
     ASSERT_GT(best_f, 0);
     // The search never does worse than its own scan, and lands within 0.5 % of the 1 N

@@ -1,0 +1,94 @@
+// event_search.h: the first rising crossing of an OdeSystem's event functions inside one
+// integrator step, found on the step's interpolant. Shared by both integration paths.
+//
+// A crossing of event i is found in one of two ways:
+//  - a sign change between the ends, g_i(ta) < 0 <= g_i(tb): located by locate_zero();
+//  - a grazing crossing: g_i < 0 at both ends but g_i rises and falls back inside the step
+//    (dg_i/dt > 0 at ta and < 0 at tb). Its interior maximum is located as the zero of dg_i/dt
+//    on the interpolant; when g_i >= 0 there, the crossing is located between ta and it.
+//    An end-point sign test alone misses these when the step is longer than the time the
+//    function stays above zero (a relay threshold just below a force peak).
+// Assumption (the step-size control resolves the solution on the scale of a step): inside one
+// step an event function has at most one interior extremum, so the signs of g and dg/dt at
+// the two ends decide whether it can cross zero. A function that starts at g >= 0 (just after
+// the event that set it) is not searched in that step.
+//
+// Contract: `interp(t, y, ydot)` evaluates the step's interpolant at t in [ta, tb] (ydot may
+// be null), at least for the components the events read; `y` and `ydot` are caller scratch
+// of the system's size whose other components stay finite. Returns the event index of the
+// earliest crossing (-1: none) and its time in *t_root (the first time found with g >= 0).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/integrator.h"
+#include "core/root_locator.h"
+
+namespace paa {
+
+// The event functions and their rates at both ends of a step (num_events() each).
+struct EventEnds {
+  const double* g_a;
+  const double* g_b;
+  const double* rate_a;
+  const double* rate_b;
+};
+
+enum class CrossingSearch {
+  kAll,          // sign changes and grazing crossings (the fast path)
+  kGrazingOnly,  // grazing crossings only (CVODE finds the sign changes itself)
+};
+
+template <class Interp>
+int first_rising_crossing(const OdeSystem& system, Interp&& interp, double ta, double tb,
+                          const EventEnds& ends, CrossingSearch search, double* y, double* ydot,
+                          double* t_root, long* evaluations) {
+  if (!(tb > ta)) return -1;
+  const int n_events = system.num_events();
+  double g[8], rate[8];
+  // Crossing times to 1e-12 of the step (and a few ulps): far below any effect on the solution.
+  const double time_tol = 1e-12 * (tb - ta) + 4e-16 * std::max(1.0, std::abs(tb));
+  // The maximum's time to 1e-9 of the step: g there is then within ~1e-18 g''h^2 of the
+  // interpolant's maximum (quadratic near it), far below any threshold margin.
+  const double max_tol = 1e-9 * (tb - ta);
+  int found = -1;
+  double t_found = tb;
+  for (int i = 0; i < n_events; ++i) {
+    if (!(ends.g_a[i] < 0.0)) continue;
+    double hi = tb, g_hi = ends.g_b[i];
+    if (!(g_hi >= 0.0)) {
+      if (!(ends.rate_a[i] > 0.0 && ends.rate_b[i] < 0.0)) continue;  // no interior maximum
+      const auto rate_of = [&](double t) {
+        interp(t, y, ydot);
+        system.event_rates(t, y, ydot, rate);
+        ++*evaluations;
+        return rate[i];
+      };
+      const double t_max = locate_zero(rate_of, ta, tb, ends.rate_a[i], ends.rate_b[i], max_tol);
+      interp(t_max, y, nullptr);
+      system.events(t_max, y, g);
+      ++*evaluations;
+      if (!(g[i] >= 0.0)) continue;  // the maximum stays below zero
+      hi = t_max;
+      g_hi = g[i];
+    } else if (search == CrossingSearch::kGrazingOnly) {
+      continue;
+    }
+    const auto value_of = [&](double t) {
+      interp(t, y, nullptr);
+      system.events(t, y, g);
+      ++*evaluations;
+      return g[i];
+    };
+    const double t = locate_zero(value_of, ta, hi, ends.g_a[i], g_hi, time_tol);
+    if (found < 0 || t < t_found) {
+      found = i;
+      t_found = t;
+    }
+  }
+  if (found >= 0) *t_root = t_found;
+  return found;
+}
+
+}  // namespace paa

@@ -1,0 +1,58 @@
+// figure_monitor.h: the running peaks of one simulation (MODEL.md 6), updated step by step:
+// the chamber pressures, the reaction force F_e, |F_gas| and (impact) the contact force
+// F_gas + F_f, and the work of each drive cycle. Peaks inside a step are located where their
+// rate changes sign (the zero of the rate on the step's interpolant, root_locator.h), so the
+// figures do not depend on where the steps fall.
+//
+// Contract: start() takes the first state, step() each integrator step in the mode it was
+// taken in (the direction of motion over a step is the model's: Model::direction_over), and
+// cycle_end() the state at the end of each drive cycle. All forces come from the model
+// (Model::forces); nothing here knows a force law.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "core/figures.h"
+#include "core/integrator.h"
+#include "core/model.h"
+
+namespace paa {
+
+class FigureMonitor {
+ public:
+  explicit FigureMonitor(const Model& model);
+
+  void start(double t, const double* y, const Mode& mode, int direction);
+  // The integrator's last step [t_previous(), t()], taken in `mode`.
+  void step(const Integrator& integrator, const Mode& mode);
+  // A drive cycle ended at state y.
+  void cycle_end(const double* y);
+
+  // The peaks measured so far.
+  void measure(ImpactMeasurements* m) const;
+  void measure(KinematicMeasurements* m) const;
+  // False when a peak is not finite (a numerical failure, never a table entry).
+  bool finite() const;
+
+ private:
+  struct Extremum {
+    double max = -std::numeric_limits<double>::infinity();
+    double min = std::numeric_limits<double>::infinity();
+    void add(double v) {
+      if (v > max) max = v;
+      if (v < min) min = v;
+    }
+  };
+  // Adds the point (t, y) in `mode` with motion in `direction`.
+  void add(double t, const double* y, const Mode& mode, int direction);
+
+  const Model& model_;
+  int n_;
+  double y_prev_[16];  // the state at the start of the next step
+  Extremum p_C_, p_D_, F_e_, F_contact_, F_gas_;
+  double cycle_start_work_ = 0.0;
+  std::vector<double> cycle_work_;
+};
+
+}  // namespace paa

@@ -1,0 +1,108 @@
+#include "core/relay_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace paa {
+
+RelayController::RelayController(const Controller& controller, double delay, bool has_valve,
+                                 const ValveSchedule* replay)
+    : controller_(controller), delay_(delay), replay_(replay) {
+  if (!has_valve) {
+    kind_ = Kind::kNone;
+  } else if (replay) {
+    kind_ = Kind::kReplay;
+  } else if (controller.sample_period > 0.0) {
+    kind_ = Kind::kSampled;
+  } else {
+    kind_ = Kind::kIdeal;
+  }
+}
+
+double RelayController::event_function(double F_gas) const {
+  const double F_c = std::abs(F_gas);
+  return command_ ? (controller_.force_ref - controller_.hysteresis) - F_c
+                  : F_c - (controller_.force_ref + controller_.hysteresis);
+}
+
+double RelayController::event_rate(double F_gas, double F_gas_rate) const {
+  const double F_c_rate = F_gas >= 0.0 ? F_gas_rate : -F_gas_rate;  // d|F_gas|/dt
+  return command_ ? -F_c_rate : F_c_rate;
+}
+
+void RelayController::start(double t0, double F_gas) {
+  t0_ = t0;
+  if (kind_ == Kind::kReplay) {
+    while (replay_index_ < replay_->t.size() && replay_->t[replay_index_] <= t0) {
+      command_change(t0, replay_->command[replay_index_] != 0);
+      ++replay_index_;
+    }
+  } else if (kind_ == Kind::kIdeal || kind_ == Kind::kSampled) {
+    decide(t0, F_gas);
+    tick_ = 1;
+  }
+}
+
+void RelayController::on_threshold(double t) { command_change(t, !command_); }
+
+double RelayController::next_time() const {
+  double t = std::numeric_limits<double>::infinity();
+  if (kind_ == Kind::kSampled) t = t0_ + static_cast<double>(tick_) * controller_.sample_period;
+  if (pending_head_ < pending_.size()) t = std::min(t, pending_[pending_head_].first);
+  if (kind_ == Kind::kReplay && replay_index_ < replay_->t.size())
+    t = std::min(t, replay_->t[replay_index_]);
+  return t;
+}
+
+void RelayController::on_time(double t, double eps, double F_gas) {
+  if (kind_ == Kind::kSampled) {
+    const double T_s = controller_.sample_period;
+    if (t0_ + static_cast<double>(tick_) * T_s <= t + eps) {
+      decide(t, F_gas);
+      // The next tick after t (computed, not counted: a T_s below the time resolution must not
+      // make the loop walk through ticks one at a time).
+      const double next = std::floor((t + eps - t0_) / T_s) + 1.0;
+      tick_ = std::max(tick_ + 1, next < 9e18 ? static_cast<long>(next) : tick_ + 1);
+    }
+  }
+  while (pending_head_ < pending_.size() && pending_[pending_head_].first <= t + eps) {
+    apply_valve(pending_[pending_head_].second);
+    ++pending_head_;
+  }
+  if (pending_head_ == pending_.size()) {
+    pending_.clear();
+    pending_head_ = 0;
+  }
+  if (kind_ == Kind::kReplay) {
+    while (replay_index_ < replay_->t.size() && replay_->t[replay_index_] <= t + eps) {
+      command_change(t, replay_->command[replay_index_] != 0);
+      ++replay_index_;
+    }
+  }
+}
+
+void RelayController::decide(double t, double F_gas) {
+  // eq (23): open above F_ref + dF, close below F_ref - dF, keep the state in between.
+  const double F_c = std::abs(F_gas);
+  if (F_c > controller_.force_ref + controller_.hysteresis) command_change(t, true);
+  if (F_c < controller_.force_ref - controller_.hysteresis) command_change(t, false);
+}
+
+void RelayController::command_change(double t, bool open) {
+  if (open == command_) return;
+  command_ = open;
+  if (delay_ > 0.0) {
+    pending_.emplace_back(t + delay_, open);
+  } else {
+    apply_valve(open);
+  }
+}
+
+void RelayController::apply_valve(bool open) {
+  if (open == valve_open_) return;
+  valve_open_ = open;
+  ++switches_;
+}
+
+}  // namespace paa
