@@ -55,6 +55,37 @@ Scenario reference_table_from_sine() {
   return s;
 }
 
+bool LinearDecay::rhs(double t, const double* y, double* ydot) const {
+  ydot[0] = -lambda_ * y[0];
+  return true;
+}
+void LinearDecay::events(double t, const double* y, double* g) const { g[0] = 0.5 - y[0]; }
+void LinearDecay::event_rates(double t, const double* y, const double* ydot, double* gdot) const {
+  gdot[0] = -ydot[0];
+}
+void LinearDecay::exact(double t, double* y) const { y[0] = std::exp(-lambda_ * t); }
+double LinearDecay::event_time() const { return std::log(2.0) / lambda_; }
+
+bool HarmonicOscillator::rhs(double t, const double* y, double* ydot) const {
+  ydot[0] = y[1];
+  ydot[1] = -omega_ * omega_ * y[0];
+  return true;
+}
+void HarmonicOscillator::events(double t, const double* y, double* g) const {
+  g[0] = y[0] - (1.0 - delta_);
+}
+void HarmonicOscillator::event_rates(double t, const double* y, const double* ydot,
+                                     double* gdot) const {
+  gdot[0] = ydot[0];
+}
+void HarmonicOscillator::exact(double t, double* y) const {
+  y[0] = std::sin(omega_ * t);
+  y[1] = omega_ * std::cos(omega_ * t);
+}
+double HarmonicOscillator::event_time() const {
+  return delta_ > 0.0 ? std::asin(1.0 - delta_) / omega_ : INFINITY;
+}
+
 std::string source_dir() {
   if (const char* dir = std::getenv("PAA_SOURCE_DIR")) return dir;
 #ifdef PAA_SOURCE_DIR

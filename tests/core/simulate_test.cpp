@@ -6,12 +6,18 @@
 #include "core/simulate.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/config.h"
+#include "core/scenario.h"
 #include "tests/reference_problems.h"
 
 namespace paa {
@@ -449,6 +455,193 @@ TEST_P(SimulateTest, ImpactComesToRestWhenFrictionHolds) {
   EXPECT_NEAR(f.work_to_stop.value(), 0.02, kImpactEnergyTol * 0.02);
   // Friction does nearly all of it: z_max ~ E / f_f.
   EXPECT_NEAR(f.stroke_used.value(), 0.02 / 15.0, 0.1 * 0.02 / 15.0);
+}
+
+// --- Grazing relay crossings (a threshold just below a force peak) --------------------------
+
+// The peak |F_gas| (the relay's input) and the figure that shows the valve's work: the absorbed
+// fraction of an impact, the first cycle's energy of a kinematic drive.
+double peak_gas_force(const SimulationResult& r) {
+  return r.impact ? r.impact_figures.peak_gas_force.value()
+                  : r.kinematic_figures.peak_gas_force.value();
+}
+double valve_figure(const SimulationResult& r) {
+  return r.impact ? r.impact_figures.absorbed_fraction.value()
+                  : r.kinematic_figures.energy_per_cycle.at(0);
+}
+
+struct GrazingCase {
+  std::string name;
+  Scenario scenario;
+};
+// One force peak each: the reference impact, and one cycle of the reference sine and triangle.
+std::vector<GrazingCase> grazing_cases() {
+  Scenario sine = testing::reference_sine();
+  sine.drive.sine.cycles = 1;
+  Scenario triangle = testing::reference_triangle();
+  triangle.drive.triangle.cycles = 1;
+  return {{"impact", testing::reference_impact()}, {"sine", sine}, {"triangle", triangle}};
+}
+
+// A user reads the peak |F_gas| of a run with the valve closed and puts the opening threshold
+// F_ref + dF a margin below it: the valve must open, for every margin from a few N down to
+// 1e-6 of the peak, whatever the steps (near the peak they are far longer than the time the
+// force stays above the threshold); and with the threshold above the peak it must not. The
+// threshold run and the closed one take the same steps up to the first switch, so the
+// decision is sharp: the peak located on the same interpolant decides it.
+TEST_P(SimulateTest, GrazingRelayCrossingsOpenTheValve) {
+  const SimulationOptions o = options_for(kind(), 1e-8);  // the default rtol
+  for (const GrazingCase& c : grazing_cases()) {
+    Scenario closed = c.scenario;
+    closed.controller.force_ref = 1e9;  // the relay never opens
+    const SimulationResult r0 = simulate(closed, o);
+    ASSERT_TRUE(r0.ok()) << c.name << ": " << r0.message;
+    ASSERT_EQ(r0.valve_switches, 0) << c.name;
+    const double peak = peak_gas_force(r0);
+    // The located peak is the exact one to the run's accuracy (CVODE at rtol 1e-12).
+    const SimulationResult tight = simulate(closed, options_for(IntegratorKind::kCvode, 1e-12));
+    ASSERT_TRUE(tight.ok()) << tight.message;
+    EXPECT_NEAR(peak, peak_gas_force(tight), 1e-6 * peak) << c.name;
+
+    std::vector<double> margins;  // [N] from 5 N down to 1e-6 of the peak, 4 per decade
+    for (double m = 5.0; m > 1e-6 * peak; m *= std::pow(10.0, -0.25)) margins.push_back(m);
+    margins.push_back(1e-6 * peak);
+    std::vector<double> figure;
+    for (double m : margins) {
+      Scenario sc = c.scenario;
+      sc.controller.force_ref = peak - m - sc.controller.hysteresis;
+      const SimulationResult r = simulate(sc, o);
+      ASSERT_TRUE(r.ok()) << c.name << " margin " << m << ": " << r.message;
+      EXPECT_GE(r.valve_switches, 1) << c.name << ": threshold " << m << " N below the peak "
+                                     << peak << " N, the valve never opened";
+      figure.push_back(valve_figure(r));
+    }
+    // The figures vary continuously with the threshold: towards the peak the valve opens ever
+    // later, and each quarter decade of margin changes the figure by less than the one before
+    // (measured 0.56 of it on every case and path, the sqrt(margin) law of a threshold
+    // touching a smooth maximum), down to the integration noise (kNoise: at rtol 1e-8 the two
+    // paths differ by up to 1e-5 relative on these figures, CVODE being the noisier). So the
+    // figures converge to their limit at the peak, and there is no step on the open side. (At the
+    // peak itself the exact model jumps: the valve that opens there stays open until |F_gas| falls
+    // 2 dF below, closed-valve runs are not the limit of open ones.)
+    constexpr double kShrink = 0.75;  // largest ratio of successive changes allowed
+    constexpr double kNoise = 2e-5;   // relative
+    for (size_t k = 0; k + 2 < figure.size(); ++k) {
+      const double d0 = std::abs(figure[k + 1] - figure[k]);
+      const double d1 = std::abs(figure[k + 2] - figure[k + 1]);
+      EXPECT_LE(d1, kShrink * d0 + kNoise * std::abs(figure[k]))
+          << c.name << ": margins " << margins[k] << ", " << margins[k + 1] << ", "
+          << margins[k + 2] << " N";
+    }
+    // And they are the exact model's: at the smallest margin, against CVODE at rtol 1e-11
+    // (measured agreement 1e-6 relative; the threshold is within 1e-6 of the peak there, so
+    // the reference's own peak error moves its crossing: 1e-4).
+    Scenario last = c.scenario;
+    last.controller.force_ref = peak - margins.back() - last.controller.hysteresis;
+    const SimulationResult ref = simulate(last, options_for(IntegratorKind::kCvode, 1e-11));
+    ASSERT_TRUE(ref.ok()) << ref.message;
+    EXPECT_NEAR(figure.back(), valve_figure(ref), 1e-4 * std::abs(valve_figure(ref))) << c.name;
+    for (double m : {-1e-6 * peak, -1.0}) {  // the threshold above the peak
+      Scenario sc = c.scenario;
+      sc.controller.force_ref = peak - m - sc.controller.hysteresis;
+      const SimulationResult r = simulate(sc, o);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_EQ(r.valve_switches, 0) << c.name << ": threshold " << -m << " N above the peak";
+      EXPECT_EQ(valve_figure(r), valve_figure(r0)) << c.name;
+    }
+  }
+}
+
+// --- Every run ends ----------------------------------------------------------------------
+
+// The inputs that hung the suite (issue 8: they made the fast path's step size NaN, or ran
+// without end), given to simulate() directly on the built-in default (the config reader's
+// range checks are not between them and the kernel here): each must end at once with a
+// status, or within its work budget. Each runs in a child process with an alarm, so that a
+// hang fails the test instead of stalling the suite.
+TEST_P(SimulateTest, HostileInputsEndWithAStatus) {
+  struct Case {
+    const char* name;
+    std::function<void(Scenario&, SimulationOptions&)> apply;
+  };
+  const Case cases[] = {
+      {"[test] speed = 5e-324", [](Scenario& s, auto&) { s.drive.impact.speed = 5e-324; }},
+      {"triangle speed = 5e-324",
+       [](Scenario& s, auto&) {
+         s.drive.kind = DriveKind::kTriangle;
+         s.drive.triangle.speed = 5e-324;
+       }},
+      {"[device] stroke = 5e-324", [](Scenario& s, auto&) { s.device.geometry.stroke = 5e-324; }},
+      {"[initial] temperature = 1e308",
+       [](Scenario& s, auto&) { s.initial.temperature_C = s.initial.temperature_D = 1e308; }},
+      {"[ambient] temperature = 1e308",
+       [](Scenario& s, auto&) { s.device.ambient.temperature = 1e308; }},
+      {"[gas] R = 1e308", [](Scenario& s, auto&) { s.device.gas.R = 1e308; }},
+      {"[device] bore = 1e308", [](Scenario& s, auto&) { s.device.geometry.bore = 1e308; }},
+      {"[device] volume_C0 = 1e308",
+       [](Scenario& s, auto&) { s.device.geometry.volume_C0 = 1e308; }},
+      {"[initial] pressure = 1e-308",
+       [](Scenario& s, auto&) { s.initial.pressure_C = s.initial.pressure_D = 1e-308; }},
+      {"sample_period = 5e-324", [](Scenario& s, auto&) { s.controller.sample_period = 5e-324; }},
+      {"--rtol 1e-300", [](Scenario&, SimulationOptions& o) { o.settings.rtol = 1e-300; }},
+      {"paa paper --rtol 1e-300 (a kinematic drive)",
+       [](Scenario& s, SimulationOptions& o) {
+         s = testing::reference_sine();
+         o.settings.rtol = 1e-300;
+       }},
+      {"--rtol nan", [](Scenario&, SimulationOptions& o) { o.settings.rtol = std::nan(""); }},
+      // A quasi-static sine (f = 1e-300 Hz) never reaches its end: the work budget ends it.
+      {"sine frequency = 1e-300",
+       [](Scenario& s, auto&) {
+         s.drive.kind = DriveKind::kSine;
+         s.drive.sine.frequency = 1e-300;
+       }},
+  };
+  // A smaller budget than the default (2e7 steps, about 9 s on the last case) keeps the test
+  // short; the default bounds every run the same way, only later.
+  constexpr long kBudget = 200'000;
+  for (const Case& c : cases) {
+    Scenario sc = make_scenario(default_config());
+    SimulationOptions o = options_for(kind(), 1e-8);
+    o.settings.max_steps = kBudget;
+    c.apply(sc, o);
+    std::fflush(nullptr);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      alarm(60);
+      const SimulationResult r = simulate(sc, o);
+      const bool bounded = r.stats.steps + r.stats.rejected_steps <= kBudget + 20;
+      const bool said = r.ok() || !r.message.empty();
+      if (!bounded || !said)
+        std::fprintf(stderr, "%s: %s (%s), %ld steps, %ld rejected\n", c.name,
+                     outcome_name(r.outcome), r.message.c_str(), r.stats.steps,
+                     r.stats.rejected_steps);
+      _exit(bounded && said ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status)) << c.name << ": simulate() did not return within 60 s";
+    if (WIFEXITED(status)) EXPECT_EQ(WEXITSTATUS(status), 0) << c.name;
+  }
+}
+
+// The work budget (IntegratorSettings: steps with the rejected ones, rhs evaluations) ends a
+// run with work_budget_exceeded and no figures. (That rejected steps count is shown on
+// systems that only reject: integrators_test.cpp, EveryRunEndsWithAFailureWithinItsBudget.)
+TEST_P(SimulateTest, TheWorkBudgetEndsTheRun) {
+  SimulationOptions o = options_for(kind(), 1e-8);
+  o.settings.max_steps = 3;
+  const SimulationResult r = simulate(testing::reference_triangle(), o);
+  EXPECT_EQ(r.outcome, Outcome::kWorkBudgetExceeded) << r.message;
+  EXPECT_LE(r.stats.steps + r.stats.rejected_steps, 3 + 20);
+  o.settings.max_steps = 20'000'000;
+  o.settings.max_rhs_evaluations = 100;
+  const SimulationResult q = simulate(testing::reference_triangle(), o);
+  EXPECT_EQ(q.outcome, Outcome::kWorkBudgetExceeded) << q.message;
+  EXPECT_LE(q.stats.rhs_evaluations, 100 + 60);
+  EXPECT_FALSE(q.kinematic_figures.peak_force);
+  EXPECT_TRUE(q.kinematic_figures.energy_per_cycle.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,

@@ -209,11 +209,59 @@ TEST(SimulateCommand, FailedSimulationWritesItsStatusAndReturnsTwo) {
   std::ostringstream out;
   EXPECT_EQ(run_simulate(args, out), 2);
   const nlohmann::json s = read_json(dir / "summary.json");
-  EXPECT_NE(s["status"], "ok");
+  EXPECT_EQ(s["status"], "work_budget_exceeded");
   EXPECT_TRUE(s.contains("message"));
   EXPECT_FALSE(s["message"].get<std::string>().empty());
+  // A failed run has no figures: null, never a number (it wrote absorbed_fraction 0.099 and
+  // stroke_used 0 before).
+  for (const char* key : {"stroke_used", "absorbed_fraction", "peak_deceleration", "peak_force",
+                          "rebound_speed", "dissipated_energy", "force_stroke_efficiency",
+                          "peak_pressure", "work_to_stop", "contact_time"})
+    EXPECT_TRUE(s.at(key).is_null()) << key;
   EXPECT_FALSE(fs::exists(dir / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(dir / "force.png"));
+}
+
+// The two other cases, as a user runs them: a heavy body (M = 50 kg at the defaults)
+// bottoms out, and a short max_time cuts the impact. Both write their outputs and exit 3; the
+// figures that mean nothing then are null (it reported efficiencies of 1.39 and 1.82, a
+// peak deceleration without the end-stop hit and the inbound speed as the rebound speed).
+TEST(SimulateCommand, BottomedOutAndTimeLimitedImpactsReturnThreeWithNulls) {
+  struct Case {
+    const char* test_table;
+    const char* status;
+    std::vector<const char*> null_keys, number_keys;
+  };
+  const Case cases[] = {
+      {"[test]\ndrive = \"impact\"\nmass = 50.0\nspeed = 5.0\n",
+       "bottomed_out",
+       {"force_stroke_efficiency", "peak_deceleration", "peak_force", "rebound_speed",
+        "dissipated_energy", "absorbed_fraction"},
+       {"stroke_used", "speed_at_end_stop", "work_to_stop"}},
+      {"[test]\ndrive = \"impact\"\nmass = 5.0\nspeed = 5.0\nmax_time = 0.01\n",
+       "time_limit",
+       {"force_stroke_efficiency", "rebound_speed", "peak_deceleration", "absorbed_fraction",
+        "speed_at_end_stop"},
+       {}},
+  };
+  for (const Case& c : cases) {
+    const fs::path root = fresh_dir() / c.status;
+    fs::create_directories(root);
+    write_text(root / "impact.toml", c.test_table);
+    SimulateArgs args;
+    args.config_path = (root / "impact.toml").string();
+    args.out_dir = (root / "out").string();
+    args.plots = false;
+    std::ostringstream out;
+    EXPECT_EQ(run_simulate(args, out), 3) << c.status;
+    const nlohmann::json s = read_json(root / "out" / "summary.json");
+    EXPECT_EQ(s["status"], c.status);
+    for (const char* key : c.null_keys) EXPECT_TRUE(s.at(key).is_null()) << c.status << " " << key;
+    for (const char* key : c.number_keys)
+      EXPECT_TRUE(s.at(key).is_number()) << c.status << " " << key;
+    EXPECT_TRUE(fs::exists(root / "out" / "timeseries.csv"));
+    EXPECT_NE(out.str().find("undefined"), std::string::npos) << out.str();
+  }
 }
 
 }  // namespace
