@@ -4,7 +4,11 @@
 //   BM_Impact_Fast / BM_Impact_Cvode      the reference impact (tests/reference_problems.h:
 //                                         M 5 kg, v0 5 m/s, F_ref 600 N, dF 10 N, 0.5 MPa)
 //   BM_Triangle_Fast / BM_Triangle_Cvode  the two-cycle triangle (0.25 m/s, CTRL 300 N)
-//   BM_Rhs_Impact / BM_Rhs_Triangle       one right-hand-side evaluation (what limits it)
+//   BM_Rhs_Impact / BM_Rhs_Triangle       one right-hand-side evaluation, calls independent
+//                                         (throughput: the issue's "rhs cost")
+//   BM_RhsChained_Impact / _Triangle      the same, each call's input depending on the last
+//                                         call's output as a Runge-Kutta step's stages do
+//                                         (latency: what the integrator pays per evaluation)
 //
 // Each path runs at the loosest rtol of the grid 1e-3, 3e-4, ..., 1e-11 at which it, and
 // every tighter rtol of the grid, puts the issue's figures within kFigureTol = 1e-6 relative
@@ -156,6 +160,24 @@ void bench_rhs(benchmark::State& state, const Scenario* sc) {
   }
 }
 
+// The same right-hand side, each call's state perturbed by the last call's derivative (by
+// 1e-30 of it: far below rounding, but a true data dependency, as between the stages of a
+// Runge-Kutta step): the latency of one evaluation, not the throughput of independent ones.
+void bench_rhs_chained(benchmark::State& state, const Scenario* sc) {
+  const paa::Model model(sc->device, sc->effects, sc->options, sc->drive);
+  double y[16] = {}, y0[16] = {}, ydot[16] = {};
+  const double t = model.is_impact() ? 0.0 : 0.1;
+  model.initial_state({0.6e6, 0.4e6, 300.0, 290.0}, t, y0);
+  if (model.is_impact()) y0[paa::kPosition] = 0.03;
+  std::copy(y0, y0 + 16, y);
+  paa::Mode mode;
+  mode.valve_open = true;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.rhs(t, y, mode, ydot));
+    for (int i = 0; i < model.size(); ++i) y[i] = y0[i] + 1e-30 * ydot[i];
+  }
+}
+
 void register_benchmarks() {
   for (const Case& c : g_cases) {
     for (IntegratorKind kind : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
@@ -167,6 +189,9 @@ void register_benchmarks() {
           ->Unit(benchmark::kMicrosecond);
     }
     benchmark::RegisterBenchmark(("BM_Rhs_" + c.name).c_str(), bench_rhs, &c.scenario)
+        ->Unit(benchmark::kNanosecond);
+    benchmark::RegisterBenchmark(("BM_RhsChained_" + c.name).c_str(), bench_rhs_chained,
+                                 &c.scenario)
         ->Unit(benchmark::kNanosecond);
   }
 }
@@ -268,6 +293,62 @@ std::string throughput_section() {
          table.str() + fmt::format("\nSpeed-up on 2 threads: {:.2f}.\n", rate2 / rate1);
 }
 
+// SciPy's RK45 (scipy.integrate.solve_ivp) on the same two runs at rtol 1e-8: the counts the
+// issue (issue 9, item 4) gives; not measured here (no Python in the build).
+constexpr double kScipyRhs[2] = {312.0, 4182.0};  // impact, triangle
+constexpr double kRatioTarget = 1.5;              // issue 9.4
+constexpr double kRejectedTarget = 0.10;          // issue 9.4, triangle
+
+// Issue 9.4: the event loop's cost against the right-hand sides it calls, rejected steps and
+// rhs counts against SciPy.
+std::string event_loop_section(const CaptureReporter& rep, const double* rhs_ns,
+                               const double* chained_ns) {
+  std::ostringstream md;
+  md << "## The event loop against its right-hand sides (issue 9, item 4)\n\n"
+     << "Total time of one run (median CPU time, fast path at the rtol above) over (rhs "
+        "evaluations x the cost of one rhs). Two costs of one rhs: BM_Rhs (independent calls: "
+        "the throughput, the measure the issue used) and BM_RhsChained (each call depending on "
+        "the last, as a Runge-Kutta step's stages do: the latency the integrator pays). Target "
+        "at most "
+     << kRatioTarget << ".\n\n";
+  paa::MarkdownTable t({"run", "time [us]", "rhs evaluations", "ratio (BM_Rhs)",
+                        "ratio (BM_RhsChained)", "target met (chained / independent)"});
+  for (size_t i = 0; i < g_cases.size(); ++i) {
+    const auto* r = rep.find("BM_" + g_cases[i].name + "_Fast");
+    if (!r) continue;
+    const double rhs_count = r->counters.find("rhs_evaluations")->second.value;
+    const double us = r->GetAdjustedCPUTime();
+    const double ratio = rhs_ns[i] > 0 ? us * 1e3 / (rhs_count * rhs_ns[i]) : 0.0;
+    const double chained = chained_ns[i] > 0 ? us * 1e3 / (rhs_count * chained_ns[i]) : 0.0;
+    t.add_row({g_cases[i].name, fmt::format("{:.2f}", us), fmt::format("{:.0f}", rhs_count),
+               fmt::format("{:.2f}", ratio), fmt::format("{:.2f}", chained),
+               fmt::format("{} / {}", chained <= kRatioTarget ? "yes" : "no",
+                           ratio <= kRatioTarget ? "yes" : "no")});
+  }
+  md << t.str() << "\n";
+  paa::MarkdownTable w({"run", "steps", "rejected", "rejected share", "target < 10 %",
+                        "rhs evaluations", "rhs at rtol 1e-8", "SciPy RK45 at rtol 1e-8 (issue)"});
+  for (size_t i = 0; i < g_cases.size(); ++i) {
+    const auto* r = rep.find("BM_" + g_cases[i].name + "_Fast");
+    if (!r) continue;
+    const double steps = r->counters.find("steps")->second.value;
+    const double rejected = r->counters.find("rejected_steps")->second.value;
+    const double share = rejected / (steps + rejected);
+    const SimulationResult at_1e8 =
+        paa::simulate(g_cases[i].scenario, options(IntegratorKind::kFast, 1e-8));
+    w.add_row({g_cases[i].name, fmt::format("{:.0f}", steps), fmt::format("{:.0f}", rejected),
+               fmt::format("{:.1f} %", 100.0 * share),
+               i == 1 ? (share < kRejectedTarget ? "met" : "not met") : "-",
+               fmt::format("{:.0f}", r->counters.find("rhs_evaluations")->second.value),
+               std::to_string(at_1e8.stats.rhs_evaluations), fmt::format("{:.0f}", kScipyRhs[i])});
+  }
+  md << w.str() << "\n"
+     << "The SciPy counts are the issue's (RK45 of scipy.integrate.solve_ivp on the same model "
+        "at rtol 1e-8), not measured here. The fast path's own accuracy at its rtol is in the "
+        "tables above (every figure within 1e-6 of CVODE at rtol 1e-10).\n\n";
+  return md.str();
+}
+
 std::string write_report(const CaptureReporter& rep, const std::string& command,
                          const std::string& load_before) {
   std::ostringstream md;
@@ -313,9 +394,11 @@ std::string write_report(const CaptureReporter& rep, const std::string& command,
   md << "## Times and work\n\n";
   paa::MarkdownTable times({"benchmark", "rtol", "median real time [us]", "median CPU time [us]",
                             "rhs evaluations", "steps", "rejected steps", "valve switches"});
-  double rhs_ns[2] = {0, 0};
+  double rhs_ns[2] = {0, 0}, chained_ns[2] = {0, 0};
   for (size_t i = 0; i < g_cases.size(); ++i) {
     if (const auto* r = rep.find("BM_Rhs_" + g_cases[i].name)) rhs_ns[i] = r->GetAdjustedCPUTime();
+    if (const auto* r = rep.find("BM_RhsChained_" + g_cases[i].name))
+      chained_ns[i] = r->GetAdjustedCPUTime();
   }
   std::map<std::string, double> median_us;
   for (const Case& c : g_cases) {
@@ -339,9 +422,12 @@ std::string write_report(const CaptureReporter& rep, const std::string& command,
   }
   md << times.str() << "\n";
   paa::MarkdownTable rhs({"benchmark", "median CPU time per rhs [ns]"});
-  for (size_t i = 0; i < g_cases.size(); ++i)
+  for (size_t i = 0; i < g_cases.size(); ++i) {
     rhs.add_row({"BM_Rhs_" + g_cases[i].name, fmt::format("{:.1f}", rhs_ns[i])});
+    rhs.add_row({"BM_RhsChained_" + g_cases[i].name, fmt::format("{:.1f}", chained_ns[i])});
+  }
   md << rhs.str() << "\n";
+  md << event_loop_section(rep, rhs_ns, chained_ns);
 
   md << "## Accuracy against CVODE at rtol 1e-10\n\n"
      << "Relative error of each figure of the timed run (at the rtol above) against the "

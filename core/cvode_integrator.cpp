@@ -203,18 +203,16 @@ bool CvodeIntegrator::find_grazing() {
   double ya[16], yda[16], ydb[16], ga[8], gb[8], ra[8], rb[8];
   interpolate(t_prev_, ya, yda);
   interpolate(t_, nullptr, ydb);
-  d.system->events(t_prev_, ya, ga);
-  d.system->event_rates(t_prev_, ya, yda, ra);
-  d.system->events(t_, y_, gb);
-  d.system->event_rates(t_, y_, ydb, rb);
+  d.system->events_and_rates(t_prev_, ya, yda, ga, ra);
+  d.system->events_and_rates(t_, y_, ydb, gb, rb);
   d.grazing_evaluations += 2;
   double ys[16], yds[16], t_root = t_;
   std::memcpy(ys, y_, sizeof(double) * n);
   std::memcpy(yds, ydb, sizeof(double) * n);
   const auto interp = [&](double t, double* y, double* ydot) { interpolate(t, y, ydot); };
-  const int i =
-      first_rising_crossing(*d.system, interp, t_prev_, t_, EventEnds{ga, gb, ra, rb},
-                            CrossingSearch::kGrazingOnly, ys, yds, &t_root, &d.grazing_evaluations);
+  const int i = first_rising_crossing(
+      *d.system, interp, t_prev_, t_, EventEnds{ga, gb, ra, rb}, CrossingSearch::kGrazingOnly,
+      event_time_tolerance(d.settings.rtol), ys, yds, &t_root, &d.grazing_evaluations);
   if (i < 0 || !(t_root < t_)) return false;
   // The caller restarts (reset) at the crossing: CVODE's own state past it is discarded.
   interpolate(t_root, y_, nullptr);

@@ -64,6 +64,7 @@ KinematicMotion::KinematicMotion(const DriveSpec& spec) : kind_(spec.kind) {
     case DriveKind::kTriangle: {
       triangle_ = spec.triangle;
       const double half = 2.0 * triangle_.amplitude / triangle_.speed;  // one stroke 0 -> 2a
+      stroke_time_ = half;
       t0_ = 0.0;
       t1_ = 2.0 * half * triangle_.cycles;
       for (int k = 1; k < 2 * triangle_.cycles; ++k) knots_.push_back(k * half);
@@ -100,7 +101,7 @@ void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
       return;
     }
     case DriveKind::kTriangle: {
-      const double half = 2.0 * triangle_.amplitude / triangle_.speed;
+      const double half = stroke_time_;
       if (segment >= 0) {
         // Stroke `segment` starts at segment * half: even strokes go in, odd ones out.
         const double tau = t - t0_ - segment * half;

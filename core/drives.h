@@ -73,6 +73,7 @@ class KinematicMotion {
   TriangleDrive triangle_;
   std::vector<double> t_, z_, m_;  // table: knots, values, second derivatives of the spline
   double t0_ = 0.0, t1_ = 0.0;
+  double stroke_time_ = 0.0;  // [s] triangle: one stroke 0 -> 2a, 2a / v
   std::vector<double> knots_, cycles_;
 };
 

@@ -15,8 +15,11 @@
 //
 // Contract: `interp(t, y, ydot)` evaluates the step's interpolant at t in [ta, tb] (ydot may
 // be null), at least for the components the events read; `y` and `ydot` are caller scratch
-// of the system's size whose other components stay finite. Returns the event index of the
+// of the system's size whose other components stay finite. Crossing times are located to
+// `time_tol` (relative to the step, plus a few ulps of t). Returns the event index of the
 // earliest crossing (-1: none) and its time in *t_root (the first time found with g >= 0).
+// Each search starts from the zero (or maximum) of the cubic Hermite interpolant of g through
+// its values and rates at the ends, so it needs a few evaluations only.
 #pragma once
 
 #include <algorithm>
@@ -40,23 +43,29 @@ enum class CrossingSearch {
   kGrazingOnly,  // grazing crossings only (CVODE finds the sign changes itself)
 };
 
+// The time tolerance of a crossing, relative to the step, for an integration at `rtol`: the
+// switch then happens within 0.01 rtol of a step of its true time, so the state error it
+// makes (that time times the jump of the derivative, at most the state's change over the
+// step) stays two decades below the step's own error; between 1e-13 (rounding of g) and 1e-9.
+inline double event_time_tolerance(double rtol) { return std::clamp(0.01 * rtol, 1e-13, 1e-9); }
+
 template <class Interp>
 int first_rising_crossing(const OdeSystem& system, Interp&& interp, double ta, double tb,
-                          const EventEnds& ends, CrossingSearch search, double* y, double* ydot,
-                          double* t_root, long* evaluations) {
+                          const EventEnds& ends, CrossingSearch search, double time_tol, double* y,
+                          double* ydot, double* t_root, long* evaluations) {
   if (!(tb > ta)) return -1;
   const int n_events = system.num_events();
+  const double h = tb - ta;
   double g[8], rate[8];
-  // Crossing times to 1e-12 of the step (and a few ulps): far below any effect on the solution.
-  const double time_tol = 1e-12 * (tb - ta) + 4e-16 * std::max(1.0, std::abs(tb));
+  const double crossing_tol = time_tol * h + 4e-16 * std::max(1.0, std::abs(tb));
   // The maximum's time to 1e-9 of the step: g there is then within ~1e-18 g''h^2 of the
   // interpolant's maximum (quadratic near it), far below any threshold margin.
-  const double max_tol = 1e-9 * (tb - ta);
+  const double max_tol = 1e-9 * h;
   int found = -1;
   double t_found = tb;
   for (int i = 0; i < n_events; ++i) {
     if (!(ends.g_a[i] < 0.0)) continue;
-    double hi = tb, g_hi = ends.g_b[i];
+    double hi = tb, g_hi = ends.g_b[i], rate_hi = ends.rate_b[i];
     if (!(g_hi >= 0.0)) {
       if (!(ends.rate_a[i] > 0.0 && ends.rate_b[i] < 0.0)) continue;  // no interior maximum
       const auto rate_of = [&](double t) {
@@ -65,13 +74,17 @@ int first_rising_crossing(const OdeSystem& system, Interp&& interp, double ta, d
         ++*evaluations;
         return rate[i];
       };
-      const double t_max = locate_zero(rate_of, ta, tb, ends.rate_a[i], ends.rate_b[i], max_tol);
+      const double guess = ta + h * hermite_maximum(ends.g_a[i], ends.g_b[i], h * ends.rate_a[i],
+                                                    h * ends.rate_b[i]);
+      const double t_max =
+          locate_zero(rate_of, ta, tb, ends.rate_a[i], ends.rate_b[i], max_tol, 100, guess);
       interp(t_max, y, nullptr);
       system.events(t_max, y, g);
       ++*evaluations;
       if (!(g[i] >= 0.0)) continue;  // the maximum stays below zero
       hi = t_max;
       g_hi = g[i];
+      rate_hi = 0.0;
     } else if (search == CrossingSearch::kGrazingOnly) {
       continue;
     }
@@ -81,7 +94,11 @@ int first_rising_crossing(const OdeSystem& system, Interp&& interp, double ta, d
       ++*evaluations;
       return g[i];
     };
-    const double t = locate_zero(value_of, ta, hi, ends.g_a[i], g_hi, time_tol);
+    const double span = hi - ta;
+    double slope;  // [1/s] of the cubic at the guess
+    const double x = hermite_zero(ends.g_a[i], g_hi, span * ends.rate_a[i], span * rate_hi, &slope);
+    const double t = locate_zero(value_of, ta, hi, ends.g_a[i], g_hi, crossing_tol, 100,
+                                 ta + span * x, slope / span);
     if (found < 0 || t < t_found) {
       found = i;
       t_found = t;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "core/event_search.h"
@@ -41,7 +43,49 @@ constexpr double kFacMin = 0.2;   // largest decrease 1/kFacMax... (Hairer's fac
 constexpr double kFacMax = 10.0;  // largest increase
 constexpr double kBeta = 0.04;    // PI stabilisation
 constexpr double kExpo1 = 0.2 - kBeta * 0.75;
-const double kLogErrFloor = std::log(1e-4);  // Hairer's facold >= 1e-4
+constexpr double kLog2ErrFloor = -13.287712379549449;  // log2(1e-4): Hairer's facold >= 1e-4
+
+// log2 and exp2 to ~1e-8 for the step-size controller, whose factors are heuristics (clamped
+// to [1/kFacMax, 1/kFacMin] anyway): cheaper than std::log and std::exp on every step.
+// x: positive and normal; y: in [-1000, 1000].
+double fast_log2(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  double e = static_cast<double>(static_cast<int>((bits >> 52) & 0x7ff) - 1023);
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  double m;  // the mantissa in [1, 2), moved to [sqrt(1/2), sqrt(2)) around 1
+  std::memcpy(&m, &bits, sizeof m);
+  if (m > 1.4142135623730951) {
+    m *= 0.5;
+    e += 1.0;
+  }
+  // ln m = 2 atanh(u), u = (m - 1) / (m + 1), |u| < 0.172: the series to u^9 (error < 2e-9).
+  const double u = (m - 1.0) / (m + 1.0), u2 = u * u;
+  const double series = u * (1.0 + u2 * (1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 / 9))));
+  return e + 2.8853900817779268 * series;  // 2 / ln 2
+}
+double fast_exp2(double y) {
+  const double k = std::floor(y);
+  const double f = (y - k) * 0.6931471805599453;  // ln 2 (y - k) in [0, ln 2)
+  // e^f by its series to f^9 (error < 1e-8 on [0, ln 2)), then 2^k into the exponent.
+  const double p =
+      1.0 +
+      f * (1.0 +
+           f * (1.0 / 2 +
+                f * (1.0 / 6 + f * (1.0 / 24 +
+                                    f * (1.0 / 120 +
+                                         f * (1.0 / 720 + f * (1.0 / 5040 + f * (1.0 / 40320 +
+                                                                                 f / 362880))))))));
+  std::uint64_t bits;
+  std::memcpy(&bits, &p, sizeof bits);
+  bits += static_cast<std::uint64_t>(static_cast<std::int64_t>(k)) << 52;
+  double r;
+  std::memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
+// How far past a predicted event crossing a step may reach (event_reach()).
+constexpr double kEventReach = 1.5;
 
 }  // namespace
 
@@ -61,8 +105,7 @@ void FastIntegrator::reset(double t, const double* y) {
   }
   ++stats_.rhs_evaluations;
   if (n_events_ > 0) {
-    system_.events(t_, y_, g0_);
-    system_.event_rates(t_, y_, k1_, gd0_);
+    system_.events_and_rates(t_, y_, k1_, g0_, gd0_);
     ++stats_.event_evaluations;
   }
   ++stats_.restarts;
@@ -112,6 +155,7 @@ StepResult FastIntegrator::step(double t_stop) {
   const double span = t_stop - t_;
   if (!(span > 0.0)) return StepResult::kStop;
   const double h_min = 1e-14 * std::max(1.0, std::abs(t_));
+  bool rejected = false;  // an attempt of this step was rejected
   // Attempts until one is accepted; each is counted against the work budget, so the loop ends
   // (and every rejection shrinks h by at least 1/kFacMin... until h_min).
   while (true) {
@@ -128,6 +172,7 @@ StepResult FastIntegrator::step(double t_stop) {
                               settings_.max_rhs_evaluations, t_));
     }
     double h = settings_.fixed_step > 0.0 ? settings_.fixed_step : h_;
+    if (settings_.fixed_step <= 0.0) h = std::min(h, event_reach());
     bool clamped = false;
     // Step to the stop when it is within reach, or when what would be left after this step is
     // a sliver (rounding of repeated t + h), so no step ever shrinks to nothing.
@@ -148,15 +193,7 @@ StepResult FastIntegrator::step(double t_stop) {
     const double* y = y_;
     const bool physical = stages(t, y, k1_, h, y1_, k7_);
     stats_.rhs_evaluations += 6;
-    double err = 0.0;
-    for (int i = 0; physical && i < n_; ++i) {
-      const double sc = settings_.rtol * (scale_[i] + std::max(std::abs(y[i]), std::abs(y1_[i])));
-      const double e =
-          h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]) /
-          sc;
-      err += e * e;
-    }
-    err = std::sqrt(err / n_);
+    double err = physical ? error_norm(y, h) : 0.0;
     // A trial state the model calls non-physical, or an error estimate that is not finite
     // (overflow): shrink by 4 and try again; fixed steps cannot, they fail.
     const bool usable = physical && std::isfinite(err);
@@ -172,15 +209,17 @@ StepResult FastIntegrator::step(double t_stop) {
     }
     if (!(usable && err <= 1.0)) {
       ++stats_.rejected_steps;
+      rejected = true;
       h_ = usable ? h / std::min(1.0 / kFacMin, std::pow(err, kExpo1) / kSafety) : 0.25 * h;
       continue;
     }
     // Accepted. PI control (Hairer's DOPRI5): h_new = h / (err^expo1 / fac_old^beta / safety).
-    const double log_err = std::log(std::max(err, 1e-16));
-    double fac = std::exp(kExpo1 * log_err - kBeta * log_fac_old_);
+    const double log_err = fast_log2(std::max(err, 1e-16));
+    double fac = fast_exp2(kExpo1 * log_err - kBeta * log_fac_old_);
     fac = std::clamp(fac / kSafety, 1.0 / kFacMax, 1.0 / kFacMin);
-    const double h_new = h / fac;
-    log_fac_old_ = std::max(log_err, kLogErrFloor);
+    // After a rejection the step does not grow (Hairer's DOPRI5: HNEW = MIN(HNEW, H)).
+    const double h_new = rejected ? std::min(h, h / fac) : h / fac;
+    log_fac_old_ = std::max(log_err, kLog2ErrFloor);
     // A step cut short by the stop keeps the controller's own proposal.
     h_ = clamped ? std::max(h_, h_new) : h_new;
     if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
@@ -189,22 +228,38 @@ StepResult FastIntegrator::step(double t_stop) {
     t_step0_ = t;
     h_last_ = h;
     std::memcpy(y0_, y_, sizeof(double) * n_);
-    std::memcpy(kstart_, k1_, sizeof(double) * n_);
+    // Rotate the derivative buffers: this step's start and end, the next one's start (first
+    // same as last) and the buffer its end will go to.
     std::memcpy(kend_, k7_, sizeof(double) * n_);
-    std::memcpy(ydot_end_, k7_, sizeof(double) * n_);
+    double* const spare = kstart_;
+    kstart_ = k1_;
+    k1_ = k7_;
+    k7_ = spare;
+    ydot_end_ = kend_;
     t_ = clamped ? t_stop : t + h;
     std::memcpy(y_, y1_, sizeof(double) * n_);
-    std::memcpy(k1_, k7_, sizeof(double) * n_);  // first same as last
     dense_ready_ = false;
     if (n_events_ > 0 && find_root()) return StepResult::kRoot;
     return clamped ? StepResult::kStop : StepResult::kStep;
   }
 }
 
+double FastIntegrator::event_reach() const {
+  // An event function rising towards zero (g < 0, dg/dt > 0) is predicted to cross after
+  // -g / (dg/dt). A step far longer than that would be cut there by the root anyway: the
+  // work past the root is lost, and its error test (over the whole step) fails more often
+  // than the dynamics up to the root need (a chattering relay: one step per valve phase).
+  // So the step reaches kEventReach times the predicted crossing, no further.
+  double reach = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n_events_; ++i) {
+    if (g0_[i] < 0.0 && gd0_[i] > 0.0) reach = std::min(reach, -kEventReach * g0_[i] / gd0_[i]);
+  }
+  return reach;
+}
+
 bool FastIntegrator::find_root() {
   // Events: the first rising crossing inside the step, sign changes and grazing ones.
-  system_.events(t_, y_, g1_);
-  system_.event_rates(t_, y_, kend_, gd1_);
+  system_.events_and_rates(t_, y_, kend_, g1_, gd1_);
   ++stats_.event_evaluations;
   double t_root = t_;
   double ys[16], yds[16];
@@ -214,14 +269,16 @@ bool FastIntegrator::find_root() {
     interpolate_events((t - t_step0_) / h_last_, y, ydot);
   };
   root_ = first_rising_crossing(system_, interp, t_prev_, t_, EventEnds{g0_, g1_, gd0_, gd1_},
-                                CrossingSearch::kAll, ys, yds, &t_root, &stats_.event_evaluations);
+                                CrossingSearch::kAll, event_time_tolerance(settings_.rtol), ys, yds,
+                                &t_root, &stats_.event_evaluations);
   if (root_ >= 0) {
     // Shorten the step to the root: the state there comes from the dense output.
     // (Measured: recomputing it by a Runge-Kutta step of the shortened length cuts the error of
     // a run with 400 switches about tenfold at equal rtol, but costs 6 more right-hand sides
     // per switch: no gain at equal cost, so it is not done.) The caller resets after handling
     // the event.
-    evaluate_dense((t_root - t_step0_) / h_last_, y_, ydot_end_);
+    evaluate_dense((t_root - t_step0_) / h_last_, y_, root_ydot_);
+    ydot_end_ = root_ydot_;
     t_ = t_root;
     return true;
   }
@@ -230,24 +287,64 @@ bool FastIntegrator::find_root() {
   return false;
 }
 
-bool FastIntegrator::stages(double t, const double* y, const double* k1, double h, double* y1,
-                            double* k7) {
-  for (int i = 0; i < n_; ++i) ystage_[i] = y[i] + h * a21 * k1[i];
+template <int N>
+bool FastIntegrator::stages_n(double t, const double* y, const double* k1, double h, double* y1,
+                              double* k7) {
+  const int n = N > 0 ? N : n_;  // a compile-time size lets the compiler unroll and vectorise
+  for (int i = 0; i < n; ++i) ystage_[i] = y[i] + h * a21 * k1[i];
   if (!system_.rhs(t + c2 * h, ystage_, k2_)) return false;
-  for (int i = 0; i < n_; ++i) ystage_[i] = y[i] + h * (a31 * k1[i] + a32 * k2_[i]);
+  for (int i = 0; i < n; ++i) ystage_[i] = y[i] + h * (a31 * k1[i] + a32 * k2_[i]);
   if (!system_.rhs(t + c3 * h, ystage_, k3_)) return false;
-  for (int i = 0; i < n_; ++i) ystage_[i] = y[i] + h * (a41 * k1[i] + a42 * k2_[i] + a43 * k3_[i]);
+  for (int i = 0; i < n; ++i) ystage_[i] = y[i] + h * (a41 * k1[i] + a42 * k2_[i] + a43 * k3_[i]);
   if (!system_.rhs(t + c4 * h, ystage_, k4_)) return false;
-  for (int i = 0; i < n_; ++i)
+  for (int i = 0; i < n; ++i)
     ystage_[i] = y[i] + h * (a51 * k1[i] + a52 * k2_[i] + a53 * k3_[i] + a54 * k4_[i]);
   if (!system_.rhs(t + c5 * h, ystage_, k5_)) return false;
-  for (int i = 0; i < n_; ++i)
+  for (int i = 0; i < n; ++i)
     ystage_[i] =
         y[i] + h * (a61 * k1[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] + a65 * k5_[i]);
   if (!system_.rhs(t + h, ystage_, k6_)) return false;
-  for (int i = 0; i < n_; ++i)
+  for (int i = 0; i < n; ++i)
     y1[i] = y[i] + h * (a71 * k1[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] + a76 * k6_[i]);
   return system_.rhs(t + h, y1, k7);
+}
+
+template <int N>
+double FastIntegrator::error_norm_n(const double* y, double h) const {
+  const int n = N > 0 ? N : n_;
+  double err = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double sc = settings_.rtol * (scale_[i] + std::max(std::abs(y[i]), std::abs(y1_[i])));
+    const double e =
+        h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]) /
+        sc;
+    err += e * e;
+  }
+  return std::sqrt(err / n);
+}
+
+bool FastIntegrator::stages(double t, const double* y, const double* k1, double h, double* y1,
+                            double* k7) {
+  // The absorber's two state sizes (kinematic, impact) at compile time, others at run time.
+  switch (n_) {
+    case 7:
+      return stages_n<7>(t, y, k1, h, y1, k7);
+    case 9:
+      return stages_n<9>(t, y, k1, h, y1, k7);
+    default:
+      return stages_n<0>(t, y, k1, h, y1, k7);
+  }
+}
+
+double FastIntegrator::error_norm(const double* y, double h) const {
+  switch (n_) {
+    case 7:
+      return error_norm_n<7>(y, h);
+    case 9:
+      return error_norm_n<9>(y, h);
+    default:
+      return error_norm_n<0>(y, h);
+  }
 }
 
 void FastIntegrator::build_dense() const {

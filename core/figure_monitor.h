@@ -30,6 +30,7 @@ class FigureMonitor {
   void cycle_end(const double* y);
 
   // The peaks measured so far.
+  // (body_mass and moving_mass must be set: the impact's F_e peak follows from them.)
   void measure(ImpactMeasurements* m) const;
   void measure(KinematicMeasurements* m) const;
   // False when a peak is not finite (a numerical failure, never a table entry).
@@ -44,12 +45,26 @@ class FigureMonitor {
       if (v < min) min = v;
     }
   };
-  // Adds the point (t, y) in `mode` with motion in `direction`.
-  void add(double t, const double* y, const Mode& mode, int direction);
+  // The pressures and F_gas of a state, and their rates.
+  struct Point {
+    double p_C = 0, p_D = 0, F_gas = 0;     // [Pa], [N]
+    double dp_C = 0, dp_D = 0, dF_gas = 0;  // [Pa/s], [N/s]
+  };
+  // Adds the point (t, y) in `mode` with motion in `direction`; returns its forces (and, with
+  // ydot, their rates).
+  ForceState add(double t, const double* y, const Mode& mode, int direction,
+                 const double* ydot = nullptr, ForceRates* rates = nullptr);
+  void rates(double t, const double* y, const double* ydot, const Mode& mode, Point* p) const;
 
   const Model& model_;
   int n_;
   double y_prev_[16];  // the state at the start of the next step
+  // The end of the last step: its point, and the derivative its rates came from (the next
+  // step starts there; after a restart its start derivative differs and is evaluated anew).
+  Point end_;
+  double end_t_ = 0.0;
+  double end_ydot_[16];
+  bool end_valid_ = false;
   Extremum p_C_, p_D_, F_e_, F_contact_, F_gas_;
   double cycle_start_work_ = 0.0;
   std::vector<double> cycle_work_;

@@ -30,6 +30,13 @@ class OdeSystem {
   // The time derivatives dg/dt of the event functions along the solution, from a state and its
   // derivative: the grazing test (event_search.h) looks for an interior maximum of g.
   virtual void event_rates(double t, const double* y, const double* ydot, double* gdot) const = 0;
+  // Both at once (what an integrator needs at the ends of a step); a system may override it
+  // to share the work.
+  virtual void events_and_rates(double t, const double* y, const double* ydot, double* g,
+                                double* gdot) const {
+    events(t, y, g);
+    event_rates(t, y, ydot, gdot);
+  }
   // The state components events() reads (so that root location interpolates only those);
   // returns their count, or -1 for "all of them".
   virtual int event_components(int* index) const { return -1; }

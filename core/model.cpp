@@ -74,15 +74,13 @@ int Model::direction_over(double ta, double tb, const Mode& mode) const {
 
 double Model::gas_force_rate(double t, const double* y, const double* ydot,
                              const Mode& mode) const {
-  double dp_C, dp_D;
-  pressure_rates(t, y, ydot, mode, &dp_C, &dp_D);
-  return geom_.A1 * dp_C - geom_.AD * dp_D;  // the ambient term p_a A2 is constant
+  ForceRates r;
+  forces(t, y, ydot, mode, 0, &r);
+  return r.dF_gas;
 }
 
-double Model::contact_force_rate(double t, const double* y, const double* ydot,
-                                 const Mode& mode) const {
-  const double zddot = impact_ ? ydot[kVelocity] : 0.0;
-  return gas_force_rate(t, y, ydot, mode) + params_[kPViscous] * zddot;
+double Model::friction_rate(const double* ydot, const Mode& mode) const {
+  return impact_ ? params_[kPViscous] * ydot[kVelocity] : 0.0;
 }
 
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
@@ -172,8 +170,9 @@ Observables Model::observe(double t, const double* y, const Mode& mode) const {
   o.m_C = y[kMassC];
   o.m_D = y[kMassD];
   if (options_.gas_model == GasModel::kEnergy) {
-    o.p_C = r_over_cv_ * y[kGasC] / o.V_C;
-    o.p_D = r_over_cv_ * y[kGasD] / o.V_D;
+    // As forces() computes them (the events and the outputs see the same pressures).
+    o.p_C = r_over_cv_ * y[kGasC] * (1.0 / o.V_C);
+    o.p_D = r_over_cv_ * y[kGasD] * (1.0 / o.V_D);
     o.T_C = y[kGasC] / (o.m_C * gas.cv);
     o.T_D = y[kGasD] / (o.m_D * gas.cv);
   } else {
@@ -197,39 +196,47 @@ Observables Model::observe(double t, const double* y, const Mode& mode) const {
 }
 
 ForceState Model::forces(double t, const double* y, const Mode& mode, int direction) const {
+  return forces(t, y, nullptr, mode, direction, nullptr);
+}
+
+ForceState Model::forces(double t, const double* y, const double* ydot, const Mode& mode,
+                         int direction, ForceRates* rates) const {
   ForceState f;
-  double zddot;
-  kinematics(t, y, mode, &f.z, &f.zdot, &zddot);
+  kinematics(t, y, mode, &f.z, &f.zdot, &f.zddot);
   const double* p = params_.data();
   const double V_C = p[kPVolumeC0] - geom_.A1 * f.z;
   const double V_D = p[kPVolumeD0] + geom_.AD * f.z;
-  if (options_.gas_model == GasModel::kEnergy) {
-    f.p_C = r_over_cv_ * y[kGasC] / V_C;
-    f.p_D = r_over_cv_ * y[kGasD] / V_D;
+  const bool energy = options_.gas_model == GasModel::kEnergy;
+  const double inv_VC = 1.0 / V_C, inv_VD = 1.0 / V_D;
+  if (energy) {
+    f.p_C = r_over_cv_ * y[kGasC] * inv_VC;
+    f.p_D = r_over_cv_ * y[kGasD] * inv_VD;
   } else {
     f.p_C = y[kGasC];
     f.p_D = y[kGasD];
   }
   f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
   f.F_friction = friction_force(f.zdot, mode, direction);
-  f.F_e = reaction_force(f.F_gas, f.F_friction, zddot);
+  if (rates) {
+    if (energy) {
+      // p = (R/c_v) U / V  =>  dp/dt = (R/c_v) (dU/dt - U dV/dt / V) / V.
+      rates->dp_C = r_over_cv_ * (ydot[kGasC] + y[kGasC] * geom_.A1 * f.zdot * inv_VC) * inv_VC;
+      rates->dp_D = r_over_cv_ * (ydot[kGasD] - y[kGasD] * geom_.AD * f.zdot * inv_VD) * inv_VD;
+    } else {
+      rates->dp_C = ydot[kGasC];
+      rates->dp_D = ydot[kGasD];
+    }
+    rates->dF_gas = geom_.A1 * rates->dp_C - geom_.AD * rates->dp_D;  // p_a A2 is constant
+  }
   return f;
 }
 
 void Model::pressure_rates(double t, const double* y, const double* ydot, const Mode& mode,
                            double* dp_C, double* dp_D) const {
-  if (options_.gas_model != GasModel::kEnergy) {
-    *dp_C = ydot[kGasC];
-    *dp_D = ydot[kGasD];
-    return;
-  }
-  double z, zdot, zddot;
-  kinematics(t, y, mode, &z, &zdot, &zddot);
-  const double V_C = params_[kPVolumeC0] - geom_.A1 * z;
-  const double V_D = params_[kPVolumeD0] + geom_.AD * z;
-  // p = (R/c_v) U / V  =>  dp/dt = (R/c_v) (dU/dt - U dV/dt / V) / V.
-  *dp_C = r_over_cv_ * (ydot[kGasC] + y[kGasC] * geom_.A1 * zdot / V_C) / V_C;
-  *dp_D = r_over_cv_ * (ydot[kGasD] - y[kGasD] * geom_.AD * zdot / V_D) / V_D;
+  ForceRates r;
+  forces(t, y, ydot, mode, 0, &r);
+  *dp_C = r.dp_C;
+  *dp_D = r.dp_D;
 }
 
 double Model::internal_energy(double t, const double* y, const Mode& mode) const {

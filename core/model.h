@@ -82,7 +82,13 @@ struct ForceState {
   double p_C = 0, p_D = 0;  // [Pa]
   double F_gas = 0;         // [N]
   double F_friction = 0;    // [N] Coulomb (+ viscous), as in Observables
-  double F_e = 0;           // [N] reaction force, as in Observables
+  double zddot = 0;         // [m/s^2] the kinematic drive's (an impact's: not computed)
+};
+
+// The rates of the pressures and of F_gas along the solution.
+struct ForceRates {
+  double dp_C = 0, dp_D = 0;  // [Pa/s]
+  double dF_gas = 0;          // [N/s]
 };
 
 class Model {
@@ -119,6 +125,14 @@ class Model {
   // where the kinematic drive's zdot is zero at a reversal (a peak of F_e lies on one side of
   // it); 0 takes sgn(zdot). The impact's direction is its mode (friction_sign).
   ForceState forces(double t, const double* y, const Mode& mode, int direction = 0) const;
+  // The same and, from the state's derivative ydot, the rates of the pressures and of F_gas
+  // (rates may be null): one evaluation for the events with their rates and the monitors.
+  ForceState forces(double t, const double* y, const double* ydot, const Mode& mode, int direction,
+                    ForceRates* rates) const;
+  // F_e [N] of a ForceState, as Observables::F_e.
+  double reaction_force(const ForceState& f) const {
+    return reaction_force(f.F_gas, f.F_friction, f.zddot);
+  }
 
   // The direction of motion over [ta, tb] inside which the drive does not reverse: the
   // impact's mode, or the sign of the kinematic drive's zdot at the middle (+1, -1, 0).
@@ -126,9 +140,9 @@ class Model {
 
   // dF_gas/dt along the solution, from a state and its derivative (eqs 1-5 and 8, 9).
   double gas_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
-  // d(F_gas + F_f)/dt along an impact within one mode (Coulomb friction is constant there;
-  // the viscous part changes with zddot).
-  double contact_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
+  // dF_f/dt along an impact within one mode: Coulomb friction is constant there, the viscous
+  // part changes with zddot (0 for a kinematic drive, whose F_f does not act on the state).
+  double friction_rate(const double* ydot, const Mode& mode) const;
 
   // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
   // inside a step), from a state and its derivative.

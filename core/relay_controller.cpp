@@ -20,17 +20,6 @@ RelayController::RelayController(const Controller& controller, double delay, boo
   }
 }
 
-double RelayController::event_function(double F_gas) const {
-  const double F_c = std::abs(F_gas);
-  return command_ ? (controller_.force_ref - controller_.hysteresis) - F_c
-                  : F_c - (controller_.force_ref + controller_.hysteresis);
-}
-
-double RelayController::event_rate(double F_gas, double F_gas_rate) const {
-  const double F_c_rate = F_gas >= 0.0 ? F_gas_rate : -F_gas_rate;  // d|F_gas|/dt
-  return command_ ? -F_c_rate : F_c_rate;
-}
-
 void RelayController::start(double t0, double F_gas) {
   t0_ = t0;
   if (kind_ == Kind::kReplay) {

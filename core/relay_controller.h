@@ -44,8 +44,15 @@ class RelayController {
   // eq (23), the ideal relay on F_c = |F_gas| with hysteresis dF: a function of F_gas that
   // rises through zero when the command must change (closed: F_c - (F_ref + dF); open:
   // (F_ref - dF) - F_c), and its time derivative from dF_gas/dt.
-  double event_function(double F_gas) const;
-  double event_rate(double F_gas, double F_gas_rate) const;
+  double event_function(double F_gas) const {
+    const double F_c = F_gas >= 0.0 ? F_gas : -F_gas;
+    return command_ ? (controller_.force_ref - controller_.hysteresis) - F_c
+                    : F_c - (controller_.force_ref + controller_.hysteresis);
+  }
+  double event_rate(double F_gas, double F_gas_rate) const {
+    const double F_c_rate = F_gas >= 0.0 ? F_gas_rate : -F_gas_rate;  // d|F_gas|/dt
+    return command_ ? -F_c_rate : F_c_rate;
+  }
 
   // The run starts at t0 with gas force F_gas: the relay starts closed and decides at once
   // (it opens if the force is already above the threshold); a replay applies its commands up

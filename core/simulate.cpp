@@ -43,24 +43,14 @@ class HybridSystem final : public OdeSystem {
   }
 
   void events(double t, const double* y, double* g) const override {
-    const ForceState f = model_.forces(t, y, mode);
-    g[kEventRelay] = ideal_relay_ ? relay_.event_function(f.F_gas) : -1.0;
-    if (model_.is_impact()) {
-      g[kEventBottom] = f.z - model_.device().geometry.stroke;
-      g[kEventStop] = mode.friction_sign > 0 ? -f.zdot : -f.z;
-      g[kEventSeparation] = -(f.F_gas + f.F_friction);
-    }
+    fill(t, y, nullptr, g, nullptr);
   }
-
   void event_rates(double t, const double* y, const double* ydot, double* gdot) const override {
-    const double F_gas = ideal_relay_ ? model_.forces(t, y, mode).F_gas : 0.0;
-    const double F_gas_rate = model_.gas_force_rate(t, y, ydot, mode);
-    gdot[kEventRelay] = ideal_relay_ ? relay_.event_rate(F_gas, F_gas_rate) : 0.0;
-    if (model_.is_impact()) {
-      gdot[kEventBottom] = ydot[kPosition];
-      gdot[kEventStop] = mode.friction_sign > 0 ? -ydot[kVelocity] : -ydot[kPosition];
-      gdot[kEventSeparation] = -model_.contact_force_rate(t, y, ydot, mode);
-    }
+    fill(t, y, ydot, nullptr, gdot);
+  }
+  void events_and_rates(double t, const double* y, const double* ydot, double* g,
+                        double* gdot) const override {
+    fill(t, y, ydot, g, gdot);
   }
 
   double gas_force(double t, const double* y) const { return model_.forces(t, y, mode).F_gas; }
@@ -68,6 +58,30 @@ class HybridSystem final : public OdeSystem {
   Mode mode;
 
  private:
+  // The event functions (g) and their rates (gdot, from ydot), either may be null, on one
+  // evaluation of the forces.
+  void fill(double t, const double* y, const double* ydot, double* g, double* gdot) const {
+    ForceRates rates;
+    const ForceState f = model_.forces(t, y, ydot, mode, 0, gdot ? &rates : nullptr);
+    if (g) {
+      g[kEventRelay] = ideal_relay_ ? relay_.event_function(f.F_gas) : -1.0;
+      if (model_.is_impact()) {
+        g[kEventBottom] = f.z - model_.device().geometry.stroke;
+        g[kEventStop] = mode.friction_sign > 0 ? -f.zdot : -f.z;
+        g[kEventSeparation] = -(f.F_gas + f.F_friction);
+      }
+    }
+    if (gdot) {
+      const double F_gas_rate = rates.dF_gas;
+      gdot[kEventRelay] = ideal_relay_ ? relay_.event_rate(f.F_gas, F_gas_rate) : 0.0;
+      if (model_.is_impact()) {
+        gdot[kEventBottom] = ydot[kPosition];
+        gdot[kEventStop] = mode.friction_sign > 0 ? -ydot[kVelocity] : -ydot[kPosition];
+        gdot[kEventSeparation] = -(F_gas_rate + model_.friction_rate(ydot, mode));
+      }
+    }
+  }
+
   const Model& model_;
   const RelayController& relay_;
   bool ideal_relay_;
@@ -183,13 +197,15 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     if (r == StepResult::kFailure) {
       res.status = status_of(integ->failure_kind());
       res.message = integ->failure_reason();
+      std::copy(integ->y(), integ->y() + n, y);  // the last state reached
       break;
     }
     const double t_before = t;
     t = integ->t();
     monitor.step(*integ, sys.mode);
     recorder.step(*integ, sys.mode, relay.command());
-    std::copy(integ->y(), integ->y() + n, y);
+    if (r == StepResult::kStep) continue;
+    std::copy(integ->y(), integ->y() + n, y);  // the state the events below act on
 
     if (r == StepResult::kRoot) {
       const int event = integ->root_index();
@@ -227,7 +243,6 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
       if (!done) integ->reset(t, y);
       continue;
     }
-    if (r == StepResult::kStep) continue;
 
     // kStop: the time events due at t.
     stalls = t > t_before ? 0 : stalls + 1;

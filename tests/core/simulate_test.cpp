@@ -487,10 +487,13 @@ std::vector<GrazingCase> grazing_cases() {
 // F_ref + dF a margin below it: the valve must open, for every margin from a few N down to
 // 1e-6 of the peak, whatever the steps (near the peak they are far longer than the time the
 // force stays above the threshold); and with the threshold above the peak it must not. The
-// threshold run and the closed one take the same steps up to the first switch, so the
-// decision is sharp: the peak located on the same interpolant decides it.
+// run's own peak differs from the closed run's by its integration error (the steps differ: the
+// fast path shortens them towards a predicted crossing), far below 1e-6 of the peak.
 TEST_P(SimulateTest, GrazingRelayCrossingsOpenTheValve) {
   const SimulationOptions o = options_for(kind(), 1e-8);  // the default rtol
+  // The integration noise on the figures at rtol 1e-8 (relative): the two paths differ by up
+  // to 1e-5 here, CVODE being the noisier.
+  constexpr double kNoise = 2e-5;
   for (const GrazingCase& c : grazing_cases()) {
     Scenario closed = c.scenario;
     closed.controller.force_ref = 1e9;  // the relay never opens
@@ -519,13 +522,11 @@ TEST_P(SimulateTest, GrazingRelayCrossingsOpenTheValve) {
     // The figures vary continuously with the threshold: towards the peak the valve opens ever
     // later, and each quarter decade of margin changes the figure by less than the one before
     // (measured 0.56 of it on every case and path, the sqrt(margin) law of a threshold
-    // touching a smooth maximum), down to the integration noise (kNoise: at rtol 1e-8 the two
-    // paths differ by up to 1e-5 relative on these figures, CVODE being the noisier). So the
+    // touching a smooth maximum), down to the integration noise kNoise. So the
     // figures converge to their limit at the peak, and there is no step on the open side. (At the
     // peak itself the exact model jumps: the valve that opens there stays open until |F_gas| falls
     // 2 dF below, closed-valve runs are not the limit of open ones.)
     constexpr double kShrink = 0.75;  // largest ratio of successive changes allowed
-    constexpr double kNoise = 2e-5;   // relative
     for (size_t k = 0; k + 2 < figure.size(); ++k) {
       const double d0 = std::abs(figure[k + 1] - figure[k]);
       const double d1 = std::abs(figure[k + 2] - figure[k + 1]);
@@ -547,7 +548,8 @@ TEST_P(SimulateTest, GrazingRelayCrossingsOpenTheValve) {
       const SimulationResult r = simulate(sc, o);
       ASSERT_TRUE(r.ok()) << r.message;
       EXPECT_EQ(r.valve_switches, 0) << c.name << ": threshold " << -m << " N above the peak";
-      EXPECT_EQ(valve_figure(r), valve_figure(r0)) << c.name;
+      // The closed run's figure, to the integration noise (its steps differ near the peak).
+      EXPECT_NEAR(valve_figure(r), valve_figure(r0), kNoise * std::abs(valve_figure(r0))) << c.name;
     }
   }
 }
@@ -652,14 +654,17 @@ INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
 
 // --- the two paths agree on every drive ------------------------------------------------------
 
-// The same scenario on both paths at rtol 1e-9: the global errors are ~1e2 rtol, so the
-// figures agree to 1e-6 relative (the tolerance the issue asks of the fast path).
+// The same scenario on both paths (the fast path at rtol 1e-9, CVODE at 1e-10): the global
+// errors are ~1e2 rtol, so the figures agree to 1e-6 relative (the tolerance the issue asks
+// of the fast path).
 constexpr double kPathRtol = 1e-9;
 constexpr double kPathAgreement = 1e-6;  // relative on every figure
 
 void expect_paths_agree(const Scenario& sc, const std::string& what) {
   const SimulationResult a = simulate(sc, options_for(IntegratorKind::kFast, kPathRtol));
-  const SimulationResult b = simulate(sc, options_for(IntegratorKind::kCvode, kPathRtol));
+  // CVODE a decade tighter: on the 398-switch triangle its energy per cycle at rtol 1e-9 is
+  // 2.6e-6 off (against CVODE at 1e-12; the fast path 7e-9), at 1e-10 2.2e-7.
+  const SimulationResult b = simulate(sc, options_for(IntegratorKind::kCvode, 0.1 * kPathRtol));
   ASSERT_TRUE(a.ok()) << what << ": " << a.message;
   ASSERT_TRUE(b.ok()) << what << ": " << b.message;
   EXPECT_EQ(a.valve_switches, b.valve_switches) << what;
