@@ -13,4 +13,5 @@ $PAA thresholds studies/thresholds_default.toml --out results/studies/thresholds
 $PAA sensitivity studies/sensitivity_default.toml --out results/studies/sensitivity
 $PAA sweep studies/sweep_default.toml --out results/studies/sweep --throughput-report results/studies/throughput.md
 $PAA diagnosis-proof --out results/diagnosis --seed 1
+$PAA force-ref-scan --out results/kernel
 ./build/kernel_bench --write-report results/bench.md

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   paa::register_sensitivity(app);
   paa::register_diagnose(app);
   paa::register_diagnosis_proof(app);
+  paa::register_force_ref_scan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

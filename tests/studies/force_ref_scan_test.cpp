@@ -1,0 +1,106 @@
+// force_ref_scan_test.cpp: studies/force_ref_scan.h on a small problem (two speeds, coarse
+// scans): every run opens the valve exactly where the located peak crosses the threshold, on
+// both paths; the only step of the window is at F*; the paths agree elsewhere; the step at F*
+// shrinks with the hysteresis; the files are written.
+#include "studies/force_ref_scan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "studies/io.h"
+
+namespace paa {
+namespace {
+
+ForceRefScan small_scan() {
+  DesignProblem p = default_design_problem();
+  p.speeds = {2.0, 4.5};
+  ForceRefScanSettings s;
+  s.full_points = 30;
+  s.window_points = 20;
+  s.margins_per_decade = 1;
+  s.hysteresis_check = {1.0, 10.0};
+  return run_force_ref_scan(p, s);
+}
+
+TEST(ForceRefScan, TheValveOpensExactlyWhereThePeakCrossesTheThreshold) {
+  const ForceRefScan scan = small_scan();
+  ASSERT_EQ(scan.boundaries.size(), 2u);
+  for (const ForceRefBoundary& b : scan.boundaries) {
+    long runs = 0, window_fast = 0;
+    double smallest_margin = 1e300;  // [N]
+    for (const ForceRefScanRun& r : scan.runs) {
+      if (r.speed != b.speed) continue;
+      if (r.series == 2) smallest_margin = std::min(smallest_margin, std::abs(r.offset));
+      if (r.series != 2) ++runs;
+      // Margins reach 1e-6 of the peak; decided to the integration error, far below that.
+      if (std::abs(r.offset) > 1e-6 * b.peak_gas_force)
+        EXPECT_TRUE(r.consistent())
+            << b.speed << " m/s, " << integrator_name(r.path) << ", offset " << r.offset << " N";
+      if (r.series == 1 && r.path == IntegratorKind::kFast) ++window_fast;
+    }
+    EXPECT_EQ(runs, 2 * (30 + 20));
+    EXPECT_LT(smallest_margin, 1e-5 * b.peak_gas_force);  // down to 1e-6 .. 1e-5 of the peak
+    EXPECT_EQ(window_fast, 20);
+    ASSERT_TRUE(b.open_limit && b.closed_absorbed);
+    EXPECT_GT(*b.open_limit, *b.closed_absorbed);  // the valve's work at the boundary
+  }
+}
+
+// In the window (+-2 N around F*) the figure changes by far the most across F*, and the two
+// paths agree on every run away from F* (1e-4 of the peak): no false step anywhere.
+TEST(ForceRefScan, TheOnlyStepIsAtTheBoundaryAndThePathsAgree) {
+  const ForceRefScan scan = small_scan();
+  for (const ForceRefBoundary& b : scan.boundaries) {
+    std::vector<const ForceRefScanRun*> fast, cvode;
+    for (const ForceRefScanRun& r : scan.runs) {
+      if (r.speed != b.speed || r.series != 1) continue;
+      (r.path == IntegratorKind::kFast ? fast : cvode).push_back(&r);
+    }
+    ASSERT_EQ(fast.size(), cvode.size());
+    double across = 0.0, elsewhere = 0.0;
+    for (size_t i = 0; i + 1 < fast.size(); ++i) {
+      const double d =
+          std::abs(fast[i + 1]->absorbed_fraction.value() - fast[i]->absorbed_fraction.value());
+      if (fast[i]->offset < 0.0 && fast[i + 1]->offset > 0.0)
+        across = d;
+      else
+        elsewhere = std::max(elsewhere, d);
+    }
+    EXPECT_GT(across, 100.0 * elsewhere) << b.speed << " m/s";
+    for (size_t i = 0; i < fast.size(); ++i) {
+      // The paths agree to 1e-5 on the absorbed fraction (measured 6e-6 at rtol 1e-7 / 1e-9).
+      EXPECT_NEAR(fast[i]->absorbed_fraction.value(), cvode[i]->absorbed_fraction.value(), 1e-5)
+          << b.speed << " m/s, offset " << fast[i]->offset;
+    }
+  }
+}
+
+// The step at F* is the relay's hysteresis: it shrinks with dF (about in proportion).
+TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
+  const ForceRefScan scan = small_scan();
+  ASSERT_EQ(scan.hysteresis.size(), 3u);  // 1, 10 N and the design's own dF
+  const HysteresisStep &small = scan.hysteresis[0], &large = scan.hysteresis[1];
+  EXPECT_GT(small.step_fast.value(), 0.0);
+  EXPECT_LT(small.step_fast.value(), 0.2 * large.step_fast.value());
+  EXPECT_NEAR(small.step_fast.value(), small.step_cvode.value(), 1e-5);
+}
+
+TEST(ForceRefScan, WritesItsFiles) {
+  const ForceRefScan scan = small_scan();
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "paa_force_ref_scan_test";
+  std::filesystem::remove_all(dir);
+  write_force_ref_scan(dir.string(), scan, false, "test");
+  for (const char* f : {"force_ref_scan.csv", "force_ref_scan_full.csv",
+                        "force_ref_scan_boundary.csv", "force_ref_scan.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const std::string md = read_file((dir / "force_ref_scan.md").string());
+  EXPECT_NE(md.find("Inconsistent runs in all: 0."), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace paa
