@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -43,46 +42,7 @@ constexpr double kFacMin = 0.2;   // largest decrease 1/kFacMax... (Hairer's fac
 constexpr double kFacMax = 10.0;  // largest increase
 constexpr double kBeta = 0.04;    // PI stabilisation
 constexpr double kExpo1 = 0.2 - kBeta * 0.75;
-constexpr double kLog2ErrFloor = -13.287712379549449;  // log2(1e-4): Hairer's facold >= 1e-4
-
-// log2 and exp2 to ~1e-8 for the step-size controller, whose factors are heuristics (clamped
-// to [1/kFacMax, 1/kFacMin] anyway): cheaper than std::log and std::exp on every step.
-// x: positive and normal; y: in [-1000, 1000].
-double fast_log2(double x) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  double e = static_cast<double>(static_cast<int>((bits >> 52) & 0x7ff) - 1023);
-  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
-  double m;  // the mantissa in [1, 2), moved to [sqrt(1/2), sqrt(2)) around 1
-  std::memcpy(&m, &bits, sizeof m);
-  if (m > 1.4142135623730951) {
-    m *= 0.5;
-    e += 1.0;
-  }
-  // ln m = 2 atanh(u), u = (m - 1) / (m + 1), |u| < 0.172: the series to u^9 (error < 2e-9).
-  const double u = (m - 1.0) / (m + 1.0), u2 = u * u;
-  const double series = u * (1.0 + u2 * (1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 / 9))));
-  return e + 2.8853900817779268 * series;  // 2 / ln 2
-}
-double fast_exp2(double y) {
-  const double k = std::floor(y);
-  const double f = (y - k) * 0.6931471805599453;  // ln 2 (y - k) in [0, ln 2)
-  // e^f by its series to f^9 (error < 1e-8 on [0, ln 2)), then 2^k into the exponent.
-  const double p =
-      1.0 +
-      f * (1.0 +
-           f * (1.0 / 2 +
-                f * (1.0 / 6 + f * (1.0 / 24 +
-                                    f * (1.0 / 120 +
-                                         f * (1.0 / 720 + f * (1.0 / 5040 + f * (1.0 / 40320 +
-                                                                                 f / 362880))))))));
-  std::uint64_t bits;
-  std::memcpy(&bits, &p, sizeof bits);
-  bits += static_cast<std::uint64_t>(static_cast<std::int64_t>(k)) << 52;
-  double r;
-  std::memcpy(&r, &bits, sizeof r);
-  return r;
-}
+const double kLogErrFloor = std::log(1e-4);  // Hairer's facold >= 1e-4
 
 // How far past a predicted event crossing a step may reach (event_reach()).
 constexpr double kEventReach = 1.5;
@@ -156,6 +116,7 @@ StepResult FastIntegrator::step(double t_stop) {
   if (!(span > 0.0)) return StepResult::kStop;
   const double h_min = 1e-14 * std::max(1.0, std::abs(t_));
   bool rejected = false;  // an attempt of this step was rejected
+  const double reach = n_events_ > 0 ? event_reach() : std::numeric_limits<double>::infinity();
   // Attempts until one is accepted; each is counted against the work budget, so the loop ends
   // (and every rejection shrinks h by at least 1/kFacMin... until h_min).
   while (true) {
@@ -172,7 +133,7 @@ StepResult FastIntegrator::step(double t_stop) {
                               settings_.max_rhs_evaluations, t_));
     }
     double h = settings_.fixed_step > 0.0 ? settings_.fixed_step : h_;
-    if (settings_.fixed_step <= 0.0) h = std::min(h, event_reach());
+    if (settings_.fixed_step <= 0.0) h = std::min(h, reach);
     bool clamped = false;
     // Step to the stop when it is within reach, or when what would be left after this step is
     // a sliver (rounding of repeated t + h), so no step ever shrinks to nothing.
@@ -214,12 +175,13 @@ StepResult FastIntegrator::step(double t_stop) {
       continue;
     }
     // Accepted. PI control (Hairer's DOPRI5): h_new = h / (err^expo1 / fac_old^beta / safety).
-    const double log_err = fast_log2(std::max(err, 1e-16));
-    double fac = fast_exp2(kExpo1 * log_err - kBeta * log_fac_old_);
+    // One log and one exp (libm's are faster than any polynomial here without FMA).
+    const double log_err = std::log(std::max(err, 1e-16));
+    double fac = std::exp(kExpo1 * log_err - kBeta * log_fac_old_);
     fac = std::clamp(fac / kSafety, 1.0 / kFacMax, 1.0 / kFacMin);
     // After a rejection the step does not grow (Hairer's DOPRI5: HNEW = MIN(HNEW, H)).
     const double h_new = rejected ? std::min(h, h / fac) : h / fac;
-    log_fac_old_ = std::max(log_err, kLog2ErrFloor);
+    log_fac_old_ = std::max(log_err, kLogErrFloor);
     // A step cut short by the stop keeps the controller's own proposal.
     h_ = clamped ? std::max(h_, h_new) : h_new;
     if (settings_.max_step > 0) h_ = std::min(h_, settings_.max_step);
@@ -262,9 +224,9 @@ bool FastIntegrator::find_root() {
   system_.events_and_rates(t_, y_, kend_, g1_, gd1_);
   ++stats_.event_evaluations;
   double t_root = t_;
-  double ys[16], yds[16];
-  std::memcpy(ys, y_, sizeof(double) * n_);  // components events() does not read stay finite
-  std::memcpy(yds, kend_, sizeof(double) * n_);
+  // Scratch for the interpolated event components; the others stay at their initial zeros.
+  double* const ys = event_y_;
+  double* const yds = event_ydot_;
   const auto interp = [&](double t, double* y, double* ydot) {
     interpolate_events((t - t_step0_) / h_last_, y, ydot);
   };

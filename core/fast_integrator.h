@@ -67,8 +67,8 @@ class FastIntegrator final : public Integrator {
   int event_index_[16];
   int n_event_components_;  // -1: events read the whole state
   double scale_[16];
-  double h_ = 0.0;                            // next step size proposal
-  double log_fac_old_ = -13.287712379549449;  // PI controller memory: log2(1e-4)
+  double h_ = 0.0;                           // next step size proposal
+  double log_fac_old_ = -9.210340371976184;  // PI controller memory: log(1e-4)
   bool have_h_ = false;
   int root_ = -1;
   double y0_[16], k2_[16], k3_[16], k4_[16], k5_[16], k6_[16];
@@ -85,7 +85,10 @@ class FastIntegrator final : public Integrator {
   double kend_[16];
   double root_ydot_[16];
   const double* ydot_end_ = kend_;
-  double g0_[8], g1_[8];    // event functions at the start and end of the step
+  double g0_[8], g1_[8];  // event functions at the start and end of the step
+  // The event search's interpolated state and derivative (components the events do not read
+  // stay 0: finite).
+  double event_y_[16] = {}, event_ydot_[16] = {};
   double gd0_[8], gd1_[8];  // their rates
   double h_last_ = 0.0;     // the last accepted step (before a root shortened it)
   double t_step0_ = 0.0;    // start of the last accepted step
