@@ -343,6 +343,14 @@ std::string event_loop_section(const CaptureReporter& rep, const double* rhs_ns,
                std::to_string(at_1e8.stats.rhs_evaluations), fmt::format("{:.0f}", kScipyRhs[i])});
   }
   md << w.str() << "\n"
+     << "What limits the ratio: one right-hand side of this 9-state model costs 14 to 65 ns, so "
+        "the fixed work around each Dormand-Prince attempt (six stage combinations, the error "
+        "norm, one log and one exp of the step controller; no FMA in this portable build) and "
+        "at each accepted step's end (the event functions with their rates, the peak monitor) "
+        "weighs as much as one to three right-hand sides; the impact has only about 26 "
+        "attempts, so the per-run setup (the model, the integrator, its first step size) counts "
+        "too. The triangle's 398 valve switches each cost a root location (about 4.5 event "
+        "evaluations on the dense output) and a restart (one rhs).\n\n"
      << "The SciPy counts are the issue's (RK45 of scipy.integrate.solve_ivp on the same model "
         "at rtol 1e-8), not measured here. The fast path's own accuracy at its rtol is in the "
         "tables above (every figure within 1e-6 of CVODE at rtol 1e-10).\n\n";
@@ -483,8 +491,9 @@ std::string write_report(const CaptureReporter& rep, const std::string& command,
     const double rhs_us = rhs_count * rhs_ns[i] * 1e-3;
     md << fmt::format(
         "- {}: {:.0f} rhs evaluations x {:.1f} ns = {:.2f} us of {:.2f} us ({:.0f} %); the rest "
-        "is the event loop (event functions, root location, peak refinement, restarts at "
-        "valve switches).\n",
+        "is the Runge-Kutta arithmetic and step control of each attempt, the event functions "
+        "and their rates at each step's end, the figure monitor's peaks, root location and the "
+        "restarts at valve switches.\n",
         name, rhs_count, rhs_ns[i], rhs_us, r->GetAdjustedCPUTime(),
         100.0 * rhs_us / r->GetAdjustedCPUTime());
     const double steps = r->counters.find("steps")->second.value;

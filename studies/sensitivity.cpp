@@ -346,10 +346,12 @@ void register_sensitivity(CLI::App& app) {
       const int k = static_cast<int>(ranges.size());
       SimulationOptions gopt;
       gopt.settings.rtol = grtol;
+      // failures: per figure, the runs that failed or leave it undefined (core/figures.h: a
+      // bottomed-out impact has a stroke but no peak deceleration or absorbed fraction).
       auto evaluate = [&](const UnitDesign& d, std::vector<std::vector<double>>* y,
-                          long* failures) {
+                          std::vector<long>* failures) {
         y->assign(impact_figs.size(), std::vector<double>(d.size(), 0.0));
-        std::vector<char> failed(d.size(), 0);
+        std::vector<std::vector<char>> failed(impact_figs.size(), std::vector<char>(d.size(), 0));
         Progress progress("paa sensitivity (global)", static_cast<long>(d.size()));
         parallel_for(static_cast<long>(d.size()), *threads, [&](long i) {
           Config c = file.config;
@@ -358,17 +360,17 @@ void register_sensitivity(CLI::App& app) {
                             ranges[j].min + (ranges[j].max - ranges[j].min) * d[i][j]);
           }
           const SimulationResult r = simulate(make_scenario(c), gopt);
-          failed[i] = !r.ok();
           for (size_t f = 0; f < impact_figs.size(); ++f) {
             const std::optional<double> v = impact_figs[f].second(r);
-            if (!v) failed[i] = 1;  // undefined for this outcome (core/figures.h)
+            failed[f][i] = !r.ok() || !v;
             (*y)[f][i] = v.value_or(0.0);
           }
           progress.advance();
         });
         progress.finish();
-        *failures = 0;
-        for (char f : failed) *failures += f;
+        failures->assign(impact_figs.size(), 0);
+        for (size_t f = 0; f < impact_figs.size(); ++f)
+          for (char x : failed[f]) (*failures)[f] += x;
       };
       std::printf("paa sensitivity: global seed %llu (Morris), %llu (Saltelli)\n",
                   static_cast<unsigned long long>(mo.seed),
@@ -376,7 +378,7 @@ void register_sensitivity(CLI::App& app) {
       const UnitDesign md_design = morris_design(k, mo);
       const UnitDesign sd_design = saltelli_design(k, so);
       std::vector<std::vector<double>> ym, ys;
-      long fail_m = 0, fail_s = 0;
+      std::vector<long> fail_m, fail_s;
       evaluate(md_design, &ym, &fail_m);
       evaluate(sd_design, &ys, &fail_s);
       std::string gtext = fmt::format("## Global\n\nParameters and ranges (uniform):\n\n");
@@ -388,16 +390,26 @@ void register_sensitivity(CLI::App& app) {
               "\nMorris: {} trajectories, {} levels, seed {} ({} runs). Sobol: Saltelli sampling N "
               "= "
               "{} ({} runs), first order Saltelli 2010, total Jansen, {} bootstrap resamples (95 % "
-              "percentile intervals), seed {}. Fast path, rtol {}. Failed runs: {} (Morris), {} "
-              "(Sobol); a bottomed-out run counts with its figures (stroke_used = stroke).\n\n",
+              "percentile intervals), seed {}. Fast path, rtol {}.\n\n",
               mo.trajectories, mo.levels, mo.seed, md_design.size(), so.base_samples,
-              sd_design.size(), so.bootstrap, so.seed, format_number(grtol), fail_m, fail_s);
+              sd_design.size(), so.bootstrap, so.seed, format_number(grtol));
+      {
+        // Runs whose figure is undefined (core/figures.h) cannot enter the estimators.
+        MarkdownTable ft({"figure", "runs without it, Morris", "runs without it, Sobol"});
+        for (size_t f = 0; f < impact_figs.size(); ++f)
+          ft.add_row({impact_figs[f].first, std::to_string(fail_m[f]), std::to_string(fail_s[f])});
+        gtext +=
+            "Runs that failed or leave the figure undefined (a bottomed-out impact has its "
+            "stroke, = stroke, but no peak deceleration or absorbed fraction); a figure "
+            "with any is not estimated:\n\n" +
+            ft.str() + "\n";
+      }
       CsvTable mcsv({"figure", "parameter", "mu", "mu_star", "sigma"});
       CsvTable scsv({"figure", "parameter", "S1", "S1_low", "S1_high", "ST", "ST_low", "ST_high"});
       for (size_t f = 0; f < impact_figs.size(); ++f) {
         const std::string& fig = impact_figs[f].first;
         gtext += "### " + fig + "\n\n";
-        if (fail_m == 0) {
+        if (fail_m[f] == 0) {
           const MorrisIndices m = morris_indices(md_design, ym[f], k);
           MarkdownTable mt({"parameter", "mu*", "sigma", "mu"});
           std::string dat = "# parameter mu* 0 mu* sigma 0 sigma\n";
@@ -420,9 +432,9 @@ void register_sensitivity(CLI::App& app) {
             gtext += "(chart not drawn: " + err + ")\n\n";
           }
         } else {
-          gtext += "Morris indices not computed: failed runs.\n\n";
+          gtext += "Morris indices not computed: runs without the figure (above).\n\n";
         }
-        if (fail_s == 0) {
+        if (fail_s[f] == 0) {
           const SobolIndices s = sobol_indices(ys[f], k, so);
           MarkdownTable sm({"parameter", "S1", "S1 95 % CI", "ST", "ST 95 % CI"});
           std::string dat = "# parameter S1 low high ST low high\n";
@@ -449,7 +461,7 @@ void register_sensitivity(CLI::App& app) {
             gtext += "(chart not drawn: " + err + ")\n\n";
           }
         } else {
-          gtext += "Sobol indices not computed: failed runs.\n\n";
+          gtext += "Sobol indices not computed: runs without the figure (above).\n\n";
         }
       }
       write_file_atomic(*out + "/global_morris.csv", mcsv.str());
