@@ -6,12 +6,18 @@
 #include "core/simulate.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/config.h"
+#include "core/scenario.h"
 #include "tests/reference_problems.h"
 
 namespace paa {
@@ -300,9 +306,9 @@ TEST_P(SimulateTest, ValveReplayReproducesTheRelay) {
   }
   constexpr double kReplayTol = 1e-6;  // relative on the figures
   const KinematicFigures &a = r.kinematic_figures, &b = p.kinematic_figures;
-  EXPECT_LT(rel(b.peak_pressure_C, a.peak_pressure_C), kReplayTol);
-  EXPECT_LT(rel(b.peak_pressure_D, a.peak_pressure_D), kReplayTol);
-  EXPECT_LT(rel(b.peak_force, a.peak_force), kReplayTol);
+  EXPECT_LT(rel(b.peak_pressure_C.value(), a.peak_pressure_C.value()), kReplayTol);
+  EXPECT_LT(rel(b.peak_pressure_D.value(), a.peak_pressure_D.value()), kReplayTol);
+  EXPECT_LT(rel(b.peak_force.value(), a.peak_force.value()), kReplayTol);
   ASSERT_EQ(b.energy_per_cycle.size(), a.energy_per_cycle.size());
   for (size_t i = 0; i < a.energy_per_cycle.size(); ++i)
     EXPECT_LT(rel(b.energy_per_cycle[i], a.energy_per_cycle[i]), kReplayTol);
@@ -344,12 +350,13 @@ TEST_P(SimulateTest, ImpactEnergyBookkeeping) {
     ASSERT_FALSE(f.bottomed_out) << c.mass << " kg at " << c.speed << " m/s";
     ASSERT_NE(r.impact_end, ImpactEnd::kTimeLimit);
     const double kinetic = 0.5 * c.mass * c.speed * c.speed;
-    EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic)
+    EXPECT_NEAR(f.work_to_stop.value(), kinetic, kImpactEnergyTol * kinetic)
         << c.mass << " kg at " << c.speed << " m/s";
-    EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
-    EXPECT_NEAR(f.absorbed_fraction, f.dissipated_energy / kinetic, 1e-15);
-    EXPECT_GT(f.stroke_used, 0.0);
-    EXPECT_LT(f.stroke_used, sc.device.geometry.stroke);
+    EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+                kImpactEnergyTol * kinetic);
+    EXPECT_NEAR(f.absorbed_fraction.value(), f.dissipated_energy.value() / kinetic, 1e-15);
+    EXPECT_GT(f.stroke_used.value(), 0.0);
+    EXPECT_LT(f.stroke_used.value(), sc.device.geometry.stroke);
     EXPECT_GT(r.valve_switches, 0);
   }
 }
@@ -364,14 +371,23 @@ TEST_P(SimulateTest, ImpactBottomsOut) {
   const ImpactFigures& f = r.impact_figures;
   EXPECT_TRUE(f.bottomed_out);
   EXPECT_EQ(r.impact_end, ImpactEnd::kBottomedOut);
-  EXPECT_EQ(f.stroke_used, sc.device.geometry.stroke);
-  EXPECT_GT(f.speed_at_end_stop, 1.0);
+  EXPECT_EQ(f.stroke_used.value(), sc.device.geometry.stroke);
+  EXPECT_GT(f.speed_at_end_stop.value(), 1.0);
   // The energy the absorber took before the end stop: 1/2 M (v0^2 - v_end^2).
   const double M = sc.drive.impact.mass, v0 = sc.drive.impact.speed;
-  const double taken = 0.5 * M * (v0 * v0 - f.speed_at_end_stop * f.speed_at_end_stop);
-  EXPECT_NEAR(f.work_to_stop, taken, kImpactEnergyTol * 0.5 * M * v0 * v0);
-  EXPECT_NEAR(f.dissipated_energy, taken, 1e-12 * taken);
-  EXPECT_LT(f.absorbed_fraction, 0.5);
+  const double taken =
+      0.5 * M * (v0 * v0 - f.speed_at_end_stop.value() * f.speed_at_end_stop.value());
+  EXPECT_NEAR(f.work_to_stop.value(), taken, kImpactEnergyTol * 0.5 * M * v0 * v0);
+  EXPECT_LT(taken, 0.5 * 0.5 * M * v0 * v0);
+  // core/figures.h: the end-stop hit is not modelled, so every figure that would include it
+  // is undefined (the rebound, the energy dissipated, the peaks), never a number.
+  EXPECT_EQ(r.outcome, Outcome::kBottomedOut);
+  EXPECT_FALSE(f.dissipated_energy);
+  EXPECT_FALSE(f.absorbed_fraction);
+  EXPECT_FALSE(f.force_stroke_efficiency);
+  EXPECT_FALSE(f.rebound_speed);
+  EXPECT_FALSE(f.peak_deceleration);
+  EXPECT_FALSE(f.peak_force);
 }
 
 TEST_P(SimulateTest, ImpactSeparatesWhenTheGasForceFallsBelowFriction) {
@@ -386,13 +402,14 @@ TEST_P(SimulateTest, ImpactSeparatesWhenTheGasForceFallsBelowFriction) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kSeparated) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_GT(f.rebound_speed, 0.5);
-  EXPECT_LT(f.rebound_speed, 4.0);
-  EXPECT_GT(f.absorbed_fraction, 0.0);
-  EXPECT_LT(f.absorbed_fraction, 1.0);
+  EXPECT_GT(f.rebound_speed.value(), 0.5);
+  EXPECT_LT(f.rebound_speed.value(), 4.0);
+  EXPECT_GT(f.absorbed_fraction.value(), 0.0);
+  EXPECT_LT(f.absorbed_fraction.value(), 1.0);
   const double kinetic = 0.5 * 2.0 * 16.0;
-  EXPECT_NEAR(f.work_to_stop, kinetic, kImpactEnergyTol * kinetic);
-  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.work_to_stop.value(), kinetic, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+              kImpactEnergyTol * kinetic);
 }
 
 TEST_P(SimulateTest, ImpactReturnsToZeroWithAStrongSpring) {
@@ -408,14 +425,15 @@ TEST_P(SimulateTest, ImpactReturnsToZeroWithAStrongSpring) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kReturned) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_GT(f.rebound_speed, 1.0);
+  EXPECT_GT(f.rebound_speed.value(), 1.0);
   const double kinetic = 0.5 * 2.0 * 16.0;
-  EXPECT_NEAR(f.dissipated_energy, r.work_gas + r.work_friction, kImpactEnergyTol * kinetic);
+  EXPECT_NEAR(f.dissipated_energy.value(), r.work_gas + r.work_friction,
+              kImpactEnergyTol * kinetic);
   // The gas spring gives back all it took: the loss is the seal friction, in and out.
   EXPECT_NEAR(r.work_gas, 0.0, kImpactEnergyTol * kinetic);
   // This one combines two event-located quantities (z_max at the stop, v_r at z = 0), each
   // read from the integrator's interpolant: measured 1.4e-8 relative on CVODE, so 3x.
-  EXPECT_NEAR(f.dissipated_energy, 2.0 * sc.device.friction * f.stroke_used,
+  EXPECT_NEAR(f.dissipated_energy.value(), 2.0 * sc.device.friction * f.stroke_used.value(),
               3.0 * kImpactEnergyTol * kinetic);
 }
 
@@ -432,11 +450,200 @@ TEST_P(SimulateTest, ImpactComesToRestWhenFrictionHolds) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.impact_end, ImpactEnd::kAtRest) << impact_end_name(r.impact_end);
   const ImpactFigures& f = r.impact_figures;
-  EXPECT_EQ(f.rebound_speed, 0.0);
-  EXPECT_EQ(f.absorbed_fraction, 1.0);
-  EXPECT_NEAR(f.work_to_stop, 0.02, kImpactEnergyTol * 0.02);
+  EXPECT_EQ(f.rebound_speed.value(), 0.0);
+  EXPECT_EQ(f.absorbed_fraction.value(), 1.0);
+  EXPECT_NEAR(f.work_to_stop.value(), 0.02, kImpactEnergyTol * 0.02);
   // Friction does nearly all of it: z_max ~ E / f_f.
-  EXPECT_NEAR(f.stroke_used, 0.02 / 15.0, 0.1 * 0.02 / 15.0);
+  EXPECT_NEAR(f.stroke_used.value(), 0.02 / 15.0, 0.1 * 0.02 / 15.0);
+}
+
+// --- Grazing relay crossings (a threshold just below a force peak) --------------------------
+
+// The peak |F_gas| (the relay's input) and the figure that shows the valve's work: the absorbed
+// fraction of an impact, the first cycle's energy of a kinematic drive.
+double peak_gas_force(const SimulationResult& r) {
+  return r.impact ? r.impact_figures.peak_gas_force.value()
+                  : r.kinematic_figures.peak_gas_force.value();
+}
+double valve_figure(const SimulationResult& r) {
+  return r.impact ? r.impact_figures.absorbed_fraction.value()
+                  : r.kinematic_figures.energy_per_cycle.at(0);
+}
+
+struct GrazingCase {
+  std::string name;
+  Scenario scenario;
+};
+// One force peak each: the reference impact, and one cycle of the reference sine and triangle.
+std::vector<GrazingCase> grazing_cases() {
+  Scenario sine = testing::reference_sine();
+  sine.drive.sine.cycles = 1;
+  Scenario triangle = testing::reference_triangle();
+  triangle.drive.triangle.cycles = 1;
+  return {{"impact", testing::reference_impact()}, {"sine", sine}, {"triangle", triangle}};
+}
+
+// A user reads the peak |F_gas| of a run with the valve closed and puts the opening threshold
+// F_ref + dF a margin below it: the valve must open, for every margin from a few N down to
+// 1e-6 of the peak, whatever the steps (near the peak they are far longer than the time the
+// force stays above the threshold); and with the threshold above the peak it must not. The
+// run's own peak differs from the closed run's by its integration error (the steps differ: the
+// fast path shortens them towards a predicted crossing), far below 1e-6 of the peak.
+TEST_P(SimulateTest, GrazingRelayCrossingsOpenTheValve) {
+  const SimulationOptions o = options_for(kind(), 1e-8);  // the default rtol
+  // The integration noise on the figures at rtol 1e-8 (relative): the two paths differ by up
+  // to 1e-5 here, CVODE being the noisier.
+  constexpr double kNoise = 2e-5;
+  for (const GrazingCase& c : grazing_cases()) {
+    Scenario closed = c.scenario;
+    closed.controller.force_ref = 1e9;  // the relay never opens
+    const SimulationResult r0 = simulate(closed, o);
+    ASSERT_TRUE(r0.ok()) << c.name << ": " << r0.message;
+    ASSERT_EQ(r0.valve_switches, 0) << c.name;
+    const double peak = peak_gas_force(r0);
+    // The located peak is the exact one to the run's accuracy (CVODE at rtol 1e-12).
+    const SimulationResult tight = simulate(closed, options_for(IntegratorKind::kCvode, 1e-12));
+    ASSERT_TRUE(tight.ok()) << tight.message;
+    EXPECT_NEAR(peak, peak_gas_force(tight), 1e-6 * peak) << c.name;
+
+    std::vector<double> margins;  // [N] from 5 N down to 1e-6 of the peak, 4 per decade
+    for (double m = 5.0; m > 1e-6 * peak; m *= std::pow(10.0, -0.25)) margins.push_back(m);
+    margins.push_back(1e-6 * peak);
+    std::vector<double> figure;
+    for (double m : margins) {
+      Scenario sc = c.scenario;
+      sc.controller.force_ref = peak - m - sc.controller.hysteresis;
+      const SimulationResult r = simulate(sc, o);
+      ASSERT_TRUE(r.ok()) << c.name << " margin " << m << ": " << r.message;
+      EXPECT_GE(r.valve_switches, 1) << c.name << ": threshold " << m << " N below the peak "
+                                     << peak << " N, the valve never opened";
+      figure.push_back(valve_figure(r));
+    }
+    // The figures vary continuously with the threshold: towards the peak the valve opens ever
+    // later, and each quarter decade of margin changes the figure by less than the one before
+    // (measured 0.56 of it on every case and path, the sqrt(margin) law of a threshold
+    // touching a smooth maximum), down to the integration noise kNoise. So the
+    // figures converge to their limit at the peak, and there is no step on the open side. (At the
+    // peak itself the exact model jumps: the valve that opens there stays open until |F_gas| falls
+    // 2 dF below, closed-valve runs are not the limit of open ones.)
+    constexpr double kShrink = 0.75;  // largest ratio of successive changes allowed
+    for (size_t k = 0; k + 2 < figure.size(); ++k) {
+      const double d0 = std::abs(figure[k + 1] - figure[k]);
+      const double d1 = std::abs(figure[k + 2] - figure[k + 1]);
+      EXPECT_LE(d1, kShrink * d0 + kNoise * std::abs(figure[k]))
+          << c.name << ": margins " << margins[k] << ", " << margins[k + 1] << ", "
+          << margins[k + 2] << " N";
+    }
+    // And they are the exact model's: at the smallest margin, against CVODE at rtol 1e-11
+    // (measured agreement 1e-6 relative; the threshold is within 1e-6 of the peak there, so
+    // the reference's own peak error moves its crossing: 1e-4).
+    Scenario last = c.scenario;
+    last.controller.force_ref = peak - margins.back() - last.controller.hysteresis;
+    const SimulationResult ref = simulate(last, options_for(IntegratorKind::kCvode, 1e-11));
+    ASSERT_TRUE(ref.ok()) << ref.message;
+    EXPECT_NEAR(figure.back(), valve_figure(ref), 1e-4 * std::abs(valve_figure(ref))) << c.name;
+    for (double m : {-1e-6 * peak, -1.0}) {  // the threshold above the peak
+      Scenario sc = c.scenario;
+      sc.controller.force_ref = peak - m - sc.controller.hysteresis;
+      const SimulationResult r = simulate(sc, o);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_EQ(r.valve_switches, 0) << c.name << ": threshold " << -m << " N above the peak";
+      // The closed run's figure, to the integration noise (its steps differ near the peak).
+      EXPECT_NEAR(valve_figure(r), valve_figure(r0), kNoise * std::abs(valve_figure(r0))) << c.name;
+    }
+  }
+}
+
+// --- Every run ends ----------------------------------------------------------------------
+
+// The inputs that hung the suite (issue 8: they made the fast path's step size NaN, or ran
+// without end), given to simulate() directly on the built-in default (the config reader's
+// range checks are not between them and the kernel here): each must end at once with a
+// status, or within its work budget. Each runs in a child process with an alarm, so that a
+// hang fails the test instead of stalling the suite.
+TEST_P(SimulateTest, HostileInputsEndWithAStatus) {
+  struct Case {
+    const char* name;
+    std::function<void(Scenario&, SimulationOptions&)> apply;
+  };
+  const Case cases[] = {
+      {"[test] speed = 5e-324", [](Scenario& s, auto&) { s.drive.impact.speed = 5e-324; }},
+      {"triangle speed = 5e-324",
+       [](Scenario& s, auto&) {
+         s.drive.kind = DriveKind::kTriangle;
+         s.drive.triangle.speed = 5e-324;
+       }},
+      {"[device] stroke = 5e-324", [](Scenario& s, auto&) { s.device.geometry.stroke = 5e-324; }},
+      {"[initial] temperature = 1e308",
+       [](Scenario& s, auto&) { s.initial.temperature_C = s.initial.temperature_D = 1e308; }},
+      {"[ambient] temperature = 1e308",
+       [](Scenario& s, auto&) { s.device.ambient.temperature = 1e308; }},
+      {"[gas] R = 1e308", [](Scenario& s, auto&) { s.device.gas.R = 1e308; }},
+      {"[device] bore = 1e308", [](Scenario& s, auto&) { s.device.geometry.bore = 1e308; }},
+      {"[device] volume_C0 = 1e308",
+       [](Scenario& s, auto&) { s.device.geometry.volume_C0 = 1e308; }},
+      {"[initial] pressure = 1e-308",
+       [](Scenario& s, auto&) { s.initial.pressure_C = s.initial.pressure_D = 1e-308; }},
+      {"sample_period = 5e-324", [](Scenario& s, auto&) { s.controller.sample_period = 5e-324; }},
+      {"--rtol 1e-300", [](Scenario&, SimulationOptions& o) { o.settings.rtol = 1e-300; }},
+      {"paa paper --rtol 1e-300 (a kinematic drive)",
+       [](Scenario& s, SimulationOptions& o) {
+         s = testing::reference_sine();
+         o.settings.rtol = 1e-300;
+       }},
+      {"--rtol nan", [](Scenario&, SimulationOptions& o) { o.settings.rtol = std::nan(""); }},
+      // A quasi-static sine (f = 1e-300 Hz) never reaches its end: the work budget ends it.
+      {"sine frequency = 1e-300",
+       [](Scenario& s, auto&) {
+         s.drive.kind = DriveKind::kSine;
+         s.drive.sine.frequency = 1e-300;
+       }},
+  };
+  // A smaller budget than the default (2e7 steps, about 9 s on the last case) keeps the test
+  // short; the default bounds every run the same way, only later.
+  constexpr long kBudget = 200'000;
+  for (const Case& c : cases) {
+    Scenario sc = make_scenario(default_config());
+    SimulationOptions o = options_for(kind(), 1e-8);
+    o.settings.max_steps = kBudget;
+    c.apply(sc, o);
+    std::fflush(nullptr);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      alarm(60);
+      const SimulationResult r = simulate(sc, o);
+      const bool bounded = r.stats.steps + r.stats.rejected_steps <= kBudget + 20;
+      const bool said = r.ok() || !r.message.empty();
+      if (!bounded || !said)
+        std::fprintf(stderr, "%s: %s (%s), %ld steps, %ld rejected\n", c.name,
+                     outcome_name(r.outcome), r.message.c_str(), r.stats.steps,
+                     r.stats.rejected_steps);
+      _exit(bounded && said ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status)) << c.name << ": simulate() did not return within 60 s";
+    if (WIFEXITED(status)) EXPECT_EQ(WEXITSTATUS(status), 0) << c.name;
+  }
+}
+
+// The work budget (IntegratorSettings: steps with the rejected ones, rhs evaluations) ends a
+// run with work_budget_exceeded and no figures. (That rejected steps count is shown on
+// systems that only reject: integrators_test.cpp, EveryRunEndsWithAFailureWithinItsBudget.)
+TEST_P(SimulateTest, TheWorkBudgetEndsTheRun) {
+  SimulationOptions o = options_for(kind(), 1e-8);
+  o.settings.max_steps = 3;
+  const SimulationResult r = simulate(testing::reference_triangle(), o);
+  EXPECT_EQ(r.outcome, Outcome::kWorkBudgetExceeded) << r.message;
+  EXPECT_LE(r.stats.steps + r.stats.rejected_steps, 3 + 20);
+  o.settings.max_steps = 20'000'000;
+  o.settings.max_rhs_evaluations = 100;
+  const SimulationResult q = simulate(testing::reference_triangle(), o);
+  EXPECT_EQ(q.outcome, Outcome::kWorkBudgetExceeded) << q.message;
+  EXPECT_LE(q.stats.rhs_evaluations, 100 + 60);
+  EXPECT_FALSE(q.kinematic_figures.peak_force);
+  EXPECT_TRUE(q.kinematic_figures.energy_per_cycle.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
@@ -447,14 +654,17 @@ INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
 
 // --- the two paths agree on every drive ------------------------------------------------------
 
-// The same scenario on both paths at rtol 1e-9: the global errors are ~1e2 rtol, so the
-// figures agree to 1e-6 relative (the tolerance the issue asks of the fast path).
+// The same scenario on both paths (the fast path at rtol 1e-9, CVODE at 1e-10): the global
+// errors are ~1e2 rtol, so the figures agree to 1e-6 relative (the tolerance the issue asks
+// of the fast path).
 constexpr double kPathRtol = 1e-9;
 constexpr double kPathAgreement = 1e-6;  // relative on every figure
 
 void expect_paths_agree(const Scenario& sc, const std::string& what) {
   const SimulationResult a = simulate(sc, options_for(IntegratorKind::kFast, kPathRtol));
-  const SimulationResult b = simulate(sc, options_for(IntegratorKind::kCvode, kPathRtol));
+  // CVODE a decade tighter: on the 398-switch triangle its energy per cycle at rtol 1e-9 is
+  // 2.6e-6 off (against CVODE at 1e-12; the fast path 7e-9), at 1e-10 2.2e-7.
+  const SimulationResult b = simulate(sc, options_for(IntegratorKind::kCvode, 0.1 * kPathRtol));
   ASSERT_TRUE(a.ok()) << what << ": " << a.message;
   ASSERT_TRUE(b.ok()) << what << ": " << b.message;
   EXPECT_EQ(a.valve_switches, b.valve_switches) << what;
@@ -462,18 +672,21 @@ void expect_paths_agree(const Scenario& sc, const std::string& what) {
   if (sc.drive.kind == DriveKind::kImpact) {
     const ImpactFigures &f = a.impact_figures, &g = b.impact_figures;
     EXPECT_EQ(a.impact_end, b.impact_end) << what;
-    EXPECT_LT(rel(f.stroke_used, g.stroke_used), kPathAgreement) << what;
-    EXPECT_LT(rel(f.dissipated_energy, g.dissipated_energy), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure, g.peak_pressure), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.rebound_speed, g.rebound_speed, sc.drive.impact.speed), kPathAgreement) << what;
-    EXPECT_LT(rel(f.duration, g.duration), kPathAgreement) << what;
+    EXPECT_LT(rel(f.stroke_used.value(), g.stroke_used.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.dissipated_energy.value(), g.dissipated_energy.value()), kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.peak_pressure.value(), g.peak_pressure.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_force.value(), g.peak_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.rebound_speed.value(), g.rebound_speed.value(), sc.drive.impact.speed),
+              kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.contact_time.value(), g.contact_time.value()), kPathAgreement) << what;
   } else {
     const KinematicFigures &f = a.kinematic_figures, &g = b.kinematic_figures;
-    EXPECT_LT(rel(f.peak_force, g.peak_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.min_force, g.min_force), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure_C, g.peak_pressure_C), kPathAgreement) << what;
-    EXPECT_LT(rel(f.peak_pressure_D, g.peak_pressure_D), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_force.value(), g.peak_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.min_force.value(), g.min_force.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_C.value(), g.peak_pressure_C.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_pressure_D.value(), g.peak_pressure_D.value()), kPathAgreement) << what;
     ASSERT_EQ(f.energy_per_cycle.size(), g.energy_per_cycle.size()) << what;
     for (size_t i = 0; i < f.energy_per_cycle.size(); ++i)
       EXPECT_LT(rel(f.energy_per_cycle[i], g.energy_per_cycle[i]), kPathAgreement)
