@@ -11,7 +11,9 @@
 #include <initializer_list>
 #include <numbers>
 #include <optional>
+#include <vector>
 
+#include "core/parameters.h"
 #include "core/recording.h"
 #include "core/toml_support.h"
 
@@ -30,6 +32,12 @@ std::string num(double x) { return fmt::format("{}", x); }
 
 const char* type_name(const toml::node& node) { return toml_type_name(node); }
 
+std::string join_all(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 std::string join(std::initializer_list<std::string_view> names) {
   std::string out;
   for (std::string_view n : names) {
@@ -40,16 +48,26 @@ std::string join(std::initializer_list<std::string_view> names) {
 }
 
 // One [table] of the file: typed, checked access to its keys with messages that name
-// "<file>: [table] key".
+// "<file>:<line>:<column>: [table] key" (the line and column of the value where the key is in
+// the file, so that a study or problem file's config tables are named where they are).
 class Section {
  public:
-  Section(const std::string& source, std::string_view name, const toml::table* table)
-      : source_(source), name_(name), table_(table) {}
+  Section(const std::string& source, std::string_view name, const toml::table* table,
+          std::vector<std::string>* warnings)
+      : source_(source), name_(name), table_(table), warnings_(warnings) {}
 
   bool present() const { return table_ != nullptr; }
 
   std::string where(std::string_view key) const {
     return fmt::format("{}: [{}] {}", source_, name_, key);
+  }
+
+  // As where(), with the value's line and column when the key is in the file.
+  std::string at(std::string_view key) const {
+    const toml::node* node = table_ ? table_->get(key) : nullptr;
+    if (node == nullptr || !node->source().begin) return where(key);
+    return fmt::format("{}:{}:{}: [{}] {}", source_, node->source().begin.line,
+                       node->source().begin.column, name_, key);
   }
 
   // Every key of the table must be one of `allowed`.
@@ -58,8 +76,7 @@ class Section {
       bool known = false;
       for (std::string_view a : allowed) known = known || key.str() == a;
       if (!known) {
-        fail(fmt::format("{}: unknown key{} (allowed: {})", where(key.str()), context,
-                         join(allowed)));
+        fail(fmt::format("{}: unknown key{} (allowed: {})", at(key.str()), context, join(allowed)));
       }
     }
   }
@@ -73,9 +90,9 @@ class Section {
     } else if (auto f = node->as_floating_point()) {
       value = f->get();
     } else {
-      fail(fmt::format("{}: must be a number, got {}", where(key), type_name(*node)));
+      fail(fmt::format("{}: must be a number, got {}", at(key), type_name(*node)));
     }
-    if (!std::isfinite(value)) fail(fmt::format("{} = {}: must be finite", where(key), value));
+    if (!std::isfinite(value)) fail(fmt::format("{} = {}: must be finite", at(key), value));
     return value;
   }
 
@@ -89,7 +106,7 @@ class Section {
     const toml::node* node = table_->get(key);
     if (node == nullptr) fail(fmt::format("{}: missing (required key)", where(key)));
     auto i = node->as_integer();
-    if (!i) fail(fmt::format("{}: must be an integer, got {}", where(key), type_name(*node)));
+    if (!i) fail(fmt::format("{}: must be an integer, got {}", at(key), type_name(*node)));
     return i->get();
   }
 
@@ -97,7 +114,7 @@ class Section {
     const toml::node* node = table_->get(key);
     if (node == nullptr) return std::nullopt;
     auto s = node->as_string();
-    if (!s) fail(fmt::format("{}: must be a string, got {}", where(key), type_name(*node)));
+    if (!s) fail(fmt::format("{}: must be a string, got {}", at(key), type_name(*node)));
     return s->get();
   }
 
@@ -107,23 +124,26 @@ class Section {
     return *s;
   }
 
-  // Value rules; each is written so that it fails for NaN (already excluded above).
-  void check(bool ok, std::string_view key, double value, std::string_view rule) const {
-    if (!ok) fail(fmt::format("{} = {}: {}", where(key), num(value), rule));
-  }
-  double positive(std::string_view key, double v) const {
-    check(v > 0, key, v, "must be > 0");
+  // The registry's ranges (core/parameters.h) for [name] key: an error outside the physical
+  // range, a warning (kept in the Config) outside the plausible one.
+  double ranged(std::string_view key, double v) const {
+    const ParameterSpec* spec = find_parameter(fmt::format("{}.{}", name_, key));
+    if (spec == nullptr) throw std::logic_error("config: a key without a registry entry");
+    if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+      fail(fmt::format("{} = {}: {}", at(key), num(v), rule));
+    }
+    if (std::string why = plausibility_warning(*spec, v); !why.empty()) {
+      warnings_->push_back(fmt::format("{} = {}: {}", at(key), num(v), why));
+    }
     return v;
   }
-  double non_negative(std::string_view key, double v) const {
-    check(v >= 0, key, v, "must be >= 0");
-    return v;
-  }
+  double ranged_number(std::string_view key) const { return ranged(key, number(key)); }
 
  private:
   const std::string& source_;
   std::string name_;
   const toml::table* table_;
+  std::vector<std::string>* warnings_;
 };
 
 std::string read_file(const fs::path& path, const std::string& what) {
@@ -288,51 +308,40 @@ void prescan_toml(std::string_view s, const std::string& source, bool allow_arra
 
 void read_device(const Section& s, Device* d) {
   Geometry& g = d->geometry;
-  g.bore = s.positive("bore", s.number("bore"));
+  g.bore = s.ranged_number("bore");
   if (auto a = s.optional_number("piston_area")) {
-    g.piston_area = s.positive("piston_area", *a);
+    g.piston_area = s.ranged("piston_area", *a);
   } else {
-    g.piston_area = std::numbers::pi * g.bore * g.bore / 4.0;
-    s.check(g.piston_area > 0, "bore", g.bore, "pi * bore^2 / 4 underflows to 0");
+    g.piston_area = std::numbers::pi * g.bore * g.bore / 4.0;  // bore >= 1 mm: no underflow
   }
-  g.rod_area = s.positive("rod_area", s.number("rod_area"));
-  s.check(g.rod_area < g.piston_area, "rod_area", g.rod_area,
-          fmt::format("must be < piston_area = {}", num(g.piston_area)));
-  g.volume_C0 = s.positive("volume_C0", s.number("volume_C0"));
-  g.volume_D0 = s.positive("volume_D0", s.number("volume_D0"));
-  g.stroke = s.positive("stroke", s.number("stroke"));
-  // eq (8): V_C(s) = V_C0 - A1 s must stay positive over the whole stroke.
-  s.check(g.volume_C0 - g.piston_area * g.stroke > 0, "stroke", g.stroke,
-          fmt::format("piston_area * stroke = {} >= volume_C0 = {}: the stroke empties chamber C",
-                      num(g.piston_area * g.stroke), num(g.volume_C0)));
-  d->valve_area = s.non_negative("valve_area", s.number("valve_area"));
-  d->discharge_coefficient = s.number("discharge_coefficient");
-  s.check(d->discharge_coefficient > 0 && d->discharge_coefficient <= 1, "discharge_coefficient",
-          d->discharge_coefficient, "must be in (0, 1]");
-  d->friction = s.non_negative("friction", s.number("friction"));
-  d->heat_transfer_coefficient =
-      s.non_negative("heat_transfer_coefficient", s.number("heat_transfer_coefficient"));
+  g.rod_area = s.ranged_number("rod_area");
+  g.volume_C0 = s.ranged_number("volume_C0");
+  g.volume_D0 = s.ranged_number("volume_D0");
+  g.stroke = s.ranged_number("stroke");
+  d->valve_area = s.ranged_number("valve_area");
+  d->discharge_coefficient = s.ranged_number("discharge_coefficient");
+  d->friction = s.ranged_number("friction");
+  d->heat_transfer_coefficient = s.ranged_number("heat_transfer_coefficient");
 }
 
 void read_gas(const Section& s, Gas* gas) {
-  gas->R = s.positive("R", s.number("R"));
-  gas->cv = s.positive("cv", s.number("cv"));
-  gas->cp = s.positive("cp", s.number("cp"));
-  gas->kappa = s.number("kappa");
-  s.check(gas->kappa > 1, "kappa", gas->kappa, "must be > 1");
+  gas->R = s.ranged_number("R");
+  gas->cv = s.ranged_number("cv");
+  gas->cp = s.ranged_number("cp");
+  gas->kappa = s.ranged_number("kappa");
 }
 
 void read_ambient(const Section& s, Ambient* a) {
-  a->pressure = s.positive("pressure", s.number("pressure"));
-  a->temperature = s.positive("temperature", s.number("temperature"));
+  a->pressure = s.ranged_number("pressure");
+  a->temperature = s.ranged_number("temperature");
 }
 
 void read_initial(const Section& s, InitialState* init) {
-  const double p = s.positive("pressure", s.number("pressure"));
-  const double T = s.positive("temperature", s.number("temperature"));
+  const double p = s.ranged_number("pressure");
+  const double T = s.ranged_number("temperature");
   auto per_chamber = [&](std::string_view key, double fallback) {
     std::optional<double> v = s.optional_number(key);
-    return v ? s.positive(key, *v) : fallback;
+    return v ? s.ranged(key, *v) : fallback;
   };
   init->pressure_C = per_chamber("pressure_C", p);
   init->pressure_D = per_chamber("pressure_D", p);
@@ -341,64 +350,65 @@ void read_initial(const Section& s, InitialState* init) {
 }
 
 void read_controller(const Section& s, Controller* c) {
-  c->force_ref = s.non_negative("force_ref", s.number("force_ref"));
-  c->hysteresis = s.non_negative("hysteresis", s.number("hysteresis"));
-  c->sample_period =
-      s.non_negative("sample_period", s.optional_number("sample_period").value_or(0));
-  c->delay = s.non_negative("delay", s.optional_number("delay").value_or(0));
+  c->force_ref = s.ranged_number("force_ref");
+  c->hysteresis = s.ranged_number("hysteresis");
+  c->sample_period = s.ranged("sample_period", s.optional_number("sample_period").value_or(0));
+  c->delay = s.ranged("delay", s.optional_number("delay").value_or(0));
 }
 
 int read_cycles(const Section& s) {
   const std::int64_t n = s.integer("cycles");
   if (n < 1 || n > kMaxCycles) {
-    fail(fmt::format("{} = {}: must be an integer in [1, {}]", s.where("cycles"), n, kMaxCycles));
+    fail(fmt::format("{} = {}: must be an integer in [1, {}]", s.at("cycles"), n, kMaxCycles));
   }
   return static_cast<int>(n);
 }
 
-void check_amplitude(const Section& s, double amplitude, const Geometry& g) {
-  s.check(2 * amplitude <= g.stroke, "amplitude", amplitude,
-          fmt::format("2 * amplitude = {} must be <= [device] stroke = {}", num(2 * amplitude),
-                      num(g.stroke)));
+// Where a key of a cross-key rule is in the file ("file:line:col: [table] key", or the table's
+// name without a position when the key kept its default).
+std::string located(const toml::table& root, const std::string& source, const std::string& key) {
+  const toml::node* node = root.at_path(key).node();
+  if (node == nullptr || !node->source().begin)
+    return fmt::format("{}: {}", source, key_where(key));
+  return fmt::format("{}:{}:{}: {}", source, node->source().begin.line, node->source().begin.column,
+                     key_where(key));
 }
 
-Config parse(std::string_view toml_text, const std::string& source, const std::string& base_dir,
-             bool strict) {
-  prescan_toml(toml_text, source, false);
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    fail(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
-                     e.source().begin.column, e.description()));
-  }
-
-  const std::initializer_list<std::string_view> kTables = {"device",  "gas",        "ambient",
-                                                           "initial", "controller", "test"};
+Config parse_tables(const toml::table& root, const std::string& source, const std::string& base_dir,
+                    bool strict, const ConfigTableOptions& options) {
+  std::vector<std::string> tables = {"device", "gas", "ambient", "initial", "controller"};
+  if (options.test_table) tables.push_back("test");
+  std::vector<std::string> listed = tables;
+  listed.insert(listed.end(), options.other_tables.begin(), options.other_tables.end());
+  auto is_in = [](const std::vector<std::string>& v, std::string_view k) {
+    for (const std::string& x : v)
+      if (x == k) return true;
+    return false;
+  };
   for (auto&& [key, node] : root) {
-    bool known = false;
-    for (std::string_view t : kTables) known = known || key.str() == t;
+    if (is_in(options.other_tables, key.str())) continue;  // the caller's own tables
+    const bool known = is_in(tables, key.str());
     if (!known && node.is_table()) {
-      fail(fmt::format("{}: [{}]: unknown table (allowed: {})", source, key.str(), join(kTables)));
+      fail(fmt::format("{}: [{}]: unknown table (allowed: {})", source, key.str(),
+                       join_all(listed)));
     }
     if (!known) {
       fail(fmt::format("{}: {}: unknown key outside any table (tables: {})", source, key.str(),
-                       join(kTables)));
+                       join_all(listed)));
     }
     if (!node.is_table()) {
       fail(fmt::format("{}: {}: must be a table, got {}", source, key.str(), type_name(node)));
     }
   }
+  Config c = default_config();
+  c.source = source;
   auto section = [&](std::string_view name) {
     const toml::table* t = root.get_as<toml::table>(name);
     if (t == nullptr && strict) {
       fail(fmt::format("{}: [{}]: missing table (required in a recording)", source, name));
     }
-    return Section(source, name, t);
+    return Section(source, name, t, &c.warnings);
   };
-
-  Config c = default_config();
-  c.source = source;
 
   if (Section s = section("device"); s.present()) {
     s.allow({"bore", "piston_area", "rod_area", "volume_C0", "volume_D0", "stroke", "valve_area",
@@ -418,45 +428,34 @@ Config parse(std::string_view toml_text, const std::string& source, const std::s
         {"pressure", "temperature", "pressure_C", "pressure_D", "temperature_C", "temperature_D"});
     read_initial(s, &c.initial);
   }
-  Section controller = section("controller");
-  if (controller.present()) {
-    controller.allow({"force_ref", "hysteresis", "sample_period", "delay"});
-    read_controller(controller, &c.controller);
-  }
-  // Cross-table rule (MODEL.md 5): an ideal relay with dF = 0 chatters.
-  if (c.controller.sample_period == 0 && c.device.valve_area > 0 &&
-      !(c.controller.hysteresis > 0)) {
-    controller.check(
-        false, "hysteresis", c.controller.hysteresis,
-        "must be > 0 when sample_period = 0 and [device] valve_area > 0 (an ideal relay with "
-        "zero hysteresis switches infinitely often)");
+  if (Section s = section("controller"); s.present()) {
+    s.allow({"force_ref", "hysteresis", "sample_period", "delay"});
+    read_controller(s, &c.controller);
   }
 
-  if (Section s = section("test"); s.present()) {
+  if (Section s = options.test_table ? section("test") : Section(source, "test", nullptr, nullptr);
+      s.present()) {
     const std::optional<std::string> drive = s.optional_string("drive");
     if (!drive) fail(fmt::format("{}: missing (required key)", s.where("drive")));
-    const Geometry& g = c.device.geometry;
     if (*drive == "sine" && !strict) {
       s.allow({"drive", "note", "amplitude", "frequency", "cycles"}, " for drive = \"sine\"");
       c.drive.kind = DriveKind::kSine;
-      c.drive.sine.amplitude = s.positive("amplitude", s.number("amplitude"));
-      c.drive.sine.frequency = s.positive("frequency", s.number("frequency"));
+      c.drive.sine.amplitude = s.ranged_number("amplitude");
+      c.drive.sine.frequency = s.ranged_number("frequency");
       c.drive.sine.cycles = read_cycles(s);
-      check_amplitude(s, c.drive.sine.amplitude, g);
     } else if (*drive == "triangle" && !strict) {
       s.allow({"drive", "note", "amplitude", "speed", "cycles"}, " for drive = \"triangle\"");
       c.drive.kind = DriveKind::kTriangle;
-      c.drive.triangle.amplitude = s.positive("amplitude", s.number("amplitude"));
-      c.drive.triangle.speed = s.positive("speed", s.number("speed"));
+      c.drive.triangle.amplitude = s.ranged_number("amplitude");
+      c.drive.triangle.speed = s.ranged_number("speed");
       c.drive.triangle.cycles = read_cycles(s);
-      check_amplitude(s, c.drive.triangle.amplitude, g);
     } else if (*drive == "impact" && !strict) {
       s.allow({"drive", "note", "mass", "speed", "max_time"}, " for drive = \"impact\"");
       c.drive.kind = DriveKind::kImpact;
-      c.drive.impact.mass = s.positive("mass", s.number("mass"));
-      c.drive.impact.speed = s.positive("speed", s.number("speed"));
+      c.drive.impact.mass = s.ranged_number("mass");
+      c.drive.impact.speed = s.ranged_number("speed");
       if (auto t = s.optional_number("max_time"))
-        c.drive.impact.max_time = s.positive("max_time", *t);
+        c.drive.impact.max_time = s.ranged("max_time", *t);
     } else if (*drive == "kinematic") {
       if (strict) {
         s.allow({"drive", "note"}, " in a recording (z(t) is the csv beside the toml)");
@@ -466,41 +465,66 @@ Config parse(std::string_view toml_text, const std::string& source, const std::s
       fs::path csv = fs::path(source).stem();
       csv += ".csv";
       if (auto r = s.optional_string("recording")) {
-        if (r->empty()) fail(fmt::format("{} = \"\": must name a csv file", s.where("recording")));
+        if (r->empty()) fail(fmt::format("{} = \"\": must name a csv file", s.at("recording")));
         csv = *r;
       }
       if (csv.is_relative()) csv = fs::path(base_dir.empty() ? "." : base_dir) / csv;
-      Recording table;
-      try {
-        parse_recording_csv(read_file(csv, "the kinematic drive's recording"), csv.string(),
-                            &table);
-      } catch (const RecordingError& e) {
-        fail(fmt::format("{}: {}", s.where("drive = \"kinematic\""), e.what()));
-      } catch (const ConfigError& e) {
-        fail(fmt::format("{}: {}", s.where("drive = \"kinematic\""), e.what()));
+      if (!strict) {
+        // A recording's own csv is read by load_recording (once); a kinematic config reads it.
+        Recording table;
+        try {
+          parse_recording_csv(read_file(csv, "the kinematic drive's recording"), csv.string(),
+                              &table);
+        } catch (const RecordingError& e) {
+          fail(fmt::format("{}: {}", s.where("drive = \"kinematic\""), e.what()));
+        } catch (const ConfigError& e) {
+          fail(fmt::format("{}: {}", s.where("drive = \"kinematic\""), e.what()));
+        }
+        c.drive.table.t = std::move(table.t);
+        c.drive.table.z = std::move(table.z);
+        for (const std::string& w : table.warnings) c.warnings.push_back(w);
       }
       c.drive.kind = DriveKind::kTable;
-      c.drive.table.t = std::move(table.t);
-      c.drive.table.z = std::move(table.z);
       c.drive.table.source = csv.string();
     } else if (strict) {
       fail(
           fmt::format("{} = \"{}\": must be \"kinematic\" in a recording (z(t) comes from the csv)",
-                      s.where("drive"), *drive));
+                      s.at("drive"), *drive));
     } else {
       fail(
           fmt::format("{} = \"{}\": must be one of \"sine\", \"triangle\", \"impact\", "
                       "\"kinematic\"",
-                      s.where("drive"), *drive));
+                      s.at("drive"), *drive));
     }
     c.note = s.optional_string("note").value_or("");
   }
 
+  // The rules between keys (core/parameters.h), named where the key is in the file.
+  PhysicsCheck cross;
+  check_cross_rules(c, &cross);
+  if (!cross.errors.empty()) {
+    const PhysicsIssue& e = cross.errors.front();
+    fail(fmt::format("{} = {}: {}", located(root, source, e.key), num(e.value), e.rule));
+  }
+  for (const PhysicsIssue& w : cross.warnings) {
+    c.warnings.push_back(
+        fmt::format("{} = {}: {}", located(root, source, w.key), num(w.value), w.rule));
+  }
   // The per-key rules above imply the device rules; this only guards against them drifting.
   if (std::string broken = validate(c.device); !broken.empty()) {
     fail(fmt::format("{}: device: {}", source, broken));
   }
   return c;
+}
+
+toml::table parse_text(std::string_view toml_text, const std::string& source) {
+  prescan_toml(toml_text, source, false);
+  try {
+    return toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    fail(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
+                     e.source().begin.column, e.description()));
+  }
 }
 
 // TOML basic string with the escapes the spec requires.
@@ -552,12 +576,17 @@ Config default_config() {
 
 Config parse_config(std::string_view toml_text, const std::string& source,
                     const std::string& base_dir) {
-  return parse(toml_text, source, base_dir, /*strict=*/false);
+  return parse_tables(parse_text(toml_text, source), source, base_dir, /*strict=*/false, {});
 }
 
 Config parse_config_strict(std::string_view toml_text, const std::string& source,
                            const std::string& base_dir) {
-  return parse(toml_text, source, base_dir, /*strict=*/true);
+  return parse_tables(parse_text(toml_text, source), source, base_dir, /*strict=*/true, {});
+}
+
+Config parse_config_table(const toml::table& root, const std::string& source,
+                          const std::string& base_dir, const ConfigTableOptions& options) {
+  return parse_tables(root, source, base_dir, /*strict=*/false, options);
 }
 
 Config load_config(const std::string& path) {

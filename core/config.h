@@ -2,9 +2,15 @@
 // plus the [test] drive table of the kernel issue).
 //
 // Every key is checked: an unknown table or key, a wrong type, a missing required key or a
-// non-physical value throws ConfigError whose message names the file, the key and the rule
-// broken, e.g.
-//   "design.toml: [device] volume_C0 = -1e-05: must be > 0".
+// value outside its physical range (core/parameters.h, the one registry of the ranges) throws
+// ConfigError whose message names the file, the line and column of the value, the key, the
+// rule broken and the unit the value was probably given in, e.g.
+//   "a.toml:12:12: [initial] pressure = 5: must be >= 1000 Pa (an absolute pressure: ...);
+//    was it given in bar (5 bar = 500000 Pa)?".
+// A value that is possible but implausible (outside the registry's plausible range, an initial
+// pressure below ambient, a valve area above the piston area, ...) is a warning kept in
+// Config::warnings, worded the same way: the commands print them on stderr and write them into
+// their reports.
 // Nothing is half-read: a Config is returned whole or an exception is thrown.
 //
 // Two levels of strictness:
@@ -15,23 +21,23 @@
 //   is ever half-defaulted.
 // - A recording's NAME.toml (parse_config_strict, used by load_recording): every table is
 //   required too, [test] drive must be "kinematic" and takes no `recording` key (z(t) is always
-//   the NAME.csv beside it).
+//   the NAME.csv beside it, which load_recording reads once and sets as the table drive).
 // Tables and keys are those of RECORDINGS.md, with [test] drive = "sine" (amplitude, frequency,
 // cycles) | "triangle" (amplitude, speed, cycles) | "impact" (mass, speed, max_time = 10) |
 // "kinematic" (recording = "file.csv" relative to the toml's folder; default: the csv beside
 // the toml with the same stem, read with parse_recording_csv into a table drive of (t, z)).
 // Integers are accepted for floating values; cycles must be an integer in [1, 100000].
-// Rules: bore, piston_area (default pi bore^2 / 4), volumes, stroke > 0; 0 < rod_area <
-// piston_area; volume_C0 - piston_area * stroke > 0; valve_area >= 0 (0 = sealed gas spring);
-// 0 < discharge_coefficient <= 1; friction, heat_transfer_coefficient >= 0; R, cv, cp > 0;
-// kappa > 1; ambient and initial pressures and temperatures > 0; force_ref, hysteresis,
-// sample_period, delay >= 0 and hysteresis > 0 when sample_period = 0 and valve_area > 0;
-// drive amplitude, frequency, speed, mass, max_time > 0 and 2 amplitude <= stroke.
+// Rules: each key's physical range (core/parameters.h: e.g. bore 1 mm to 1 m, absolute pressures
+// 1 kPa to 100 MPa, temperatures 100 K to 1000 K, 0 < discharge_coefficient <= 1, 1 < kappa <=
+// 1.7, valve_area >= 0 with 0 = sealed gas spring); piston_area defaults to pi bore^2 / 4;
+// rod_area < piston_area; volume_C0 - piston_area * stroke > 0; hysteresis > 0 when
+// sample_period = 0 and valve_area > 0; 2 amplitude <= stroke.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/device.h"
 #include "core/drives.h"
@@ -50,6 +56,16 @@ struct Config {
   DriveSpec drive;
   std::string note;    // [test] note
   std::string source;  // the file it came from, "<built-in default>" otherwise
+  // Implausible but possible values found when reading, one line each ("a.toml:3:9: [initial]
+  // pressure = 20000: below the ambient pressure ..."); empty for default_config().
+  std::vector<std::string> warnings;
+};
+
+// How parse_config_table (core/toml_support.h) treats the tables of a file that holds more than
+// a config (a study or problem file).
+struct ConfigTableOptions {
+  std::vector<std::string> other_tables;  // the caller's own tables: skipped, listed as allowed
+  bool test_table = true;                 // [test] allowed (a design problem has none)
 };
 
 // The paper's device (MODEL.md table) on the default impact: M = 5 kg, v0 = 5 m/s,
@@ -62,8 +78,8 @@ Config parse_config(std::string_view toml_text, const std::string& source,
                     const std::string& base_dir = ".");
 
 // As parse_config, for a recording's NAME.toml (RECORDINGS.md): every table and every key it
-// marks required must be present, and [test] drive must be "kinematic"; the table drive is read
-// from base_dir/<stem of source>.csv. Throws ConfigError.
+// marks required must be present, and [test] drive must be "kinematic"; the table drive is left
+// empty (load_recording fills it from the csv beside). Throws ConfigError.
 Config parse_config_strict(std::string_view toml_text, const std::string& source,
                            const std::string& base_dir);
 

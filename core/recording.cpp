@@ -3,12 +3,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <system_error>
+
+#include "core/parameters.h"
 
 namespace paa {
 namespace {
@@ -119,6 +122,18 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
   if (n_lines == 0)
     fail(fmt::format("{}:1: empty file: expected a header with columns t and z", source));
 
+  // A file of another dialect is named as such (rather than "required column 't' missing").
+  if (lines[0].find(',') == std::string_view::npos) {
+    for (const auto& [sep, what] :
+         {std::pair<char, const char*>{';', "semicolons"}, {'\t', "tabs"}}) {
+      if (lines[0].find(sep) != std::string_view::npos) {
+        fail(fmt::format(
+            "{}:1: the columns are separated by {} (a spreadsheet export?): RECORDINGS.md wants "
+            "commas between columns and a '.' decimal point",
+            source, what));
+      }
+    }
+  }
   // Header. Column roles: -1 ignored, 0 t, 1 z, 2 + k channel k of recording_channel_names().
   const std::vector<std::string>& known = recording_channel_names();
   std::vector<std::string> names;
@@ -252,6 +267,122 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
   rec.warnings.insert(rec.warnings.end(), warnings.begin(), warnings.end());
 }
 
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(mid), v.end());
+  return v[mid];
+}
+
+// The median of a channel's first samples: at most kFirstSamples within kFirstWindow of its
+// first one (the noise averages out, the motion that follows does not enter).
+constexpr size_t kFirstSamples = 5;
+constexpr double kFirstWindow = 5e-3;  // [s]
+double first_value(const Channel& ch, size_t* used) {
+  std::vector<double> v;
+  for (size_t i = 0; i < ch.value.size() && v.size() < kFirstSamples; ++i) {
+    if (ch.t[i] > ch.t[0] + kFirstWindow) break;
+    v.push_back(ch.value[i]);
+  }
+  *used = v.size();
+  return median(v);
+}
+
+}  // namespace
+
+void check_recording_consistency(const Recording& rec, std::vector<std::string>* warnings) {
+  const std::string& csv = rec.csv_path;
+  const std::string& toml = rec.toml_path;
+  const Config& c = rec.config;
+  // The time column: a stand records at tens of Hz or faster; rows a second or more apart are
+  // almost surely milliseconds written as seconds.
+  {
+    std::vector<double> dt;
+    for (size_t i = 1; i < rec.t.size(); ++i) dt.push_back(rec.t[i] - rec.t[i - 1]);
+    const double step = median(dt);
+    if (step >= kSlowestRowStep) {
+      fail(fmt::format(
+          "{}: column 't': the median time step is {:g} s ({} rows over {:g} s): was t given in "
+          "ms ({:g} ms = {:g} s)? RECORDINGS.md wants seconds, and the diagnosis needs rows {:g} s "
+          "apart or closer",
+          csv, step, rec.t.size(), rec.t.back() - rec.t.front(), step, step, 1e-3 * step,
+          kSlowestRowStep));
+    }
+  }
+  // z within [0, stroke], with a margin for offsets and noise.
+  {
+    const double stroke = c.device.geometry.stroke;
+    const double margin = std::max(kDisplacementMargin, 0.02 * stroke);
+    const auto [lo, hi] = std::minmax_element(rec.z.begin(), rec.z.end());
+    if (*hi > stroke + margin || *lo < -margin) {
+      const bool mm = *hi * 1e-3 <= stroke + margin && *lo * 1e-3 >= -margin;
+      fail(fmt::format(
+          "{}: column 'z': values from {:g} to {:g} m leave the stroke [0, {:g}] m of {} [device] "
+          "stroke (margin {:g} m){}",
+          csv, *lo, *hi, stroke, toml, margin,
+          mm ? ": was z given in mm?" : ": a wrong stroke in the toml, or z in another unit?"));
+    }
+  }
+  // Pressures and temperatures in absolute SI units, against the registry's physical ranges.
+  const ParameterSpec* pressure = find_parameter("initial.pressure");
+  const ParameterSpec* temperature = find_parameter("initial.temperature");
+  for (const auto& [name, ch] : rec.channels) {
+    const ParameterSpec* spec = name[0] == 'p' ? pressure : name[0] == 'T' ? temperature : nullptr;
+    if (spec == nullptr) continue;
+    const double typical = median(ch.value);
+    if (std::string rule = physical_rule(*spec, typical); !rule.empty()) {
+      fail(fmt::format("{}: column '{}': its median {:g} {} {}", csv, name, typical, spec->unit,
+                       rule));
+    }
+    const auto [lo, hi] = std::minmax_element(ch.value.begin(), ch.value.end());
+    for (double v : {*lo, *hi}) {
+      if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+        const size_t at = static_cast<size_t>((v == *lo ? lo : hi) - ch.value.begin());
+        fail(fmt::format("{}: column '{}': {:g} {} at t = {:g} s {}", csv, name, v, spec->unit,
+                         ch.t[at], rule));
+      }
+    }
+  }
+  // The toml's initial state against the first samples (the state at the first row).
+  auto compare = [&](const char* channel, double stated, const char* key, double tolerance,
+                     const char* unit, const ParameterSpec* spec) {
+    auto it = rec.channels.find(channel);
+    if (it == rec.channels.end()) return;
+    size_t used = 0;
+    const double measured = first_value(it->second, &used);
+    if (std::abs(measured - stated) <= tolerance) return;
+    std::string cause = "the toml does not describe this csv's first row";
+    const std::string hint = probable_unit(*spec, stated);
+    if (!hint.empty()) cause = "the toml's value looks like another unit" + hint;
+    fail(fmt::format(
+        "{}: [initial] {} = {:g} {}, but column '{}' of {} starts at {:g} {} (median of its first "
+        "{} sample(s), within {:g} s of the first; allowed difference {:g} {}): {}",
+        toml, key, stated, unit, channel, csv, measured, unit, used, kFirstWindow, tolerance, unit,
+        cause));
+  };
+  const InitialState& init = c.initial;
+  compare("p_C", init.pressure_C, "pressure (chamber C)",
+          std::max(kPressureTolerance, kPressureRelativeTolerance * init.pressure_C), "Pa",
+          pressure);
+  compare("p_D", init.pressure_D, "pressure (chamber D)",
+          std::max(kPressureTolerance, kPressureRelativeTolerance * init.pressure_D), "Pa",
+          pressure);
+  compare("T_C", init.temperature_C, "temperature (chamber C)", kTemperatureTolerance, "K",
+          temperature);
+  compare("T_D", init.temperature_D, "temperature (chamber D)", kTemperatureTolerance, "K",
+          temperature);
+  // A valve command without a valve.
+  if (rec.has("valve") && c.device.valve_area == 0.0) {
+    fail(fmt::format(
+        "{}: column 'valve': the recording has a valve command, but {} [device] valve_area = 0 "
+        "(a sealed device without a valve): set the valve's area or remove the column",
+        csv, toml));
+  }
+  (void)warnings;  // the reader's own warnings (ignored columns) are already in rec.warnings
+}
+
 Recording load_recording(const std::string& path) {
   fs::path stem(path);
   if (stem.extension() == ".csv" || stem.extension() == ".toml") stem.replace_extension();
@@ -279,6 +410,7 @@ Recording load_recording(const std::string& path) {
   rec.config.drive.table.z = rec.z;
   rec.config.drive.table.source = rec.csv_path;
   rec.has_initial_temperature = true;  // [initial] temperature is required in a recording
+  check_recording_consistency(rec, &rec.warnings);
   return rec;
 }
 

@@ -48,9 +48,30 @@ const std::vector<std::string>& recording_channel_names();
 // Parses the csv text (`source` names it in messages) into t, z and channels.
 void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out);
 
-// Reads NAME.csv and NAME.toml (path may name either, or the stem). Throws RecordingError or
-// ConfigError.
+// Reads NAME.csv and NAME.toml (path may name either, or the stem), then checks that they agree
+// (check_recording_consistency). Throws RecordingError or ConfigError.
 Recording load_recording(const std::string& path);
+
+// Tolerances of the consistency checks (assumed: far above a stand's noise, far below the
+// mistakes they catch).
+constexpr double kSlowestRowStep = 0.5;             // [s] a median row step at or above: ms?
+constexpr double kDisplacementMargin = 1e-3;        // [m] z may leave [0, stroke] by this (or 2 %)
+constexpr double kPressureTolerance = 10e3;         // [Pa] first samples against the toml ...
+constexpr double kPressureRelativeTolerance = 0.1;  // ... or 10 % of the stated pressure
+constexpr double kTemperatureTolerance = 5.0;       // [K]
+
+// Before any fit: the csv against its own toml and against physics. Throws RecordingError
+// naming the file, the column and the probable cause when
+// - the median time step is kSlowestRowStep or more (t in ms?);
+// - z leaves [0, stroke] by more than the margin (z in mm? a wrong stroke?);
+// - a pressure or temperature column is outside the registry's physical range
+//   (core/parameters.h: bar, MPa or degrees Celsius named when they fit);
+// - the toml's initial pressures (temperatures) differ from the median of the first 5 samples
+//   (at most 5 within 5 ms of the first) of p_C, p_D (T_C, T_D) by more than 10 kPa or 10 % (5 K);
+// - there is a valve column while [device] valve_area = 0.
+// Unknown columns are warnings of the csv reader (Recording::warnings); `warnings` receives
+// any further warning.
+void check_recording_consistency(const Recording& recording, std::vector<std::string>* warnings);
 
 // Every NAME.csv/NAME.toml pair of a folder, sorted by name. A csv without its toml (or the
 // reverse) is an error. Throws if the folder holds no recording.

@@ -1,10 +1,22 @@
 // toml_support.h: what every TOML reader of the project shares (config, study and problem
-// files): the name of a node's type for error messages ("must be a number, got a string").
+// files): the name of a node's type for error messages ("must be a number, got a string"), and
+// the config reader on an already parsed file.
 #pragma once
 
 #include <toml++/toml.h>
 
+#include <string>
+
+#include "core/config.h"
+
 namespace paa {
+
+// The config tables of a parsed file (a study or problem file, checked by check_toml_text and
+// parsed by toml++ as a whole): the same rules and messages as parse_config, with the lines and
+// columns of the file itself. Tables in options.other_tables are left to the caller; any other
+// unknown table is an error that lists every table the file may hold. Throws ConfigError.
+Config parse_config_table(const toml::table& root, const std::string& source,
+                          const std::string& base_dir, const ConfigTableOptions& options);
 
 inline const char* toml_type_name(const toml::node& node) {
   switch (node.type()) {

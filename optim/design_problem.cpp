@@ -14,6 +14,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/toml_support.h"
 
@@ -60,6 +61,13 @@ const char* design_variable_name(int index) {
   static const char* const names[kNumDesignVariables] = {
       "volume_C0", "volume_D0", "initial_pressure", "valve_area", "force_ref", "hysteresis"};
   return names[index];
+}
+
+const char* design_variable_key(int index) {
+  static const char* const keys[kNumDesignVariables] = {
+      "device.volume_C0",  "device.volume_D0",     "initial.pressure",
+      "device.valve_area", "controller.force_ref", "controller.hysteresis"};
+  return keys[index];
 }
 
 const char* design_variable_unit(int index) {
@@ -133,16 +141,13 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
                     "[problem] mass and speeds)",
                     source));
   }
-  // The device tables go to core/config.h's reader unchanged (same rules, same messages).
-  toml::table device_tables;
-  for (auto&& [key, node] : root) {
-    if (key.str() == "problem" || key.str() == "design") continue;
-    device_tables.insert(key, node);
-  }
-  std::ostringstream device_text;
-  device_text << toml::toml_formatter(device_tables);
+  // The device tables are read by core/config.h's reader from the parsed file itself (same
+  // rules, same messages, this file's lines and columns).
+  ConfigTableOptions table_options;
+  table_options.other_tables = {"problem", "design"};
+  table_options.test_table = false;
   DesignProblem p;
-  p.base = parse_config(device_text.str(), source, base_dir);
+  p.base = parse_config_table(root, source, base_dir, table_options);
   p.source = source;
   const toml::table& pt = *problem_node->as_table();
 
@@ -172,7 +177,15 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
     if (!(v > 0)) fail(fmt::format("{} = {}: must be > 0", where("problem", key), num(v)));
     return v;
   };
-  p.mass = positive("mass", required("mass"));
+  // The registry's physical range of the config key a problem key stands for (core/parameters.h).
+  auto ranged = [&](const std::string& where_text, const char* registry_key, double v) {
+    const ParameterSpec* spec = find_parameter(registry_key);
+    if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+      fail(fmt::format("{} = {}: {}", where_text, num(v), rule));
+    }
+    return v;
+  };
+  p.mass = ranged(where("problem", "mass"), "test.mass", required("mass"));
   p.stroke_limit = positive("stroke_limit", required("stroke_limit"));
   p.deceleration_limit = positive("deceleration_limit", required("deceleration_limit"));
   p.pressure_limit = positive("pressure_limit", required("pressure_limit"));
@@ -195,8 +208,7 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
       fail(fmt::format("{}: must list at least one speed", where("problem", "speeds")));
     for (size_t i = 0; i < list->size(); ++i) {
       const std::string w = fmt::format("{}[{}]", where("problem", "speeds"), i);
-      const double v = as_number(*list->get(i), w);
-      if (!(v > 0)) fail(fmt::format("{} = {}: must be > 0", w, num(v)));
+      const double v = ranged(w, "test.speed", as_number(*list->get(i), w));
       if (!p.speeds.empty() && !(v > p.speeds.back())) {
         fail(fmt::format("{} = {}: speeds must be strictly increasing", w, num(v)));
       }
@@ -208,8 +220,8 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
       fail(fmt::format("{} = {}: must be an integer in [1, 1000] or a list of speeds",
                        where("problem", "speeds"), n));
     }
-    const double lo = positive("speed_min", required("speed_min"));
-    const double hi = positive("speed_max", required("speed_max"));
+    const double lo = ranged(where("problem", "speed_min"), "test.speed", required("speed_min"));
+    const double hi = ranged(where("problem", "speed_max"), "test.speed", required("speed_max"));
     if (hi < lo) {
       fail(fmt::format("{} = {}: must be >= [problem] speed_min = {}",
                        where("problem", "speed_max"), num(hi), num(lo)));
@@ -256,15 +268,18 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
       fail(fmt::format("{}: must be an integer, got {}", where("problem", "max_valve_switches"),
                        toml_type_name(*n)));
     }
-    if (i->get() < 1) {
-      fail(fmt::format("{} = {}: must be >= 1", where("problem", "max_valve_switches"), i->get()));
+    if (i->get() < 1 || i->get() > 1000000) {
+      fail(fmt::format("{} = {}: must be in [1, 1000000]", where("problem", "max_valve_switches"),
+                       i->get()));
     }
     p.max_valve_switches = i->get();
   }
   if (const toml::node* n = pt.get("rtol")) {
     p.rtol = as_number(*n, where("problem", "rtol"));
-    if (!(p.rtol > 0 && p.rtol <= 1e-3)) {
-      fail(fmt::format("{} = {}: must be in (0, 1e-3]", where("problem", "rtol"), num(p.rtol)));
+    // 1e-14: below it no double-precision integrator can keep the error (the fast path would
+    // take ever smaller steps, CVODE refuses).
+    if (!(p.rtol >= 1e-14 && p.rtol <= 1e-3)) {
+      fail(fmt::format("{} = {}: must be in [1e-14, 1e-3]", where("problem", "rtol"), num(p.rtol)));
     }
   }
 
@@ -315,6 +330,13 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
       if (!variable_value_ok(index, b.min)) {
         fail(fmt::format("{}: {} = {}: must be {}", w, b.free() ? "min" : "value", num(b.min),
                          index == kVarForceRef ? ">= 0" : "> 0"));
+      }
+      // Both ends inside the physical range of the config key the variable sets.
+      for (const auto& [end, v] : {std::pair<const char*, double>{"min", b.min}, {"max", b.max}}) {
+        const ParameterSpec* spec = find_parameter(design_variable_key(index));
+        if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+          fail(fmt::format("{}: {} = {}: {}", w, b.free() ? end : "value", num(v), rule));
+        }
       }
       p.bounds[index] = b;
     }

@@ -53,6 +53,9 @@ enum DesignVariable : int {
 constexpr int kNumDesignVariables = 6;
 const char* design_variable_name(int index);  // the [design] key
 const char* design_variable_unit(int index);  // "m^3", "Pa", ...
+// The config key of the parameter registry (core/parameters.h) a variable sets, whose physical
+// range its bounds must keep: "device.volume_C0", "initial.pressure", ...
+const char* design_variable_key(int index);
 
 struct VariableBounds {
   double min = 0.0;  // [unit of the variable]

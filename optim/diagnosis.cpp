@@ -322,6 +322,7 @@ void parallel_for(int count, int threads, const std::function<void(int)>& job) {
 
 struct Evaluation {
   bool ok = false;
+  std::string failure;                          // why not ok: the simulation's status and message
   std::vector<std::vector<double>> prediction;  // per channel, at its sample times
   std::vector<int> valve;                       // simulated valve at the rows (phases)
 };
@@ -390,15 +391,27 @@ class Problem {
     Trajectory traj;
     Evaluation ev;
     const SimulationResult res = simulate(sc, so, &traj);
-    if (!res.ok() || traj.samples.size() != times.size() + 1) return ev;
+    if (!res.ok()) {
+      ev.failure = std::string(status_name(res.status)) + ": " + res.message;
+      return ev;
+    }
+    if (traj.samples.size() != times.size() + 1) {
+      ev.failure = fmt::format("the run gave {} samples at the {} measurement times",
+                               traj.samples.size(), times.size() + 1);
+      return ev;
+    }
     ev.prediction.resize(p.channels.size());
     for (size_t c = 0; c < p.channels.size(); ++c) {
       ev.prediction[c] = measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, m.effects);
       if (p.channels[c].q == Quantity::kForce && m.effects.piston_mass != 0.0)
         for (size_t s = 0; s < ev.prediction[c].size(); ++s)
           ev.prediction[c][s] += m.effects.piston_mass * p.channels[c].accel[s];
-      for (double v : ev.prediction[c])
-        if (!std::isfinite(v)) return ev;
+      for (double v : ev.prediction[c]) {
+        if (!std::isfinite(v)) {
+          ev.failure = "a non-finite model value in channel " + p.channels[c].name;
+          return ev;
+        }
+      }
     }
     // The simulated valve at the rows (for phases when no valve channel was recorded).
     ev.valve.reserve(p.rz_t.size());
@@ -854,6 +867,11 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     if (log_fn) log_fn(s);
   };
   if (recordings.empty()) throw std::invalid_argument("diagnose: the recording set is empty");
+  if (!(opt.significance >= 0 && std::isfinite(opt.significance))) {
+    throw std::invalid_argument(fmt::format(
+        "diagnose: significance = {}: must be a finite number >= 0 (BIC units)", opt.significance));
+  }
+  if (opt.threads < 1) throw std::invalid_argument("diagnose: threads must be >= 1");
   std::vector<std::string> ids = opt.candidates.empty() ? effect_ids() : opt.candidates;
   for (const std::string& id : ids)
     if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end())
@@ -862,6 +880,10 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 
   Problem pb(recordings, opt);
   DiagnosisReport rep;
+  for (const Recording& r : recordings) {
+    rep.warnings.insert(rep.warnings.end(), r.warnings.begin(), r.warnings.end());
+    rep.warnings.insert(rep.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
+  }
   rep.samples = pb.samples();
   for (const Prepared& p : pb.prepared()) {
     rep.recordings.push_back(p.file);
@@ -873,8 +895,14 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   // 2. Baseline: the nominal device of the toml.
   const ModelPoint nominal = pb.nominal();
   const std::vector<Evaluation> base_ev = evaluate_all(pb, nominal, opt.threads);
-  for (const Evaluation& e : base_ev)
-    if (!e.ok) throw std::runtime_error("diagnose: the baseline simulation of a recording failed");
+  for (size_t k = 0; k < base_ev.size(); ++k) {
+    if (!base_ev[k].ok) {
+      throw std::runtime_error(fmt::format(
+          "diagnose: the baseline simulation of recording {} (its toml's nominal device) failed: "
+          "{}",
+          pb.prepared()[k].file, base_ev[k].failure));
+    }
+  }
   rep.baseline_rmse = rmse_of(pb, base_ev, &rep.baseline_chi2);
   // 3. Mismatch windows of the baseline.
   rep.mismatch = windows_of(pb, base_ev, opt.windows);
@@ -1270,13 +1298,15 @@ std::string report_json(const DiagnosisReport& r) {
   j["remaining"] = windows_json(r.remaining);
   j["noise"] = r.noise;
   j["verdict"] = r.verdict;
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;
   j["statistics"] = {{"samples", r.samples},
                      {"baseline_chi2", r.baseline_chi2},
                      {"calibrated_chi2", r.calibrated_chi2},
                      {"final_chi2", r.final_chi2},
                      {"simulations", r.simulations},
                      {"seconds", r.seconds}};
-  return j.dump(2) + "\n";
+  // A recording's name in another encoding is written with U+FFFD, not an exception.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string report_markdown(const DiagnosisReport& r) {
@@ -1291,7 +1321,13 @@ std::string report_markdown(const DiagnosisReport& r) {
                      r.final_rmse.count(ch) ? r.final_rmse.at(ch) : 0.0,
                      100.0 * (r.improvement.count(ch) ? r.improvement.at(ch) : 0.0));
   }
-  s += "\nUnits: F in N, p in Pa, T in K.\n\n## Effects named\n\n";
+  s += "\nUnits: F in N, p in Pa, T in K.\n\n";
+  if (!r.warnings.empty()) {
+    s += "## Warnings about the recordings\n\n";
+    for (const std::string& w : r.warnings) s += "- " + w + "\n";
+    s += "\n";
+  }
+  s += "## Effects named\n\n";
   if (r.effects.empty()) s += "None.\n";
   for (const FittedEffect& e : r.effects) {
     s += fmt::format("- **{}**: ", e.id);

@@ -151,6 +151,8 @@ struct DiagnosisReport {
   double seconds = 0.0;  // wall time of diagnose()
   std::string verdict;   // one sentence
   std::vector<ChannelTrace> traces;
+  // The recordings' warnings (ignored columns, implausible toml values), in the report when any.
+  std::vector<std::string> warnings;
 };
 
 // Every effect id of RECORDINGS.md, in the order the diagnosis tries them.

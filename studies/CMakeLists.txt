@@ -7,6 +7,8 @@ if(PAA_STUDIES_SOURCES)
 else()
   add_library(paa_studies INTERFACE)
 endif()
+# The program version keys a sweep's resume (studies/sweep.h sweep_resume_key).
+target_compile_definitions(paa_studies PRIVATE PAA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(paa_studies PUBLIC paa_optim paa_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paa_main.cpp)
   add_executable(paa paa_main.cpp)

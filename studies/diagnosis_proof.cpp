@@ -15,8 +15,10 @@
 
 #include "core/config.h"
 #include "core/recording.h"
+#include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 
 namespace paa {
@@ -45,6 +47,7 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
   make_directories(dir + "/traces");
   std::string errors;
   int plotted = 0;
+  std::set<std::string> stems;  // output names in use (two recordings never share one)
   for (const std::string& rec : rep.recordings) {
     if (max_plots >= 0 && plotted >= max_plots) break;
     ++plotted;
@@ -52,7 +55,11 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
     for (const ChannelTrace& tr : rep.traces)
       if (tr.recording == rec) traces.push_back(&tr);
     if (traces.empty()) continue;
-    const std::string stem = stem_of(rec);
+    // Output names come from the recording's name, which came from someone's stand: made plain
+    // (io.h safe_file_stem) so that no name reaches gnuplot or the file system as anything else.
+    std::string stem = safe_file_stem(stem_of(rec));
+    for (int k = 2; !stems.insert(stem).second; ++k)
+      stem = safe_file_stem(stem_of(rec)) + "_" + std::to_string(k);
     for (const ChannelTrace* tr : traces) {
       CsvTable csv({"t", "measured", "baseline", "calibrated", "final", "residual_baseline",
                     "residual_final"});
@@ -70,14 +77,13 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
     // One image per recording: a row per channel, signals left, residuals right.
     const int rows = static_cast<int>(traces.size());
     std::string s = gnuplot_png_terminal(1200, 220 * rows);
-    s += "set output " + gnuplot_quote(stem + ".png") + "\n";
     s += "set datafile separator ','\nset datafile columnheaders\nset grid\n";
     s += "set key top right font ',9'\n";
     s += fmt::format("set multiplot layout {},2 title {}\n", rows,
                      gnuplot_quote(rec + ": measured, baseline and final model; residuals "
                                          "(model - measured) with mismatch windows shaded"));
     for (const ChannelTrace* tr : traces) {
-      const std::string file = gnuplot_quote("traces/" + stem + "_" + tr->channel + ".csv");
+      const std::string file = gnuplot_file("traces/" + stem + "_" + tr->channel + ".csv");
       const double k = display_scale(tr->channel);
       const std::string label = tr->channel + " " + unit_label(tr->channel);
       s += "unset object\n";
@@ -209,7 +215,6 @@ struct ProofArgs {
 };
 
 void run_proof(const ProofArgs& a) {
-  make_directories(a.out);
   std::set<std::string> wanted;
   std::stringstream ss(a.effects);
   for (std::string id; std::getline(ss, id, ',');)
@@ -224,6 +229,13 @@ void run_proof(const ProofArgs& a) {
       throw std::invalid_argument("--effects: unknown set '" + w + "' (one of: " + names + ")");
     }
   }
+  // Locked before any work; the sets are staged and moved in together at the end
+  // (studies/output_folder.h): a proof that fails half-way leaves the old one whole.
+  OutputFolder folder(a.out, "diagnosis-proof");
+  const std::string out_dir = folder.staging();
+  long n_sets = 0;
+  for (const ProofSet& s : sets) n_sets += wanted.empty() || wanted.count(s.name) ? 1 : 0;
+  Progress progress("paa diagnosis-proof", n_sets);
   const Device nominal = default_config().device;
   const SyntheticNoise noise;
   ModelOptions truth_options;
@@ -248,9 +260,8 @@ void run_proof(const ProofArgs& a) {
     Device truth = nominal;
     truth.heat_transfer_coefficient = ps.alpha;
     truth.friction = ps.friction;
-    const std::string set_dir = a.out + "/sets/" + ps.name;
+    const std::string set_dir = out_dir + "/sets/" + ps.name;
     const std::string rec_dir = set_dir + "/recordings";
-    std::filesystem::remove_all(rec_dir);
     for (const SyntheticTest& t : proof_tests())
       write_recording(
           synthesize_recording(t, nominal, truth, ps.effects, truth_options, noise, rng), rec_dir);
@@ -323,8 +334,10 @@ void run_proof(const ProofArgs& a) {
                             imp("p_D"), imp("T_C"), imp("T_D")),
                 fmt::format("{:.1f}", rep.seconds), std::to_string(seed)});
     set_names.push_back(ps.name);
+    progress.advance();
   }
-  write_file_atomic(a.out + "/proof.csv", csv.str());
+  progress.finish();
+  write_file_atomic(out_dir + "/proof.csv", csv.str());
   std::string text = fmt::format(
       "# Diagnosis proof on concealed effects\n\n"
       "Regenerate: `paa diagnosis-proof --out {} --seed {}{}` (seed of set k = seed + k).\n\n"
@@ -385,7 +398,8 @@ void run_proof(const ProofArgs& a) {
       "against the truth, the largest relative parameter error, the RMSE improvement per "
       "channel (1 - final / nominal baseline), the recalibrated alpha and friction, whether "
       "structured mismatch was left unexplained, the wall time and the number of simulations.\n";
-  write_file_atomic(a.out + "/proof.md", text);
+  write_file_atomic(out_dir + "/proof.md", text);
+  folder.commit();
   std::printf("%d of %d sets correct; slowest %.1f s; %s/proof.md\n", correct_count, total,
               worst_time, a.out.c_str());
 }
@@ -398,11 +412,14 @@ void register_diagnosis_proof(CLI::App& app) {
       "diagnosis-proof", "Prove `paa diagnose` on recording sets with concealed effects");
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the first set (set k uses seed + k)")
+      ->check(seed_check())
       ->capture_default_str();
   cmd->add_option("--effects", args->effects,
                   "comma-separated set names (effect ids, none, none_friction, "
                   "seal_leakage+valve_delay); default all");
-  cmd->add_option("--threads", args->threads, "parallel simulations")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "parallel simulations")
+      ->check(threads_check())
+      ->capture_default_str();
   cmd->callback([args]() { run_proof(*args); });
 }
 

@@ -1,10 +1,17 @@
 #include "studies/io.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -21,40 +28,61 @@ void make_directories(const std::string& dir) {
   if (ec) throw std::runtime_error(dir + ": cannot create folder: " + ec.message());
 }
 
+namespace {
+std::atomic<unsigned long> temporary_counter{0};
+
+std::string system_reason(int error_number) { return std::strerror(error_number); }
+}  // namespace
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
   const fs::path tmp =
-      parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (" + tmp.string() + ")");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(path + ": write failed");
+      parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                std::to_string(temporary_counter.fetch_add(1)));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + system_reason(errno));
+  size_t done = 0;
+  int write_error = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      write_error = n < 0 ? errno : EIO;
+      break;
     }
+    done += static_cast<size_t>(n);
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename into place: " + ec.message());
+  if (::close(fd) != 0 && write_error == 0) write_error = errno;
+  if (write_error != 0) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write: " + system_reason(write_error));
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int rename_error = errno;  // kept before the cleanup can overwrite it
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename into place: " + system_reason(rename_error));
   }
 }
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
+  if (!in) throw std::runtime_error(path + ": cannot read: " + system_reason(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
 std::string format_number(double value) {
-  if (!std::isfinite(value)) throw std::logic_error("format_number: non-finite value");
+  // Inputs are range-checked (core/parameters.h) and undefined figures are left out by the
+  // writers, so a non-finite value here is a programming error that names itself.
+  if (!std::isfinite(value)) {
+    throw std::logic_error(std::string("format_number: non-finite value (") +
+                           (std::isnan(value) ? "nan"
+                            : value > 0       ? "inf"
+                                              : "-inf") +
+                           "): a writer did not check a figure before formatting it");
+  }
   char buf[64];
   for (int precision = 6; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, value);
@@ -115,31 +143,38 @@ std::string MarkdownTable::str() const {
   return out;
 }
 
-bool run_gnuplot(const std::string& dir, const std::string& name, const std::string& script,
-                 std::string* error) {
-  const std::string script_path = (fs::path(dir) / (name + ".gp")).string();
-  write_file_atomic(script_path, script);
-  const std::string cmd = "cd '" + dir + "' && gnuplot '" + name + ".gp' 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) {
-    if (error) *error = "cannot start gnuplot";
-    return false;
+std::string safe_file_stem(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
+    out += keep ? c : '_';
   }
-  std::string output;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-  const int rc = ::pclose(pipe);
-  if (rc != 0) {
-    if (error) *error = "gnuplot failed on " + script_path + ": " + output;
-    return false;
-  }
-  return true;
+  if (out.empty() || out[0] == '.' || out[0] == '-') out.insert(out.begin(), '_');
+  return out;
+}
+
+std::optional<double> parse_finite_number(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  if (text.front() == '+') text.remove_prefix(1);
+  if (text.empty() || text.front() == '+') return std::nullopt;
+  double value = 0.0;
+  const auto [ptr, ec] =
+      std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
+  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
 }
 
 namespace {
 std::mutex progress_mutex;
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+std::string fmt_seconds(double value, const char* unit) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f %s", value < 10 ? 1 : 0, value, unit);
+  return buf;
 }
 }  // namespace
 
@@ -154,8 +189,16 @@ void Progress::advance(long count) {
   if (percent / step == last_percent_ / step && done_ != total_) return;
   last_percent_ = percent;
   const double elapsed = now_seconds() - start_;
-  std::fprintf(stderr, "%s%s: %ld/%ld (%d%%) %.1f s%s", tty_ ? "\r" : "", label_.c_str(), done_,
-               total_, percent, elapsed, tty_ ? "" : "\n");
+  std::string left;
+  if (done_ < total_ && done_ > 0 && (elapsed >= 2.0 || 100 * done_ >= total_)) {
+    const double remaining = elapsed / static_cast<double>(done_) * (total_ - done_);
+    left = remaining < 120    ? fmt_seconds(remaining, "s")
+           : remaining < 7200 ? fmt_seconds(remaining / 60, "min")
+                              : fmt_seconds(remaining / 3600, "h");
+    left = ", about " + left + " left";
+  }
+  std::fprintf(stderr, "%s%s: %ld/%ld (%d%%) %.1f s%s%s", tty_ ? "\r" : "", label_.c_str(), done_,
+               total_, percent, elapsed, left.c_str(), tty_ ? "\033[K" : "\n");
   std::fflush(stderr);
 }
 

@@ -3,11 +3,13 @@
 // Contract: outputs are whole or absent. write_file_atomic() writes to a temporary file in
 // the target's folder, flushes it and renames it over the target, so a reader (or a crash)
 // never sees half a file. Numbers go out in the C locale with enough digits to round-trip.
-// Plots are PNG files made by gnuplot from a script; a missing gnuplot is reported, not fatal.
+// Plots: studies/plots.h (run_gnuplot).
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace paa {
@@ -15,8 +17,9 @@ namespace paa {
 // Creates the folder (and its parents). Throws std::runtime_error naming it on failure.
 void make_directories(const std::string& dir);
 
-// Writes `content` to `path` atomically (temporary file + rename). Throws std::runtime_error
-// naming the path on failure.
+// Writes `content` to `path` atomically (a temporary file in the same folder, then rename).
+// Throws std::runtime_error naming the path and the system's reason on failure (e.g. "x.csv:
+// cannot write: No space left on device"); the temporary file is removed then.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // Reads a whole file; throws std::runtime_error naming it when it cannot be read.
@@ -51,14 +54,19 @@ class MarkdownTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
-// Runs gnuplot on `script` (which must `set output` itself) with `dir` as its working
-// directory. Returns false and fills `error` when gnuplot is missing or fails; the script is
-// kept beside the plot as NAME.gp so that a reader can rerun it.
-bool run_gnuplot(const std::string& dir, const std::string& name, const std::string& script,
-                 std::string* error);
+// A file name made from a name that came from data (a recording's stem): every character but
+// letters, digits and "._+-" becomes '_', a leading '.' or '-' too, so that output files named
+// after it are plain names. Empty input gives "_".
+std::string safe_file_stem(const std::string& name);
+
+// A strict C-locale decimal taking the whole text (no spaces, no nan/inf, no hex): the reader
+// of the suite's own files (sweep parts). Empty when `text` is not such a number.
+std::optional<double> parse_finite_number(std::string_view text);
 
 // A progress line on the terminal (stderr), rewritten in place when stderr is a terminal and
-// printed every few percent otherwise. Thread-safe.
+// printed every 10 % otherwise: done/total, percent, elapsed time and, once 1 % or 2 s of the
+// work is done, an estimate of the time left (elapsed / done * remaining: assumes the remaining
+// items cost what the done ones did on average). Thread-safe.
 class Progress {
  public:
   Progress(std::string label, long total);

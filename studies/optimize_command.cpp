@@ -44,10 +44,13 @@
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "optim/valve_optimal_control.h"
+#include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
+#include "studies/work_estimate.h"
 
 namespace paa {
 namespace {
@@ -199,6 +202,35 @@ int run_optimize(const OptimizeArgs& a) {
     std::fprintf(stderr, "paa optimize: nothing written\n");
     return 3;
   }
+
+  for (const std::string& w : problem.base.warnings)
+    std::fprintf(stderr, "paa optimize: warning: %s\n", w.c_str());
+  // Size before work: the stages' evaluations x speeds x one run at the middle of the bounds
+  // (the adaptive mode's inner search: ~70 runs per speed) (work_estimate.h).
+  {
+    OptimizerSettings f, d;
+    f.global_evaluations = a.evaluations;
+    f.local_evaluations = std::max<long>(1, a.evaluations / 5);
+    d.global_evaluations = a.adaptive_evaluations;
+    d.local_evaluations = std::max<long>(1, a.adaptive_evaluations / 3);
+    const double speeds = static_cast<double>(problem.speeds.size());
+    const double runs =
+        speeds * (static_cast<double>(evaluation_budget(f, ThresholdMode::kFixed)) *
+                      (a.compare_global ? 3 : 1) +
+                  70.0 * static_cast<double>(evaluation_budget(d, ThresholdMode::kAdaptive)));
+    DesignPoint middle;
+    for (int i = 0; i < kNumDesignVariables; ++i)
+      middle[i] = 0.5 * (problem.bounds[i].min + problem.bounds[i].max);
+    SimulationOptions probe;
+    probe.settings.rtol = problem.rtol;
+    const unsigned n_threads = a.threads == 0 ? std::thread::hardware_concurrency() : a.threads;
+    check_work("paa optimize", runs,
+               time_one_simulation(design_config(problem, middle, problem.speeds.back()), probe),
+               static_cast<int>(std::max(1u, n_threads)), a.force);
+  }
+  // Locked before any work; nothing in the folder changes until the whole report is staged.
+  OutputFolder folder(a.out_dir, "optimize");
+  const std::string out_dir = folder.staging();
 
   DesignEvaluator ev(problem, a.threads, IntegratorKind::kFast);
   // What "feasible" means for the objective (max_speed: only the lowest speed must be kept).
@@ -382,30 +414,29 @@ int run_optimize(const OptimizeArgs& a) {
   }
 
   // Outputs.
-  make_directories(a.out_dir);
-  make_directories((fs::path(a.out_dir) / "curves").string());
+  make_directories((fs::path(out_dir) / "curves").string());
   const bool any_feasible = fixed_r.evaluation.feasible || adaptive_r.evaluation.feasible;
   if (fixed_r.evaluation.feasible) {
     Config c = design_config(problem, fixed_r.point, v_top);
     c.note =
         fmt::format("paa optimize fixed-threshold design of {} (seed {})", problem.source, a.seed);
-    write_file_atomic((fs::path(a.out_dir) / "design.toml").string(), to_toml(c));
+    write_file_atomic((fs::path(out_dir) / "design.toml").string(), to_toml(c));
   }
   if (adaptive_r.evaluation.feasible) {
     DesignPoint x = adaptive_r.point;
     x[kVarForceRef] = adaptive_r.force_refs.back();
     Config c = design_config(problem, x, v_top);
     c.note = schedule_note(adaptive_r);
-    write_file_atomic((fs::path(a.out_dir) / "design_adaptive.toml").string(), to_toml(c));
+    write_file_atomic((fs::path(out_dir) / "design_adaptive.toml").string(), to_toml(c));
   }
 
   // Force-stroke curves, per speed.
   for (size_t i = 0; i < problem.speeds.size(); ++i) {
     const double v = problem.speeds[i];
     write_curve(problem, fixed_r.point, fixed_r.force_refs[i], v,
-                (fs::path(a.out_dir) / "curves" / fmt::format("fixed_{}.csv", i)).string());
+                (fs::path(out_dir) / "curves" / fmt::format("fixed_{}.csv", i)).string());
     write_curve(problem, adaptive_r.point, adaptive_r.force_refs[i], v,
-                (fs::path(a.out_dir) / "curves" / fmt::format("adaptive_{}.csv", i)).string());
+                (fs::path(out_dir) / "curves" / fmt::format("adaptive_{}.csv", i)).string());
   }
   // Figures against speed.
   CsvTable sp({"speed", "fixed_absorbed", "adaptive_absorbed", "paper_absorbed",
@@ -430,17 +461,16 @@ int run_optimize(const OptimizeArgs& a) {
                 format_number(f.force_stroke_efficiency), format_number(d.force_stroke_efficiency),
                 format_number(fixed_r.force_refs[i]), format_number(adaptive_r.force_refs[i])});
   }
-  write_file_atomic((fs::path(a.out_dir) / "speeds.csv").string(), sp.str());
-  write_file_atomic((fs::path(a.out_dir) / "history_fixed.csv").string(), history_csv(fixed_r));
-  write_file_atomic((fs::path(a.out_dir) / "history_adaptive.csv").string(),
-                    history_csv(adaptive_r));
+  write_file_atomic((fs::path(out_dir) / "speeds.csv").string(), sp.str());
+  write_file_atomic((fs::path(out_dir) / "history_fixed.csv").string(), history_csv(fixed_r));
+  write_file_atomic((fs::path(out_dir) / "history_adaptive.csv").string(), history_csv(adaptive_r));
 
   std::vector<std::string> plot_errors;
   if (a.plots) {
     std::string err;
     auto plot = [&](const std::string& name, const std::string& title, const std::string& xl,
                     const std::string& yl, const std::vector<Curve>& curves) {
-      if (!plot_lines(a.out_dir, name, title, xl, yl, curves, &err)) plot_errors.push_back(err);
+      if (!plot_lines(out_dir, name, title, xl, yl, curves, &err)) plot_errors.push_back(err);
     };
     for (const char* mode : {"fixed", "adaptive"}) {
       std::vector<Curve> curves;
@@ -548,8 +578,9 @@ int run_optimize(const OptimizeArgs& a) {
       {"too_many_switches", capped},
       {"mean_fast_simulation_time", mean_sim_us * 1e-6},
       {"wall_time", wall},
-      {"threads", a.threads == 0 ? std::thread::hardware_concurrency() : a.threads}};
-  write_file_atomic((fs::path(a.out_dir) / "report.json").string(), report.dump(2) + "\n");
+      {"threads", a.threads == 0 ? std::thread::hardware_concurrency() : a.threads},
+      {"warnings", problem.base.warnings}};
+  write_file_atomic((fs::path(out_dir) / "report.json").string(), json_text(report));
 
   // report.md
   std::ostringstream md;
@@ -670,7 +701,12 @@ int run_optimize(const OptimizeArgs& a) {
         "force_stroke_fixed.png, force_stroke_adaptive.png, absorbed_vs_speed.png, "
         "deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png, history.png.\n";
   if (!plot_errors.empty()) md << "\nPlots not made: " << plot_errors.size() << " (gnuplot).\n";
-  write_file_atomic((fs::path(a.out_dir) / "report.md").string(), md.str());
+  if (!problem.base.warnings.empty()) {
+    md << "\nWarnings (implausible values of the problem file):\n\n";
+    for (const std::string& w : problem.base.warnings) md << "- " << w << "\n";
+  }
+  write_file_atomic((fs::path(out_dir) / "report.md").string(), md.str());
+  folder.commit();
 
   std::fprintf(stderr, "paa optimize: wrote %s (%ld simulations, %.1f s)\n", a.out_dir.c_str(),
                simulations, wall);
@@ -691,6 +727,7 @@ void register_optimize(CLI::App& app) {
                   "problem file (TOML: [problem], [design] and device tables); default: built-in");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the stochastic stages (printed)")
+      ->check(seed_check())
       ->capture_default_str();
   cmd->add_option("--evaluations", args->evaluations,
                   "global-stage design evaluations of the fixed mode (COBYLA: N/5)")
@@ -704,8 +741,9 @@ void register_optimize(CLI::App& app) {
   cmd->add_option("--global", args->global, "NLopt global algorithm")
       ->check(CLI::IsMember({"GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM"}))
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")
-      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--force", args->force, "start a job estimated to run longer than 30 min");
   cmd->add_option("--bound-intervals", args->bound_intervals,
                   "collocation intervals of the Ipopt bound")
       ->check(CLI::Range(10, 2000))
@@ -717,13 +755,8 @@ void register_optimize(CLI::App& app) {
   cmd->add_flag("--no-bound{false}", args->bound, "skip the Ipopt bound");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
   cmd->callback([args]() {
-    const int code = run_optimize(*args);
-    // CLI11 callbacks return nothing: a non-zero outcome ends the process here (exit code 3:
-    // infeasible problem, 4: no feasible design), after every file was written whole.
-    if (code != 0) {
-      std::fflush(stderr);
-      std::exit(code);
-    }
+    // Exit code 3: infeasible problem, 4: no feasible design (after every file was written).
+    command_exit_code() = run_optimize(*args);
   });
 }
 

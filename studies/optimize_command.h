@@ -3,8 +3,10 @@
 //
 // Contract: run_optimize() returns the process exit code: 0 done; 3 the problem is
 // infeasible before optimising (a message on stderr names the limit and by how much, nothing
-// is written); 4 no design kept every limit (report written, no design.toml). Bad problem files
-// throw DesignProblemError / ConfigError naming the file, the key and the rule.
+// is written); 4 no design kept every limit (report written, no design.toml). The output
+// folder is locked before the work and written all at once at the end
+// (studies/output_folder.h); a job estimated above 30 min needs force (work_estimate.h). Bad
+// problem files throw DesignProblemError / ConfigError naming the file, the key and the rule.
 #pragma once
 
 #include <string>
@@ -24,6 +26,7 @@ struct OptimizeArgs {
   bool compare_global = true;  // the measured comparison of the global algorithms
   int bound_intervals = 100;   // collocation intervals of the bound
   std::string write_problem;   // write the problem as TOML here and stop
+  bool force = false;          // start a job estimated above 30 min (work_estimate.h)
 };
 
 int run_optimize(const OptimizeArgs& args);

@@ -1,13 +1,17 @@
 #include "studies/paper.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
 
+#include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
 
@@ -347,9 +351,17 @@ std::string figures_markdown(const std::vector<TestOutcome>& outcomes, const Pap
 }  // namespace
 
 int run_paper(const PaperArgs& args) {
+  if (!(args.rtol >= 1e-14 && args.rtol <= 1e-2))
+    throw std::invalid_argument(
+        "--rtol " + fmt::format("{}", args.rtol) +
+        ": must be a finite number in [1e-14, 1e-2] (a relative tolerance)");
+  if (args.points < 1 || args.points > 1'000'000)
+    throw std::invalid_argument("--points " + std::to_string(args.points) +
+                                ": must be in [1, 1000000] (samples per test CSV)");
   const std::vector<PaperTest> tests = paper_tests();
-  make_directories(args.out_dir);
-  const std::string dir = args.out_dir;
+  // Locked before any work, written all at once at the end (studies/output_folder.h).
+  OutputFolder folder(args.out_dir, "paper");
+  const std::string dir = folder.staging();
   std::vector<TestOutcome> outcomes;
   Progress progress("paa paper", static_cast<long>(tests.size()));
   int code = 0;
@@ -412,12 +424,13 @@ int run_paper(const PaperArgs& args) {
     }
     j["worst"] = worst_where;
   }
-  write_file_atomic(dir + "/figures.json", j.dump(2) + "\n");
+  write_file_atomic(dir + "/figures.json", json_text(j));
   write_file_atomic(dir + "/figures.md", figures_markdown(outcomes, args, worst, worst_where));
+  folder.commit();
 
   std::cout << "paa paper: " << outcomes.size() << " tests, " << kCycles << " cycles each, rtol "
-            << format_number(args.rtol) << ", wrote " << dir << "/figures.md, figures.json, "
-            << outcomes.size() << " CSV files";
+            << format_number(args.rtol) << ", wrote " << args.out_dir
+            << "/figures.md, figures.json, " << outcomes.size() << " CSV files";
   if (args.plots) std::cout << ", fig9..fig12 _time/_loops/_pressures.png";
   std::cout << "\n";
   if (args.cross_check)
@@ -439,19 +452,15 @@ void register_paper(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("paper", "Reproduce the paper's Figures 9-12 (2 cycles per test)");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
-  cmd->add_option("--rtol", args->rtol, "relative tolerance of both paths")->capture_default_str();
+  cmd->add_option("--rtol", args->rtol, "relative tolerance of both paths")
+      ->check(rtol_check())
+      ->capture_default_str();
   cmd->add_option("--points", args->points, "trajectory samples per test CSV")
+      ->check(count_check(1, 1'000'000))
       ->capture_default_str();
   cmd->add_flag("--no-cross-check{false}", args->cross_check, "skip the CVODE re-runs");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
-  cmd->callback([args]() {
-    if (!(args->rtol > 0.0 && args->rtol < 1.0))
-      throw std::invalid_argument("--rtol " + format_number(args->rtol) + ": must be in (0, 1)");
-    if (args->points < 1)
-      throw std::invalid_argument("--points " + std::to_string(args->points) + ": must be >= 1");
-    const int code = run_paper(*args);
-    if (code != 0) std::exit(code);
-  });
+  cmd->callback([args]() { command_exit_code() = run_paper(*args); });
 }
 
 }  // namespace paa

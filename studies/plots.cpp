@@ -1,11 +1,24 @@
 #include "studies/plots.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <stdexcept>
 
 #include "studies/io.h"
+#include "studies/process.h"
 
 namespace paa {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -14,12 +27,8 @@ bool have_pngcairo() {
   static std::once_flag once;
   static bool cairo = false;
   std::call_once(once, [] {
-    FILE* pipe = ::popen("gnuplot -e 'set terminal pngcairo' 2>&1", "r");
-    if (!pipe) return;
-    std::string output;
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-    cairo = ::pclose(pipe) == 0 && output.find("unknown") == std::string::npos;
+    const ProcessResult run = run_process({"gnuplot", "-e", "set terminal pngcairo"});
+    cairo = run.ok() && run.output.find("unknown") == std::string::npos;
   });
   return cairo;
 }
@@ -40,6 +49,97 @@ std::string column_expr(const std::string& column, double scale) {
 }
 
 }  // namespace
+
+std::string gnuplot_file(const std::string& name) {
+  const bool plain = !name.empty() && (std::isalnum(static_cast<unsigned char>(name[0])) ||
+                                       name[0] == '_' || name[0] == '/');
+  std::string text = plain ? name : "./" + name;
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+namespace {
+
+std::atomic<unsigned long> plot_counter{0};
+
+// A PNG ends with its IEND chunk: length 0, "IEND", CRC ae 42 60 82.
+bool whole_png(const fs::path& path) {
+  static const unsigned char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 8 + 12) return false;
+  in.seekg(size - 12);
+  unsigned char tail[12];
+  if (!in.read(reinterpret_cast<char*>(tail), 12)) return false;
+  return std::equal(tail, tail + 12, kEnd);
+}
+
+// The script with `set output <file>` after its leading `set terminal` line (or first).
+std::string with_output(const std::string& script, const std::string& file) {
+  const std::string line = "set output " + gnuplot_file(file) + "\n";
+  if (script.rfind("set terminal", 0) == 0) {
+    const size_t eol = script.find('\n');
+    if (eol != std::string::npos) return script.substr(0, eol + 1) + line + script.substr(eol + 1);
+  }
+  return line + script;
+}
+
+}  // namespace
+
+bool run_gnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                 std::string* error) {
+  for (char c : name) {
+    if (c == '/' || static_cast<unsigned char>(c) < 0x20) {
+      throw std::logic_error("run_gnuplot: plot name is not a plain file name (safe_file_stem)");
+    }
+  }
+  if (name.empty()) throw std::logic_error("run_gnuplot: empty plot name");
+  const fs::path folder = dir.empty() ? fs::path(".") : fs::path(dir);
+  const std::string png = name + ".png";
+  const std::string unique =
+      std::to_string(::getpid()) + "-" + std::to_string(plot_counter.fetch_add(1));
+  const std::string tmp_png = ".paa-plot-" + unique + ".png";
+  const std::string tmp_script = ".paa-plot-" + unique + ".gp";
+  write_file_atomic((folder / tmp_script).string(), with_output(script, tmp_png));
+  const ProcessResult run = run_process({"gnuplot", tmp_script}, folder.string());
+  std::error_code ec;
+  fs::remove(folder / tmp_script, ec);
+  auto fail = [&](const std::string& why) {
+    fs::remove(folder / tmp_png, ec);
+    if (error) *error = why;
+    return false;
+  };
+  if (!run.started) return fail("gnuplot not run: " + run.error);
+  if (!run.ok()) {
+    const bool no_space = run.output.find("No space left") != std::string::npos ||
+                          run.output.find("File too large") != std::string::npos;
+    if (no_space) {
+      fs::remove(folder / tmp_png, ec);
+      throw std::runtime_error((folder / png).string() + ": cannot write: " + run.output);
+    }
+    return fail("gnuplot failed on " + (folder / (name + ".gp")).string() + ": " +
+                (run.signal ? "killed by signal " + std::to_string(run.signal) : run.output));
+  }
+  if (!whole_png(folder / tmp_png)) {
+    fs::remove(folder / tmp_png, ec);
+    throw std::runtime_error((folder / png).string() +
+                             ": cannot write: gnuplot left an incomplete PNG (disk full?)" +
+                             (run.output.empty() ? "" : ": " + run.output));
+  }
+  if (::rename((folder / tmp_png).c_str(), (folder / png).c_str()) != 0) {
+    const int rename_error = errno;
+    fs::remove(folder / tmp_png, ec);
+    throw std::runtime_error((folder / png).string() +
+                             ": cannot rename into place: " + std::strerror(rename_error));
+  }
+  write_file_atomic((folder / (name + ".gp")).string(), with_output(script, png));
+  return true;
+}
 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";
@@ -68,7 +168,6 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
     return false;
   }
   std::string s = gnuplot_png_terminal(style.width, style.height);
-  s += "set output " + gnuplot_quote(name + ".png") + "\n";
   s += "set datafile separator ','\n";
   s += "set datafile columnheaders\n";  // the first row names the columns
   s += "set title " + gnuplot_quote(title) + "\n";
@@ -85,7 +184,7 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
   for (size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];
     if (i) s += ", \\\n     ";
-    s += gnuplot_quote(c.data_file) + " using " + column_expr(c.x, c.x_scale) + ":" +
+    s += gnuplot_file(c.data_file) + " using " + column_expr(c.x, c.x_scale) + ":" +
          column_expr(c.y, c.y_scale) + " with " + c.style + " lw " +
          format_number(style.line_width) + (c.options.empty() ? "" : " " + c.options) +
          (c.legend.empty() ? " notitle" : " title " + gnuplot_quote(c.legend));

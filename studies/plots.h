@@ -2,7 +2,7 @@
 // displacement loops, and overlays of several curves from several files.
 //
 // Contract: every function writes DIR/NAME.png and keeps its script beside it as DIR/NAME.gp
-// (run_gnuplot of studies/io.h), and returns false with `error` filled when gnuplot is missing
+// (run_gnuplot below), and returns false with `error` filled when gnuplot is missing
 // or fails: a plot is never fatal for the study that asks for it. Data files are named
 // relative to DIR and must be CSV files with a header row (as CsvTable writes them); columns
 // are named by their header (e.g. "t", "F_e"), or by a 1-based number given as digits.
@@ -76,6 +76,23 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
 bool plot_timeseries(const std::string& dir, const std::string& csv_file, const std::string& prefix,
                      const std::string& title, std::string* error,
                      std::vector<std::string>* written = nullptr);
+
+// Runs gnuplot on `script` in `dir` to make DIR/NAME.png, without a shell (process.h): the
+// script must not set its output. gnuplot writes a temporary file in DIR (`set output` is put
+// after the script's leading `set terminal` line), which is renamed to NAME.png once gnuplot
+// ended and the file is a whole PNG (it ends with the IEND chunk). The script is kept beside the
+// plot as NAME.gp with `set output 'NAME.png'`, so that a reader can rerun it. NAME must be a
+// plain file name (no '/', no control character): a programmer error otherwise.
+// Returns false and fills `error` when gnuplot is missing or fails on the script (not fatal: a
+// study reports it). Throws std::runtime_error naming the file when a file could not be
+// written whole (a full disk is an error, never a truncated plot).
+bool run_gnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                 std::string* error);
+
+// A file name for a gnuplot script: quoted (gnuplot_quote of plots.h) and, when it starts with
+// anything but a letter, digit or '_', prefixed by "./" so that gnuplot never reads it as a
+// pipe ('<cmd' or '|cmd').
+std::string gnuplot_file(const std::string& name);
 
 // Quotes a text for a gnuplot script (single quotes, '' inside).
 std::string gnuplot_quote(const std::string& text);

@@ -9,10 +9,13 @@
 #include "core/simulate.h"
 #include "optim/forward_sensitivity.h"
 #include "optim/global_sensitivity.h"
+#include "studies/cli_checks.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/study_file.h"
 #include "studies/summary.h"
+#include "studies/work_estimate.h"
 
 namespace paa {
 
@@ -83,11 +86,11 @@ bool bar_chart(const std::string& dir, const std::string& name, const std::strin
                         3 + 3 * i, 4 + 3 * i, i == 0 ? ":xtic(1)" : "", gnuplot_quote(series[i]));
   }
   const std::string script = fmt::format(
-      "{}\nset output '{}.png'\nset title {}\nset ylabel {}\nset style data histograms\n"
+      "{}\nset title {}\nset ylabel {}\nset style data histograms\n"
       "set style histogram errorbars gap 2 lw 1\nset style fill solid 0.7 border -1\n"
       "set boxwidth 0.9\nset xtics rotate by -30 noenhanced\nset grid ytics\nset yrange [0:*]\n"
       "set key top right\n{}\n",
-      gnuplot_png_terminal(900, 600), name, gnuplot_quote(title), gnuplot_quote(ylabel), plot);
+      gnuplot_png_terminal(900, 600), gnuplot_quote(title), gnuplot_quote(ylabel), plot);
   return run_gnuplot(dir, name, script, error);
 }
 
@@ -102,7 +105,10 @@ void register_sensitivity(CLI::App& app) {
   auto threads = std::make_shared<int>(0);
   cmd->add_option("study", *study, "study TOML file ([sensitivity] and config tables)")->required();
   cmd->add_option("--out", *out, "output folder");
-  cmd->add_option("--threads", *threads, "worker threads (0 = all cores)");
+  auto force = std::make_shared<bool>(false);
+  cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--force", *force, "start a study estimated to run longer than 30 min");
   cmd->callback([=] {
     const StudyFile file = read_study(*study, {"sensitivity"});
     const toml::table* st = file.study["sensitivity"].as_table();
@@ -126,8 +132,97 @@ void register_sensitivity(CLI::App& app) {
       kt.fail("amplitude", "must be > 0 with 2 amplitude <= stroke");
     }
     if (!(sine.frequency > 0)) kt.fail("frequency", "must be > 0");
+    std::vector<std::string> warnings = file.config.warnings;
+    if (std::string rule = check_parameter_value("test.amplitude", sine.amplitude, &warnings);
+        !rule.empty()) {
+      kt.fail("amplitude", fmt::format("= {}: {}", format_number(sine.amplitude), rule));
+    }
+    if (std::string rule = check_parameter_value("test.frequency", sine.frequency, &warnings);
+        !rule.empty()) {
+      kt.fail("frequency", fmt::format("= {}: {}", format_number(sine.frequency), rule));
+    }
 
-    make_directories(*out);
+    // [sensitivity.global], read and checked whole before any work (nothing is computed or
+    // written for a study whose global table is wrong).
+    struct Range {
+      std::string name;
+      double min, max;
+    };
+    bool global = false;
+    MorrisOptions mo;
+    SaltelliOptions so;
+    double grtol = 1e-8;
+    std::vector<Range> ranges;
+    if (const toml::table* gt = t.subtable("global")) {
+      global = true;
+      StudyTable g(file.path, "sensitivity.global", gt);
+      g.allow({"seed", "rtol", "morris_trajectories", "morris_levels", "sobol_samples", "bootstrap",
+               "parameter"});
+      const uint64_t seed = static_cast<uint64_t>(g.integer_or("seed", 1, 0, INT64_MAX));
+      grtol = g.number_or("rtol", 1e-8);
+      if (!(grtol >= 1e-13 && grtol <= 1e-3)) g.fail("rtol", "must be in [1e-13, 1e-3]");
+      mo.trajectories = static_cast<int>(g.integer_or("morris_trajectories", 20, 2, 100000));
+      mo.levels = static_cast<int>(g.integer_or("morris_levels", 4, 2, 100));
+      if (mo.levels % 2) g.fail("morris_levels", "must be even");
+      mo.seed = seed;
+      so.base_samples = static_cast<int>(g.integer_or("sobol_samples", 256, 2, 100'000'000));
+      so.bootstrap = static_cast<int>(g.integer_or("bootstrap", 200, 0, 100000));
+      so.seed = seed + 1;
+      const toml::array* pa = g.array_of_tables("parameter");
+      if (!pa || pa->empty()) g.fail("parameter", "missing: [[sensitivity.global.parameter]]");
+      for (size_t i = 0; i < pa->size(); ++i) {
+        StudyTable p(file.path, fmt::format("sensitivity.global.parameter #{}", i + 1),
+                     pa->get(i)->as_table());
+        p.allow({"name", "min", "max"});
+        Range r{p.string_or("name", ""), p.number("min"), p.number("max")};
+        if (r.name.empty()) p.fail("name", "missing (required key)");
+        if (!(r.max > r.min)) p.fail("max", "must be > min");
+        for (double v : {r.min, r.max}) {
+          Config c = file.config;
+          try {
+            apply_parameter(&c, r.name, v);
+          } catch (const StudyError& e) {
+            p.fail("name", e.what());
+          }
+          if (std::string rule = check_parameter_value(r.name, v, &warnings); !rule.empty()) {
+            p.fail(v == r.min ? "min" : "max", fmt::format("= {}: {}", format_number(v), rule));
+          }
+          if (std::string b = check_config(c); !b.empty()) {
+            p.fail("min/max",
+                   fmt::format("{} = {} breaks a config rule: {}", r.name, format_number(v), b));
+          }
+        }
+        ranges.push_back(r);
+      }
+      // The designs are held in memory: N (k + 2) rows of k numbers.
+      const double k = static_cast<double>(ranges.size());
+      const double runs = mo.trajectories * (k + 1) + so.base_samples * (k + 2);
+      if (runs > 1e8) {
+        g.fail("sobol_samples", fmt::format("{} Morris and Sobol runs: at most 1e8 (the designs "
+                                            "are kept in memory)",
+                                            runs));
+      }
+    }
+    for (const std::string& w : warnings)
+      std::fprintf(stderr, "paa sensitivity: warning: %s\n", w.c_str());
+    {
+      // Size before work: the local differences (about 3 x 9 x 3 runs at rtol) and the global
+      // designs at their rtol (work_estimate.h).
+      SimulationOptions probe;
+      probe.settings.rtol = rtol;
+      const int n_threads = *threads > 0 ? *threads : default_threads();
+      const double local_runs = 3.0 * 9 * 3 + 30;
+      double global_runs = 0;
+      if (global) {
+        const double k = static_cast<double>(ranges.size());
+        global_runs = mo.trajectories * (k + 1) + so.base_samples * (k + 2);
+      }
+      check_work("paa sensitivity", local_runs + global_runs,
+                 time_one_simulation(file.config, probe), n_threads, *force);
+    }
+    OutputFolder folder(*out, "sensitivity");
+    const std::string out_dir = folder.staging();
+
     const Scenario base = make_scenario(file.config);
     SimulationOptions opt;
     opt.settings.rtol = rtol;
@@ -281,53 +376,10 @@ void register_sensitivity(CLI::App& app) {
           k0.valve_switches, format_number(rtol), format_number(h));
       page += md.str() + "\n";
     }
-    write_file_atomic(*out + "/local.csv", csv.str());
+    write_file_atomic(out_dir + "/local.csv", csv.str());
 
     // ---- Global.
-    if (const toml::table* gt = t.subtable("global")) {
-      StudyTable g(file.path, "sensitivity.global", gt);
-      g.allow({"seed", "rtol", "morris_trajectories", "morris_levels", "sobol_samples", "bootstrap",
-               "parameter"});
-      const uint64_t seed = static_cast<uint64_t>(g.integer_or("seed", 1, 0, INT64_MAX));
-      const double grtol = g.number_or("rtol", 1e-8);
-      if (!(grtol >= 1e-13 && grtol <= 1e-3)) g.fail("rtol", "must be in [1e-13, 1e-3]");
-      MorrisOptions mo;
-      mo.trajectories = static_cast<int>(g.integer_or("morris_trajectories", 20, 2, 100000));
-      mo.levels = static_cast<int>(g.integer_or("morris_levels", 4, 2, 100));
-      if (mo.levels % 2) g.fail("morris_levels", "must be even");
-      mo.seed = seed;
-      SaltelliOptions so;
-      so.base_samples = static_cast<int>(g.integer_or("sobol_samples", 256, 2, 100'000'000));
-      so.bootstrap = static_cast<int>(g.integer_or("bootstrap", 200, 0, 100000));
-      so.seed = seed + 1;
-      struct Range {
-        std::string name;
-        double min, max;
-      };
-      std::vector<Range> ranges;
-      const toml::array* pa = g.array_of_tables("parameter");
-      if (!pa || pa->empty()) g.fail("parameter", "missing: [[sensitivity.global.parameter]]");
-      for (size_t i = 0; i < pa->size(); ++i) {
-        StudyTable p(file.path, fmt::format("sensitivity.global.parameter #{}", i + 1),
-                     pa->get(i)->as_table());
-        p.allow({"name", "min", "max"});
-        Range r{p.string_or("name", ""), p.number("min"), p.number("max")};
-        if (r.name.empty()) p.fail("name", "missing (required key)");
-        if (!(r.max > r.min)) p.fail("max", "must be > min");
-        for (double v : {r.min, r.max}) {
-          Config c = file.config;
-          try {
-            apply_parameter(&c, r.name, v);
-          } catch (const StudyError& e) {
-            p.fail("name", e.what());
-          }
-          if (std::string b = check_config(c); !b.empty()) {
-            p.fail("min/max",
-                   fmt::format("{} = {} breaks a config rule: {}", r.name, format_number(v), b));
-          }
-        }
-        ranges.push_back(r);
-      }
+    if (global) {
       const int k = static_cast<int>(ranges.size());
       SimulationOptions gopt;
       gopt.settings.rtol = grtol;
@@ -394,7 +446,7 @@ void register_sensitivity(CLI::App& app) {
               "\n\n" +
               mt.str() + "\n";
           std::string err;
-          if (bar_chart(*out, "morris_" + fig, "Morris: " + fig, fig + " per parameter range",
+          if (bar_chart(out_dir, "morris_" + fig, "Morris: " + fig, fig + " per parameter range",
                         {"mu*", "sigma"}, dat, &err)) {
             gtext += fmt::format("![Morris {}](morris_{}.png)\n\n", fig, fig);
           } else {
@@ -423,7 +475,7 @@ void register_sensitivity(CLI::App& app) {
           gtext += fmt::format("Sobol indices (output variance {}):\n\n", cell(s.variance)) +
                    sm.str() + "\n";
           std::string err;
-          if (bar_chart(*out, "sobol_" + fig, "Sobol indices: " + fig, "index [-]",
+          if (bar_chart(out_dir, "sobol_" + fig, "Sobol indices: " + fig, "index [-]",
                         {"first order S1", "total ST"}, dat, &err)) {
             gtext += fmt::format("![Sobol {}](sobol_{}.png)\n\n", fig, fig);
           } else {
@@ -433,13 +485,18 @@ void register_sensitivity(CLI::App& app) {
           gtext += "Sobol indices not computed: failed runs.\n\n";
         }
       }
-      write_file_atomic(*out + "/global_morris.csv", mcsv.str());
-      write_file_atomic(*out + "/global_sobol.csv", scsv.str());
-      write_file_atomic(*out + "/global.md", gtext);
+      write_file_atomic(out_dir + "/global_morris.csv", mcsv.str());
+      write_file_atomic(out_dir + "/global_sobol.csv", scsv.str());
+      write_file_atomic(out_dir + "/global.md", gtext);
       page += gtext;
     }
-    write_file_atomic(*out + "/local.md", page.substr(0, page.find("## Global")));
-    write_file_atomic(*out + "/sensitivity.md", page);
+    if (!warnings.empty()) {
+      page += "## Warnings\n\nImplausible values of the study file:\n\n";
+      for (const std::string& w : warnings) page += "- " + w + "\n";
+    }
+    write_file_atomic(out_dir + "/local.md", page.substr(0, page.find("## Global")));
+    write_file_atomic(out_dir + "/sensitivity.md", page);
+    folder.commit();
     std::printf("paa sensitivity: %s/sensitivity.md, local.csv%s\n", out->c_str(),
                 t.has("global") ? ", global_morris.csv, global_sobol.csv" : "");
   });

@@ -1,5 +1,7 @@
 #include "studies/simulate_command.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -7,8 +9,10 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
 
@@ -69,20 +73,30 @@ std::string human_summary(const SimulateSetup& setup, const SimulationResult& r,
 
 SimulateSetup simulate_setup(const SimulateArgs& args) {
   SimulateSetup s;
-  // Rules of the flags, checked before anything is read or written.
-  if (!(args.rtol > 0.0 && args.rtol < 1.0))
-    throw ConfigError("--rtol " + format_number(args.rtol) + ": must be in (0, 1)");
-  if (args.points < 0)
-    throw ConfigError("--points " + std::to_string(args.points) + ": must be >= 0");
+  // Rules of the flags, checked before anything is read or written (the command line checks
+  // them too, cli_checks.h; these hold for in-process callers).
+  if (!(args.rtol >= 1e-14 && args.rtol <= 1e-2))
+    throw ConfigError("--rtol " + fmt::format("{}", args.rtol) +
+                      ": must be a finite number in [1e-14, 1e-2] (a relative tolerance)");
+  if (args.points < 0 || args.points > kMaxPoints)
+    throw ConfigError("--points " + std::to_string(args.points) + ": must be in [0, " +
+                      std::to_string(kMaxPoints) + "]");
+  if (args.points > kPointsWithoutForce && !args.force) {
+    throw ConfigError(fmt::format(
+        "--points {}: timeseries.csv would have {} rows (about {:.0f} MB, one row ~ 200 bytes); "
+        "at most {} without --force",
+        args.points, args.points + 1, 200e-6 * static_cast<double>(args.points),
+        kPointsWithoutForce));
+  }
   if (args.max_steps < 0)
-    throw ConfigError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 0");
+    throw ConfigError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 1");
   const bool polytropic = args.gas_model && *args.gas_model == GasModel::kPolytropic;
   if (args.polytropic_exponent && !polytropic)
     throw ConfigError("--polytropic-exponent: needs --model polytropic");
   if (args.polytropic_exponent &&
-      !(*args.polytropic_exponent > 0.0 && std::isfinite(*args.polytropic_exponent)))
-    throw ConfigError("--polytropic-exponent " + format_number(*args.polytropic_exponent) +
-                      ": must be > 0");
+      !(*args.polytropic_exponent > 0.0 && *args.polytropic_exponent <= 10.0))
+    throw ConfigError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
+                      ": must be a finite number in (0, 10]");
 
   s.config = args.config_path.empty() ? default_config() : load_config(args.config_path);
   s.scenario = make_scenario(s.config);
@@ -102,6 +116,11 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
 
 int run_simulate(const SimulateArgs& args, std::ostream& out) {
   const SimulateSetup setup = simulate_setup(args);  // throws before anything is written
+  for (const std::string& w : setup.config.warnings)
+    std::cerr << "paa simulate: warning: " << w << "\n";
+  // The output folder is locked (or refused) before any work; nothing in it changes until the
+  // whole run is staged (studies/output_folder.h).
+  OutputFolder folder(args.out_dir, "simulate");
 
   // A first run without a trajectory: its wall time is the simulation's cost, and it gives
   // the run's length (an impact ends on an event), over which the trajectory run then takes
@@ -128,32 +147,32 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
     summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
   summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;
   summary["run_time_s"] = run_time;  // wall time of one simulation without trajectory output
+  summary["warnings"] = setup.config.warnings;
 
-  make_directories(args.out_dir);
   const std::string dir = args.out_dir;
   if (!result.ok()) {
-    write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+    folder.write("summary.json", json_text(summary));
+    folder.commit();  // the folder now holds this (failed) run only: old series and plots go
     out << human_summary(setup, result, run_time);
     out << "  wrote " << dir << "/summary.json (failed simulation: no time series, no plots)\n";
     return 2;
   }
-  write_file_atomic(dir + "/timeseries.csv", timeseries_csv(trajectory));
-  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  folder.write("timeseries.csv", timeseries_csv(trajectory));
+  folder.write("summary.json", json_text(summary));
+  std::vector<std::string> written;
+  std::string plot_error;
+  if (args.plots) {
+    const std::string title =
+        setup.config.source + " (" + drive_name(setup.scenario.drive.kind) + ")";
+    plot_timeseries(folder.staging(), "timeseries.csv", "", title, &plot_error, &written);
+  }
+  folder.commit();
   out << human_summary(setup, result, run_time);
   out << "  wrote " << dir << "/timeseries.csv (" << trajectory.samples.size() << " rows), " << dir
       << "/summary.json";
-  if (args.plots) {
-    std::string error;
-    std::vector<std::string> written;
-    const std::string title =
-        setup.config.source + " (" + drive_name(setup.scenario.drive.kind) + ")";
-    plot_timeseries(dir, "timeseries.csv", "", title, &error, &written);
-    for (const std::string& w : written) out << ", " << dir << "/" << w;
-    out << "\n";
-    if (!error.empty()) std::cerr << "paa simulate: warning: plots: " << error << "\n";
-  } else {
-    out << "\n";
-  }
+  for (const std::string& w : written) out << ", " << dir << "/" << w;
+  out << "\n";
+  if (!plot_error.empty()) std::cerr << "paa simulate: warning: plots: " << plot_error << "\n";
   return 0;
 }
 
@@ -169,7 +188,9 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--integrator", *integrator, "integration path")
       ->check(CLI::IsMember({"fast", "cvode"}))
       ->capture_default_str();
-  cmd->add_option("--rtol", args->rtol, "relative tolerance")->capture_default_str();
+  cmd->add_option("--rtol", args->rtol, "relative tolerance")
+      ->check(rtol_check())
+      ->capture_default_str();
   cmd->add_option("--model", *model, "gas model")
       ->check(CLI::IsMember({"energy", "polytropic"}))
       ->capture_default_str();
@@ -179,9 +200,11 @@ void register_simulate(CLI::App& app) {
                 "valve law with T_0 = max(T_C, T_D) (paper eq 19)");
   cmd->add_option("--points", args->points,
                   "trajectory intervals over the run (0 = simulate()'s default sampling)")
+      ->check(count_check(0, kMaxPoints))
       ->capture_default_str();
-  cmd->add_option("--max-steps", args->max_steps, "accepted steps allowed (0 = default)")
-      ->capture_default_str();
+  cmd->add_option("--max-steps", args->max_steps, "accepted steps allowed (default: the kernel's)")
+      ->check(count_check(1, 1000000000));
+  cmd->add_flag("--force", args->force, "run a job larger than the size checks allow");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
   cmd->callback([args, integrator, model, exponent, exp_opt]() {
     SimulateArgs a = *args;
@@ -189,8 +212,7 @@ void register_simulate(CLI::App& app) {
     if (*model == "polytropic") a.gas_model = GasModel::kPolytropic;
     if (*model == "energy") a.gas_model = GasModel::kEnergy;
     if (exp_opt->count() > 0) a.polytropic_exponent = *exponent;
-    const int code = run_simulate(a, std::cout);
-    if (code != 0) std::exit(code);
+    command_exit_code() = run_simulate(a, std::cout);
   });
 }
 

@@ -17,8 +17,13 @@
 //   displacement.png, force.png, pressures.png, force_displacement.png (plots.h)
 // and a short human summary on stdout.
 // Errors: a bad CONFIG (or an inconsistent flag) throws ConfigError naming the file / flag and
-// the rule, before anything is written (paa prints "paa: error: ..." and exits 1). A failed
-// simulation writes summary.json with its status and message only and returns exit code 2.
+// the rule, before anything is written (paa prints "paa: error: ..." and exits 1); a folder in
+// use by another run is refused (OutputFolderError) before any work. Nothing in DIR changes
+// until the whole run is staged (studies/output_folder.h): a run that fails half-way (a full
+// disk: an error naming the file) leaves the folder as it was. A failed simulation writes
+// summary.json with its status and message only (the series and plots of an earlier run in
+// DIR are removed: the folder describes one run) and returns exit code 2. Config warnings
+// (implausible values) go to stderr and into summary.json "warnings".
 #pragma once
 
 #include <iosfwd>
@@ -43,7 +48,13 @@ struct SimulateArgs {
   long points = 2000;  // trajectory intervals over the run; 0 = simulate()'s default sampling
   long max_steps = 0;  // accepted steps allowed; 0 = IntegratorSettings' default
   bool plots = true;   // make the PNG plots
+  bool force = false;  // allow --points above kPointsWithoutForce
 };
+
+// Size checks: --points above kPointsWithoutForce needs --force (the message gives the size of
+// timeseries.csv); above kMaxPoints it is refused.
+constexpr long kPointsWithoutForce = 1'000'000;
+constexpr long kMaxPoints = 100'000'000;
 
 // The scenario and options run_simulate() simulates (exposed for tests and other studies).
 // Throws ConfigError for a bad file or inconsistent flags.

@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "core/device.h"
+#include "core/parameters.h"
+#include "core/toml_support.h"
 #include "studies/io.h"
 
 namespace paa {
@@ -43,34 +45,27 @@ StudyFile parse_study(const std::string& text, const std::string& source,
   StudyFile f;
   f.path = source;
   f.text = text;
-  toml::table config_tables;
   for (auto&& [key, node] : root) {
     const std::string k(key.str());
-    bool is_config = false, is_study = false;
-    for (const auto& t : kConfigTables) is_config = is_config || k == t;
+    bool is_study = false;
     for (const auto& t : study_tables) is_study = is_study || k == t;
-    if (is_config) {
-      config_tables.insert(k, node);
-    } else if (is_study) {
-      if (!node.is_table()) {
-        throw StudyError(fmt::format("{}: {}: must be a table", source, k));
-      }
-      f.study.insert(k, node);
-    } else {
-      std::vector<std::string> all = kConfigTables;
-      all.insert(all.end(), study_tables.begin(), study_tables.end());
-      throw StudyError(fmt::format("{}: [{}]: unknown table for this study (allowed: {})", source,
-                                   k, join(all)));
+    if (!is_study) continue;
+    if (!node.is_table()) {
+      throw StudyError(
+          fmt::format("{}: {}: must be a table, got {}", source, k, toml_type_name(node)));
     }
+    f.study.insert(k, node);
   }
-  // The config tables go to parse_config as TOML text: every rule of config.h applies.
-  std::ostringstream os;
-  os << config_tables;
+  // The config tables are read from the parsed file itself (core/toml_support.h): every rule of
+  // config.h applies, with this file's lines and columns; an unknown table is named with every
+  // table this study's file may hold.
   const std::string dir = [&] {
     const auto slash = source.find_last_of('/');
     return slash == std::string::npos ? std::string(".") : source.substr(0, slash);
   }();
-  f.config = parse_config(os.str(), source, dir);
+  ConfigTableOptions options;
+  options.other_tables = study_tables;
+  f.config = parse_config_table(root, source, dir, options);
   return f;
 }
 
@@ -172,139 +167,65 @@ const toml::array* StudyTable::array_of_tables(const std::string& key) const {
 }
 
 const std::vector<std::string>& parameter_names() {
-  static const std::vector<std::string> names = {"device.bore",
-                                                 "device.rod_area",
-                                                 "device.volume_C0",
-                                                 "device.volume_D0",
-                                                 "device.stroke",
-                                                 "device.valve_area",
-                                                 "device.discharge_coefficient",
-                                                 "device.friction",
-                                                 "device.heat_transfer_coefficient",
-                                                 "initial.pressure",
-                                                 "initial.pressure_C",
-                                                 "initial.pressure_D",
-                                                 "initial.temperature",
-                                                 "controller.force_ref",
-                                                 "controller.hysteresis",
-                                                 "controller.sample_period",
-                                                 "controller.delay",
-                                                 "test.mass",
-                                                 "test.speed",
-                                                 "test.amplitude",
-                                                 "test.frequency"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const ParameterSpec& p : parameter_registry())
+      if (p.study) n.push_back(p.key);
+    return n;
+  }();
   return names;
 }
 
 namespace {
-double* parameter_slot(Config* c, const std::string& name, bool* both) {
-  Device& d = c->device;
-  *both = false;
-  if (name == "device.bore") return &d.geometry.bore;
-  if (name == "device.rod_area") return &d.geometry.rod_area;
-  if (name == "device.volume_C0") return &d.geometry.volume_C0;
-  if (name == "device.volume_D0") return &d.geometry.volume_D0;
-  if (name == "device.stroke") return &d.geometry.stroke;
-  if (name == "device.valve_area") return &d.valve_area;
-  if (name == "device.discharge_coefficient") return &d.discharge_coefficient;
-  if (name == "device.friction") return &d.friction;
-  if (name == "device.heat_transfer_coefficient") return &d.heat_transfer_coefficient;
-  if (name == "initial.pressure") return *both = true, &c->initial.pressure_C;
-  if (name == "initial.pressure_C") return &c->initial.pressure_C;
-  if (name == "initial.pressure_D") return &c->initial.pressure_D;
-  if (name == "initial.temperature") return *both = true, &c->initial.temperature_C;
-  if (name == "controller.force_ref") return &c->controller.force_ref;
-  if (name == "controller.hysteresis") return &c->controller.hysteresis;
-  if (name == "controller.sample_period") return &c->controller.sample_period;
-  if (name == "controller.delay") return &c->controller.delay;
-  const DriveKind k = c->drive.kind;
-  if (name == "test.mass" || name == "test.speed") {
-    if (k == DriveKind::kImpact) {
-      return name == "test.mass" ? &c->drive.impact.mass : &c->drive.impact.speed;
-    }
-    if (name == "test.speed" && k == DriveKind::kTriangle) return &c->drive.triangle.speed;
-    throw StudyError("parameter " + name + " needs [test] drive = \"impact\"" +
-                     (name == "test.speed" ? " or \"triangle\"" : ""));
+// The registry entry of a study parameter name, or a StudyError listing the known ones.
+const ParameterSpec& study_parameter(const std::string& name) {
+  const ParameterSpec* spec = find_parameter(name);
+  if (spec == nullptr || !spec->study) {
+    throw StudyError("unknown parameter \"" + name + "\" (known: " + join(parameter_names()) + ")");
   }
-  if (name == "test.amplitude") {
-    if (k == DriveKind::kSine) return &c->drive.sine.amplitude;
-    if (k == DriveKind::kTriangle) return &c->drive.triangle.amplitude;
-    throw StudyError("parameter test.amplitude needs [test] drive = \"sine\" or \"triangle\"");
-  }
-  if (name == "test.frequency") {
-    if (k == DriveKind::kSine) return &c->drive.sine.frequency;
-    throw StudyError("parameter test.frequency needs [test] drive = \"sine\"");
-  }
-  throw StudyError("unknown parameter \"" + name + "\" (known: " + join(parameter_names()) + ")");
+  return *spec;
 }
 }  // namespace
 
 void apply_parameter(Config* c, const std::string& name, double value) {
-  bool both = false;
-  double* slot = parameter_slot(c, name, &both);
-  *slot = value;
-  if (both && name == "initial.pressure") c->initial.pressure_D = value;
-  if (both && name == "initial.temperature") c->initial.temperature_D = value;
-  // The piston area follows the bore (config.h default pi D^2 / 4) when the bore is swept.
-  if (name == "device.bore") c->device.geometry.piston_area = 0.25 * M_PI * value * value;
+  const ParameterSpec& spec = study_parameter(name);
+  try {
+    spec.set(c, value);
+  } catch (const ConfigError& e) {
+    throw StudyError(e.what());
+  }
 }
 
 double get_parameter(const Config& config, const std::string& name) {
-  Config c = config;
-  bool both = false;
-  return *parameter_slot(&c, name, &both);
+  const ParameterSpec& spec = study_parameter(name);
+  try {
+    return spec.get(config);
+  } catch (const ConfigError& e) {
+    throw StudyError(e.what());
+  }
 }
 
-std::string parameter_unit(const std::string& n) {
-  if (n == "device.bore" || n == "device.stroke" || n == "test.amplitude") return "m";
-  if (n == "device.rod_area" || n == "device.valve_area") return "m^2";
-  if (n == "device.volume_C0" || n == "device.volume_D0") return "m^3";
-  if (n == "device.discharge_coefficient") return "-";
-  if (n == "device.friction" || n == "controller.force_ref" || n == "controller.hysteresis") {
-    return "N";
+std::string parameter_unit(const std::string& name) {
+  const ParameterSpec* spec = find_parameter(name);
+  return spec == nullptr ? "SI" : spec->unit;
+}
+
+std::string check_parameter_value(const std::string& name, double value,
+                                  std::vector<std::string>* warnings) {
+  const ParameterSpec& spec = study_parameter(name);
+  if (std::string rule = physical_rule(spec, value); !rule.empty()) return rule;
+  if (warnings != nullptr) {
+    if (std::string why = plausibility_warning(spec, value); !why.empty()) {
+      warnings->push_back(fmt::format("{} = {}: {}", name, format_number(value), why));
+    }
   }
-  if (n == "device.heat_transfer_coefficient") return "W/(m^2 K)";
-  if (n.rfind("initial.pressure", 0) == 0) return "Pa";
-  if (n == "initial.temperature") return "K";
-  if (n == "controller.sample_period" || n == "controller.delay") return "s";
-  if (n == "test.mass") return "kg";
-  if (n == "test.speed") return "m/s";
-  if (n == "test.frequency") return "Hz";
-  return "SI";
+  return "";
 }
 
 std::string check_config(const Config& c) {
+  const PhysicsCheck check = check_physics(c);
+  if (!check.errors.empty()) return check.errors.front().text();
   if (std::string broken = validate(c.device); !broken.empty()) return broken;
-  const InitialState& i = c.initial;
-  if (!(i.pressure_C > 0 && i.pressure_D > 0)) return "initial pressures must be > 0";
-  if (!(i.temperature_C > 0 && i.temperature_D > 0)) return "initial temperatures must be > 0";
-  const Controller& k = c.controller;
-  if (!(k.force_ref >= 0 && k.hysteresis >= 0 && k.sample_period >= 0 && k.delay >= 0)) {
-    return "force_ref, hysteresis, sample_period, delay must be >= 0";
-  }
-  if (k.sample_period == 0 && c.device.valve_area > 0 && !(k.hysteresis > 0)) {
-    return "hysteresis must be > 0 for an ideal relay on an open-able valve";
-  }
-  const double s = c.device.geometry.stroke;
-  switch (c.drive.kind) {
-    case DriveKind::kImpact:
-      if (!(c.drive.impact.mass > 0 && c.drive.impact.speed > 0)) return "mass, speed must be > 0";
-      break;
-    case DriveKind::kSine:
-      if (!(c.drive.sine.amplitude > 0 && c.drive.sine.frequency > 0)) {
-        return "amplitude, frequency must be > 0";
-      }
-      if (2 * c.drive.sine.amplitude > s) return "2 amplitude must be <= stroke";
-      break;
-    case DriveKind::kTriangle:
-      if (!(c.drive.triangle.amplitude > 0 && c.drive.triangle.speed > 0)) {
-        return "amplitude, speed must be > 0";
-      }
-      if (2 * c.drive.triangle.amplitude > s) return "2 amplitude must be <= stroke";
-      break;
-    case DriveKind::kTable:
-      break;
-  }
   return "";
 }
 

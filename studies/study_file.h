@@ -69,19 +69,29 @@ class StudyTable {
   const toml::table* table_;
 };
 
-// Names that apply_parameter understands.
+// Names that apply_parameter understands: the study keys of the parameter registry
+// (core/parameters.h), "<table>.<key>" as in a config file.
 const std::vector<std::string>& parameter_names();
 
 // Sets parameter `name` (e.g. "device.valve_area", "initial.pressure" = both chambers,
-// "controller.force_ref", "test.speed", "test.mass") to `value` [SI]. Throws StudyError for an
-// unknown name or a name that does not fit the config's drive.
+// "controller.force_ref", "test.speed", "test.mass"; "device.bore" also sets the piston area to
+// pi D^2 / 4) to `value` [SI], through the registry's accessor. Throws StudyError for an unknown
+// name or a name that does not fit the config's drive. No range check here: see
+// check_parameter_value and check_config.
 void apply_parameter(Config* config, const std::string& name, double value);
 double get_parameter(const Config& config, const std::string& name);
-// The SI unit of a parameter for labels ("Pa", "m^2", ...).
+// The SI unit of a parameter for labels ("Pa", "m^2", ...), from the registry.
 std::string parameter_unit(const std::string& name);
 
-// Empty when the config can be simulated, otherwise the rule broken (the device rules of
-// validate() plus pressures, temperatures, controller and drive positivity).
+// The registry's physical rule for one value of a study parameter: "" when it passes, else the
+// rule with the probable unit ("must be >= 1000 Pa (...); was it given in bar (...)?").
+// A plausibility warning ("name = value: ...") is appended to `warnings` when given.
+std::string check_parameter_value(const std::string& name, double value,
+                                  std::vector<std::string>* warnings = nullptr);
+
+// Empty when the config can be simulated, otherwise the first rule broken: every key's physical
+// range and the cross-key rules of the registry (core/parameters.h check_physics), then the
+// device rules of validate().
 std::string check_config(const Config& config);
 
 // Runs body(i) for i in [0, n) on `threads` std::threads (0 = all cores), each index once;

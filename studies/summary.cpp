@@ -4,6 +4,10 @@
 
 namespace paa {
 
+std::string json_text(const nlohmann::json& document) {
+  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 nlohmann::json summary_json(const SimulationResult& r) {
   nlohmann::json j;
   j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s";

@@ -18,6 +18,11 @@ namespace paa {
 
 nlohmann::json summary_json(const SimulationResult& result);
 
+// A JSON document as the suite writes it: 2-space indent, a final newline, and any text that is
+// not UTF-8 (a file name in another encoding) written with U+FFFD in its place rather than an
+// exception after the whole run.
+std::string json_text(const nlohmann::json& document);
+
 // The figures as (name, value) columns, in a fixed order for a given drive kind (impact or
 // kinematic). energy_per_cycle becomes energy_cycle_1..N plus energy_per_cycle_mean.
 std::vector<std::pair<std::string, double>> figure_columns(const SimulationResult& result);

@@ -1,21 +1,29 @@
 #include "studies/sweep.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "optim/global_sensitivity.h"
+#include "studies/cli_checks.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
+#include "studies/sweep_parts.h"
+#include "studies/work_estimate.h"
 
 #ifdef PAA_WITH_MPI
 // Every call uses its PMPI_ name: Debian's sequential MUMPS (linked through Ipopt) exports fake
@@ -56,33 +64,18 @@ std::vector<std::string> figure_names(const Config& base) {
   return names;
 }
 
-// Splits one CSV line (RFC 4180 quoting, no embedded newlines: one_line guarantees it).
-std::vector<std::string> split_csv_line(const std::string& line) {
+// A CSV line of this sweep's own text (written by CsvTable: always well formed).
+std::vector<std::string> cells_of(const std::string& line) {
   std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(cell);
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells.push_back(cell);
+  if (!split_csv_line(line, &cells)) throw std::logic_error("sweep: a malformed line of its own");
   return cells;
+}
+
+// A figure or parameter cell of a validated row (sweep_parts.h: empty or a finite number).
+double cell_value(const std::string& cell) {
+  const std::optional<double> v = parse_finite_number(cell);
+  if (!v) throw std::logic_error("sweep: a cell that validation should have refused");
+  return *v;
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -162,7 +155,17 @@ SweepStudy read_sweep_study(const StudyFile& file) {
         sp.values.back() = sp.max;
       }
     }
-    // Every end of the range must give a config that passes the config rules.
+    // Every value (or end of the range) inside the parameter's physical range (the registry,
+    // core/parameters.h), then every one must give a config that passes the config rules.
+    const std::vector<double> checked =
+        p.has("values") ? sp.values : std::vector<double>{sp.min, sp.max};
+    for (size_t k = 0; k < checked.size(); ++k) {
+      const double v = checked[k];
+      if (std::string rule = check_parameter_value(sp.name, v, &s.warnings); !rule.empty()) {
+        p.fail(p.has("values") ? fmt::format("values[{}]", k) : (k == 0 ? "min" : "max"),
+               fmt::format("= {}: {}", format_number(v), rule));
+      }
+    }
     std::vector<double> ends = sp.ranged ? std::vector<double>{sp.min, sp.max} : sp.values;
     for (double v : ends) {
       Config c = s.base;
@@ -174,6 +177,13 @@ SweepStudy read_sweep_study(const StudyFile& file) {
     }
     s.parameters.push_back(std::move(sp));
   }
+
+  if (const double n = sweep_point_count(s); n > kMaxSweepPoints) {
+    t.fail("parameter", fmt::format("the design has {:.3g} points: at most {:.0e} per sweep (each "
+                                    "point and its row are kept in memory); split the study",
+                                    n, kMaxSweepPoints));
+  }
+  for (const std::string& w : s.base.warnings) s.warnings.insert(s.warnings.begin(), w);
 
   const std::vector<std::string> figures = figure_names(s.base);
   auto is_figure = [&](const std::string& f) {
@@ -216,6 +226,72 @@ SweepStudy read_sweep_study(const StudyFile& file) {
     if (s.heat_x == s.heat_y) hm.fail("y", "must differ from x");
   }
   return s;
+}
+
+double sweep_point_count(const SweepStudy& s) {
+  double n = 1;
+  bool any_ranged = false;
+  for (const SweepParameter& p : s.parameters) {
+    if (p.ranged) {
+      any_ranged = true;
+    } else {
+      n *= static_cast<double>(p.values.size());
+    }
+  }
+  return any_ranged ? n * s.samples : n;
+}
+
+namespace {
+
+// FNV-1a 64 over bytes, accumulated.
+struct Fnv {
+  uint64_t h = 1469598103934665603ull;
+  void add(const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  void add(const std::string& text) { add(text.data(), text.size()); }
+  void add(double v) { add(&v, sizeof v); }
+  std::string hex() const { return fmt::format("{:016x}", h); }
+};
+
+// The running program's bytes (read once): any other build gives another key.
+const std::string& program_hash() {
+  static const std::string hash = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string("unknown");
+    Fnv f;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0)
+      f.add(buf, static_cast<size_t>(in.gcount()));
+    return f.hex();
+  }();
+  return hash;
+}
+
+}  // namespace
+
+std::string sweep_resume_key(const SweepStudy& s) {
+  Fnv f;
+  f.add(std::string("paa-sweep-parts/1 version " PAA_VERSION " program ") + program_hash() + "\n");
+  f.add(to_toml(s.base));
+  if (s.base.drive.kind == DriveKind::kTable) {
+    f.add(std::string("table ") + std::to_string(s.base.drive.table.t.size()));
+    for (double v : s.base.drive.table.t) f.add(v);
+    for (double v : s.base.drive.table.z) f.add(v);
+  }
+  f.add(fmt::format("design {} samples {} seed {} chunk {} rtol {} integrator {}\n", s.lhs,
+                    s.samples, s.seed, s.chunk_size, format_number(s.rtol),
+                    integrator_name(s.integrator)));
+  for (const SweepParameter& p : s.parameters) {
+    f.add(fmt::format("parameter {} ranged {} {} {} n {}\n", p.name, p.ranged, format_number(p.min),
+                      format_number(p.max), p.values.size()));
+    for (double v : p.values) f.add(v);
+  }
+  for (const FigureLimit& l : s.limits) {
+    f.add(fmt::format("limit {} {} {}\n", l.figure, l.min, l.max));
+  }
+  return f.hex();
 }
 
 std::vector<std::vector<double>> sweep_points(const SweepStudy& s) {
@@ -326,13 +402,19 @@ std::string compute_chunk(const SweepStudy& s, const std::vector<std::vector<dou
   return t.str();
 }
 
-// A part on disk is used when it is a whole CSV of the expected header and row count (it was
-// written atomically, so anything else is not ours).
-bool chunk_valid(const std::string& path, const std::string& header_line, long rows) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return false;
-  const std::vector<std::string> lines = lines_of(read_file(path));
-  return !lines.empty() && lines[0] == header_line && static_cast<long>(lines.size()) == rows + 1;
+// What chunk c's part must hold (sweep_parts.h).
+ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<double>>& points,
+                           const std::string& header_line, long c) {
+  ExpectedPart e;
+  e.header_line = header_line;
+  e.first_point = c * s.chunk_size;
+  const long end = std::min<long>(e.first_point + s.chunk_size, static_cast<long>(points.size()));
+  for (long i = e.first_point; i < end; ++i) {
+    std::vector<std::string> cells;
+    for (double v : points[i]) cells.push_back(format_number(v));
+    e.inputs.push_back(std::move(cells));
+  }
+  return e;
 }
 
 int mpi_rank() {
@@ -369,9 +451,9 @@ struct HeatSlice {
 void write_reports(const SweepStudy& s, const std::string& dir, const std::string& merged,
                    const SweepRunReport& report, int threads) {
   const std::vector<std::string> lines = lines_of(merged);
-  const std::vector<std::string> header = split_csv_line(lines.at(0));
+  const std::vector<std::string> header = cells_of(lines.at(0));
   std::vector<std::vector<std::string>> rows;
-  for (size_t i = 1; i < lines.size(); ++i) rows.push_back(split_csv_line(lines[i]));
+  for (size_t i = 1; i < lines.size(); ++i) rows.push_back(cells_of(lines[i]));
   const size_t np = s.parameters.size();
   const size_t status_col = 1 + np;
   std::map<std::string, long> status_count;
@@ -409,6 +491,11 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
     }
     md += "\n";
   }
+  if (!s.warnings.empty()) {
+    md += "Warnings (implausible values of the study file):\n\n";
+    for (const std::string& w : s.warnings) md += "- " + w + "\n";
+    md += "\n";
+  }
   MarkdownTable st({"status", "points"});
   for (auto& [k, v] : status_count) st.add_row({k, std::to_string(v)});
   md += "Status of the points (feasible = ok):\n\n" + st.str() + "\n";
@@ -418,7 +505,7 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
     double lo = INFINITY, hi = -INFINITY;
     for (auto& r : rows) {
       if (r[status_col] != "ok" || r[c].empty()) continue;
-      const double v = std::stod(r[c]);
+      const double v = cell_value(r[c]);
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
     if (std::isfinite(lo)) ft.add_row({header[c], format_number(lo), format_number(hi)});
@@ -458,9 +545,9 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
       // gnuplot grid data: blocks of constant x separated by blank lines.
       std::vector<size_t> sorted = idx;
       std::sort(sorted.begin(), sorted.end(), [&](size_t a, size_t b) {
-        const double xa = std::stod(rows[a][1 + xi]), xb = std::stod(rows[b][1 + xi]);
+        const double xa = cell_value(rows[a][1 + xi]), xb = cell_value(rows[b][1 + xi]);
         if (xa != xb) return xa < xb;
-        return std::stod(rows[a][1 + yi]) < std::stod(rows[b][1 + yi]);
+        return cell_value(rows[a][1 + yi]) < cell_value(rows[b][1 + yi]);
       });
       long feasible = 0;
       for (size_t k : idx) feasible += rows[k][status_col] == "ok";
@@ -476,7 +563,7 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
       const std::string name = fmt::format("heatmap_{}", n);
       write_file_atomic(dir + "/" + name + ".dat", dat);
       const std::string script = fmt::format(
-          "{}\nset output '{}.png'\nset datafile missing '?'\n"
+          "{}\nset datafile missing '?'\n"
           "set table '{}_boundary.dat'\nset contour base\nset cntrparam levels discrete 0.5\n"
           "unset surface\nsplot '{}.dat' using 1:2:4 notitle\nunset table\n"
           "unset contour\nset surface\nset view map\n"
@@ -486,7 +573,7 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
           "'{}_boundary.dat' using 1:2 with lines lw 3 lc rgb 'white' title 'feasible boundary', "
           "'{}.dat' using 1:($4>0.5?$2:1/0) with points pt 7 ps 0.5 lc rgb 'black' "
           "title 'feasible points'\n",
-          gnuplot_png_terminal(900, 700), name, name, name,
+          gnuplot_png_terminal(900, 700), name, name,
           gnuplot_quote(s.heat_figure + (label.empty() ? "" : " at " + label)),
           gnuplot_quote(s.heat_x + " [" + parameter_unit(s.heat_x) + "]"),
           gnuplot_quote(s.heat_y + " [" + parameter_unit(s.heat_y) + "]"),
@@ -509,10 +596,13 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
   if (report.computed > 0) {
     md += fmt::format(
         "This run: {} points simulated in {:.2f} s on {} thread(s){} ({:.0f} simulations/s); {} of "
-        "{} chunks were already on disk.\n",
+        "{} chunks were already on disk{}.\n",
         report.computed, report.seconds, threads,
         mpi_size() > 1 ? fmt::format(" x {} MPI ranks", mpi_size()) : "",
-        report.computed / std::max(report.seconds, 1e-9), report.chunks_skipped, report.chunks);
+        report.computed / std::max(report.seconds, 1e-9), report.chunks_skipped, report.chunks,
+        report.chunks_rejected > 0
+            ? fmt::format(" ({} invalid parts were computed again)", report.chunks_rejected)
+            : "");
   } else {
     md += "This run: every chunk was already on disk (nothing simulated).\n";
   }
@@ -521,36 +611,107 @@ void write_reports(const SweepStudy& s, const std::string& dir, const std::strin
 
 }  // namespace
 
+namespace {
+
+// Makes DIR/parts hold the parts of the sweep with resume key `key`: kept when its study.hash
+// is that key; otherwise refused (without --restart) or replaced whole by a fresh folder that
+// holds only the key (built beside, then swapped in by two renames: a restart that fails half-way
+// leaves either the old parts with their own key or the fresh folder, never a mix).
+// Returns the refusal, "" when the parts folder is ready. Runs under the output folder's lock.
+std::string prepare_parts(const std::string& out_dir, const std::string& key, bool restart,
+                          const std::string& source) {
+  const fs::path out(out_dir);
+  const fs::path parts = out / "parts";
+  const fs::path key_file = parts / "study.hash";
+  std::error_code ec;
+  // Folders a killed restart left behind (nobody else holds the lock).
+  for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
+    if (e.path().filename().string().rfind(".paa-parts-", 0) == 0) fs::remove_all(e.path(), ec);
+  }
+  if (fs::exists(parts, ec)) {
+    std::string old;
+    if (fs::is_regular_file(key_file, ec)) {
+      const std::vector<std::string> lines = lines_of(read_file(key_file.string()));
+      if (!lines.empty()) old = lines.front();
+    }
+    if (old == key) return "";
+    if (!restart) {
+      return fmt::format(
+          "{}: holds the parts of {} (resume key {}; {} has {}: the study, a file it names or "
+          "the program differ); rerun with --restart to discard them, or choose another --out",
+          parts.string(), old.empty() ? "an unknown sweep (no study.hash)" : "another sweep",
+          old.empty() ? "none" : old, source, key);
+    }
+  }
+  const fs::path fresh = out / (".paa-parts-new-" + std::to_string(::getpid()));
+  const fs::path retired = out / (".paa-parts-old-" + std::to_string(::getpid()));
+  fs::create_directories(fresh, ec);
+  if (ec) throw std::runtime_error(fresh.string() + ": cannot create: " + ec.message());
+  write_file_atomic((fresh / "study.hash").string(), key + "\n");
+  if (fs::exists(parts, ec)) {
+    fs::rename(parts, retired, ec);
+    if (ec) throw std::runtime_error(parts.string() + ": cannot move aside: " + ec.message());
+  }
+  fs::rename(fresh, parts, ec);
+  if (ec) throw std::runtime_error(parts.string() + ": cannot move into place: " + ec.message());
+  fs::remove_all(retired, ec);
+  return "";
+}
+
+}  // namespace
+
 SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   const int rank = mpi_rank(), size = mpi_size();
   SweepRunReport rep;
   rep.root = rank == 0;
+  const int threads = o.threads > 0 ? o.threads : default_threads();
+  // Sizes before work: the estimate from one run of the base design (work_estimate.h).
+  SimulationOptions probe_options;
+  probe_options.integrator = s.integrator;
+  probe_options.settings.rtol = s.rtol;
+  check_work("paa sweep", sweep_point_count(s), time_one_simulation(s.base, probe_options),
+             threads * size, o.force);
+
   const std::vector<std::vector<double>> points = sweep_points(s);
   rep.points = static_cast<long>(points.size());
   rep.chunks = (rep.points + s.chunk_size - 1) / s.chunk_size;
-  const std::string parts = o.out_dir + "/parts";
-  const std::string hash_file = parts + "/study.hash";
   const std::string header_line = lines_of(CsvTable(sweep_header(s)).str()).at(0);
 
-  // Rank 0 checks (and may reset) the part folder; the others wait for it.
+  // Rank 0 locks the folder, checks (and may reset) the parts and reads the valid ones.
+  std::unique_ptr<OutputFolder> folder;
   std::string refusal;
+  std::vector<std::string> chunk_text(rank == 0 ? rep.chunks : 0);
+  std::vector<char> missing(rep.chunks, 0);
   if (rank == 0) {
-    make_directories(parts);
-    std::error_code ec;
-    if (fs::exists(hash_file, ec)) {
-      const std::string old = lines_of(read_file(hash_file)).at(0);
-      if (old != s.hash) {
-        if (!o.restart) {
-          refusal = fmt::format(
-              "{}: holds parts of a different study file (hash {} != {} of {}); rerun with "
-              "--restart to discard them, or choose another --out",
-              parts, old, s.hash, s.source);
-        } else {
-          for (auto& e : fs::directory_iterator(parts)) fs::remove(e.path());
-        }
+    try {
+      folder = std::make_unique<OutputFolder>(o.out_dir, "sweep");
+      refusal = prepare_parts(o.out_dir, sweep_resume_key(s), o.restart, s.source);
+    } catch (const std::exception& e) {
+      refusal = e.what();
+    }
+    for (long c = 0; refusal.empty() && c < rep.chunks; ++c) {
+      const std::string path = chunk_path(o.out_dir, c);
+      std::error_code ec;
+      if (!fs::exists(path, ec)) {
+        missing[c] = 1;
+        continue;
+      }
+      std::string text, why;
+      try {
+        text = read_file(path);
+        why = check_part(text, expected_part(s, points, header_line, c));
+      } catch (const std::runtime_error& e) {
+        why = e.what();
+      }
+      if (why.empty()) {
+        chunk_text[c] = std::move(text);
+      } else {
+        missing[c] = 1;
+        ++rep.chunks_rejected;
+        std::fprintf(stderr, "paa sweep: warning: %s: %s: not used, computed again\n", path.c_str(),
+                     why.c_str());
       }
     }
-    if (refusal.empty()) write_file_atomic(hash_file, s.hash + "\n");
   }
 #ifdef PAA_WITH_MPI
   if (size > 1) {
@@ -560,20 +721,13 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   }
 #endif
   if (!refusal.empty()) throw StudyError(refusal);
-
-  // The chunks this rank computes: those without a valid part (rank 0 decides for all).
-  std::vector<long> todo;
-  std::vector<char> missing(rep.chunks, 0);
-  if (rank == 0) {
-    for (long c = 0; c < rep.chunks; ++c) {
-      const long rows = std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
-      missing[c] = !chunk_valid(chunk_path(o.out_dir, c), header_line, rows);
-    }
-  }
 #ifdef PAA_WITH_MPI
   if (size > 1)
     PMPI_Bcast(missing.data(), static_cast<int>(rep.chunks), MPI_CHAR, 0, MPI_COMM_WORLD);
 #endif
+
+  // The chunks this rank computes: those without a valid part (rank 0 decided for all).
+  std::vector<long> todo;
   long n_missing = 0;
   for (long c = 0; c < rep.chunks; ++c) {
     if (!missing[c]) continue;
@@ -581,7 +735,6 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   }
   rep.chunks_skipped = rep.chunks - n_missing;
 
-  const int threads = o.threads > 0 ? o.threads : default_threads();
   std::unique_ptr<Progress> progress;
   if (!o.quiet && rank == 0) {
     progress = std::make_unique<Progress>("paa sweep", static_cast<long>(todo.size()));
@@ -596,6 +749,9 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   });
   for (long c : todo) {
     rep.computed += std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
+  }
+  if (rank == 0) {
+    for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
   }
 #ifdef PAA_WITH_MPI
   if (size > 1) {
@@ -612,8 +768,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
       long total = 0;
       PMPI_Reduce(&rep.computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
     } else {
-      for (size_t k = 0; k < todo.size(); ++k)
-        write_file_atomic(chunk_path(o.out_dir, todo[k]), texts[k]);
+      for (long c : todo) write_file_atomic(chunk_path(o.out_dir, c), chunk_text[c]);
       for (int r = 1; r < size; ++r) {
         long n = 0;
         PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -624,6 +779,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
           PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
                     MPI_STATUS_IGNORE);
           write_file_atomic(chunk_path(o.out_dir, meta[0]), text);
+          chunk_text[meta[0]] = std::move(text);
         }
       }
       long total = 0;
@@ -636,17 +792,18 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   if (progress) progress->finish();
   if (rank != 0) return rep;
 
-  // Merge: the header once, then every part's rows in chunk order.
+  // Merge: the header once, then every chunk's rows in chunk order (all validated or computed
+  // by this run), staged with the reports and moved in together.
   std::string merged = header_line + "\n";
   for (long c = 0; c < rep.chunks; ++c) {
-    const std::vector<std::string> lines = lines_of(read_file(chunk_path(o.out_dir, c)));
-    if (lines.empty() || lines[0] != header_line) {
-      throw StudyError(chunk_path(o.out_dir, c) + ": not a part of this sweep (header differs)");
-    }
-    for (size_t i = 1; i < lines.size(); ++i) merged += lines[i] + "\n";
+    const std::string& text = chunk_text[c];
+    const size_t body = text.find('\n');
+    if (body == std::string::npos) throw std::logic_error("sweep: a chunk without its header");
+    merged.append(text, body + 1, std::string::npos);
   }
-  write_file_atomic(o.out_dir + "/sweep.csv", merged);
-  if (o.plots) write_reports(s, o.out_dir, merged, rep, threads);
+  folder->write("sweep.csv", merged);
+  if (o.plots) write_reports(s, folder->staging(), merged, rep, threads);
+  folder->commit();
   return rep;
 }
 
@@ -660,13 +817,25 @@ void register_sweep(CLI::App& app) {
   auto throughput = std::make_shared<std::string>();
   cmd->add_option("study", *study, "study TOML file ([sweep] table and config tables)")->required();
   cmd->add_option("--out", *out, "output folder (parts/, sweep.csv, summary.md, heat maps)");
-  cmd->add_option("--threads", *threads, "worker threads (0 = all cores)");
-  cmd->add_flag("--restart", *restart, "discard the parts of a different study file");
+  auto force = std::make_shared<bool>(false);
+  cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--restart", *restart,
+                "discard the parts of another study (another file, drive CSV or program)");
+  cmd->add_flag("--force", *force, "start a sweep estimated to run longer than 30 min");
   cmd->add_option("--throughput-report", *throughput,
                   "instead of the sweep: time every point on 1 and 2 threads, write FILE (md)");
   cmd->callback([=] {
     const SweepStudy s = read_sweep_study(read_study(*study, {"sweep"}));
+    for (const std::string& w : s.warnings)
+      std::fprintf(stderr, "paa sweep: warning: %s\n", w.c_str());
     if (!throughput->empty()) {
+      SimulationOptions probe;
+      probe.integrator = s.integrator;
+      probe.settings.rtol = s.rtol;
+      // At least 2 s per thread count, and every point once on 1 and on 2 threads.
+      check_work("paa sweep --throughput-report", 1.5 * sweep_point_count(s),
+                 time_one_simulation(s.base, probe), 1, *force);
       const auto points = sweep_points(s);
       std::string md = "# Sweep throughput\n\n";
       md += fmt::format(
@@ -716,6 +885,7 @@ void register_sweep(CLI::App& app) {
     o.out_dir = *out;
     o.threads = *threads;
     o.restart = *restart;
+    o.force = *force;
     const SweepRunReport r = run_sweep(s, o);
     if (r.root) {
       std::printf(

@@ -27,9 +27,14 @@
 // A point is feasible when its status is "ok".
 //
 // Output in DIR (default sweep_out): parts/chunk_NNNNNN.csv (each a whole CSV written
-// atomically), parts/study.hash (FNV-1a of the study file: a rerun with a changed file is
-// refused unless --restart), sweep.csv (merged, atomically), summary.md, heatmap_*.png. A rerun
-// computes only the chunks without a part file. Rows are formatted by format_number (shortest
+// atomically as soon as it is computed: the resume state), parts/study.hash (the resume key,
+// sweep_resume_key: a rerun with another study, drive CSV or program is refused unless
+// --restart, which swaps in a fresh parts folder whole), sweep.csv, summary.md, heatmap_*.png
+// (staged and moved in together at the end: studies/output_folder.h; the folder is locked while
+// the sweep runs). A rerun computes only the chunks without a valid part: every part is checked
+// as strictly as user input (sweep_parts.h), and a short, cut or foreign one is reported and
+// computed again. Before it starts, a sweep estimated above 30 min (work_estimate.h) needs
+// --force. Rows are formatted by format_number (shortest
 // round trip), so a serial, threaded or MPI run gives byte-identical files.
 // MPI (built with PAA_WITH_MPI, run under mpirun): chunk c is computed by rank c mod size; rank
 // 0 receives every part, writes the files and the merged csv.
@@ -72,10 +77,25 @@ struct SweepStudy {
   std::vector<SweepParameter> parameters;
   std::vector<FigureLimit> limits;
   std::string heat_figure, heat_x, heat_y;  // empty: no heat map
+  std::vector<std::string> warnings;        // implausible values (config and swept values)
 };
+
+// At most this many points per sweep (they are held in memory with their rows): larger designs
+// are refused when the study is read, whatever the flags.
+constexpr double kMaxSweepPoints = 1e7;
 
 // Throws StudyError naming the file, the key and the rule.
 SweepStudy read_sweep_study(const StudyFile& file);
+
+// The number of points of the design (computed without building them).
+double sweep_point_count(const SweepStudy& study);
+
+// The key a rerun's parts must carry to be reused: a hash of the parsed study (base config,
+// design, parameters and their values, limits, rtol, integrator, chunk size), of the drive table
+// a kinematic base names (its t and z values), and of the program (PAA_VERSION and the bytes of
+// the running executable), so that parts of another study, another drive CSV or another build
+// are never taken in.
+std::string sweep_resume_key(const SweepStudy& study);
 
 // The inputs of every point, in point order (one value per parameter).
 std::vector<std::vector<double>> sweep_points(const SweepStudy& study);
@@ -96,15 +116,17 @@ struct SweepRunOptions {
   bool restart = false;  // discard parts of a different study file
   bool plots = true;     // summary.md and heat maps
   bool quiet = false;
+  bool force = false;  // start a sweep estimated above kForceAboveSeconds (work_estimate.h)
 };
 
 struct SweepRunReport {
   long points = 0;
   long computed = 0;  // points simulated by this run (this rank)
   long chunks = 0;
-  long chunks_skipped = 0;  // already on disk
-  double seconds = 0;       // wall time of the computation
-  bool root = true;         // false on MPI ranks other than 0 (they write nothing)
+  long chunks_skipped = 0;   // already on disk
+  long chunks_rejected = 0;  // on disk but invalid (reported on stderr): computed again
+  double seconds = 0;        // wall time of the computation
+  bool root = true;          // false on MPI ranks other than 0 (they write nothing)
 };
 
 SweepRunReport run_sweep(const SweepStudy& study, const SweepRunOptions& options);

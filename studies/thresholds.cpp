@@ -2,14 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "studies/cli_checks.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
+#include "studies/work_estimate.h"
 
 namespace paa {
 
@@ -85,7 +89,10 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
       return v;
     };
     double f1 = eval(x1), f2 = eval(x2);
-    while (b - a > s.refine_tolerance) {
+    // Capped: each step shrinks the bracket by 0.618, so kMaxRefineSteps (100) reach a factor
+    // 1e-21, far below any tolerance the study file may set; a tolerance below the floating
+    // point spacing of the forces can then not make the loop endless.
+    for (int step = 0; b - a > s.refine_tolerance && step < kMaxRefineSteps; ++step) {
       if (f1 <= f2) {
         b = x2, x2 = x1, f2 = f1;
         x1 = b - g * (b - a);
@@ -122,7 +129,10 @@ void register_thresholds(CLI::App& app) {
   auto threads = std::make_shared<int>(0);
   cmd->add_option("study", *study, "study TOML file ([thresholds] and config tables)")->required();
   cmd->add_option("--out", *out, "output folder");
-  cmd->add_option("--threads", *threads, "worker threads (0 = all cores)");
+  auto force = std::make_shared<bool>(false);
+  cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--force", *force, "start a table estimated to run longer than 30 min");
   cmd->callback([=] {
     const StudyFile file = read_study(*study, {"thresholds"});
     const toml::table* tt = file.study["thresholds"].as_table();
@@ -133,12 +143,22 @@ void register_thresholds(CLI::App& app) {
     if (file.config.drive.kind != DriveKind::kImpact) {
       throw StudyError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
     }
+    std::vector<std::string> warnings = file.config.warnings;
+    // Every listed value inside the physical range of its config key (core/parameters.h).
+    auto check_list = [&](const StudyTable& table, const std::string& key, const char* parameter,
+                          const std::vector<double>& values) {
+      for (size_t i = 0; i < values.size(); ++i) {
+        if (std::string rule = check_parameter_value(parameter, values[i], &warnings);
+            !rule.empty()) {
+          table.fail(key, fmt::format("[{}] = {}: {}", i, format_number(values[i]), rule));
+        }
+      }
+    };
     const std::vector<double> masses = t.numbers("masses"), speeds = t.numbers("speeds");
-    for (double m : masses) {
-      if (!(m > 0)) t.fail("masses", "every mass must be > 0");
-    }
-    for (double v : speeds) {
-      if (!(v > 0)) t.fail("speeds", "every speed must be > 0");
+    check_list(t, "masses", "test.mass", masses);
+    check_list(t, "speeds", "test.speed", speeds);
+    if (static_cast<double>(masses.size()) * static_cast<double>(speeds.size()) > 1e6) {
+      t.fail("masses", "masses x speeds is more than 1e6 cells");
     }
     ThresholdSearch s;
     const double stroke = file.config.device.geometry.stroke;
@@ -151,6 +171,7 @@ void register_thresholds(CLI::App& app) {
     for (double h : s.hysteresis) {
       if (!(h > 0)) t.fail("hysteresis", "every hysteresis must be > 0 (ideal relay)");
     }
+    check_list(t, "hysteresis", "controller.hysteresis", s.hysteresis);
     if (const toml::table* f = t.subtable("force_ref")) {
       StudyTable ft(file.path, "thresholds.force_ref", f);
       ft.allow({"min", "max", "points"});
@@ -159,13 +180,38 @@ void register_thresholds(CLI::App& app) {
       s.force_points = static_cast<int>(ft.integer_or("points", 126, 3, 100000));
       if (!(s.force_min >= 0)) ft.fail("min", "must be >= 0");
       if (!(s.force_max > s.force_min)) ft.fail("max", "must be > min");
+      check_list(ft, "min", "controller.force_ref", {s.force_min});
+      check_list(ft, "max", "controller.force_ref", {s.force_max});
     } else {
       t.fail("force_ref", "missing: { min = .., max = .., points = .. } [N]");
     }
     s.refine_tolerance = t.number_or("refine_tolerance", 0.5);
-    if (!(s.refine_tolerance > 0)) t.fail("refine_tolerance", "must be > 0");
+    // 1e-6 N: far below any force a stand measures, and 1e10 times the floating-point spacing of
+    // forces of some 1000 N (a smaller tolerance could never be reached).
+    if (!(s.refine_tolerance >= 1e-6 && s.refine_tolerance <= s.force_max - s.force_min)) {
+      t.fail("refine_tolerance", fmt::format("= {}: must be in [1e-6, force_ref max - min = {}] N",
+                                             format_number(s.refine_tolerance),
+                                             format_number(s.force_max - s.force_min)));
+    }
     s.rtol = t.number_or("rtol", 1e-8);
     if (!(s.rtol >= 1e-13 && s.rtol <= 1e-3)) t.fail("rtol", "must be in [1e-13, 1e-3]");
+    for (const std::string& w : warnings)
+      std::fprintf(stderr, "paa thresholds: warning: %s\n", w.c_str());
+
+    // Size before work: scan + golden-section steps per cell and hysteresis.
+    const double df = (s.force_max - s.force_min) / (s.force_points - 1);
+    const double refine_steps =
+        std::min<double>(kMaxRefineSteps,
+                         std::max(0.0, std::log(2 * df / s.refine_tolerance) / std::log(1.618))) +
+        2;
+    SimulationOptions probe;
+    probe.settings.rtol = s.rtol;
+    const int n_threads = *threads > 0 ? *threads : default_threads();
+    check_work("paa thresholds",
+               static_cast<double>(masses.size() * speeds.size() * s.hysteresis.size()) *
+                   (s.force_points + refine_steps),
+               time_one_simulation(file.config, probe), n_threads, *force);
+    OutputFolder folder(*out, "thresholds");
 
     std::vector<ThresholdCell> cells(masses.size() * speeds.size());
     Progress progress("paa thresholds", static_cast<long>(cells.size()));
@@ -176,7 +222,6 @@ void register_thresholds(CLI::App& app) {
     });
     progress.finish();
 
-    make_directories(*out);
     CsvTable csv({"mass", "speed", "impact_energy", "ideal_force", "status", "force_ref",
                   "hysteresis", "peak_deceleration", "stroke_used", "peak_force",
                   "absorbed_fraction", "rebound_speed", "valve_switches", "scan_force_ref",
@@ -209,7 +254,7 @@ void register_thresholds(CLI::App& app) {
                     fmt::format("{:.1f}", ideal), "infeasible", "", "", "", ""});
       }
     }
-    write_file_atomic(*out + "/thresholds.csv", csv.str());
+    folder.write("thresholds.csv", csv.str());
     std::string hyst;
     for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + format_number(h);
     std::string text = fmt::format(
@@ -226,6 +271,10 @@ void register_thresholds(CLI::App& app) {
         *study, hyst, format_number(s.stroke_limit), s.force_points, format_number(s.force_min),
         format_number(s.force_max), format_number(s.refine_tolerance), format_number(s.rtol), sims);
     text += md.str();
+    if (!warnings.empty()) {
+      text += "\nWarnings (implausible values of the study file):\n\n";
+      for (const std::string& w : warnings) text += "- " + w + "\n";
+    }
     // Plot: force_ref against the impact energy, with the ideal line.
     CsvTable line({"energy", "ideal_force"});
     double emax = 0;
@@ -234,7 +283,7 @@ void register_thresholds(CLI::App& app) {
       const double e = emax * i / 50.0;
       line.add_row({format_number(e), format_number(e / s.stroke_limit)});
     }
-    write_file_atomic(*out + "/ideal_force.csv", line.str());
+    folder.write("ideal_force.csv", line.str());
     std::string error;
     Curve optimal;
     optimal.data_file = "thresholds.csv";
@@ -250,14 +299,15 @@ void register_thresholds(CLI::App& app) {
     ideal_line.legend = "ideal M v0^2 / (2 stroke_limit)";
     PlotStyle style;
     style.key = "top left";
-    if (plot_lines(*out, "force_ref_vs_energy", "Optimal force_ref against impact energy",
-                   "impact energy 1/2 M v0^2 [J]", "force [N]", {optimal, ideal_line}, &error,
-                   style)) {
+    if (plot_lines(folder.staging(), "force_ref_vs_energy",
+                   "Optimal force_ref against impact energy", "impact energy 1/2 M v0^2 [J]",
+                   "force [N]", {optimal, ideal_line}, &error, style)) {
       text += "\n![force_ref against impact energy](force_ref_vs_energy.png)\n";
     } else {
       text += "\n(plot not drawn: " + error + ")\n";
     }
-    write_file_atomic(*out + "/thresholds.md", text);
+    folder.write("thresholds.md", text);
+    folder.commit();
     std::printf("paa thresholds: %zu cells, %ld simulations; %s/thresholds.csv, thresholds.md\n",
                 cells.size(), sims, out->c_str());
   });

@@ -18,11 +18,15 @@
 //   stroke_limit = 0.095          # [m] default: the device stroke
 //   hysteresis = [5.0, 10.0]      # [N] candidates, default: [controller] hysteresis
 //   force_ref = { min = 0, max = 2500, points = 126 }   # [N] the scan
-//   refine_tolerance = 0.5        # [N] golden-section bracket width at the end
+//   refine_tolerance = 0.5        # [N] golden-section bracket width at the end, >= 1e-6 N
+//                                 #   (at most kMaxRefineSteps steps whatever it is)
 //   rtol = 1e-8
-// Output in DIR (default thresholds_out): thresholds.csv, thresholds.md,
-// force_ref_vs_energy.png (force_ref against the impact energy 1/2 M v0^2, with the ideal
-// constant force M v0^2 / (2 stroke_limit) that stops the body exactly at the limit).
+// Masses, speeds, hysteresis and force_ref values are checked against the parameter registry
+// (core/parameters.h); a table estimated to run longer than 30 min needs --force
+// (work_estimate.h); progress with the time left on stderr. Output in DIR (default
+// thresholds_out), written all at once at the end (studies/output_folder.h): thresholds.csv,
+// thresholds.md, force_ref_vs_energy.png (force_ref against the impact energy 1/2 M v0^2, with the
+// ideal constant force M v0^2 / (2 stroke_limit) that stops the body exactly at the limit).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -33,6 +37,9 @@
 #include "studies/study_file.h"
 
 namespace paa {
+
+// Golden-section steps allowed per cell and hysteresis (a cap that the tolerance cannot defeat).
+constexpr int kMaxRefineSteps = 100;
 
 struct ThresholdSearch {
   double stroke_limit = 0.095;             // [m]

@@ -247,47 +247,47 @@ struct RuleCase {
 
 TEST(ParseConfig, EveryRuleNamesFileKeyAndRule) {
   const std::vector<RuleCase> cases = {
-      {"device", "bore", "0", "must be > 0"},
-      {"device", "bore", "-0.03", "must be > 0"},
-      {"device", "piston_area", "0", "must be > 0"},
-      {"device", "rod_area", "0", "must be > 0"},
+      {"device", "bore", "0", "must be >= 0.001 m"},
+      {"device", "bore", "-0.03", "must be >= 0.001 m"},
+      {"device", "piston_area", "0", "must be >= 1e-06 m^2"},
+      {"device", "rod_area", "0", "must be >= 1e-08 m^2"},
       {"device", "rod_area", "8.042e-4", "must be < piston_area"},
       {"device", "rod_area", "1e-3", "must be < piston_area"},
-      {"device", "volume_C0", "-1e-05", "= -1e-05: must be > 0"},
-      {"device", "volume_D0", "0", "must be > 0"},
-      {"device", "stroke", "0", "must be > 0"},
+      {"device", "volume_C0", "-1e-05", "= -1e-05: must be >= 1e-09 m^3"},
+      {"device", "volume_D0", "0", "must be >= 1e-09 m^3"},
+      {"device", "stroke", "0", "must be >= 0.0001 m"},
       {"device", "stroke", "0.2", "empties chamber C"},
-      {"device", "valve_area", "-1e-6", "must be >= 0"},
-      {"device", "discharge_coefficient", "0", "must be in (0, 1]"},
-      {"device", "discharge_coefficient", "1.01", "must be in (0, 1]"},
-      {"device", "friction", "-1", "must be >= 0"},
-      {"device", "heat_transfer_coefficient", "-0.1", "must be >= 0"},
+      {"device", "valve_area", "-1e-6", "must be >= 0 m^2"},
+      {"device", "discharge_coefficient", "0", "must be > 0"},
+      {"device", "discharge_coefficient", "1.01", "must be <= 1"},
+      {"device", "friction", "-1", "must be >= 0 N"},
+      {"device", "heat_transfer_coefficient", "-0.1", "must be >= 0 W/(m^2 K)"},
       {"device", "bore", "nan", "must be finite"},
       {"device", "stroke", "inf", "must be finite"},
       {"device", "friction", "-inf", "must be finite"},
       {"device", "bore", "\"0.032\"", "must be a number, got a string"},
       {"device", "friction", "true", "must be a number, got a boolean"},
-      {"gas", "R", "0", "must be > 0"},
-      {"gas", "cv", "-743", "must be > 0"},
-      {"gas", "cp", "0", "must be > 0"},
-      {"gas", "kappa", "1", "must be > 1"},
-      {"gas", "kappa", "0.9", "must be > 1"},
-      {"ambient", "pressure", "0", "must be > 0"},
-      {"ambient", "temperature", "-1", "must be > 0"},
-      {"initial", "pressure", "0", "must be > 0"},
-      {"initial", "temperature", "0", "must be > 0"},
-      {"initial", "pressure_C", "-1", "must be > 0"},
-      {"initial", "pressure_D", "0", "must be > 0"},
-      {"initial", "temperature_C", "0", "must be > 0"},
-      {"initial", "temperature_D", "-5", "must be > 0"},
-      {"controller", "force_ref", "-1", "must be >= 0"},
-      {"controller", "hysteresis", "-1", "must be >= 0"},
+      {"gas", "R", "0", "must be >= 20 J/(kg K)"},
+      {"gas", "cv", "-743", "must be >= 50 J/(kg K)"},
+      {"gas", "cp", "0", "must be >= 50 J/(kg K)"},
+      {"gas", "kappa", "1", "must be > 1 ("},
+      {"gas", "kappa", "0.9", "must be > 1 ("},
+      {"ambient", "pressure", "0", "must be >= 1000 Pa"},
+      {"ambient", "temperature", "-1", "must be >= 100 K"},
+      {"initial", "pressure", "0", "must be >= 1000 Pa"},
+      {"initial", "temperature", "0", "must be >= 100 K"},
+      {"initial", "pressure_C", "-1", "must be >= 1000 Pa"},
+      {"initial", "pressure_D", "0", "must be >= 1000 Pa"},
+      {"initial", "temperature_C", "0", "must be >= 100 K"},
+      {"initial", "temperature_D", "-5", "must be >= 100 K"},
+      {"controller", "force_ref", "-1", "must be >= 0 N"},
+      {"controller", "hysteresis", "-1", "must be >= 0 N"},
       {"controller", "hysteresis", "0", "switches infinitely often"},
-      {"controller", "sample_period", "-1e-3", "must be >= 0"},
-      {"controller", "delay", "-1e-3", "must be >= 0"},
-      {"test", "amplitude", "0", "must be > 0"},
+      {"controller", "sample_period", "-1e-3", "must be >= 0 s"},
+      {"controller", "delay", "-1e-3", "must be >= 0 s"},
+      {"test", "amplitude", "0", "must be >= 1e-06 m"},
       {"test", "amplitude", "0.06", "must be <= [device] stroke"},
-      {"test", "frequency", "0", "must be > 0"},
+      {"test", "frequency", "0", "must be >= 0.0001 Hz"},
       {"test", "cycles", "0", "must be an integer in [1, 100000]"},
       {"test", "cycles", "100001", "must be an integer in [1, 100000]"},
       {"test", "cycles", "2.0", "must be an integer, got a float"},
@@ -298,12 +298,23 @@ TEST(ParseConfig, EveryRuleNamesFileKeyAndRule) {
       {"test", "speed", "1.0", "unknown key for drive = \"sine\""},
       {"device", "bore_diameter", "0.032", "unknown key"},
       {"gas", "gamma", "1.4", "unknown key"},
+      // Values no absorber has: refused with the unit they were probably given in.
+      {"initial", "pressure", "5", "was it given in bar (5 bar = 500000 Pa)"},
+      {"initial", "pressure", "0.5", "MPa (0.5 MPa = 500000 Pa)"},
+      {"initial", "temperature", "20", "degrees Celsius (20 degrees Celsius = 293.15 K)"},
+      {"ambient", "temperature", "1e308", "must be <= 1000 K"},
+      {"gas", "R", "1e308", "must be <= 5000 J/(kg K)"},
+      {"device", "bore", "32", "was it given in mm (32 mm = 0.032 m)?"},
+      {"device", "stroke", "5e-324", "must be >= 0.0001 m"},
+      {"device", "volume_C0", "1e308", "must be <= 1 m^3"},
+      {"test", "frequency", "1e308", "must be <= 1000 Hz"},
   };
   for (const RuleCase& c : cases) {
     const std::string msg = error_of(valid_doc().set(c.table, c.key, c.value).text());
     SCOPED_TRACE("[" + c.table + "] " + c.key + " = " + c.value + " -> " + msg);
-    EXPECT_EQ(msg.rfind("a.toml: ", 0), 0u);
-    EXPECT_NE(msg.find("[" + c.table + "] " + c.key), std::string::npos);
+    // "a.toml:LINE:COLUMN: [table] key ...": the file, where the value is, and the key.
+    EXPECT_EQ(msg.rfind("a.toml:", 0), 0u);
+    EXPECT_NE(msg.find(": [" + c.table + "] " + c.key), std::string::npos);
     EXPECT_NE(msg.find(c.rule), std::string::npos);
   }
 }
@@ -582,8 +593,9 @@ TEST(ToToml, RoundTripsExactly) {
   c.device.geometry.piston_area =
       std::numbers::pi * c.device.geometry.bore * c.device.geometry.bore / 4;
   c.device.geometry.volume_C0 = 1.0 / 3.0 * 1e-3;
-  c.device.friction = 1e20;  // large: must be written as a float, not an integer
-  c.device.heat_transfer_coefficient = 123456789.0;
+  // Large (inside the registry's physical ranges): written as floats, not integers.
+  c.device.friction = 9e5;
+  c.device.heat_transfer_coefficient = 98765.0;
   c.initial.pressure_D = 0.3e6 + 1e-9;
   c.initial.temperature_D = 300.125;
   c.controller.sample_period = 1e-4;

@@ -119,7 +119,7 @@ TEST(DesignProblem, BadFilesGetStrictErrors) {
       {with("mass = 3.0", "mass = 3.0\nweight = 2"),
        {"bad.toml", "[problem] weight", "unknown key"}},
       {with("mass = 3.0", "mass = \"heavy\""), {"[problem] mass", "must be a number", "a string"}},
-      {with("mass = 3.0", "mass = -3.0"), {"[problem] mass", "must be > 0"}},
+      {with("mass = 3.0", "mass = -3.0"), {"[problem] mass", "must be >= 0.001 kg"}},
       {with("mass = 3.0\n", ""), {"[problem] mass", "missing"}},
       {with("valve_area = [0.5e-6, 40e-6]", "valve_area = [40e-6, 0.5e-6]"),
        {"[design] valve_area", "min must be <= max"}},
@@ -143,7 +143,8 @@ TEST(DesignProblem, BadFilesGetStrictErrors) {
       {base + "[test]\ndrive = \"impact\"\nmass = 1\nspeed = 1\n", {"[test]", "not allowed"}},
       {base + "[pump]\nx = 1\n", {"bad.toml", "[pump]", "unknown table"}},
       // The device tables keep core/config.h's rules and messages.
-      {base + "[ambient]\npressure = -1\ntemperature = 292\n", {"[ambient] pressure", "> 0"}},
+      {base + "[ambient]\npressure = -1\ntemperature = 292\n",
+       {"[ambient] pressure", "must be >= 1000 Pa"}},
       {"[problem\nmass = 1", {"bad.toml", "TOML syntax error"}},
       {"[design]\nforce_ref = 1\n", {"[problem]", "missing table"}},
   };

@@ -197,7 +197,11 @@ TEST(Sweep, StudyErrorsNameFileTableAndKey) {
   EXPECT_NE(
       message(with("name = \"test.speed\"", "name = \"device.colour\"")).find("unknown parameter"),
       std::string::npos);
-  EXPECT_NE(message(with("min = 2e5", "min = -2e5")).find("breaks a config rule"),
+  // A range end no absorber has: the registry's rule (core/parameters.h), named at the key.
+  EXPECT_NE(message(with("min = 2e5", "min = -2e5"))
+                .find("[sweep.parameter #2] min: = -200000: must be >= 1000 Pa"),
+            std::string::npos);
+  EXPECT_NE(message(with("min = 2e5", "min = 2")).find("was it given in bar (2 bar = 200000 Pa)"),
             std::string::npos);
   EXPECT_NE(message(with("[sweep.limits]", "[sweep.limit]")).find("[sweep] limit: unknown key"),
             std::string::npos);
