@@ -152,6 +152,11 @@ std::string read_file(const fs::path& path, const std::string& what) {
   if (!fs::is_regular_file(path, ec)) {
     fail(fmt::format("{}: {} is not a regular file", path.string(), what));
   }
+  // The size first: a huge (or sparse) file is refused before a byte of it is read.
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxFileBytes) {
+    fail(fmt::format("{}: {} is {} bytes, larger than {} bytes", path.string(), what, size,
+                     kMaxFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(fmt::format("{}: cannot open {}", path.string(), what));
   std::string text;

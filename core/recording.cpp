@@ -67,6 +67,10 @@ std::string read_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(fmt::format("{}: missing", path.string()));
   if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: not a regular file", path.string()));
+  // The size first: a huge (or sparse) file is refused before a byte of it is read.
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxFileBytes) {
+    fail(fmt::format("{}: {} bytes, larger than {} bytes", path.string(), size, kMaxFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(fmt::format("{}: cannot open", path.string()));
   std::string text;

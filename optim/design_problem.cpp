@@ -364,6 +364,11 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
 DesignProblem load_design_problem(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: problem file does not exist", path));
+  // A problem file is a few kB of TOML: anything above 16 MiB is refused before it is read.
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxBytes) {
+    fail(fmt::format("{}: the problem file is {} bytes, more than {}", path, size, kMaxBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(fmt::format("{}: cannot open the problem file", path));
   std::stringstream buffer;

@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "studies/io.h"
@@ -53,7 +55,27 @@ std::string read_small(int fd) {
   return text;
 }
 
+// Staging folders of this process and their output folders (kept after the OutputFolder is
+// gone: main() prints its error after the unwinding).
+std::mutex names_mutex;
+std::vector<std::pair<std::string, std::string>>& staging_names() {
+  static std::vector<std::pair<std::string, std::string>> names;
+  return names;
+}
+
 }  // namespace
+
+std::string with_final_names(const std::string& message) {
+  std::lock_guard<std::mutex> lock(names_mutex);
+  std::string out = message;
+  for (const auto& [staging, dir] : staging_names()) {
+    for (size_t at = out.find(staging); at != std::string::npos; at = out.find(staging, at)) {
+      out.replace(at, staging.size(), dir);
+      at += dir.size();
+    }
+  }
+  return out;
+}
 
 void set_run_description(const std::string& command_line) {
   std::string clean;
@@ -109,6 +131,10 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& command)
     }
   }
   staging_ = (fs::path(dir_) / (kStagingPrefix + std::to_string(::getpid()))).string();
+  {
+    std::lock_guard<std::mutex> lock(names_mutex);
+    staging_names().emplace_back(staging_, dir_);
+  }
   fs::create_directories(staging_, ec);
   if (ec) {
     ::close(lock_fd_);

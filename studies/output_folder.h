@@ -33,6 +33,11 @@ class OutputFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A message with every staging folder of this process replaced by its output folder, so that a
+// write error names the file the user will look for ("out/summary.json", not
+// "out/.paa-staging-4242/summary.json"). main() passes every error through it.
+std::string with_final_names(const std::string& message);
+
 // The command line of this process, as the lock file names it (set once by main()).
 void set_run_description(const std::string& command_line);
 const std::string& run_description();

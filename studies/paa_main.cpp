@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
                  "machine's memory; make the study, grid, sample count or --points smaller\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "paa: error: %s\n", e.what());
+    std::fprintf(stderr, "paa: error: %s\n", paa::with_final_names(e.what()).c_str());
     return 1;
   }
   return paa::command_exit_code();

@@ -1,5 +1,6 @@
 #include "studies/plots.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -116,11 +117,15 @@ bool run_gnuplot(const std::string& dir, const std::string& name, const std::str
   };
   if (!run.started) return fail("gnuplot not run: " + run.error);
   if (!run.ok()) {
+    // A full disk (or a file size limit: SIGXFSZ) is a write error, not a failed plot.
     const bool no_space = run.output.find("No space left") != std::string::npos ||
-                          run.output.find("File too large") != std::string::npos;
+                          run.output.find("File too large") != std::string::npos ||
+                          run.signal == SIGXFSZ;
     if (no_space) {
       fs::remove(folder / tmp_png, ec);
-      throw std::runtime_error((folder / png).string() + ": cannot write: " + run.output);
+      throw std::runtime_error((folder / png).string() + ": cannot write (gnuplot: " +
+                               (run.output.empty() ? "file size limit exceeded" : run.output) +
+                               ")");
     }
     return fail("gnuplot failed on " + (folder / (name + ".gp")).string() + ": " +
                 (run.signal ? "killed by signal " + std::to_string(run.signal) : run.output));

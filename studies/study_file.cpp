@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -71,6 +72,16 @@ StudyFile parse_study(const std::string& text, const std::string& source,
 
 StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables) {
   std::string text;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw StudyError(path + ": the study file does not exist or is not a regular file");
+  }
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxStudyFileBytes) {
+    throw StudyError(
+        fmt::format("{}: the study file is {} bytes, more than {} (a study is a few "
+                    "kB of TOML; list values as a grid range)",
+                    path, size, kMaxStudyFileBytes));
+  }
   try {
     text = read_file(path);
   } catch (const std::exception& e) {

@@ -38,6 +38,9 @@ struct StudyFile {
   toml::table study;  // the study's own tables
 };
 
+// Study files larger than this are refused before they are read.
+constexpr std::uintmax_t kMaxStudyFileBytes = 16u << 20;
+
 // Reads PATH; `study_tables` are the top-level tables the command accepts besides the config
 // tables. Throws StudyError (or ConfigError from parse_config).
 StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables);

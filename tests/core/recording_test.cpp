@@ -2,6 +2,7 @@
 // recording tomls, recording sets and the write/load round trip.
 #include "core/recording.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -376,6 +377,90 @@ TEST(WriteRecording, RejectsAChannelSampleOffTheRows) {
   r.config = default_config();
   EXPECT_THROW(write_recording(r, dir.string()), RecordingError);
   EXPECT_FALSE(fs::exists(dir / "bad.csv"));
+}
+
+// ---- A recording that contradicts its own toml (or physics) is named as such, before any fit.
+
+// The message load_recording throws for the pair (kToml with `toml_edit` applied, `csv`).
+std::string consistency_error(const std::string& csv, const std::string& from = "",
+                              const std::string& to = "") {
+  const fs::path dir = fresh_dir();
+  std::string toml = kToml;
+  if (!from.empty()) toml.replace(toml.find(from), from.size(), to);
+  write_file(dir / "rec.csv", csv);
+  write_file(dir / "rec.toml", toml);
+  try {
+    load_recording((dir / "rec").string());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// 1 kHz rows of a slow ramp at rest pressure (the toml's 0.5 MPa, 292 K): consistent.
+std::string ramp_csv(double t_scale = 1.0, double z_scale = 1.0, double p_scale = 1.0,
+                     double T_offset = 0.0, bool valve = false) {
+  std::string csv = std::string("t,z,p_C,p_D,T_C,T_D") + (valve ? ",valve" : "") + "\n";
+  for (int i = 0; i < 200; ++i) {
+    const double t = 1e-3 * i;
+    csv += fmt::format("{},{},{},{},{},{}{}\n", t * t_scale, 0.05 * t * z_scale, 5e5 * p_scale,
+                       5e5 * p_scale, 292.0 + T_offset, 292.0 + T_offset, valve ? ",0" : "");
+  }
+  return csv;
+}
+
+TEST(RecordingConsistency, AConsistentRecordingLoads) {
+  EXPECT_EQ(consistency_error(ramp_csv()), "");
+  EXPECT_EQ(consistency_error(ramp_csv(1, 1, 1, 0, true)), "");  // a valve column, a valve
+}
+
+TEST(RecordingConsistency, TomlPressureAgainstTheFirstSamples) {
+  // The case: toml 0.3 MPa, csv starting at 0.5 MPa.
+  const std::string msg = consistency_error(ramp_csv(), "pressure = 0.5e6", "pressure = 0.3e6");
+  EXPECT_NE(msg.find("rec.toml: [initial] pressure (chamber C) = 300000 Pa"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("column 'p_C'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("starts at 500000 Pa"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("does not describe this csv's first row"), std::string::npos) << msg;
+  // Within the stated tolerance (10 kPa or 10 %): accepted.
+  EXPECT_EQ(consistency_error(ramp_csv(), "pressure = 0.5e6", "pressure = 0.46e6"), "");
+}
+
+TEST(RecordingConsistency, UnitMistakesInTheCsvAreNamed) {
+  const std::string bar = consistency_error(ramp_csv(1, 1, 1e-5));
+  EXPECT_NE(bar.find("rec.csv: column 'p_C'"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("was it given in bar (5 bar = 500000 Pa)"), std::string::npos) << bar;
+  const std::string celsius = consistency_error(ramp_csv(1, 1, 1, -273.15));
+  EXPECT_NE(celsius.find("column 'T_C'"), std::string::npos) << celsius;
+  EXPECT_NE(celsius.find("degrees Celsius"), std::string::npos) << celsius;
+  const std::string ms = consistency_error(ramp_csv(1000));
+  EXPECT_NE(ms.find("rec.csv: column 't'"), std::string::npos) << ms;
+  EXPECT_NE(ms.find("was t given in ms"), std::string::npos) << ms;
+  const std::string mm = consistency_error(ramp_csv(1, 1000));
+  EXPECT_NE(mm.find("rec.csv: column 'z'"), std::string::npos) << mm;
+  EXPECT_NE(mm.find("was z given in mm?"), std::string::npos) << mm;
+}
+
+TEST(RecordingConsistency, TomlUnitMistakesAreNamed) {
+  const std::string bar = consistency_error(ramp_csv(), "pressure = 0.5e6", "pressure = 5");
+  EXPECT_NE(bar.find("rec.toml:"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("[initial] pressure = 5"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("bar (5 bar = 500000 Pa)"), std::string::npos) << bar;
+  const std::string stroke = consistency_error(ramp_csv(), "stroke = 0.1", "stroke = 0.001");
+  EXPECT_NE(stroke.find("column 'z'"), std::string::npos) << stroke;
+}
+
+TEST(RecordingConsistency, ValveColumnWithoutAValve) {
+  const std::string msg =
+      consistency_error(ramp_csv(1, 1, 1, 0, true), "valve_area = 3.0e-6", "valve_area = 0");
+  EXPECT_NE(msg.find("rec.csv: column 'valve'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("valve_area = 0"), std::string::npos) << msg;
+}
+
+TEST(RecordingConsistency, SemicolonAndTabSeparatedFilesAreNamed) {
+  EXPECT_NE(csv_error("t;z;F\n0;0;1\n0,1;0,01;2\n").find("separated by semicolons"),
+            std::string::npos);
+  EXPECT_NE(csv_error("t\tz\n0\t0\n1\t1\n").find("separated by tabs"), std::string::npos);
 }
 
 }  // namespace
