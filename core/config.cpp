@@ -191,7 +191,8 @@ bool is_bare_key_char(char c) {
 // line-ending backslash followed by a non-ASCII character; each message says so.
 void prescan_toml(std::string_view s, const std::string& source, bool allow_arrays) {
   const size_t n = s.size();
-  size_t i = 0, line = 1, line_start = 0;
+  // A UTF-8 byte order mark (Windows editors write one) starts the file: skipped, as toml++ does.
+  size_t i = s.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, line = 1, line_start = i;
   bool statement_start = true;  // at the start of a line outside any value
   std::string brackets;         // open arrays and inline tables (allow_arrays only)
   bool in_header = false;
@@ -581,7 +582,14 @@ Config default_config() {
 
 Config parse_config(std::string_view toml_text, const std::string& source,
                     const std::string& base_dir) {
-  return parse_tables(parse_text(toml_text, source), source, base_dir, /*strict=*/false, {});
+  const toml::table root = parse_text(toml_text, source);
+  Config c = parse_tables(root, source, base_dir, /*strict=*/false, {});
+  if (root.empty()) {
+    c.warnings.push_back(source +
+                         ": no table at all (an empty file?): every value is the built-in default "
+                         "(the paper's device, impact M = 5 kg at 5 m/s)");
+  }
+  return c;
 }
 
 Config parse_config_strict(std::string_view toml_text, const std::string& source,

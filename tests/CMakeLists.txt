@@ -12,3 +12,21 @@ foreach(area core optim studies)
                          PROPERTIES ENVIRONMENT "PAA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+
+# The bad-input suite (issue 8): a catalogue of bad inputs run on the built `paa` binary, one
+# test per class (robustness_tests), and the writer of results/robustness.md (robustness_report,
+# in the build folder: ./build/robustness_report --paa ./build/paa --write results/robustness.md).
+add_library(robustness_catalogue STATIC ${CMAKE_CURRENT_SOURCE_DIR}/robustness/catalogue.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/robustness/runner.cpp)
+target_link_libraries(robustness_catalogue PUBLIC paa_studies paa_optim paa_core fmt::fmt)
+target_compile_definitions(robustness_catalogue PRIVATE PAA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_executable(robustness_tests ${CMAKE_CURRENT_SOURCE_DIR}/robustness/robustness_test.cpp)
+target_link_libraries(robustness_tests PRIVATE robustness_catalogue GTest::gtest GTest::gtest_main
+                      Threads::Threads)
+add_dependencies(robustness_tests paa)
+gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "PAA_BINARY_DIR=${PROJECT_BINARY_DIR}")
+add_executable(robustness_report ${CMAKE_CURRENT_SOURCE_DIR}/robustness/robustness_report.cpp)
+target_link_libraries(robustness_report PRIVATE robustness_catalogue)
+add_dependencies(robustness_report paa)
+set_target_properties(robustness_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
