@@ -19,6 +19,13 @@ option(PAA_BENCH "Build the Google Benchmark targets" ON)
 option(PAA_MPI "Build the MPI study runner (OpenMPI)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(PAA_FUZZ)
+  # Every library instrumented for libFuzzer's coverage and checked by ASan and UBSan; only the
+  # fuzz targets (fuzz/) link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(PAA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

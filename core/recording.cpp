@@ -236,12 +236,11 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
           fail(fmt::format("{}:{}: column 'valve': {}: must be 0 or 1", source, line_no, cell));
         }
         if (must_be_positive(channel) && !(v > 0)) {
-          fail(fmt::format("{}:{}: column '{}': {}: must be > 0 ({})", source, line_no, channel,
-                           cell,
-                           channel[0] == 'p'
-                               ? "an absolute pressure in Pa: was a gauge pressure recorded?"
-                               : "an absolute temperature in K: was it recorded in degrees "
-                                 "Celsius?"));
+          fail(fmt::format(
+              "{}:{}: column '{}': {}: must be > 0 ({})", source, line_no, channel, cell,
+              channel[0] == 'p' ? "an absolute pressure in Pa: was a gauge pressure recorded?"
+                                : "an absolute temperature in K: was it recorded in degrees "
+                                  "Celsius?"));
         }
         channels[r - 2].value.push_back(v);
       }

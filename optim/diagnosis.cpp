@@ -233,6 +233,7 @@ struct Prepared {
   double t0 = 0.0, t_end = 0.0;
   bool fit_temperature = false;
   std::vector<double> rz_t, zdot;  // smoothed speed at the rows, for phases
+  double zdot_max = 0.0;           // max |zdot| (computed once: phase_label runs per window)
   Channel valve;                   // recorded command (may be empty)
   long samples = 0;
 };
@@ -500,6 +501,7 @@ class Problem {
     for (size_t i = 0; i < n; ++i) {
       const size_t a = i >= 5 ? i - 5 : 0, b = std::min(n - 1, i + 5);
       if (b > a) p.zdot[i] = (r.z[b] - r.z[a]) / (r.t[b] - r.t[a]);
+      p.zdot_max = std::max(p.zdot_max, std::abs(p.zdot[i]));
     }
     bool has_t = false;
     for (const char* name : {"F", "p_C", "p_D", "T_C", "T_D"}) {
@@ -713,8 +715,7 @@ std::string phase_label(const Prepared& p, const Evaluation& ev, double ta, doub
   const size_t a = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), ta) - t.begin());
   size_t b = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), tb) - t.begin());
   if (b <= a) b = std::min(t.size(), a + 1);
-  double vmax = 0.0;
-  for (double v : p.zdot) vmax = std::max(vmax, std::abs(v));
+  const double vmax = p.zdot_max;
   int open = 0, total = 0, pos = 0, neg = 0, still = 0;
   for (size_t i = a; i < b && i < t.size(); ++i) {
     int valve = 0;

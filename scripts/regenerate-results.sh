@@ -14,3 +14,4 @@ $PAA sensitivity studies/sensitivity_default.toml --out results/studies/sensitiv
 $PAA sweep studies/sweep_default.toml --out results/studies/sweep --throughput-report results/studies/throughput.md
 $PAA diagnosis-proof --out results/diagnosis --seed 1
 ./build/kernel_bench --write-report results/bench.md
+./build/robustness_report --paa ./build/paa --write results/robustness.md

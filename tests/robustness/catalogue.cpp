@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <atomic>
-
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -78,10 +77,8 @@ int line_of(const std::string& text, const std::string& table, const std::string
   return line;
 }
 
-
 std::string sweep_study(const std::string& sweep_extra = "") {
-  return impact_toml() +
-         "\n[sweep]\nchunk_size = 2\n" + sweep_extra +
+  return impact_toml() + "\n[sweep]\nchunk_size = 2\n" + sweep_extra +
          "\n[[sweep.parameter]]\nname = \"test.speed\"\nvalues = [3.0, 5.0]\n"
          "\n[[sweep.parameter]]\nname = \"initial.pressure\"\nmin = 3e5\nmax = 5e5\npoints = 3\n";
 }
@@ -90,7 +87,8 @@ std::string sweep_study(const std::string& sweep_extra = "") {
 std::string slow_sweep_study() {
   return drive_toml(DriveKind::kTriangle) +
          "\n[sweep]\nchunk_size = 4\n"
-         "\n[[sweep.parameter]]\nname = \"controller.force_ref\"\nmin = 100\nmax = 600\npoints = 40\n"
+         "\n[[sweep.parameter]]\nname = \"controller.force_ref\"\nmin = 100\nmax = 600\npoints = "
+         "40\n"
          "\n[[sweep.parameter]]\nname = \"initial.pressure\"\nmin = 3e5\nmax = 5e5\npoints = 50\n";
 }
 
@@ -104,7 +102,8 @@ std::string sensitivity_study() {
   return impact_toml() +
          "\n[sensitivity]\nrtol = 1e-8\n"
          "\n[sensitivity.global]\nmorris_trajectories = 2\nsobol_samples = 4\nbootstrap = 10\n"
-         "\n[[sensitivity.global.parameter]]\nname = \"device.valve_area\"\nmin = 1e-6\nmax = 6e-6\n"
+         "\n[[sensitivity.global.parameter]]\nname = \"device.valve_area\"\nmin = 1e-6\nmax = "
+         "6e-6\n"
          "\n[[sensitivity.global.parameter]]\nname = \"controller.force_ref\"\nmin = 300\nmax = "
          "900\n";
 }
@@ -132,8 +131,8 @@ const RecordingText& recording_text() {
     options.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
     const Recording rec =
         synthesize_recording(t, nominal, nominal, Effects{}, options, SyntheticNoise{}, rng);
-    const fs::path dir = fs::temp_directory_path() /
-                         ("paa_robustness_recording_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("paa_robustness_recording_" + std::to_string(::getpid()));
     write_recording(rec, dir.string());
     text.csv = read_text(dir / "tri.csv");
     text.toml = read_text(dir / "tri.toml");
@@ -249,8 +248,8 @@ void empty_files() {
       {"e.toml: [thresholds]: missing table"}, file("e.toml", ""));
   add(cls, "optimize: empty problem", {"optimize", "e.toml", "--out", "o"},
       {"e.toml: [problem]: missing table"}, file("e.toml", ""));
-  add(cls, "recording: empty csv", {"diagnose", "rec", "--out", "o"},
-      {"rec/tri.csv:1: empty file"}, [](const Sandbox& s) {
+  add(cls, "recording: empty csv", {"diagnose", "rec", "--out", "o"}, {"rec/tri.csv:1: empty file"},
+      [](const Sandbox& s) {
         s.write("rec/tri.csv", "");
         s.write("rec/tri.toml", recording_text().toml);
       });
@@ -288,7 +287,8 @@ void truncated_files() {
   add(cls, "config cut inside a table header", {"simulate", "t.toml", "--out", "o"},
       {"t.toml:", "TOML syntax error"}, file("t.toml", t.substr(0, t.find("[gas]") + 3)));
   add(cls, "config cut inside a string", {"simulate", "t.toml", "--out", "o"},
-      {"t.toml:", "TOML syntax error"}, file("t.toml", t.substr(0, t.find("note = \"") + 8) + "ab"));
+      {"t.toml:", "TOML syntax error"},
+      file("t.toml", t.substr(0, t.find("note = \"") + 8) + "ab"));
   add(cls, "config cut inside [device]", {"simulate", "t.toml", "--out", "o"},
       {"t.toml: [device] stroke: missing (required key)"},
       file("t.toml", t.substr(0, t.find("stroke = "))));
@@ -327,18 +327,16 @@ void wrong_types() {
       {"w.toml: device: must be a table, got an integer"}, file("w.toml", "device = 3\n"));
   add(cls, "chunk_size as a string", {"sweep", "w.toml", "--out", "o"},
       {"[sweep] chunk_size: must be an integer"},
-      file("w.toml", sweep_study("chunk_size = \"4\"\n").replace(
-                         sweep_study().find("chunk_size = 2\n"), 15, "")));
+      file("w.toml", sweep_study("chunk_size = \"4\"\n")
+                         .replace(sweep_study().find("chunk_size = 2\n"), 15, "")));
   add(cls, "masses as a number", {"thresholds", "w.toml", "--out", "o"},
-      {"[thresholds] masses: must be an array of numbers"},
-      file("w.toml", [] {
+      {"[thresholds] masses: must be an array of numbers"}, file("w.toml", [] {
         std::string s = thresholds_study();
         s.replace(s.find("masses = [5.0]"), 14, "masses = 5.0");
         return s;
       }()));
   add(cls, "problem mass as a string", {"optimize", "w.toml", "--out", "o"},
-      {"[problem] mass: must be a number, got a string"},
-      file("w.toml", [] {
+      {"[problem] mass: must be a number, got a string"}, file("w.toml", [] {
         std::string s = problem_toml();
         s.replace(s.find("mass = 3.0"), 10, "mass = \"3\"");
         return s;
@@ -348,8 +346,8 @@ void wrong_types() {
 void duplicate_keys() {
   const char* cls = "duplicate key";
   const std::string t = impact_toml();
-  const std::string dup = t.substr(0, t.find("stroke = ")) + "bore = 0.04\n" +
-                          t.substr(t.find("stroke = "));
+  const std::string dup =
+      t.substr(0, t.find("stroke = ")) + "bore = 0.04\n" + t.substr(t.find("stroke = "));
   add(cls, "config: bore twice", {"simulate", "d.toml", "--out", "o"},
       {fmt::format("d.toml:{}:", line_of(t, "device", "stroke")), "TOML syntax error"},
       file("d.toml", dup));
@@ -374,18 +372,15 @@ void unknown_keys() {
       {"u.toml:", "[device] bore_diameter: unknown key"},
       file("u.toml", set_key(t, "device", "bore_diameter", "0.032")));
   add(cls, "study: [sweep] chunk_sise", {"sweep", "u.toml", "--out", "o"},
-      {"u.toml: [sweep] chunk_sise: unknown key"},
-      file("u.toml", sweep_study("chunk_sise = 3\n")));
+      {"u.toml: [sweep] chunk_sise: unknown key"}, file("u.toml", sweep_study("chunk_sise = 3\n")));
   add(cls, "study: [thresholds] table in a sweep study", {"sweep", "u.toml", "--out", "o"},
       {"u.toml: [thresholds]: unknown table", "sweep"},
       file("u.toml", sweep_study() + "\n[thresholds]\nmasses = [1.0]\n"));
   add(cls, "problem: [problme] (every table of a problem listed)",
-      {"optimize", "u.toml", "--out", "o"},
-      {"u.toml: [problme]: unknown table", "problem, design"},
+      {"optimize", "u.toml", "--out", "o"}, {"u.toml: [problme]: unknown table", "problem, design"},
       file("u.toml", problem_toml() + "\n[problme]\nmass = 1.0\n"));
   add(cls, "study: unknown parameter name", {"sweep", "u.toml", "--out", "o"},
-      {"[sweep.parameter #1] name", "unknown parameter \"device.colour\""},
-      file("u.toml", [] {
+      {"[sweep.parameter #1] name", "unknown parameter \"device.colour\""}, file("u.toml", [] {
         std::string s = sweep_study();
         s.replace(s.find("\"test.speed\""), 12, "\"device.colour\"");
         return s;
@@ -398,11 +393,11 @@ void non_utf8() {
   add(cls, "a byte 0xff after a value", {"simulate", "n.toml", "--out", "o"},
       {fmt::format("n.toml:{}:", line_of(t, "device", "bore")), "non-ASCII"},
       file("n.toml", set_key(t, "device", "bore", "0.032\xff")));
-  add(cls, "0xff in a key of a study", {"sweep", "n.toml", "--out", "o"},
-      {"n.toml:", "non-ASCII"}, file("n.toml", sweep_study("chunk\xff = 3\n")));
-  Case& name = add(cls, "a config file name that is not UTF-8 (summary.json still written)",
-                   {"simulate", "cfg\xff.toml", "--out", "o", "--no-plots"}, {},
-                   file("cfg\xff.toml", t));
+  add(cls, "0xff in a key of a study", {"sweep", "n.toml", "--out", "o"}, {"n.toml:", "non-ASCII"},
+      file("n.toml", sweep_study("chunk\xff = 3\n")));
+  Case& name =
+      add(cls, "a config file name that is not UTF-8 (summary.json still written)",
+          {"simulate", "cfg\xff.toml", "--out", "o", "--no-plots"}, {}, file("cfg\xff.toml", t));
   writes(name, "o");
   name.check = [](const Sandbox& s, const RunResult&) -> std::string {
     const std::string j = read_text(s.root / "o" / "summary.json");
@@ -419,8 +414,8 @@ void crlf_bom() {
   writes(add(cls, "config with CRLF line ends", {"simulate", "c.toml", "--out", "o", "--no-plots"},
              {}, file("c.toml", crlf)),
          "o");
-  writes(add(cls, "config with a UTF-8 BOM", {"simulate", "c.toml", "--out", "o", "--no-plots"},
-             {}, file("c.toml", "\xEF\xBB\xBF" + impact_toml())),
+  writes(add(cls, "config with a UTF-8 BOM", {"simulate", "c.toml", "--out", "o", "--no-plots"}, {},
+             file("c.toml", "\xEF\xBB\xBF" + impact_toml())),
          "o");
   Case& k = add(cls, "kinematic csv with BOM and CRLF",
                 {"simulate", "k.toml", "--out", "o", "--no-plots"}, {}, [](const Sandbox& s) {
@@ -498,8 +493,8 @@ void huge_inputs() {
       }()));
   add(cls, "simulate --points 1e9", {"simulate", "--points", "1000000000", "--out", "o"},
       {"--points", "must be an integer in [0, 100000000]"});
-  add(cls, "simulate --points 5e6 without --force", {"simulate", "--points", "5000000", "--out", "o"},
-      {"--points 5000000", "without --force"});
+  add(cls, "simulate --points 5e6 without --force",
+      {"simulate", "--points", "5000000", "--out", "o"}, {"--points 5000000", "without --force"});
   add(cls, "thresholds over 1e5 force_ref points x 1e6 cells",
       {"thresholds", "h.toml", "--out", "o"}, {"paa thresholds:", "rerun with --force"},
       file("h.toml", [] {
@@ -554,10 +549,10 @@ void unit_mistakes() {
   };
   for (const Mistake& m : warned) {
     const std::string text = set_key(t, m.table, m.key, m.literal);
-    Case& c = add(cls, fmt::format("[{}] {} = {} (possible: a warning)", m.table, m.key, m.literal),
-                  {"simulate", "u.toml", "--out", "o", "--no-plots"},
-                  {"warning", fmt::format("[{}] {} = ", m.table, m.key), m.words},
-                  file("u.toml", text));
+    Case& c =
+        add(cls, fmt::format("[{}] {} = {} (possible: a warning)", m.table, m.key, m.literal),
+            {"simulate", "u.toml", "--out", "o", "--no-plots"},
+            {"warning", fmt::format("[{}] {} = ", m.table, m.key), m.words}, file("u.toml", text));
     writes(c, "o", {0, 2});
     c.check = [](const Sandbox& s, const RunResult&) -> std::string {
       return read_text(s.root / "o/summary.json").find("\"warnings\": [\n") != std::string::npos
@@ -575,8 +570,8 @@ void unit_mistakes() {
   const RecordingText& r = recording_text();
   add(cls, "recording: pressures in bar", {"diagnose", "rec", "--out", "o"},
       {"rec/tri.csv: column 'p_C'", "was it given in bar"},
-      recording(map_column(map_column(r.csv, "p_C", [](auto& v) { return scaled(v, 1e-5); }),
-                           "p_D", [](auto& v) { return scaled(v, 1e-5); }),
+      recording(map_column(map_column(r.csv, "p_C", [](auto& v) { return scaled(v, 1e-5); }), "p_D",
+                           [](auto& v) { return scaled(v, 1e-5); }),
                 r.toml));
   add(cls, "recording: temperatures in degrees Celsius", {"diagnose", "rec", "--out", "o"},
       {"rec/tri.csv:", "column 'T_", "degrees Celsius"},
@@ -604,8 +599,7 @@ void contradicting_recordings() {
     };
   };
   add(cls, "toml 0.3 MPa, csv starting at 0.5 MPa", {"diagnose", "rec", "--out", "o"},
-      {"rec/tri.toml: [initial] pressure (chamber C) = 300000 Pa", "column 'p_C'",
-       "starts at"},
+      {"rec/tri.toml: [initial] pressure (chamber C) = 300000 Pa", "column 'p_C'", "starts at"},
       recording(r.csv, set_key(r.toml, "initial", "pressure", "300000.0")));
   add(cls, "toml 320 K, csv starting at 292 K", {"diagnose", "rec", "--out", "o"},
       {"[initial] temperature (chamber C) = 320 K", "column 'T_C'"},
@@ -674,10 +668,14 @@ void long_jobs() {
   const std::string t = impact_toml();
   // The issue's hanging inputs: each is refused, by name, before any work.
   const std::tuple<const char*, const char*, const char*> hangs[] = {
-      {"test", "speed", "5e-324"},        {"device", "stroke", "5e-324"},
-      {"initial", "temperature", "1e308"}, {"ambient", "temperature", "1e308"},
-      {"gas", "R", "1e308"},              {"device", "bore", "1e308"},
-      {"device", "volume_C0", "1e308"},   {"initial", "pressure", "1e-308"},
+      {"test", "speed", "5e-324"},
+      {"device", "stroke", "5e-324"},
+      {"initial", "temperature", "1e308"},
+      {"ambient", "temperature", "1e308"},
+      {"gas", "R", "1e308"},
+      {"device", "bore", "1e308"},
+      {"device", "volume_C0", "1e308"},
+      {"initial", "pressure", "1e-308"},
   };
   for (const auto& [table, key, literal] : hangs) {
     const std::string text = set_key(t, table, key, literal);
@@ -747,8 +745,9 @@ void odd_names() {
   odd("simulate: config and folder named like shell commands", {"simulate", kHostileStem + ".toml"},
       file(kHostileStem + ".toml", impact_toml()));
   odd("paper", {"paper", "--no-cross-check", "--points", "100"}, {});
-  odd("optimize", {"optimize", "--evaluations", "5", "--adaptive-evaluations", "2", "--no-bound",
-                   "--no-compare-global", "--threads", "2"},
+  odd("optimize",
+      {"optimize", "--evaluations", "5", "--adaptive-evaluations", "2", "--no-bound",
+       "--no-compare-global", "--threads", "2"},
       {});
   odd("sweep (with a heat map)", {"sweep", kHostileStem + ".toml", "--threads", "2"},
       file(kHostileStem + ".toml",
@@ -827,15 +826,17 @@ void suite_files() {
     Case& c = add(cls, std::string("sweep: ") + p.name, {}, {p.words});
     writes(c, "o");
     c.custom = [edit = p.edit, words = std::string(p.words)](const Sandbox& s,
-                                                              std::string* failure) {
+                                                             std::string* failure) {
       s.write("s.toml", sweep_study());
       const std::string reference = reference_sweep(s, sweep_study());
       RunResult first = s.run({"sweep", "s.toml", "--out", "o", "--threads", "1"});
       const fs::path part = s.root / "o/parts/chunk_000000.csv";
       write_text(part, edit(read_text(part)));
       RunResult second = s.run({"sweep", "s.toml", "--out", "o", "--threads", "1"});
-      if (first.exit_code != 0) *failure = "first run failed: " + first.err;
-      else if (second.exit_code != 0) *failure = "rerun failed: " + second.err;
+      if (first.exit_code != 0)
+        *failure = "first run failed: " + first.err;
+      else if (second.exit_code != 0)
+        *failure = "rerun failed: " + second.err;
       else if (second.err.find("chunk_000000.csv") == std::string::npos)
         *failure = "the corrupt part was not reported: " + second.err;
       else if (read_text(s.root / "o/sweep.csv") != reference)
@@ -847,9 +848,10 @@ void suite_files() {
                     {"holds the parts of another sweep", "--restart"});
   writes(drive, "o", {1});
   drive.custom = [](const Sandbox& s, std::string* failure) {
-    const std::string study = "[test]\ndrive = \"kinematic\"\nrecording = \"k.csv\"\n"
-                              "[sweep]\n[[sweep.parameter]]\nname = \"controller.force_ref\"\n"
-                              "values = [100.0, 300.0]\n";
+    const std::string study =
+        "[test]\ndrive = \"kinematic\"\nrecording = \"k.csv\"\n"
+        "[sweep]\n[[sweep.parameter]]\nname = \"controller.force_ref\"\n"
+        "values = [100.0, 300.0]\n";
     s.write("s.toml", study);
     s.write("k.csv", "t,z\n0,0\n0.1,0.02\n0.2,0.04\n0.3,0.02\n0.4,0\n");
     const RunResult first = s.run({"sweep", "s.toml", "--out", "o"});
@@ -857,16 +859,20 @@ void suite_files() {
     s.write("k.csv", "t,z\n0,0\n0.1,0.03\n0.2,0.06\n0.3,0.03\n0.4,0\n");
     const RunResult refused = s.run({"sweep", "s.toml", "--out", "o"});
     const RunResult restarted = s.run({"sweep", "s.toml", "--out", "o", "--restart"});
-    if (first.exit_code != 0) *failure = "first run failed: " + first.err;
-    else if (refused.exit_code != 1) *failure = "the edited drive was not refused";
-    else if (read_text(s.root / "o/sweep.csv") == before) *failure = "--restart kept old rows";
-    else if (restarted.exit_code != 0) *failure = "--restart failed: " + restarted.err;
+    if (first.exit_code != 0)
+      *failure = "first run failed: " + first.err;
+    else if (refused.exit_code != 1)
+      *failure = "the edited drive was not refused";
+    else if (read_text(s.root / "o/sweep.csv") == before)
+      *failure = "--restart kept old rows";
+    else if (restarted.exit_code != 0)
+      *failure = "--restart failed: " + restarted.err;
     RunResult r = refused;
     r.err += restarted.err;
     return r;
   };
-  Case& hash = add(cls, "sweep: another study into the same folder (refused, then --restart)",
-                   {}, {"holds the parts of another sweep", "rerun with --restart"});
+  Case& hash = add(cls, "sweep: another study into the same folder (refused, then --restart)", {},
+                   {"holds the parts of another sweep", "rerun with --restart"});
   writes(hash, "o", {1});
   hash.custom = [](const Sandbox& s, std::string* failure) {
     s.write("a.toml", sweep_study());
@@ -875,8 +881,10 @@ void suite_files() {
     const RunResult refused = s.run({"sweep", "b.toml", "--out", "o"});
     const RunResult b = s.run({"sweep", "b.toml", "--out", "o", "--restart"});
     const std::string reference = reference_sweep(s, sweep_study("rtol = 1e-9\n"));
-    if (a.exit_code != 0 || b.exit_code != 0) *failure = "a run failed: " + a.err + b.err;
-    else if (refused.exit_code != 1) *failure = "another study's parts were reused";
+    if (a.exit_code != 0 || b.exit_code != 0)
+      *failure = "a run failed: " + a.err + b.err;
+    else if (refused.exit_code != 1)
+      *failure = "another study's parts were reused";
     else if (read_text(s.root / "o/sweep.csv") != reference)
       *failure = "after --restart, sweep.csv differs from a clean run of b";
     return refused;
@@ -894,8 +902,8 @@ void killed_runs() {
   writes(sweep, "o");
   sweep.custom = [](const Sandbox& s, std::string* failure) {
     s.write("s.toml", slow_sweep_study());
-    Child c = spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root,
-                        s.capture);
+    Child c =
+        spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root, s.capture);
     const fs::path part = s.root / "o/parts/chunk_000003.csv";
     while (!fs::exists(part) && now_seconds() - c.start < 30) usleep(2000);
     const RunResult killed = kill9(c);
@@ -903,7 +911,8 @@ void killed_runs() {
     if (fs::exists(s.root / "o/sweep.csv")) *failure = "a killed sweep left a sweep.csv";
     RunResult resumed = s.run({"sweep", "s.toml", "--out", "o", "--threads", "2"});
     const std::string reference = reference_sweep(s, slow_sweep_study());
-    if (resumed.exit_code != 0) *failure = "the resumed sweep failed: " + resumed.err;
+    if (resumed.exit_code != 0)
+      *failure = "the resumed sweep failed: " + resumed.err;
     else if (read_text(s.root / "o/sweep.csv") != reference)
       *failure = "the resumed sweep.csv differs from a clean run's";
     resumed.err += resumed.out;
@@ -932,15 +941,16 @@ void concurrent_runs() {
   writes(two, "o", {1});
   two.custom = [](const Sandbox& s, std::string* failure) {
     s.write("s.toml", slow_sweep_study());
-    Child first = spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root,
-                            s.capture);
+    Child first =
+        spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root, s.capture);
     const fs::path lock = s.root / "o/.paa-lock";
     while ((!fs::exists(lock) || read_text(lock).find("pid") == std::string::npos) &&
            now_seconds() - first.start < 30)
       usleep(1000);
     RunResult second = s.run({"sweep", "s.toml", "--out", "o", "--restart"});
     const RunResult done = finish(first, 60);
-    if (second.exit_code != 1) *failure = "the second run was not refused";
+    if (second.exit_code != 1)
+      *failure = "the second run was not refused";
     else if (second.err.find("pid " + std::to_string(first.pid)) == std::string::npos &&
              second.err.find("pid ") == std::string::npos)
       *failure = "the refusal does not name the first run";
@@ -951,8 +961,8 @@ void concurrent_runs() {
   writes(other, "o");
   other.custom = [](const Sandbox& s, std::string* failure) {
     s.write("s.toml", slow_sweep_study());
-    Child first = spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root,
-                            s.capture);
+    Child first =
+        spawn_paa(s.paa, {"sweep", "s.toml", "--out", "o", "--threads", "1"}, s.root, s.capture);
     const RunResult second = s.run({"simulate", "--out", "o/sim", "--no-plots"});
     const RunResult done = finish(first, 60);
     if (second.exit_code != 0 || done.exit_code != 0)
@@ -971,14 +981,24 @@ void full_disk() {
     const char* words;
   };
   const Disk runs[] = {
-      {"simulate: timeseries.csv does not fit", {"simulate", "--out", "o"}, 100000,
+      {"simulate: timeseries.csv does not fit",
+       {"simulate", "--out", "o"},
+       100000,
        "o/timeseries.csv: cannot write: File too large"},
-      {"simulate: a plot does not fit", {"simulate", "--out", "o", "--points", "50"}, 20000,
+      {"simulate: a plot does not fit",
+       {"simulate", "--out", "o", "--points", "50"},
+       20000,
        ".png: cannot write"},
-      {"paper: a test csv does not fit", {"paper", "--out", "o", "--no-cross-check"}, 100000,
+      {"paper: a test csv does not fit",
+       {"paper", "--out", "o", "--no-cross-check"},
+       100000,
        "cannot write: File too large"},
-      {"sweep: a part does not fit", {"sweep", "s.toml", "--out", "o"}, 400,
-       "o/parts/chunk_", },
+      {
+          "sweep: a part does not fit",
+          {"sweep", "s.toml", "--out", "o"},
+          400,
+          "o/parts/chunk_",
+      },
   };
   for (const Disk& d : runs) {
     Case& c = add(cls, std::string(d.name) + " (a good run in the folder stays)", {}, {d.words});
@@ -1026,21 +1046,24 @@ void output_folders() {
         s.replace(s.find("morris_trajectories = 2"), 23, "morris_levels = 3");
         return s;
       }()));
-  Case& failed = add(cls, "a failed simulation into a folder with a good run: one consistent run",
-                     {}, {});
+  Case& failed =
+      add(cls, "a failed simulation into a folder with a good run: one consistent run", {}, {});
   writes(failed, "o", {2});
   failed.custom = [](const Sandbox& s, std::string* failure) {
     const RunResult good = s.run({"simulate", "--out", "o"});
     RunResult bad = s.run({"simulate", "--out", "o", "--max-steps", "3"});
-    const bool stale = fs::exists(s.root / "o/timeseries.csv") || fs::exists(s.root / "o/force.png");
-    if (good.exit_code != 0) *failure = "the good run failed";
-    else if (stale) *failure = "the old series and plots were left beside the failed summary";
+    const bool stale =
+        fs::exists(s.root / "o/timeseries.csv") || fs::exists(s.root / "o/force.png");
+    if (good.exit_code != 0)
+      *failure = "the good run failed";
+    else if (stale)
+      *failure = "the old series and plots were left beside the failed summary";
     else if (read_text(s.root / "o/summary.json").find("\"status\"") == std::string::npos)
       *failure = "no summary of the failed run";
     return bad;
   };
-  Case& smaller = add(cls, "a one-recording diagnosis into the folder of a two-recording one", {},
-                      {});
+  Case& smaller =
+      add(cls, "a one-recording diagnosis into the folder of a two-recording one", {}, {});
   writes(smaller, "o");
   smaller.custom = [](const Sandbox& s, std::string* failure) {
     for (const char* stem : {"a", "b"}) {
@@ -1050,15 +1073,17 @@ void output_folders() {
     s.write("one/b.csv", recording_text().csv);
     s.write("one/b.toml", recording_text().toml);
     const std::vector<std::string> flags = {"--candidates", "seal_leakage", "--no-validation"};
-    std::vector<std::string> a = {"diagnose", "two", "--out", "o"}, b = {"diagnose", "one",
-                                                                         "--out", "o"};
+    std::vector<std::string> a = {"diagnose", "two", "--out", "o"},
+                             b = {"diagnose", "one", "--out", "o"};
     a.insert(a.end(), flags.begin(), flags.end());
     b.insert(b.end(), flags.begin(), flags.end());
     const RunResult first = s.run(a);
     const bool had = fs::exists(s.root / "o/a.png");
     const RunResult second = s.run(b);
-    if (first.exit_code != 0 || second.exit_code != 0) *failure = "a run failed: " + first.err;
-    else if (!had) *failure = "the first diagnosis made no plot of a";
+    if (first.exit_code != 0 || second.exit_code != 0)
+      *failure = "a run failed: " + first.err;
+    else if (!had)
+      *failure = "the first diagnosis made no plot of a";
     else if (fs::exists(s.root / "o/a.png") || fs::exists(s.root / "o/traces/a_F.csv"))
       *failure = "the plots and traces of recording a were left";
     return second;
@@ -1078,10 +1103,18 @@ void extreme_values() {
     base.controller.force_ref = 300.0;
     const std::string text = to_toml(base);
     const double d = p.get(base) == 0.0 ? 1.0 : p.get(base);
-    const double values[] = {0.0,   -1.0,      5e-324,  1e-308,   1e-6 * d, 1e6 * d,
-                             1e308, -1e308,    std::numeric_limits<double>::quiet_NaN(),
+    const double values[] = {0.0,
+                             -1.0,
+                             5e-324,
+                             1e-308,
+                             1e-6 * d,
+                             1e6 * d,
+                             1e308,
+                             -1e308,
+                             std::numeric_limits<double>::quiet_NaN(),
                              std::numeric_limits<double>::infinity(),
-                             -std::numeric_limits<double>::infinity(), 1e3 * d};
+                             -std::numeric_limits<double>::infinity(),
+                             1e3 * d};
     for (double v : values) {
       const std::string edited = set_key(text, p.table(), p.name(), fmt_literal(v));
       const std::string rule = std::isfinite(v) ? physical_rule(p, v) : "must be finite";
@@ -1174,8 +1207,8 @@ std::vector<std::string> case_classes() {
 
 CaseResult run_case(const Case& c, const std::string& paa, const fs::path& work) {
   static std::atomic<long> counter{0};
-  const fs::path root = work / ("case-" + std::to_string(::getpid()) + "-" +
-                                std::to_string(counter.fetch_add(1)));
+  const fs::path root =
+      work / ("case-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)));
   fs::remove_all(root);
   fs::create_directories(root);
   const Sandbox sandbox{root, work / "capture", paa};
@@ -1192,8 +1225,8 @@ CaseResult run_case(const Case& c, const std::string& paa, const fs::path& work)
       run = sandbox.run(c.args, c.options);
       const std::vector<std::string> diff = changed(before, snapshot(root));
       for (const std::string& p : diff) {
-        const bool inside = !c.out_dir.empty() && (p == c.out_dir + "/" ||
-                                                   p.rfind(c.out_dir + "/", 0) == 0);
+        const bool inside =
+            !c.out_dir.empty() && (p == c.out_dir + "/" || p.rfind(c.out_dir + "/", 0) == 0);
         if (c.nothing_written || !inside) {
           failure = "changed " + p + (c.nothing_written ? " (a refusal writes nothing)" : "");
           break;

@@ -46,11 +46,11 @@ struct Case {
   std::function<void(const Sandbox&)> setup;  // files before the run (and older good results)
   std::vector<std::string> args;              // after `paa`
   RunOptions options;
-  std::vector<int> exit_codes = {1};          // accepted exit codes
-  std::vector<std::string> words;             // each must be in the message (stderr + stdout)
-  bool nothing_written = true;                // the sandbox must be exactly as before
-  std::string out_dir;                        // else: only this folder may change
-  std::vector<std::string> kept;              // files that must survive byte for byte
+  std::vector<int> exit_codes = {1};  // accepted exit codes
+  std::vector<std::string> words;     // each must be in the message (stderr + stdout)
+  bool nothing_written = true;        // the sandbox must be exactly as before
+  std::string out_dir;                // else: only this folder may change
+  std::vector<std::string> kept;      // files that must survive byte for byte
   // Extra check after the run: "" when fine, else what is wrong.
   std::function<std::string(const Sandbox&, const RunResult&)> check;
   // A case with its own protocol replaces the standard run: returns the last run and fills

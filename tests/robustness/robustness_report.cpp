@@ -21,15 +21,17 @@ int main(int argc, char** argv) {
   std::string paa = paa_binary(), out;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--paa") paa = argv[i + 1];
-    else if (flag == "--write") out = argv[i + 1];
+    if (flag == "--paa")
+      paa = argv[i + 1];
+    else if (flag == "--write")
+      out = argv[i + 1];
     else {
       std::fprintf(stderr, "usage: robustness_report [--paa PATH] [--write FILE]\n");
       return 1;
     }
   }
-  const fs::path work = fs::temp_directory_path() / ("paa_robustness_report_" +
-                                                     std::to_string(::getpid()));
+  const fs::path work =
+      fs::temp_directory_path() / ("paa_robustness_report_" + std::to_string(::getpid()));
   fs::create_directories(work);
   struct Row {
     int inputs = 0, passed = 0;
@@ -68,8 +70,9 @@ int main(int argc, char** argv) {
       "changes only its output folder, an older good result survives a failed or killed run "
       "byte for byte.\n\n**{} inputs in {} classes, {} got what the catalogue says.**\n\n",
       total, classes.size(), passed);
-  md += "| class | inputs | refused by name | warned | status (exit 2-4) | ran | hang | crash | "
-        "as expected | time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| class | inputs | refused by name | warned | status (exit 2-4) | ran | hang | crash | "
+      "as expected | time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& cls : classes) {
     Row& r = rows[cls];
     auto n = [&](Outcome o) { return r.outcomes.count(o) ? r.outcomes[o] : 0; };
@@ -77,10 +80,11 @@ int main(int argc, char** argv) {
                       n(Outcome::kRefused), n(Outcome::kWarned), n(Outcome::kStatus),
                       n(Outcome::kOk), n(Outcome::kHang), n(Outcome::kCrash), r.passed, r.seconds);
   }
-  md += "\n\"ran\" includes the runs a case kills on purpose (killed runs) and the runs of the "
-        "odd-name, CRLF/BOM and extreme-value classes that are physical and must simply work. "
-        "Time: wall time of the class on this machine (2 cores shared).\n\n## A message of each "
-        "class\n\n";
+  md +=
+      "\n\"ran\" includes the runs a case kills on purpose (killed runs) and the runs of the "
+      "odd-name, CRLF/BOM and extreme-value classes that are physical and must simply work. "
+      "Time: wall time of the class on this machine (2 cores shared).\n\n## A message of each "
+      "class\n\n";
   for (const std::string& cls : classes) {
     if (!rows[cls].example.empty()) md += "- " + cls + ": `" + rows[cls].example + "`\n";
   }

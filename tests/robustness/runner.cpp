@@ -60,10 +60,9 @@ Child spawn_paa(const std::string& paa, const std::vector<std::string>& args, co
                 const fs::path& capture_dir, const RunOptions& options) {
   fs::create_directories(capture_dir);
   Child c;
-  const std::string stem =
-      (capture_dir / ("run-" + std::to_string(::getpid()) + "-" +
-                      std::to_string(capture_counter.fetch_add(1))))
-          .string();
+  const std::string stem = (capture_dir / ("run-" + std::to_string(::getpid()) + "-" +
+                                           std::to_string(capture_counter.fetch_add(1))))
+                               .string();
   c.out_file = stem + ".out";
   c.err_file = stem + ".err";
   // Absolute: the child changes its folder before exec.

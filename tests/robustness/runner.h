@@ -21,8 +21,8 @@ namespace paa::robustness {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  double timeout = 60.0;        // [s] killed after it: a hang
-  long file_size_limit = 0;     // [bytes] RLIMIT_FSIZE of the run (and of gnuplot); 0 = none
+  double timeout = 60.0;     // [s] killed after it: a hang
+  long file_size_limit = 0;  // [bytes] RLIMIT_FSIZE of the run (and of gnuplot); 0 = none
 };
 
 struct RunResult {

@@ -1,0 +1,25 @@
+// study_fuzz.cpp: libFuzzer target for the study reader (studies/study_file.h parse_study and
+// studies/sweep.h read_sweep_study). Any input must either be read or throw StudyError /
+// ConfigError / RecordingError naming the file; anything else (a crash, another exception, a
+// sanitizer report) is a bug.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/config.h"
+#include "core/recording.h"
+#include "studies/study_file.h"
+#include "studies/sweep.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const paa::StudyFile file = paa::parse_study(text, "fuzz.toml", {"sweep"});
+    const paa::SweepStudy study = paa::read_sweep_study(file);
+    if (!(paa::sweep_point_count(study) >= 1)) __builtin_trap();  // a design has a point
+  } catch (const paa::StudyError&) {
+  } catch (const paa::ConfigError&) {
+  } catch (const paa::RecordingError&) {
+  }
+  return 0;
+}
