@@ -216,7 +216,7 @@ int run_optimize(const OptimizeArgs& a) {
     const double speeds = static_cast<double>(problem.speeds.size());
     const double runs =
         speeds * (static_cast<double>(evaluation_budget(f, ThresholdMode::kFixed)) *
-                      (a.compare_global ? 3 : 1) +
+                      (a.compare_global ? 7 : 1) +  // the comparison: 6 more fixed runs
                   70.0 * static_cast<double>(evaluation_budget(d, ThresholdMode::kAdaptive)));
     DesignPoint middle;
     for (int i = 0; i < kNumDesignVariables; ++i)
@@ -292,7 +292,8 @@ int run_optimize(const OptimizeArgs& a) {
   add_comparison(fixed_r);
   if (a.compare_global) {
     // Stochastic algorithms at three seeds (seed, seed + 1, seed + 2); DIRECT-L is
-    // deterministic (one run).
+    // deterministic (one run). Six runs of the fixed mode: progress with the time left.
+    Progress compare_bar("optimize: global algorithms compared", 6);
     for (GlobalAlgorithm g :
          {GlobalAlgorithm::kDirectL, GlobalAlgorithm::kIsres, GlobalAlgorithm::kCrs2}) {
       const int runs = g == GlobalAlgorithm::kDirectL ? 1 : 3;
@@ -304,8 +305,10 @@ int run_optimize(const OptimizeArgs& a) {
         std::fprintf(stderr, "  comparing the global stage: fixed mode with %s, seed %lu\n",
                      global_algorithm_name(g), other.seed);
         add_comparison(optimize_design(ev, ThresholdMode::kFixed, other));
+        compare_bar.advance();
       }
     }
+    compare_bar.finish();
   }
 
   auto [adaptive_bar, adaptive_cb] = progress_for(

@@ -150,7 +150,9 @@ void register_thresholds(CLI::App& app) {
       for (size_t i = 0; i < values.size(); ++i) {
         if (std::string rule = check_parameter_value(parameter, values[i], &warnings);
             !rule.empty()) {
-          table.fail(key, fmt::format("[{}] = {}: {}", i, format_number(values[i]), rule));
+          table.fail(key,
+                     fmt::format("{}= {}: {}", values.size() > 1 ? fmt::format("[{}] ", i) : "",
+                                 format_number(values[i]), rule));
         }
       }
     };

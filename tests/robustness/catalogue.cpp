@@ -1093,9 +1093,10 @@ void output_folders() {
 // ---- 12 extreme values in every physical key (the registry), on paa simulate.
 
 void extreme_values() {
-  const char* cls = "extreme values";
   for (const ParameterSpec& p : parameter_registry()) {
     if (p.alias || p.set == nullptr) continue;
+    // One class per table (so that the suite's tests share the cores).
+    const std::string cls = "extreme values: [" + p.table() + "]";
     DriveKind kind = DriveKind::kImpact;
     if (!p.drives.empty()) kind = p.drives.front();
     Config base = default_config();
