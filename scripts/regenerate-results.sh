@@ -15,3 +15,4 @@ $PAA sweep studies/sweep_default.toml --out results/studies/sweep --throughput-r
 $PAA diagnosis-proof --out results/diagnosis --seed 1
 $PAA force-ref-scan --out results/kernel
 ./build/kernel_bench --write-report results/bench.md
+./build/robustness_report --paa ./build/paa --write results/robustness.md

@@ -9,6 +9,7 @@
 
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
 
@@ -141,9 +142,9 @@ ForceRefScan run_force_ref_scan(const DesignProblem& problem, const ForceRefScan
   return scan;
 }
 
-void write_force_ref_scan(const std::string& dir, const ForceRefScan& scan, bool plots,
+void write_force_ref_scan(const OutputFolder& folder, const ForceRefScan& scan, bool plots,
                           const std::string& command) {
-  make_directories(dir);
+  const std::string& dir = folder.staging();
   const ForceRefScanSettings& s = scan.settings;
   const std::vector<double>& speeds = scan.problem.speeds;
   CsvTable all({"series", "speed", "force_ref", "offset", "path", "outcome", "valve_switches",
@@ -157,7 +158,7 @@ void write_force_ref_scan(const std::string& dir, const ForceRefScan& scan, bool
                  figure_cell(r.peak_deceleration), figure_cell(r.stroke_used),
                  r.expected_open ? "1" : "0", r.consistent() ? "1" : "0"});
   }
-  write_file_atomic(dir + "/force_ref_scan.csv", all.str());
+  folder.write("force_ref_scan.csv", all.str());
 
   // The plotted curves: one column per speed (and path), rows in scan order.
   auto wide = [&](int series, const std::string& x_name, bool offset, bool both) {
@@ -185,8 +186,8 @@ void write_force_ref_scan(const std::string& dir, const ForceRefScan& scan, bool
     }
     return t.str();
   };
-  write_file_atomic(dir + "/force_ref_scan_full.csv", wide(0, "force_ref", false, false));
-  write_file_atomic(dir + "/force_ref_scan_boundary.csv", wide(1, "offset", true, true));
+  folder.write("force_ref_scan_full.csv", wide(0, "force_ref", false, false));
+  folder.write("force_ref_scan_boundary.csv", wide(1, "offset", true, true));
 
   std::string md;
   md += "# The optimiser's force_ref scan through the valve-opening boundary\n\n";
@@ -314,7 +315,7 @@ void write_force_ref_scan(const std::string& dir, const ForceRefScan& scan, bool
       md += "\nPlot failed: " + e + "\n";
     }
   }
-  write_file_atomic(dir + "/force_ref_scan.md", md);
+  folder.write("force_ref_scan.md", md);
 }
 
 void register_force_ref_scan(CLI::App& app) {
@@ -334,8 +335,10 @@ void register_force_ref_scan(CLI::App& app) {
     std::string command = "paa force-ref-scan";
     if (!problem_path->empty()) command += " " + *problem_path;
     command += " --out " + *out;
+    OutputFolder folder(*out, "force-ref-scan");  // locked before the work, written at the end
     const ForceRefScan scan = run_force_ref_scan(problem, ForceRefScanSettings{});
-    write_force_ref_scan(*out, scan, *plots, command);
+    write_force_ref_scan(folder, scan, *plots, command);
+    folder.commit();
     std::cout << "paa force-ref-scan: wrote " << *out
               << "/force_ref_scan.md, force_ref_scan.csv, force_ref_scan_full.csv, "
                  "force_ref_scan_boundary.csv"

@@ -83,7 +83,8 @@ struct ForceRefScan {
 ForceRefScan run_force_ref_scan(const DesignProblem& problem, const ForceRefScanSettings& settings);
 
 // The files above; plots only when `plots` (a missing gnuplot is a warning in the report).
-void write_force_ref_scan(const std::string& dir, const ForceRefScan& scan, bool plots,
+class OutputFolder;
+void write_force_ref_scan(const OutputFolder& folder, const ForceRefScan& scan, bool plots,
                           const std::string& command);
 
 }  // namespace paa

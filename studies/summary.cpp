@@ -18,6 +18,10 @@ std::string figure_cell(const std::optional<double>& value, double scale, int di
   return buf;
 }
 
+std::string json_text(const nlohmann::json& document) {
+  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 nlohmann::json summary_json(const SimulationResult& r) {
   nlohmann::json j;
   j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s";

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "studies/io.h"
+#include "studies/output_folder.h"
 
 namespace paa {
 namespace {
@@ -94,7 +95,11 @@ TEST(ForceRefScan, WritesItsFiles) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / "paa_force_ref_scan_test";
   std::filesystem::remove_all(dir);
-  write_force_ref_scan(dir.string(), scan, false, "test");
+  {
+    OutputFolder folder(dir.string(), "force-ref-scan");
+    write_force_ref_scan(folder, scan, false, "test");
+    folder.commit();
+  }
   for (const char* f : {"force_ref_scan.csv", "force_ref_scan_full.csv",
                         "force_ref_scan_boundary.csv", "force_ref_scan.md"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
