@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'morris_absorbed_fraction.png'
+
 set title 'Morris: absorbed_fraction'
 set ylabel 'absorbed_fraction per parameter range'
 set style data histograms

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'morris_peak_deceleration.png'
+
 set title 'Morris: peak_deceleration'
 set ylabel 'peak_deceleration per parameter range'
 set style data histograms

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'morris_stroke_used.png'
+
 set title 'Morris: stroke_used'
 set ylabel 'stroke_used per parameter range'
 set style data histograms

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'sobol_absorbed_fraction.png'
+
 set title 'Sobol indices: absorbed_fraction'
 set ylabel 'index [-]'
 set style data histograms

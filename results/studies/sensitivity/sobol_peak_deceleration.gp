@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'sobol_peak_deceleration.png'
+
 set title 'Sobol indices: peak_deceleration'
 set ylabel 'index [-]'
 set style data histograms

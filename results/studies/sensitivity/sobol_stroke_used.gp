@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,600 noenhanced font ',11'
-
 set output 'sobol_stroke_used.png'
+
 set title 'Sobol indices: stroke_used'
 set ylabel 'index [-]'
 set style data histograms

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,700 noenhanced font ',11'
-
 set output 'heatmap_2.png'
+
 set datafile missing '?'
 set table 'heatmap_2_boundary.dat'
 set contour base
