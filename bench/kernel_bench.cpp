@@ -38,6 +38,7 @@
 
 #include "core/model.h"
 #include "core/simulate.h"
+#include "core/timer.h"
 #include "studies/io.h"
 #include "tests/reference_problems.h"
 
@@ -263,11 +264,11 @@ std::string throughput_section() {
   double rate1 = 0.0, rate2 = 0.0;
   for (int threads : {1, 2}) {
     std::vector<long> counts(threads, 0);
-    const auto start = std::chrono::steady_clock::now();
+    const paa::Stopwatch clock;
     std::vector<std::thread> pool;
     for (int k = 0; k < threads; ++k) {
       pool.emplace_back([&, k] {
-        while (std::chrono::steady_clock::now() - start < std::chrono::seconds(2)) {
+        while (clock.seconds() < 2.0) {
           for (const Scenario& sc : impacts) {
             benchmark::DoNotOptimize(paa::simulate(sc, o).impact_figures.dissipated_energy);
             ++counts[k];
@@ -276,8 +277,7 @@ std::string throughput_section() {
       });
     }
     for (std::thread& t : pool) t.join();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall = clock.seconds();
     long total = 0;
     for (long c : counts) total += c;
     const double rate = total / wall;

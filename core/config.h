@@ -3,7 +3,7 @@
 //
 // Every key is checked: an unknown table or key, a wrong type, a missing required key or a
 // value outside its physical range (core/parameters.h, the one registry of the ranges) throws
-// ConfigError whose message names the file, the line and column of the value, the key, the
+// InputError whose message names the file, the line and column of the value, the key, the
 // rule broken and the unit the value was probably given in, e.g.
 //   "a.toml:12:12: [initial] pressure = 5: must be >= 1000 Pa (an absolute pressure: ...);
 //    was it given in bar (5 bar = 500000 Pa)?".
@@ -34,20 +34,16 @@
 // sample_period = 0 and valve_area > 0; 2 amplitude <= stroke.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/device.h"
 #include "core/drives.h"
+#include "core/input_error.h"
+#include "core/toml_reader.h"
 
 namespace paa {
-
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Config {
   Device device;
@@ -61,7 +57,7 @@ struct Config {
   std::vector<std::string> warnings;
 };
 
-// How parse_config_table (core/toml_support.h) treats the tables of a file that holds more than
+// How parse_config_table treats the tables of a file that holds more than
 // a config (a study or problem file).
 struct ConfigTableOptions {
   std::vector<std::string> other_tables;  // the caller's own tables: skipped, listed as allowed
@@ -73,25 +69,26 @@ struct ConfigTableOptions {
 Config default_config();
 
 // Parses TOML text; `source` names it in messages. `base_dir` resolves a relative
-// [test] recording path. Throws ConfigError.
+// [test] recording path. Throws InputError.
 Config parse_config(std::string_view toml_text, const std::string& source,
                     const std::string& base_dir = ".");
 
 // As parse_config, for a recording's NAME.toml (RECORDINGS.md): every table and every key it
 // marks required must be present, and [test] drive must be "kinematic"; the table drive is left
-// empty (load_recording fills it from the csv beside). Throws ConfigError.
+// empty (load_recording fills it from the csv beside). Throws InputError.
 Config parse_config_strict(std::string_view toml_text, const std::string& source,
                            const std::string& base_dir);
 
-// Reads and parses a file. A kinematic test without `recording` uses the csv beside it with
-// the same stem. Throws ConfigError (also for an unreadable file).
-Config load_config(const std::string& path);
+// The config tables of a parsed file (a study or problem file, parsed whole by parse_toml of
+// core/toml_reader.h): the same rules and messages as parse_config, with the lines and columns
+// of the file itself. Tables in options.other_tables are left to the caller; any other unknown
+// table is an error that lists every table the file may hold. Throws InputError.
+Config parse_config_table(const toml::table& root, const std::string& source,
+                          const std::string& base_dir, const ConfigTableOptions& options);
 
-// The guard against toml++ 3.3.0's crashes (see the top of this file) for other TOML files of
-// the project (study and problem files), which may hold arrays and inline tables: throws
-// ConfigError naming the file, line and column for non-ASCII text outside strings and
-// comments, malformed table headers and brackets that do not match.
-void check_toml_text(std::string_view toml_text, const std::string& source);
+// Reads and parses a file. A kinematic test without `recording` uses the csv beside it with
+// the same stem. Throws InputError (also for an unreadable file).
+Config load_config(const std::string& path);
 
 // Serialises a Config back to TOML that parse_config accepts (for design.toml and the like):
 // every table and key, floats in shortest round-trip form, so parsing the text gives back the

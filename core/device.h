@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "core/names.h"
+
 namespace paa {
 
 struct Gas {
@@ -81,6 +83,11 @@ enum class GasModel {
   kEnergy,      // MODEL.md 2: mass and energy balances with wall heat transfer (baseline)
   kPolytropic,  // MODEL.md 2: dp/dt = n p (mdot/m - Vdot/V), the paper's Figure 9 comparison
 };
+
+constexpr NameTable<GasModel, 2> kGasModelNames{{{
+    {GasModel::kEnergy, "energy"},
+    {GasModel::kPolytropic, "polytropic"},
+}}};
 
 // Modelling choices MODEL.md leaves to the implementation; each is stated where it is used.
 struct ModelOptions {

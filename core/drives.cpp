@@ -6,20 +6,6 @@
 
 namespace paa {
 
-const char* drive_name(DriveKind kind) {
-  switch (kind) {
-    case DriveKind::kSine:
-      return "sine";
-    case DriveKind::kTriangle:
-      return "triangle";
-    case DriveKind::kTable:
-      return "kinematic";
-    case DriveKind::kImpact:
-      return "impact";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // Second derivatives of the natural cubic spline through (t, z): the tridiagonal system

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/names.h"
+
 namespace paa {
 
 struct SineDrive {
@@ -46,7 +48,14 @@ struct DriveSpec {
   ImpactDrive impact;
 };
 
-const char* drive_name(DriveKind kind);
+// The [test] drive names (a table drive is "kinematic": z(t) from a recording).
+constexpr NameTable<DriveKind, 4> kDriveNames{{{
+    {DriveKind::kSine, "sine"},
+    {DriveKind::kTriangle, "triangle"},
+    {DriveKind::kImpact, "impact"},
+    {DriveKind::kTable, "kinematic"},
+}}};
+inline const char* drive_name(DriveKind kind) { return kDriveNames.name(kind); }
 
 // A kinematic drive evaluated at time t (z, zdot, zddot), with its knots.
 class KinematicMotion {

@@ -12,10 +12,6 @@
 
 namespace paa {
 
-const char* integrator_name(IntegratorKind kind) {
-  return kind == IntegratorKind::kFast ? "fast" : "cvode";
-}
-
 namespace {
 
 // Dormand-Prince 5(4) tableau (Hairer, Norsett, Wanner, Solving ODEs I, Table 5.2).

@@ -2,66 +2,6 @@
 
 namespace paa {
 
-const char* status_name(Status status) {
-  switch (status) {
-    case Status::kOk:
-      return "ok";
-    case Status::kIntegratorFailure:
-      return "integrator failure";
-    case Status::kTooManySwitches:
-      return "too many valve switches";
-    case Status::kNonPhysical:
-      return "non-physical state";
-    case Status::kWorkBudgetExceeded:
-      return "work budget exceeded";
-  }
-  return "unknown";
-}
-
-const char* impact_end_name(ImpactEnd end) {
-  switch (end) {
-    case ImpactEnd::kNone:
-      return "none";
-    case ImpactEnd::kSeparated:
-      return "separated";
-    case ImpactEnd::kReturned:
-      return "returned to z = 0";
-    case ImpactEnd::kAtRest:
-      return "at rest";
-    case ImpactEnd::kBottomedOut:
-      return "bottomed out";
-    case ImpactEnd::kTimeLimit:
-      return "time limit";
-  }
-  return "unknown";
-}
-
-const char* outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kCompleted:
-      return "completed";
-    case Outcome::kSeparated:
-      return "separated";
-    case Outcome::kReturned:
-      return "returned";
-    case Outcome::kAtRest:
-      return "at_rest";
-    case Outcome::kBottomedOut:
-      return "bottomed_out";
-    case Outcome::kTimeLimit:
-      return "time_limit";
-    case Outcome::kIntegratorFailure:
-      return "integrator_failure";
-    case Outcome::kTooManySwitches:
-      return "too_many_switches";
-    case Outcome::kNonPhysical:
-      return "non_physical";
-    case Outcome::kWorkBudgetExceeded:
-      return "work_budget_exceeded";
-  }
-  return "unknown";
-}
-
 Outcome outcome_of(Status status, bool impact, ImpactEnd end) {
   switch (status) {
     case Status::kOk:

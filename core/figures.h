@@ -34,6 +34,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/names.h"
+
 namespace paa {
 
 // The numerical outcome of the integration.
@@ -44,7 +46,14 @@ enum class Status {
   kNonPhysical,         // the initial state or the drive leaves the model's domain
   kWorkBudgetExceeded,  // the work budget (steps, rhs evaluations) was used up
 };
-const char* status_name(Status status);
+constexpr NameTable<Status, 5> kStatusNames{{{
+    {Status::kOk, "ok"},
+    {Status::kIntegratorFailure, "integrator failure"},
+    {Status::kTooManySwitches, "too many valve switches"},
+    {Status::kNonPhysical, "non-physical state"},
+    {Status::kWorkBudgetExceeded, "work budget exceeded"},
+}}};
+inline const char* status_name(Status status) { return kStatusNames.name(status); }
 
 enum class ImpactEnd {
   kNone,         // a kinematic drive, or not ended
@@ -54,7 +63,15 @@ enum class ImpactEnd {
   kBottomedOut,  // z reached the stroke s: the absorber failed to stop the body
   kTimeLimit,    // still in contact at ImpactDrive::max_time
 };
-const char* impact_end_name(ImpactEnd end);
+constexpr NameTable<ImpactEnd, 6> kImpactEndNames{{{
+    {ImpactEnd::kNone, "none"},
+    {ImpactEnd::kSeparated, "separated"},
+    {ImpactEnd::kReturned, "returned to z = 0"},
+    {ImpactEnd::kAtRest, "at rest"},
+    {ImpactEnd::kBottomedOut, "bottomed out"},
+    {ImpactEnd::kTimeLimit, "time limit"},
+}}};
+inline const char* impact_end_name(ImpactEnd end) { return kImpactEndNames.name(end); }
 
 // What happened, in one word: the status a summary reports.
 enum class Outcome {
@@ -69,9 +86,20 @@ enum class Outcome {
   kNonPhysical,         // failed
   kWorkBudgetExceeded,  // failed
 };
-// "completed", "separated", "returned", "at_rest", "bottomed_out", "time_limit",
-// "integrator_failure", "too_many_switches", "non_physical", "work_budget_exceeded".
-const char* outcome_name(Outcome outcome);
+// The names every table and summary.json use.
+constexpr NameTable<Outcome, 10> kOutcomeNames{{{
+    {Outcome::kCompleted, "completed"},
+    {Outcome::kSeparated, "separated"},
+    {Outcome::kReturned, "returned"},
+    {Outcome::kAtRest, "at_rest"},
+    {Outcome::kBottomedOut, "bottomed_out"},
+    {Outcome::kTimeLimit, "time_limit"},
+    {Outcome::kIntegratorFailure, "integrator_failure"},
+    {Outcome::kTooManySwitches, "too_many_switches"},
+    {Outcome::kNonPhysical, "non_physical"},
+    {Outcome::kWorkBudgetExceeded, "work_budget_exceeded"},
+}}};
+inline const char* outcome_name(Outcome outcome) { return kOutcomeNames.name(outcome); }
 Outcome outcome_of(Status status, bool impact, ImpactEnd end);
 bool is_failure(Outcome outcome);
 // An impact that stopped the body inside the stroke (separated, returned, at rest).

@@ -15,6 +15,8 @@
 #include <string>
 #include <utility>
 
+#include "core/names.h"
+
 namespace paa {
 
 // The hybrid system as the integrators see it: a right-hand side for the current mode and
@@ -60,7 +62,11 @@ enum class StepResult {
 };
 
 enum class IntegratorKind { kFast, kCvode };
-const char* integrator_name(IntegratorKind kind);
+constexpr NameTable<IntegratorKind, 2> kIntegratorNames{{{
+    {IntegratorKind::kFast, "fast"},
+    {IntegratorKind::kCvode, "cvode"},
+}}};
+inline const char* integrator_name(IntegratorKind kind) { return kIntegratorNames.name(kind); }
 
 // Which kind of failure ended a run (kNone while it runs).
 enum class FailureKind {

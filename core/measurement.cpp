@@ -6,31 +6,6 @@
 
 namespace paa {
 
-const char* quantity_name(Quantity q) {
-  switch (q) {
-    case Quantity::kForce:
-      return "F";
-    case Quantity::kPressureC:
-      return "p_C";
-    case Quantity::kPressureD:
-      return "p_D";
-    case Quantity::kTemperatureC:
-      return "T_C";
-    case Quantity::kTemperatureD:
-      return "T_D";
-  }
-  return "?";
-}
-
-Quantity quantity_of(const std::string& column) {
-  if (column == "F") return Quantity::kForce;
-  if (column == "p_C") return Quantity::kPressureC;
-  if (column == "p_D") return Quantity::kPressureD;
-  if (column == "T_C") return Quantity::kTemperatureC;
-  if (column == "T_D") return Quantity::kTemperatureD;
-  throw std::invalid_argument("quantity_of: '" + column + "' is not a measured channel");
-}
-
 double true_value(const Sample& s, Quantity q) {
   switch (q) {
     case Quantity::kForce:

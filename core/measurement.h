@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/device.h"
+#include "core/names.h"
 #include "core/simulate.h"
 
 namespace paa {
@@ -25,10 +26,15 @@ namespace paa {
 // The measured quantities of a recording (RECORDINGS.md column names F, p_C, p_D, T_C, T_D).
 enum class Quantity { kForce, kPressureC, kPressureD, kTemperatureC, kTemperatureD };
 
-// The RECORDINGS.md column name ("F", "p_C", ...) and back; quantity_of throws
-// std::invalid_argument for any other name.
-const char* quantity_name(Quantity q);
-Quantity quantity_of(const std::string& column);
+// The RECORDINGS.md column names.
+constexpr NameTable<Quantity, 5> kQuantityNames{{{
+    {Quantity::kForce, "F"},
+    {Quantity::kPressureC, "p_C"},
+    {Quantity::kPressureD, "p_D"},
+    {Quantity::kTemperatureC, "T_C"},
+    {Quantity::kTemperatureD, "T_D"},
+}}};
+inline const char* quantity_name(Quantity q) { return kQuantityNames.name(q); }
 
 // The true value of a quantity in one trajectory sample: F_e [N], p [Pa] or T [K].
 double true_value(const Sample& sample, Quantity q);

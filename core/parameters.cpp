@@ -13,6 +13,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/text.h"
+
 namespace paa {
 
 namespace {
@@ -31,7 +33,7 @@ const std::vector<UnitMistake> kTimeUnits = {{"ms", 1e-3}};
 const std::vector<UnitMistake> kSpecificHeatUnits = {{"kJ/(kg K)", 1e3}};
 
 [[noreturn]] void no_such_key(const char* key, const char* drives) {
-  throw ConfigError(fmt::format("parameter {} needs [test] drive = {}", key, drives));
+  throw InputError(fmt::format("parameter {} needs [test] drive = {}", key, drives));
 }
 
 std::vector<ParameterSpec> make_registry() {
@@ -530,12 +532,6 @@ std::string with_unit(double v, const char* unit) {
 
 }  // namespace
 
-std::string key_where(std::string_view key) {
-  const size_t dot = key.find('.');
-  if (dot == std::string_view::npos) return std::string(key);
-  return fmt::format("[{}] {}", key.substr(0, dot), key.substr(dot + 1));
-}
-
 std::string PhysicsIssue::text() const {
   return fmt::format("{} = {}: {}", key_where(key), num(value), rule);
 }
@@ -682,6 +678,58 @@ PhysicsCheck check_physics(const Config& config) {
   }
   check_cross_rules(config, &out);
   return out;
+}
+
+std::string check_config(const Config& c) {
+  const PhysicsCheck check = check_physics(c);
+  if (!check.errors.empty()) return check.errors.front().text();
+  if (std::string broken = validate(c.device); !broken.empty()) return broken;
+  return "";
+}
+
+const std::vector<std::string>& study_parameter_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const ParameterSpec& p : parameter_registry())
+      if (p.study) k.push_back(p.key);
+    return k;
+  }();
+  return keys;
+}
+
+const ParameterSpec& study_parameter(std::string_view key) {
+  const ParameterSpec* spec = find_parameter(key);
+  if (spec == nullptr || !spec->study) {
+    std::string known;
+    for (const std::string& k : study_parameter_keys()) known += (known.empty() ? "" : ", ") + k;
+    throw InputError("unknown parameter \"" + std::string(key) + "\" (known: " + known + ")");
+  }
+  return *spec;
+}
+
+void set_parameter(Config* c, std::string_view key, double value) {
+  study_parameter(key).set(c, value);
+}
+
+double get_parameter(const Config& config, std::string_view key) {
+  return study_parameter(key).get(config);
+}
+
+std::string parameter_unit(std::string_view key) {
+  const ParameterSpec* spec = find_parameter(key);
+  return spec == nullptr ? "SI" : spec->unit;
+}
+
+std::string check_parameter_value(std::string_view key, double value,
+                                  std::vector<std::string>* warnings) {
+  const ParameterSpec& spec = study_parameter(key);
+  if (std::string rule = physical_rule(spec, value); !rule.empty()) return rule;
+  if (warnings != nullptr) {
+    if (std::string why = plausibility_warning(spec, value); !why.empty()) {
+      warnings->push_back(fmt::format("{} = {}: {}", key, format_number(value), why));
+    }
+  }
+  return "";
 }
 
 }  // namespace paa

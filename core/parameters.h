@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/toml_reader.h"
 
 namespace paa {
 
@@ -47,11 +48,11 @@ struct ParameterSpec {
   const char* physical_reason;        // why, appended to the rule, e.g. "an absolute pressure"
   ValueRange plausible;               // outside (but physical): a warning
   std::vector<UnitMistake> mistakes;  // units it was probably given in, in order
-  bool study = true;                  // a study or problem may set it (apply_parameter)
+  bool study = true;                  // a study or problem may set it (set_parameter)
   bool alias = false;  // sets several fields (initial.pressure = both chambers): not re-checked
   bool zero_plausible = false;  // 0 is plausible even below plausible.min (valve_area: sealed)
   // Where the value lives in a Config; `drives` lists the [test] drives that have it (empty:
-  // every config). get() of a key the config's drive lacks throws ConfigError.
+  // every config). get() of a key the config's drive lacks throws InputError.
   std::vector<DriveKind> drives;
   double (*get)(const Config&);
   void (*set)(Config*, double);
@@ -91,13 +92,37 @@ struct PhysicsCheck {
   bool ok() const { return errors.empty(); }
 };
 
-// "[device] bore" for "device.bore".
-std::string key_where(std::string_view key);
-
 // Every registry key of `config` (the drive's own keys only) and the cross-key rules.
 PhysicsCheck check_physics(const Config& config);
 
 // The cross-key rules alone (check_physics calls it; the config reader after every table).
 void check_cross_rules(const Config& config, PhysicsCheck* out);
+
+// Empty when the config can be simulated, otherwise the first rule broken: every key's physical
+// range and the cross-key rules (check_physics), then the device rules of validate().
+std::string check_config(const Config& config);
+
+// ---- The keys a study, a sweep or a sensitivity may set (ParameterSpec::study).
+
+// Every study key, in registry order.
+const std::vector<std::string>& study_parameter_keys();
+
+// The spec of a study key; InputError 'unknown parameter "x" (known: ...)' otherwise.
+const ParameterSpec& study_parameter(std::string_view key);
+
+// Sets (gets) a study key on a Config through the registry's accessor ("device.bore" also sets
+// the piston area to pi D^2 / 4; "initial.pressure" both chambers). InputError for an unknown
+// key or a key the config's drive lacks. No range check here: check_parameter_value and
+// check_config.
+void set_parameter(Config* config, std::string_view key, double value);
+double get_parameter(const Config& config, std::string_view key);
+
+// The SI unit of a key for labels ("Pa", "m^2", ...; "SI" for an unknown key).
+std::string parameter_unit(std::string_view key);
+
+// The physical rule for one value of a study key: "" when it passes, else the rule with the
+// probable unit. A plausibility warning ("key = value: ...") is appended to `warnings` when given.
+std::string check_parameter_value(std::string_view key, double value,
+                                  std::vector<std::string>* warnings = nullptr);
 
 }  // namespace paa

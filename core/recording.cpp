@@ -11,16 +11,16 @@
 #include <optional>
 #include <system_error>
 
+#include "core/input_file.h"
 #include "core/parameters.h"
+#include "core/text.h"
 
 namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;  // 1 GiB: refuse anything larger
-
-[[noreturn]] void fail(const std::string& message) { throw RecordingError(message); }
+[[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -28,25 +28,6 @@ std::string_view trim(std::string_view s) {
     s.remove_suffix(1);
   }
   return s;
-}
-
-// A C-locale decimal taking the whole cell; nan, inf, hex and garbage are refused.
-enum class NumberStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
-
-NumberStatus parse_number(std::string_view cell, double* value) {
-  std::string_view s = cell;
-  if (!s.empty() && s.front() == '+') {
-    s.remove_prefix(1);
-    if (!s.empty() && s.front() == '-') return NumberStatus::kNotANumber;
-  }
-  if (s.empty()) return NumberStatus::kNotANumber;
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(first, last, *value, std::chars_format::general);
-  if (ec == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
-  if (ec != std::errc() || ptr != last) return NumberStatus::kNotANumber;
-  if (!std::isfinite(*value)) return NumberStatus::kNotFinite;
-  return NumberStatus::kOk;
 }
 
 std::vector<std::string_view> split(std::string_view line, char sep) {
@@ -61,28 +42,6 @@ std::vector<std::string_view> split(std::string_view line, char sep) {
     cells.push_back(line.substr(start, end - start));
     start = end + 1;
   }
-}
-
-std::string read_file(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) fail(fmt::format("{}: missing", path.string()));
-  if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: not a regular file", path.string()));
-  // The size first: a huge (or sparse) file is refused before a byte of it is read.
-  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxFileBytes) {
-    fail(fmt::format("{}: {} bytes, larger than {} bytes", path.string(), size, kMaxFileBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(fmt::format("{}: cannot open", path.string()));
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      fail(fmt::format("{}: larger than {} bytes", path.string(), kMaxFileBytes));
-    }
-  }
-  if (in.bad()) fail(fmt::format("{}: cannot read", path.string()));
-  return text;
 }
 
 void write_atomically(const fs::path& path, const std::string& text) {
@@ -208,17 +167,17 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
         continue;  // a missing sample
       }
       double v = 0.0;
-      switch (parse_number(cell, &v)) {
-        case NumberStatus::kOk:
+      switch (parse_decimal(cell, &v)) {
+        case DecimalStatus::kOk:
           break;
-        case NumberStatus::kNotFinite:
+        case DecimalStatus::kNotFinite:
           fail(fmt::format(
               "{}:{}: column '{}': '{}' is not a finite number (nan and inf are errors)", source,
               line_no, name, cell));
-        case NumberStatus::kOutOfRange:
+        case DecimalStatus::kOutOfRange:
           fail(fmt::format("{}:{}: column '{}': '{}' is out of the range of a double", source,
                            line_no, name, cell));
-        case NumberStatus::kNotANumber:
+        case DecimalStatus::kNotANumber:
           fail(fmt::format("{}:{}: column '{}': '{}' is not a number (C locale decimal expected)",
                            source, line_no, name, cell));
       }
@@ -407,8 +366,8 @@ Recording load_recording(const std::string& path) {
   rec.name = stem.filename().string();
   rec.csv_path = csv.string();
   rec.toml_path = toml.string();
-  const std::string csv_text = read_file(csv);
-  const std::string toml_text = read_file(toml);
+  const std::string csv_text = read_input_file(csv.string(), kRecordingFile);
+  const std::string toml_text = read_input_file(toml.string(), kRecordingFile);
   parse_recording_csv(csv_text, rec.csv_path, &rec);
   const fs::path dir = stem.parent_path();
   rec.config = parse_config_strict(toml_text, rec.toml_path, dir.empty() ? "." : dir.string());

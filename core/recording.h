@@ -1,6 +1,6 @@
 // recording.h: test-stand recordings, RECORDINGS.md format v1 (NAME.csv + NAME.toml).
 //
-// Read strictly: a malformed file throws RecordingError naming the file, the line (and column)
+// Read strictly: a malformed file throws InputError naming the file, the line (and column)
 // and the rule, e.g. "a.csv:17: column 't': time must be strictly increasing (0.31 <= 0.31)".
 // Missing samples (empty cells) are simply absent from a channel; unknown columns are kept out
 // and reported in `warnings`.
@@ -15,11 +15,6 @@
 #include "core/config.h"
 
 namespace paa {
-
-class RecordingError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // One measured signal: the samples that are present, at their times.
 struct Channel {
@@ -49,7 +44,7 @@ const std::vector<std::string>& recording_channel_names();
 void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out);
 
 // Reads NAME.csv and NAME.toml (path may name either, or the stem), then checks that they agree
-// (check_recording_consistency). Throws RecordingError or ConfigError.
+// (check_recording_consistency). Throws InputError or InputError.
 Recording load_recording(const std::string& path);
 
 // Tolerances of the consistency checks (assumed: far above a stand's noise, far below the
@@ -60,7 +55,7 @@ constexpr double kPressureTolerance = 10e3;         // [Pa] first samples agains
 constexpr double kPressureRelativeTolerance = 0.1;  // ... or 10 % of the stated pressure
 constexpr double kTemperatureTolerance = 5.0;       // [K]
 
-// Before any fit: the csv against its own toml and against physics. Throws RecordingError
+// Before any fit: the csv against its own toml and against physics. Throws InputError
 // naming the file, the column and the probable cause when
 // - the median time step is kSlowestRowStep or more (t in ms?);
 // - z leaves [0, stroke] by more than the margin (z in mm? a wrong stroke?);

@@ -1,5 +1,5 @@
 // config_fuzz.cpp: libFuzzer target for parse_config. Any input must either parse or throw
-// ConfigError / RecordingError; a parsed Config must survive to_toml -> parse_config unchanged.
+// InputError / InputError; a parsed Config must survive to_toml -> parse_config unchanged.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,9 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   paa::Config config;
   try {
     config = paa::parse_config(text, "fuzz.toml", ".");
-  } catch (const paa::ConfigError&) {
+  } catch (const paa::InputError&) {
     return 0;
-  } catch (const paa::RecordingError&) {
+  } catch (const paa::InputError&) {
     return 0;
   }
   if (config.drive.kind == paa::DriveKind::kTable) return 0;  // names a file: not re-read here

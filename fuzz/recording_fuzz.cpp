@@ -1,5 +1,5 @@
 // recording_fuzz.cpp: libFuzzer target for parse_recording_csv. Any input must either parse or
-// throw RecordingError; a parsed recording must satisfy the format's invariants.
+// throw InputError; a parsed recording must satisfy the format's invariants.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   paa::Recording recording;
   try {
     paa::parse_recording_csv(text, "fuzz.csv", &recording);
-  } catch (const paa::RecordingError&) {
+  } catch (const paa::InputError&) {
     return 0;
   }
   // Invariants of a parsed recording (RECORDINGS.md).

@@ -14,46 +14,24 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/input_file.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
-#include "core/toml_support.h"
+#include "core/timer.h"
+#include "core/toml_reader.h"
 
 namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void fail(const std::string& message) { throw DesignProblemError(message); }
+[[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
 std::string num(double x) { return fmt::format("{}", x); }
-
-// A number (integer or float), finite, or an error naming file, table and key.
-double as_number(const toml::node& node, const std::string& where) {
-  double v = 0.0;
-  if (auto i = node.as_integer()) {
-    v = static_cast<double>(i->get());
-  } else if (auto f = node.as_floating_point()) {
-    v = f->get();
-  } else {
-    fail(fmt::format("{}: must be a number, got {}", where, toml_type_name(node)));
-  }
-  if (!std::isfinite(v)) fail(fmt::format("{} = {}: must be finite", where, v));
-  return v;
-}
 
 // Lower bounds of the variables (a [design] value below it is an error): all strictly
 // positive except force_ref (>= 0, a valve that opens at once).
 bool variable_value_ok(int index, double v) { return index == kVarForceRef ? v >= 0.0 : v > 0.0; }
-
-std::string toml_float(double x) {
-  std::string s = fmt::format("{}", x);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -75,17 +53,7 @@ const char* design_variable_unit(int index) {
   return units[index];
 }
 
-const char* objective_name(Objective objective) {
-  switch (objective) {
-    case Objective::kMinAbsorbed:
-      return "min_absorbed";
-    case Objective::kMeanAbsorbed:
-      return "mean_absorbed";
-    case Objective::kMaxSpeed:
-      return "max_speed";
-  }
-  return "unknown";
-}
+const char* objective_name(Objective objective) { return kObjectiveNames.name(objective); }
 
 DesignProblem default_design_problem() {
   DesignProblem p;
@@ -111,20 +79,117 @@ DesignProblem default_design_problem() {
   return p;
 }
 
+namespace {
+
+// [problem] speeds: a count with speed_min and speed_max, or an explicit list.
+std::vector<double> read_speeds(const TomlTable& pt) {
+  // The registry's physical range of the config key a problem key stands for (core/parameters.h).
+  auto ranged = [&](const std::string& where_text, double v) {
+    const ParameterSpec& spec = *find_parameter("test.speed");
+    if (std::string rule = physical_rule(spec, v); !rule.empty()) {
+      fail(fmt::format("{} = {}: {}", where_text, num(v), rule));
+    }
+    return v;
+  };
+  std::vector<double> speeds;
+  const toml::node* node = pt.node("speeds");
+  if (node == nullptr) fail(fmt::format("{}: missing (required key)", pt.where("speeds")));
+  if (const toml::array* list = node->as_array()) {
+    if (pt.has("speed_min") || pt.has("speed_max")) {
+      pt.fail("speeds", "an explicit list of speeds takes no speed_min / speed_max");
+    }
+    if (list->empty()) pt.fail("speeds", "must list at least one speed");
+    for (size_t i = 0; i < list->size(); ++i) {
+      const std::string w = fmt::format("{}[{}]", pt.at("speeds"), i);
+      const double v = ranged(w, toml_number(*list->get(i), w));
+      if (!speeds.empty() && !(v > speeds.back())) {
+        fail(fmt::format("{} = {}: speeds must be strictly increasing", w, num(v)));
+      }
+      speeds.push_back(v);
+    }
+    return speeds;
+  }
+  const auto count = node->as_integer();
+  if (!count) {
+    pt.fail("speeds", fmt::format("must be an integer count or a list of numbers, got {}",
+                                  toml_type_name(*node)));
+  }
+  const std::int64_t n = count->get();
+  if (n < 1 || n > 1000) {
+    pt.fail_value("speeds", std::to_string(n),
+                  "must be an integer in [1, 1000] or a list of speeds");
+  }
+  const double lo = ranged(pt.at("speed_min"), pt.number("speed_min"));
+  const double hi = ranged(pt.at("speed_max"), pt.number("speed_max"));
+  if (hi < lo)
+    pt.fail_value("speed_max", num(hi),
+                  fmt::format("must be >= [problem] speed_min = {}", num(lo)));
+  if (n == 1 && hi != lo) pt.fail_value("speeds", "1", "needs speed_min = speed_max (one speed)");
+  if (n > 1 && hi == lo) {
+    pt.fail_value("speeds", std::to_string(n), "speed_min = speed_max needs speeds = 1");
+  }
+  for (std::int64_t i = 0; i < n; ++i) {
+    speeds.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (n - 1));
+  }
+  return speeds;
+}
+
+// [design]: a number fixes a variable, [min, max] frees it; absent: fixed at the device
+// tables' value.
+void read_design(const TomlTable& dt, DesignProblem* p) {
+  const Config& c = p->base;
+  const DesignPoint device_values = {c.device.geometry.volume_C0, c.device.geometry.volume_D0,
+                                     c.initial.pressure_C,        c.device.valve_area,
+                                     c.controller.force_ref,      c.controller.hysteresis};
+  for (int i = 0; i < kNumDesignVariables; ++i) p->bounds[i] = {device_values[i], device_values[i]};
+  if (!dt.present()) return;
+  for (auto&& [key, node] : *dt.table()) {
+    int index = -1;
+    for (int i = 0; i < kNumDesignVariables; ++i) {
+      if (key.str() == design_variable_name(i)) index = i;
+    }
+    const std::string w = dt.at(key.str());
+    if (index < 0) {
+      dt.fail(key.str(),
+              "unknown key (allowed: volume_C0, volume_D0, initial_pressure, valve_area, "
+              "force_ref, hysteresis)");
+    }
+    VariableBounds b;
+    if (const toml::array* a = node.as_array()) {
+      if (a->size() != 2) {
+        fail(
+            fmt::format("{}: must be a number (fixed) or [min, max] (free), got an array of {} "
+                        "elements",
+                        w, a->size()));
+      }
+      b.min = toml_number(*a->get(0), w + "[0]");
+      b.max = toml_number(*a->get(1), w + "[1]");
+      if (b.min > b.max) {
+        fail(fmt::format("{} = [{}, {}]: min must be <= max", w, num(b.min), num(b.max)));
+      }
+    } else {
+      b.min = b.max = toml_number(node, w);
+    }
+    if (!variable_value_ok(index, b.min)) {
+      fail(fmt::format("{}: {} = {}: must be {}", w, b.free() ? "min" : "value", num(b.min),
+                       index == kVarForceRef ? ">= 0" : "> 0"));
+    }
+    // Both ends inside the physical range of the config key the variable sets.
+    for (const auto& [end, v] : {std::pair<const char*, double>{"min", b.min}, {"max", b.max}}) {
+      const ParameterSpec* spec = find_parameter(design_variable_key(index));
+      if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+        fail(fmt::format("{}: {} = {}: {}", w, b.free() ? end : "value", num(v), rule));
+      }
+    }
+    p->bounds[index] = b;
+  }
+}
+
+}  // namespace
+
 DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
                                    const std::string& base_dir) {
-  try {
-    check_toml_text(toml_text, source);
-  } catch (const ConfigError& e) {
-    fail(e.what());
-  }
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    fail(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
-                     e.source().begin.column, e.description()));
-  }
+  const toml::table root = parse_toml(toml_text, source, TomlSyntax::kArrays);
   const toml::node* problem_node = root.get("problem");
   const toml::node* design_node = root.get("design");
   if (problem_node == nullptr) fail(fmt::format("{}: [problem]: missing table (required)", source));
@@ -149,205 +214,57 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   DesignProblem p;
   p.base = parse_config_table(root, source, base_dir, table_options);
   p.source = source;
-  const toml::table& pt = *problem_node->as_table();
-
-  auto where = [&](std::string_view table, std::string_view key) {
-    return fmt::format("{}: [{}] {}", source, table, key);
+  const TomlTable pt(source, "problem", problem_node->as_table());
+  pt.allow({"mass", "speed_min", "speed_max", "speeds", "stroke_limit", "deceleration_limit",
+            "pressure_limit", "objective", "max_valve_switches", "rtol", "safety_margin"});
+  auto positive = [&](std::string_view key) {
+    const double v = pt.number(key);
+    if (!(v > 0)) pt.fail_value(key, num(v), "must be > 0");
+    return v;
   };
-  static const std::vector<std::string_view> kProblemKeys = {
-      "mass",           "speed_min",    "speed_max",
-      "speeds",         "stroke_limit", "deceleration_limit",
-      "pressure_limit", "objective",    "max_valve_switches",
-      "rtol",           "safety_margin"};
-  for (auto&& [key, node] : pt) {
-    if (std::find(kProblemKeys.begin(), kProblemKeys.end(), key.str()) == kProblemKeys.end()) {
-      fail(
-          fmt::format("{}: unknown key (allowed: mass, speed_min, speed_max, speeds, "
-                      "stroke_limit, deceleration_limit, pressure_limit, objective, "
-                      "max_valve_switches, rtol, safety_margin)",
-                      where("problem", key.str())));
+  {
+    const double mass = pt.number("mass");
+    if (std::string rule = physical_rule(*find_parameter("test.mass"), mass); !rule.empty()) {
+      pt.fail_value("mass", num(mass), rule);
     }
+    p.mass = mass;
   }
-  auto required = [&](std::string_view key) {
-    const toml::node* n = pt.get(key);
-    if (n == nullptr) fail(fmt::format("{}: missing (required key)", where("problem", key)));
-    return as_number(*n, where("problem", key));
-  };
-  auto positive = [&](std::string_view key, double v) {
-    if (!(v > 0)) fail(fmt::format("{} = {}: must be > 0", where("problem", key), num(v)));
-    return v;
-  };
-  // The registry's physical range of the config key a problem key stands for (core/parameters.h).
-  auto ranged = [&](const std::string& where_text, const char* registry_key, double v) {
-    const ParameterSpec* spec = find_parameter(registry_key);
-    if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
-      fail(fmt::format("{} = {}: {}", where_text, num(v), rule));
-    }
-    return v;
-  };
-  p.mass = ranged(where("problem", "mass"), "test.mass", required("mass"));
-  p.stroke_limit = positive("stroke_limit", required("stroke_limit"));
-  p.deceleration_limit = positive("deceleration_limit", required("deceleration_limit"));
-  p.pressure_limit = positive("pressure_limit", required("pressure_limit"));
+  p.stroke_limit = positive("stroke_limit");
+  p.deceleration_limit = positive("deceleration_limit");
+  p.pressure_limit = positive("pressure_limit");
   const double stroke = p.base.device.geometry.stroke;
   if (p.stroke_limit > stroke) {
-    fail(fmt::format("{} = {}: must be <= [device] stroke = {}", where("problem", "stroke_limit"),
-                     num(p.stroke_limit), num(stroke)));
+    pt.fail_value("stroke_limit", num(p.stroke_limit),
+                  fmt::format("must be <= [device] stroke = {}", num(stroke)));
   }
-
-  // Speeds: a count with speed_min/speed_max, or an explicit list.
-  const toml::node* speeds = pt.get("speeds");
-  if (speeds == nullptr)
-    fail(fmt::format("{}: missing (required key)", where("problem", "speeds")));
-  if (const toml::array* list = speeds->as_array()) {
-    if (pt.get("speed_min") != nullptr || pt.get("speed_max") != nullptr) {
-      fail(fmt::format("{}: an explicit list of speeds takes no speed_min / speed_max",
-                       where("problem", "speeds")));
-    }
-    if (list->empty())
-      fail(fmt::format("{}: must list at least one speed", where("problem", "speeds")));
-    for (size_t i = 0; i < list->size(); ++i) {
-      const std::string w = fmt::format("{}[{}]", where("problem", "speeds"), i);
-      const double v = ranged(w, "test.speed", as_number(*list->get(i), w));
-      if (!p.speeds.empty() && !(v > p.speeds.back())) {
-        fail(fmt::format("{} = {}: speeds must be strictly increasing", w, num(v)));
-      }
-      p.speeds.push_back(v);
-    }
-  } else if (auto count = speeds->as_integer()) {
-    const std::int64_t n = count->get();
-    if (n < 1 || n > 1000) {
-      fail(fmt::format("{} = {}: must be an integer in [1, 1000] or a list of speeds",
-                       where("problem", "speeds"), n));
-    }
-    const double lo = ranged(where("problem", "speed_min"), "test.speed", required("speed_min"));
-    const double hi = ranged(where("problem", "speed_max"), "test.speed", required("speed_max"));
-    if (hi < lo) {
-      fail(fmt::format("{} = {}: must be >= [problem] speed_min = {}",
-                       where("problem", "speed_max"), num(hi), num(lo)));
-    }
-    if (n == 1 && hi != lo) {
-      fail(fmt::format("{} = 1: needs speed_min = speed_max (one speed)",
-                       where("problem", "speeds")));
-    }
-    if (n > 1 && hi == lo) {
-      fail(fmt::format("{} = {}: speed_min = speed_max needs speeds = 1",
-                       where("problem", "speeds"), n));
-    }
-    for (std::int64_t i = 0; i < n; ++i) {
-      p.speeds.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (n - 1));
-    }
-  } else {
-    fail(fmt::format("{}: must be an integer count or a list of numbers, got {}",
-                     where("problem", "speeds"), toml_type_name(*speeds)));
+  p.speeds = read_speeds(pt);
+  if (std::optional<std::string> objective = pt.optional_string("objective")) {
+    p.objective = kObjectiveNames.parse(*objective, pt.at("objective"));
   }
-
-  if (const toml::node* n = pt.get("objective")) {
-    auto s = n->as_string();
-    if (!s) {
-      fail(fmt::format("{}: must be a string, got {}", where("problem", "objective"),
-                       toml_type_name(*n)));
-    }
-    const std::string v = s->get();
-    if (v == "min_absorbed") {
-      p.objective = Objective::kMinAbsorbed;
-    } else if (v == "mean_absorbed") {
-      p.objective = Objective::kMeanAbsorbed;
-    } else if (v == "max_speed") {
-      p.objective = Objective::kMaxSpeed;
-    } else {
-      fail(
-          fmt::format("{} = \"{}\": must be one of \"min_absorbed\", \"mean_absorbed\", "
-                      "\"max_speed\"",
-                      where("problem", "objective"), v));
-    }
-  }
-  if (const toml::node* n = pt.get("max_valve_switches")) {
-    auto i = n->as_integer();
-    if (!i) {
-      fail(fmt::format("{}: must be an integer, got {}", where("problem", "max_valve_switches"),
-                       toml_type_name(*n)));
-    }
-    if (i->get() < 1 || i->get() > 1000000) {
-      fail(fmt::format("{} = {}: must be in [1, 1000000]", where("problem", "max_valve_switches"),
-                       i->get()));
-    }
-    p.max_valve_switches = i->get();
-  }
-  if (const toml::node* n = pt.get("rtol")) {
-    p.rtol = as_number(*n, where("problem", "rtol"));
+  p.max_valve_switches = pt.integer_or("max_valve_switches", p.max_valve_switches, 1, 1000000);
+  if (pt.has("rtol")) {
+    p.rtol = pt.number("rtol");
     // 1e-14: below it no double-precision integrator can keep the error (the fast path would
     // take ever smaller steps, CVODE refuses).
-    if (!(p.rtol >= 1e-14 && p.rtol <= 1e-3)) {
-      fail(fmt::format("{} = {}: must be in [1e-14, 1e-3]", where("problem", "rtol"), num(p.rtol)));
-    }
+    if (!(p.rtol >= 1e-14 && p.rtol <= 1e-3))
+      pt.fail_value("rtol", num(p.rtol), "must be in [1e-14, 1e-3]");
   }
-
-  if (const toml::node* n = pt.get("safety_margin")) {
-    p.safety_margin = as_number(*n, where("problem", "safety_margin"));
+  if (pt.has("safety_margin")) {
+    p.safety_margin = pt.number("safety_margin");
     if (!(p.safety_margin >= 0 && p.safety_margin <= 0.1)) {
-      fail(fmt::format("{} = {}: must be in [0, 0.1]", where("problem", "safety_margin"),
-                       num(p.safety_margin)));
+      pt.fail_value("safety_margin", num(p.safety_margin), "must be in [0, 0.1]");
     }
   }
-
-  // [design]: a number fixes a variable, [min, max] frees it; absent: fixed at the device
-  // tables' value.
+  const TomlTable dt(source, "design", design_node ? design_node->as_table() : nullptr);
+  read_design(dt, &p);
   const Config& c = p.base;
-  const DesignPoint device_values = {c.device.geometry.volume_C0, c.device.geometry.volume_D0,
-                                     c.initial.pressure_C,        c.device.valve_area,
-                                     c.controller.force_ref,      c.controller.hysteresis};
-  for (int i = 0; i < kNumDesignVariables; ++i) p.bounds[i] = {device_values[i], device_values[i]};
-  if (design_node != nullptr) {
-    for (auto&& [key, node] : *design_node->as_table()) {
-      int index = -1;
-      for (int i = 0; i < kNumDesignVariables; ++i) {
-        if (key.str() == design_variable_name(i)) index = i;
-      }
-      const std::string w = where("design", key.str());
-      if (index < 0) {
-        fail(
-            fmt::format("{}: unknown key (allowed: volume_C0, volume_D0, initial_pressure, "
-                        "valve_area, force_ref, hysteresis)",
-                        w));
-      }
-      VariableBounds b;
-      if (const toml::array* a = node.as_array()) {
-        if (a->size() != 2) {
-          fail(
-              fmt::format("{}: must be a number (fixed) or [min, max] (free), got an array of "
-                          "{} elements",
-                          w, a->size()));
-        }
-        b.min = as_number(*a->get(0), w + "[0]");
-        b.max = as_number(*a->get(1), w + "[1]");
-        if (b.min > b.max) {
-          fail(fmt::format("{} = [{}, {}]: min must be <= max", w, num(b.min), num(b.max)));
-        }
-      } else {
-        b.min = b.max = as_number(node, w);
-      }
-      if (!variable_value_ok(index, b.min)) {
-        fail(fmt::format("{}: {} = {}: must be {}", w, b.free() ? "min" : "value", num(b.min),
-                         index == kVarForceRef ? ">= 0" : "> 0"));
-      }
-      // Both ends inside the physical range of the config key the variable sets.
-      for (const auto& [end, v] : {std::pair<const char*, double>{"min", b.min}, {"max", b.max}}) {
-        const ParameterSpec* spec = find_parameter(design_variable_key(index));
-        if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
-          fail(fmt::format("{}: {} = {}: {}", w, b.free() ? end : "value", num(v), rule));
-        }
-      }
-      p.bounds[index] = b;
-    }
-  }
   // Geometry rule of core/config.h for every admissible V_C0: C must not empty at z = s.
   const double swept = c.device.geometry.piston_area * c.device.geometry.stroke;
   if (!(p.bounds[kVarVolumeC0].min > swept)) {
     fail(
         fmt::format("{}: volume_C0 min = {}: must be > [device] piston_area * stroke = {} "
                     "(chamber C would empty)",
-                    where("design", "volume_C0"), num(p.bounds[kVarVolumeC0].min), num(swept)));
+                    dt.where("volume_C0"), num(p.bounds[kVarVolumeC0].min), num(swept)));
   }
   // A sealed gas spring (valve_area = 0) is valid, an ideal relay with dF = 0 is not: the
   // hysteresis rule of core/config.h for the variables.
@@ -356,25 +273,15 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
     fail(
         fmt::format("{}: must be > 0 when [controller] sample_period = 0 (an ideal relay with "
                     "zero hysteresis switches infinitely often)",
-                    where("design", "hysteresis")));
+                    dt.where("hysteresis")));
   }
   return p;
 }
 
 DesignProblem load_design_problem(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) fail(fmt::format("{}: problem file does not exist", path));
-  // A problem file is a few kB of TOML: anything above 16 MiB is refused before it is read.
-  constexpr std::uintmax_t kMaxBytes = 16u << 20;
-  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxBytes) {
-    fail(fmt::format("{}: the problem file is {} bytes, more than {}", path, size, kMaxBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(fmt::format("{}: cannot open the problem file", path));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = read_input_file(path, kProblemFile);
   const fs::path dir = fs::path(path).parent_path();
-  return parse_design_problem(buffer.str(), path, dir.empty() ? "." : dir.string());
+  return parse_design_problem(text, path, dir.empty() ? "." : dir.string());
 }
 
 std::string design_problem_toml(const DesignProblem& p) {
@@ -477,70 +384,6 @@ double SpeedEvaluation::violation() const {
 }
 
 // ---------------------------------------------------------------------------------------
-// WorkerPool
-
-struct WorkerPool::State {
-  std::mutex mutex;
-  std::condition_variable start, done;
-  const std::function<void(int)>* fn = nullptr;
-  int n = 0;
-  std::atomic<int> next{0};
-  int running = 0;      // workers still in the current batch
-  long generation = 0;  // batch counter
-  bool stop = false;
-};
-
-WorkerPool::WorkerPool(unsigned threads) : state_(std::make_unique<State>()) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  for (unsigned k = 1; k < threads; ++k) {
-    workers_.emplace_back([s = state_.get()] {
-      long seen = 0;
-      for (;;) {
-        std::unique_lock<std::mutex> lock(s->mutex);
-        s->start.wait(lock, [&] { return s->stop || s->generation != seen; });
-        if (s->stop) return;
-        seen = s->generation;
-        const std::function<void(int)>* fn = s->fn;
-        const int n = s->n;
-        lock.unlock();
-        for (int i = s->next.fetch_add(1); i < n; i = s->next.fetch_add(1)) (*fn)(i);
-        lock.lock();
-        if (--s->running == 0) s->done.notify_all();
-      }
-    });
-  }
-}
-
-WorkerPool::~WorkerPool() {
-  {
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    state_->stop = true;
-  }
-  state_->start.notify_all();
-  for (std::thread& t : workers_) t.join();
-}
-
-void WorkerPool::parallel_for(int n, const std::function<void(int)>& fn) {
-  if (workers_.empty() || n <= 1) {
-    for (int i = 0; i < n; ++i) fn(i);
-    return;
-  }
-  State* s = state_.get();
-  {
-    std::lock_guard<std::mutex> lock(s->mutex);
-    s->fn = &fn;
-    s->n = n;
-    s->next = 0;
-    s->running = static_cast<int>(workers_.size());
-    ++s->generation;
-  }
-  s->start.notify_all();
-  for (int i = s->next.fetch_add(1); i < n; i = s->next.fetch_add(1)) fn(i);
-  std::unique_lock<std::mutex> lock(s->mutex);
-  s->done.wait(lock, [&] { return s->running == 0; });
-}
-
-// ---------------------------------------------------------------------------------------
 // DesignEvaluator
 
 DesignEvaluator::DesignEvaluator(const DesignProblem& problem, unsigned threads,
@@ -548,7 +391,7 @@ DesignEvaluator::DesignEvaluator(const DesignProblem& problem, unsigned threads,
     : problem_(problem),
       integrator_(integrator),
       required_margin_(integrator == IntegratorKind::kFast ? problem.safety_margin : 0.0),
-      pool_(std::make_unique<WorkerPool>(threads)) {}
+      pool_(std::make_unique<WorkerPool>(static_cast<int>(threads))) {}
 
 DesignEvaluator::~DesignEvaluator() = default;
 

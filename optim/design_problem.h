@@ -7,7 +7,7 @@
 //   sampled impact must keep, the six design variables (free within bounds, or fixed) and the
 //   objective. parse_design_problem() reads it from TOML ([problem] and [design] beside the
 //   device tables of core/config.h) with the same strictness as a device config: unknown key,
-//   wrong type, bad bounds -> DesignProblemError (a ConfigError) naming the file, the
+//   wrong type, bad bounds -> InputError (a InputError) naming the file, the
 //   [table] key and the rule.
 // - DesignEvaluator runs simulate() (IntegratorKind::kFast unless told otherwise) for every
 //   sampled speed, on a small pool of worker threads (each simulate() call owns its state, so
@@ -32,14 +32,11 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/names.h"
+#include "core/parallel.h"
 #include "core/simulate.h"
 
 namespace paa {
-
-class DesignProblemError : public ConfigError {
- public:
-  using ConfigError::ConfigError;
-};
 
 // The six design variables, in this order everywhere (TOML keys of [design]).
 enum DesignVariable : int {
@@ -68,6 +65,11 @@ enum class Objective {
   kMeanAbsorbed,  // the mean absorbed fraction over the sampled speeds
   kMaxSpeed,      // the largest sampled speed up to which every impact keeps every limit
 };
+constexpr NameTable<Objective, 3> kObjectiveNames{{{
+    {Objective::kMinAbsorbed, "min_absorbed"},
+    {Objective::kMeanAbsorbed, "mean_absorbed"},
+    {Objective::kMaxSpeed, "max_speed"},
+}}};
 const char* objective_name(Objective objective);  // the [problem] objective value
 
 using DesignPoint = std::array<double, kNumDesignVariables>;  // physical values, units above
@@ -101,7 +103,7 @@ constexpr double kStandardGravity = 9.80665;  // [m/s^2]
 DesignProblem default_design_problem();
 
 // TOML: [problem] and [design] tables beside the device tables of core/config.h ([test] is
-// not allowed: the impacts come from [problem]). Throws DesignProblemError / ConfigError.
+// not allowed: the impacts come from [problem]). Throws InputError / InputError.
 //   [problem] mass, stroke_limit, deceleration_limit [m/s^2], pressure_limit [Pa]  (required)
 //             speeds = N (integer >= 1, with speed_min and speed_max) or a list of speeds
 //             objective = "min_absorbed" | "mean_absorbed" | "max_speed" (optional)
@@ -163,8 +165,6 @@ struct EvaluationCounters {
   std::atomic<long> microseconds{0};       // CPU-side wall time inside simulate(), summed
 };
 
-class WorkerPool;
-
 class DesignEvaluator {
  public:
   // threads = 0: std::thread::hardware_concurrency().
@@ -219,22 +219,6 @@ class DesignEvaluator {
   double required_margin_ = 0.0;
   std::unique_ptr<WorkerPool> pool_;
   mutable EvaluationCounters counters_;
-};
-
-// A fixed-size pool of threads running parallel_for(n, fn): fn(i) for i in [0, n), the
-// calling thread included; returns when all are done. Exceptions in fn terminate (fn must not
-// throw: simulate() does not).
-class WorkerPool {
- public:
-  explicit WorkerPool(unsigned threads);
-  ~WorkerPool();
-  void parallel_for(int n, const std::function<void(int)>& fn);
-  unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-  std::vector<std::thread> workers_;
 };
 
 }  // namespace paa

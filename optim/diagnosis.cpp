@@ -13,8 +13,10 @@
 #include <thread>
 
 #include "core/measurement.h"
+#include "core/parallel.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/timer.h"
 #include "optim/least_squares.h"
 
 namespace paa {
@@ -156,8 +158,6 @@ const std::vector<std::string>& effect_ids() {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 enum class Target {
   kHeatTransfer,
@@ -302,23 +302,6 @@ void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoin
         break;
     }
   }
-}
-
-// Runs `count` jobs on up to `threads` threads.
-void parallel_for(int count, int threads, const std::function<void(int)>& job) {
-  const int workers = std::max(1, std::min(threads, count));
-  if (workers == 1) {
-    for (int i = 0; i < count; ++i) job(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
-      for (int i = next++; i < count; i = next++) job(i);
-    });
-  }
-  for (auto& th : pool) th.join();
 }
 
 struct Evaluation {
@@ -507,7 +490,7 @@ class Problem {
     for (const char* name : {"F", "p_C", "p_D", "T_C", "T_D"}) {
       if (!r.has(name)) continue;
       ChannelData c;
-      c.q = quantity_of(name);
+      c.q = *kQuantityNames.find(name);
       c.name = name;
       const Channel& ch = r.channels.at(name);
       // The first sample is the simulation's initial state, which the fit cannot move.
@@ -863,7 +846,7 @@ std::string unit_of(const std::string& param) {
 
 DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
                          const std::function<void(const std::string&)>& log_fn) {
-  const auto start = Clock::now();
+  const Stopwatch clock;
   auto log = [&](const std::string& s) {
     if (log_fn) log_fn(s);
   };
@@ -1236,7 +1219,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
         rep.remaining.front().phase, rep.remaining.front().size_in_noise);
   }
   rep.simulations = pb.simulations();
-  rep.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  rep.seconds = clock.seconds();
   log(fmt::format("done in {:.1f} s, {} simulations", rep.seconds, rep.simulations));
   return rep;
 }

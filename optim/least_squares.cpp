@@ -6,20 +6,6 @@
 
 namespace paa {
 
-const char* least_squares_status_name(LeastSquaresStatus s) {
-  switch (s) {
-    case LeastSquaresStatus::kConverged:
-      return "converged";
-    case LeastSquaresStatus::kMaxIterations:
-      return "max_iterations";
-    case LeastSquaresStatus::kStalled:
-      return "stalled";
-    case LeastSquaresStatus::kFailedStart:
-      return "failed_start";
-  }
-  return "?";
-}
-
 namespace {
 
 struct Evaluator {

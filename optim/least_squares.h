@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "core/names.h"
+
 namespace paa {
 
 // Evaluates residual vectors for a batch of points: (*residuals)[i] for points[i]; ok[i] false
@@ -48,7 +50,15 @@ enum class LeastSquaresStatus {
   kStalled,        // damping grew past 1e10 without an accepted step
   kFailedStart,    // the residual at the start point could not be evaluated
 };
-const char* least_squares_status_name(LeastSquaresStatus status);
+constexpr NameTable<LeastSquaresStatus, 4> kLeastSquaresStatusNames{{{
+    {LeastSquaresStatus::kConverged, "converged"},
+    {LeastSquaresStatus::kMaxIterations, "max_iterations"},
+    {LeastSquaresStatus::kStalled, "stalled"},
+    {LeastSquaresStatus::kFailedStart, "failed_start"},
+}}};
+inline const char* least_squares_status_name(LeastSquaresStatus status) {
+  return kLeastSquaresStatusNames.name(status);
+}
 
 struct LeastSquaresResult {
   LeastSquaresStatus status = LeastSquaresStatus::kFailedStart;

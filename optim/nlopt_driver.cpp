@@ -8,23 +8,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/timer.h"
+
 namespace paa {
 namespace {
 
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
+// NLopt's own table of names (nlopt_algorithm_from_string loops over it): our names are NLopt's.
 nlopt_algorithm nlopt_global(GlobalAlgorithm a) {
-  switch (a) {
-    case GlobalAlgorithm::kIsres:
-      return NLOPT_GN_ISRES;
-    case GlobalAlgorithm::kCrs2:
-      return NLOPT_GN_CRS2_LM;
-    case GlobalAlgorithm::kDirectL:
-      return NLOPT_GN_DIRECT_L;
-  }
-  return NLOPT_GN_ISRES;
+  return nlopt_algorithm_from_string(global_algorithm_name(a));
 }
 
 // The run: every evaluation goes through here (history, best, progress, cache).
@@ -195,30 +186,6 @@ long evaluation_budget(const OptimizerSettings& s, ThresholdMode mode) {
   if (s.nested_fixed) return s.global_evaluations + std::max(1, s.starts) * s.local_evaluations;
   return s.global_evaluations + std::max(1, s.starts) * (s.scan_evaluations + s.local_evaluations) +
          s.scan_evaluations;
-}
-
-const char* threshold_mode_name(ThresholdMode mode) {
-  return mode == ThresholdMode::kFixed ? "fixed" : "adaptive";
-}
-
-const char* global_algorithm_name(GlobalAlgorithm a) {
-  switch (a) {
-    case GlobalAlgorithm::kIsres:
-      return "GN_ISRES";
-    case GlobalAlgorithm::kCrs2:
-      return "GN_CRS2_LM";
-    case GlobalAlgorithm::kDirectL:
-      return "GN_DIRECT_L";
-  }
-  return "unknown";
-}
-
-GlobalAlgorithm parse_global_algorithm(const std::string& name) {
-  if (name == "GN_ISRES") return GlobalAlgorithm::kIsres;
-  if (name == "GN_CRS2_LM") return GlobalAlgorithm::kCrs2;
-  if (name == "GN_DIRECT_L") return GlobalAlgorithm::kDirectL;
-  throw std::invalid_argument("global algorithm \"" + name +
-                              "\": must be one of GN_ISRES, GN_CRS2_LM, GN_DIRECT_L");
 }
 
 DesignSpace::DesignSpace(const DesignProblem& problem, bool inner_force_ref)

@@ -31,12 +31,24 @@
 namespace paa {
 
 enum class ThresholdMode { kFixed, kAdaptive };
-const char* threshold_mode_name(ThresholdMode mode);  // "fixed", "adaptive"
+constexpr NameTable<ThresholdMode, 2> kThresholdModeNames{{{
+    {ThresholdMode::kFixed, "fixed"},
+    {ThresholdMode::kAdaptive, "adaptive"},
+}}};
+inline const char* threshold_mode_name(ThresholdMode mode) {
+  return kThresholdModeNames.name(mode);
+}
 
 enum class GlobalAlgorithm { kIsres, kCrs2, kDirectL };
-const char* global_algorithm_name(GlobalAlgorithm algorithm);  // NLopt's names, e.g. GN_ISRES
-// Parses "GN_ISRES", "GN_CRS2_LM", "GN_DIRECT_L"; throws std::invalid_argument otherwise.
-GlobalAlgorithm parse_global_algorithm(const std::string& name);
+// NLopt's own names of the global algorithms (the --global values).
+constexpr NameTable<GlobalAlgorithm, 3> kGlobalAlgorithmNames{{{
+    {GlobalAlgorithm::kDirectL, "GN_DIRECT_L"},
+    {GlobalAlgorithm::kIsres, "GN_ISRES"},
+    {GlobalAlgorithm::kCrs2, "GN_CRS2_LM"},
+}}};
+inline const char* global_algorithm_name(GlobalAlgorithm algorithm) {
+  return kGlobalAlgorithmNames.name(algorithm);
+}
 
 constexpr double kPenaltyWeight = 10.0;  // [-] per unit of normalised violation
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/recording.h"
+#include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/diagnosis_proof.h"
@@ -95,10 +96,9 @@ void register_diagnose(CLI::App& app) {
     check_work("paa diagnose", kRunsPerRecording * static_cast<double>(set.size()),
                per_pass / static_cast<double>(set.size()), opt.threads, args->force);
     OutputFolder folder(args->out, "diagnose");
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     const DiagnosisReport rep = diagnose(set, opt, [&](const std::string& s) {
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double elapsed = clock.seconds();
       std::fprintf(stderr, "[%s of about %s] %s\n", human_duration(elapsed).c_str(),
                    human_duration(std::max(estimate, elapsed)).c_str(), s.c_str());
     });

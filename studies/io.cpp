@@ -18,6 +18,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+#include "core/timer.h"
+
 namespace paa {
 
 namespace fs = std::filesystem;
@@ -73,48 +76,9 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-std::string format_number(double value) {
-  // Inputs are range-checked (core/parameters.h) and undefined figures are left out by the
-  // writers, so a non-finite value here is a programming error that names itself.
-  if (!std::isfinite(value)) {
-    throw std::logic_error(std::string("format_number: non-finite value (") +
-                           (std::isnan(value) ? "nan"
-                            : value > 0       ? "inf"
-                                              : "-inf") +
-                           "): a writer did not check a figure before formatting it");
-  }
-  char buf[64];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
-  }
-  return buf;
-}
-
-namespace {
-std::string csv_cell(const std::string& cell) {
-  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
-  std::string out = "\"";
-  for (char c : cell) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    if (i) line += ',';
-    line += csv_cell(cells[i]);
-  }
-  return line + "\n";
-}
-}  // namespace
-
 void CsvTable::add_row(std::vector<std::string> cells) {
-  if (cells.size() != header_.size())
-    throw std::logic_error("CsvTable: row has " + std::to_string(cells.size()) + " cells, header " +
-                           std::to_string(header_.size()));
+  PAA_CHECK(cells.size() == header_.size(), "CsvTable: row has " + std::to_string(cells.size()) +
+                                                " cells, header " + std::to_string(header_.size()));
   rows_.push_back(std::move(cells));
 }
 
@@ -125,7 +89,7 @@ std::string CsvTable::str() const {
 }
 
 void MarkdownTable::add_row(std::vector<std::string> cells) {
-  if (cells.size() != header_.size()) throw std::logic_error("MarkdownTable: wrong row width");
+  PAA_CHECK(cells.size() == header_.size(), "MarkdownTable: wrong row width");
   rows_.push_back(std::move(cells));
 }
 
@@ -154,23 +118,8 @@ std::string safe_file_stem(const std::string& name) {
   return out;
 }
 
-std::optional<double> parse_finite_number(std::string_view text) {
-  if (text.empty()) return std::nullopt;
-  if (text.front() == '+') text.remove_prefix(1);
-  if (text.empty() || text.front() == '+') return std::nullopt;
-  double value = 0.0;
-  const auto [ptr, ec] =
-      std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
-  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
 namespace {
 std::mutex progress_mutex;
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 std::string fmt_seconds(double value, const char* unit) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f %s", value < 10 ? 1 : 0, value, unit);

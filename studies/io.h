@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text.h"
+
 namespace paa {
 
 // Creates the folder (and its parents). Throws std::runtime_error naming it on failure.
@@ -24,10 +26,6 @@ void write_file_atomic(const std::string& path, const std::string& content);
 
 // Reads a whole file; throws std::runtime_error naming it when it cannot be read.
 std::string read_file(const std::string& path);
-
-// A number as text: shortest form that round-trips ("%.17g" trimmed); never "nan" or "inf"
-// (a non-finite value is a programming error here and throws std::logic_error).
-std::string format_number(double value);
 
 // CSV: a header and rows of cells, RFC-4180 quoting where a cell needs it.
 class CsvTable {
@@ -58,10 +56,6 @@ class MarkdownTable {
 // letters, digits and "._+-" becomes '_', a leading '.' or '-' too, so that output files named
 // after it are plain names. Empty input gives "_".
 std::string safe_file_stem(const std::string& name);
-
-// A strict C-locale decimal taking the whole text (no spaces, no nan/inf, no hex): the reader
-// of the suite's own files (sweep parts). Empty when `text` is not such a number.
-std::optional<double> parse_finite_number(std::string_view text);
 
 // A progress line on the terminal (stderr), rewritten in place when stderr is a terminal and
 // printed every 10 % otherwise: done/total, percent, elapsed time and, once 1 % or 2 s of the

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/timer.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "optim/valve_optimal_control.h"
@@ -57,10 +58,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::string fx(double v, int digits) { return fmt::format("{:.{}f}", v, digits); }
 
@@ -253,7 +250,7 @@ int run_optimize(const OptimizeArgs& a) {
                                ? "the lowest speed within every limit"
                                : "every limit kept";
   OptimizerSettings fixed_s;
-  fixed_s.global_algorithm = parse_global_algorithm(a.global);
+  fixed_s.global_algorithm = kGlobalAlgorithmNames.parse(a.global, "--global");
   fixed_s.seed = a.seed;
   fixed_s.global_evaluations = a.evaluations;
   fixed_s.local_evaluations = std::max<long>(1, a.evaluations / 5);
@@ -759,7 +756,7 @@ void register_optimize(CLI::App& app) {
       ->check(CLI::Range(1L, 1000000L))
       ->capture_default_str();
   cmd->add_option("--global", args->global, "NLopt global algorithm")
-      ->check(CLI::IsMember({"GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM"}))
+      ->check(CLI::IsMember(kGlobalAlgorithmNames.names()))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")
       ->check(threads_check());

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
@@ -33,10 +34,6 @@ std::string sci(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*e", digits, v);
   return buf;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The duration of a test's drive [s].
@@ -366,18 +363,18 @@ int run_paper(const PaperArgs& args) {
     TestOutcome o;
     o.test = t;
     Trajectory trajectory;
-    auto t0 = std::chrono::steady_clock::now();
+    Stopwatch clock;
     o.fast = run_paper_test(t, IntegratorKind::kFast, args.rtol, &trajectory, args.points);
-    o.fast_time = seconds_since(t0);
+    o.fast_time = clock.seconds();
     if (o.fast.ok()) {
       write_file_atomic(dir + "/" + t.name + ".csv", timeseries_csv(trajectory));
     } else {
       code = 2;
     }
     if (args.cross_check) {
-      t0 = std::chrono::steady_clock::now();
+      clock.restart();
       o.cvode = run_paper_test(t, IntegratorKind::kCvode, args.rtol);
-      o.cvode_time = seconds_since(t0);
+      o.cvode_time = clock.seconds();
       if (!o.cvode.ok()) code = 2;
       o.max_rel = max_relative_difference(o.fast, o.cvode, &o.worst_figure);
     }

@@ -5,8 +5,12 @@
 #include <cmath>
 #include <memory>
 
+#include "core/parallel.h"
+#include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/text.h"
+#include "core/timer.h"
 #include "optim/forward_sensitivity.h"
 #include "optim/global_sensitivity.h"
 #include "studies/cli_checks.h"
@@ -123,17 +127,17 @@ void register_sensitivity(CLI::App& app) {
   cmd->callback([=] {
     const StudyFile file = read_study(*study, {"sensitivity"});
     const toml::table* st = file.study["sensitivity"].as_table();
-    if (!st) throw StudyError(file.path + ": [sensitivity]: missing table");
+    if (!st) throw InputError(file.path + ": [sensitivity]: missing table");
     if (file.config.drive.kind != DriveKind::kImpact) {
-      throw StudyError(file.path + ": [test] drive: must be \"impact\" (the design point)");
+      throw InputError(file.path + ": [test] drive: must be \"impact\" (the design point)");
     }
-    StudyTable t(file.path, "sensitivity", st);
+    TomlTable t(file.path, "sensitivity", st);
     t.allow({"rtol", "relative_step", "kinematic", "global"});
     const double rtol = t.number_or("rtol", 1e-10);
     if (!(rtol >= 1e-13 && rtol <= 1e-4)) t.fail("rtol", "must be in [1e-13, 1e-4]");
     const double h = t.number_or("relative_step", 1e-3);
     if (!(h > 0 && h <= 0.1)) t.fail("relative_step", "must be in (0, 0.1]");
-    StudyTable kt(file.path, "sensitivity.kinematic", t.subtable("kinematic"));
+    TomlTable kt(file.path, "sensitivity.kinematic", t.subtable("kinematic").table());
     kt.allow({"amplitude", "frequency", "cycles"});
     SineDrive sine;
     sine.amplitude = kt.number_or("amplitude", 0.04);
@@ -146,11 +150,11 @@ void register_sensitivity(CLI::App& app) {
     std::vector<std::string> warnings = file.config.warnings;
     if (std::string rule = check_parameter_value("test.amplitude", sine.amplitude, &warnings);
         !rule.empty()) {
-      kt.fail("amplitude", fmt::format("= {}: {}", format_number(sine.amplitude), rule));
+      kt.fail_value("amplitude", format_number(sine.amplitude), rule);
     }
     if (std::string rule = check_parameter_value("test.frequency", sine.frequency, &warnings);
         !rule.empty()) {
-      kt.fail("frequency", fmt::format("= {}: {}", format_number(sine.frequency), rule));
+      kt.fail_value("frequency", format_number(sine.frequency), rule);
     }
 
     // [sensitivity.global], read and checked whole before any work (nothing is computed or
@@ -164,9 +168,9 @@ void register_sensitivity(CLI::App& app) {
     SaltelliOptions so;
     double grtol = 1e-8;
     std::vector<Range> ranges;
-    if (const toml::table* gt = t.subtable("global")) {
+    if (const toml::table* gt = t.subtable("global").table()) {
       global = true;
-      StudyTable g(file.path, "sensitivity.global", gt);
+      TomlTable g(file.path, "sensitivity.global", gt);
       g.allow({"seed", "rtol", "morris_trajectories", "morris_levels", "sobol_samples", "bootstrap",
                "parameter"});
       const uint64_t seed = static_cast<uint64_t>(g.integer_or("seed", 1, 0, INT64_MAX));
@@ -182,8 +186,8 @@ void register_sensitivity(CLI::App& app) {
       const toml::array* pa = g.array_of_tables("parameter");
       if (!pa || pa->empty()) g.fail("parameter", "missing: [[sensitivity.global.parameter]]");
       for (size_t i = 0; i < pa->size(); ++i) {
-        StudyTable p(file.path, fmt::format("sensitivity.global.parameter #{}", i + 1),
-                     pa->get(i)->as_table());
+        TomlTable p(file.path, fmt::format("sensitivity.global.parameter #{}", i + 1),
+                    pa->get(i)->as_table());
         p.allow({"name", "min", "max"});
         Range r{p.string_or("name", ""), p.number("min"), p.number("max")};
         if (r.name.empty()) p.fail("name", "missing (required key)");
@@ -191,12 +195,12 @@ void register_sensitivity(CLI::App& app) {
         for (double v : {r.min, r.max}) {
           Config c = file.config;
           try {
-            apply_parameter(&c, r.name, v);
-          } catch (const StudyError& e) {
+            set_parameter(&c, r.name, v);
+          } catch (const InputError& e) {
             p.fail("name", e.what());
           }
           if (std::string rule = check_parameter_value(r.name, v, &warnings); !rule.empty()) {
-            p.fail(v == r.min ? "min" : "max", fmt::format("= {}: {}", format_number(v), rule));
+            p.fail_value(v == r.min ? "min" : "max", format_number(v), rule);
           }
           if (std::string b = check_config(c); !b.empty()) {
             p.fail("min/max",
@@ -253,7 +257,7 @@ void register_sensitivity(CLI::App& app) {
          [](const SimulationResult& r) { return r.impact_figures.absorbed_fraction; }}};
     const SimulationResult r0 = simulate(base, opt);
     if (!r0.ok()) {
-      throw StudyError(file.path + ": the design point fails to simulate: " + r0.message);
+      throw InputError(file.path + ": the design point fails to simulate: " + r0.message);
     }
     CsvTable csv({"test", "figure", "parameter", "value", "d_ln_y_d_ln_p", "method", "smooth",
                   "forward", "backward", "note"});
@@ -408,8 +412,8 @@ void register_sensitivity(CLI::App& app) {
         parallel_for(static_cast<long>(d.size()), *threads, [&](long i) {
           Config c = file.config;
           for (int j = 0; j < k; ++j) {
-            apply_parameter(&c, ranges[j].name,
-                            ranges[j].min + (ranges[j].max - ranges[j].min) * d[i][j]);
+            set_parameter(&c, ranges[j].name,
+                          ranges[j].min + (ranges[j].max - ranges[j].min) * d[i][j]);
           }
           const SimulationResult r = simulate(make_scenario(c), gopt);
           for (size_t f = 0; f < impact_figs.size(); ++f) {

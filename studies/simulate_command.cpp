@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
@@ -20,10 +21,6 @@ namespace paa {
 
 namespace {
 
-std::string gas_model_name(GasModel m) {
-  return m == GasModel::kPolytropic ? "polytropic" : "energy";
-}
-
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -34,7 +31,7 @@ std::string fixed(double v, int digits) {
 std::string human_summary(const SimulateSetup& setup, const SimulationResult& r, double run_time) {
   std::ostringstream o;
   o << "paa simulate: " << setup.config.source << " (" << drive_name(setup.scenario.drive.kind)
-    << " drive, " << gas_model_name(setup.scenario.options.gas_model) << " model, "
+    << " drive, " << kGasModelNames.name(setup.scenario.options.gas_model) << " model, "
     << integrator_name(setup.options.integrator) << " integrator, rtol "
     << format_number(setup.options.settings.rtol) << ")\n";
   o << "  status                   " << outcome_name(r.outcome);
@@ -83,27 +80,27 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
   // Rules of the flags, checked before anything is read or written (the command line checks
   // them too, cli_checks.h; these hold for in-process callers).
   if (!(args.rtol >= 1e-14 && args.rtol <= 1e-2))
-    throw ConfigError("--rtol " + fmt::format("{}", args.rtol) +
-                      ": must be a finite number in [1e-14, 1e-2] (a relative tolerance)");
+    throw InputError("--rtol " + fmt::format("{}", args.rtol) +
+                     ": must be a finite number in [1e-14, 1e-2] (a relative tolerance)");
   if (args.points < 0 || args.points > kMaxPoints)
-    throw ConfigError("--points " + std::to_string(args.points) + ": must be in [0, " +
-                      std::to_string(kMaxPoints) + "]");
+    throw InputError("--points " + std::to_string(args.points) + ": must be in [0, " +
+                     std::to_string(kMaxPoints) + "]");
   if (args.points > kPointsWithoutForce && !args.force) {
-    throw ConfigError(fmt::format(
+    throw InputError(fmt::format(
         "--points {}: timeseries.csv would have {} rows (about {:.0f} MB, one row ~ 200 bytes); "
         "at most {} without --force",
         args.points, args.points + 1, 200e-6 * static_cast<double>(args.points),
         kPointsWithoutForce));
   }
   if (args.max_steps < 0)
-    throw ConfigError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 1");
+    throw InputError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 1");
   const bool polytropic = args.gas_model && *args.gas_model == GasModel::kPolytropic;
   if (args.polytropic_exponent && !polytropic)
-    throw ConfigError("--polytropic-exponent: needs --model polytropic");
+    throw InputError("--polytropic-exponent: needs --model polytropic");
   if (args.polytropic_exponent &&
       !(*args.polytropic_exponent > 0.0 && *args.polytropic_exponent <= 10.0))
-    throw ConfigError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
-                      ": must be a finite number in (0, 10]");
+    throw InputError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
+                     ": must be a finite number in (0, 10]");
 
   s.config = args.config_path.empty() ? default_config() : load_config(args.config_path);
   s.scenario = make_scenario(s.config);
@@ -133,10 +130,9 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   // the run's length (an impact ends on an event), over which the trajectory run then takes
   // `points` intervals. The trajectory only interpolates the same steps: same figures.
   SimulationOptions options = setup.options;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const SimulationResult probe = simulate(setup.scenario, options);
-  const double run_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double run_time = clock.seconds();
   Trajectory trajectory;
   SimulationResult result = probe;
   if (probe.ok()) {
@@ -149,7 +145,7 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   summary["config_source"] = setup.config.source;
   summary["integrator"] = integrator_name(setup.options.integrator);
   summary["rtol"] = setup.options.settings.rtol;
-  summary["gas_model"] = gas_model_name(setup.scenario.options.gas_model);
+  summary["gas_model"] = kGasModelNames.name(setup.scenario.options.gas_model);
   if (setup.scenario.options.gas_model == GasModel::kPolytropic)
     summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
   summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;
@@ -194,13 +190,13 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("config", args->config_path, "configuration file (TOML, RECORDINGS.md keys)");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
   cmd->add_option("--integrator", *integrator, "integration path")
-      ->check(CLI::IsMember({"fast", "cvode"}))
+      ->check(CLI::IsMember(kIntegratorNames.names()))
       ->capture_default_str();
   cmd->add_option("--rtol", args->rtol, "relative tolerance")
       ->check(rtol_check())
       ->capture_default_str();
   cmd->add_option("--model", *model, "gas model")
-      ->check(CLI::IsMember({"energy", "polytropic"}))
+      ->check(CLI::IsMember(kGasModelNames.names()))
       ->capture_default_str();
   CLI::Option* exp_opt = cmd->add_option("--polytropic-exponent", *exponent,
                                          "n of the polytropic model (default kappa' = 1 + R/cv)");

@@ -16,7 +16,7 @@
 //                    SI units, stated in the file
 //   displacement.png, force.png, pressures.png, force_displacement.png (plots.h)
 // and a short human summary on stdout.
-// Errors: a bad CONFIG (or an inconsistent flag) throws ConfigError naming the file / flag and
+// Errors: a bad CONFIG (or an inconsistent flag) throws InputError naming the file / flag and
 // the rule, before anything is written (paa prints "paa: error: ..." and exits 1); a folder in
 // use by another run is refused (OutputFolderError) before any work. Nothing in DIR changes
 // until the whole run is staged (studies/output_folder.h): a run that fails half-way (a full
@@ -61,7 +61,7 @@ constexpr long kPointsWithoutForce = 1'000'000;
 constexpr long kMaxPoints = 100'000'000;
 
 // The scenario and options run_simulate() simulates (exposed for tests and other studies).
-// Throws ConfigError for a bad file or inconsistent flags.
+// Throws InputError for a bad file or inconsistent flags.
 struct SimulateSetup {
   Config config;
   Scenario scenario;
@@ -70,7 +70,7 @@ struct SimulateSetup {
 SimulateSetup simulate_setup(const SimulateArgs& args);
 
 // Runs the command; returns the process exit code (0, 2 or 3, see above). Human summary
-// on `out`. Throws ConfigError (nothing written) or std::runtime_error (an output failed).
+// on `out`. Throws InputError (nothing written) or std::runtime_error (an output failed).
 int run_simulate(const SimulateArgs& args, std::ostream& out);
 
 }  // namespace paa

@@ -14,8 +14,11 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/parallel.h"
+#include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/timer.h"
 #include "optim/global_sensitivity.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
@@ -36,10 +39,6 @@ namespace paa {
 namespace fs = std::filesystem;
 
 namespace {
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // A status text is one CSV cell on one line.
 std::string one_line(std::string s) {
@@ -79,20 +78,6 @@ double cell_value(const std::string& cell) {
   return *v;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string l = text.substr(start, end - start);
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    lines.push_back(l);
-    start = end + 1;
-  }
-  return lines;
-}
-
 }  // namespace
 
 SweepStudy read_sweep_study(const StudyFile& file) {
@@ -101,8 +86,8 @@ SweepStudy read_sweep_study(const StudyFile& file) {
   s.hash = text_hash(file.text);
   s.base = file.config;
   const toml::table* sweep = file.study["sweep"].as_table();
-  if (!sweep) throw StudyError(file.path + ": [sweep]: missing table (required by paa sweep)");
-  StudyTable t(file.path, "sweep", sweep);
+  if (!sweep) throw InputError(file.path + ": [sweep]: missing table (required by paa sweep)");
+  TomlTable t(file.path, "sweep", sweep);
   t.allow({"design", "samples", "seed", "chunk_size", "rtol", "integrator", "heatmap", "parameter",
            "limits"});
   const std::string design = t.string_or("design", "grid");
@@ -124,7 +109,7 @@ SweepStudy read_sweep_study(const StudyFile& file) {
   if (!params || params->empty()) t.fail("parameter", "missing: at least one [[sweep.parameter]]");
   std::set<std::string> seen;
   for (size_t i = 0; i < params->size(); ++i) {
-    StudyTable p(file.path, fmt::format("sweep.parameter #{}", i + 1), params->get(i)->as_table());
+    TomlTable p(file.path, fmt::format("sweep.parameter #{}", i + 1), params->get(i)->as_table());
     p.allow({"name", "min", "max", "points", "values"});
     SweepParameter sp;
     sp.name = p.string_or("name", "");
@@ -133,7 +118,7 @@ SweepStudy read_sweep_study(const StudyFile& file) {
     Config probe = s.base;
     try {
       get_parameter(probe, sp.name);
-    } catch (const StudyError& e) {
+    } catch (const InputError& e) {
       p.fail("name", e.what());
     }
     if (p.has("values")) {
@@ -145,7 +130,8 @@ SweepStudy read_sweep_study(const StudyFile& file) {
       sp.min = p.number("min");
       sp.max = p.number("max");
       if (!(sp.max > sp.min))
-        p.fail("max", fmt::format("= {}: must be > min = {}", sp.max, sp.min));
+        p.fail_value("max", format_number(sp.max),
+                     fmt::format("must be > min = {}", format_number(sp.min)));
       if (s.lhs) {
         if (p.has("points")) p.fail("points", "not used with design = \"lhs\" (use samples)");
         sp.ranged = true;
@@ -163,14 +149,14 @@ SweepStudy read_sweep_study(const StudyFile& file) {
     for (size_t k = 0; k < checked.size(); ++k) {
       const double v = checked[k];
       if (std::string rule = check_parameter_value(sp.name, v, &s.warnings); !rule.empty()) {
-        p.fail(p.has("values") ? fmt::format("values[{}]", k) : (k == 0 ? "min" : "max"),
-               fmt::format("= {}: {}", format_number(v), rule));
+        p.fail_value(p.has("values") ? fmt::format("values[{}]", k) : (k == 0 ? "min" : "max"),
+                     format_number(v), rule);
       }
     }
     std::vector<double> ends = sp.ranged ? std::vector<double>{sp.min, sp.max} : sp.values;
     for (double v : ends) {
       Config c = s.base;
-      apply_parameter(&c, sp.name, v);
+      set_parameter(&c, sp.name, v);
       if (std::string broken = check_config(c); !broken.empty()) {
         p.fail(sp.ranged ? "min/max" : "values",
                fmt::format("{} = {} breaks a config rule: {}", sp.name, format_number(v), broken));
@@ -192,12 +178,12 @@ SweepStudy read_sweep_study(const StudyFile& file) {
   };
   std::string figure_list;
   for (auto& f : figures) figure_list += (figure_list.empty() ? "" : ", ") + f;
-  if (const toml::table* lim = t.subtable("limits")) {
+  if (const toml::table* lim = t.subtable("limits").table()) {
     for (auto&& [key, node] : *lim) {
       const std::string f(key.str());
-      StudyTable l(file.path, "sweep.limits", lim);
+      TomlTable l(file.path, "sweep.limits", lim);
       if (!is_figure(f)) l.fail(f, "unknown figure (figures: " + figure_list + ")");
-      StudyTable b(file.path, "sweep.limits." + f, node.as_table());
+      TomlTable b(file.path, "sweep.limits." + f, node.as_table());
       if (!node.is_table()) l.fail(f, "must be a table { min = .., max = .. }");
       b.allow({"min", "max"});
       FigureLimit fl;
@@ -208,8 +194,8 @@ SweepStudy read_sweep_study(const StudyFile& file) {
       s.limits.push_back(fl);
     }
   }
-  if (const toml::table* h = t.subtable("heatmap")) {
-    StudyTable hm(file.path, "sweep.heatmap", h);
+  if (const toml::table* h = t.subtable("heatmap").table()) {
+    TomlTable hm(file.path, "sweep.heatmap", h);
     hm.allow({"figure", "x", "y"});
     s.heat_figure = hm.string_or("figure", "");
     s.heat_x = hm.string_or("x", "");
@@ -220,8 +206,8 @@ SweepStudy read_sweep_study(const StudyFile& file) {
       bool found = false;
       for (auto& p : s.parameters) found = found || (p.name == *axis && !p.ranged);
       if (!found) {
-        hm.fail(axis == &s.heat_x ? "x" : "y",
-                "= \"" + *axis + "\": must name a grid (non-lhs) [[sweep.parameter]]");
+        hm.fail_value(axis == &s.heat_x ? "x" : "y", "\"" + *axis + "\"",
+                      "must name a grid (non-lhs) [[sweep.parameter]]");
       }
     }
     if (s.heat_x == s.heat_y) hm.fail("y", "must differ from x");
@@ -244,24 +230,12 @@ double sweep_point_count(const SweepStudy& s) {
 
 namespace {
 
-// FNV-1a 64 over bytes, accumulated.
-struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void add(const void* data, size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
-  void add(const std::string& text) { add(text.data(), text.size()); }
-  void add(double v) { add(&v, sizeof v); }
-  std::string hex() const { return fmt::format("{:016x}", h); }
-};
-
 // The running program's bytes (read once): any other build gives another key.
 const std::string& program_hash() {
   static const std::string hash = [] {
     std::ifstream in("/proc/self/exe", std::ios::binary);
     if (!in) return std::string("unknown");
-    Fnv f;
+    Fnv64 f;
     char buf[1 << 16];
     while (in.read(buf, sizeof buf) || in.gcount() > 0)
       f.add(buf, static_cast<size_t>(in.gcount()));
@@ -273,7 +247,7 @@ const std::string& program_hash() {
 }  // namespace
 
 std::string sweep_resume_key(const SweepStudy& s) {
-  Fnv f;
+  Fnv64 f;
   f.add(std::string("paa-sweep-parts/1 version " PAA_VERSION " program ") + program_hash() + "\n");
   f.add(to_toml(s.base));
   if (s.base.drive.kind == DriveKind::kTable) {
@@ -331,7 +305,7 @@ std::vector<std::vector<double>> sweep_points(const SweepStudy& s) {
 Config point_config(const SweepStudy& s, const std::vector<double>& inputs) {
   Config c = s.base;
   for (size_t i = 0; i < s.parameters.size(); ++i) {
-    apply_parameter(&c, s.parameters[i].name, inputs[i]);
+    set_parameter(&c, s.parameters[i].name, inputs[i]);
   }
   return c;
 }
@@ -451,7 +425,7 @@ struct HeatSlice {
 // summary.md and heat maps from the merged sweep.csv.
 void write_reports(const SweepStudy& s, const std::string& dir, const std::string& merged,
                    const SweepRunReport& report, int threads) {
-  const std::vector<std::string> lines = lines_of(merged);
+  const std::vector<std::string> lines = text_lines(merged);
   const std::vector<std::string> header = cells_of(lines.at(0));
   std::vector<std::vector<std::string>> rows;
   for (size_t i = 1; i < lines.size(); ++i) rows.push_back(cells_of(lines[i]));
@@ -632,7 +606,7 @@ std::string prepare_parts(const std::string& out_dir, const std::string& key, bo
   if (fs::exists(parts, ec)) {
     std::string old;
     if (fs::is_regular_file(key_file, ec)) {
-      const std::vector<std::string> lines = lines_of(read_file(key_file.string()));
+      const std::vector<std::string> lines = text_lines(read_file(key_file.string()));
       if (!lines.empty()) old = lines.front();
     }
     if (old == key) return "";
@@ -676,7 +650,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   const std::vector<std::vector<double>> points = sweep_points(s);
   rep.points = static_cast<long>(points.size());
   rep.chunks = (rep.points + s.chunk_size - 1) / s.chunk_size;
-  const std::string header_line = lines_of(CsvTable(sweep_header(s)).str()).at(0);
+  const std::string header_line = text_lines(CsvTable(sweep_header(s)).str()).at(0);
 
   // Rank 0 locks the folder, checks (and may reset) the parts and reads the valid ones.
   std::unique_ptr<OutputFolder> folder;
@@ -721,7 +695,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
     if (refused && rank != 0) refusal = "refused by rank 0";
   }
 #endif
-  if (!refusal.empty()) throw StudyError(refusal);
+  if (!refusal.empty()) throw InputError(refusal);
 #ifdef PAA_WITH_MPI
   if (size > 1)
     PMPI_Bcast(missing.data(), static_cast<int>(rep.chunks), MPI_CHAR, 0, MPI_COMM_WORLD);
@@ -850,7 +824,7 @@ void register_sweep(CLI::App& app) {
       // milliseconds would say nothing); the rate is simulations / wall time.
       std::string load = "unknown";
       try {
-        load = lines_of(read_file("/proc/loadavg")).at(0);
+        load = text_lines(read_file("/proc/loadavg")).at(0);
       } catch (const std::exception&) {
       }
       for (int n : {1, 2}) {

@@ -84,7 +84,7 @@ struct SweepStudy {
 // are refused when the study is read, whatever the flags.
 constexpr double kMaxSweepPoints = 1e7;
 
-// Throws StudyError naming the file, the key and the rule.
+// Throws InputError naming the file, the key and the rule.
 SweepStudy read_sweep_study(const StudyFile& file);
 
 // The number of points of the design (computed without building them).

@@ -5,42 +5,9 @@
 
 #include <stdexcept>
 
-#include "studies/io.h"
+#include "core/text.h"
 
 namespace paa {
-
-bool split_csv_line(std::string_view line, std::vector<std::string>* cells) {
-  cells->clear();
-  std::string cell;
-  bool quoted = false, closed = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-        closed = true;
-      } else {
-        cell += c;
-      }
-    } else if (c == ',') {
-      cells->push_back(cell);
-      cell.clear();
-      closed = false;
-    } else if (closed) {
-      return false;  // text after a closing quote
-    } else if (c == '"' && cell.empty()) {
-      quoted = true;
-    } else {
-      cell += c;
-    }
-  }
-  if (quoted) return false;
-  cells->push_back(cell);
-  return true;
-}
 
 namespace {
 

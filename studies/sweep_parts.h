@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text.h"
+
 namespace paa {
 
 // What one chunk's part must hold.
@@ -24,10 +26,6 @@ struct ExpectedPart {
   long first_point = 0;                          // index of the chunk's first point
   std::vector<std::vector<std::string>> inputs;  // per row: the parameter cells (format_number)
 };
-
-// Splits one CSV line (RFC 4180 quoting, no embedded newline). Returns false for a quote that
-// is not closed or text right after a closing quote.
-bool split_csv_line(std::string_view line, std::vector<std::string>* cells);
 
 // "" when `text` is a valid part for `expected` (its rows, split, in `rows` when given), else
 // what is wrong, e.g. "line 5: 12 cells, the header has 17".

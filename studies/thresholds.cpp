@@ -7,8 +7,11 @@
 #include <limits>
 #include <memory>
 
+#include "core/parallel.h"
+#include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/text.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
@@ -46,7 +49,7 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
                              const ThresholdSearch& s) {
   Config base = base_in;
   if (base.drive.kind != DriveKind::kImpact) {
-    throw StudyError("thresholds: [test] drive must be \"impact\"");
+    throw InputError("thresholds: [test] drive must be \"impact\"");
   }
   base.drive.impact.mass = mass;
   base.drive.impact.speed = speed;
@@ -137,16 +140,16 @@ void register_thresholds(CLI::App& app) {
   cmd->callback([=] {
     const StudyFile file = read_study(*study, {"thresholds"});
     const toml::table* tt = file.study["thresholds"].as_table();
-    if (!tt) throw StudyError(file.path + ": [thresholds]: missing table");
-    StudyTable t(file.path, "thresholds", tt);
+    if (!tt) throw InputError(file.path + ": [thresholds]: missing table");
+    TomlTable t(file.path, "thresholds", tt);
     t.allow({"masses", "speeds", "stroke_limit", "hysteresis", "force_ref", "refine_tolerance",
              "rtol"});
     if (file.config.drive.kind != DriveKind::kImpact) {
-      throw StudyError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
+      throw InputError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
     }
     std::vector<std::string> warnings = file.config.warnings;
     // Every listed value inside the physical range of its config key (core/parameters.h).
-    auto check_list = [&](const StudyTable& table, const std::string& key, const char* parameter,
+    auto check_list = [&](const TomlTable& table, const std::string& key, const char* parameter,
                           const std::vector<double>& values) {
       for (size_t i = 0; i < values.size(); ++i) {
         if (std::string rule = check_parameter_value(parameter, values[i], &warnings);
@@ -175,8 +178,8 @@ void register_thresholds(CLI::App& app) {
       if (!(h > 0)) t.fail("hysteresis", "every hysteresis must be > 0 (ideal relay)");
     }
     check_list(t, "hysteresis", "controller.hysteresis", s.hysteresis);
-    if (const toml::table* f = t.subtable("force_ref")) {
-      StudyTable ft(file.path, "thresholds.force_ref", f);
+    if (const toml::table* f = t.subtable("force_ref").table()) {
+      TomlTable ft(file.path, "thresholds.force_ref", f);
       ft.allow({"min", "max", "points"});
       s.force_min = ft.number("min");
       s.force_max = ft.number("max");
@@ -192,9 +195,9 @@ void register_thresholds(CLI::App& app) {
     // 1e-6 N: far below any force a stand measures, and 1e10 times the floating-point spacing of
     // forces of some 1000 N (a smaller tolerance could never be reached).
     if (!(s.refine_tolerance >= 1e-6 && s.refine_tolerance <= s.force_max - s.force_min)) {
-      t.fail("refine_tolerance", fmt::format("= {}: must be in [1e-6, force_ref max - min = {}] N",
-                                             format_number(s.refine_tolerance),
-                                             format_number(s.force_max - s.force_min)));
+      t.fail_value("refine_tolerance", format_number(s.refine_tolerance),
+                   fmt::format("must be in [1e-6, force_ref max - min = {}] N",
+                               format_number(s.force_max - s.force_min)));
     }
     s.rtol = t.number_or("rtol", 1e-8);
     if (!(s.rtol >= 1e-13 && s.rtol <= 1e-3)) t.fail("rtol", "must be in [1e-13, 1e-3]");

@@ -4,22 +4,23 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
+#include "core/input_error.h"
 #include "core/scenario.h"
+#include "core/timer.h"
 
 namespace paa {
 
 double time_one_simulation(const Config& config, const SimulationOptions& options) {
   double best = 1e300;
   for (int run = 0; run < 3; ++run) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     try {
       simulate(make_scenario(config), options);
     } catch (const std::exception&) {
     }
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = clock.seconds();
     best = std::min(best, dt);
     if (dt > 0.05) break;  // long enough to be measured once
   }
@@ -37,7 +38,7 @@ void check_work(const std::string& command, double simulations, double seconds_p
                 bool force) {
   const double estimate = simulations * seconds_per_run / std::max(threads, 1);
   if (estimate <= kForceAboveSeconds || force) return;
-  throw std::invalid_argument(fmt::format(
+  throw InputError(fmt::format(
       "{}: {:.3g} simulations, about {} (one run of the base design took {:.3g} ms, on {} "
       "thread(s); an estimate: other runs may be faster or slower): more than {}; rerun with "
       "--force to start it, or make the job smaller",

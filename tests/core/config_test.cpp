@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/recording.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -89,7 +90,7 @@ Doc valid_doc() {
   return d;
 }
 
-// The message of the ConfigError that parsing `text` throws ("" if none is thrown).
+// The message of the InputError that parsing `text` throws ("" if none is thrown).
 std::string error_of(const std::string& text, bool strict = false,
                      const std::string& base_dir = ".") {
   try {
@@ -98,26 +99,10 @@ std::string error_of(const std::string& text, bool strict = false,
     } else {
       parse_config(text, "a.toml", base_dir);
     }
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";
-}
-
-// A fresh folder under the test temp dir, named after the running test.
-fs::path fresh_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(testing::TempDir()) / "paa_config_test" /
-                 (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
 }
 
 const char* kCsv = "t,z,F\n0,0,1\n0.1,0.01,2\n0.25,0.02,3\n";
@@ -421,8 +406,8 @@ TEST(ParseConfig, NonAsciiOnlyInStringsAndComments) {
 }
 
 TEST(ParseConfigStrict, EveryRequiredKeyIsRequired) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "a.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "a.csv", kCsv);
   Doc d = valid_doc();
   d.erase("test", "amplitude").erase("test", "frequency").erase("test", "cycles");
   d.set("test", "drive", "\"kinematic\"");
@@ -478,8 +463,8 @@ TEST(ParseConfigStrict, EveryRequiredKeyIsRequired) {
 }
 
 TEST(ParseConfigStrict, DriveMustBeKinematicWithoutRecordingKey) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "a.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "a.csv", kCsv);
   std::string msg = error_of(valid_doc().text(), true, dir.string());
   EXPECT_NE(msg.find("[test] drive = \"sine\": must be \"kinematic\""), std::string::npos) << msg;
   Doc d = valid_doc();
@@ -490,13 +475,13 @@ TEST(ParseConfigStrict, DriveMustBeKinematicWithoutRecordingKey) {
 }
 
 TEST(KinematicDrive, ReadsTheNamedCsvRelativeToTheToml) {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   fs::create_directories(dir / "data");
-  write_file(dir / "data" / "run.csv", kCsv);
+  testing::write_file(dir / "data" / "run.csv", kCsv);
   Doc d = valid_doc();
   d.erase("test", "amplitude").erase("test", "frequency").erase("test", "cycles");
   d.set("test", "drive", "\"kinematic\"").set("test", "recording", "\"data/run.csv\"");
-  write_file(dir / "design.toml", d.text());
+  testing::write_file(dir / "design.toml", d.text());
   const Config c = load_config((dir / "design.toml").string());
   EXPECT_EQ(c.drive.kind, DriveKind::kTable);
   EXPECT_EQ(c.drive.table.t, (std::vector<double>{0, 0.1, 0.25}));
@@ -505,32 +490,32 @@ TEST(KinematicDrive, ReadsTheNamedCsvRelativeToTheToml) {
 }
 
 TEST(KinematicDrive, DefaultsToTheCsvWithTheSameStem) {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   Doc d = valid_doc();
   d.erase("test", "amplitude").erase("test", "frequency").erase("test", "cycles");
   d.set("test", "drive", "\"kinematic\"");
-  write_file(dir / "tri.toml", d.text());
+  testing::write_file(dir / "tri.toml", d.text());
   // No csv yet: the error names the toml, the key and the missing csv.
   std::string msg;
   try {
     load_config((dir / "tri.toml").string());
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     msg = e.what();
   }
   EXPECT_NE(msg.find("tri.toml: [test] drive = \"kinematic\""), std::string::npos) << msg;
   EXPECT_NE(msg.find("tri.csv"), std::string::npos) << msg;
   EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
 
-  write_file(dir / "tri.csv", kCsv);
+  testing::write_file(dir / "tri.csv", kCsv);
   const Config c = load_config((dir / "tri.toml").string());
   EXPECT_EQ(c.drive.table.t.size(), 3u);
 
   // A malformed csv is reported with its own line, inside the toml's message.
-  write_file(dir / "tri.csv", "t,z\n0,0\n0,1\n");
+  testing::write_file(dir / "tri.csv", "t,z\n0,0\n0,1\n");
   msg.clear();
   try {
     load_config((dir / "tri.toml").string());
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     msg = e.what();
   }
   EXPECT_NE(msg.find("tri.csv:3: column 't': time must be strictly increasing"), std::string::npos)
@@ -541,7 +526,7 @@ TEST(LoadConfig, MissingFile) {
   try {
     load_config("/nonexistent/paa/x.toml");
     FAIL() << "no exception";
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/paa/x.toml"), std::string::npos);
   }
 }
@@ -618,8 +603,8 @@ TEST(ToToml, RoundTripsExactly) {
 }
 
 TEST(ToToml, TableDriveWritesItsRecording) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "rec.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "rec.csv", kCsv);
   Config c = default_config();
   c.drive.kind = DriveKind::kTable;
   const std::string text = to_toml(c, "rec.csv");
@@ -673,12 +658,12 @@ TEST(Device, ChamberGeometryAddsDeadVolumes) {
 // The guard for the project's other TOML files (study and problem files): arrays and inline
 // tables pass, the inputs that crash toml++ 3.3.0 are refused with file, line and rule.
 TEST(CheckTomlText, AllowsArraysAndRefusesWhatCrashesTomlxx) {
-  EXPECT_NO_THROW(
-      paa::check_toml_text("[sweep]\nvalues = [1, 2.5, \"a\"]\nt = {a = [1]}\n", "s.toml"));
+  EXPECT_NO_THROW(paa::check_toml_text("[sweep]\nvalues = [1, 2.5, \"a\"]\nt = {a = [1]}\n",
+                                       "s.toml", paa::TomlSyntax::kArrays));
   auto message = [](std::string_view text) {
     try {
-      paa::check_toml_text(text, "s.toml");
-    } catch (const paa::ConfigError& e) {
+      paa::check_toml_text(text, "s.toml", paa::TomlSyntax::kArrays);
+    } catch (const paa::InputError& e) {
       return std::string(e.what());
     }
     return std::string();
@@ -691,6 +676,6 @@ TEST(CheckTomlText, AllowsArraysAndRefusesWhatCrashesTomlxx) {
   EXPECT_NE(ascii.find("non-ASCII"), std::string::npos) << ascii;
   EXPECT_NE(message("[[[a]]]\n").find("s.toml:1:"), std::string::npos);
   // Non-ASCII text inside strings, also inside arrays, and in comments is fine.
-  EXPECT_NO_THROW(
-      paa::check_toml_text("note = \"\xc3\xa9\" # \xc3\xa9\nv = [\"\xc3\xa9\"]\n", "s.toml"));
+  EXPECT_NO_THROW(paa::check_toml_text("note = \"\xc3\xa9\" # \xc3\xa9\nv = [\"\xc3\xa9\"]\n",
+                                       "s.toml", paa::TomlSyntax::kArrays));
 }

@@ -52,7 +52,7 @@ TEST(ParameterRegistry, SetThenGetRoundTripsOnTheDrivesThatHaveTheKey) {
     for (DriveKind kind : {DriveKind::kSine, DriveKind::kTriangle, DriveKind::kImpact}) {
       Config c = with_drive(kind);
       if (!p.applies_to(c)) {
-        EXPECT_THROW(p.get(c), ConfigError) << p.key;
+        EXPECT_THROW(p.get(c), InputError) << p.key;
         continue;
       }
       const double v = p.get(c) == 0.0 ? 1e-3 : 1.01 * p.get(c);

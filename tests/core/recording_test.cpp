@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/test_support.h"
+
 namespace paa {
 namespace {
 
@@ -68,25 +70,10 @@ Recording parse(const std::string& text, const std::string& source = "a.csv") {
 std::string csv_error(const std::string& text) {
   try {
     parse(text);
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";
-}
-
-fs::path fresh_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(testing::TempDir()) / "paa_recording_test" /
-                 (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
 }
 
 TEST(RecordingCsv, ParsesEveryChannel) {
@@ -204,15 +191,15 @@ TEST(RecordingCsv, CLocaleNumbersAccepted) {
 
 TEST(RecordingCsv, FailureLeavesTheOutputUntouched) {
   Recording r = parse(kCsv);
-  EXPECT_THROW(parse_recording_csv("t,z\n0,0\n0,0\n", "b.csv", &r), RecordingError);
+  EXPECT_THROW(parse_recording_csv("t,z\n0,0\n0,0\n", "b.csv", &r), InputError);
   EXPECT_EQ(r.t.size(), 3u);
   EXPECT_EQ(r.channels.size(), 6u);
 }
 
 TEST(LoadRecording, ByCsvTomlOrStem) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "tri_300N.csv", kCsv);
-  write_file(dir / "tri_300N.toml", kToml);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "tri_300N.csv", kCsv);
+  testing::write_file(dir / "tri_300N.toml", kToml);
   for (const char* suffix : {".csv", ".toml", ""}) {
     const Recording r = load_recording((dir / (std::string("tri_300N") + suffix)).string());
     EXPECT_EQ(r.name, "tri_300N");
@@ -231,62 +218,62 @@ TEST(LoadRecording, ByCsvTomlOrStem) {
 }
 
 TEST(LoadRecording, MissingHalfIsNamed) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "a.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "a.csv", kCsv);
   try {
     load_recording((dir / "a.csv").string());
     FAIL() << "no exception";
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a.toml: missing"), std::string::npos) << e.what();
   }
   fs::remove(dir / "a.csv");
-  write_file(dir / "a.toml", kToml);
+  testing::write_file(dir / "a.toml", kToml);
   try {
     load_recording((dir / "a").string());
     FAIL() << "no exception";
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a.csv: missing"), std::string::npos) << e.what();
   }
 }
 
 TEST(LoadRecording, TomlIsStrict) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "a.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "a.csv", kCsv);
   std::string toml = kToml;
   toml.replace(toml.find("friction = 15.0\n"), 16, "");
-  write_file(dir / "a.toml", toml);
+  testing::write_file(dir / "a.toml", toml);
   try {
     load_recording((dir / "a").string());
     FAIL() << "no exception";
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a.toml: [device] friction: missing"), std::string::npos)
         << e.what();
   }
   toml = kToml;
   toml.replace(toml.find("[ambient]"), 9, "[ambiant]");
-  write_file(dir / "a.toml", toml);
-  EXPECT_THROW(load_recording((dir / "a").string()), ConfigError);
+  testing::write_file(dir / "a.toml", toml);
+  EXPECT_THROW(load_recording((dir / "a").string()), InputError);
 }
 
 TEST(LoadRecording, CsvErrorIsARecordingError) {
-  const fs::path dir = fresh_dir();
-  write_file(dir / "a.csv", "t,z\n0,0\n1,nan\n");
-  write_file(dir / "a.toml", kToml);
+  const fs::path dir = testing::fresh_dir();
+  testing::write_file(dir / "a.csv", "t,z\n0,0\n1,nan\n");
+  testing::write_file(dir / "a.toml", kToml);
   try {
     load_recording((dir / "a").string());
     FAIL() << "no exception";
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("a.csv:3:"), std::string::npos) << e.what();
   }
 }
 
 TEST(LoadRecordingSet, SortedByName) {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   for (const char* name : {"sine_2Hz", "impact", "tri_300N"}) {
-    write_file(dir / (std::string(name) + ".csv"), kCsv);
-    write_file(dir / (std::string(name) + ".toml"), kToml);
+    testing::write_file(dir / (std::string(name) + ".csv"), kCsv);
+    testing::write_file(dir / (std::string(name) + ".toml"), kToml);
   }
-  write_file(dir / "report.json", "{}");  // other files are not part of the set
+  testing::write_file(dir / "report.json", "{}");  // other files are not part of the set
   const std::vector<Recording> set = load_recording_set(dir.string());
   ASSERT_EQ(set.size(), 3u);
   EXPECT_EQ(set[0].name, "impact");
@@ -295,31 +282,31 @@ TEST(LoadRecordingSet, SortedByName) {
 }
 
 TEST(LoadRecordingSet, OrphansAndEmptyFolderAreErrors) {
-  const fs::path dir = fresh_dir();
-  EXPECT_THROW(load_recording_set(dir.string()), RecordingError);  // none
-  write_file(dir / "a.csv", kCsv);
-  write_file(dir / "a.toml", kToml);
-  write_file(dir / "b.csv", kCsv);
+  const fs::path dir = testing::fresh_dir();
+  EXPECT_THROW(load_recording_set(dir.string()), InputError);  // none
+  testing::write_file(dir / "a.csv", kCsv);
+  testing::write_file(dir / "a.toml", kToml);
+  testing::write_file(dir / "b.csv", kCsv);
   try {
     load_recording_set(dir.string());
     FAIL() << "no exception";
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("b.csv: orphan"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("b.toml is missing"), std::string::npos) << e.what();
   }
   fs::remove(dir / "b.csv");
-  write_file(dir / "c.toml", kToml);
+  testing::write_file(dir / "c.toml", kToml);
   try {
     load_recording_set(dir.string());
     FAIL() << "no exception";
-  } catch (const RecordingError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("c.toml: orphan"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(load_recording_set((dir / "nope").string()), RecordingError);
+  EXPECT_THROW(load_recording_set((dir / "nope").string()), InputError);
 }
 
 TEST(WriteRecording, RoundTripsThroughLoadRecording) {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   Recording r;
   r.name = "written";
   r.t = {0.0, 0.1 / 3, 0.05, 0.0625, 1.0 / 7};  // uneven, no short decimal form
@@ -368,14 +355,14 @@ TEST(WriteRecording, RoundTripsThroughLoadRecording) {
 }
 
 TEST(WriteRecording, RejectsAChannelSampleOffTheRows) {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   Recording r;
   r.name = "bad";
   r.t = {0, 1};
   r.z = {0, 0};
   r.channels["F"] = Channel{{0.5}, {1}};
   r.config = default_config();
-  EXPECT_THROW(write_recording(r, dir.string()), RecordingError);
+  EXPECT_THROW(write_recording(r, dir.string()), InputError);
   EXPECT_FALSE(fs::exists(dir / "bad.csv"));
 }
 
@@ -384,11 +371,11 @@ TEST(WriteRecording, RejectsAChannelSampleOffTheRows) {
 // The message load_recording throws for the pair (kToml with `toml_edit` applied, `csv`).
 std::string consistency_error(const std::string& csv, const std::string& from = "",
                               const std::string& to = "") {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = testing::fresh_dir();
   std::string toml = kToml;
   if (!from.empty()) toml.replace(toml.find(from), from.size(), to);
-  write_file(dir / "rec.csv", csv);
-  write_file(dir / "rec.toml", toml);
+  testing::write_file(dir / "rec.csv", csv);
+  testing::write_file(dir / "rec.toml", toml);
   try {
     load_recording((dir / "rec").string());
   } catch (const std::exception& e) {

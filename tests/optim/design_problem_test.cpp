@@ -35,7 +35,7 @@ hysteresis = 10
 std::string error_of(const std::string& text) {
   try {
     parse_design_problem(text, "bad.toml");
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";

@@ -14,6 +14,8 @@
 
 #include "core/config.h"
 #include "core/recording.h"
+#include "core/timer.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -88,10 +90,6 @@ std::vector<Recording> short_set(const Effects& truth_effects, double truth_alph
   return load_recording_set(dir);
 }
 
-std::string temp_dir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("paa_diag_" + name)).string();
-}
-
 struct IdentificationCase {
   std::string id;  // effect id, "none" for no effect
   Effects truth;
@@ -129,12 +127,11 @@ class Identification : public ::testing::TestWithParam<IdentificationCase> {};
 
 TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
   const IdentificationCase& c = GetParam();
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto set =
-      short_set(c.truth, 25.0, 100 + static_cast<unsigned>(c.id.size()), temp_dir(c.id));
+  const Stopwatch clock;
+  const auto set = short_set(c.truth, 25.0, 100 + static_cast<unsigned>(c.id.size()),
+                             testing::fresh_dir(c.id).string());
   const DiagnosisReport r = diagnose(set);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = clock.seconds();
   std::printf("%s: %s (%.1f s)\n", c.id.c_str(), r.verdict.c_str(), seconds);
   // The heat transfer coefficient was mis-set (25 true, 20 nominal): recalibrated.
   EXPECT_NEAR(r.final_parameters.at("heat_transfer_coefficient"), 25.0, 2.5);
@@ -161,7 +158,8 @@ TEST(Diagnose, FindsTwoEffectsAtOnce) {
   // The candidates most easily confused with the pair (the full list runs in the proof).
   DiagnosisOptions opt;
   opt.candidates = {"channel_delay", "seal_leakage", "rod_leakage", "valve_delay", "dead_volume"};
-  const DiagnosisReport r = diagnose(short_set(e, 25.0, 5, temp_dir("two")), opt);
+  const DiagnosisReport r =
+      diagnose(short_set(e, 25.0, 5, testing::fresh_dir("two").string()), opt);
   ASSERT_EQ(r.effects.size(), 2u) << r.verdict;
   std::map<std::string, FittedEffect> by_id;
   for (const FittedEffect& f : r.effects) by_id[f.id] = f;
@@ -175,7 +173,8 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
   e.seal_leak_area = 8e-8;
   DiagnosisOptions opt;
   opt.candidates = {"seal_leakage", "rod_leakage"};
-  const DiagnosisReport r = diagnose(short_set(e, 25.0, 9, temp_dir("format")), opt);
+  const DiagnosisReport r =
+      diagnose(short_set(e, 25.0, 9, testing::fresh_dir("format").string()), opt);
   const nlohmann::json j = nlohmann::json::parse(report_json(r));
   EXPECT_EQ(j["format"], "paa-diagnosis/1");
   EXPECT_EQ(j["recordings"].size(), 3u);
@@ -201,7 +200,8 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
             0u);
   EXPECT_THROW(diagnose({}, opt), std::invalid_argument);
   opt.candidates = {"warp_drive"};
-  EXPECT_THROW(diagnose(short_set(e, 25.0, 9, temp_dir("format")), opt), std::invalid_argument);
+  EXPECT_THROW(diagnose(short_set(e, 25.0, 9, testing::fresh_dir("format").string()), opt),
+               std::invalid_argument);
 }
 
 TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
@@ -209,7 +209,8 @@ TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   // valve column (the relay runs in closed loop from the toml's controller).
   Effects e;
   e.seal_leak_area = 8e-8;
-  std::vector<Recording> set = short_set(e, 25.0, 21, temp_dir("no_temperature"));
+  std::vector<Recording> set =
+      short_set(e, 25.0, 21, testing::fresh_dir("no_temperature").string());
   for (Recording& r : set) {
     r.channels.erase("T_C");
     r.channels.erase("T_D");

@@ -372,7 +372,8 @@ void unknown_keys() {
       {"u.toml:", "[device] bore_diameter: unknown key"},
       file("u.toml", set_key(t, "device", "bore_diameter", "0.032")));
   add(cls, "study: [sweep] chunk_sise", {"sweep", "u.toml", "--out", "o"},
-      {"u.toml: [sweep] chunk_sise: unknown key"}, file("u.toml", sweep_study("chunk_sise = 3\n")));
+      {"u.toml:", "[sweep] chunk_sise: unknown key"},
+      file("u.toml", sweep_study("chunk_sise = 3\n")));
   add(cls, "study: [thresholds] table in a sweep study", {"sweep", "u.toml", "--out", "o"},
       {"u.toml: [thresholds]: unknown table", "sweep"},
       file("u.toml", sweep_study() + "\n[thresholds]\nmasses = [1.0]\n"));

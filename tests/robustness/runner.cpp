@@ -29,10 +29,6 @@ std::string fnv(const std::string& text) {
 
 }  // namespace
 
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 std::string paa_binary() {
   if (const char* dir = std::getenv("PAA_BINARY_DIR")) return std::string(dir) + "/paa";
 #ifdef PAA_BINARY_DIR

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/timer.h"
+
 namespace paa::robustness {
 
 namespace fs = std::filesystem;
@@ -65,7 +67,5 @@ std::vector<std::string> changed(const Snapshot& before, const Snapshot& after);
 // Writes a file (parents created); throws std::runtime_error on failure.
 void write_text(const fs::path& path, const std::string& text);
 std::string read_text(const fs::path& path);
-
-double now_seconds();
 
 }  // namespace paa::robustness

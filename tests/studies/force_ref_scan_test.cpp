@@ -12,6 +12,7 @@
 
 #include "studies/io.h"
 #include "studies/output_folder.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -92,9 +93,7 @@ TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
 
 TEST(ForceRefScan, WritesItsFiles) {
   const ForceRefScan scan = small_scan();
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "paa_force_ref_scan_test";
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = testing::fresh_dir();
   {
     OutputFolder folder(dir.string(), "force-ref-scan");
     write_force_ref_scan(folder, scan, false, "test");

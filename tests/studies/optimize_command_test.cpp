@@ -11,21 +11,15 @@
 #include "core/config.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("paa_optimize_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
-  const fs::path dir = temp_dir("infeasible");
+  const fs::path dir = testing::fresh_dir("infeasible");
   DesignProblem p = default_design_problem();
   p.deceleration_limit = 10 * kStandardGravity;  // below v^2/(2 s) = 14.16 g at 5 m/s
   const fs::path file = dir / "problem.toml";
@@ -44,7 +38,7 @@ TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing)
 }
 
 TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
-  const fs::path dir = temp_dir("bad");
+  const fs::path dir = testing::fresh_dir("bad");
   const fs::path file = dir / "problem.toml";
   write_file_atomic(file.string(),
                     "[problem]\nmass = 3\nspeeds = [5.0]\nstroke_limit = 0.09\n"
@@ -56,7 +50,7 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
   try {
     run_optimize(a);
     FAIL() << "accepted";
-  } catch (const ConfigError& e) {
+  } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(file.string()), std::string::npos) << m;
     EXPECT_NE(m.find("[design] valve_area"), std::string::npos) << m;
@@ -66,7 +60,7 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
 }
 
 TEST(OptimizeCommand, SmallProblemEndToEnd) {
-  const fs::path dir = temp_dir("small");
+  const fs::path dir = testing::fresh_dir("small");
   DesignProblem p = default_design_problem();
   p.speeds = {2.0, 5.0};
   const fs::path file = dir / "problem.toml";

@@ -11,18 +11,14 @@
 #include <string>
 
 #include "studies/io.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(testing::TempDir()) / "paa_output_folder_test" / info->name();
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path fresh_dir() { return testing::fresh_dir() / "out"; }  // not made yet
 
 // The visible files (not the suite's own dot files), relative.
 std::set<std::string> listing(const fs::path& dir) {

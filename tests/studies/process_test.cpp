@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/test_support.h"
+
 namespace paa {
 namespace {
 
@@ -13,15 +15,8 @@ namespace fs = std::filesystem;
 
 const std::string kHostile = "a'; touch INJECTED; echo '$(touch X) `touch Y` & | \" \n z";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / "paa_process_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(RunProcess, ArgumentsReachTheProgramVerbatimAndNothingRuns) {
-  const fs::path dir = fresh_dir("verbatim");
+  const fs::path dir = testing::fresh_dir("verbatim");
   const ProcessResult r = run_process({"printf", "%s|", kHostile, "second"}, dir.string());
   ASSERT_TRUE(r.ok()) << r.error << r.output;
   EXPECT_EQ(r.output, kHostile + "|second|");
@@ -29,7 +24,7 @@ TEST(RunProcess, ArgumentsReachTheProgramVerbatimAndNothingRuns) {
 }
 
 TEST(RunProcess, TheWorkingFolderIsSetInTheChildOnly) {
-  const fs::path dir = fresh_dir(kHostile);
+  const fs::path dir = testing::fresh_dir(kHostile);
   const fs::path here = fs::current_path();
   const ProcessResult r = run_process({"pwd"}, dir.string());
   ASSERT_TRUE(r.ok()) << r.error;

@@ -1,6 +1,6 @@
 // simulate_command_test.cpp: `paa simulate` (studies/simulate_command.h) run in-process into
 // a temporary folder: the files it writes, summary.json against a direct simulate() call, the
-// flags, a bad configuration (ConfigError naming the file, nothing written) and a failed
+// flags, a bad configuration (InputError naming the file, nothing written) and a failed
 // simulation (exit code 2, summary.json with the status).
 #include "studies/simulate_command.h"
 
@@ -16,26 +16,12 @@
 #include "core/config.h"
 #include "studies/io.h"
 #include "studies/summary.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(testing::TempDir()) / "paa_simulate_command_test" /
-                 (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
 
 // A small triangle test: one cycle of 2 x 0.01 m at 0.25 m/s, CTRL 100 N; the other tables
 // keep default_config()'s values.
@@ -70,7 +56,7 @@ void expect_summary_matches(const nlohmann::json& file, const SimulationResult& 
 }
 
 TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
-  const fs::path dir = fresh_dir() / "out";
+  const fs::path dir = testing::fresh_dir() / "out";
   SimulateArgs args;
   args.out_dir = dir.string();
   std::ostringstream out;
@@ -116,9 +102,9 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
 }
 
 TEST(SimulateCommand, TriangleConfigFileOnCvodeWithThePolytropicModel) {
-  const fs::path root = fresh_dir();
+  const fs::path root = testing::fresh_dir();
   const fs::path config = root / "triangle.toml";
-  write_text(config, kTriangleToml);
+  testing::write_file(config, kTriangleToml);
   SimulateArgs args;
   args.config_path = config.string();
   args.out_dir = (root / "out").string();
@@ -163,46 +149,46 @@ TEST(SimulateCommand, TriangleConfigFileOnCvodeWithThePolytropicModel) {
 }
 
 TEST(SimulateCommand, BadConfigThrowsNamingTheFileAndWritesNothing) {
-  const fs::path root = fresh_dir();
+  const fs::path root = testing::fresh_dir();
   const fs::path config = root / "broken.toml";
-  write_text(config, std::string(kTriangleToml) + "\n[device]\nvolume_C0 = -1e-5\n");
+  testing::write_file(config, std::string(kTriangleToml) + "\n[device]\nvolume_C0 = -1e-5\n");
   SimulateArgs args;
   args.config_path = config.string();
   args.out_dir = (root / "out").string();
   std::ostringstream out;
   try {
     run_simulate(args, out);
-    FAIL() << "no ConfigError";
-  } catch (const ConfigError& e) {
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("broken.toml"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(root / "out"));
   EXPECT_TRUE(out.str().empty());
 
-  // A missing file is a ConfigError naming it too.
+  // A missing file is a InputError naming it too.
   args.config_path = (root / "absent.toml").string();
-  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_THROW(run_simulate(args, out), InputError);
   EXPECT_FALSE(fs::exists(root / "out"));
 }
 
 TEST(SimulateCommand, InconsistentFlagsAreConfigErrors) {
-  const fs::path root = fresh_dir();
+  const fs::path root = testing::fresh_dir();
   SimulateArgs args;
   args.out_dir = (root / "out").string();
   args.polytropic_exponent = 1.2;  // without --model polytropic
   std::ostringstream out;
-  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_THROW(run_simulate(args, out), InputError);
   args.gas_model = GasModel::kPolytropic;
   args.polytropic_exponent = -1.0;
-  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_THROW(run_simulate(args, out), InputError);
   args.polytropic_exponent.reset();
   args.rtol = 0.0;
-  EXPECT_THROW(run_simulate(args, out), ConfigError);
+  EXPECT_THROW(run_simulate(args, out), InputError);
   EXPECT_FALSE(fs::exists(root / "out"));
 }
 
 TEST(SimulateCommand, FailedSimulationWritesItsStatusAndReturnsTwo) {
-  const fs::path dir = fresh_dir() / "out";
+  const fs::path dir = testing::fresh_dir() / "out";
   SimulateArgs args;
   args.out_dir = dir.string();
   args.max_steps = 3;  // the default impact needs some 35 accepted steps
@@ -245,9 +231,9 @@ TEST(SimulateCommand, BottomedOutAndTimeLimitedImpactsReturnThreeWithNulls) {
        {}},
   };
   for (const Case& c : cases) {
-    const fs::path root = fresh_dir() / c.status;
+    const fs::path root = testing::fresh_dir() / c.status;
     fs::create_directories(root);
-    write_text(root / "impact.toml", c.test_table);
+    testing::write_file(root / "impact.toml", c.test_table);
     SimulateArgs args;
     args.config_path = (root / "impact.toml").string();
     args.out_dir = (root / "out").string();

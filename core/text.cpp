@@ -1,0 +1,131 @@
+#include "core/text.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/check.h"
+
+namespace paa {
+
+std::string format_number(double value) {
+  // Inputs are range-checked (core/parameters.h) and undefined figures are left out by the
+  // writers, so a non-finite value here is a programmer's error that names itself.
+  PAA_CHECK(std::isfinite(value), std::string("format_number: non-finite value (") +
+                                      (std::isnan(value) ? "nan"
+                                       : value > 0       ? "inf"
+                                                         : "-inf") +
+                                      "): a writer did not check a figure before formatting it");
+  char buf[64];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  return buf;
+}
+
+DecimalStatus parse_decimal(std::string_view s, double* value) {
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+    if (!s.empty() && (s.front() == '-' || s.front() == '+')) return DecimalStatus::kNotANumber;
+  }
+  if (s.empty()) return DecimalStatus::kNotANumber;
+  const char* last = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), last, *value, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) return DecimalStatus::kOutOfRange;
+  if (ec != std::errc() || ptr != last) return DecimalStatus::kNotANumber;
+  if (!std::isfinite(*value)) return DecimalStatus::kNotFinite;
+  return DecimalStatus::kOk;
+}
+
+std::optional<double> parse_finite_number(std::string_view text) {
+  double value = 0.0;
+  if (parse_decimal(text, &value) != DecimalStatus::kOk) return std::nullopt;
+  return value;
+}
+
+namespace {
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char c : cell) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string line;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) line += ',';
+    line += csv_cell(cells[i]);
+  }
+  return line + "\n";
+}
+
+bool split_csv_line(std::string_view line, std::vector<std::string>* cells) {
+  cells->clear();
+  std::string cell;
+  bool quoted = false, closed = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+        closed = true;
+      } else {
+        cell += c;
+      }
+    } else if (c == ',') {
+      cells->push_back(cell);
+      cell.clear();
+      closed = false;
+    } else if (closed) {
+      return false;  // text after a closing quote
+    } else if (c == '"' && cell.empty()) {
+      quoted = true;
+    } else {
+      cell += c;
+    }
+  }
+  if (quoted) return false;
+  cells->push_back(cell);
+  return true;
+}
+
+std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string l = text.substr(start, end - start);
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(l);
+    start = end + 1;
+  }
+  return lines;
+}
+
+void Fnv64::add(const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) h_ = (h_ ^ p[i]) * 1099511628211ull;
+}
+
+std::string Fnv64::hex() const { return fmt::format("{:016x}", h_); }
+
+std::string text_hash(std::string_view text) {
+  Fnv64 f;
+  f.add(text);
+  return f.hex();
+}
+
+}  // namespace paa

@@ -1,0 +1,50 @@
+// text.h: the text codecs every reader and writer of the suite shares, written once.
+//
+// - Numbers: format_number() is the shortest "%.17g"-trimmed text that reads back to the same
+//   double (C locale); parse_decimal() reads a C-locale decimal that takes the whole text (no
+//   spaces, no nan/inf, no hex, at most one leading '+', never "+-").
+// - CSV lines (RFC 4180): csv_line() quotes a cell where it must; split_csv_line() is its
+//   strict inverse for one line without an embedded newline.
+// - Fnv64: the FNV-1a 64-bit hash (resume keys: a study, its drive table and the program).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace paa {
+
+// A number as text: the shortest form that round-trips. A non-finite value is a programmer's
+// error here (every writer checks a figure before it formats it): ProgrammerError.
+std::string format_number(double value);
+
+enum class DecimalStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
+DecimalStatus parse_decimal(std::string_view text, double* value);
+// The value of a whole-text finite decimal, or nothing.
+std::optional<double> parse_finite_number(std::string_view text);
+
+// One CSV line of `cells` with its newline; a cell holding ',', '"', CR or LF is quoted.
+std::string csv_line(const std::vector<std::string>& cells);
+// Splits one CSV line; false for a quote that is not closed or text right after a closing quote.
+bool split_csv_line(std::string_view line, std::vector<std::string>* cells);
+// The lines of a text (a final newline ends the last line; a CR before a LF is dropped).
+std::vector<std::string> text_lines(const std::string& text);
+
+// FNV-1a 64 over bytes, accumulated.
+class Fnv64 {
+ public:
+  void add(const void* data, size_t n);
+  void add(std::string_view text) { add(text.data(), text.size()); }
+  void add(double v) { add(&v, sizeof v); }
+  std::string hex() const;  // 16 hex digits
+
+ private:
+  uint64_t h_ = 1469598103934665603ull;
+};
+
+// Fnv64 of a text, as 16 hex digits.
+std::string text_hash(std::string_view text);
+
+}  // namespace paa
