@@ -44,15 +44,17 @@ std::string join_all(const std::vector<std::string>& names) {
 // Config) outside the plausible one.
 class Section : public TomlTable {
  public:
+  // `device`: the device read so far (the [device] table comes first), for the rules that
+  // depend on it (no controller warnings without a valve); it must outlive the Section.
   Section(const std::string& source, std::string_view name, const toml::table* table,
-          std::vector<std::string>* warnings)
-      : TomlTable(source, std::string(name), table), warnings_(warnings) {}
+          std::vector<std::string>* warnings, const Device* device = nullptr)
+      : TomlTable(source, std::string(name), table), warnings_(warnings), device_(device) {}
 
   double ranged(std::string_view key, double v) const {
     const ParameterSpec* spec = find_parameter(fmt::format("{}.{}", name(), key));
     PAA_CHECK(spec != nullptr, "config: a key without a registry entry");
     if (std::string rule = physical_rule(*spec, v); !rule.empty()) fail_value(key, num(v), rule);
-    if (std::string why = plausibility_warning(*spec, v); !why.empty()) {
+    if (std::string why = plausibility_warning(*spec, v, device_); !why.empty()) {
       warnings_->push_back(fmt::format("{} = {}: {}", at(key), num(v), why));
     }
     return v;
@@ -61,6 +63,7 @@ class Section : public TomlTable {
 
  private:
   std::vector<std::string>* warnings_;
+  const Device* device_;
 };
 
 void read_device(const Section& s, Device* d) {
@@ -113,6 +116,34 @@ void read_controller(const Section& s, Controller* c) {
   c->delay = s.ranged("delay", s.optional_number("delay").value_or(0));
 }
 
+// [effects]: a sub-table per effect id, its parameters by their RECORDINGS.md names.
+void read_effects(const TomlTable& effects, Config* c) {
+  for (auto&& [key, node] : *effects.table()) {
+    const int e = find_effect(key.str());
+    if (e < 0) {
+      std::string ids;
+      for (const EffectSpec& spec : kEffects)
+        ids += (ids.empty() ? "" : ", ") + std::string(spec.id);
+      effects.fail(key.str(), fmt::format("unknown effect (RECORDINGS.md ids: {})", ids));
+    }
+    if (!node.is_table()) {
+      effects.fail(key.str(), fmt::format("must be a table of the effect's parameters, got {}",
+                                          toml_type_name(node)));
+    }
+    const Section s(effects.source(), "effects." + std::string(key.str()), node.as_table(),
+                    &c->warnings);
+    const ParameterSpan span = effect_parameters(e);
+    std::vector<std::string> names;
+    for (int i = span.first; i < span.first + span.count; ++i)
+      names.emplace_back(kEffectParameters[i].name);
+    s.allow(names);
+    for (int i = span.first; i < span.first + span.count; ++i) {
+      if (auto v = s.optional_number(kEffectParameters[i].name))
+        c->effects.set(i, s.ranged(kEffectParameters[i].name, *v));
+    }
+  }
+}
+
 int read_cycles(const Section& s) {
   const std::int64_t n = s.integer("cycles");
   if (n < 1 || n > kMaxCycles) {
@@ -124,6 +155,7 @@ int read_cycles(const Section& s) {
 Config parse_tables(const toml::table& root, const std::string& source, const std::string& base_dir,
                     bool strict, const ConfigTableOptions& options) {
   std::vector<std::string> tables = {"device", "gas", "ambient", "initial", "controller"};
+  if (!strict) tables.push_back("effects");  // a recording describes the nominal device only
   if (options.test_table) tables.push_back("test");
   std::vector<std::string> listed = tables;
   listed.insert(listed.end(), options.other_tables.begin(), options.other_tables.end());
@@ -154,7 +186,7 @@ Config parse_tables(const toml::table& root, const std::string& source, const st
     if (t == nullptr && strict) {
       fail(fmt::format("{}: [{}]: missing table (required in a recording)", source, name));
     }
-    return Section(source, name, t, &c.warnings);
+    return Section(source, name, t, &c.warnings, &c.device);
   };
 
   if (Section s = section("device"); s.present()) {
@@ -178,6 +210,11 @@ Config parse_tables(const toml::table& root, const std::string& source, const st
   if (Section s = section("controller"); s.present()) {
     s.allow({"force_ref", "hysteresis", "sample_period", "delay"});
     read_controller(s, &c.controller);
+  }
+  if (!strict) {
+    if (const toml::table* t = root.get_as<toml::table>("effects")) {
+      read_effects(TomlTable(source, "effects", t), &c);
+    }
   }
 
   if (Section s = options.test_table ? section("test") : Section(source, "test", nullptr, nullptr);
@@ -348,6 +385,14 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
   real("hysteresis", config.controller.hysteresis);
   real("sample_period", config.controller.sample_period);
   real("delay", config.controller.delay);
+
+  for (int e = 0; e < kEffectCount; ++e) {
+    if (!config.effects.active(e)) continue;
+    out += fmt::format("\n[effects.{}]\n", kEffects[e].id);
+    const ParameterSpan span = effect_parameters(e);
+    for (int i = span.first; i < span.first + span.count; ++i)
+      real(kEffectParameters[i].name, config.effects[i]);
+  }
 
   out += "\n[test]\n";
   const DriveSpec& drive = config.drive;

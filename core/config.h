@@ -1,5 +1,5 @@
-// config.h: TOML -> device, initial state, controller and test (RECORDINGS.md tables and keys,
-// plus the [test] drive table of the kernel issue).
+// config.h: TOML -> device, initial state, controller, test and effects (the tables and keys
+// of RECORDINGS.md; the [test] drive table and [effects] below).
 //
 // Every key is checked: an unknown table or key, a wrong type, a missing required key or a
 // value outside its physical range (core/parameters.h, the one registry of the ranges) throws
@@ -22,6 +22,10 @@
 // - A recording's NAME.toml (parse_config_strict, used by load_recording): every table is
 //   required too, [test] drive must be "kinematic" and takes no `recording` key (z(t) is always
 //   the NAME.csv beside it, which load_recording reads once and sets as the table drive).
+// An optional [effects] table (not in a recording) holds a sub-table per effect id of the registry
+// (core/effects.h) with its parameters, e.g. [effects.seal_leakage] leak_area = 4e-8: an unknown
+// id or parameter is an error, each value has the registry's ranges, and a parameter left out
+// is 0 (that part of the effect off); to_toml writes the effects that are on.
 // Tables and keys are those of RECORDINGS.md, with [test] drive = "sine" (amplitude, frequency,
 // cycles) | "triangle" (amplitude, speed, cycles) | "impact" (mass, speed, max_time = 10) |
 // "kinematic" (recording = "file.csv" relative to the toml's folder; default: the csv beside
@@ -40,6 +44,7 @@
 
 #include "core/device.h"
 #include "core/drives.h"
+#include "core/effects.h"
 #include "core/input_error.h"
 #include "core/toml_reader.h"
 
@@ -47,6 +52,7 @@ namespace paa {
 
 struct Config {
   Device device;
+  EffectValues effects;  // [effects.<id>] tables (core/effects.h); all 0 without them
   InitialState initial;
   Controller controller;
   DriveSpec drive;

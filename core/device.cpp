@@ -10,13 +10,16 @@
 
 namespace paa {
 
-ChamberGeometry chamber_geometry(const Device& device, const Effects& effects) {
+ChamberGeometry chamber_geometry(const Device& device, const EffectValues& effects) {
+  // The dead_volume effect (core/effects.h: its hook is the geometry).
+  constexpr int kDeadC = effect_parameter("dead_volume.volume_C");
+  constexpr int kDeadD = effect_parameter("dead_volume.volume_D");
   ChamberGeometry g;
   g.A1 = device.geometry.piston_area;
   g.A2 = device.geometry.rod_area;
-  g.AD = g.A1 - g.A2;                                         // annulus of chamber D
-  g.VC0 = device.geometry.volume_C0 + effects.dead_volume_C;  // eq (8) at z = 0
-  g.VD0 = device.geometry.volume_D0 + effects.dead_volume_D;  // eq (9) at z = 0
+  g.AD = g.A1 - g.A2;                                   // annulus of chamber D
+  g.VC0 = device.geometry.volume_C0 + effects[kDeadC];  // eq (8) at z = 0
+  g.VD0 = device.geometry.volume_D0 + effects[kDeadD];  // eq (9) at z = 0
   g.bore = device.geometry.bore;
   g.rod_diameter = std::sqrt(4.0 * g.A2 / std::numbers::pi);  // d_r = sqrt(4 A2 / pi)
   return g;

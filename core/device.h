@@ -1,5 +1,6 @@
-// device.h: the immutable description of an absorber, its gas, its controller and the
-// switchable model effects (MODEL.md sections 1-5, RECORDINGS.md effect table).
+// device.h: the immutable description of an absorber, its gas and its controller (MODEL.md
+// sections 1-5). The switchable effects of RECORDINGS.md are values of the effect registry
+// (core/effects.h), not fields here.
 //
 // Contract: a Device is plain data, shared read-only by every simulation and thread.
 // Nothing here allocates or integrates; validate() checks a programmer-built Device
@@ -8,6 +9,7 @@
 
 #include <string>
 
+#include "core/effects.h"
 #include "core/names.h"
 
 namespace paa {
@@ -62,23 +64,6 @@ struct InitialState {
   double temperature_D = 292.0;  // [K]
 };
 
-// The physics the baseline leaves out (RECORDINGS.md effect ids). Every field at its
-// default switches the effect off, so a default Effects is the MODEL.md baseline.
-struct Effects {
-  double seal_leak_area = 0.0;   // [m^2] seal_leakage, C <-> D, orifice law with C_d = 1
-  double rod_leak_area = 0.0;    // [m^2] rod_leakage, D <-> ambient, C_d = 1
-  double valve_delay = 0.0;      // [s] valve_delay, added to Controller::delay
-  double viscous_damping = 0.0;  // [N s/m] viscous_friction
-  double dead_volume_C = 0.0;    // [m^3] dead_volume, unswept volume added to C
-  double dead_volume_D = 0.0;    // [m^3] dead_volume, unswept volume added to D
-  double temperature_sensor_time_constant = 0.0;  // [s] temperature_sensor_lag (outputs only)
-  double piston_mass = 0.0;                       // [kg] piston_inertia
-  double channel_delay_p = 0.0;  // [s] channel_delay of both pressure channels (outputs)
-  double channel_delay_F = 0.0;  // [s] channel_delay of the force channel (outputs)
-  double channel_delay_T = 0.0;  // [s] channel_delay of the temperature channels (outputs)
-  double convective_speed_coefficient = 0.0;  // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
-};
-
 enum class GasModel {
   kEnergy,      // MODEL.md 2: mass and energy balances with wall heat transfer (baseline)
   kPolytropic,  // MODEL.md 2: dp/dt = n p (mdot/m - Vdot/V), the paper's Figure 9 comparison
@@ -115,7 +100,8 @@ struct ChamberGeometry {
   double rod_diameter = 0.0;  // [m] sqrt(4 A2 / pi)
 };
 
-ChamberGeometry chamber_geometry(const Device& device, const Effects& effects);
+// With the dead_volume effect's volumes added to V_C0 and V_D0.
+ChamberGeometry chamber_geometry(const Device& device, const EffectValues& effects);
 
 // Programmer-error check of a Device built in code: returns an empty string when valid,
 // otherwise the first rule broken (config.h turns user input errors into exceptions first).

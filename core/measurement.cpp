@@ -22,18 +22,26 @@ double true_value(const Sample& s, Quantity q) {
   return 0.0;
 }
 
-double channel_delay(const Effects& e, Quantity q) {
-  switch (q) {
-    case Quantity::kForce:
-      return e.channel_delay_F;
-    case Quantity::kPressureC:
-    case Quantity::kPressureD:
-      return e.channel_delay_p;
-    case Quantity::kTemperatureC:
-    case Quantity::kTemperatureD:
-      return e.channel_delay_T;
+namespace {
+
+// The value of every parameter of the effects with `hook` that acts on quantity q, in registry
+// order (an effect that is off gives 0).
+template <class F>
+void for_each_hook(const EffectValues& effects, EffectHook hook, Quantity q, F&& f) {
+  for (int e = 0; e < kEffectCount; ++e) {
+    if (kEffects[e].hook != hook) continue;
+    const ParameterSpan span = effect_parameters(e);
+    for (int i = span.first; i < span.first + span.count; ++i)
+      if (in_group(kEffectParameters[i].group, q)) f(effects[i]);
   }
-  return 0.0;
+}
+
+}  // namespace
+
+double channel_delay(const EffectValues& effects, Quantity q) {
+  double delay = 0.0;
+  for_each_hook(effects, EffectHook::kTimeShift, q, [&](double d) { delay += d; });
+  return delay;
 }
 
 std::vector<double> measurement_times(const std::vector<double>& times, double delay, double t0,
@@ -90,15 +98,15 @@ double interpolate_linear(const std::vector<double>& t, const std::vector<double
 }
 
 std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
-                                    const std::vector<double>& times, const Effects& effects) {
+                                    const std::vector<double>& times, const EffectValues& effects) {
   if (samples.empty()) throw std::invalid_argument("measure_channel: empty trajectory");
   std::vector<double> ts(samples.size()), xs(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
     ts[i] = samples[i].t;
     xs[i] = true_value(samples[i], q);
   }
-  if (q == Quantity::kTemperatureC || q == Quantity::kTemperatureD)
-    xs = first_order_lag(ts, xs, effects.temperature_sensor_time_constant);
+  for_each_hook(effects, EffectHook::kFirstOrderLag, q,
+                [&](double tau) { xs = first_order_lag(ts, xs, tau); });
   const double delay = channel_delay(effects, q);
   std::vector<double> out(times.size());
   size_t hint = 0;

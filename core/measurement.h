@@ -1,12 +1,15 @@
 // measurement.h: the output-side effects of RECORDINGS.md, applied to a simulated trajectory.
 //
 // Contract: the simulation gives the true signals (F_e, p_C, p_D, T_C, T_D) at the sample
-// times of its Trajectory; measure_channel() turns them into what a sensor with the
-// measurement effects of an Effects would read at given times:
-//   temperature_sensor_lag: the temperature sensors read T_m with tau dT_m/dt = T - T_m, solved
+// times of its Trajectory; measure_channel() turns them into what a sensor would read at given
+// times with the acquisition effects of the registry (core/effects.h) switched on, each by its
+// hook, in registry order:
+//   kFirstOrderLag (temperature_sensor_lag): the sensors of the parameter's group read x_m
+//     with tau dx_m/dt = x - x_m, solved
 //     exactly between trajectory samples for a true signal that is linear between them;
 //     assumed: the sensor is in equilibrium with the gas at the first sample (T_m(t0) = T(t0)).
-//   channel_delay: the channel at t reads the (lagged) true signal at t - delay, linearly
+//   kTimeShift (channel_delay): the channel at t reads the (lagged) true signal at t - delay
+//     (the delay of the quantity's group), linearly
 //     interpolated between trajectory samples (exact when t - delay is itself a sample time:
 //     measurement_times() lists those times so that the simulation outputs them); assumed:
 //     before the first sample the channel reads the first sample's value.
@@ -18,29 +21,18 @@
 #include <vector>
 
 #include "core/device.h"
-#include "core/names.h"
+#include "core/effects.h"
+#include "core/quantity.h"
 #include "core/simulate.h"
 
 namespace paa {
 
-// The measured quantities of a recording (RECORDINGS.md column names F, p_C, p_D, T_C, T_D).
-enum class Quantity { kForce, kPressureC, kPressureD, kTemperatureC, kTemperatureD };
-
-// The RECORDINGS.md column names.
-constexpr NameTable<Quantity, 5> kQuantityNames{{{
-    {Quantity::kForce, "F"},
-    {Quantity::kPressureC, "p_C"},
-    {Quantity::kPressureD, "p_D"},
-    {Quantity::kTemperatureC, "T_C"},
-    {Quantity::kTemperatureD, "T_D"},
-}}};
-inline const char* quantity_name(Quantity q) { return kQuantityNames.name(q); }
-
 // The true value of a quantity in one trajectory sample: F_e [N], p [Pa] or T [K].
 double true_value(const Sample& sample, Quantity q);
 
-// The channel delay [s] that applies to a quantity (Effects::channel_delay_p/F/T).
-double channel_delay(const Effects& effects, Quantity q);
+// [s] how late the channel of a quantity reads the signal: the kTimeShift effects' parameters
+// of its group, added.
+double channel_delay(const EffectValues& effects, Quantity q);
 
 // The times the simulation must output so that measure_channel() is exact at `times`:
 // `times` and `times - delay` (clipped to [t0, t_end]) for the quantity's delay, sorted, without
@@ -61,6 +53,6 @@ double interpolate_linear(const std::vector<double>& t, const std::vector<double
 // What the sensor of quantity q reads at `times` (sorted) from a trajectory sampled densely
 // enough (ideally at measurement_times()): the lag for temperatures, then the channel delay.
 std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
-                                    const std::vector<double>& times, const Effects& effects);
+                                    const std::vector<double>& times, const EffectValues& effects);
 
 }  // namespace paa

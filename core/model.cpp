@@ -1,11 +1,83 @@
+// model.cpp: the one right-hand side (MODEL.md 2-6) and what is derived from a state.
 #include "core/model.h"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace paa {
 
-Model::Model(const Device& device, const Effects& effects, const ModelOptions& options,
+namespace {
+
+// The effect terms of the right-hand side (core/effects.h: their hook is kRightHandSide; the
+// dead volume is in the geometry, core/device.cpp).
+constexpr int kSealLeak = effect_parameter("seal_leakage.leak_area");   // [m^2]
+constexpr int kRodLeak = effect_parameter("rod_leakage.leak_area");     // [m^2]
+constexpr int kViscous = effect_parameter("viscous_friction.damping");  // [N s/m]
+constexpr int kPistonMass = effect_parameter("piston_inertia.mass");    // [kg]
+constexpr int kConvective = effect_parameter("convective_heat_transfer.speed_coefficient");
+
+constexpr const char* kModelParameterKeys[kNumModelParameters] = {
+    "device.valve_area", "device.discharge_coefficient",
+    "device.friction",   "device.heat_transfer_coefficient",
+    "device.volume_C0",  "device.volume_D0",
+    "test.mass"};
+
+}  // namespace
+
+const char* model_parameter_key(ModelParameter p) {
+  PAA_CHECK(p >= 0 && p < kNumModelParameters, "a model parameter in range");
+  return kModelParameterKeys[p];
+}
+
+// The gas of both chambers at a state: eqs (8, 9) for the volumes and the ideal gas law,
+// p = m R T / V = (R / c_v) U / V (energy model) or the state's own pressures (polytropic).
+// Written once for every caller; the right-hand side divides by V (kDivide), the observers
+// multiply by the reciprocal they share with the pressure rates: the two differ in the last
+// bit, and each caller keeps the rounding its results have always had.
+struct Model::Chambers {
+  double V_C = 0, V_D = 0;        // [m^3]
+  double inv_VC = 0, inv_VD = 0;  // [1/m^3] (observers only)
+  double p_C = 0, p_D = 0;        // [Pa]
+  double T_C = 0, T_D = 0;        // [K] (kTemperatures only)
+};
+
+template <bool kDivide, bool kTemperatures>
+Model::Chambers Model::chambers(const double* y, double z) const {
+  Chambers c;
+  c.V_C = params_[kPVolumeC0] - geom_.A1 * z;
+  c.V_D = params_[kPVolumeD0] + geom_.AD * z;
+  const Gas& gas = device_.gas;
+  if (options_.gas_model == GasModel::kEnergy) {
+    if constexpr (kDivide) {
+      c.p_C = r_over_cv_ * y[kGasC] / c.V_C;
+      c.p_D = r_over_cv_ * y[kGasD] / c.V_D;
+    } else {
+      c.inv_VC = 1.0 / c.V_C;
+      c.inv_VD = 1.0 / c.V_D;
+      c.p_C = r_over_cv_ * y[kGasC] * c.inv_VC;
+      c.p_D = r_over_cv_ * y[kGasD] * c.inv_VD;
+    }
+    if constexpr (kTemperatures) {
+      c.T_C = y[kGasC] / (y[kMassC] * gas.cv);
+      c.T_D = y[kGasD] / (y[kMassD] * gas.cv);
+    }
+  } else {
+    if constexpr (!kDivide) {
+      c.inv_VC = 1.0 / c.V_C;
+      c.inv_VD = 1.0 / c.V_D;
+    }
+    c.p_C = y[kGasC];
+    c.p_D = y[kGasD];
+    if constexpr (kTemperatures) {
+      c.T_C = c.p_C * c.V_C / (y[kMassC] * gas.R);
+      c.T_D = c.p_D * c.V_D / (y[kMassD] * gas.R);
+    }
+  }
+  return c;
+}
+
+Model::Model(const Device& device, const EffectValues& effects, const ModelOptions& options,
              const DriveSpec& drive)
     : device_(device),
       effects_(effects),
@@ -20,15 +92,19 @@ Model::Model(const Device& device, const Effects& effects, const ModelOptions& o
   params_[kPHeatTransfer] = device.heat_transfer_coefficient;
   params_[kPVolumeC0] = geom_.VC0;
   params_[kPVolumeD0] = geom_.VD0;
-  params_[kPSealLeak] = effects.seal_leak_area;
-  params_[kPRodLeak] = effects.rod_leak_area;
-  params_[kPViscous] = effects.viscous_damping;
-  params_[kPPistonMass] = effects.piston_mass;
-  params_[kPConvective] = effects.convective_speed_coefficient;
   params_[kPBodyMass] = impact_ ? drive.impact.mass : 0.0;
   impact_speed_ = impact_ ? drive.impact.speed : 0.0;
   if (!impact_) motion_ = std::make_shared<const KinematicMotion>(drive);
 }
+
+Model Model::with_parameter(ModelParameter p, double value) const {
+  PAA_CHECK(p >= 0 && p < kNumModelParameters, "a model parameter in range");
+  Model m = *this;
+  m.params_[p] = value;
+  return m;
+}
+
+double Model::piston_mass() const { return effects_[kPistonMass]; }
 
 void Model::kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                        double* zddot) const {
@@ -55,14 +131,14 @@ double Model::friction_force(double zdot, const Mode& mode, int direction) const
   } else {
     F_f = zdot > 0.0 ? f_f : (zdot < 0.0 ? -f_f : 0.0);
   }
-  return F_f + params_[kPViscous] * zdot;
+  return F_f + effects_[kViscous] * zdot;
 }
 
 double Model::reaction_force(double F_gas, double F_friction, double zddot) const {
   // The impact's zddot comes from the force balance; the kinematic one from the drive.
-  const double* p = params_.data();
-  if (impact_) zddot = -(F_gas + F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
-  return F_gas + F_friction + p[kPPistonMass] * zddot;
+  const double m = effects_[kPistonMass];
+  if (impact_) zddot = -(F_gas + F_friction) / (params_[kPBodyMass] + m);
+  return F_gas + F_friction + m * zddot;
 }
 
 int Model::direction_over(double ta, double tb, const Mode& mode) const {
@@ -80,7 +156,7 @@ double Model::gas_force_rate(double t, const double* y, const double* ydot,
 }
 
 double Model::friction_rate(const double* ydot, const Mode& mode) const {
-  return impact_ ? params_[kPViscous] * ydot[kVelocity] : 0.0;
+  return impact_ ? effects_[kViscous] * ydot[kVelocity] : 0.0;
 }
 
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
@@ -89,39 +165,27 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
   double z, zdot, zddot;
   kinematics(t, y, mode, &z, &zdot, &zddot);
 
-  // eqs (8, 9): chamber volumes and their rates.
-  const double V_C = p[kPVolumeC0] - geom_.A1 * z;
+  const double V_C = p[kPVolumeC0] - geom_.A1 * z;  // eqs (8, 9), checked before any division
   const double V_D = p[kPVolumeD0] + geom_.AD * z;
   const double dV_C = -geom_.A1 * zdot;
   const double dV_D = geom_.AD * zdot;
   const double m_C = y[kMassC], m_D = y[kMassD];
   if (!(V_C > 0.0 && V_D > 0.0 && m_C > 0.0 && m_D > 0.0 && y[kGasC] > 0.0 && y[kGasD] > 0.0))
     return false;
-
+  const Chambers c = chambers<true, true>(y, z);
+  const double p_C = c.p_C, p_D = c.p_D, T_C = c.T_C, T_D = c.T_D;
   const bool energy = options_.gas_model == GasModel::kEnergy;
-  double p_C, p_D, T_C, T_D;
-  if (energy) {
-    // Ideal gas: U = m c_v T, p = m R T / V = (R / c_v) U / V.
-    T_C = y[kGasC] / (m_C * gas.cv);
-    T_D = y[kGasD] / (m_D * gas.cv);
-    p_C = r_over_cv_ * y[kGasC] / V_C;
-    p_D = r_over_cv_ * y[kGasD] / V_D;
-  } else {
-    p_C = y[kGasC];
-    p_D = y[kGasD];
-    T_C = p_C * V_C / (m_C * gas.R);
-    T_D = p_D * V_D / (m_D * gas.R);
-  }
 
   // eqs (19, 20): valve and seal leak in parallel (same law, areas add: C_d A_v + A_leak).
   const double valve_area =
-      (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
+      (mode.valve_open ? p[kPDischarge] * (p[kPValveArea] * mode.valve_opening) : 0.0) +
+      effects_[kSealLeak];
   double T_in_C = T_C, T_in_D = T_D;
   if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(T_C, T_D);  // paper eq 19
   const double mdot = orifice_flow(flow_, valve_area, p_C, T_in_C, p_D, T_in_D);
   // rod_leakage: D <-> ambient. Assumed: gas that leaks in is nitrogen at T_a.
   const double T_a = device_.ambient.temperature, p_a = device_.ambient.pressure;
-  const double mdot_rod = orifice_flow(flow_, p[kPRodLeak], p_D, T_D, p_a, T_a);
+  const double mdot_rod = orifice_flow(flow_, effects_[kRodLeak], p_D, T_D, p_a, T_a);
 
   ydot[kMassC] = -mdot;
   ydot[kMassD] = mdot - mdot_rod;
@@ -129,7 +193,7 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
   // Heat to the walls, eq (12), with the wetted areas of MODEL.md 2.
   double Q_C = 0.0, Q_D = 0.0;
   if (energy) {
-    const double alpha = p[kPHeatTransfer] + p[kPConvective] * std::abs(zdot);
+    const double alpha = p[kPHeatTransfer] + effects_[kConvective] * std::abs(zdot);
     const double L_C = V_C / geom_.A1, L_D = V_D / geom_.AD;
     const double A_C = M_PI * geom_.bore * L_C + 2.0 * geom_.A1;
     const double A_D = M_PI * geom_.bore * L_D + 2.0 * geom_.AD + M_PI * geom_.rod_diameter * L_D;
@@ -155,7 +219,7 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
   ydot[kHeat] = Q_C + Q_D;
   if (impact_) {
     ydot[kPosition] = zdot;
-    ydot[kVelocity] = -(F_gas + F_f) / (p[kPBodyMass] + p[kPPistonMass]);  // MODEL.md 6
+    ydot[kVelocity] = -(F_gas + F_f) / (p[kPBodyMass] + effects_[kPistonMass]);  // MODEL.md 6
   }
   return true;
 }
@@ -163,35 +227,31 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
 Observables Model::observe(double t, const double* y, const Mode& mode) const {
   Observables o;
   kinematics(t, y, mode, &o.z, &o.zdot, &o.zddot);
-  const Gas& gas = device_.gas;
   const double* p = params_.data();
-  o.V_C = p[kPVolumeC0] - geom_.A1 * o.z;
-  o.V_D = p[kPVolumeD0] + geom_.AD * o.z;
+  // As forces() computes them (the events and the outputs see the same pressures).
+  const Chambers c = chambers<false, true>(y, o.z);
+  o.V_C = c.V_C;
+  o.V_D = c.V_D;
   o.m_C = y[kMassC];
   o.m_D = y[kMassD];
-  if (options_.gas_model == GasModel::kEnergy) {
-    // As forces() computes them (the events and the outputs see the same pressures).
-    o.p_C = r_over_cv_ * y[kGasC] * (1.0 / o.V_C);
-    o.p_D = r_over_cv_ * y[kGasD] * (1.0 / o.V_D);
-    o.T_C = y[kGasC] / (o.m_C * gas.cv);
-    o.T_D = y[kGasD] / (o.m_D * gas.cv);
-  } else {
-    o.p_C = y[kGasC];
-    o.p_D = y[kGasD];
-    o.T_C = o.p_C * o.V_C / (o.m_C * gas.R);
-    o.T_D = o.p_D * o.V_D / (o.m_D * gas.R);
-  }
+  o.p_C = c.p_C;
+  o.p_D = c.p_D;
+  o.T_C = c.T_C;
+  o.T_D = c.T_D;
   const double p_a = device_.ambient.pressure;
   o.F_gas = o.p_C * geom_.A1 - o.p_D * geom_.AD - p_a * geom_.A2;
   o.F_friction = friction_force(o.zdot, mode);
-  if (impact_) o.zddot = -(o.F_gas + o.F_friction) / (p[kPBodyMass] + p[kPPistonMass]);
-  o.F_inertia = p[kPPistonMass] * o.zddot;
+  if (impact_) o.zddot = -(o.F_gas + o.F_friction) / (p[kPBodyMass] + effects_[kPistonMass]);
+  o.F_inertia = effects_[kPistonMass] * o.zddot;
   o.F_e = reaction_force(o.F_gas, o.F_friction, o.zddot);
   double T_in_C = o.T_C, T_in_D = o.T_D;
   if (options_.inlet_temperature_max) T_in_C = T_in_D = std::max(o.T_C, o.T_D);
-  const double area = (mode.valve_open ? p[kPDischarge] * p[kPValveArea] : 0.0) + p[kPSealLeak];
+  const double area =
+      (mode.valve_open ? p[kPDischarge] * (p[kPValveArea] * mode.valve_opening) : 0.0) +
+      effects_[kSealLeak];
   o.mdot_valve = orifice_flow(flow_, area, o.p_C, T_in_C, o.p_D, T_in_D);
-  o.mdot_rod = orifice_flow(flow_, p[kPRodLeak], o.p_D, o.T_D, p_a, device_.ambient.temperature);
+  o.mdot_rod =
+      orifice_flow(flow_, effects_[kRodLeak], o.p_D, o.T_D, p_a, device_.ambient.temperature);
   return o;
 }
 
@@ -203,25 +263,16 @@ ForceState Model::forces(double t, const double* y, const double* ydot, const Mo
                          int direction, ForceRates* rates) const {
   ForceState f;
   kinematics(t, y, mode, &f.z, &f.zdot, &f.zddot);
-  const double* p = params_.data();
-  const double V_C = p[kPVolumeC0] - geom_.A1 * f.z;
-  const double V_D = p[kPVolumeD0] + geom_.AD * f.z;
-  const bool energy = options_.gas_model == GasModel::kEnergy;
-  const double inv_VC = 1.0 / V_C, inv_VD = 1.0 / V_D;
-  if (energy) {
-    f.p_C = r_over_cv_ * y[kGasC] * inv_VC;
-    f.p_D = r_over_cv_ * y[kGasD] * inv_VD;
-  } else {
-    f.p_C = y[kGasC];
-    f.p_D = y[kGasD];
-  }
+  const Chambers c = chambers<false, false>(y, f.z);
+  f.p_C = c.p_C;
+  f.p_D = c.p_D;
   f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
   f.F_friction = friction_force(f.zdot, mode, direction);
   if (rates) {
-    if (energy) {
+    if (options_.gas_model == GasModel::kEnergy) {
       // p = (R/c_v) U / V  =>  dp/dt = (R/c_v) (dU/dt - U dV/dt / V) / V.
-      rates->dp_C = r_over_cv_ * (ydot[kGasC] + y[kGasC] * geom_.A1 * f.zdot * inv_VC) * inv_VC;
-      rates->dp_D = r_over_cv_ * (ydot[kGasD] - y[kGasD] * geom_.AD * f.zdot * inv_VD) * inv_VD;
+      rates->dp_C = r_over_cv_ * (ydot[kGasC] + y[kGasC] * geom_.A1 * f.zdot * c.inv_VC) * c.inv_VC;
+      rates->dp_D = r_over_cv_ * (ydot[kGasD] - y[kGasD] * geom_.AD * f.zdot * c.inv_VD) * c.inv_VD;
     } else {
       rates->dp_C = ydot[kGasC];
       rates->dp_D = ydot[kGasD];
@@ -246,15 +297,19 @@ double Model::internal_energy(double t, const double* y, const Mode& mode) const
   return k * (o.p_C * o.V_C + o.p_D * o.V_D);
 }
 
-void Model::initial_state(const InitialState& initial, double t0, double* y) const {
+bool Model::initial_state(const InitialState& initial, double t0, double* y,
+                          std::string* why) const {
   Mode mode;
   double z = 0.0, zdot = impact_speed_, zddot = 0.0;
   if (!impact_) motion_->evaluate(t0, &z, &zdot, &zddot, &mode.table_hint);
   const Gas& gas = device_.gas;
+  // The inverse of the conversion above: masses and energies from (p, T) at the start.
   const double V_C = params_[kPVolumeC0] - geom_.A1 * z;
   const double V_D = params_[kPVolumeD0] + geom_.AD * z;
-  if (!(V_C > 0.0 && V_D > 0.0))
-    throw std::invalid_argument("initial displacement empties a chamber");
+  if (!(V_C > 0.0 && V_D > 0.0)) {
+    if (why) *why = "initial displacement empties a chamber";
+    return false;
+  }
   y[kMassC] = initial.pressure_C * V_C / (gas.R * initial.temperature_C);
   y[kMassD] = initial.pressure_D * V_D / (gas.R * initial.temperature_D);
   if (options_.gas_model == GasModel::kEnergy) {
@@ -269,6 +324,7 @@ void Model::initial_state(const InitialState& initial, double t0, double* y) con
     y[kPosition] = 0.0;
     y[kVelocity] = impact_speed_;
   }
+  return true;
 }
 
 void Model::state_scales(const double* y0, double* scale) const {

@@ -1,20 +1,25 @@
 // model.h: the state layout and the one right-hand side of the absorber (MODEL.md 2-6).
 //
-// Contract: a Model is built once per simulation from the immutable Device, Effects,
-// ModelOptions and drive; it is then const. Everything that changes during a simulation is
-// either the continuous state y (layout below) or the discrete Mode (valve, friction
-// direction). rhs() allocates nothing and returns false for a non-physical state (mass,
-// energy or volume not positive) so that an integrator can reject the trial step.
+// Contract: a Model is built once per simulation from the immutable Device, effect values
+// (core/effects.h), ModelOptions and drive; it is then const and may be shared by threads.
+// Everything that changes during a simulation is either the continuous state y (layout below)
+// or the discrete Mode (valve, friction direction). rhs() allocates nothing and returns false
+// for a non-physical state (mass, energy or volume not positive) so that an integrator can
+// reject the trial step.
 //
-// The parameters the right-hand side reads are kept in one flat array (params()), so that a
-// forward-sensitivity solver (CVODES) or a least-squares fit can perturb them in place.
+// The device values the right-hand side reads are kept in one flat array indexed by
+// ModelParameter, each a registry key (model_parameter_key). A parameter change makes a new
+// Model: with_parameter() (what the forward sensitivities difference, optim/forward_sensitivity.h);
+// a Model is never changed in place.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <string>
 
 #include "core/device.h"
 #include "core/drives.h"
+#include "core/effects.h"
 #include "core/valve_flow.h"
 
 namespace paa {
@@ -36,26 +41,28 @@ constexpr int kKinematicStates = 7;
 constexpr int kImpactStates = 9;
 constexpr int kMaxStates = 9;
 
-// Parameters the right-hand side reads (indices into Model::params()).
-enum ParamIndex : int {
-  kPValveArea = 0,  // [m^2] A_v
-  kPDischarge,      // [-] C_d
-  kPFriction,       // [N] f_f
-  kPHeatTransfer,   // [W/(m^2 K)] alpha
-  kPVolumeC0,       // [m^3] V_C0 (dead volume included)
-  kPVolumeD0,       // [m^3] V_D0 (dead volume included)
-  kPSealLeak,       // [m^2] seal leakage area (C_d = 1)
-  kPRodLeak,        // [m^2] rod leakage area (C_d = 1)
-  kPViscous,        // [N s/m] viscous damping
-  kPPistonMass,     // [kg] piston and rod mass
-  kPConvective,     // [W/(m^2 K) per m/s] alpha -> alpha + k |zdot|
-  kPBodyMass,       // [kg] impact: body mass M
-  kNumParams
+// The device values the right-hand side reads (Model::parameter()); the effects' values are
+// read from the EffectValues the model holds. Each is the registry key model_parameter_key()
+// names (core/parameters.h); V_C0 and V_D0 include the dead_volume effect.
+enum ModelParameter : int {
+  kPValveArea = 0,  // [m^2] A_v                    device.valve_area
+  kPDischarge,      // [-] C_d                      device.discharge_coefficient
+  kPFriction,       // [N] f_f                      device.friction
+  kPHeatTransfer,   // [W/(m^2 K)] alpha            device.heat_transfer_coefficient
+  kPVolumeC0,       // [m^3] V_C0 (+ dead volume)   device.volume_C0
+  kPVolumeD0,       // [m^3] V_D0 (+ dead volume)   device.volume_D0
+  kPBodyMass,       // [kg] impact: body mass M     test.mass
+  kNumModelParameters
 };
+// The registry key of a model parameter ("device.valve_area", ..., "test.mass").
+const char* model_parameter_key(ModelParameter p);
 
 // The discrete state of the hybrid system.
 struct Mode {
-  bool valve_open = false;        // the valve itself (A_v applied), after any dead time
+  bool valve_open = false;  // the valve itself (A_v applied), after any dead time
+  // [-] the open valve's flow area as a fraction of A_v: 1 for the relay's valve; the Ipopt
+  // bound's continuous control u(t) in [0, 1] (optim/valve_optimal_control.h).
+  double valve_opening = 1.0;
   int friction_sign = 1;          // impact: +1 moving in, -1 moving out (exact Coulomb law)
   int drive_segment = -1;         // kinematic: the piece of the drive between knots (-1: from t)
   mutable size_t table_hint = 0;  // kinematic table lookup cache (no physical meaning)
@@ -93,25 +100,31 @@ struct ForceRates {
 
 class Model {
  public:
-  Model(const Device& device, const Effects& effects, const ModelOptions& options,
+  Model(const Device& device, const EffectValues& effects, const ModelOptions& options,
         const DriveSpec& drive);
+
+  // This model with one parameter set to `value` (its other values, geometry and drive shared).
+  Model with_parameter(ModelParameter p, double value) const;
 
   bool is_impact() const { return impact_; }
   int size() const { return impact_ ? kImpactStates : kKinematicStates; }
   const Device& device() const { return device_; }
-  const Effects& effects() const { return effects_; }
+  const EffectValues& effects() const { return effects_; }
   const ModelOptions& options() const { return options_; }
   const ChamberGeometry& geometry() const { return geom_; }
   const KinematicMotion* motion() const { return motion_.get(); }
   double body_mass() const { return params_[kPBodyMass]; }
   double impact_speed() const { return impact_speed_; }
-
-  std::array<double, kNumParams>& params() { return params_; }
-  const std::array<double, kNumParams>& params() const { return params_; }
+  double parameter(ModelParameter p) const { return params_[p]; }
+  // [kg] the piston and rod mass of the piston_inertia effect (0 without it).
+  double piston_mass() const;
 
   // Initial state: both chambers at their initial pressure and temperature, z and zdot from
-  // the drive (impact: z = 0, zdot = v0), the work and heat integrals at zero.
-  void initial_state(const InitialState& initial, double t0, double* y) const;
+  // the drive (impact: z = 0, zdot = v0), the work and heat integrals at zero. False (with
+  // the reason in `why`) when the drive's start empties a chamber: a non-physical start, a
+  // status of the run, never an exception.
+  bool initial_state(const InitialState& initial, double t0, double* y,
+                     std::string* why = nullptr) const;
 
   // dy/dt. Returns false (ydot unspecified) for a non-physical state.
   bool rhs(double t, const double* y, const Mode& mode, double* ydot) const;
@@ -165,13 +178,17 @@ class Model {
   double reaction_force(double F_gas, double F_friction, double zddot) const;
   void kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                   double* zddot) const;
+  // The one conversion of a state to the chambers' gas (below).
+  struct Chambers;
+  template <bool kDivide, bool kTemperatures>
+  Chambers chambers(const double* y, double z) const;
 
   Device device_;
-  Effects effects_;
+  EffectValues effects_;
   ModelOptions options_;
   ChamberGeometry geom_;
   FlowConstants flow_;
-  std::array<double, kNumParams> params_{};
+  std::array<double, kNumModelParameters> params_{};
   bool impact_ = false;
   double impact_speed_ = 0.0;
   std::shared_ptr<const KinematicMotion> motion_;  // null for the impact drive

@@ -11,8 +11,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "core/check.h"
+#include "core/effects.h"
 #include "core/text.h"
 
 namespace paa {
@@ -32,502 +35,287 @@ const std::vector<UnitMistake> kTemperatureUnits = {{"degrees Celsius", 1.0, 273
 const std::vector<UnitMistake> kTimeUnits = {{"ms", 1e-3}};
 const std::vector<UnitMistake> kSpecificHeatUnits = {{"kJ/(kg K)", 1e3}};
 
+std::string num(double v) { return fmt::format("{}", v); }
+std::string short_num(double v) { return fmt::format("{:g}", v); }
+std::string with_unit(double v, const std::string& unit) {
+  return unit == "-" ? short_num(v) : short_num(v) + " " + unit;
+}
+
 [[noreturn]] void no_such_key(const char* key, const char* drives) {
   throw InputError(fmt::format("parameter {} needs [test] drive = {}", key, drives));
 }
 
-std::vector<ParameterSpec> make_registry() {
-  std::vector<ParameterSpec> r;
-  // Geometry (MODEL.md 1).
-  r.push_back({"device.bore",
-               "m",
-               "bore D",
-               {1e-3, 1.0},
-               "no absorber has a bore below 1 mm or above 1 m",
-               {5e-3, 0.3},
-               kLengthUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.bore; },
-               [](Config* c, double v) {
-                 // The piston area follows the bore (config.h: pi D^2 / 4) when it is set.
-                 c->device.geometry.bore = v;
-                 c->device.geometry.piston_area = std::numbers::pi * v * v / 4.0;
-               }});
-  r.push_back({"device.piston_area",
-               "m^2",
-               "piston area A1",
-               {1e-6, 1.0},
-               "1 mm^2 to 1 m^2",
-               {2e-5, 0.07},
-               kAreaUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.piston_area; },
-               [](Config* c, double v) { c->device.geometry.piston_area = v; }});
-  r.push_back({"device.rod_area",
-               "m^2",
-               "rod cross-section A2",
-               {1e-8, 1.0},
-               "0.01 mm^2 to 1 m^2",
-               {1e-6, 0.05},
-               kAreaUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.rod_area; },
-               [](Config* c, double v) { c->device.geometry.rod_area = v; }});
-  r.push_back({"device.volume_C0",
-               "m^3",
-               "volume of chamber C at z = 0",
-               {1e-9, 1.0},
-               "1 mm^3 to 1 m^3",
-               {1e-7, 0.05},
-               kVolumeUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.volume_C0; },
-               [](Config* c, double v) { c->device.geometry.volume_C0 = v; }});
-  r.push_back({"device.volume_D0",
-               "m^3",
-               "volume of chamber D at z = 0",
-               {1e-9, 1.0},
-               "1 mm^3 to 1 m^3",
-               {1e-8, 0.05},
-               kVolumeUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.volume_D0; },
-               [](Config* c, double v) { c->device.geometry.volume_D0 = v; }});
-  r.push_back({"device.stroke",
-               "m",
-               "usable stroke s",
-               {1e-4, 10.0},
-               "0.1 mm to 10 m",
-               {5e-3, 1.0},
-               kLengthUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.geometry.stroke; },
-               [](Config* c, double v) { c->device.geometry.stroke = v; }});
-  // Valve and losses.
-  r.push_back({"device.valve_area",
-               "m^2",
-               "valve flow area A_v (0 = sealed gas spring)",
-               {0.0, 0.1},
-               "0 (sealed) to 0.1 m^2",
-               {1e-8, 1e-3},
-               kAreaUnits,
-               true,
-               false,
-               true,
-               {},
-               [](const Config& c) { return c.device.valve_area; },
-               [](Config* c, double v) { c->device.valve_area = v; }});
-  r.push_back({"device.discharge_coefficient",
-               "-",
-               "valve discharge coefficient C_d",
-               {0.0, 1.0, true, false},
-               "a fraction of the ideal flow",
-               {0.2, 1.0},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.discharge_coefficient; },
-               [](Config* c, double v) { c->device.discharge_coefficient = v; }});
-  r.push_back({"device.friction",
-               "N",
-               "Coulomb seal friction f_f",
-               {0.0, 1e6},
-               "0 to 1 MN",
-               {0.0, 1e4},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.friction; },
-               [](Config* c, double v) { c->device.friction = v; }});
-  r.push_back({"device.heat_transfer_coefficient",
-               "W/(m^2 K)",
-               "gas-wall heat transfer coefficient alpha",
-               {0.0, 1e5},
-               "0 to 1e5 W/(m^2 K)",
-               {0.0, 2000.0},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.heat_transfer_coefficient; },
-               [](Config* c, double v) { c->device.heat_transfer_coefficient = v; }});
-  // Gas (assumed physical: any real gas, R = 8314 / molar mass from hydrogen down to 350 g/mol).
-  r.push_back({"gas.R",
-               "J/(kg K)",
-               "specific gas constant",
-               {20.0, 5000.0},
-               "a real gas has 20 to 5000 J/(kg K) (hydrogen: 4124)",
-               {100.0, 4200.0},
-               kSpecificHeatUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.gas.R; },
-               [](Config* c, double v) { c->device.gas.R = v; }});
-  r.push_back({"gas.cv",
-               "J/(kg K)",
-               "specific heat at constant volume",
-               {50.0, 50000.0},
-               "a real gas has 50 to 50000 J/(kg K)",
-               {300.0, 15000.0},
-               kSpecificHeatUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.gas.cv; },
-               [](Config* c, double v) { c->device.gas.cv = v; }});
-  r.push_back({"gas.cp",
-               "J/(kg K)",
-               "specific heat at constant pressure",
-               {50.0, 50000.0},
-               "a real gas has 50 to 50000 J/(kg K)",
-               {300.0, 15000.0},
-               kSpecificHeatUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.gas.cp; },
-               [](Config* c, double v) { c->device.gas.cp = v; }});
-  r.push_back({"gas.kappa",
-               "-",
-               "isentropic exponent of the valve law",
-               {1.0, 1.7, true, false},
-               "an ideal gas has 1 < kappa <= 5/3",
-               {1.05, 1.67},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.gas.kappa; },
-               [](Config* c, double v) { c->device.gas.kappa = v; }});
-  // Ambient.
-  r.push_back({"ambient.pressure",
-               "Pa",
-               "ambient pressure (absolute)",
-               {1e3, 1e7},
-               "an absolute pressure: 1 kPa to 10 MPa",
-               {5e4, 1.2e5},
-               kPressureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.ambient.pressure; },
-               [](Config* c, double v) { c->device.ambient.pressure = v; }});
-  r.push_back({"ambient.temperature",
-               "K",
-               "ambient (wall) temperature",
-               {100.0, 1000.0},
-               "in kelvin: 100 K to 1000 K",
-               {230.0, 330.0},
-               kTemperatureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.device.ambient.temperature; },
-               [](Config* c, double v) { c->device.ambient.temperature = v; }});
-  // Initial state (absolute pressures, kelvin).
-  const ValueRange p_phys{1e3, 1e8};
-  const char* p_reason =
-      "an absolute pressure: below 1 kPa is near vacuum, above 100 MPa no "
-      "gas spring holds";
-  const ValueRange p_plaus{5e4, 2e7};
-  const ValueRange t_phys{100.0, 1000.0};
-  const char* t_reason = "in kelvin: 100 K to 1000 K";
-  const ValueRange t_plaus{200.0, 400.0};
-  r.push_back({"initial.pressure",
-               "Pa",
-               "initial pressure of both chambers",
-               p_phys,
-               p_reason,
-               p_plaus,
-               kPressureUnits,
-               true,
-               true,
-               false,
-               {},
-               [](const Config& c) { return c.initial.pressure_C; },
-               [](Config* c, double v) { c->initial.pressure_C = c->initial.pressure_D = v; }});
-  r.push_back({"initial.pressure_C",
-               "Pa",
-               "initial pressure of chamber C",
-               p_phys,
-               p_reason,
-               p_plaus,
-               kPressureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.initial.pressure_C; },
-               [](Config* c, double v) { c->initial.pressure_C = v; }});
-  r.push_back({"initial.pressure_D",
-               "Pa",
-               "initial pressure of chamber D",
-               p_phys,
-               p_reason,
-               p_plaus,
-               kPressureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.initial.pressure_D; },
-               [](Config* c, double v) { c->initial.pressure_D = v; }});
-  r.push_back(
-      {"initial.temperature",
-       "K",
-       "initial temperature of both chambers",
-       t_phys,
-       t_reason,
-       t_plaus,
-       kTemperatureUnits,
-       true,
-       true,
-       false,
-       {},
-       [](const Config& c) { return c.initial.temperature_C; },
-       [](Config* c, double v) { c->initial.temperature_C = c->initial.temperature_D = v; }});
-  r.push_back({"initial.temperature_C",
-               "K",
-               "initial temperature of chamber C",
-               t_phys,
-               t_reason,
-               t_plaus,
-               kTemperatureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.initial.temperature_C; },
-               [](Config* c, double v) { c->initial.temperature_C = v; }});
-  r.push_back({"initial.temperature_D",
-               "K",
-               "initial temperature of chamber D",
-               t_phys,
-               t_reason,
-               t_plaus,
-               kTemperatureUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.initial.temperature_D; },
-               [](Config* c, double v) { c->initial.temperature_D = v; }});
-  // Controller (MODEL.md 5).
-  r.push_back({"controller.force_ref",
-               "N",
-               "relay threshold F_ref",
-               {0.0, 1e7},
-               "0 to 10 MN",
-               {0.0, 1e5},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.controller.force_ref; },
-               [](Config* c, double v) { c->controller.force_ref = v; }});
-  r.push_back({"controller.hysteresis",
-               "N",
-               "relay hysteresis dF",
-               {0.0, 1e6},
-               "0 to 1 MN",
-               {0.0, 1e4},
-               {},
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.controller.hysteresis; },
-               [](Config* c, double v) { c->controller.hysteresis = v; }});
-  r.push_back({"controller.sample_period",
-               "s",
-               "controller sample period T_s (0 = ideal relay)",
-               {0.0, 10.0},
-               "0 to 10 s",
-               {0.0, 0.1},
-               kTimeUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.controller.sample_period; },
-               [](Config* c, double v) { c->controller.sample_period = v; }});
-  r.push_back({"controller.delay",
-               "s",
-               "valve dead time tau",
-               {0.0, 10.0},
-               "0 to 10 s",
-               {0.0, 0.1},
-               kTimeUnits,
-               true,
-               false,
-               false,
-               {},
-               [](const Config& c) { return c.controller.delay; },
-               [](Config* c, double v) { c->controller.delay = v; }});
-  // The [test] drive.
-  r.push_back({"test.amplitude",
-               "m",
-               "drive amplitude",
-               {1e-6, 5.0},
-               "1 um to 5 m",
-               {1e-4, 0.5},
-               kLengthUnits,
-               true,
-               false,
-               false,
-               {K::kSine, K::kTriangle},
-               [](const Config& c) {
-                 if (c.drive.kind == K::kSine) return c.drive.sine.amplitude;
-                 if (c.drive.kind != K::kTriangle)
-                   no_such_key("test.amplitude", "\"sine\" or \"triangle\"");
-                 return c.drive.triangle.amplitude;
-               },
-               [](Config* c, double v) {
-                 if (c->drive.kind == K::kSine)
-                   c->drive.sine.amplitude = v;
-                 else if (c->drive.kind == K::kTriangle)
-                   c->drive.triangle.amplitude = v;
-                 else
-                   no_such_key("test.amplitude", "\"sine\" or \"triangle\"");
-               }});
-  r.push_back({"test.frequency",
-               "Hz",
-               "sine frequency",
-               {1e-4, 1e3},
-               "1e-4 Hz to 1 kHz",
-               {1e-2, 100.0},
-               {},
-               true,
-               false,
-               false,
-               {K::kSine},
-               [](const Config& c) {
-                 if (c.drive.kind != K::kSine) no_such_key("test.frequency", "\"sine\"");
-                 return c.drive.sine.frequency;
-               },
-               [](Config* c, double v) {
-                 if (c->drive.kind != K::kSine) no_such_key("test.frequency", "\"sine\"");
-                 c->drive.sine.frequency = v;
-               }});
-  r.push_back({"test.speed",
-               "m/s",
-               "triangle speed or impact speed v0",
-               {1e-3, 500.0},
-               "1 mm/s to 500 m/s",
-               {1e-2, 50.0},
-               {{"mm/s", 1e-3}, {"km/h", 1.0 / 3.6}},
-               true,
-               false,
-               false,
-               {K::kTriangle, K::kImpact},
-               [](const Config& c) {
-                 if (c.drive.kind == K::kImpact) return c.drive.impact.speed;
-                 if (c.drive.kind != K::kTriangle)
-                   no_such_key("test.speed", "\"impact\" or \"triangle\"");
-                 return c.drive.triangle.speed;
-               },
-               [](Config* c, double v) {
-                 if (c->drive.kind == K::kImpact)
-                   c->drive.impact.speed = v;
-                 else if (c->drive.kind == K::kTriangle)
-                   c->drive.triangle.speed = v;
-                 else
-                   no_such_key("test.speed", "\"impact\" or \"triangle\"");
-               }});
-  r.push_back({"test.mass",
-               "kg",
-               "impacting mass M",
-               {1e-3, 1e5},
-               "1 g to 100 t",
-               {0.05, 1e4},
-               {{"g", 1e-3}},
-               true,
-               false,
-               false,
-               {K::kImpact},
-               [](const Config& c) {
-                 if (c.drive.kind != K::kImpact) no_such_key("test.mass", "\"impact\"");
-                 return c.drive.impact.mass;
-               },
-               [](Config* c, double v) {
-                 if (c->drive.kind != K::kImpact) no_such_key("test.mass", "\"impact\"");
-                 c->drive.impact.mass = v;
-               }});
-  r.push_back({"test.max_time",
-               "s",
-               "time limit of an impact",
-               {0.0, 1e4, true, false},
-               "up to 10000 s",
-               {1e-3, 100.0},
-               kTimeUnits,
-               true,
-               false,
-               false,
-               {K::kImpact},
-               [](const Config& c) {
-                 if (c.drive.kind != K::kImpact) no_such_key("test.max_time", "\"impact\"");
-                 return c.drive.impact.max_time;
-               },
-               [](Config* c, double v) {
-                 if (c->drive.kind != K::kImpact) no_such_key("test.max_time", "\"impact\"");
-                 c->drive.impact.max_time = v;
-               }});
-  r.push_back({"test.cycles",
-               "-",
-               "drive cycles (an integer)",
-               {1.0, 100000.0},
-               "an integer in [1, 100000]",
-               {1.0, 100000.0},
-               {},
-               false,
-               false,
-               false,
-               {K::kSine, K::kTriangle},
-               [](const Config& c) {
-                 if (c.drive.kind == K::kSine) return static_cast<double>(c.drive.sine.cycles);
-                 if (c.drive.kind != K::kTriangle)
-                   no_such_key("test.cycles", "\"sine\" or \"triangle\"");
-                 return static_cast<double>(c.drive.triangle.cycles);
-               },
-               nullptr});
-  return r;
+// One entry whose value is one field of a Config.
+ParameterSpec field(const char* key, const char* unit, const char* meaning, ValueRange physical,
+                    const char* physical_reason, ValueRange plausible,
+                    std::vector<UnitMistake> mistakes, double& (*ref)(Config&)) {
+  ParameterSpec p;
+  p.key = key;
+  p.unit = unit;
+  p.meaning = meaning;
+  p.physical = physical;
+  p.physical_reason = physical_reason;
+  p.plausible = plausible;
+  p.mistakes = std::move(mistakes);
+  p.ref = ref;
+  return p;
 }
 
-std::string num(double v) { return fmt::format("{}", v); }
-std::string short_num(double v) { return fmt::format("{:g}", v); }
-std::string with_unit(double v, const char* unit) {
-  return std::string(unit) == "-" ? short_num(v) : short_num(v) + " " + unit;
+// The same with custom accessors (a value that sets several fields, or depends on the drive).
+ParameterSpec custom(ParameterSpec p, double (*getter)(const Config&),
+                     void (*setter)(Config*, double)) {
+  p.ref = nullptr;
+  p.getter = getter;
+  p.setter = setter;
+  return p;
+}
+
+void add_geometry_and_losses(std::vector<ParameterSpec>* r) {
+  // Geometry (MODEL.md 1).
+  r->push_back(custom(
+      field("device.bore", "m", "bore D", {1e-3, 1.0},
+            "no absorber has a bore below 1 mm or above 1 m", {5e-3, 0.3}, kLengthUnits, nullptr),
+      [](const Config& c) { return c.device.geometry.bore; },
+      [](Config* c, double v) {
+        // The piston area follows the bore (config.h: pi D^2 / 4) when it is set.
+        c->device.geometry.bore = v;
+        c->device.geometry.piston_area = std::numbers::pi * v * v / 4.0;
+      }));
+  r->push_back(field("device.piston_area", "m^2", "piston area A1", {1e-6, 1.0}, "1 mm^2 to 1 m^2",
+                     {2e-5, 0.07}, kAreaUnits,
+                     [](Config& c) -> double& { return c.device.geometry.piston_area; }));
+  r->push_back(field("device.rod_area", "m^2", "rod cross-section A2", {1e-8, 1.0},
+                     "0.01 mm^2 to 1 m^2", {1e-6, 0.05}, kAreaUnits,
+                     [](Config& c) -> double& { return c.device.geometry.rod_area; }));
+  r->push_back(field("device.volume_C0", "m^3", "volume of chamber C at z = 0", {1e-9, 1.0},
+                     "1 mm^3 to 1 m^3", {1e-7, 0.05}, kVolumeUnits,
+                     [](Config& c) -> double& { return c.device.geometry.volume_C0; }));
+  r->push_back(field("device.volume_D0", "m^3", "volume of chamber D at z = 0", {1e-9, 1.0},
+                     "1 mm^3 to 1 m^3", {1e-8, 0.05}, kVolumeUnits,
+                     [](Config& c) -> double& { return c.device.geometry.volume_D0; }));
+  r->push_back(field("device.stroke", "m", "usable stroke s", {1e-4, 10.0}, "0.1 mm to 10 m",
+                     {5e-3, 1.0}, kLengthUnits,
+                     [](Config& c) -> double& { return c.device.geometry.stroke; }));
+  // Valve and losses.
+  ParameterSpec valve =
+      field("device.valve_area", "m^2", "valve flow area A_v (0 = sealed gas spring)", {0.0, 0.1},
+            "0 (sealed) to 0.1 m^2", {1e-8, 1e-3}, kAreaUnits,
+            [](Config& c) -> double& { return c.device.valve_area; });
+  valve.zero_plausible = true;
+  r->push_back(valve);
+  r->push_back(field("device.discharge_coefficient", "-", "valve discharge coefficient C_d",
+                     {0.0, 1.0, true, false}, "a fraction of the ideal flow", {0.2, 1.0}, {},
+                     [](Config& c) -> double& { return c.device.discharge_coefficient; }));
+  r->push_back(field("device.friction", "N", "Coulomb seal friction f_f", {0.0, 1e6}, "0 to 1 MN",
+                     {0.0, 1e4}, {}, [](Config& c) -> double& { return c.device.friction; }));
+  r->push_back(field("device.heat_transfer_coefficient", "W/(m^2 K)",
+                     "gas-wall heat transfer coefficient alpha", {0.0, 1e5}, "0 to 1e5 W/(m^2 K)",
+                     {0.0, 2000.0}, {},
+                     [](Config& c) -> double& { return c.device.heat_transfer_coefficient; }));
+}
+
+void add_gas_and_ambient(std::vector<ParameterSpec>* r) {
+  // Gas (assumed physical: any real gas, R = 8314 / molar mass from hydrogen down to 350 g/mol).
+  r->push_back(field("gas.R", "J/(kg K)", "specific gas constant", {20.0, 5000.0},
+                     "a real gas has 20 to 5000 J/(kg K) (hydrogen: 4124)", {100.0, 4200.0},
+                     kSpecificHeatUnits, [](Config& c) -> double& { return c.device.gas.R; }));
+  r->push_back(field("gas.cv", "J/(kg K)", "specific heat at constant volume", {50.0, 50000.0},
+                     "a real gas has 50 to 50000 J/(kg K)", {300.0, 15000.0}, kSpecificHeatUnits,
+                     [](Config& c) -> double& { return c.device.gas.cv; }));
+  r->push_back(field("gas.cp", "J/(kg K)", "specific heat at constant pressure", {50.0, 50000.0},
+                     "a real gas has 50 to 50000 J/(kg K)", {300.0, 15000.0}, kSpecificHeatUnits,
+                     [](Config& c) -> double& { return c.device.gas.cp; }));
+  r->push_back(field("gas.kappa", "-", "isentropic exponent of the valve law",
+                     {1.0, 1.7, true, false}, "an ideal gas has 1 < kappa <= 5/3", {1.05, 1.67}, {},
+                     [](Config& c) -> double& { return c.device.gas.kappa; }));
+  // Ambient.
+  r->push_back(field("ambient.pressure", "Pa", "ambient pressure (absolute)", {1e3, 1e7},
+                     "an absolute pressure: 1 kPa to 10 MPa", {5e4, 1.2e5}, kPressureUnits,
+                     [](Config& c) -> double& { return c.device.ambient.pressure; }));
+  r->push_back(field("ambient.temperature", "K", "ambient (wall) temperature", {100.0, 1000.0},
+                     "in kelvin: 100 K to 1000 K", {230.0, 330.0}, kTemperatureUnits,
+                     [](Config& c) -> double& { return c.device.ambient.temperature; }));
+}
+
+void add_initial(std::vector<ParameterSpec>* r) {
+  // Initial state (absolute pressures, kelvin).
+  const ValueRange p_phys{1e3, 1e8}, p_plaus{5e4, 2e7}, t_phys{100.0, 1000.0},
+      t_plaus{200.0, 400.0};
+  const char* p_reason =
+      "an absolute pressure: below 1 kPa is near vacuum, above 100 MPa no gas spring holds";
+  const char* t_reason = "in kelvin: 100 K to 1000 K";
+  ParameterSpec both_p = custom(
+      field("initial.pressure", "Pa", "initial pressure of both chambers", p_phys, p_reason,
+            p_plaus, kPressureUnits, nullptr),
+      [](const Config& c) { return c.initial.pressure_C; },
+      [](Config* c, double v) { c->initial.pressure_C = c->initial.pressure_D = v; });
+  both_p.alias = true;
+  r->push_back(both_p);
+  r->push_back(field("initial.pressure_C", "Pa", "initial pressure of chamber C", p_phys, p_reason,
+                     p_plaus, kPressureUnits,
+                     [](Config& c) -> double& { return c.initial.pressure_C; }));
+  r->push_back(field("initial.pressure_D", "Pa", "initial pressure of chamber D", p_phys, p_reason,
+                     p_plaus, kPressureUnits,
+                     [](Config& c) -> double& { return c.initial.pressure_D; }));
+  ParameterSpec both_t = custom(
+      field("initial.temperature", "K", "initial temperature of both chambers", t_phys, t_reason,
+            t_plaus, kTemperatureUnits, nullptr),
+      [](const Config& c) { return c.initial.temperature_C; },
+      [](Config* c, double v) { c->initial.temperature_C = c->initial.temperature_D = v; });
+  both_t.alias = true;
+  r->push_back(both_t);
+  r->push_back(field("initial.temperature_C", "K", "initial temperature of chamber C", t_phys,
+                     t_reason, t_plaus, kTemperatureUnits,
+                     [](Config& c) -> double& { return c.initial.temperature_C; }));
+  r->push_back(field("initial.temperature_D", "K", "initial temperature of chamber D", t_phys,
+                     t_reason, t_plaus, kTemperatureUnits,
+                     [](Config& c) -> double& { return c.initial.temperature_D; }));
+}
+
+void add_controller(std::vector<ParameterSpec>* r) {
+  // Controller (MODEL.md 5). The relay's threshold and hysteresis have no physical upper
+  // bound: a recording of a device whose valve never opens (valve_area = 0, or a threshold
+  // no force reaches, e.g. force_ref = 1e9 N in the MBARI set) is valid; any finite value
+  // >= 0 is accepted, a large one only warned about (and not even that without a valve).
+  constexpr double kNoBound = std::numeric_limits<double>::infinity();
+  const size_t first = r->size();
+  r->push_back(field("controller.force_ref", "N", "relay threshold F_ref", {0.0, kNoBound},
+                     "a threshold force is not negative", {0.0, 1e5}, {},
+                     [](Config& c) -> double& { return c.controller.force_ref; }));
+  r->push_back(field("controller.hysteresis", "N", "relay hysteresis dF", {0.0, kNoBound},
+                     "a hysteresis is not negative", {0.0, 1e4}, {},
+                     [](Config& c) -> double& { return c.controller.hysteresis; }));
+  r->push_back(field("controller.sample_period", "s",
+                     "controller sample period T_s (0 = ideal relay)", {0.0, 10.0}, "0 to 10 s",
+                     {0.0, 0.1}, kTimeUnits,
+                     [](Config& c) -> double& { return c.controller.sample_period; }));
+  r->push_back(field("controller.delay", "s", "valve dead time tau", {0.0, 10.0}, "0 to 10 s",
+                     {0.0, 0.1}, kTimeUnits,
+                     [](Config& c) -> double& { return c.controller.delay; }));
+  for (size_t i = first; i < r->size(); ++i) (*r)[i].valve_only = true;
+}
+
+// The [test] drive's keys: each exists for some drives only.
+ParameterSpec drive_key(ParameterSpec p, std::vector<DriveKind> drives,
+                        double (*getter)(const Config&), void (*setter)(Config*, double)) {
+  p = custom(std::move(p), getter, setter);
+  p.drives = std::move(drives);
+  return p;
+}
+
+void add_test(std::vector<ParameterSpec>* r) {
+  r->push_back(drive_key(
+      field("test.amplitude", "m", "drive amplitude", {1e-6, 5.0}, "1 um to 5 m", {1e-4, 0.5},
+            kLengthUnits, nullptr),
+      {K::kSine, K::kTriangle},
+      [](const Config& c) {
+        if (c.drive.kind == K::kSine) return c.drive.sine.amplitude;
+        if (c.drive.kind != K::kTriangle) no_such_key("test.amplitude", "\"sine\" or \"triangle\"");
+        return c.drive.triangle.amplitude;
+      },
+      [](Config* c, double v) {
+        if (c->drive.kind == K::kSine)
+          c->drive.sine.amplitude = v;
+        else if (c->drive.kind == K::kTriangle)
+          c->drive.triangle.amplitude = v;
+        else
+          no_such_key("test.amplitude", "\"sine\" or \"triangle\"");
+      }));
+  r->push_back(drive_key(
+      field("test.frequency", "Hz", "sine frequency", {1e-4, 1e3}, "1e-4 Hz to 1 kHz",
+            {1e-2, 100.0}, {}, nullptr),
+      {K::kSine},
+      [](const Config& c) {
+        if (c.drive.kind != K::kSine) no_such_key("test.frequency", "\"sine\"");
+        return c.drive.sine.frequency;
+      },
+      [](Config* c, double v) {
+        if (c->drive.kind != K::kSine) no_such_key("test.frequency", "\"sine\"");
+        c->drive.sine.frequency = v;
+      }));
+  r->push_back(drive_key(
+      field("test.speed", "m/s", "triangle speed or impact speed v0", {1e-3, 500.0},
+            "1 mm/s to 500 m/s", {1e-2, 50.0}, {{"mm/s", 1e-3}, {"km/h", 1.0 / 3.6}}, nullptr),
+      {K::kTriangle, K::kImpact},
+      [](const Config& c) {
+        if (c.drive.kind == K::kImpact) return c.drive.impact.speed;
+        if (c.drive.kind != K::kTriangle) no_such_key("test.speed", "\"impact\" or \"triangle\"");
+        return c.drive.triangle.speed;
+      },
+      [](Config* c, double v) {
+        if (c->drive.kind == K::kImpact)
+          c->drive.impact.speed = v;
+        else if (c->drive.kind == K::kTriangle)
+          c->drive.triangle.speed = v;
+        else
+          no_such_key("test.speed", "\"impact\" or \"triangle\"");
+      }));
+  r->push_back(drive_key(
+      field("test.mass", "kg", "impacting mass M", {1e-3, 1e5}, "1 g to 100 t", {0.05, 1e4},
+            {{"g", 1e-3}}, nullptr),
+      {K::kImpact},
+      [](const Config& c) {
+        if (c.drive.kind != K::kImpact) no_such_key("test.mass", "\"impact\"");
+        return c.drive.impact.mass;
+      },
+      [](Config* c, double v) {
+        if (c->drive.kind != K::kImpact) no_such_key("test.mass", "\"impact\"");
+        c->drive.impact.mass = v;
+      }));
+  r->push_back(drive_key(
+      field("test.max_time", "s", "time limit of an impact", {0.0, 1e4, true, false},
+            "up to 10000 s", {1e-3, 100.0}, kTimeUnits, nullptr),
+      {K::kImpact},
+      [](const Config& c) {
+        if (c.drive.kind != K::kImpact) no_such_key("test.max_time", "\"impact\"");
+        return c.drive.impact.max_time;
+      },
+      [](Config* c, double v) {
+        if (c->drive.kind != K::kImpact) no_such_key("test.max_time", "\"impact\"");
+        c->drive.impact.max_time = v;
+      }));
+  ParameterSpec cycles = drive_key(
+      field("test.cycles", "-", "drive cycles (an integer)", {1.0, 100000.0},
+            "an integer in [1, 100000]", {1.0, 100000.0}, {}, nullptr),
+      {K::kSine, K::kTriangle},
+      [](const Config& c) {
+        if (c.drive.kind == K::kSine) return static_cast<double>(c.drive.sine.cycles);
+        if (c.drive.kind != K::kTriangle) no_such_key("test.cycles", "\"sine\" or \"triangle\"");
+        return static_cast<double>(c.drive.triangle.cycles);
+      },
+      nullptr);
+  cycles.study = false;
+  r->push_back(cycles);
+}
+
+// The effect parameters of core/effects.h, as [effects.<id>] keys.
+void add_effects(std::vector<ParameterSpec>* r) {
+  for (int i = 0; i < kEffectParameterCount; ++i) {
+    const EffectParameterSpec& e = kEffectParameters[i];
+    const std::string unit = e.unit;
+    const std::vector<UnitMistake> mistakes = unit == "s"     ? kTimeUnits
+                                              : unit == "m^2" ? kAreaUnits
+                                              : unit == "m^3" ? kVolumeUnits
+                                                              : std::vector<UnitMistake>{};
+    ParameterSpec p = field("", e.unit, "", e.physical, "", e.plausible, mistakes, nullptr);
+    p.key = fmt::format("effects.{}.{}", e.effect, e.name);
+    p.meaning = fmt::format("{} of the {} effect", e.name, e.effect);
+    p.physical_reason = fmt::format("{} {} to {} {}", e.name, short_num(e.physical.min),
+                                    short_num(e.physical.max), e.unit);
+    p.effect_parameter = i;
+    r->push_back(p);
+  }
+}
+
+std::vector<ParameterSpec> make_registry() {
+  std::vector<ParameterSpec> r;
+  add_geometry_and_losses(&r);
+  add_gas_and_ambient(&r);
+  add_initial(&r);
+  add_controller(&r);
+  add_test(&r);
+  add_effects(&r);
+  return r;
 }
 
 }  // namespace
@@ -543,14 +331,27 @@ bool ValueRange::contains(double v) const {
   return true;
 }
 
-std::string ParameterSpec::table() const {
-  const std::string k = key;
-  return k.substr(0, k.find('.'));
+double ParameterSpec::get(const Config& config) const {
+  if (effect_parameter >= 0) return config.effects[effect_parameter];
+  if (getter) return getter(config);
+  PAA_CHECK(ref != nullptr, "a registry entry without an accessor");
+  return ref(const_cast<Config&>(config));  // only read
 }
-std::string ParameterSpec::name() const {
-  const std::string k = key;
-  return k.substr(k.find('.') + 1);
+
+void ParameterSpec::set(Config* config, double value) const {
+  if (effect_parameter >= 0) {
+    config->effects.set(effect_parameter, value);
+  } else if (setter) {
+    setter(config, value);
+  } else if (ref) {
+    ref(*config) = value;
+  } else {
+    throw InputError(fmt::format("parameter {} cannot be set (a count of the drive)", key));
+  }
 }
+
+std::string ParameterSpec::table() const { return key.substr(0, key.rfind('.')); }
+std::string ParameterSpec::name() const { return key.substr(key.rfind('.') + 1); }
 std::string ParameterSpec::where() const { return key_where(key); }
 
 bool ParameterSpec::applies_to(const Config& config) const {
@@ -584,6 +385,10 @@ std::string probable_unit(const ParameterSpec& spec, double value) {
 
 std::string physical_rule(const ParameterSpec& spec, double value) {
   if (std::isnan(value)) return "must be a finite number";
+  // An infinity inside an unbounded range (controller.force_ref = inf) is not a number either.
+  if (std::isinf(value) &&
+      (value > 0 ? std::isinf(spec.physical.max) : std::isinf(spec.physical.min)))
+    return "must be a finite number";
   const ValueRange& r = spec.physical;
   if (r.contains(value)) return "";
   std::string rule;
@@ -596,7 +401,8 @@ std::string physical_rule(const ParameterSpec& spec, double value) {
   return rule + " (" + spec.physical_reason + ")" + probable_unit(spec, value);
 }
 
-std::string plausibility_warning(const ParameterSpec& spec, double value) {
+std::string plausibility_warning(const ParameterSpec& spec, double value, const Device* device) {
+  if (spec.valve_only && device != nullptr && device->valve_area == 0.0) return "";
   if (!spec.physical.contains(value) || spec.plausible.contains(value)) return "";
   if (spec.zero_plausible && value == 0.0) return "";
   const std::string hint = probable_unit(spec, value);
@@ -672,7 +478,7 @@ PhysicsCheck check_physics(const Config& config) {
     const double v = p.get(config);
     if (std::string rule = physical_rule(p, v); !rule.empty()) {
       out.errors.push_back({p.key, v, rule});
-    } else if (std::string why = plausibility_warning(p, v); !why.empty()) {
+    } else if (std::string why = plausibility_warning(p, v, &config.device); !why.empty()) {
       out.warnings.push_back({p.key, v, why});
     }
   }

@@ -1,12 +1,14 @@
-// parameters.h: the registry of the physical parameters of a configuration: every key of the
-// config tables ([device], [gas], [ambient], [initial], [controller], [test]) once, with its
-// SI unit, its accessor on Config, the range outside which no absorber works (an error), the
-// range outside which a value is possible but probably a mistake (a warning), and the units
-// the value was probably given in when it is outside (bar for a pressure, degrees Celsius for
-// a temperature, mm for a length, ...). The config reader (config.h), the study files'
-// parameters (studies/study_file.h) and the design problem's bounds (optim/design_problem.h)
-// all check values here, so a value gets the same rule and message wherever it is written.
-// (Issue 10 extends this registry to the effects, design variables and sensitivities.)
+// parameters.h: the registry of the physical parameters: every key of the config tables
+// ([device], [gas], [ambient], [initial], [controller], [test]) and every effect parameter
+// ([effects.<id>] of core/effects.h) once, with its SI unit, its accessor on Config, the range
+// outside which no absorber works (an error), the range outside which a value is possible but
+// probably a mistake (a warning), and the units the value was probably given in when it is
+// outside (bar for a pressure, degrees Celsius for a temperature, mm for a length, ...).
+// Everything that names a physical parameter names it by its key here: the config reader
+// (config.h), the study parameters (sweep, sensitivity), the design variables and the
+// sensitivities (studies/design_problem.h, optim/forward_sensitivity.h), the model's own
+// parameters (core/model.h), the diagnosis's fitted parameters and the proof, so a value gets
+// the same rule and message wherever it is written.
 //
 // Contract: physical_rule() and plausibility_warning() return "" for a value that passes, else
 // the text after "<file>: [table] key = <value>: ", e.g.
@@ -23,15 +25,9 @@
 
 #include "core/config.h"
 #include "core/toml_reader.h"
+#include "core/value_range.h"
 
 namespace paa {
-
-struct ValueRange {
-  double min = 0.0, max = 0.0;  // in the parameter's SI unit
-  bool min_open = false;        // min itself is outside
-  bool max_open = false;        // max itself is outside
-  bool contains(double v) const;
-};
 
 // A unit the value was probably given in: SI value = factor * value + offset.
 struct UnitMistake {
@@ -41,29 +37,38 @@ struct UnitMistake {
 };
 
 struct ParameterSpec {
-  const char* key;                    // "device.bore": TOML table "device", key "bore"
-  const char* unit;                   // SI unit ("-" for a pure number)
-  const char* meaning;                // what it is, for listings
+  std::string key;                    // "device.bore": table "device", key "bore";
+                                      // "effects.seal_leakage.leak_area" for an effect's
+  std::string unit;                   // SI unit ("-" for a pure number)
+  std::string meaning;                // what it is, for listings
   ValueRange physical;                // outside: an error, no absorber has it
-  const char* physical_reason;        // why, appended to the rule, e.g. "an absolute pressure"
+  std::string physical_reason;        // why, appended to the rule, e.g. "an absolute pressure"
   ValueRange plausible;               // outside (but physical): a warning
   std::vector<UnitMistake> mistakes;  // units it was probably given in, in order
   bool study = true;                  // a study or problem may set it (set_parameter)
   bool alias = false;  // sets several fields (initial.pressure = both chambers): not re-checked
   bool zero_plausible = false;  // 0 is plausible even below plausible.min (valve_area: sealed)
-  // Where the value lives in a Config; `drives` lists the [test] drives that have it (empty:
-  // every config). get() of a key the config's drive lacks throws InputError.
+  bool valve_only = false;      // a controller key: no plausibility warning without a valve
+  // The [test] drives that have it (empty: every config). get() of a key the config's drive
+  // lacks throws InputError.
   std::vector<DriveKind> drives;
-  double (*get)(const Config&);
-  void (*set)(Config*, double);
+  // Where the value lives in a Config: a field (ref), custom accessors (getter, setter), or
+  // the effect parameter of that index (Config::effects, core/effects.h).
+  double& (*ref)(Config&) = nullptr;
+  double (*getter)(const Config&) = nullptr;
+  void (*setter)(Config*, double) = nullptr;
+  int effect_parameter = -1;
 
-  std::string table() const;  // "device"
-  std::string name() const;   // "bore"
+  double get(const Config& config) const;
+  void set(Config* config, double value) const;  // InputError for a key without a setter
+  bool settable() const { return effect_parameter >= 0 || setter != nullptr || ref != nullptr; }
+  std::string table() const;  // "device", "effects.seal_leakage"
+  std::string name() const;   // "bore", "leak_area"
   std::string where() const;  // "[device] bore"
   bool applies_to(const Config& config) const;
 };
 
-// Every parameter, in the order of the config tables.
+// Every parameter, in the order of the config tables, then the effect parameters.
 const std::vector<ParameterSpec>& parameter_registry();
 
 // The spec of "table.key", or null.
@@ -71,8 +76,10 @@ const ParameterSpec* find_parameter(std::string_view key);
 
 // "" when `value` is inside spec.physical, else the rule with the probable unit.
 std::string physical_rule(const ParameterSpec& spec, double value);
-// "" when `value` is plausible, else why not, with the probable unit.
-std::string plausibility_warning(const ParameterSpec& spec, double value);
+// "" when `value` is plausible, else why not, with the probable unit. Given the device, also ""
+// for a controller key (valve_only) when the device has no valve (valve_area = 0).
+std::string plausibility_warning(const ParameterSpec& spec, double value,
+                                 const Device* device = nullptr);
 
 // The probable units: "; was it given in bar (5 bar = 500000 Pa)?" or "" (every mistake whose
 // converted value is plausible is named).

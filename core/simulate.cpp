@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/cvode_integrator.h"
 #include "core/fast_integrator.h"
 #include "core/figure_monitor.h"
@@ -96,8 +97,9 @@ Status status_of(FailureKind kind) {
 }  // namespace
 
 SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Trajectory* traj) {
+  // A Device built in code (user input is checked by config.h before it gets here).
   if (const std::string why = validate(sc.device); !why.empty())
-    throw std::invalid_argument("simulate: invalid device: " + why);
+    PAA_CHECK(false, "simulate: invalid device: " + why);
   SimulationResult res;
   const Model model(sc.device, sc.effects, sc.options, sc.drive);
   const bool impact = model.is_impact();
@@ -121,13 +123,12 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
                                                    "] s is empty or not finite");
 
   double y[16] = {};
-  try {
-    model.initial_state(sc.initial, t0, y);
-  } catch (const std::invalid_argument& e) {
-    return finish_failed(Status::kNonPhysical, e.what());
-  }
+  if (std::string why; !model.initial_state(sc.initial, t0, y, &why))
+    return finish_failed(Status::kNonPhysical, why);
   const bool has_valve = sc.device.valve_area > 0.0;
-  RelayController relay(sc.controller, sc.controller.delay + sc.effects.valve_delay, has_valve,
+  // The valve_delay effect (core/effects.h: its hook is the controller) adds to the dead time.
+  constexpr int kValveDelay = effect_parameter("valve_delay.delay");
+  RelayController relay(sc.controller, sc.controller.delay + sc.effects[kValveDelay], has_valve,
                         has_valve && sc.valve_replay ? &*sc.valve_replay : nullptr);
   HybridSystem sys(model, relay, y);
   std::optional<FastIntegrator> fast;
@@ -176,7 +177,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
   ImpactMeasurements impact_m;
   impact_m.body_mass = model.body_mass();
   impact_m.impact_speed = model.impact_speed();
-  impact_m.moving_mass = model.body_mass() + model.params()[kPPistonMass];
+  impact_m.moving_mass = model.body_mass() + model.piston_mass();
   const double eps_t = 1e-12;  // [s] time events within this of a step's end are due there
   // The loop ends on an impact end, the drive's end, a failure, or when it stops advancing:
   // a run of kStop returns without progress longer than any legitimate pile of time events.
@@ -223,7 +224,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
         impact_m.z_max = y[kPosition];
         impact_m.work_to_stop = y[kWorkGas] + y[kWorkFriction];
         y[kVelocity] = 0.0;
-        if (sys.gas_force(t, y) <= model.params()[kPFriction]) {
+        if (sys.gas_force(t, y) <= model.parameter(kPFriction)) {
           res.impact_end = ImpactEnd::kAtRest;  // static friction holds the rod
           done = true;
         } else if (y[kPosition] <= 0.0) {

@@ -37,19 +37,10 @@
 #include "core/integrator.h"
 #include "core/model.h"
 #include "core/relay_controller.h"
+#include "core/scenario.h"
 #include "core/trajectory_recorder.h"
 
 namespace paa {
-
-struct Scenario {
-  Device device;
-  Effects effects;
-  ModelOptions options;
-  Controller controller;
-  InitialState initial;
-  DriveSpec drive;
-  std::optional<ValveSchedule> valve_replay;  // replaces the relay when present
-};
 
 struct SimulationOptions {
   IntegratorKind integrator = IntegratorKind::kFast;

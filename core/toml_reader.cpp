@@ -214,7 +214,7 @@ double toml_number(const toml::node& node, const std::string& where) {
 }
 
 std::string key_where(std::string_view key) {
-  const size_t dot = key.find('.');
+  const size_t dot = key.rfind('.');
   if (dot == std::string_view::npos) return std::string(key);
   return fmt::format("[{}] {}", key.substr(0, dot), key.substr(dot + 1));
 }

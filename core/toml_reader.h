@@ -46,7 +46,8 @@ double toml_number(const toml::node& node, const std::string& where);
 std::string toml_position(const toml::table& root, const std::string& source,
                           std::string_view dotted_key);
 
-// "[device] bore" for "device.bore" (a key without a dot is returned as it is).
+// "[device] bore" for "device.bore", "[effects.seal_leakage] leak_area" for
+// "effects.seal_leakage.leak_area" (a key without a dot is returned as it is).
 std::string key_where(std::string_view dotted_key);
 
 class TomlTable {

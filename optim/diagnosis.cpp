@@ -12,8 +12,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/check.h"
+#include "core/effects.h"
 #include "core/measurement.h"
 #include "core/parallel.h"
+#include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/timer.h"
@@ -145,48 +148,38 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
 // ------------------------------------------------------------------------------------------
 
 const std::vector<std::string>& effect_ids() {
-  static const std::vector<std::string> ids = {"channel_delay",
-                                               "seal_leakage",
-                                               "rod_leakage",
-                                               "valve_delay",
-                                               "viscous_friction",
-                                               "dead_volume",
-                                               "temperature_sensor_lag",
-                                               "piston_inertia",
-                                               "convective_heat_transfer"};
+  // The registry's effects (core/effects.h), stage 0 first (timing before gas physics).
+  static const std::vector<std::string> ids = [] {
+    std::vector<std::string> v;
+    for (int stage : {0, 1})
+      for (const EffectSpec& e : kEffects)
+        if (e.stage == stage) v.emplace_back(e.id);
+    return v;
+  }();
   return ids;
 }
 
 namespace {
 
-enum class Target {
-  kHeatTransfer,
-  kDischarge,
-  kFriction,
-  kSealLeak,
-  kRodLeak,
-  kValveDelay,
-  kViscous,
-  kDeadC,
-  kDeadD,
-  kSensorLag,
-  kPistonMass,
-  kDelayP,
-  kDelayF,
-  kDelayT,
-  kConvective,
-  kInitialTC,
-  kInitialTD,
-};
+// The piston_inertia effect's mass: its force comes from the recorded z (acceleration_at).
+constexpr int kPistonMass = effect_parameter("piston_inertia.mass");
 
+// One fitted parameter: a registry key (core/parameters.h) set on every recording's model or
+// on one recording's only.
 struct Param {
   std::string effect;  // "" for a nominal parameter
-  std::string name;    // RECORDINGS.md parameter name
-  Target target;
-  double lower, upper;  // bounds, SI
-  double scale;         // typical size, SI (LM variable scaling and difference step)
-  int recording = -1;   // per-recording parameter (initial temperatures)
+  std::string name;    // the report's name: RECORDINGS.md parameter name, or the nominal key's
+  const ParameterSpec* spec;  // the registry entry it sets
+  double lower, upper;        // bounds, SI
+  double scale;               // typical size, SI (LM variable scaling and difference step)
+  int recording = -1;         // per-recording parameter (initial temperatures), -1: all
 };
+
+const ParameterSpec* registry_entry(const std::string& key) {
+  const ParameterSpec* spec = find_parameter(key);
+  PAA_CHECK(spec != nullptr, "diagnosis: a fitted key without a registry entry: " + key);
+  return spec;
+}
 
 struct ChannelData {
   Quantity q;
@@ -238,69 +231,18 @@ struct Prepared {
   long samples = 0;
 };
 
-// The model a parameter vector describes.
+// The model a parameter vector describes: per recording, a Config of which only the device,
+// the effects and the initial state are used (the drive is the recording's own).
 struct ModelPoint {
-  Device device;
-  Effects effects;
-  std::vector<InitialState> initial;  // per recording
+  std::vector<Config> recordings;
 };
 
 void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoint* m) {
   for (size_t i = 0; i < params.size(); ++i) {
     const double v = x[static_cast<long>(i)];
-    switch (params[i].target) {
-      case Target::kHeatTransfer:
-        m->device.heat_transfer_coefficient = v;
-        break;
-      case Target::kDischarge:
-        m->device.discharge_coefficient = v;
-        break;
-      case Target::kFriction:
-        m->device.friction = v;
-        break;
-      case Target::kSealLeak:
-        m->effects.seal_leak_area = v;
-        break;
-      case Target::kRodLeak:
-        m->effects.rod_leak_area = v;
-        break;
-      case Target::kValveDelay:
-        m->effects.valve_delay = v;
-        break;
-      case Target::kViscous:
-        m->effects.viscous_damping = v;
-        break;
-      case Target::kDeadC:
-        m->effects.dead_volume_C = v;
-        break;
-      case Target::kDeadD:
-        m->effects.dead_volume_D = v;
-        break;
-      case Target::kSensorLag:
-        m->effects.temperature_sensor_time_constant = v;
-        break;
-      case Target::kPistonMass:
-        m->effects.piston_mass = v;
-        break;
-      case Target::kDelayP:
-        m->effects.channel_delay_p = v;
-        break;
-      case Target::kDelayF:
-        m->effects.channel_delay_F = v;
-        break;
-      case Target::kDelayT:
-        m->effects.channel_delay_T = v;
-        break;
-      case Target::kConvective:
-        m->effects.convective_speed_coefficient = v;
-        break;
-      case Target::kInitialTC:
-        m->initial[params[i].recording].temperature_C = v;
-        break;
-      case Target::kInitialTD:
-        m->initial[params[i].recording].temperature_D = v;
-        break;
-    }
+    const Param& p = params[i];
+    for (size_t k = 0; k < m->recordings.size(); ++k)
+      if (p.recording < 0 || p.recording == static_cast<int>(k)) p.spec->set(&m->recordings[k], v);
   }
 }
 
@@ -328,22 +270,26 @@ class Problem {
         if (c.q == Quantity::kTemperatureC || c.q == Quantity::kTemperatureD) return true;
     return false;
   }
-  bool has_group(char g) const {
+  // A channel of the group is recorded (kAll: always).
+  bool has_group(ChannelGroup g) const {
+    if (g == ChannelGroup::kAll) return true;
     for (const Prepared& p : prep_)
-      for (const ChannelData& c : p.channels) {
-        if (g == 'p' && (c.q == Quantity::kPressureC || c.q == Quantity::kPressureD)) return true;
-        if (g == 'F' && c.q == Quantity::kForce) return true;
-        if (g == 'T' && (c.q == Quantity::kTemperatureC || c.q == Quantity::kTemperatureD))
-          return true;
-      }
+      for (const ChannelData& c : p.channels)
+        if (in_group(g, c.q)) return true;
     return false;
   }
   bool has_valve() const { return prep_.front().scenario.device.valve_area > 0.0; }
 
+  // The nominal device of the first recording's toml for every recording (one device), each
+  // recording's own initial state.
   ModelPoint nominal() const {
     ModelPoint m;
-    m.device = prep_.front().scenario.device;
-    for (const Prepared& p : prep_) m.initial.push_back(p.scenario.initial);
+    for (const Prepared& p : prep_) {
+      Config c;
+      c.device = prep_.front().scenario.device;
+      c.initial = p.scenario.initial;
+      m.recordings.push_back(c);
+    }
     return m;
   }
 
@@ -353,14 +299,15 @@ class Problem {
     ++simulations_;
     const Prepared& p = prep_[k];
     Scenario sc = p.scenario;
-    sc.device = m.device;
-    sc.effects = m.effects;
-    sc.effects.piston_mass = 0.0;  // m z'' is added to the force below, from the recorded z
-    sc.initial = m.initial[k];
+    const Config& mk = m.recordings[k];
+    sc.device = mk.device;
+    sc.effects = mk.effects;
+    sc.effects.set(kPistonMass, 0.0);  // m z'' is added to the force below, from the recorded z
+    sc.initial = mk.initial;
     std::vector<double> times = extra_times;
     for (const ChannelData& c : p.channels) {
       const std::vector<double> mt =
-          measurement_times(c.t, channel_delay(m.effects, c.q), p.t0, p.t_end);
+          measurement_times(c.t, channel_delay(mk.effects, c.q), p.t0, p.t_end);
       times.insert(times.end(), mt.begin(), mt.end());
     }
     const std::vector<double> rows = measurement_times(p.rz_t, 0.0, p.t0, p.t_end);
@@ -386,10 +333,11 @@ class Problem {
     }
     ev.prediction.resize(p.channels.size());
     for (size_t c = 0; c < p.channels.size(); ++c) {
-      ev.prediction[c] = measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, m.effects);
-      if (p.channels[c].q == Quantity::kForce && m.effects.piston_mass != 0.0)
+      ev.prediction[c] =
+          measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, mk.effects);
+      if (p.channels[c].q == Quantity::kForce && mk.effects[kPistonMass] != 0.0)
         for (size_t s = 0; s < ev.prediction[c].size(); ++s)
-          ev.prediction[c][s] += m.effects.piston_mass * p.channels[c].accel[s];
+          ev.prediction[c][s] += mk.effects[kPistonMass] * p.channels[c].accel[s];
       for (double v : ev.prediction[c]) {
         if (!std::isfinite(v)) {
           ev.failure = "a non-finite model value in channel " + p.channels[c].name;
@@ -529,80 +477,69 @@ class Problem {
 std::vector<Param> nominal_params(const Problem& pb) {
   const Device& d = pb.prepared().front().scenario.device;
   std::vector<Param> ps;
+  auto nominal = [&](const char* key, double lower, double upper, double scale) {
+    const ParameterSpec* spec = registry_entry(key);
+    ps.push_back({"", spec->name(), spec, lower, upper, scale, -1});
+  };
   // Bounds: physically plausible ranges around any device (assumed): alpha 0..500,
   // C_d 0.05..1, friction 0..20 times nominal + 200 N.
-  ps.push_back({"", "heat_transfer_coefficient", Target::kHeatTransfer, 0.0, 500.0,
-                std::max(5.0, d.heat_transfer_coefficient), -1});
-  if (pb.has_valve())
-    ps.push_back({"", "discharge_coefficient", Target::kDischarge, 0.05, 1.0, 0.1, -1});
-  ps.push_back({"", "friction", Target::kFriction, 0.0, 20.0 * d.friction + 200.0,
-                std::max(2.0, 0.5 * d.friction), -1});
+  nominal("device.heat_transfer_coefficient", 0.0, 500.0,
+          std::max(5.0, d.heat_transfer_coefficient));
+  if (pb.has_valve()) nominal("device.discharge_coefficient", 0.05, 1.0, 0.1);
+  nominal("device.friction", 0.0, 20.0 * d.friction + 200.0, std::max(2.0, 0.5 * d.friction));
   for (int k = 0; k < pb.size(); ++k) {
     if (!pb.prepared()[k].fit_temperature) continue;
     const double Ta = d.ambient.temperature;
-    ps.push_back({"", "temperature_C0:" + pb.prepared()[k].file, Target::kInitialTC, Ta - 60.0,
+    const std::string& file = pb.prepared()[k].file;
+    ps.push_back({"", "temperature_C0:" + file, registry_entry("initial.temperature_C"), Ta - 60.0,
                   Ta + 120.0, 5.0, k});
-    ps.push_back({"", "temperature_D0:" + pb.prepared()[k].file, Target::kInitialTD, Ta - 60.0,
+    ps.push_back({"", "temperature_D0:" + file, registry_entry("initial.temperature_D"), Ta - 60.0,
                   Ta + 120.0, 5.0, k});
   }
   return ps;
 }
 
 // The parameters of an effect and a few starting sizes (each a vector over those params).
-struct EffectSpec {
+struct CandidateEffect {
   std::vector<Param> params;
   std::vector<std::vector<double>> starts;
   bool scan_delays = false;  // channel_delay: starts from a delay scan instead
 };
 
-bool effect_spec(const std::string& id, const Problem& pb, EffectSpec* spec) {
-  const Device& d = pb.prepared().front().scenario.device;
-  double duration = 1e9;
-  for (const Prepared& p : pb.prepared()) duration = std::min(duration, p.t_end - p.t0);
-  const double Av = std::max(d.valve_area, 1e-6);
-  const double V0 = d.geometry.volume_C0, VD = d.geometry.volume_D0;
-  auto P = [&](const std::string& name, Target t, double lo, double hi, double scale) {
-    spec->params.push_back({id, name, t, lo, hi, scale, -1});
-  };
-  // Bounds and starts: assumed plausible ranges for a cylinder of this size.
-  if (id == "seal_leakage") {
-    P("leak_area", Target::kSealLeak, 0.0, 0.5 * Av, 0.02 * Av);
-    spec->starts = {{0.003 * Av}, {0.02 * Av}, {0.1 * Av}};
-  } else if (id == "rod_leakage") {
-    P("leak_area", Target::kRodLeak, 0.0, 0.05 * Av, 0.002 * Av);
-    spec->starts = {{0.0005 * Av}, {0.003 * Av}, {0.015 * Av}};
-  } else if (id == "valve_delay") {
-    if (!pb.has_valve()) return false;
-    P("delay", Target::kValveDelay, 0.0, std::min(0.05, 0.2 * duration), 2e-3);
-    spec->starts = {{0.5e-3}, {2e-3}, {6e-3}};
-  } else if (id == "viscous_friction") {
-    P("damping", Target::kViscous, 0.0, 5000.0, 100.0);
-    spec->starts = {{30.0}, {150.0}, {600.0}};
-  } else if (id == "dead_volume") {
-    P("volume_C", Target::kDeadC, 0.0, 1.0 * V0, 0.05 * V0);
-    P("volume_D", Target::kDeadD, 0.0, 2.0 * VD, 0.1 * VD);
-    spec->starts = {
-        {0.05 * V0, 0.0}, {0.0, 0.2 * VD}, {0.1 * V0, 0.2 * VD}, {0.02 * V0, 0.05 * VD}};
-  } else if (id == "temperature_sensor_lag") {
-    if (!pb.has_temperature()) return false;
-    P("time_constant", Target::kSensorLag, 0.0, std::min(2.0, duration), 0.05);
-    spec->starts = {{0.01}, {0.05}, {0.2}};
-  } else if (id == "piston_inertia") {
-    P("mass", Target::kPistonMass, 0.0, 50.0, 1.0);
-    spec->starts = {{0.3}, {1.5}, {6.0}};
-  } else if (id == "channel_delay") {
-    const double dmax = std::min(0.5, 0.25 * duration);
-    if (pb.has_group('p')) P("delay_p", Target::kDelayP, 0.0, dmax, 2e-3);
-    if (pb.has_group('F')) P("delay_F", Target::kDelayF, 0.0, dmax, 2e-3);
-    if (pb.has_group('T')) P("delay_T", Target::kDelayT, 0.0, dmax, 2e-3);
-    spec->scan_delays = true;
-  } else if (id == "convective_heat_transfer") {
-    P("speed_coefficient", Target::kConvective, 0.0, 5000.0, 50.0);
-    spec->starts = {{20.0}, {100.0}, {400.0}};
-  } else {
+// The fit of effect `id` on this set, from the registry (core/effects.h): its parameters whose
+// channels the set records, their bounds and starting sizes relative to the nominal device and
+// the shortest recording. False when it does not apply to the set (no valve, no channel).
+bool candidate_effect(const std::string& id, const Problem& pb, CandidateEffect* out) {
+  const int e = find_effect(id);
+  if (e < 0) {
     throw std::invalid_argument("unknown effect id '" + id + "' (RECORDINGS.md effect table)");
   }
-  return !spec->params.empty();
+  const EffectSpec& effect = kEffects[e];
+  if (effect.needs_valve && !pb.has_valve()) return false;
+  const Device& d = pb.prepared().front().scenario.device;
+  SizeReferences refs;
+  refs.duration = 1e9;
+  for (const Prepared& p : pb.prepared()) refs.duration = std::min(refs.duration, p.t_end - p.t0);
+  refs.valve_area = std::max(d.valve_area, 1e-6);
+  refs.volume_C0 = d.geometry.volume_C0;
+  refs.volume_D0 = d.geometry.volume_D0;
+  const ParameterSpan span = effect_parameters(e);
+  std::vector<int> used;
+  for (int i = span.first; i < span.first + span.count; ++i) {
+    const EffectParameterSpec& ps = kEffectParameters[i];
+    if (!pb.has_group(ps.group)) continue;
+    used.push_back(i);
+    out->params.push_back(
+        {id, ps.name, registry_entry(fmt::format("effects.{}.{}", ps.effect, ps.name)),
+         fit_size(ps.lower, refs), fit_size(ps.upper, refs), fit_size(ps.scale, refs), -1});
+  }
+  out->scan_delays = effect.start_from_delay_scan;
+  for (int k = 0; k < effect.starts; ++k) {
+    std::vector<double> start;
+    for (int i : used) start.push_back(fit_size(kEffectParameters[i].starts[k], refs));
+    out->starts.push_back(start);
+  }
+  return !out->params.empty();
 }
 
 struct Fit {
@@ -777,18 +714,17 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
   for (const Param& dp : delay_params) {
     double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
     for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) {
-      Effects e = m.effects;
-      e.channel_delay_p = e.channel_delay_F = e.channel_delay_T = d;
       double cost = 0.0;
       for (int k = 0; k < pb.size(); ++k) {
         if (dense[k].empty()) continue;
+        // Every time-shift parameter at d (the scan of one group reads only its channels).
+        EffectValues e = m.recordings[k].effects;
+        for (int i = 0; i < kEffectParameterCount; ++i)
+          if (kEffects[find_effect(kEffectParameters[i].effect)].hook == EffectHook::kTimeShift)
+            e.set(i, d);
+        const ChannelGroup group = kEffectParameters[dp.spec->effect_parameter].group;
         for (const ChannelData& ch : pb.prepared()[k].channels) {
-          const bool in_group = (dp.target == Target::kDelayP &&
-                                 (ch.q == Quantity::kPressureC || ch.q == Quantity::kPressureD)) ||
-                                (dp.target == Target::kDelayF && ch.q == Quantity::kForce) ||
-                                (dp.target == Target::kDelayT && (ch.q == Quantity::kTemperatureC ||
-                                                                  ch.q == Quantity::kTemperatureD));
-          if (!in_group) continue;
+          if (!in_group(group, ch.q)) continue;
           const std::vector<double> y = measure_channel(dense[k], ch.q, ch.t, e);
           for (size_t s = 0; s < y.size(); ++s) {
             const double r = (y[s] - ch.y[s]) / ch.noise;
@@ -813,15 +749,8 @@ std::map<std::string, double> named_values(const std::vector<Param>& ps, const E
 }
 
 const char* effect_phrase(const std::string& id) {
-  if (id == "seal_leakage") return "gas leaks past the piston seal between C and D";
-  if (id == "rod_leakage") return "gas escapes from D to ambient past the rod seal";
-  if (id == "valve_delay") return "the valve follows its command late";
-  if (id == "viscous_friction") return "there is friction proportional to speed";
-  if (id == "dead_volume") return "the chambers hold unswept dead volume";
-  if (id == "temperature_sensor_lag") return "the temperature sensors lag the gas";
-  if (id == "piston_inertia") return "the moving mass adds m z'' to the force";
-  if (id == "channel_delay") return "recorded channels lag the displacement";
-  if (id == "convective_heat_transfer") return "wall heat transfer grows with the gas motion";
+  const int e = find_effect(id);
+  if (e >= 0) return kEffects[e].phrase;
   return "?";
 }
 
@@ -897,27 +826,8 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   const std::vector<Param> nom = nominal_params(pb);
   Eigen::VectorXd x0(static_cast<long>(nom.size()));
   for (size_t i = 0; i < nom.size(); ++i) {
-    const Device& d = nominal.device;
-    double v = 0.0;
-    switch (nom[i].target) {
-      case Target::kHeatTransfer:
-        v = d.heat_transfer_coefficient;
-        break;
-      case Target::kDischarge:
-        v = d.discharge_coefficient;
-        break;
-      case Target::kFriction:
-        v = d.friction;
-        break;
-      case Target::kInitialTC:
-        v = nominal.initial[nom[i].recording].temperature_C;
-        break;
-      case Target::kInitialTD:
-        v = nominal.initial[nom[i].recording].temperature_D;
-        break;
-      default:
-        break;
-    }
+    const int k = std::max(nom[i].recording, 0);
+    const double v = nom[i].spec->get(nominal.recordings[static_cast<size_t>(k)]);
     x0[static_cast<long>(i)] = v;
   }
   Fit current = run_fit(pb, nominal, nom, x0, everyone, opt.max_iterations, opt);
@@ -952,8 +862,8 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   std::vector<std::string> named;
   std::vector<FittedEffect> effects;
   auto try_candidate = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
-    EffectSpec spec;
-    if (!effect_spec(id, pb, &spec)) return std::nullopt;
+    CandidateEffect spec;
+    if (!candidate_effect(id, pb, &spec)) return std::nullopt;
     std::vector<Param> params = on.params;
     params.insert(params.end(), spec.params.begin(), spec.params.end());
     const long n0 = on.x.size(), ne = static_cast<long>(spec.params.size());
@@ -1371,7 +1281,7 @@ std::string report_markdown(const DiagnosisReport& r) {
 // ------------------------------------------------------------------------------------------
 
 Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
-                               const Device& truth_device, const Effects& truth_effects,
+                               const Device& truth_device, const EffectValues& truth_effects,
                                const ModelOptions& truth_options, const SyntheticNoise& noise,
                                std::mt19937_64& rng) {
   const double h = noise.row_period;
@@ -1457,8 +1367,11 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   truth.drive.table.source = test.name + " (truth)";
 
   std::vector<double> out_times;
-  for (double d : {0.0, truth_effects.channel_delay_p, truth_effects.channel_delay_F,
-                   truth_effects.channel_delay_T}) {
+  std::vector<double> delays = {0.0};  // the true signal's times, then each time shift's
+  for (int i = 0; i < kEffectParameterCount; ++i)
+    if (kEffects[find_effect(kEffectParameters[i].effect)].hook == EffectHook::kTimeShift)
+      delays.push_back(truth_effects[i]);
+  for (double d : delays) {
     const std::vector<double> mt = measurement_times(t, d, t.front(), t.back());
     out_times.insert(out_times.end(), mt.begin(), mt.end());
   }

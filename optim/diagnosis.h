@@ -3,7 +3,7 @@
 // with what size and uncertainty, and how much better the fit becomes.
 //
 // Pipeline (issue 5 items 2-6), all on the one kernel model (core/simulate.h with
-// paa::Effects switched on; measurement effects by core/measurement.h):
+// effects of the registry (core/effects.h) switched on; measurement effects by core/measurement.h):
 //  1. Each recording is simulated with its recorded z as the drive (natural cubic spline,
 //     the integrator stops at every sample knot), the nominal device of its toml, and its
 //     recorded valve command replayed where it has one (relay in closed loop otherwise). Fast
@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "core/effects.h"
 #include "core/recording.h"
 
 namespace paa {
@@ -205,7 +206,7 @@ struct SyntheticNoise {
 // z, F, p_C, p_D, T_C, T_D, valve with noise from `rng`, and returns the recording whose toml
 // holds the nominal device. Throws std::runtime_error when the truth simulation fails.
 Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
-                               const Device& truth_device, const Effects& truth_effects,
+                               const Device& truth_device, const EffectValues& truth_effects,
                                const ModelOptions& truth_options, const SyntheticNoise& noise,
                                std::mt19937_64& rng);
 

@@ -99,16 +99,25 @@ double parameter_value(const Scenario& s, SensitivityParameter p) {
 namespace {
 
 // The rhs parameter of each smooth parameter (-1: initial pressure, an initial condition).
-// Assumption: no dead volume effect, so Model::params()[kPVolumeC0] = device volume_C0
-// (chamber_geometry adds Effects::dead_volume_C; its derivative is the same either way).
+// Assumption: no dead volume effect, so the model's V_C0 = the device's volume_C0
+// (chamber_geometry adds the dead_volume effect's volume_C; its derivative is the same either
+// way).
 constexpr int kRhsIndex[kNumSmoothParameters] = {
     kPVolumeC0, kPVolumeD0, -1, kPValveArea, kPDischarge, kPFriction, kPHeatTransfer};
 
+// Step of the centred difference in rhs parameter k: relative 1e-6 of its value.
+double parameter_step(const Model& model, int k) {
+  return 1e-6 * std::max(std::abs(model.parameter(static_cast<ModelParameter>(k))), 1e-30);
+}
+
+// The model and, per smooth parameter with an rhs index, the two models the centred
+// difference evaluates (Model::with_parameter: the model itself is never changed).
 struct Problem {
-  Model* model;
+  const Model* model;
   Mode mode;
   int n;
-  bool failed_rhs = false;
+  std::vector<Model> plus, minus;  // per smooth parameter j (the model itself for k < 0)
+  std::vector<double> delta;       // the step of parameter j (k >= 0)
   std::vector<double> yp, ym, fp, fm;
 };
 
@@ -121,15 +130,13 @@ int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
 int sens_rhs(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector* yS, N_Vector* ySdot,
              void* user, N_Vector, N_Vector) {
   auto* P = static_cast<Problem*>(user);
-  auto& params = P->model->params();
   const double* yv = N_VGetArrayPointer(y);
   for (int j = 0; j < ns; ++j) {
     const int k = kRhsIndex[j];
     const double* s = N_VGetArrayPointer(yS[j]);
     // Step: relative 1e-6 of the parameter (the initial pressure's direction has no p part:
     // its scale is the pressure, 1e-6 of it).
-    double p0 = k >= 0 ? params[k] : 0.0;
-    double delta = k >= 0 ? 1e-6 * std::max(std::abs(p0), 1e-30) : 1.0;
+    double delta = k >= 0 ? P->delta[j] : 1.0;
     if (k < 0) {
       // Unit of s_j is (state per Pa); choose e so that e * |s| is ~1e-6 of |y|.
       double num = 0, den = 0;
@@ -140,11 +147,8 @@ int sens_rhs(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector* yS, N_Vect
       P->yp[i] = yv[i] + delta * s[i];
       P->ym[i] = yv[i] - delta * s[i];
     }
-    if (k >= 0) params[k] = p0 + delta;
-    const bool okp = P->model->rhs(t, P->yp.data(), P->mode, P->fp.data());
-    if (k >= 0) params[k] = p0 - delta;
-    const bool okm = P->model->rhs(t, P->ym.data(), P->mode, P->fm.data());
-    if (k >= 0) params[k] = p0;
+    const bool okp = P->plus[j].rhs(t, P->yp.data(), P->mode, P->fp.data());
+    const bool okm = P->minus[j].rhs(t, P->ym.data(), P->mode, P->fm.data());
     if (!okp || !okm) return 1;  // recoverable: CVODES retries with a smaller step
     double* out = N_VGetArrayPointer(ySdot[j]);
     for (int i = 0; i < P->n; ++i) out[i] = (P->fp[i] - P->fm[i]) / (2 * delta);
@@ -163,31 +167,42 @@ KinematicSensitivity kinematic_sensitivity(const Scenario& sc, bool valve_open, 
   const KinematicMotion& motion = *model.motion();
   const int n = model.size();
   const int ns = kNumSmoothParameters;
-  Problem P{&model, Mode{}, n};
+  Problem P{&model, Mode{}, n, {}, {}, {}, {}, {}, {}, {}};
   P.mode.valve_open = valve_open;
   P.yp.resize(n), P.ym.resize(n), P.fp.resize(n), P.fm.resize(n);
+  P.delta.assign(ns, 0.0);
+  for (int j = 0; j < ns; ++j) {
+    const int k = kRhsIndex[j];
+    if (k < 0) {
+      P.plus.push_back(model);
+      P.minus.push_back(model);
+      continue;
+    }
+    const auto mp = static_cast<ModelParameter>(k);
+    const double p0 = model.parameter(mp);
+    P.delta[j] = parameter_step(model, k);
+    P.plus.push_back(model.with_parameter(mp, p0 + P.delta[j]));
+    P.minus.push_back(model.with_parameter(mp, p0 - P.delta[j]));
+  }
   for (int j = 0; j < ns; ++j) {
     out.parameter_values.push_back(parameter_value(sc, static_cast<SensitivityParameter>(j)));
   }
 
   const double t0 = motion.start_time();
   std::vector<double> y0(n);
-  model.initial_state(sc.initial, t0, y0.data());
+  if (std::string why; !model.initial_state(sc.initial, t0, y0.data(), &why))
+    throw std::invalid_argument("kinematic_sensitivity: " + why);
   // Initial-condition sensitivities dy0/dp by centred differences of initial_state (which is
   // linear in the pressure and in the volumes: exact up to rounding). For the rhs parameters
   // that enter y0 (V_C0, V_D0 through the initial masses and energies).
   std::vector<std::vector<double>> s0(ns, std::vector<double>(n, 0.0));
-  auto& params = model.params();
   for (int j = 0; j < ns; ++j) {
     const int k = kRhsIndex[j];
     std::vector<double> a(n), b(n);
     if (k >= 0) {
-      const double p0 = params[k], d = 1e-6 * std::max(std::abs(p0), 1e-30);
-      params[k] = p0 + d;
-      model.initial_state(sc.initial, t0, a.data());
-      params[k] = p0 - d;
-      model.initial_state(sc.initial, t0, b.data());
-      params[k] = p0;
+      const double d = P.delta[j];
+      P.plus[j].initial_state(sc.initial, t0, a.data());
+      P.minus[j].initial_state(sc.initial, t0, b.data());
       for (int i = 0; i < n; ++i) s0[j][i] = (a[i] - b[i]) / (2 * d);
     } else {
       InitialState ip = sc.initial, im = sc.initial;

@@ -10,6 +10,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace paa {
 namespace {
 
@@ -25,7 +27,6 @@ ValveCollocation::ValveCollocation(const Scenario& sc, const ValveBoundSettings&
     : scenario_(sc),
       settings_(s),
       N_(std::max(2, s.intervals)),
-      valve_area_(sc.device.valve_area),
       mass_(sc.drive.impact.mass),
       v0_(sc.drive.impact.speed),
       model_(sc.device, sc.effects, sc.options, sc.drive) {
@@ -36,7 +37,9 @@ ValveCollocation::ValveCollocation(const Scenario& sc, const ValveBoundSettings&
   a_ref_ = v0_ * v0_ / (2.0 * s.stroke_limit);
   T_ref_ = v0_ / a_ref_;
   std::fill(y0_, y0_ + kMaxStates, 0.0);
-  model_.initial_state(sc.initial, 0.0, y0_);
+  // An impact starts at z = 0 with the validated device's positive volumes.
+  const bool started = model_.initial_state(sc.initial, 0.0, y0_);
+  PAA_CHECK(started, "an impact's initial state");
   scale_[0] = y0_[kMassC] + y0_[kMassD];  // [kg] both masses on the total
   scale_[1] = scale_[0];
   scale_[2] = y0_[kGasC] + y0_[kGasD];  // [J] both energies on the total
@@ -51,7 +54,7 @@ bool ValveCollocation::node_rhs(const double* xk, double* f) const {
   Mode mode;
   mode.valve_open = true;
   mode.friction_sign = 1;  // assumption: moving in until the stop (v >= 0 is a bound)
-  model_.params()[kPValveArea] = std::clamp(xk[kU], 0.0, 1.0) * valve_area_;
+  mode.valve_opening = std::clamp(xk[kU], 0.0, 1.0);  // the control u: C_d (u A_v)
   double ydot[kMaxStates] = {};
   if (!model_.rhs(0.0, y, mode, ydot)) return false;
   for (int i = 0; i < kStates; ++i) f[i] = ydot[kModelIndex[i]];

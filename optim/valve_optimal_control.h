@@ -86,13 +86,12 @@ class ValveCollocation {
   Scenario scenario_;
   ValveBoundSettings settings_;
   int N_;
-  double valve_area_;      // [m^2] A_v when fully open
   double mass_;            // [kg]
   double v0_;              // [m/s]
   double T_ref_, a_ref_;   // [s], [m/s^2]
   double scale_[6];        // state scales
   double y0_[kMaxStates];  // initial state (unscaled, model layout)
-  mutable Model model_;    // its valve-area parameter is set per evaluation
+  Model model_;            // the control enters as Mode::valve_opening per evaluation
 };
 
 }  // namespace paa

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/effects.h"
 #include "core/recording.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
@@ -129,68 +130,47 @@ namespace {
 struct ProofSet {
   std::string name;
   std::vector<std::string> truth;  // effect ids
-  Effects effects;
-  double alpha = 25.0;     // [W/(m^2 K)] true heat transfer coefficient (nominal 20)
-  double friction = 15.0;  // [N] true friction (nominal 15)
+  EffectValues effects;            // the truth's effect values (core/effects.h)
+  double alpha = 25.0;             // [W/(m^2 K)] true heat transfer coefficient (nominal 20)
+  double friction = 15.0;          // [N] true friction (nominal 15)
 };
 
-// The true parameter values of the effects of a set, by (effect id, parameter name).
+// The true parameter values of the effects of a set, by (effect id, parameter name): the
+// parameters the proof conceals (a registry proof value other than 0; the others of a named
+// effect, e.g. delay_F of channel_delay, are true at 0).
 std::map<std::pair<std::string, std::string>, double> truth_parameters(const ProofSet& s) {
   std::map<std::pair<std::string, std::string>, double> t;
-  const Effects& e = s.effects;
   for (const std::string& id : s.truth) {
-    if (id == "seal_leakage") t[{id, "leak_area"}] = e.seal_leak_area;
-    if (id == "rod_leakage") t[{id, "leak_area"}] = e.rod_leak_area;
-    if (id == "valve_delay") t[{id, "delay"}] = e.valve_delay;
-    if (id == "viscous_friction") t[{id, "damping"}] = e.viscous_damping;
-    if (id == "dead_volume") {
-      t[{id, "volume_C"}] = e.dead_volume_C;
-      t[{id, "volume_D"}] = e.dead_volume_D;
-    }
-    if (id == "temperature_sensor_lag")
-      t[{id, "time_constant"}] = e.temperature_sensor_time_constant;
-    if (id == "piston_inertia") t[{id, "mass"}] = e.piston_mass;
-    if (id == "channel_delay") t[{id, "delay_p"}] = e.channel_delay_p;
-    if (id == "convective_heat_transfer")
-      t[{id, "speed_coefficient"}] = e.convective_speed_coefficient;
+    const ParameterSpan span = effect_parameters(find_effect(id));
+    for (int i = span.first; i < span.first + span.count; ++i)
+      if (kEffectParameters[i].proof != 0.0) t[{id, kEffectParameters[i].name}] = s.effects[i];
   }
   return t;
 }
 
-// Effect sizes of the proof (physically plausible, clearly above the noise; see proof.md).
+// The sets of the proof: none (twice: alpha or the friction mis-set), each effect alone at the
+// registry's proof sizes (physically plausible, clearly above the noise; see proof.md) in the
+// diagnosis's order (effect_ids()), and one pair. The order fixes each set's seed.
 std::vector<ProofSet> proof_sets() {
   std::vector<ProofSet> v;
-  auto add = [&](const std::string& name, std::vector<std::string> ids, auto set_effects) {
+  auto add = [&](const std::string& name, std::vector<std::string> ids) {
     ProofSet s;
     s.name = name;
+    for (const std::string& id : ids) {
+      const ParameterSpan span = effect_parameters(find_effect(id));
+      for (int i = span.first; i < span.first + span.count; ++i)
+        s.effects.set(i, kEffectParameters[i].proof);
+    }
     s.truth = std::move(ids);
-    set_effects(s);
     v.push_back(s);
+    return &v.back();
   };
-  add("none", {}, [](ProofSet&) {});
-  add("none_friction", {}, [](ProofSet& s) {
-    s.alpha = 20.0;
-    s.friction = 18.0;
-  });
-  add("channel_delay", {"channel_delay"}, [](ProofSet& s) { s.effects.channel_delay_p = 0.01; });
-  add("seal_leakage", {"seal_leakage"}, [](ProofSet& s) { s.effects.seal_leak_area = 8e-8; });
-  add("rod_leakage", {"rod_leakage"}, [](ProofSet& s) { s.effects.rod_leak_area = 5e-9; });
-  add("valve_delay", {"valve_delay"}, [](ProofSet& s) { s.effects.valve_delay = 3e-3; });
-  add("viscous_friction", {"viscous_friction"},
-      [](ProofSet& s) { s.effects.viscous_damping = 200.0; });
-  add("dead_volume", {"dead_volume"}, [](ProofSet& s) {
-    s.effects.dead_volume_C = 1e-5;
-    s.effects.dead_volume_D = 3e-6;
-  });
-  add("temperature_sensor_lag", {"temperature_sensor_lag"},
-      [](ProofSet& s) { s.effects.temperature_sensor_time_constant = 0.05; });
-  add("piston_inertia", {"piston_inertia"}, [](ProofSet& s) { s.effects.piston_mass = 1.5; });
-  add("convective_heat_transfer", {"convective_heat_transfer"},
-      [](ProofSet& s) { s.effects.convective_speed_coefficient = 100.0; });
-  add("seal_leakage+valve_delay", {"seal_leakage", "valve_delay"}, [](ProofSet& s) {
-    s.effects.seal_leak_area = 8e-8;
-    s.effects.valve_delay = 3e-3;
-  });
+  add("none", {});
+  ProofSet* friction = add("none_friction", {});
+  friction->alpha = 20.0;
+  friction->friction = 18.0;
+  for (const std::string& id : effect_ids()) add(id, {id});
+  add("seal_leakage+valve_delay", {"seal_leakage", "valve_delay"});
   return v;
 }
 
@@ -350,7 +330,8 @@ void run_proof(const ProofArgs& a) {
   text +=
       "\n## How the recordings were made\n\n"
       "- The project's own simulator (fast path, rtol 1e-10) with the effect switched on in the "
-      "truth (paa::Effects of core/device.h; output effects by core/measurement.h); the toml of "
+      "truth (the effect registry, core/effects.h; acquisition effects by core/measurement.h); the "
+      "toml of "
       "every recording keeps the nominal device (MODEL.md table).\n"
       "- Mis-set nominal parameter: the true heat transfer coefficient is 25 W/(m^2 K) against "
       "the nominal 20 in every set except `none_friction`, where alpha is right and the true "
@@ -368,16 +349,11 @@ void run_proof(const ProofArgs& a) {
       "m/s) (the sign of a noisy recorded speed at standstill is meaningless); the diagnosis "
       "smooths the recorded z by an 11-sample local quadratic before it drives the model.\n\n"
       "Effect sizes (chosen physically plausible and clearly above the noise):\n\n"
-      "| effect | truth |\n|---|---|\n"
-      "| channel_delay | pressure channels 10 ms late (F and T on time) |\n"
-      "| seal_leakage | 8e-8 m^2 (a 0.32 mm hole; 4 % of the open valve's C_d A_v) |\n"
-      "| rod_leakage | 5e-9 m^2 (a 0.08 mm hole) |\n"
-      "| valve_delay | 3 ms dead time of the valve after its command |\n"
-      "| viscous_friction | 200 N s/m (50 N at 0.25 m/s) |\n"
-      "| dead_volume | 10 cm^3 on C (11 % of V_C0), 3 cm^3 on D (26 % of V_D0) |\n"
-      "| temperature_sensor_lag | 50 ms time constant of both temperature sensors |\n"
-      "| piston_inertia | 1.5 kg moving mass (30 N at the 20 m/s^2 blends) |\n"
-      "| convective_heat_transfer | k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s) |\n"
+      "| effect | truth |\n|---|---|\n";
+  // The concealed sizes: the registry's proof notes, in the order of the sets.
+  for (const std::string& id : effect_ids())
+    text += fmt::format("| {} | {} |\n", id, kEffects[find_effect(id)].proof_note);
+  text +=
       "| seal_leakage+valve_delay | 8e-8 m^2 and 3 ms together |\n\n"
       "## What this does not prove (honest limits)\n\n"
       "- piston_inertia is fitted with m times the acceleration of a local quadratic through "

@@ -37,6 +37,7 @@
 #include "core/device.h"
 #include "core/integrator.h"
 #include "core/scenario.h"
+#include "core/simulate.h"
 
 namespace paa {
 

@@ -637,9 +637,9 @@ TEST(Device, ValidateFindsTheFirstBrokenRule) {
 
 TEST(Device, ChamberGeometryAddsDeadVolumes) {
   Device d;
-  Effects e;
-  e.dead_volume_C = 1e-6;
-  e.dead_volume_D = 2e-6;
+  EffectValues e;
+  e.set(effect_parameter("dead_volume.volume_C"), 1e-6);
+  e.set(effect_parameter("dead_volume.volume_D"), 2e-6);
   const ChamberGeometry g = chamber_geometry(d, e);
   EXPECT_EQ(g.A1, d.geometry.piston_area);
   EXPECT_EQ(g.A2, d.geometry.rod_area);
@@ -653,6 +653,49 @@ TEST(Device, ChamberGeometryAddsDeadVolumes) {
 }
 
 }  // namespace
+// [effects.<id>] tables (issue 10): read strictly from the effect registry, written back by
+// to_toml, and refused by name when the id, the parameter or the value is wrong.
+TEST(Config, EffectsTablesAreReadFromTheRegistryAndRoundTrip) {
+  const Config c = parse_config(
+      "[effects.seal_leakage]\nleak_area = 4e-8\n[effects.dead_volume]\nvolume_D = 2e-6\n",
+      "a.toml");
+  EXPECT_EQ(c.effects[effect_parameter("seal_leakage.leak_area")], 4e-8);
+  EXPECT_EQ(c.effects[effect_parameter("dead_volume.volume_D")], 2e-6);
+  EXPECT_EQ(c.effects[effect_parameter("dead_volume.volume_C")], 0.0);  // left out: off
+  EXPECT_TRUE(c.effects.active(find_effect("seal_leakage")));
+  EXPECT_FALSE(c.effects.active(find_effect("valve_delay")));
+  const Config back = parse_config(to_toml(c), "back.toml");
+  EXPECT_EQ(back.effects, c.effects);
+  EXPECT_EQ(parse_config(to_toml(default_config()), "d.toml").effects, EffectValues{});
+}
+
+TEST(Config, EffectsTablesRefuseUnknownIdsParametersAndValuesByName) {
+  struct Case {
+    const char* text;
+    const char* words;
+  };
+  const Case cases[] = {
+      {"[effects.seal_leak]\nleak_area = 1e-8\n", "unknown effect"},
+      {"[effects.seal_leakage]\nleak = 1e-8\n", "leak"},
+      {"[effects.seal_leakage]\nleak_area = -1e-8\n", "[effects.seal_leakage] leak_area"},
+      {"[effects]\nseal_leakage = 1e-8\n", "must be a table"},
+  };
+  for (const Case& c : cases) {
+    try {
+      parse_config(c.text, "e.toml");
+      ADD_FAILURE() << c.text << ": accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("e.toml"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.words), std::string::npos) << c.text << ": " << what;
+    }
+  }
+  // A recording describes the nominal device only: no [effects] there.
+  const std::string strict =
+      error_of("[effects.seal_leakage]\nleak_area = 1e-8\n", /*strict=*/true);
+  EXPECT_NE(strict.find("[effects]: unknown table"), std::string::npos) << strict;
+}
+
 }  // namespace paa
 
 // The guard for the project's other TOML files (study and problem files): arrays and inline

@@ -80,10 +80,9 @@ TEST(FastIntegrator, ObservedOrderIsFive) {
 }
 
 // Fixed steps must end exactly at every stop time, however the rounding of t + h accumulates.
-// KERNEL BUG (reported): with h = T/256 the sum of 256 rounded steps falls short of the knot
-// by more than the clamp's 1e-12 relative slack of the span, the last step leaves a sliver of
-// ~1e-15 s and step() fails with "step size 0.000000 s too small" (fast_integrator.cpp,
-// step(): `if (h >= span * (1.0 - 1e-12))` and the h_min test after it).
+// Regression test of a fixed kernel bug: with h = T/256 the sum of 256 rounded steps fell short
+// of the knot, the last step left a sliver of ~1e-15 s and step() failed with "step size too
+// small"; fast_integrator.cpp step() now ends a fixed step at the stop it reaches.
 TEST(FastIntegrator, FixedStepsEndExactlyAtStops) {
   const Scenario sc = smooth_problem();
   const double half_period = 0.5 / sc.drive.sine.frequency;
@@ -95,9 +94,9 @@ TEST(FastIntegrator, FixedStepsEndExactlyAtStops) {
 }
 
 // A fixed step too large for the model (a stage leaves the physical domain) must end in a
-// status, not loop. KERNEL BUG (reported): step() retries forever, because on a non-physical
-// stage it shrinks h_ but the next attempt takes settings_.fixed_step again. Run in a child
-// process with a 5 s alarm so that the hang fails the test instead of stalling the suite.
+// status, not loop. Regression test of a fixed kernel bug (step() retried forever: on a
+// non-physical stage it shrank h_ but the next attempt took the fixed step again). Run in a
+// child process with a 5 s alarm so that a hang fails the test instead of stalling the suite.
 TEST(FastIntegrator, FixedStepNonPhysicalStageTerminates) {
   Scenario sc = testing::sealed_spring();
   sc.drive.kind = DriveKind::kTriangle;  // h = 0.16 s: 2 steps per stroke
@@ -121,9 +120,10 @@ TEST(FastIntegrator, FixedStepNonPhysicalStageTerminates) {
 }
 
 // The triangle's reversal is a discontinuity of zdot: a step that ends at the knot must see
-// the ending stroke's velocity in its last stages (c6 = c7 = 1). KERNEL BUG (reported):
-// KinematicMotion::evaluate gives a tie at a reversal to the stroke that starts there, so the
-// stages at t + h = knot use -v instead of +v: an O(h) error per reversal at fixed steps
+// the ending stroke's velocity in its last stages (c6 = c7 = 1). Regression test of a fixed
+// kernel bug: KinematicMotion::evaluate gave a tie at a reversal to the stroke that starts
+// there, so the stages at t + h = knot used -v instead of +v (now the step's drive segment,
+// Mode::drive_segment, decides): an O(h) error per reversal at fixed steps
 // (measured 3.5e-3 relative on the end energy with 16 steps per stroke, halving with h), and
 // on the adaptive paths many rejected steps before each reversal (sealed triangle, fast path
 // at rtol 3e-10: 159 rejected of 430 attempts, for 3 reversals).

@@ -58,8 +58,8 @@ TEST(ChannelDelay, ShiftsTheChannelByTheDelay) {
   samples[0].t = 0.0;
   for (size_t i = 0; i < times.size(); ++i) samples[i + 1].t = times[i];
   for (Sample& s : samples) s.p_C = 1e5 * std::sin(7.0 * s.t);
-  Effects e;
-  e.channel_delay_p = delay;
+  EffectValues e;
+  e.set(effect_parameter("channel_delay.delay_p"), delay);
   const std::vector<double> y = measure_channel(samples, Quantity::kPressureC, rows, e);
   for (size_t i = 0; i < rows.size(); ++i) {
     const double expect = rows[i] - delay > 0 ? 1e5 * std::sin(7.0 * (rows[i] - delay))
@@ -89,7 +89,7 @@ constexpr double kRateTol = 2e-3;  // [-] relative: 1 ms of a ~100 ms decay chan
 
 TEST(EffectModel, SealLeakageEqualisesAtTheOrificeRate) {
   Scenario sc = still_piston(0.6e6, 0.4e6, 2.0);
-  sc.effects.seal_leak_area = 8e-8;
+  sc.effects.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
   SimulationOptions so;
   so.settings.rtol = 1e-10;
   so.output_times = {1e-4, 1.0, 2.0};
@@ -104,14 +104,14 @@ TEST(EffectModel, SealLeakageEqualisesAtTheOrificeRate) {
   EXPECT_LT(std::abs(tr.samples[3].p_C - tr.samples[3].p_D), 100.0);
   EXPECT_NEAR(tr.samples[3].m_C + tr.samples[3].m_D, tr.samples[0].m_C + tr.samples[0].m_D, 1e-12);
   // Without the leak nothing moves.
-  sc.effects.seal_leak_area = 0.0;
+  sc.effects.set(effect_parameter("seal_leakage.leak_area"), 0.0);
   ASSERT_TRUE(simulate(sc, so, &tr).ok());
   EXPECT_NEAR(tr.samples[3].p_C, 0.6e6, 1e-3);
 }
 
 TEST(EffectModel, RodLeakageLosesMassAtTheOrificeRate) {
   Scenario sc = still_piston(0.5e6, 0.5e6, 1.0);
-  sc.effects.rod_leak_area = 5e-9;
+  sc.effects.set(effect_parameter("rod_leakage.leak_area"), 5e-9);
   SimulationOptions so;
   so.settings.rtol = 1e-10;
   so.output_times = {1e-4, 1.0};
@@ -129,7 +129,7 @@ TEST(EffectModel, RodLeakageLosesMassAtTheOrificeRate) {
 TEST(EffectModel, ValveDelayPostponesEverySwitch) {
   Scenario sc = still_piston(0.6e6, 0.4e6, 0.3);
   sc.valve_replay = ValveSchedule{{0.0, 0.1, 0.2}, {0, 1, 0}};
-  sc.effects.valve_delay = 3e-3;
+  sc.effects.set(effect_parameter("valve_delay.delay"), 3e-3);
   Trajectory tr;
   SimulationOptions so;
   ASSERT_TRUE(simulate(sc, so, &tr).ok());
@@ -155,10 +155,10 @@ TEST(EffectModel, ViscousFrictionAndPistonInertiaAddTheirForces) {
   Trajectory base, visc, mass;
   Scenario sc = closed_sine();
   ASSERT_TRUE(simulate(sc, so, &base).ok());
-  sc.effects.viscous_damping = 200.0;
+  sc.effects.set(effect_parameter("viscous_friction.damping"), 200.0);
   ASSERT_TRUE(simulate(sc, so, &visc).ok());
-  sc.effects.viscous_damping = 0.0;
-  sc.effects.piston_mass = 1.5;
+  sc.effects.set(effect_parameter("viscous_friction.damping"), 0.0);
+  sc.effects.set(effect_parameter("piston_inertia.mass"), 1.5);
   ASSERT_TRUE(simulate(sc, so, &mass).ok());
   ASSERT_EQ(base.samples.size(), visc.samples.size());
   const double w = 2.0 * M_PI;
@@ -173,10 +173,10 @@ TEST(EffectModel, ViscousFrictionAndPistonInertiaAddTheirForces) {
 
 TEST(EffectModel, DeadVolumeAddsToTheChambers) {
   Scenario sc = closed_sine();
-  sc.effects.dead_volume_C = 1e-5;
-  sc.effects.dead_volume_D = 3e-6;
+  sc.effects.set(effect_parameter("dead_volume.volume_C"), 1e-5);
+  sc.effects.set(effect_parameter("dead_volume.volume_D"), 3e-6);
   const Model m(sc.device, sc.effects, sc.options, sc.drive);
-  const Model b(sc.device, Effects{}, sc.options, sc.drive);
+  const Model b(sc.device, EffectValues{}, sc.options, sc.drive);
   EXPECT_DOUBLE_EQ(m.geometry().VC0, b.geometry().VC0 + 1e-5);
   EXPECT_DOUBLE_EQ(m.geometry().VD0, b.geometry().VD0 + 3e-6);
   // Same initial pressure in a larger volume: more gas; a smaller pressure swing.
@@ -184,7 +184,7 @@ TEST(EffectModel, DeadVolumeAddsToTheChambers) {
   so.output_times = {0.5};
   Trajectory tb, tm;
   ASSERT_TRUE(simulate(sc, so, &tm).ok());
-  sc.effects = Effects{};
+  sc.effects = EffectValues{};
   ASSERT_TRUE(simulate(sc, so, &tb).ok());
   EXPECT_NEAR(tm.samples[0].m_C / tb.samples[0].m_C, (b.geometry().VC0 + 1e-5) / b.geometry().VC0,
               1e-12);
@@ -198,13 +198,13 @@ TEST(EffectModel, ConvectiveHeatTransferIsAlphaPlusKSpeed) {
   sc.drive.kind = DriveKind::kTriangle;
   sc.drive.triangle = {0.04, 0.25, 1};
   sc.valve_replay = ValveSchedule{{0.0}, {0}};
-  sc.effects.convective_speed_coefficient = 100.0;
+  sc.effects.set(effect_parameter("convective_heat_transfer.speed_coefficient"), 100.0);
   SimulationOptions so;
   so.settings.rtol = 1e-11;
   so.output_times = {0.1, 0.3};
   Trajectory a, b;
   ASSERT_TRUE(simulate(sc, so, &a).ok());
-  sc.effects.convective_speed_coefficient = 0.0;
+  sc.effects.set(effect_parameter("convective_heat_transfer.speed_coefficient"), 0.0);
   sc.device.heat_transfer_coefficient += 100.0 * 0.25;
   ASSERT_TRUE(simulate(sc, so, &b).ok());
   for (size_t i = 1; i < a.samples.size(); ++i) {

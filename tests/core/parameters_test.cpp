@@ -24,7 +24,7 @@ TEST(ParameterRegistry, EveryKeyOfEveryConfigTableOnce) {
   std::set<std::string> keys;
   for (const ParameterSpec& p : parameter_registry()) {
     EXPECT_TRUE(keys.insert(p.key).second) << p.key << " twice";
-    EXPECT_NE(p.get, nullptr) << p.key;
+    EXPECT_TRUE(p.effect_parameter >= 0 || p.getter != nullptr || p.ref != nullptr) << p.key;
   }
   // Every numeric key to_toml writes (the config tables as the reader knows them) is registered.
   for (DriveKind kind : {DriveKind::kSine, DriveKind::kTriangle, DriveKind::kImpact}) {
@@ -48,7 +48,7 @@ TEST(ParameterRegistry, EveryKeyOfEveryConfigTableOnce) {
 
 TEST(ParameterRegistry, SetThenGetRoundTripsOnTheDrivesThatHaveTheKey) {
   for (const ParameterSpec& p : parameter_registry()) {
-    if (p.set == nullptr) continue;
+    if (!p.settable()) continue;
     for (DriveKind kind : {DriveKind::kSine, DriveKind::kTriangle, DriveKind::kImpact}) {
       Config c = with_drive(kind);
       if (!p.applies_to(c)) {
@@ -131,6 +131,33 @@ TEST(ParameterRegistry, ImplausibleButPossibleValuesAreWarnings) {
   for (const PhysicsIssue& w : check.warnings) keys.insert(w.key);
   EXPECT_TRUE(keys.count("initial.pressure"));
   EXPECT_TRUE(keys.count("device.valve_area"));
+}
+
+// A relay threshold or hysteresis no force reaches is a valve that never opens: any finite
+// value >= 0 is physical; a large one is a warning, and none at all without a valve.
+TEST(ParameterRegistry, RelayThresholdsHaveNoUpperBound) {
+  for (const char* key : {"controller.force_ref", "controller.hysteresis"}) {
+    const ParameterSpec& p = *find_parameter(key);
+    EXPECT_EQ(physical_rule(p, 1e9), "") << key;
+    EXPECT_EQ(physical_rule(p, 1e300), "") << key;
+    EXPECT_NE(physical_rule(p, -1.0).find("must be >= 0"), std::string::npos) << key;
+    EXPECT_NE(physical_rule(p, std::numeric_limits<double>::infinity()).find("finite"),
+              std::string::npos)
+        << key;
+    Config c = default_config();
+    EXPECT_NE(plausibility_warning(p, 1e9, &c.device), "") << key;
+    c.device.valve_area = 0.0;
+    EXPECT_EQ(plausibility_warning(p, 1e9, &c.device), "") << key;
+  }
+  Config sealed = default_config();
+  sealed.device.valve_area = 0.0;
+  sealed.controller.force_ref = 1e9;
+  sealed.controller.hysteresis = 1e8;
+  sealed.controller.delay = 5.0;
+  const PhysicsCheck check = check_physics(sealed);
+  EXPECT_TRUE(check.ok());
+  for (const PhysicsIssue& w : check.warnings)
+    EXPECT_NE(w.key.rfind("controller.", 0), 0u) << w.key << ": " << w.rule;
 }
 
 TEST(ParameterRegistry, CrossRulesAreErrorsNamingBothKeys) {

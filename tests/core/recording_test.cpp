@@ -450,5 +450,30 @@ TEST(RecordingConsistency, SemicolonAndTabSeparatedFilesAreNamed) {
   EXPECT_NE(csv_error("t\tz\n0\t0\n1\t1\n").find("separated by tabs"), std::string::npos);
 }
 
+// The real recording of the shared data (/work/shared/data/mbari, beside the source tree): a
+// gas spring without a valve (valve_area = 0) whose relay threshold force_ref = 1e9 N no force
+// reaches. Its set is read and consistency-checked without error, and the controller values,
+// which act on no valve, give no plausibility warning.
+TEST(LoadRecordingSet, TheRealMbariRecordingLoads) {
+  const std::filesystem::path dir =
+      std::filesystem::path(PAA_SOURCE_DIR).parent_path() / "shared" / "data" / "mbari";
+  if (!std::filesystem::is_directory(dir)) {
+    GTEST_SKIP() << "no shared data at " << dir.string() << " (outside the lab's machine)";
+  }
+  std::vector<Recording> set;
+  ASSERT_NO_THROW(set = load_recording_set(dir.string()));
+  ASSERT_EQ(set.size(), 1u);
+  const Recording& r = set.front();
+  EXPECT_EQ(r.name, "FrictionIDMovesWithBiasCurr");
+  EXPECT_EQ(r.config.device.valve_area, 0.0);
+  EXPECT_EQ(r.config.controller.force_ref, 1e9);
+  EXPECT_GT(r.t.size(), 10000u);
+  EXPECT_TRUE(r.has("p_C") && r.has("p_D"));
+  for (const std::string& w : r.config.warnings)
+    EXPECT_EQ(w.find("[controller]"), std::string::npos) << w;
+  std::vector<std::string> warnings;
+  EXPECT_NO_THROW(check_recording_consistency(r, &warnings));
+}
+
 }  // namespace
 }  // namespace paa

@@ -69,8 +69,8 @@ ModelOptions truth_options() {
 }
 
 // A short set: two triangles and a sine, written and read back through the real reader.
-std::vector<Recording> short_set(const Effects& truth_effects, double truth_alpha, unsigned seed,
-                                 const std::string& dir) {
+std::vector<Recording> short_set(const EffectValues& truth_effects, double truth_alpha,
+                                 unsigned seed, const std::string& dir) {
   const Device nominal = default_config().device;
   Device truth = nominal;
   truth.heat_transfer_coefficient = truth_alpha;
@@ -92,7 +92,7 @@ std::vector<Recording> short_set(const Effects& truth_effects, double truth_alph
 
 struct IdentificationCase {
   std::string id;  // effect id, "none" for no effect
-  Effects truth;
+  EffectValues truth;
   std::string parameter;  // the parameter checked within 25 %
   double value;
 };
@@ -100,26 +100,34 @@ struct IdentificationCase {
 std::vector<IdentificationCase> cases() {
   std::vector<IdentificationCase> v;
   auto add = [&](std::string id, std::string param, double value, auto set) {
-    IdentificationCase c{std::move(id), Effects{}, std::move(param), value};
+    IdentificationCase c{std::move(id), EffectValues{}, std::move(param), value};
     set(c.truth);
     v.push_back(c);
   };
   // The effect sizes of the proof study (results/diagnosis/proof.md).
-  add("none", "", 0.0, [](Effects&) {});
-  add("channel_delay", "delay_p", 0.01, [](Effects& e) { e.channel_delay_p = 0.01; });
-  add("seal_leakage", "leak_area", 8e-8, [](Effects& e) { e.seal_leak_area = 8e-8; });
-  add("rod_leakage", "leak_area", 5e-9, [](Effects& e) { e.rod_leak_area = 5e-9; });
-  add("valve_delay", "delay", 3e-3, [](Effects& e) { e.valve_delay = 3e-3; });
-  add("viscous_friction", "damping", 200.0, [](Effects& e) { e.viscous_damping = 200.0; });
-  add("dead_volume", "volume_C", 1e-5, [](Effects& e) {
-    e.dead_volume_C = 1e-5;
-    e.dead_volume_D = 3e-6;
+  add("none", "", 0.0, [](EffectValues&) {});
+  add("channel_delay", "delay_p", 0.01,
+      [](EffectValues& e) { e.set(effect_parameter("channel_delay.delay_p"), 0.01); });
+  add("seal_leakage", "leak_area", 8e-8,
+      [](EffectValues& e) { e.set(effect_parameter("seal_leakage.leak_area"), 8e-8); });
+  add("rod_leakage", "leak_area", 5e-9,
+      [](EffectValues& e) { e.set(effect_parameter("rod_leakage.leak_area"), 5e-9); });
+  add("valve_delay", "delay", 3e-3,
+      [](EffectValues& e) { e.set(effect_parameter("valve_delay.delay"), 3e-3); });
+  add("viscous_friction", "damping", 200.0,
+      [](EffectValues& e) { e.set(effect_parameter("viscous_friction.damping"), 200.0); });
+  add("dead_volume", "volume_C", 1e-5, [](EffectValues& e) {
+    e.set(effect_parameter("dead_volume.volume_C"), 1e-5);
+    e.set(effect_parameter("dead_volume.volume_D"), 3e-6);
   });
-  add("temperature_sensor_lag", "time_constant", 0.05,
-      [](Effects& e) { e.temperature_sensor_time_constant = 0.05; });
-  add("convective_heat_transfer", "speed_coefficient", 100.0,
-      [](Effects& e) { e.convective_speed_coefficient = 100.0; });
-  add("piston_inertia", "mass", 1.5, [](Effects& e) { e.piston_mass = 1.5; });
+  add("temperature_sensor_lag", "time_constant", 0.05, [](EffectValues& e) {
+    e.set(effect_parameter("temperature_sensor_lag.time_constant"), 0.05);
+  });
+  add("convective_heat_transfer", "speed_coefficient", 100.0, [](EffectValues& e) {
+    e.set(effect_parameter("convective_heat_transfer.speed_coefficient"), 100.0);
+  });
+  add("piston_inertia", "mass", 1.5,
+      [](EffectValues& e) { e.set(effect_parameter("piston_inertia.mass"), 1.5); });
   return v;
 }
 
@@ -152,9 +160,9 @@ INSTANTIATE_TEST_SUITE_P(EveryEffect, Identification, ::testing::ValuesIn(cases(
                          [](const auto& info) { return info.param.id; });
 
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
-  Effects e;
-  e.seal_leak_area = 8e-8;
-  e.valve_delay = 3e-3;
+  EffectValues e;
+  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
+  e.set(effect_parameter("valve_delay.delay"), 3e-3);
   // The candidates most easily confused with the pair (the full list runs in the proof).
   DiagnosisOptions opt;
   opt.candidates = {"channel_delay", "seal_leakage", "rod_leakage", "valve_delay", "dead_volume"};
@@ -169,8 +177,8 @@ TEST(Diagnose, FindsTwoEffectsAtOnce) {
 }
 
 TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
-  Effects e;
-  e.seal_leak_area = 8e-8;
+  EffectValues e;
+  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
   DiagnosisOptions opt;
   opt.candidates = {"seal_leakage", "rod_leakage"};
   const DiagnosisReport r =
@@ -207,8 +215,8 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
 TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   // No T_C, T_D (the initial chamber temperatures become unknowns of the fit) and no
   // valve column (the relay runs in closed loop from the toml's controller).
-  Effects e;
-  e.seal_leak_area = 8e-8;
+  EffectValues e;
+  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
   std::vector<Recording> set =
       short_set(e, 25.0, 21, testing::fresh_dir("no_temperature").string());
   for (Recording& r : set) {

@@ -130,7 +130,7 @@ const RecordingText& recording_text() {
     ModelOptions options;
     options.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
     const Recording rec =
-        synthesize_recording(t, nominal, nominal, Effects{}, options, SyntheticNoise{}, rng);
+        synthesize_recording(t, nominal, nominal, EffectValues{}, options, SyntheticNoise{}, rng);
     const fs::path dir =
         fs::temp_directory_path() / ("paa_robustness_recording_" + std::to_string(::getpid()));
     write_recording(rec, dir.string());
@@ -1095,7 +1095,9 @@ void output_folders() {
 
 void extreme_values() {
   for (const ParameterSpec& p : parameter_registry()) {
-    if (p.alias || p.set == nullptr) continue;
+    // Assumed for now: the [effects.<id>] keys are not in this class yet (their tables are
+    // checked by tests/core/config_test.cpp); adding them adds classes to robustness.md.
+    if (p.alias || !p.settable() || p.effect_parameter >= 0) continue;
     // One class per table (so that the suite's tests share the cores).
     const std::string cls = "extreme values: [" + p.table() + "]";
     DriveKind kind = DriveKind::kImpact;

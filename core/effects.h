@@ -1,0 +1,343 @@
+// effects.h: the registry of the effects the baseline model leaves out (RECORDINGS.md effect
+// ids), and the one flat container of their parameter values.
+//
+// Each effect is one entry of kEffects and its parameters entries of kEffectParameters (in the
+// same order, an effect's parameters side by side): the RECORDINGS.md id and parameter names
+// with their SI units, whether it belongs to the device (shared by every recording of a set) or
+// to the acquisition (the measurement chain of one recording: channel_delay,
+// temperature_sensor_lag), where its physics acts (its hook), the words of the verdict, the
+// ranges of a config value (physical: an error outside; plausible: a warning), what the
+// diagnosis fits (bounds and a typical size relative to the device, starting sizes) and the
+// value the proof conceals. The values of all parameters live in EffectValues, indexed by
+// effect_parameter("id.name"), a compile-time lookup in the table (a misspelt key does not
+// build). A config file carries them in [effects.<id>] tables (core/config.h).
+//
+// Adding an effect: one entry in kEffects, its parameters in kEffectParameters, and its
+// physics term where its hook says (core/model.cpp for the right-hand side,
+// core/measurement.cpp for the measurement chain); the config reader, the study parameters, the
+// diagnosis and the proof take it from here (ARCHITECTURE.md).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+#include "core/quantity.h"
+#include "core/value_range.h"
+
+namespace paa {
+
+// Whom an effect belongs to (RECORDINGS.md, last paragraph of the effect table).
+enum class EffectDomain {
+  kDevice,       // the device: one value for every recording of a set
+  kAcquisition,  // the measurement chain of a recording: may differ from recording to recording
+};
+constexpr NameTable<EffectDomain, 2> kEffectDomainNames{{{
+    {EffectDomain::kDevice, "device"},
+    {EffectDomain::kAcquisition, "acquisition"},
+}}};
+
+// Where an effect's physics term acts.
+enum class EffectHook {
+  kRightHandSide,  // a term of Model::rhs (core/model.cpp)
+  kGeometry,       // the chamber volumes (core/device.cpp chamber_geometry)
+  kController,     // the valve's dead time (core/simulate.cpp)
+  kFirstOrderLag,  // the sensors of the parameter's group read through a first-order lag
+  kTimeShift,      // the channels of the parameter's group read the signal late
+};
+
+// A size of the diagnosis's fit relative to the recording set: min(cap, factor * reference).
+enum class SizeReference {
+  kAbsolute,   // factor itself, in the parameter's unit
+  kValveArea,  // [m^2] max(A_v, 1e-6) of the nominal device
+  kVolumeC0,   // [m^3] V_C0 of the nominal device
+  kVolumeD0,   // [m^3] V_D0 of the nominal device
+  kDuration,   // [s] the shortest recording
+};
+struct FitSize {
+  double factor = 0.0;
+  SizeReference reference = SizeReference::kAbsolute;
+  double cap = 1e300;  // in the parameter's unit
+};
+
+constexpr int kMaxEffectStarts = 4;
+
+struct EffectParameterSpec {
+  const char* effect;           // the effect id
+  const char* name;             // RECORDINGS.md parameter name
+  const char* unit;             // SI unit
+  ValueRange physical;          // a config value outside: an error
+  ValueRange plausible;         // a config value outside (but physical): a warning
+  ChannelGroup group;           // the channels it acts on (kAll: not a channel's parameter)
+  FitSize lower, upper, scale;  // the diagnosis's bounds and typical size
+  std::array<FitSize, kMaxEffectStarts> starts;  // its starting sizes (EffectSpec::starts)
+  double proof;  // the value the proof conceals (0: this parameter stays off there)
+};
+
+struct EffectSpec {
+  const char* id;  // RECORDINGS.md effect id
+  EffectDomain domain;
+  EffectHook hook;
+  const char* phrase;   // the verdict's words ("gas leaks past the piston seal between C and D")
+  const char* physics;  // what the term is and where it is written
+  // Diagnosis: stage 0 is tried first (timing before gas physics, RECORDINGS.md), stage 1 by
+  // forward selection in registry order.
+  int stage;
+  bool needs_valve;            // applies only to a device with a valve
+  bool start_from_delay_scan;  // starts from a scan of its delays instead of `starts`
+  int starts;                  // the starting sizes of its parameters that are used
+  const char* proof_note;      // the proof's description of the concealed size
+};
+
+// Assumed physical ranges (an error outside: no absorber of this kind has the value) and
+// plausible ones (a warning outside) of the effect parameters in a config file; the
+// diagnosis's own fit bounds (lower, upper) are tighter and relative to the device.
+inline constexpr EffectSpec kEffects[] = {
+    {"seal_leakage", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "gas leaks past the piston seal between C and D",
+     "core/model.cpp rhs: an orifice (MODEL.md 3, C_d = 1) between C and D beside the valve", 1,
+     false, false, 3, "8e-8 m^2 (a 0.32 mm hole; 4 % of the open valve's C_d A_v)"},
+    {"rod_leakage", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "gas escapes from D to ambient past the rod seal",
+     "core/model.cpp rhs: an orifice (C_d = 1) between D and ambient (gas that leaks in is at T_a)",
+     1, false, false, 3, "5e-9 m^2 (a 0.08 mm hole)"},
+    {"valve_delay", EffectDomain::kDevice, EffectHook::kController,
+     "the valve follows its command late",
+     "core/simulate.cpp: added to the controller's dead time tau", 1, true, false, 3,
+     "3 ms dead time of the valve after its command"},
+    {"viscous_friction", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "there is friction proportional to speed",
+     "core/model.cpp friction_force: c zdot beside the Coulomb law", 1, false, false, 3,
+     "200 N s/m (50 N at 0.25 m/s)"},
+    {"dead_volume", EffectDomain::kDevice, EffectHook::kGeometry,
+     "the chambers hold unswept dead volume",
+     "core/device.cpp chamber_geometry: added to V_C0 and V_D0 (the wetted areas follow)", 1, false,
+     false, 4, "10 cm^3 on C (11 % of V_C0), 3 cm^3 on D (26 % of V_D0)"},
+    {"temperature_sensor_lag", EffectDomain::kAcquisition, EffectHook::kFirstOrderLag,
+     "the temperature sensors lag the gas",
+     "core/measurement.cpp: the temperature channels read T_m with tau dT_m/dt = T - T_m", 1, false,
+     false, 3, "50 ms time constant of both temperature sensors"},
+    {"piston_inertia", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "the moving mass adds m z'' to the force",
+     "core/model.cpp: (M + m) zddot in an impact, F_e + m zddot in the reaction force", 1, false,
+     false, 3, "1.5 kg moving mass (30 N at the 20 m/s^2 blends)"},
+    {"channel_delay", EffectDomain::kAcquisition, EffectHook::kTimeShift,
+     "recorded channels lag the displacement",
+     "core/measurement.cpp: a channel at t reads the signal at t - delay", 0, false, true, 0,
+     "pressure channels 10 ms late (F and T on time)"},
+    {"convective_heat_transfer", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "wall heat transfer grows with the gas motion",
+     "core/model.cpp rhs: alpha -> alpha + k abs(zdot) in eq (12)", 1, false, false, 3,
+     "k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s)"},
+};
+
+namespace effect_sizes {
+using R = SizeReference;
+constexpr FitSize abs(double v) { return {v, R::kAbsolute}; }
+constexpr FitSize of(double f, R reference, double cap = 1e300) { return {f, reference, cap}; }
+constexpr FitSize kZero{};
+}  // namespace effect_sizes
+
+inline constexpr EffectParameterSpec kEffectParameters[] = {
+    // id, name, unit, physical, plausible, group, lower, upper, scale, starts, proof
+    {"seal_leakage",
+     "leak_area",
+     "m^2",
+     {0.0, 0.1},
+     {0.0, 1e-5},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::of(0.5, SizeReference::kValveArea),
+     effect_sizes::of(0.02, SizeReference::kValveArea),
+     {effect_sizes::of(0.003, SizeReference::kValveArea),
+      effect_sizes::of(0.02, SizeReference::kValveArea),
+      effect_sizes::of(0.1, SizeReference::kValveArea)},
+     8e-8},
+    {"rod_leakage",
+     "leak_area",
+     "m^2",
+     {0.0, 0.1},
+     {0.0, 1e-5},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::of(0.05, SizeReference::kValveArea),
+     effect_sizes::of(0.002, SizeReference::kValveArea),
+     {effect_sizes::of(0.0005, SizeReference::kValveArea),
+      effect_sizes::of(0.003, SizeReference::kValveArea),
+      effect_sizes::of(0.015, SizeReference::kValveArea)},
+     5e-9},
+    {"valve_delay",
+     "delay",
+     "s",
+     {0.0, 10.0},
+     {0.0, 0.1},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::of(0.2, SizeReference::kDuration, 0.05),
+     effect_sizes::abs(2e-3),
+     {effect_sizes::abs(0.5e-3), effect_sizes::abs(2e-3), effect_sizes::abs(6e-3)},
+     3e-3},
+    {"viscous_friction",
+     "damping",
+     "N s/m",
+     {0.0, 1e7},
+     {0.0, 1e4},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::abs(5000.0),
+     effect_sizes::abs(100.0),
+     {effect_sizes::abs(30.0), effect_sizes::abs(150.0), effect_sizes::abs(600.0)},
+     200.0},
+    {"dead_volume",
+     "volume_C",
+     "m^3",
+     {0.0, 1.0},
+     {0.0, 0.05},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::of(1.0, SizeReference::kVolumeC0),
+     effect_sizes::of(0.05, SizeReference::kVolumeC0),
+     {effect_sizes::of(0.05, SizeReference::kVolumeC0), effect_sizes::kZero,
+      effect_sizes::of(0.1, SizeReference::kVolumeC0),
+      effect_sizes::of(0.02, SizeReference::kVolumeC0)},
+     1e-5},
+    {"dead_volume",
+     "volume_D",
+     "m^3",
+     {0.0, 1.0},
+     {0.0, 0.05},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::of(2.0, SizeReference::kVolumeD0),
+     effect_sizes::of(0.1, SizeReference::kVolumeD0),
+     {effect_sizes::kZero, effect_sizes::of(0.2, SizeReference::kVolumeD0),
+      effect_sizes::of(0.2, SizeReference::kVolumeD0),
+      effect_sizes::of(0.05, SizeReference::kVolumeD0)},
+     3e-6},
+    {"temperature_sensor_lag",
+     "time_constant",
+     "s",
+     {0.0, 1000.0},
+     {0.0, 5.0},
+     ChannelGroup::kTemperature,
+     effect_sizes::kZero,
+     effect_sizes::of(1.0, SizeReference::kDuration, 2.0),
+     effect_sizes::abs(0.05),
+     {effect_sizes::abs(0.01), effect_sizes::abs(0.05), effect_sizes::abs(0.2)},
+     0.05},
+    {"piston_inertia",
+     "mass",
+     "kg",
+     {0.0, 1e5},
+     {0.0, 100.0},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::abs(50.0),
+     effect_sizes::abs(1.0),
+     {effect_sizes::abs(0.3), effect_sizes::abs(1.5), effect_sizes::abs(6.0)},
+     1.5},
+    {"channel_delay",
+     "delay_p",
+     "s",
+     {0.0, 10.0},
+     {0.0, 1.0},
+     ChannelGroup::kPressure,
+     effect_sizes::kZero,
+     effect_sizes::of(0.25, SizeReference::kDuration, 0.5),
+     effect_sizes::abs(2e-3),
+     {},
+     0.01},
+    {"channel_delay",
+     "delay_F",
+     "s",
+     {0.0, 10.0},
+     {0.0, 1.0},
+     ChannelGroup::kForce,
+     effect_sizes::kZero,
+     effect_sizes::of(0.25, SizeReference::kDuration, 0.5),
+     effect_sizes::abs(2e-3),
+     {},
+     0.0},
+    {"channel_delay",
+     "delay_T",
+     "s",
+     {0.0, 10.0},
+     {0.0, 1.0},
+     ChannelGroup::kTemperature,
+     effect_sizes::kZero,
+     effect_sizes::of(0.25, SizeReference::kDuration, 0.5),
+     effect_sizes::abs(2e-3),
+     {},
+     0.0},
+    {"convective_heat_transfer",
+     "speed_coefficient",
+     "W/(m^2 K) per m/s",
+     {0.0, 1e6},
+     {0.0, 1e4},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::abs(5000.0),
+     effect_sizes::abs(50.0),
+     {effect_sizes::abs(20.0), effect_sizes::abs(100.0), effect_sizes::abs(400.0)},
+     100.0},
+};
+
+inline constexpr int kEffectCount = static_cast<int>(std::size(kEffects));
+inline constexpr int kEffectParameterCount = static_cast<int>(std::size(kEffectParameters));
+
+// The index of an effect id in kEffects, -1 when there is none.
+constexpr int find_effect(std::string_view id) {
+  for (int e = 0; e < kEffectCount; ++e)
+    if (id == kEffects[e].id) return e;
+  return -1;
+}
+
+// The parameters of effect `e`: kEffectParameters[first, first + count).
+struct ParameterSpan {
+  int first = 0, count = 0;
+};
+constexpr ParameterSpan effect_parameters(int e) {
+  ParameterSpan span{-1, 0};
+  for (int i = 0; i < kEffectParameterCount; ++i) {
+    if (std::string_view(kEffectParameters[i].effect) != kEffects[e].id) continue;
+    if (span.first < 0) span.first = i;
+    ++span.count;
+  }
+  return span;
+}
+
+// The flat index of "id.name", at compile time where it is used in a constant expression.
+consteval int effect_parameter(std::string_view key) {
+  const size_t dot = key.find('.');
+  for (int i = 0; i < kEffectParameterCount; ++i) {
+    if (key.substr(0, dot) == kEffectParameters[i].effect &&
+        key.substr(dot + 1) == kEffectParameters[i].name)
+      return i;
+  }
+  throw "effect_parameter: no such effect parameter in kEffectParameters";
+}
+
+// The same at run time (-1 when there is none).
+int find_effect_parameter(std::string_view key);
+
+// The values of every effect parameter, all 0 by default: the MODEL.md baseline.
+class EffectValues {
+ public:
+  double operator[](int index) const { return values_[index]; }
+  void set(int index, double value);  // a valid index (PAA_CHECK)
+  // Effect `e` is on: one of its parameters is not 0.
+  bool active(int e) const;
+  bool any() const;
+  friend bool operator==(const EffectValues&, const EffectValues&) = default;
+
+ private:
+  std::array<double, kEffectParameterCount> values_{};
+};
+
+// The value of a fit size on a set of the given references.
+struct SizeReferences {
+  double valve_area = 0, volume_C0 = 0, volume_D0 = 0, duration = 0;
+};
+double fit_size(const FitSize& size, const SizeReferences& references);
+
+}  // namespace paa
