@@ -212,7 +212,7 @@ int run_optimize(const OptimizeArgs& a) {
                    r.c_str());
     }
     std::fprintf(stderr, "paa optimize: nothing written\n");
-    return 3;
+    return exit_code(ExitCode::kNegative);
   }
 
   for (const std::string& w : problem.base.warnings)
@@ -729,9 +729,9 @@ int run_optimize(const OptimizeArgs& a) {
                simulations, wall);
   if (!any_feasible) {
     std::fprintf(stderr, "paa optimize: no design kept every limit: no design.toml written\n");
-    return 4;
+    return exit_code(ExitCode::kNegative);
   }
-  return 0;
+  return exit_code(ExitCode::kDone);
 }
 
 void register_optimize(CLI::App& app) {
@@ -739,7 +739,8 @@ void register_optimize(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "optimize",
       "design optimisation over an impact-speed range: fixed and adaptive force thresholds "
-      "(NLopt), CVODE check, Ipopt bound; exit code 3 for an infeasible problem");
+      "(NLopt), CVODE check, Ipopt bound; exit code 3 for an infeasible problem or no feasible "
+      "design");
   cmd->add_option("problem", args->problem_path,
                   "problem file (TOML: [problem], [design] and device tables); default: built-in");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();

@@ -38,22 +38,21 @@ int main(int argc, char** argv) {
   paa::register_diagnose(app);
   paa::register_diagnosis_proof(app);
   paa::register_force_ref_scan(app);
-  // Exit codes: 0 done; 1 bad input (a flag, a file, an output folder) or an error, with a
-  // message naming it; 2 a simulation failed (simulate, paper); 3 simulate: the impact bottomed
-  // out or hit its time limit, optimize: an infeasible problem; 4 no feasible design (optimize).
+  app.footer(paa::kExitCodeRule);  // the one rule (studies/cli_checks.h ExitCode)
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 1;  // --help is not an error; every refused flag is exit code 1
+    return paa::exit_code(code == 0 ? paa::ExitCode::kDone
+                                    : paa::ExitCode::kRefused);  // --help is not an error
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr,
                  "paa: error: out of memory (std::bad_alloc): the job is larger than this "
                  "machine's memory; make the study, grid, sample count or --points smaller\n");
-    return 1;
+    return paa::exit_code(paa::ExitCode::kRefused);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "paa: error: %s\n", paa::with_final_names(e.what()).c_str());
-    return 1;
+    return paa::exit_code(paa::ExitCode::kRefused);
   }
   return paa::command_exit_code();
 }

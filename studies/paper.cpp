@@ -358,7 +358,7 @@ int run_paper(const PaperArgs& args) {
   const std::string dir = folder.staging();
   std::vector<TestOutcome> outcomes;
   Progress progress("paa paper", static_cast<long>(tests.size()));
-  int code = 0;
+  int code = exit_code(ExitCode::kDone);
   for (const PaperTest& t : tests) {
     TestOutcome o;
     o.test = t;
@@ -369,13 +369,13 @@ int run_paper(const PaperArgs& args) {
     if (o.fast.ok()) {
       write_file_atomic(dir + "/" + t.name + ".csv", timeseries_csv(trajectory));
     } else {
-      code = 2;
+      code = exit_code(ExitCode::kRunFailed);
     }
     if (args.cross_check) {
       clock.restart();
       o.cvode = run_paper_test(t, IntegratorKind::kCvode, args.rtol);
       o.cvode_time = clock.seconds();
-      if (!o.cvode.ok()) code = 2;
+      if (!o.cvode.ok()) code = exit_code(ExitCode::kRunFailed);
       o.max_rel = max_relative_difference(o.fast, o.cvode, &o.worst_figure);
     }
     outcomes.push_back(std::move(o));

@@ -158,7 +158,7 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
     folder.commit();  // the folder now holds this (failed) run only: old series and plots go
     out << human_summary(setup, result, run_time);
     out << "  wrote " << dir << "/summary.json (failed simulation: no time series, no plots)\n";
-    return 2;
+    return exit_code(ExitCode::kRunFailed);
   }
   folder.write("timeseries.csv", timeseries_csv(trajectory));
   folder.write("summary.json", json_text(summary));
@@ -176,8 +176,9 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   for (const std::string& w : written) out << ", " << dir << "/" << w;
   out << "\n";
   if (!plot_error.empty()) std::cerr << "paa simulate: warning: plots: " << plot_error << "\n";
-  // Exit code 3: the run ended, but not in a stop of the body (some figures are null).
-  return result.impact && !stopped_the_body(result.outcome) ? 3 : 0;
+  // The run ended, but not in a stop of the body (some figures are null): the answer is no.
+  return exit_code(result.impact && !stopped_the_body(result.outcome) ? ExitCode::kNegative
+                                                                      : ExitCode::kDone);
 }
 
 void register_simulate(CLI::App& app) {

@@ -12,6 +12,10 @@ foreach(area core optim studies)
                          PROPERTIES ENVIRONMENT "PAA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+# studies_tests also runs the built `paa` (tests/studies/cli_checks_test.cpp: `paa --help`).
+if(TARGET paa AND TARGET studies_tests)
+  add_dependencies(studies_tests paa)
+endif()
 
 # The bad-input suite (issue 8): a catalogue of bad inputs run on the built `paa` binary, one
 # test per class (robustness_tests), and the writer of results/robustness.md (robustness_report,

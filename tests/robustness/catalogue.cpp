@@ -737,7 +737,7 @@ void odd_names() {
                  std::function<void(const Sandbox&)> setup) {
     args.insert(args.end(), {"--out", kHostile});
     Case& c = add(cls, name, args, {}, std::move(setup));
-    writes(c, kHostile, {0, 4});
+    writes(c, kHostile, {0, 3});  // optimize: 3 when no design is feasible
     c.check = [](const Sandbox& s, const RunResult& r) {
       std::string e = no_injection(s, r);
       return e.empty() ? has_png(s, kHostile) : e;

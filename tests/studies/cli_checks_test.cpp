@@ -1,0 +1,38 @@
+// Tests of studies/cli_checks.h: the one exit-code rule of `paa`.
+#include "studies/cli_checks.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "studies/process.h"
+
+namespace paa {
+namespace {
+
+// The codes are the documented numbers, and the rule `paa --help` prints names each of them.
+TEST(ExitCodeRule, OneRuleForEveryCommand) {
+  EXPECT_EQ(exit_code(ExitCode::kDone), 0);
+  EXPECT_EQ(exit_code(ExitCode::kRefused), 1);
+  EXPECT_EQ(exit_code(ExitCode::kRunFailed), 2);
+  EXPECT_EQ(exit_code(ExitCode::kNegative), 3);
+  const std::string rule = kExitCodeRule;
+  for (const char* words : {"0 done", "1 bad input", "2 a simulation failed", "3 done, but",
+                            "no feasible design", "bottomed out"})
+    EXPECT_NE(rule.find(words), std::string::npos) << words;
+}
+
+// `paa --help` states the rule (and exits 0); a refused flag is exit code 1.
+TEST(ExitCodeRule, PaaHelpStatesItAndABadFlagIsRefused) {
+  const std::string paa = std::string(PAA_BINARY_DIR) + "/paa";
+  if (!std::filesystem::exists(paa)) GTEST_SKIP() << "no built paa at " << paa;
+  const ProcessResult help = run_process({paa, "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("Exit codes (every command)"), std::string::npos) << help.output;
+  const ProcessResult bad = run_process({paa, "simulate", "--no-such-flag"});
+  EXPECT_EQ(bad.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace paa
