@@ -111,7 +111,8 @@ double parameter_step(const Model& model, int k) {
 }
 
 // The model and, per smooth parameter with an rhs index, the two models the centred
-// difference evaluates (Model::with_parameter: the model itself is never changed).
+// difference evaluates (Model::with_parameter: the model itself is never changed). `model`
+// must outlive the Problem (both live in kinematic_sensitivity's frame).
 struct Problem {
   const Model* model;
   Mode mode;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/parameters.h"
 #include "tests/reference_problems.h"
 
 namespace paa {
@@ -286,4 +287,13 @@ TEST(DesignEvaluator, ObjectivesAggregateTheSpeeds) {
 }
 
 }  // namespace
+// Every design variable is a registry key (core/parameters.h) with the registry's unit.
+TEST(DesignVariables, EachNamesARegistryKeyWithItsUnit) {
+  for (int i = 0; i < kNumDesignVariables; ++i) {
+    const ParameterSpec* spec = find_parameter(design_variable_key(i));
+    ASSERT_NE(spec, nullptr) << design_variable_key(i);
+    EXPECT_EQ(spec->unit, design_variable_unit(i)) << design_variable_key(i);
+  }
+}
+
 }  // namespace paa

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "core/model.h"
+#include "core/parameters.h"
 #include "tests/reference_problems.h"
 
 namespace paa {
@@ -80,4 +82,16 @@ TEST(ForwardSensitivity, SealedValveHasNoValveSensitivity) {
 }
 
 }  // namespace
+// Every sensitivity parameter and every model parameter is a registry key (core/parameters.h).
+TEST(SensitivityParameters, EachNamesARegistryKey) {
+  for (int j = 0; j <= static_cast<int>(SensitivityParameter::kHysteresis); ++j) {
+    const char* key = sensitivity_parameter_name(static_cast<SensitivityParameter>(j));
+    EXPECT_NE(find_parameter(key), nullptr) << key;
+  }
+  for (int p = 0; p < kNumModelParameters; ++p) {
+    const char* key = model_parameter_key(static_cast<ModelParameter>(p));
+    EXPECT_NE(find_parameter(key), nullptr) << key;
+  }
+}
+
 }  // namespace paa
