@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/effects.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
@@ -146,6 +147,18 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   summary["integrator"] = integrator_name(setup.options.integrator);
   summary["rtol"] = setup.options.settings.rtol;
   summary["gas_model"] = kGasModelNames.name(setup.scenario.options.gas_model);
+  // The effects switched on ([effects.<id>] tables, core/effects.h), by id and parameter; the
+  // key is absent for the baseline model (no effect on), as before issue 10.
+  if (setup.scenario.effects.any()) {
+    nlohmann::json effects = nlohmann::json::object();
+    for (int e = 0; e < kEffectCount; ++e) {
+      if (!setup.scenario.effects.active(e)) continue;
+      const ParameterSpan span = effect_parameters(e);
+      for (int i = span.first; i < span.first + span.count; ++i)
+        effects[kEffects[e].id][kEffectParameters[i].name] = setup.scenario.effects[i];
+    }
+    summary["effects"] = effects;
+  }
   if (setup.scenario.options.gas_model == GasModel::kPolytropic)
     summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
   summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;

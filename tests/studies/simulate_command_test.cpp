@@ -101,6 +101,30 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   EXPECT_NE(out.str().find(" N\n"), std::string::npos);
 }
 
+// A config's [effects] tables reach the simulation (issue 11 writes calibrated.toml this way):
+// viscous friction brakes the impact in a shorter stroke, and summary.json names the effect.
+TEST(SimulateCommand, EffectsTablesOfTheConfigAreSimulatedAndReported) {
+  const fs::path root = testing::fresh_dir();
+  const std::string impact = "[test]\ndrive = \"impact\"\nmass = 5.0\nspeed = 5.0\n";
+  testing::write_file(root / "a.toml", impact);
+  testing::write_file(root / "b.toml", impact + "[effects.viscous_friction]\ndamping = 200.0\n");
+  double stroke[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    SimulateArgs args;
+    args.config_path = (root / (k ? "b.toml" : "a.toml")).string();
+    args.out_dir = (root / (k ? "ob" : "oa")).string();
+    args.plots = false;
+    std::ostringstream out;
+    ASSERT_EQ(run_simulate(args, out), 0);
+    const nlohmann::json s = read_json(fs::path(args.out_dir) / "summary.json");
+    stroke[k] = s["stroke_used"].get<double>();
+    EXPECT_EQ(s.contains("effects"), k == 1);
+    if (k == 1) EXPECT_EQ(s["effects"]["viscous_friction"]["damping"], 200.0);
+  }
+  // 200 N s/m at up to 5 m/s is up to 1 kN beside the gas force: clearly less stroke.
+  EXPECT_LT(stroke[1], 0.9 * stroke[0]);
+}
+
 TEST(SimulateCommand, TriangleConfigFileOnCvodeWithThePolytropicModel) {
   const fs::path root = testing::fresh_dir();
   const fs::path config = root / "triangle.toml";
