@@ -47,9 +47,44 @@ endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
 
+# The Python module `paa` (app/python/, README "Python"): pybind11 and numpy from Debian's
+# packages. Debian's interpreter (/usr/bin/python3, which has python3-numpy) is the default even
+# when another python3 comes first on PATH (pyenv's has no numpy); -DPython_EXECUTABLE=...
+# chooses another. PAA_PYTHON is ON by default when pybind11, the Python headers and numpy are
+# found, and then the libraries are compiled as position-independent code (they are linked into
+# the shared module); -fno-semantic-interposition keeps the inlining of a non-PIC build.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the paa module")
+endif()
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(PAA_PYTHON_FOUND OFF)
+if(Python_Interpreter_FOUND AND Python_Development.Module_FOUND AND Python_NumPy_FOUND
+   AND pybind11_FOUND)
+  set(PAA_PYTHON_FOUND ON)
+endif()
+option(PAA_PYTHON "Build the paa Python module (pybind11, numpy)" ${PAA_PYTHON_FOUND})
+if(PAA_PYTHON)
+  if(NOT PAA_PYTHON_FOUND)
+    message(FATAL_ERROR "PAA_PYTHON=ON needs pybind11-dev, python3-dev and python3-numpy "
+                        "(scripts/install-deps.sh); Python_EXECUTABLE = ${Python_EXECUTABLE}")
+  endif()
+  message(STATUS "paa Python module: ${Python_EXECUTABLE} (Python ${Python_VERSION}, numpy "
+                 "${Python_NumPy_VERSION}, pybind11 ${pybind11_VERSION})")
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(studies)
+if(PAA_PYTHON)
+  add_subdirectory(app/python)
+endif()
 
 enable_testing()
 find_package(GTest REQUIRED)

@@ -27,9 +27,12 @@ class Run {
         mode_(mode),
         nested_(mode == ThresholdMode::kAdaptive || s.nested_fixed),
         space_(ev.problem(), nested_),
-        progress_(progress) {
+        progress_(progress),
+        stop_(s.stop) {
     budget_ = evaluation_budget(s, mode);
   }
+  // The NLopt stage running now (told to stop when stop_ is set), or null.
+  void set_active(nlopt_opt opt) { active_ = opt; }
 
   const DesignSpace& space() const { return space_; }
   const DesignProblem& problem() const { return ev_.problem(); }
@@ -47,6 +50,10 @@ class Run {
   }
 
   DesignEvaluation evaluate_point(const DesignPoint& x) {
+    if (stop_ && stop_->load() && have_best_) {  // cancelled: no more simulations
+      if (active_) nlopt_force_stop(active_);
+      return best_;
+    }
     if (mode_ == ThresholdMode::kAdaptive) {
       DesignEvaluation e = ev_.evaluate_adaptive(x);
       record(x, e);
@@ -139,6 +146,8 @@ class Run {
   bool nested_;
   DesignSpace space_;
   const ProgressCallback& progress_;
+  const std::atomic<bool>* stop_;
+  nlopt_opt active_ = nullptr;
   long budget_ = 0;
   long evaluations_ = 0;
   std::string stage_ = "global";
@@ -250,7 +259,9 @@ int polish(Run& run, const DesignPoint& x, const OptimizerSettings& s) {
   nlopt_set_xtol_abs1(opt, s.local_xtol);
   nlopt_set_maxeval(opt, static_cast<int>(s.local_evaluations));
   double f = 0.0;
+  run.set_active(opt);
   const int code = nlopt_optimize(opt, u.data(), &f);
+  run.set_active(nullptr);
   nlopt_destroy(opt);
   return code;
 }
@@ -330,7 +341,9 @@ OptimizationResult optimize_design(const DesignEvaluator& ev, ThresholdMode mode
       nlopt_set_maxeval(opt, static_cast<int>(s.global_evaluations));
       double f = 0.0;
       std::vector<double> x = u;
+      run.set_active(opt);
       result.global_code = nlopt_optimize(opt, x.data(), &f);
+      run.set_active(nullptr);
       nlopt_destroy(opt);
     }
     // Local stage(s): from each of the best distinct global points (fixed mode: after a

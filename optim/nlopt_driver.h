@@ -22,6 +22,7 @@
 //   every evaluation (optim/ must not print).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -71,6 +72,11 @@ struct OptimizerSettings {
   unsigned long seed = 1;
   double local_initial_step = 0.05;  // [-] COBYLA's first step on the unit cube
   double local_xtol = 1e-5;          // [-] COBYLA's stop on the unit cube
+  // Cancel (the Python module's KeyboardInterrupt): when another thread sets it, every later
+  // evaluation request is answered with the best evaluation so far without simulating, and
+  // the running NLopt stage is stopped (nlopt_force_stop); the result is then the best so far.
+  // Null: never stopped. The flag must outlive optimize_design().
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct ProgressInfo {

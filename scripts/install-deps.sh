@@ -11,5 +11,6 @@ $SUDO apt-get install -y --no-install-recommends \
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   gnuplot-nox \
+  pybind11-dev python3-dev python3-numpy python3-pytest \
   clang libclang-rt-14-dev clang-format \
   libopenmpi-dev openmpi-bin

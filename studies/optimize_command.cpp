@@ -189,8 +189,9 @@ std::string schedule_note(const OptimizationResult& r) {
 
 int run_optimize(const OptimizeArgs& a) {
   const double t_start = now_seconds();
-  const DesignProblem problem =
-      a.problem_path.empty() ? default_design_problem() : load_design_problem(a.problem_path);
+  const DesignProblem problem = a.problem                ? *a.problem
+                                : a.problem_path.empty() ? default_design_problem()
+                                                         : load_design_problem(a.problem_path);
   if (!a.write_problem.empty()) {
     write_file_atomic(a.write_problem,
                       "# Design problem of `paa optimize` (optim/design_problem.h), written by\n"
@@ -254,19 +255,25 @@ int run_optimize(const OptimizeArgs& a) {
   fixed_s.seed = a.seed;
   fixed_s.global_evaluations = a.evaluations;
   fixed_s.local_evaluations = std::max<long>(1, a.evaluations / 5);
+  fixed_s.stop = a.cancel;
   // Adaptive evaluations cost ~70x more simulations each (the inner search per speed).
   OptimizerSettings adaptive_s = fixed_s;
   adaptive_s.global_evaluations = a.adaptive_evaluations;
   adaptive_s.local_evaluations = std::max<long>(1, a.adaptive_evaluations / 3);
 
-  auto progress_for = [](const std::string& label, long total) {
+  auto cancelled = [&a] { return a.cancel && a.cancel->load(); };
+  auto progress_for = [&a](const std::string& label, long total) {
     auto bar = std::make_shared<Progress>(label, total);
-    return std::make_pair(bar, ProgressCallback([bar](const ProgressInfo&) { bar->advance(); }));
+    return std::make_pair(bar, ProgressCallback([bar, &a, label](const ProgressInfo& p) {
+                            bar->advance();
+                            if (a.on_progress) a.on_progress(label, p.evaluation, p.budget);
+                          }));
   };
   auto [fixed_bar, fixed_cb] =
       progress_for("optimize fixed threshold", evaluation_budget(fixed_s, ThresholdMode::kFixed));
   const OptimizationResult fixed_r = optimize_design(ev, ThresholdMode::kFixed, fixed_s, fixed_cb);
   fixed_bar->finish();
+  if (cancelled()) return kOptimizeCancelled;
   std::fprintf(stderr, "  fixed: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
                fixed_r.evaluation.objective,
                fixed_r.evaluation.feasible ? "feasible" : "infeasible", fixed_r.evaluations,
@@ -306,6 +313,7 @@ int run_optimize(const OptimizeArgs& a) {
     // Stochastic algorithms at three seeds (seed, seed + 1, seed + 2); DIRECT-L is
     // deterministic (one run). Six runs of the fixed mode: progress with the time left.
     Progress compare_bar("optimize: global algorithms compared", 6);
+    long compared = 0;
     for (GlobalAlgorithm g :
          {GlobalAlgorithm::kDirectL, GlobalAlgorithm::kIsres, GlobalAlgorithm::kCrs2}) {
       const int runs = g == GlobalAlgorithm::kDirectL ? 1 : 3;
@@ -318,6 +326,8 @@ int run_optimize(const OptimizeArgs& a) {
                      global_algorithm_name(g), other.seed);
         add_comparison(optimize_design(ev, ThresholdMode::kFixed, other));
         compare_bar.advance();
+        if (cancelled()) return kOptimizeCancelled;
+        if (a.on_progress) a.on_progress("optimize: global algorithms compared", ++compared, 6);
       }
     }
     compare_bar.finish();
@@ -328,6 +338,7 @@ int run_optimize(const OptimizeArgs& a) {
   const OptimizationResult adaptive_r =
       optimize_design(ev, ThresholdMode::kAdaptive, adaptive_s, adaptive_cb);
   adaptive_bar->finish();
+  if (cancelled()) return kOptimizeCancelled;
   std::fprintf(
       stderr, "  adaptive: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
       adaptive_r.evaluation.objective, adaptive_r.evaluation.feasible ? "feasible" : "infeasible",
@@ -353,6 +364,7 @@ int run_optimize(const OptimizeArgs& a) {
   const DesignEvaluation adaptive_cvode =
       cvode_ev.evaluate_schedule(adaptive_r.point, adaptive_r.force_refs);
 
+  if (cancelled()) return kOptimizeCancelled;
   // 6. The Ipopt bound at the top speed, for each design's hardware and the paper's device.
   const double v_top = problem.speeds.back();
   json bound_json = json::array();

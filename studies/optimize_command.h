@@ -9,7 +9,12 @@
 // problem files throw InputError / InputError naming the file, the key and the rule.
 #pragma once
 
+#include <atomic>
+#include <functional>
+#include <optional>
 #include <string>
+
+#include "optim/design_problem.h"
 
 namespace paa {
 
@@ -27,7 +32,18 @@ struct OptimizeArgs {
   int bound_intervals = 100;   // collocation intervals of the bound
   std::string write_problem;   // write the problem as TOML here and stop
   bool force = false;          // start a job estimated above 30 min (work_estimate.h)
+  // Hooks of in-process callers (the Python module). on_progress(stage, done, total) is called
+  // on the calling thread after every evaluation of the fixed and adaptive stages and after
+  // each run of the global-algorithm comparison; it must not throw (it runs inside NLopt).
+  // cancel: when another thread sets it, the NLopt stages stop (OptimizerSettings::stop) and
+  // run_optimize returns kOptimizeCancelled at its next stage, with nothing written.
+  std::function<void(const std::string& stage, long done, long total)> on_progress;
+  std::optional<DesignProblem> problem;  // a problem already read, used instead of problem_path
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+// run_optimize's exit code when OptimizeArgs::cancel was set (as a shell reports SIGINT).
+constexpr int kOptimizeCancelled = 130;
 
 int run_optimize(const OptimizeArgs& args);
 

@@ -102,7 +102,9 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
     throw InputError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
                      ": must be a finite number in (0, 10]");
 
-  s.config = args.config_path.empty() ? default_config() : load_config(args.config_path);
+  s.config = args.config                ? *args.config
+             : args.config_path.empty() ? default_config()
+                                        : load_config(args.config_path);
   s.scenario = make_scenario(s.config);
   if (polytropic) {
     s.scenario.options.gas_model = GasModel::kPolytropic;

@@ -34,6 +34,7 @@
 #include <optional>
 #include <string>
 
+#include "core/config.h"
 #include "core/device.h"
 #include "core/integrator.h"
 #include "core/scenario.h"
@@ -53,6 +54,9 @@ struct SimulateArgs {
   long max_steps = 0;  // steps allowed, rejected ones included; 0 = IntegratorSettings' default
   bool plots = true;   // make the PNG plots
   bool force = false;  // allow --points above kPointsWithoutForce
+  // Hook of in-process callers (the Python module): a config already read (parse_config of a
+  // TOML text), simulated instead of config_path's.
+  std::optional<Config> config;
 };
 
 // Size checks: --points above kPointsWithoutForce needs --force (the message gives the size of

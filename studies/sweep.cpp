@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -716,11 +717,18 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   }
   const double t0 = now_seconds();
   std::vector<std::string> texts(todo.size());
+  const auto chunk_points = [&](long c) {
+    return std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
+  };
+  long todo_points = 0;
+  for (long c : todo) todo_points += chunk_points(c);
+  std::atomic<long> done_points{0};
   parallel_for(static_cast<long>(todo.size()), threads, [&](long k) {
     texts[k] = compute_chunk(s, points, todo[k]);
     // Written as soon as it is done: an interrupted run keeps every finished chunk.
     if (size == 1) write_file_atomic(chunk_path(o.out_dir, todo[k]), texts[k]);
     if (progress) progress->advance();
+    if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
   });
   for (long c : todo) {
     rep.computed += std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);

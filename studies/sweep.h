@@ -42,6 +42,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -117,6 +118,12 @@ struct SweepRunOptions {
   bool plots = true;     // summary.md and heat maps
   bool quiet = false;
   bool force = false;  // start a sweep estimated above kForceAboveSeconds (work_estimate.h)
+  // Hook of in-process callers (the Python module): called after every chunk this run
+  // computes with (points computed so far by this run, points it computes in all), from the
+  // worker threads, possibly at the same time (it must be thread-safe). It may throw to stop
+  // the sweep: no further chunk is started and run_sweep rethrows the exception once the
+  // running chunks are done (their parts stay on disk, nothing else is written).
+  std::function<void(long done, long total)> on_progress;
 };
 
 struct SweepRunReport {

@@ -30,3 +30,8 @@ add_executable(robustness_report ${CMAKE_CURRENT_SOURCE_DIR}/robustness/robustne
 target_link_libraries(robustness_report PRIVATE robustness_catalogue)
 add_dependencies(robustness_report paa)
 set_target_properties(robustness_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The Python module's tests (issue 13): pytest and the example script, when it is built.
+if(PAA_PYTHON)
+  add_subdirectory(python)
+endif()

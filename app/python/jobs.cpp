@@ -1,0 +1,217 @@
+// jobs.cpp: the adapter (jobs.h). The only file of app/python/ that calls the suite's C++
+// functions; each *_job says which job function it calls and which files it reads back.
+#include "app/python/jobs.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "app/python/runner.h"
+#include "app/python/temp_dir.h"
+#include "core/config.h"
+#include "core/input_error.h"
+#include "core/parallel.h"
+#include "core/recording.h"
+#include "core/text.h"
+#include "core/toml_reader.h"
+#include "optim/design_problem.h"
+#include "optim/diagnosis.h"
+#include "optim/nlopt_driver.h"
+#include "studies/io.h"
+#include "studies/optimize_command.h"
+#include "studies/simulate_command.h"
+#include "studies/study_file.h"
+#include "studies/sweep.h"
+
+namespace paa::python {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A CSV file the suite wrote (core/text.h split_csv_line), as cells.
+Table read_table(const std::string& path) {
+  Table table;
+  const std::vector<std::string> lines = text_lines(read_file(path));
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::vector<std::string> cells;
+    if (!split_csv_line(lines[i], &cells))
+      throw std::runtime_error(path + ":" + std::to_string(i + 1) + ": not a CSV line");
+    if (i == 0) {
+      table.header = std::move(cells);
+    } else {
+      table.rows.push_back(std::move(cells));
+    }
+  }
+  return table;
+}
+
+nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_file(path)); }
+
+}  // namespace
+
+// paa simulate: run_simulate() (studies/simulate_command.h) into a temporary folder without
+// plots; summary.json and timeseries.csv read back. A TOML text is read by parse_config (the
+// reader load_config uses for a file) and handed over in SimulateArgs::config.
+SimulateOutcome simulate_job(const SimulateRequest& r, JobContext& context) {
+  SimulateArgs args;
+  if (!r.config.path.empty()) {
+    args.config_path = r.config.path;
+  } else if (r.config.given()) {
+    args.config = parse_config(r.config.text, r.config.source, r.config.base_dir);
+  }
+  args.integrator = kIntegratorNames.parse(r.integrator, "integrator");
+  args.rtol = r.rtol;
+  args.gas_model = kGasModelNames.parse(r.model, "model");
+  args.polytropic_exponent = r.polytropic_exponent;
+  args.inlet_temperature_max = r.inlet_temperature_max;
+  args.points = r.points;
+  args.max_steps = r.max_steps;
+  args.plots = false;
+  args.force = true;  // Assumption: the caller asked for the points; the array is in memory
+  context.check_cancel();
+  context.progress("simulate", 0, 1);
+  const TempDir dir;
+  args.out_dir = dir.file("simulate");
+  SimulateOutcome out;
+  std::ostringstream text;
+  out.exit_code = run_simulate(args, text);
+  out.text = text.str();
+  out.summary = read_json(dir.file("simulate/summary.json"));
+  if (fs::exists(dir.file("simulate/timeseries.csv")))
+    out.series = read_table(dir.file("simulate/timeseries.csv"));
+  context.progress("simulate", 1, 1);
+  return out;
+}
+
+// paa sweep: parse_study / read_study + read_sweep_study, then run_sweep() (studies/sweep.h)
+// into a temporary folder without reports; sweep.csv read back. Progress and cancel through
+// SweepRunOptions::on_progress (after every chunk).
+SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
+  const StudyFile file = r.study.path.empty() ? parse_study(r.study.text, r.study.source, {"sweep"})
+                                              : read_study(r.study.path, {"sweep"});
+  const SweepStudy study = read_sweep_study(file);
+  context.check_cancel();
+  const TempDir dir;
+  SweepRunOptions options;
+  options.out_dir = dir.file("sweep");
+  options.threads = context.threads();
+  options.plots = false;
+  options.quiet = true;
+  options.force = r.force;
+  options.on_progress = [&context](long done, long total) {
+    context.progress("sweep", done, total);
+    context.check_cancel();
+  };
+  const SweepRunReport report = run_sweep(study, options);
+  SweepOutcome out;
+  out.table = read_table(dir.file("sweep/sweep.csv"));
+  out.run = {{"points", report.points},
+             {"computed", report.computed},
+             {"chunks", report.chunks},
+             {"seconds", report.seconds},
+             {"threads", thread_count(context.threads())}};
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const SweepParameter& p : study.parameters) {
+    parameters.push_back({{"name", p.name}, {"values", p.values}, {"ranged", p.ranged}});
+    if (p.ranged) parameters.back().update({{"min", p.min}, {"max", p.max}});
+  }
+  nlohmann::json limits = nlohmann::json::object();
+  for (const FigureLimit& l : study.limits) {
+    // An open side of a limit is null (JSON has no infinity).
+    limits[l.figure] = {{"min", std::isfinite(l.min) ? nlohmann::json(l.min) : nullptr},
+                        {"max", std::isfinite(l.max) ? nlohmann::json(l.max) : nullptr}};
+  }
+  out.study = {{"source", study.source},   {"design", study.lhs ? "lhs" : "grid"},
+               {"samples", study.samples}, {"seed", study.seed},
+               {"rtol", study.rtol},       {"integrator", integrator_name(study.integrator)},
+               {"parameters", parameters}, {"limits", limits}};
+  out.warnings = study.warnings;
+  return out;
+}
+
+// paa optimize: parse_design_problem / load_design_problem, then run_optimize()
+// (studies/optimize_command.h) into a temporary folder without plots; report.json, the CSV
+// tables and the design files read back. Progress through OptimizeArgs::on_progress, cancel
+// through OptimizeArgs::cancel (run_optimize returns kOptimizeCancelled).
+OptimizeOutcome optimize_job(const OptimizeRequest& r, JobContext& context) {
+  OptimizeArgs args;
+  args.problem = !r.problem.path.empty() ? load_design_problem(r.problem.path)
+                 : r.problem.given()
+                     ? parse_design_problem(r.problem.text, r.problem.source, r.problem.base_dir)
+                     : default_design_problem();
+  kGlobalAlgorithmNames.parse(r.global, "global");  // the name checked before any work
+  args.seed = r.seed;
+  args.evaluations = r.evaluations;
+  args.adaptive_evaluations = r.adaptive_evaluations;
+  args.global = r.global;
+  args.threads = static_cast<unsigned>(context.threads());
+  args.plots = false;
+  args.bound = r.bound;
+  args.compare_global = r.compare_global;
+  args.bound_intervals = r.bound_intervals;
+  args.force = r.force;
+  args.cancel = context.cancel_flag();
+  args.on_progress = [&context](const std::string& stage, long done, long total) {
+    context.progress(stage, done, total);
+  };
+  OptimizeOutcome out;
+  out.warnings = args.problem->base.warnings;
+  out.reasons = infeasibility_reasons(*args.problem);
+  context.check_cancel();
+  const TempDir dir;
+  args.out_dir = dir.file("optimize");
+  const int code = run_optimize(args);
+  if (code == kOptimizeCancelled) throw Cancelled();
+  if (code == 3) {
+    out.status = "infeasible_problem";
+    return out;
+  }
+  out.status = code == 4 ? "no_feasible_design" : "ok";
+  out.report = read_json(dir.file("optimize/report.json"));
+  for (const char* name : {"speeds", "history_fixed", "history_adaptive"}) {
+    const std::string path = dir.file(std::string("optimize/") + name + ".csv");
+    if (fs::exists(path)) out.tables[name] = read_table(path);
+  }
+  for (const char* name : {"design.toml", "design_adaptive.toml", "report.md"}) {
+    const std::string path = dir.file(std::string("optimize/") + name);
+    if (fs::exists(path)) out.files[name] = read_file(path);
+  }
+  return out;
+}
+
+// paa diagnose: load_recording_set (core/recording.h), diagnose() and report_json /
+// report_markdown (optim/diagnosis.h); nothing written. Progress: diagnose's log lines.
+// Assumption (read in diagnosis.cpp): `log` is called on the calling thread, outside any
+// parallel_for or try block, so Cancelled thrown from it leaves diagnose() at that line.
+DiagnoseOutcome diagnose_job(const DiagnoseRequest& r, JobContext& context) {
+  const std::vector<Recording> set = load_recording_set(r.recordings_dir);
+  DiagnosisOptions options;
+  options.threads = thread_count(context.threads());
+  options.significance = r.significance;
+  options.validate = r.validate;
+  options.candidates = r.candidates;
+  DiagnoseOutcome out;
+  for (const Recording& rec : set) {
+    out.warnings.insert(out.warnings.end(), rec.warnings.begin(), rec.warnings.end());
+    out.warnings.insert(out.warnings.end(), rec.config.warnings.begin(), rec.config.warnings.end());
+  }
+  context.check_cancel();
+  long lines = 0;
+  const DiagnosisReport report = diagnose(set, options, [&](const std::string& line) {
+    context.progress(line, ++lines, 0);
+    context.check_cancel();
+  });
+  out.report = nlohmann::json::parse(report_json(report));
+  out.markdown = report_markdown(report);
+  return out;
+}
+
+std::string default_config_toml() { return to_toml(default_config()); }
+
+std::vector<std::string> effect_ids_list() { return effect_ids(); }
+
+std::string toml_float_text(double value) { return toml_float(value); }
+std::string toml_string_text(const std::string& text) { return toml_string(text); }
+
+}  // namespace paa::python
