@@ -65,7 +65,14 @@ if(Python_Interpreter_FOUND AND Python_Development.Module_FOUND AND Python_NumPy
    AND pybind11_FOUND)
   set(PAA_PYTHON_FOUND ON)
 endif()
-option(PAA_PYTHON "Build the paa Python module (pybind11, numpy)" ${PAA_PYTHON_FOUND})
+# Not by default in a sanitizer or fuzzer build: an instrumented module cannot be loaded into an
+# uninstrumented interpreter (the sanitizer runtime must come first); the CI's first stage runs
+# the Python tests.
+set(_paa_python_default ${PAA_PYTHON_FOUND})
+if(PAA_SANITIZE OR PAA_FUZZ)
+  set(_paa_python_default OFF)
+endif()
+option(PAA_PYTHON "Build the paa Python module (pybind11, numpy)" ${_paa_python_default})
 if(PAA_PYTHON)
   if(NOT PAA_PYTHON_FOUND)
     message(FATAL_ERROR "PAA_PYTHON=ON needs pybind11-dev, python3-dev and python3-numpy "

@@ -3,7 +3,9 @@
 #include "optim/nlopt_driver.h"
 
 #include <gtest/gtest.h>
+#include <nlopt.h>
 
+#include <atomic>
 #include <cmath>
 
 namespace paa {
@@ -129,6 +131,30 @@ TEST(NloptDriver, HistoryAndProgressFollowEveryEvaluation) {
     EXPECT_GE(h.best_objective, best);
     best = h.best_objective;
   }
+}
+
+TEST(NloptDriver, StopFlagEndsEveryStageWithoutFurtherSimulations) {
+  DesignProblem p = default_design_problem();
+  p.speeds = {3.0};
+  DesignEvaluator ev(p, 1);
+  OptimizerSettings s;
+  s.global_evaluations = 400;
+  s.local_evaluations = 100;
+  s.scan_evaluations = 40;
+  std::atomic<bool> stop{false};
+  s.stop = &stop;
+  constexpr long kStopAfter = 7;  // evaluations before the flag is set
+  const OptimizationResult r =
+      optimize_design(ev, ThresholdMode::kFixed, s, [&](const ProgressInfo& info) {
+        if (info.evaluation == kStopAfter) stop = true;
+      });
+  // Nothing is simulated once the flag is set: the global stage, the local starts and the scans
+  // get the best evaluation so far instead.
+  EXPECT_EQ(r.evaluations, kStopAfter);
+  EXPECT_EQ(r.simulations, kStopAfter * static_cast<long>(p.speeds.size()));
+  EXPECT_EQ(r.global_code, NLOPT_FORCED_STOP);
+  // The result is the best of the evaluations made.
+  EXPECT_EQ(r.evaluation.objective, r.history.back().best_objective);
 }
 
 TEST(DesignSpace, MapsTheUnitCubeOntoTheBounds) {

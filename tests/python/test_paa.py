@@ -307,3 +307,34 @@ def test_diagnose_returns_the_report_json(tmp_path):
 def paa_source(relative):
     from conftest import SOURCE_DIR
     return str(SOURCE_DIR / relative)
+
+
+def test_keyboard_interrupt_stops_an_optimisation_inside_nlopt():
+    # OptimizerSettings::stop: the running NLopt stage ends at its next evaluation.
+    problem = tomllib.loads(open(paa_source("studies/optimize_default.toml")).read())
+    problem["problem"]["speeds"] = [3.0, 4.0]
+    reports = []
+
+    def callback(stage, done, total):
+        reports.append((stage, done, total))
+        if len(reports) == 1:
+            _thread.interrupt_main()
+
+    with pytest.raises(KeyboardInterrupt):
+        paa.optimize(problem, evaluations=3000, bound=False, compare_global=False, threads=1,
+                     progress=callback)
+    stage, done, total = reports[-1]
+    assert stage == "optimize fixed threshold" and done < total
+
+
+def test_an_exception_in_the_callback_stops_a_diagnosis():
+    lines = []
+
+    def callback(stage, done, total):
+        lines.append(stage)
+        raise ValueError("enough")
+
+    with pytest.raises(ValueError, match="enough"):
+        paa.diagnose(paa_source("results/diagnosis/sets/none/recordings"),
+                     candidates=["seal_leakage"], validate=False, progress=callback)
+    assert len(lines) == 1

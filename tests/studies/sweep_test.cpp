@@ -129,6 +129,38 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
   fs::remove_all(r.out_dir);
 }
 
+TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
+  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
+  SweepRunOptions o;
+  o.plots = false;
+  o.quiet = true;
+  o.threads = 1;
+  o.out_dir = temp_dir("progress");
+  std::vector<std::pair<long, long>> reports;
+  o.on_progress = [&](long done, long total) { reports.emplace_back(done, total); };
+  run_sweep(s, o);
+  // One report per chunk of 4 (the last of 2), counting points: 4, 8, 12, 16, 18 of 18.
+  const std::vector<std::pair<long, long>> expected = {
+      {4, 18}, {8, 18}, {12, 18}, {16, 18}, {18, 18}};
+  EXPECT_EQ(reports, expected);
+
+  // A hook that throws at the second chunk: no further chunk starts (one thread), run_sweep
+  // rethrows, the two finished parts stay and no sweep.csv is written.
+  SweepRunOptions stop = o;
+  stop.out_dir = temp_dir("stopped");
+  long calls = 0;
+  stop.on_progress = [&](long, long) {
+    if (++calls == 2) throw std::runtime_error("stop");
+  };
+  EXPECT_THROW(run_sweep(s, stop), std::runtime_error);
+  EXPECT_EQ(calls, 2);
+  EXPECT_TRUE(fs::exists(stop.out_dir + "/parts/chunk_000001.csv"));
+  EXPECT_FALSE(fs::exists(stop.out_dir + "/parts/chunk_000002.csv"));
+  EXPECT_FALSE(fs::exists(stop.out_dir + "/sweep.csv"));
+  fs::remove_all(o.out_dir);
+  fs::remove_all(stop.out_dir);
+}
+
 TEST(Sweep, LatinHypercubeSeededAndStratified) {
   std::string text = kStudy;
   const std::string lhs = R"(
