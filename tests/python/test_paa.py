@@ -20,6 +20,15 @@ def stable(summary):
     return {k: v for k, v in summary.items() if k not in VOLATILE}
 
 
+def without_times(value, keys):
+    """`value` with every dict entry named in `keys` (wall times: no run repeats them) dropped."""
+    if isinstance(value, dict):
+        return {k: without_times(v, keys) for k, v in value.items() if k not in keys}
+    if isinstance(value, list):
+        return [without_times(v, keys) for v in value]
+    return value
+
+
 def test_dict_string_and_path_configs_give_identical_results(tmp_path):
     text = paa.default_config()
     path = tmp_path / "default.toml"
@@ -257,22 +266,34 @@ def test_sweep_bad_key_names_the_table(small_sweep):
         paa.sweep(small_sweep)
 
 
-def test_optimize_returns_the_report_and_progress():
+def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
     problem_text = open(paa_source("studies/optimize_default.toml")).read()
     problem = tomllib.loads(problem_text)
     problem["problem"]["speeds"] = [3.0, 4.0]
-    problem["problem"].pop("speed_min", None)
-    problem["problem"].pop("speed_max", None)
+    path = tmp_path / "problem.toml"
+    path.write_text(paa.to_toml(problem))
     stages = {}
-    r = paa.optimize(problem, evaluations=40, adaptive_evaluations=6, bound=False,
+    r = paa.optimize(path, evaluations=40, adaptive_evaluations=6, bound=False,
                      compare_global=False, threads=2,
                      progress=lambda s, d, t: stages.__setitem__(s, (d, t)))
+    # The command line's report.json for the same problem and flags, but for the wall times.
+    out = tmp_path / "cli"
+    subprocess.run([str(paa_cli), "optimize", str(path), "--evaluations", "40",
+                    "--adaptive-evaluations", "6", "--no-bound", "--no-compare-global",
+                    "--no-plots", "--threads", "2", "--out", str(out)],
+                   check=True, capture_output=True)
+    times = {"wall_time", "mean_fast_simulation_time"}
+    assert without_times(r["report"], times) == \
+        without_times(json.loads((out / "report.json").read_text()), times)
+    assert r["files"]["design.toml"] == (out / "design.toml").read_text()
     assert r["status"] in ("ok", "no_feasible_design")
     report = r["report"]
     assert report["fixed"]["evaluations"] > 0
     assert set(r["tables"]) >= {"speeds", "history_fixed", "history_adaptive"}
     np.testing.assert_array_equal(r["tables"]["speeds"]["speed"], [3.0, 4.0])
     assert "optimize fixed threshold" in stages and "optimize adaptive threshold" in stages
+    done, total = stages["optimize fixed threshold"]
+    assert done == report["fixed"]["evaluations"] and total >= done
     if r["status"] == "ok":
         assert "design.toml" in r["files"]
         # design.toml loads back into simulate.
@@ -289,12 +310,18 @@ def test_optimize_infeasible_problem_is_a_status():
     assert r["reasons"] and r["report"] is None
 
 
-def test_diagnose_returns_the_report_json(tmp_path):
+def test_diagnose_returns_the_report_json(tmp_path, paa_cli):
     recordings = paa_source("results/diagnosis/sets/none/recordings")
     lines = []
     r = paa.diagnose(recordings, candidates=["seal_leakage"], validate=False, threads=2,
                      progress=lambda s, d, t: lines.append(s))
     report = r["report"]
+    out = tmp_path / "cli"
+    subprocess.run([str(paa_cli), "diagnose", recordings, "--candidates", "seal_leakage",
+                    "--no-validation", "--threads", "2", "--out", str(out)],
+                   check=True, capture_output=True)
+    assert without_times(report, {"seconds"}) == \
+        without_times(json.loads((out / "report.json").read_text()), {"seconds"})
     assert report["format"] == "paa-diagnosis/1"
     assert len(report["recordings"]) == 4
     assert report["effects"] == []  # the set without effects: nothing named
