@@ -65,11 +65,11 @@ if(Python_Interpreter_FOUND AND Python_Development.Module_FOUND AND Python_NumPy
    AND pybind11_FOUND)
   set(PAA_PYTHON_FOUND ON)
 endif()
-# Not by default in a sanitizer or fuzzer build: an instrumented module cannot be loaded into an
-# uninstrumented interpreter (the sanitizer runtime must come first); the CI's first stage runs
-# the Python tests.
+# A sanitizer build with GCC runs the Python tests with GCC's ASan runtime preloaded into the
+# uninstrumented interpreter (tests/python/CMakeLists.txt); with another compiler, and in a
+# fuzzer build, the module is not built by default.
 set(_paa_python_default ${PAA_PYTHON_FOUND})
-if(PAA_SANITIZE OR PAA_FUZZ)
+if(PAA_FUZZ OR (PAA_SANITIZE AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU"))
   set(_paa_python_default OFF)
 endif()
 option(PAA_PYTHON "Build the paa Python module (pybind11, numpy)" ${_paa_python_default})
