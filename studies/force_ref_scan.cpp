@@ -293,11 +293,10 @@ void write_force_ref_scan(const OutputFolder& folder, const ForceRefScan& scan, 
     for (double v : speeds)
       full.push_back(
           {"force_ref_scan_full.csv", "1", std::to_string(column++), fmt::format("{:g} m/s", v)});
-    column = 2;
-    for (double v : speeds)
-      window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(column++),
-                        fmt::format("{:g} m/s", v), 1.0, 1.0, "lines",
-                        fmt::format("lc {}", column - 2)});
+    for (size_t i = 0; i < speeds.size(); ++i)
+      window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(i + 2),
+                        fmt::format("{:g} m/s", speeds[i]), 1.0, 1.0, "lines",
+                        fmt::format("lc {}", i + 1)});
     for (size_t i = 0; i < speeds.size(); ++i)
       window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(column++), "", 1.0, 1.0,
                         "points", fmt::format("lc {} pt 7 ps 0.4", i + 1)});

@@ -7,6 +7,7 @@
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/output_folder.h"
+#include "studies/version.h"
 
 #ifdef PAA_WITH_MPI
 #include <mpi.h>
@@ -38,7 +39,24 @@ int main(int argc, char** argv) {
   paa::register_diagnose(app);
   paa::register_diagnosis_proof(app);
   paa::register_force_ref_scan(app);
-  app.footer(paa::kExitCodeRule);  // the one rule (studies/cli_checks.h ExitCode)
+  app.set_version_flag("--version", paa::version_line());
+  app.footer(std::string("\n") + paa::kExitCodeRule + "\n");  // the one rule (cli_checks.h)
+  // The first word that is not a flag names the command: an unknown one is said as such
+  // (CLI11 alone would answer "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    std::string commands;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == word;
+      commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "paa: error: unknown command '%s' (the commands: %s; paa --help)\n",
+                   word.c_str(), commands.c_str());
+      return paa::exit_code(paa::ExitCode::kRefused);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

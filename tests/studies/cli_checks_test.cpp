@@ -34,5 +34,21 @@ TEST(ExitCodeRule, PaaHelpStatesItAndABadFlagIsRefused) {
   EXPECT_EQ(bad.exit_code, 1);
 }
 
+// `paa --version` names the version, the commit and the build type; an unknown command is
+// named as such and refused with the rule's code.
+TEST(ExitCodeRule, VersionAndUnknownCommand) {
+  const std::string paa = std::string(PAA_BINARY_DIR) + "/paa";
+  if (!std::filesystem::exists(paa)) GTEST_SKIP() << "no built paa at " << paa;
+  const ProcessResult version = run_process({paa, "--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  for (const char* words : {"paa 0.", "(commit ", " build)"})
+    EXPECT_NE(version.output.find(words), std::string::npos) << version.output;
+  const ProcessResult unknown = run_process({paa, "frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.output.find("unknown command 'frobnicate'"), std::string::npos)
+      << unknown.output;
+  EXPECT_NE(unknown.output.find("simulate"), std::string::npos) << unknown.output;
+}
+
 }  // namespace
 }  // namespace paa
