@@ -33,7 +33,7 @@ constexpr double kRunsPerRecording = 1500.0;
 
 void register_diagnose(CLI::App& app) {
   struct Args {
-    std::string dir, out = "diagnosis";
+    std::string dir, out = "out/diagnose";
     int threads = 2;
     double significance = 10.0;
     std::string candidates;

@@ -188,7 +188,7 @@ std::vector<SyntheticTest> proof_tests() {
 }
 
 struct ProofArgs {
-  std::string out = "results/diagnosis";
+  std::string out = "out/diagnosis-proof";
   unsigned long seed = 1;
   std::string effects;  // comma-separated set names (default: all)
   int threads = 2;

@@ -319,7 +319,7 @@ void write_force_ref_scan(const OutputFolder& folder, const ForceRefScan& scan, 
 
 void register_force_ref_scan(CLI::App& app) {
   auto problem_path = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out/force_ref_scan");
+  auto out = std::make_shared<std::string>("out/force-ref-scan");
   auto plots = std::make_shared<bool>(true);
   CLI::App* cmd = app.add_subcommand(
       "force-ref-scan",

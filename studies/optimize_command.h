@@ -20,7 +20,7 @@ namespace paa {
 
 struct OptimizeArgs {
   std::string problem_path;  // empty: the built-in default problem
-  std::string out_dir = "results/optimize";
+  std::string out_dir = "out/optimize";
   unsigned long seed = 1;              // of the stochastic stages (printed)
   long evaluations = 3000;             // fixed mode's global stage (COBYLA: N/5 per start)
   long adaptive_evaluations = 300;     // adaptive mode's global stage (COBYLA: N/3)

@@ -65,7 +65,7 @@ double max_relative_difference(const SimulationResult& a, const SimulationResult
                                std::string* worst_figure = nullptr);
 
 struct PaperArgs {
-  std::string out_dir = "results/paper";
+  std::string out_dir = "out/paper";
   double rtol = 1e-9;       // [-] both paths
   long points = 2000;       // trajectory samples per test CSV
   bool cross_check = true;  // re-run each test on CVODE

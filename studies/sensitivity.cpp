@@ -116,10 +116,10 @@ void register_sensitivity(CLI::App& app) {
                                  "Local (CVODES / finite differences) and global (Morris, Sobol) "
                                  "sensitivity tables of a design point");
   auto study = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("sensitivity_out");
+  auto out = std::make_shared<std::string>("out/sensitivity");
   auto threads = std::make_shared<int>(0);
   cmd->add_option("study", *study, "study TOML file ([sensitivity] and config tables)")->required();
-  cmd->add_option("--out", *out, "output folder");
+  cmd->add_option("--out", *out, "output folder")->capture_default_str();
   auto force = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
       ->check(threads_check());

@@ -44,7 +44,7 @@
 //   name = "device.valve_area"  # study_file.h names
 //   min = 1e-6
 //   max = 6e-6
-// Output in DIR (default sensitivity_out): local.csv, local.md, global_morris.csv,
+// Output in DIR (default out/sensitivity): local.csv, local.md, global_morris.csv,
 // global_sobol.csv, global.md, morris_<figure>.png, sobol_<figure>.png, sensitivity.md
 // (everything in one page).
 #pragma once

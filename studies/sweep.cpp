@@ -794,12 +794,13 @@ void register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sweep", "Design-space sweep (grid or Latin hypercube) of a study file, resumable");
   auto study = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("sweep_out");
+  auto out = std::make_shared<std::string>("out/sweep");
   auto threads = std::make_shared<int>(0);
   auto restart = std::make_shared<bool>(false);
   auto throughput = std::make_shared<std::string>();
   cmd->add_option("study", *study, "study TOML file ([sweep] table and config tables)")->required();
-  cmd->add_option("--out", *out, "output folder (parts/, sweep.csv, summary.md, heat maps)");
+  cmd->add_option("--out", *out, "output folder (parts/, sweep.csv, summary.md, heat maps)")
+      ->capture_default_str();
   auto force = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
       ->check(threads_check());

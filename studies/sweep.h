@@ -26,7 +26,7 @@
 // "invalid: <rule>" (the point's parameters break a config rule; figure cells empty).
 // A point is feasible when its status is "ok".
 //
-// Output in DIR (default sweep_out): parts/chunk_NNNNNN.csv (each a whole CSV written
+// Output in DIR (default out/sweep): parts/chunk_NNNNNN.csv (each a whole CSV written
 // atomically as soon as it is computed: the resume state), parts/study.hash (the resume key,
 // sweep_resume_key: a rerun with another study, drive CSV or program is refused unless
 // --restart, which swaps in a fresh parts folder whole), sweep.csv, summary.md, heatmap_*.png
@@ -112,7 +112,7 @@ std::vector<std::string> sweep_row(const SweepStudy& study, long index,
                                    const std::vector<double>& inputs);
 
 struct SweepRunOptions {
-  std::string out_dir = "sweep_out";
+  std::string out_dir = "out/sweep";
   int threads = 0;       // 0 = all cores
   bool restart = false;  // discard parts of a different study file
   bool plots = true;     // summary.md and heat maps

@@ -129,10 +129,10 @@ void register_thresholds(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "thresholds", "Optimal relay force_ref (and hysteresis) per body mass and impact speed");
   auto study = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("thresholds_out");
+  auto out = std::make_shared<std::string>("out/thresholds");
   auto threads = std::make_shared<int>(0);
   cmd->add_option("study", *study, "study TOML file ([thresholds] and config tables)")->required();
-  cmd->add_option("--out", *out, "output folder");
+  cmd->add_option("--out", *out, "output folder")->capture_default_str();
   auto force = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
       ->check(threads_check());

@@ -24,7 +24,7 @@
 // Masses, speeds, hysteresis and force_ref values are checked against the parameter registry
 // (core/parameters.h); a table estimated to run longer than 30 min needs --force
 // (work_estimate.h); progress with the time left on stderr. Output in DIR (default
-// thresholds_out), written all at once at the end (studies/output_folder.h): thresholds.csv,
+// out/thresholds), written all at once at the end (studies/output_folder.h): thresholds.csv,
 // thresholds.md, force_ref_vs_energy.png (force_ref against the impact energy 1/2 M v0^2, with the
 // ideal constant force M v0^2 / (2 stroke_limit) that stops the body exactly at the limit).
 #pragma once
