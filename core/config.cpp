@@ -111,6 +111,7 @@ void read_controller(const Section& s, Controller* c) {
   c->hysteresis = s.ranged_number("hysteresis");
   c->sample_period = s.ranged("sample_period", s.optional_number("sample_period").value_or(0));
   c->delay = s.ranged("delay", s.optional_number("delay").value_or(0));
+  c->min_dwell = s.ranged("min_dwell", s.optional_number("min_dwell").value_or(0));
 }
 
 int read_cycles(const Section& s) {
@@ -176,7 +177,7 @@ Config parse_tables(const toml::table& root, const std::string& source, const st
     read_initial(s, &c.initial);
   }
   if (Section s = section("controller"); s.present()) {
-    s.allow({"force_ref", "hysteresis", "sample_period", "delay"});
+    s.allow({"force_ref", "hysteresis", "sample_period", "delay", "min_dwell"});
     read_controller(s, &c.controller);
   }
 
@@ -348,6 +349,8 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
   real("hysteresis", config.controller.hysteresis);
   real("sample_period", config.controller.sample_period);
   real("delay", config.controller.delay);
+  // Written only when set: files of the relay without a dwell stay as they were.
+  if (config.controller.min_dwell > 0) real("min_dwell", config.controller.min_dwell);
 
   out += "\n[test]\n";
   const DriveSpec& drive = config.drive;

@@ -52,6 +52,10 @@ struct Controller {
   double hysteresis = 10.0;    // [N] Delta F: opens above F_ref + dF, closes below F_ref - dF
   double sample_period = 0.0;  // [s] T_s; 0 = ideal continuous relay
   double delay = 0.0;          // [s] tau, valve dead time after its command
+  // [s] least time between two relay commands (a valve's minimum dwell); 0 = none. The ideal
+  // relay defers a change due earlier to the end of the dwell (and decides there on the force
+  // then), the sampled one to its first tick after it.
+  double min_dwell = 0.0;
 };
 
 // Initial gas state of both chambers (absolute pressure, temperature).

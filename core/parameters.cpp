@@ -395,6 +395,19 @@ std::vector<ParameterSpec> make_registry() {
                {},
                [](const Config& c) { return c.controller.delay; },
                [](Config* c, double v) { c->controller.delay = v; }});
+  r.push_back({"controller.min_dwell",
+               "s",
+               "least time between two relay commands (valve minimum dwell; 0 = none)",
+               {0.0, 10.0},
+               "0 to 10 s",
+               {0.0, 0.1},
+               kTimeUnits,
+               true,
+               false,
+               false,
+               {},
+               [](const Config& c) { return c.controller.min_dwell; },
+               [](Config* c, double v) { c->controller.min_dwell = v; }});
   // The [test] drive.
   r.push_back({"test.amplitude",
                "m",

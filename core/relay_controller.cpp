@@ -33,7 +33,24 @@ void RelayController::start(double t0, double F_gas) {
   }
 }
 
-void RelayController::on_threshold(double t) { command_change(t, !command_); }
+void RelayController::on_threshold(double t) { relay_command(t, !command_); }
+
+bool RelayController::in_dwell(double t) const {
+  // Assumption: a time within 1e-12 s of the dwell's end is at it (the event loop's time
+  // resolution, core/simulate.cpp eps_t).
+  return controller_.min_dwell > 0.0 && t < last_command_ + controller_.min_dwell - 1e-12;
+}
+
+void RelayController::relay_command(double t, bool open) {
+  if (open == command_) return;
+  if (in_dwell(t)) {
+    deferred_ = true;
+    return;
+  }
+  deferred_ = false;
+  last_command_ = t;
+  command_change(t, open);
+}
 
 double RelayController::next_time() const {
   double t = std::numeric_limits<double>::infinity();
@@ -41,10 +58,16 @@ double RelayController::next_time() const {
   if (pending_head_ < pending_.size()) t = std::min(t, pending_[pending_head_].first);
   if (kind_ == Kind::kReplay && replay_index_ < replay_->t.size())
     t = std::min(t, replay_->t[replay_index_]);
+  // The sampled relay's deferred change waits for a tick; the ideal one decides at the end.
+  if (kind_ == Kind::kIdeal && deferred_) t = std::min(t, last_command_ + controller_.min_dwell);
   return t;
 }
 
 void RelayController::on_time(double t, double eps, double F_gas) {
+  if (kind_ == Kind::kIdeal && deferred_ && last_command_ + controller_.min_dwell <= t + eps) {
+    deferred_ = false;
+    decide(t, F_gas);
+  }
   if (kind_ == Kind::kSampled) {
     const double T_s = controller_.sample_period;
     if (t0_ + static_cast<double>(tick_) * T_s <= t + eps) {
@@ -74,8 +97,8 @@ void RelayController::on_time(double t, double eps, double F_gas) {
 void RelayController::decide(double t, double F_gas) {
   // eq (23): open above F_ref + dF, close below F_ref - dF, keep the state in between.
   const double F_c = std::abs(F_gas);
-  if (F_c > controller_.force_ref + controller_.hysteresis) command_change(t, true);
-  if (F_c < controller_.force_ref - controller_.hysteresis) command_change(t, false);
+  if (F_c > controller_.force_ref + controller_.hysteresis) relay_command(t, true);
+  if (F_c < controller_.force_ref - controller_.hysteresis) relay_command(t, false);
 }
 
 void RelayController::command_change(double t, bool open) {

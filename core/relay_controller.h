@@ -2,6 +2,8 @@
 // ideal relay (its thresholds are events the integrator locates), the sampled relay (it
 // decides at t = t0 + k T_s on the state there and holds until the next tick), the valve's
 // dead time after a command, or a recorded valve command replayed instead of the relay.
+// Either relay keeps the controller's minimum dwell between two commands (a replay does not:
+// it is a recording).
 //
 // Contract: the controller owns the command and the valve state and nothing else; the event
 // loop tells it what happened (a threshold event, a time event with the gas force there) and
@@ -58,17 +60,25 @@ class RelayController {
   // (it opens if the force is already above the threshold); a replay applies its commands up
   // to t0.
   void start(double t0, double F_gas);
-  // The ideal relay's event fired at t: the command flips.
+  // The ideal relay's event fired at t: the command flips (or, within the minimum dwell since
+  // the last command, the change waits for the dwell's end).
   void on_threshold(double t);
   // The earliest time at which a step must end for the controller (the next tick, valve
-  // transition in flight or replayed change); +infinity when there is none.
+  // transition in flight, replayed change, or the end of a dwell that holds back a change of
+  // the ideal relay); +infinity when there is none.
   double next_time() const;
   // The controller's time events due at t (up to t + eps): a sampled decision on F_gas (the
-  // gas force at t), transitions whose dead time has run out, replayed changes.
+  // gas force at t), transitions whose dead time has run out, replayed changes, the ideal
+  // relay's decision at the end of a dwell that held a change back. The command may change
+  // here without the valve moving (a dead time): the caller compares command() before/after.
   void on_time(double t, double eps, double F_gas);
 
  private:
   void decide(double t, double F_gas);  // the relay's rule on F_c = |F_gas|
+  // The relay's command change at t, unless within the minimum dwell of the last one (then
+  // it is deferred: deferred_).
+  void relay_command(double t, bool open);
+  bool in_dwell(double t) const;
   void command_change(double t, bool open);
   void apply_valve(bool open);
 
@@ -81,6 +91,8 @@ class RelayController {
   long switches_ = 0;
   double t0_ = 0.0;
   long tick_ = 0;                                 // the next tick is t0 + tick T_s
+  double last_command_ = -1e300;                  // [s] time of the relay's last command change
+  bool deferred_ = false;                         // a change waits for the dwell's end
   size_t replay_index_ = 0;                       // the next replayed change
   std::vector<std::pair<double, bool>> pending_;  // valve transitions in flight (time, open)
   size_t pending_head_ = 0;                       // the first one not yet applied

@@ -254,13 +254,17 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     const DriveEvents::Passed passed = drive.pass(t, eps_t);
     for (int k = 0; k < passed.cycles_ended; ++k) monitor.cycle_end(y);
     sys.mode.drive_segment = drive.segment();
+    const bool command_before = relay.command();
     relay.on_time(t, eps_t, sys.gas_force(t, y));
+    // A command changed without the valve (a dead time) changes the ideal relay's event
+    // function: a restart as well.
+    const bool command_moved = relay.command() != command_before;
     const bool valve_moved = follow_valve(t);
     if (t >= t_end - eps_t) {
       if (impact) res.impact_end = ImpactEnd::kTimeLimit;
       break;
     }
-    if (passed.restart || valve_moved) integ->reset(t, y);
+    if (passed.restart || valve_moved || command_moved) integ->reset(t, y);
   }
 
   res.t_end = t;

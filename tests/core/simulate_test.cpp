@@ -242,6 +242,72 @@ TEST_P(SimulateTest, SampledControllerSwitchesOnTicks) {
   }
 }
 
+// The minimum dwell (controller.min_dwell) of the ideal relay: no two switches closer than
+// the dwell; a switch is either a threshold crossing (outside the dwell) or a change the dwell
+// held back, made exactly at its end with |F_gas| still beyond the threshold.
+TEST_P(SimulateTest, MinDwellSpacesTheIdealRelaysSwitches) {
+  Scenario sc = testing::reference_triangle();
+  const SimulationOptions o = options_for(kind(), 1e-10);
+  Trajectory free_run;
+  const SimulationResult r0 = simulate(sc, o, &free_run);
+  ASSERT_TRUE(r0.ok()) << r0.message;
+  double shortest = 1e300;
+  for (size_t i = 1; i < free_run.switch_times.size(); ++i)
+    shortest = std::min(shortest, free_run.switch_times[i] - free_run.switch_times[i - 1]);
+  // A dwell 3x the shortest free interval binds (the test would pass vacuously otherwise).
+  sc.controller.min_dwell = 3.0 * shortest;
+  const double dwell = sc.controller.min_dwell;
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, o, &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.valve_switches, 20);
+  EXPECT_LT(r.valve_switches, r0.valve_switches);
+  const Trajectory at = resample(sc, o, traj.switch_times);
+  ASSERT_EQ(at.samples.size(), traj.switch_times.size() + 1);
+  const double open_at = sc.controller.force_ref + sc.controller.hysteresis;
+  const double close_at = sc.controller.force_ref - sc.controller.hysteresis;
+  // 1e-6 N as in RelaySwitchesAtItsThresholds; 1e-9 s: the dwell's end is a time event hit to
+  // the loop's resolution (1e-12 s) plus the rounding of a sum of ~400 times.
+  constexpr double kThresholdTol = 1e-6;  // [N]
+  constexpr double kTimeTol = 1e-9;       // [s]
+  int deferred = 0;
+  for (size_t i = 0; i < traj.switch_times.size(); ++i) {
+    const double F = std::abs(at.samples[i + 1].F_gas);
+    const bool opens = i % 2 == 0;  // the relay starts closed
+    const double gap = i == 0 ? 1e300 : traj.switch_times[i] - traj.switch_times[i - 1];
+    ASSERT_GE(gap, dwell - kTimeTol) << "switch " << i;
+    if (std::abs(gap - dwell) < kTimeTol) {
+      ++deferred;
+      EXPECT_TRUE(opens ? F > open_at - kThresholdTol : F < close_at + kThresholdTol)
+          << "deferred switch " << i << ": |F_gas| = " << F;
+    } else {
+      EXPECT_NEAR(F, opens ? open_at : close_at, kThresholdTol) << "switch " << i;
+    }
+  }
+  EXPECT_GT(deferred, 0);
+}
+
+// The sampled relay with a dwell: switches on ticks only, never closer than the dwell.
+TEST_P(SimulateTest, MinDwellOfTheSampledRelayKeepsTicks) {
+  Scenario sc = testing::reference_triangle();
+  sc.controller.sample_period = 1e-3;
+  const SimulationOptions o = options_for(kind(), 1e-9);
+  const SimulationResult r0 = simulate(sc, o);
+  ASSERT_TRUE(r0.ok()) << r0.message;
+  sc.controller.min_dwell = 2.5e-3;  // [s] 2.5 ticks: the change waits for the 3rd tick
+  Trajectory traj;
+  const SimulationResult r = simulate(sc, o, &traj);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.valve_switches, 10);
+  EXPECT_LT(r.valve_switches, r0.valve_switches);
+  const double T_s = sc.controller.sample_period;
+  for (size_t i = 0; i < traj.switch_times.size(); ++i) {
+    const double t = traj.switch_times[i];
+    EXPECT_NEAR(t / T_s, std::round(t / T_s), 1e-9) << "switch at t = " << t;
+    if (i > 0) EXPECT_GE(t - traj.switch_times[i - 1], 3.0 * T_s - 1e-9) << "switch " << i;
+  }
+}
+
 TEST_P(SimulateTest, DelayShiftsSwitchesBehindTheCommand) {
   Scenario sc = testing::reference_triangle();
   const double tau = 5e-4;  // [s]
