@@ -55,12 +55,32 @@ const char* design_variable_unit(int index) {
 
 const char* objective_name(Objective objective) { return kObjectiveNames.name(objective); }
 
+std::pair<double, double> DesignProblem::mass_range() const {
+  for (const UncertainParameter& u : uncertainty) {
+    if (u.key != "problem.mass") continue;
+    return u.relative ? std::pair{mass * (1.0 + u.min), mass * (1.0 + u.max)}
+                      : std::pair{u.min, u.max};
+  }
+  return {mass, mass};
+}
+
 DesignProblem default_design_problem() {
   DesignProblem p;
   p.base = default_config();
+  // The controller as built (issue 12): assumption, the stand's controller samples at 1 kHz
+  // (its recordings run at 1 kHz) and the valve opens or closes 1 ms after its command (a
+  // fast solenoid valve's dead time). No minimum dwell beyond the tick.
+  p.base.controller.sample_period = 1e-3;
+  p.base.controller.delay = 1e-3;
   p.mass = 3.0;
   p.speeds.clear();
-  for (int i = 0; i < 9; ++i) p.speeds.push_back(1.0 + 0.5 * i);  // 1..5 m/s, 9 points
+  // Assumption (issue 12): goods of 2 to 4 kg (below) at 15 g within 90 mm cannot be stopped
+  // from 5 m/s by any force that does not fall with the stroke: the light body must see at
+  // most M_min a_lim until it stops, so the heavy one absorbs at most M_min v^2/2 +
+  // M_max a_lim (s_lim - v^2/(2 a_lim)), which needs v <= 4.2 m/s; a constant force, v <=
+  // 3.64 m/s, and with the device tolerances below 3.5 m/s is out of reach as well (measured:
+  // results/optimize, issue 12). The robust default covers 1 to 3 m/s (5 points).
+  for (int i = 0; i < 5; ++i) p.speeds.push_back(1.0 + 0.5 * i);  // 1..3 m/s
   p.stroke_limit = 0.09;
   p.deceleration_limit = 15.0 * kStandardGravity;
   p.pressure_limit = 3.0e6;
@@ -75,7 +95,41 @@ DesignProblem default_design_problem() {
   p.bounds[kVarForceRef] = {20.0, 1500.0};
   p.bounds[kVarHysteresis] = {1.0, 100.0};
   p.objective = Objective::kMinAbsorbed;
+  // The load and the device as built vary (issue 12); assumptions, uniform over each range:
+  // the goods weigh 2 to 4 kg (M = 3 kg the centre); the fill pressure is set to +-5 % (a
+  // regulator and gauge class 1.6 at 1 MPa); seal friction drifts +-30 % (wear, temperature,
+  // lubrication); the valve's discharge coefficient is known to +-10 % (no flow test of each
+  // valve); the heat transfer coefficient alpha to +-50 % (a correlation's scatter).
+  auto relative = [&](const char* key, double tolerance) {
+    UncertainParameter u;
+    u.key = key;
+    u.relative = true;
+    u.min = -tolerance;
+    u.max = tolerance;
+    p.uncertainty.push_back(u);
+  };
+  UncertainParameter mass;
+  mass.key = "problem.mass";
+  mass.min = 2.0;
+  mass.max = 4.0;
+  p.uncertainty.push_back(mass);
+  // In the order the file reader gives them back (TOML tables are read in key order).
+  relative("device.discharge_coefficient", 0.10);
+  relative("device.friction", 0.30);
+  relative("device.heat_transfer_coefficient", 0.50);
+  relative("initial.pressure", 0.05);
   p.source = "<built-in default>";
+  return p;
+}
+
+DesignProblem ideal_relay_design_problem() {
+  DesignProblem p = default_design_problem();
+  p.base.controller.sample_period = 0.0;
+  p.base.controller.delay = 0.0;
+  p.uncertainty.clear();
+  p.mass = 3.0;
+  p.speeds.clear();
+  for (int i = 0; i < 9; ++i) p.speeds.push_back(1.0 + 0.5 * i);  // 1..5 m/s, 9 points
   return p;
 }
 
@@ -185,6 +239,129 @@ void read_design(const TomlTable& dt, DesignProblem* p) {
   }
 }
 
+// [uncertainty]: `table.key = spec` entries (TOML dotted keys, so a nested table per config
+// table), spec one of
+//   [min, max]                                  uniform, absolute
+//   { relative = [lo, hi] }                     uniform, offsets of the nominal (-0.05 = -5 %)
+//   { sigma = s, truncation = k, mean = m }     normal, absolute (mean: the nominal if absent)
+//   { relative_sigma = s, truncation = k }      normal, relative to the nominal
+// Keys: "problem.mass" or a registry key a study may set; a design variable's key only
+// relatively (a tolerance of the design's value).
+constexpr size_t kMaxUncertain = 8;  // 2^8 corners at most in the worst-case search
+
+void add_uncertain(const std::string& where, UncertainParameter u, DesignProblem* p) {
+  for (const UncertainParameter& v : p->uncertainty) {
+    if (v.key == u.key) fail(fmt::format("{}: {} is uncertain twice", where, u.key));
+  }
+  const ParameterSpec* spec = find_parameter(u.key == "problem.mass" ? "test.mass" : u.key);
+  if (u.key != "problem.mass" && (spec == nullptr || !spec->study)) {
+    fail(fmt::format(
+        "{}: unknown or not settable key (allowed: problem.mass or a registry key of "
+        "[device], [gas], [ambient], [initial], [controller], [effects] a study may set)",
+        where));
+  }
+  for (int i = 0; i < kNumDesignVariables; ++i) {
+    if (u.key == design_variable_key(i) && !u.relative) {
+      fail(
+          fmt::format("{}: {} is a design variable: only a relative tolerance ({{ relative = "
+                      "[lo, hi] }} or {{ relative_sigma = s, truncation = k }}) applies",
+                      where, u.key));
+    }
+  }
+  if (!(u.min < u.max)) {
+    fail(fmt::format("{}: the range [{}, {}] must have min < max", where, num(u.min), num(u.max)));
+  }
+  if (u.relative) {
+    if (!(u.min > -1.0 && u.max <= 10.0)) {
+      fail(
+          fmt::format("{}: relative range [{}, {}] must be within (-1, 10] (a factor 1 + offset "
+                      "> 0)",
+                      where, num(u.min), num(u.max)));
+    }
+  } else {
+    for (double v : {u.min, u.max}) {
+      if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+        fail(fmt::format("{}: {} = {}: {}", where, u.key, num(v), rule));
+      }
+    }
+  }
+  if (p->uncertainty.size() >= kMaxUncertain) {
+    fail(fmt::format("{}: at most {} uncertain parameters (2^{} corners)", where, kMaxUncertain,
+                     kMaxUncertain));
+  }
+  p->uncertainty.push_back(std::move(u));
+}
+
+void read_uncertainty(const toml::table& root, const std::string& source, DesignProblem* p) {
+  const toml::node* node = root.get("uncertainty");
+  if (node == nullptr) return;
+  if (!node->is_table()) {
+    fail(fmt::format("{}: uncertainty: must be a table, got {}", source, toml_type_name(*node)));
+  }
+  for (auto&& [table, sub] : *node->as_table()) {
+    const std::string table_key = "uncertainty." + std::string(table.str());
+    const toml::table* entries = sub.as_table();
+    if (entries == nullptr) {
+      fail(
+          fmt::format("{}: must be `table.key = spec` (e.g. device.friction = {{ relative = "
+                      "[-0.3, 0.3] }}), got {}",
+                      toml_position(root, source, table_key), toml_type_name(sub)));
+    }
+    for (auto&& [key, spec] : *entries) {
+      UncertainParameter u;
+      u.key = std::string(table.str()) + "." + std::string(key.str());
+      const std::string where =
+          toml_position(root, source, table_key + "." + std::string(key.str()));
+      if (const toml::array* a = spec.as_array()) {
+        if (a->size() != 2) fail(fmt::format("{}: [min, max] needs two numbers", where));
+        u.min = toml_number(*a->get(0), where + "[0]");
+        u.max = toml_number(*a->get(1), where + "[1]");
+      } else if (const toml::table* t = spec.as_table()) {
+        const TomlTable st(source, table_key + "." + std::string(key.str()), t);
+        st.allow({"relative", "sigma", "relative_sigma", "truncation", "mean"});
+        if (st.has("relative")) {
+          st.allow({"relative"}, " with relative = [lo, hi]");
+          const std::vector<double> r = st.numbers("relative");
+          if (r.size() != 2) st.fail("relative", "must be [lo, hi]");
+          u.relative = true;
+          u.min = r[0];
+          u.max = r[1];
+        } else {
+          u.distribution = Distribution::kNormal;
+          u.relative = st.has("relative_sigma");
+          if (u.relative && (st.has("sigma") || st.has("mean"))) {
+            st.fail("relative_sigma", "takes no sigma or mean (the mean is the nominal)");
+          }
+          const char* sigma_key = u.relative ? "relative_sigma" : "sigma";
+          u.sigma = st.number(sigma_key);
+          if (!(u.sigma > 0)) st.fail_value(sigma_key, num(u.sigma), "must be > 0");
+          u.truncation = st.number("truncation");
+          if (!(u.truncation > 0 && u.truncation <= 6)) {
+            st.fail_value("truncation", num(u.truncation),
+                          "must be in (0, 6] (standard deviations either side of the mean)");
+          }
+          if (!u.relative) {
+            const ParameterSpec* ps = find_parameter(u.key == "problem.mass" ? "test.mass" : u.key);
+            if (ps == nullptr) fail(fmt::format("{}: unknown key", where));
+            u.mean = st.has("mean")            ? st.number("mean")
+                     : u.key == "problem.mass" ? p->mass
+                                               : uncertain_nominal(u, p->base);
+          }
+          u.min = u.mean - u.truncation * u.sigma;
+          u.max = u.mean + u.truncation * u.sigma;
+        }
+      } else {
+        fail(
+            fmt::format("{}: must be [min, max] or an inline table ({{ relative = [lo, hi] }}, "
+                        "{{ sigma = s, truncation = k }}, {{ relative_sigma = s, truncation = k "
+                        "}}), got {}",
+                        where, toml_type_name(spec)));
+      }
+      add_uncertain(where, std::move(u), p);
+    }
+  }
+}
+
 }  // namespace
 
 DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
@@ -209,7 +386,7 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   // The device tables are read by core/config.h's reader from the parsed file itself (same
   // rules, same messages, this file's lines and columns).
   ConfigTableOptions table_options;
-  table_options.other_tables = {"problem", "design"};
+  table_options.other_tables = {"problem", "design", "uncertainty"};
   table_options.test_table = false;
   DesignProblem p;
   p.base = parse_config_table(root, source, base_dir, table_options);
@@ -222,7 +399,24 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
     if (!(v > 0)) pt.fail_value(key, num(v), "must be > 0");
     return v;
   };
-  {
+  // mass = M, or mass = [min, max]: a uniform range (robust design), M its centre.
+  std::optional<UncertainParameter> mass_range;
+  if (const toml::node* m = pt.node("mass"); m != nullptr && m->is_array()) {
+    const std::vector<double> r = pt.numbers("mass");
+    if (r.size() != 2) pt.fail("mass", "must be a number or [min, max]");
+    for (double v : r) {
+      if (std::string rule = physical_rule(*find_parameter("test.mass"), v); !rule.empty()) {
+        pt.fail_value("mass", num(v), rule);
+      }
+    }
+    if (!(r[0] < r[1])) pt.fail("mass", "[min, max] must have min < max");
+    UncertainParameter u;
+    u.key = "problem.mass";
+    u.min = r[0];
+    u.max = r[1];
+    mass_range = u;
+    p.mass = 0.5 * (r[0] + r[1]);
+  } else {
     const double mass = pt.number("mass");
     if (std::string rule = physical_rule(*find_parameter("test.mass"), mass); !rule.empty()) {
       pt.fail_value("mass", num(mass), rule);
@@ -257,6 +451,8 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   }
   const TomlTable dt(source, "design", design_node ? design_node->as_table() : nullptr);
   read_design(dt, &p);
+  if (mass_range) add_uncertain(pt.at("mass"), *mass_range, &p);
+  read_uncertainty(root, source, &p);
   const Config& c = p.base;
   // Geometry rule of core/config.h for every admissible V_C0: C must not empty at z = s.
   const double swept = c.device.geometry.piston_area * c.device.geometry.stroke;
@@ -288,8 +484,39 @@ std::string design_problem_toml(const DesignProblem& p) {
   // Device tables via core/config.h's writer, without its [test] table.
   std::string device = to_toml(p.base);
   device = device.substr(0, device.find("\n[test]"));
-  std::string out = device + "\n\n[problem]\n";
-  out += fmt::format("mass = {}\n", toml_float(p.mass));
+  // The controller's keys explained where they are (the built-in values are assumptions).
+  const std::string controller_note =
+      "[controller]\n"
+      "# sample_period [s]: the relay decides every T_s (0 = an ideal continuous relay); delay\n"
+      "# [s]: the valve's dead time after a command; min_dwell [s] (optional): least time\n"
+      "# between two commands. Built-in problem: T_s = 1 ms and delay = 1 ms, assumptions (the\n"
+      "# stand's controller samples at 1 kHz, a fast solenoid valve's dead time), no dwell.\n";
+  if (const size_t at = device.find("[controller]\n"); at != std::string::npos) {
+    device.replace(at, std::string("[controller]\n").size(), controller_note);
+  }
+  std::string out = device + "\n\n";
+  if (p.source == "<built-in default>") {
+    out +=
+        "# The built-in problem's load and tolerances (assumptions, issue 12): goods of 2 to 4 "
+        "kg;\n"
+        "# fill pressure +-5 % (regulator and gauge), seal friction +-30 % (wear, temperature),\n"
+        "# C_d +-10 % (no flow test of each valve), alpha +-50 % (a correlation's scatter), all\n"
+        "# uniform. Speeds 1 to 3 m/s: 15 g within 90 mm cannot stop 2 to 4 kg from 5 m/s (any\n"
+        "# force that does not fall with the stroke needs v <= 4.2 m/s, a constant one 3.64 "
+        "m/s).\n";
+  }
+  out += "[problem]\n";
+  const UncertainParameter* mass_u = nullptr;
+  for (const UncertainParameter& u : p.uncertainty) {
+    if (u.key == "problem.mass" && !u.relative && u.distribution == Distribution::kUniform)
+      mass_u = &u;
+  }
+  if (mass_u) {
+    out += fmt::format("mass = [{}, {}]  # [kg] a uniform range: every mass in it\n",
+                       toml_float(mass_u->min), toml_float(mass_u->max));
+  } else {
+    out += fmt::format("mass = {}\n", toml_float(p.mass));
+  }
   out += "speeds = [";
   for (size_t i = 0; i < p.speeds.size(); ++i) {
     out += (i ? ", " : "") + toml_float(p.speeds[i]);
@@ -299,10 +526,32 @@ std::string design_problem_toml(const DesignProblem& p) {
   out += fmt::format("deceleration_limit = {}  # [m/s^2]\n", toml_float(p.deceleration_limit));
   out += fmt::format("pressure_limit = {}  # [Pa] absolute\n", toml_float(p.pressure_limit));
   out += fmt::format("objective = \"{}\"\n", objective_name(p.objective));
-  out += fmt::format("max_valve_switches = {}\n", p.max_valve_switches);
+  out += fmt::format("max_valve_switches = {}  # [-] per impact, a limit like the others\n",
+                     p.max_valve_switches);
   out += fmt::format("rtol = {}\n", toml_float(p.rtol));
   out += fmt::format("safety_margin = {}  # [-] kept on every limit on the fast path\n",
                      toml_float(p.safety_margin));
+  if (p.uncertainty.size() > (mass_u ? 1u : 0u)) {
+    out +=
+        "\n# The uncertain parameters: key = [min, max] (uniform, absolute), { relative = [lo, hi] "
+        "}\n# (uniform, offsets of the nominal), { sigma = s, truncation = k, mean = m } or\n"
+        "# { relative_sigma = s, truncation = k } (normal, truncated at k sigma).\n[uncertainty]\n";
+    for (const UncertainParameter& u : p.uncertainty) {
+      if (&u == mass_u) continue;
+      if (u.distribution == Distribution::kUniform) {
+        out += u.relative
+                   ? fmt::format("{} = {{ relative = [{}, {}] }}\n", u.key, toml_float(u.min),
+                                 toml_float(u.max))
+                   : fmt::format("{} = [{}, {}]\n", u.key, toml_float(u.min), toml_float(u.max));
+      } else {
+        out += u.relative
+                   ? fmt::format("{} = {{ relative_sigma = {}, truncation = {} }}\n", u.key,
+                                 toml_float(u.sigma), toml_float(u.truncation))
+                   : fmt::format("{} = {{ mean = {}, sigma = {}, truncation = {} }}\n", u.key,
+                                 toml_float(u.mean), toml_float(u.sigma), toml_float(u.truncation));
+      }
+    }
+  }
   out += "\n[design]  # a number fixes a variable, [min, max] frees it\n";
   for (int i = 0; i < kNumDesignVariables; ++i) {
     const VariableBounds& b = p.bounds[i];
@@ -379,6 +628,8 @@ double SpeedEvaluation::violation() const {
   if (figures.peak_deceleration) v += std::max(0.0, r - margin_deceleration);
   if (figures.peak_pressure) v += std::max(0.0, r - margin_pressure);
   if (figures.bottomed_out) v += 1.0 + figures.speed_at_end_stop.value_or(speed) / speed;
+  // Switches are counted, not measured: no safety margin, the limit itself.
+  v += std::max(0.0, -margin_switches);
   // Feasible margins but a time-limit end (still in contact): a unit violation.
   return v > 0.0 ? v : 1.0;
 }
@@ -397,16 +648,89 @@ DesignEvaluator::~DesignEvaluator() = default;
 
 SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double speed,
                                                 Trajectory* trajectory) const {
+  if (problem_.cases.empty()) return evaluate_case(x, speed, nullptr, trajectory);
+  SpeedEvaluation env;
+  int n = static_cast<int>(problem_.cases.size());
+  double absorbed_sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const SpeedEvaluation e =
+        evaluate_case(x, speed, &problem_.cases[k], k == 0 ? trajectory : nullptr);
+    absorbed_sum += e.figures.absorbed_fraction.value_or(0.0);
+    if (k == 0) {
+      env = e;
+      if (!env.feasible) {
+        n = 1;
+        break;
+      }
+      continue;
+    }
+    // The envelope: a failed case makes the whole impact failed (its status, margins -1).
+    if (e.status != Status::kOk && env.status == Status::kOk) {
+      env.status = e.status;
+      env.outcome = e.outcome;
+    }
+    auto worse = [&](double candidate, double* current, int index) {
+      if (candidate < *current) {
+        *current = candidate;
+        env.worst_case[index] = k;
+      }
+    };
+    worse(e.margin_stroke, &env.margin_stroke, 0);
+    worse(e.margin_deceleration, &env.margin_deceleration, 1);
+    worse(e.margin_pressure, &env.margin_pressure, 2);
+    env.margin_switches = std::min(env.margin_switches, e.margin_switches);
+    env.valve_switches = std::max(env.valve_switches, e.valve_switches);
+    ImpactFigures& f = env.figures;
+    const ImpactFigures& g = e.figures;
+    // Undefined in one case: undefined in the envelope (its margin is -1 already).
+    auto larger = [](std::optional<double>& a, const std::optional<double>& b) {
+      a = a && b ? std::optional<double>(std::max(*a, *b)) : std::nullopt;
+    };
+    auto smaller = [](std::optional<double>& a, const std::optional<double>& b) {
+      a = a && b ? std::optional<double>(std::min(*a, *b)) : std::nullopt;
+    };
+    larger(f.stroke_used, g.stroke_used);
+    larger(f.peak_deceleration, g.peak_deceleration);
+    larger(f.peak_pressure, g.peak_pressure);
+    larger(f.peak_force, g.peak_force);
+    larger(f.rebound_speed, g.rebound_speed);
+    const double absorbed_before = f.absorbed_fraction.value_or(0.0);
+    smaller(f.absorbed_fraction, g.absorbed_fraction);
+    if (g.absorbed_fraction.value_or(0.0) < absorbed_before) env.worst_case[3] = k;
+    smaller(f.force_stroke_efficiency, g.force_stroke_efficiency);
+    if (g.bottomed_out && !f.bottomed_out) {
+      f.bottomed_out = true;
+      f.speed_at_end_stop = g.speed_at_end_stop;
+      env.outcome = e.outcome;
+    }
+    env.feasible = env.feasible && e.feasible;
+    // An infeasible case decides feasibility: the rest are not run (the envelope's violation
+    // is then a lower bound, still > 0). The working set lists the worst cases first.
+    if (!env.feasible) {
+      n = k + 1;
+      break;
+    }
+  }
+  env.cases = n;
+  env.mean_absorbed = absorbed_sum / n;
+  return env;
+}
+
+SpeedEvaluation DesignEvaluator::evaluate_case(const DesignPoint& x, double speed,
+                                               const UncertainCase* c,
+                                               Trajectory* trajectory) const {
   SpeedEvaluation e;
   e.speed = speed;
   e.force_ref = x[kVarForceRef];
   e.required_margin = required_margin_;
-  const Scenario sc = design_scenario(problem_, x, speed);
+  Config config = design_config(problem_, x, speed);
+  if (c) apply_case(problem_.uncertainty, *c, &config);
+  const Scenario sc = make_scenario(config);
   SimulationOptions opt;
   opt.integrator = integrator_;
   opt.settings.rtol =
       integrator_ == IntegratorKind::kCvode ? std::min(problem_.rtol, 1e-9) : problem_.rtol;
-  opt.max_valve_switches = problem_.max_valve_switches;
+  opt.max_valve_switches = problem_.switch_cap();
   const double t0 = now_seconds();
   const SimulationResult r = simulate(sc, opt, trajectory);
   counters_.microseconds += static_cast<long>(1e6 * (now_seconds() - t0));
@@ -420,6 +744,7 @@ SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double spe
     return e;  // margins stay -1: infeasible, never NaN
   }
   e.figures = r.impact_figures;
+  e.mean_absorbed = e.figures.absorbed_fraction.value_or(0.0);
   // Normalised margins; an undefined figure (figures.h) leaves its margin at -1.
   const auto margin = [](double limit, const std::optional<double>& value) {
     return value ? (limit - *value) / limit : -1.0;
@@ -427,10 +752,13 @@ SpeedEvaluation DesignEvaluator::evaluate_speed(const DesignPoint& x, double spe
   e.margin_stroke = margin(problem_.stroke_limit, e.figures.stroke_used);
   e.margin_deceleration = margin(problem_.deceleration_limit, e.figures.peak_deceleration);
   e.margin_pressure = margin(problem_.pressure_limit, e.figures.peak_pressure);
+  const double switch_limit = static_cast<double>(problem_.max_valve_switches);
+  e.margin_switches = (switch_limit - static_cast<double>(e.valve_switches)) / switch_limit;
   // Only an impact that stopped the body inside the stroke can be feasible (a bottomed-out or
   // time-limited one is not a stop).
   e.feasible = stopped_the_body(r.outcome) && e.margin_stroke >= required_margin_ &&
-               e.margin_deceleration >= required_margin_ && e.margin_pressure >= required_margin_;
+               e.margin_deceleration >= required_margin_ && e.margin_pressure >= required_margin_ &&
+               e.valve_switches <= problem_.max_valve_switches;
   return e;
 }
 
@@ -439,6 +767,8 @@ void DesignEvaluator::aggregate(DesignEvaluation* ev) const {
   ev->violation = 0.0;
   for (const SpeedEvaluation& e : s) ev->violation += e.violation();
   ev->feasible = ev->violation == 0.0;
+  ev->mean_absorbed = 0.0;
+  for (const SpeedEvaluation& e : s) ev->mean_absorbed += e.mean_absorbed / s.size();
   auto absorbed = [](const SpeedEvaluation& e) {
     return e.figures.absorbed_fraction.value_or(0.0);  // 0 where undefined (failed, bottomed)
   };
@@ -576,8 +906,11 @@ std::pair<double, double> DesignEvaluator::force_window(const DesignPoint& x, do
   // limit. Assumption: the gas force settles into the relay band [F_ref - dF, F_ref + dF].
   const double f_f = problem_.base.device.friction;
   const double dF = x[kVarHysteresis];
-  const double lo = problem_.mass * speed * speed / (2.0 * problem_.stroke_limit) - f_f - 3 * dF;
-  const double hi = problem_.mass * problem_.deceleration_limit - f_f + dF;
+  // Robust: the heaviest body needs the most force, the lightest allows the least.
+  const auto [m_min, m_max] = problem_.mass_range();
+  double lo = m_max * speed * speed / (2.0 * problem_.stroke_limit) - f_f - 3 * dF;
+  double hi = m_min * problem_.deceleration_limit - f_f + dF;
+  if (lo > hi) std::swap(lo, hi);  // no force keeps both for every mass: scan between them
   return {std::clamp(lo, b.min, b.max), std::clamp(hi, b.min, b.max)};
 }
 

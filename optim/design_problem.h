@@ -12,8 +12,9 @@
 // - DesignEvaluator runs simulate() (IntegratorKind::kFast unless told otherwise) for every
 //   sampled speed, on a small pool of worker threads (each simulate() call owns its state, so
 //   the only shared data is the const problem). A failed simulation (status != kOk, including
-//   kTooManySwitches when the relay chatters past the problem's cap) is an infeasible impact:
-//   its margins are set to -1, never NaN, and it is counted.
+//   kTooManySwitches when the relay chatters past the problem's switch_cap()) is an infeasible
+//   impact: its margins are set to -1, never NaN, and it is counted. The valve switches per
+//   impact are a limit (max_valve_switches) with a margin like the others.
 // - Margins are normalised: margin = (limit - value) / limit, >= 0 when the limit is kept.
 //   A design is feasible when every sampled impact ran, did not bottom out, and kept every
 //   margin >= required_margin() (the problem's safety_margin on the fast path, 0 on CVODE).
@@ -35,6 +36,7 @@
 #include "core/names.h"
 #include "core/parallel.h"
 #include "core/simulate.h"
+#include "optim/uncertainty.h"
 
 namespace paa {
 
@@ -83,13 +85,26 @@ struct DesignProblem {
   double pressure_limit = 3.0e6;               // [Pa] peak absolute chamber pressure
   std::array<VariableBounds, kNumDesignVariables> bounds;
   Objective objective = Objective::kMinAbsorbed;
-  // Assumption: a relay that switches more than this in one impact (tens of kHz over a
-  // 20-50 ms impact) is no buildable valve: kTooManySwitches, infeasible, counted.
+  // A limit like the others: an impact whose valve switches more than this is infeasible
+  // (margin_switches < 0, a violation with a slope). The simulation itself stops at
+  // switch_cap() (kTooManySwitches: a failed run, counted). Assumption (default 1000): tens
+  // of kHz over a 20-50 ms impact is no buildable valve.
   long max_valve_switches = 1000;  // [-] per impact
-  double rtol = 1e-7;              // [-] fast-path relative tolerance
+  // The simulation's cap: twice the limit plus 10, so that a design a little past the limit
+  // still runs to the end and gives the optimiser a slope.
+  long switch_cap() const { return 2 * max_valve_switches + 10; }
+  double rtol = 1e-7;  // [-] fast-path relative tolerance
   // [-] margin the optimiser keeps on every limit on the fast path, so that the design still
   // keeps them on the CVODE reference (the two paths agree to ~1e-6 relative at rtol 1e-7).
   double safety_margin = 1e-4;
+  // Robust design (issue 12): the uncertain parameters ([uncertainty] table, [problem] mass =
+  // [min, max]); `mass` is then the centre of its range. `cases` is the working set the
+  // evaluator takes the worst case (envelope) over at every speed; empty: the nominal case
+  // only (optim/robust_design.h chooses it and checks the design beyond it).
+  std::vector<UncertainParameter> uncertainty;
+  std::vector<UncertainCase> cases;
+  // [kg] the smallest and largest body mass over the uncertainty box.
+  std::pair<double, double> mass_range() const;
   std::string source = "<built-in default>";
 };
 
@@ -101,6 +116,10 @@ constexpr double kStandardGravity = 9.80665;  // [m/s^2]
 // 1.1 A1 s to 5 A1 s (s = device stroke: chamber C keeps at least 10 % of A1 s at the end
 // stop, so it never empties) and volume_D0 from 2e-6 to 5e-5 m^3 (chamber D only grows).
 DesignProblem default_design_problem();
+// The problem of issues 3 and 9 before issue 12: the built-in one with the ideal relay
+// (sample_period = delay = 0), one mass of 3 kg (no uncertainty) and 1..5 m/s at 9 points
+// (the kernel studies of the relay's threshold use it: paa force-ref-scan).
+DesignProblem ideal_relay_design_problem();
 
 // TOML: [problem] and [design] tables beside the device tables of core/config.h ([test] is
 // not allowed: the impacts come from [problem]). Throws InputError / InputError.
@@ -142,12 +161,22 @@ struct SpeedEvaluation {
   double margin_stroke = -1.0;        // [-] (limit - stroke_used) / limit
   double margin_deceleration = -1.0;  // [-]
   double margin_pressure = -1.0;      // [-]
+  // [-] (max_valve_switches - switches) / max_valve_switches; -1 for a failed run.
+  double margin_switches = -1.0;
   bool feasible = false;
   // Sum of the constraint violations below the required margin (>= 0; a failed run adds 3,
   // bottoming adds 1 + the speed hitting the end stop / v0): 0 when feasible. Gives the
   // penalised objective a slope.
   double violation() const;
   double required_margin = 0.0;  // [-] the evaluator's required_margin()
+  // Over the problem's working cases (one case: that run): the figures and margins above are
+  // the envelope (largest stroke, deceleration, pressure and switch count, smallest absorbed
+  // fraction and efficiency, smallest margins, the status of a failed case), the mean
+  // absorbed fraction over the cases (0 for a failed or bottomed-out case), and the index of
+  // the case of the smallest stroke, deceleration, pressure margin and absorbed fraction.
+  double mean_absorbed = 0.0;
+  int cases = 1;
+  std::array<int, 4> worst_case = {0, 0, 0, 0};
 };
 
 struct DesignEvaluation {
@@ -155,6 +184,7 @@ struct DesignEvaluation {
   double objective = 0.0;  // [-] or [m/s] for kMaxSpeed, larger is better
   double violation = 0.0;  // [-] sum over speeds (0 for kMaxSpeed: no constraint)
   bool feasible = false;
+  double mean_absorbed = 0.0;  // [-] mean over speeds and working cases
 };
 
 // Counts of what the evaluator ran (thread-safe).
@@ -175,9 +205,13 @@ class DesignEvaluator {
   const DesignProblem& problem() const { return problem_; }
   const EvaluationCounters& counters() const { return counters_; }
 
-  // One impact.
+  // One impact, its envelope over the problem's working cases (the trajectory: of the first
+  // case).
   SpeedEvaluation evaluate_speed(const DesignPoint& point, double speed,
                                  Trajectory* trajectory = nullptr) const;
+  // One impact of one case (null: nominal).
+  SpeedEvaluation evaluate_case(const DesignPoint& point, double speed, const UncertainCase* c,
+                                Trajectory* trajectory = nullptr) const;
   // Fixed threshold: the point's force_ref at every speed (speeds in parallel).
   DesignEvaluation evaluate_fixed(const DesignPoint& point) const;
   // Given thresholds, one per sampled speed.

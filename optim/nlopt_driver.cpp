@@ -161,7 +161,8 @@ double local_objective(unsigned n, const double* u, double* grad, void* data) {
   return -static_cast<Run*>(data)->evaluate_unit(u).objective;
 }
 
-// c_j(u) = -margin_j <= 0 for every speed and limit; a failed run gives +1 on all three,
+// c_j(u) = -margin_j <= 0 for every speed and limit (stroke, deceleration, pressure, valve
+// switches); a failed run gives +1 on all four,
 // a bottomed-out run at least the bottoming violation on the stroke.
 void local_constraints(unsigned m, double* c, unsigned n, const double* u, double* grad,
                        void* data) {
@@ -169,13 +170,14 @@ void local_constraints(unsigned m, double* c, unsigned n, const double* u, doubl
   for (size_t i = 0; i < e.speeds.size(); ++i) {
     const SpeedEvaluation& s = e.speeds[i];
     if (s.status != Status::kOk) {
-      c[3 * i] = c[3 * i + 1] = c[3 * i + 2] = 1.0;
+      c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 1.0;
       continue;
     }
     const double r = s.required_margin;
-    c[3 * i] = r - s.margin_stroke + (s.figures.bottomed_out ? s.violation() : 0.0);
-    c[3 * i + 1] = r - s.margin_deceleration;
-    c[3 * i + 2] = r - s.margin_pressure;
+    c[4 * i] = r - s.margin_stroke + (s.figures.bottomed_out ? s.violation() : 0.0);
+    c[4 * i + 1] = r - s.margin_deceleration;
+    c[4 * i + 2] = r - s.margin_pressure;
+    c[4 * i + 3] = -s.margin_switches;  // the switch limit itself (counted, no safety margin)
   }
 }
 
@@ -240,7 +242,7 @@ int polish(Run& run, const DesignPoint& x, const OptimizerSettings& s) {
   nlopt_set_lower_bounds(opt, lower.data());
   nlopt_set_upper_bounds(opt, upper.data());
   nlopt_set_min_objective(opt, local_objective, &run);
-  const unsigned m = static_cast<unsigned>(3 * problem.speeds.size());
+  const unsigned m = static_cast<unsigned>(4 * problem.speeds.size());
   std::vector<double> tol(m, 0.0);
   if (problem.objective != Objective::kMaxSpeed) {
     nlopt_add_inequality_mconstraint(opt, m, local_constraints, &run, tol.data());

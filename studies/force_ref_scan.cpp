@@ -325,13 +325,14 @@ void register_force_ref_scan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "force-ref-scan",
       "the optimiser's force_ref scan through the valve-opening boundary, both paths (issue 9)");
-  cmd->add_option("problem", *problem_path,
-                  "problem file (TOML, as paa optimize); default: the built-in problem");
+  cmd->add_option(
+      "problem", *problem_path,
+      "problem file (TOML, as paa optimize); default: the issue-3 problem with the ideal relay");
   cmd->add_option("--out", *out, "output folder")->capture_default_str();
   cmd->add_flag("--no-plots{false}", *plots, "skip the PNG plots");
   cmd->callback([problem_path, out, plots]() {
     const DesignProblem problem =
-        problem_path->empty() ? default_design_problem() : load_design_problem(*problem_path);
+        problem_path->empty() ? ideal_relay_design_problem() : load_design_problem(*problem_path);
     std::string command = "paa force-ref-scan";
     if (!problem_path->empty()) command += " " + *problem_path;
     command += " --out " + *out;

@@ -44,10 +44,12 @@
 #include "core/timer.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
+#include "optim/robust_design.h"
 #include "optim/valve_optimal_control.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
 #include "studies/io.h"
+#include "studies/optimize_report_robust.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
@@ -89,7 +91,10 @@ json speed_json(const SpeedEvaluation& e) {
               {"valve_switches", e.valve_switches},
               {"margin_stroke", margin_json(e.margin_stroke, f.stroke_used)},
               {"margin_deceleration", margin_json(e.margin_deceleration, f.peak_deceleration)},
-              {"margin_pressure", margin_json(e.margin_pressure, f.peak_pressure)}};
+              {"margin_pressure", margin_json(e.margin_pressure, f.peak_pressure)},
+              {"margin_switches", e.margin_switches},
+              {"mean_absorbed", e.mean_absorbed},
+              {"cases", e.cases}};
 }
 
 json evaluation_json(const DesignEvaluation& ev) {
@@ -169,7 +174,7 @@ void write_curve(const DesignProblem& problem, const DesignPoint& x, double forc
   const Scenario sc = design_scenario(problem, xi, speed);
   SimulationOptions opt;
   opt.settings.rtol = problem.rtol;
-  opt.max_valve_switches = problem.max_valve_switches;
+  opt.max_valve_switches = problem.switch_cap();
   const SimulationResult first = simulate(sc, opt);
   opt.output_interval = std::max(1e-7, (first.t_end - first.t_start) / 500.0);
   Trajectory traj;
@@ -189,7 +194,8 @@ std::string schedule_note(const OptimizationResult& r) {
 
 int run_optimize(const OptimizeArgs& a) {
   const double t_start = now_seconds();
-  const DesignProblem problem =
+  // Not const: after the optimisation it holds the robust working set (optim/robust_design.h).
+  DesignProblem problem =
       a.problem_path.empty() ? default_design_problem() : load_design_problem(a.problem_path);
   if (!a.write_problem.empty()) {
     write_file_atomic(a.write_problem,
@@ -226,10 +232,14 @@ int run_optimize(const OptimizeArgs& a) {
     d.global_evaluations = a.adaptive_evaluations;
     d.local_evaluations = std::max<long>(1, a.adaptive_evaluations / 3);
     const double speeds = static_cast<double>(problem.speeds.size());
+    // Robust (issue 12): the nominal round, the ideal relay's and about 6 working cases in one
+    // robust round (assumption), 7 optimisations in all; else 1 (+1 for the ideal relay).
+    const double rounds = problem.uncertainty.empty() ? 2.0 : 8.0;
     const double runs =
-        speeds * (static_cast<double>(evaluation_budget(f, ThresholdMode::kFixed)) *
-                      (a.compare_global ? 7 : 1) +  // the comparison: 6 more fixed runs
-                  70.0 * static_cast<double>(evaluation_budget(d, ThresholdMode::kAdaptive)));
+        speeds *
+        (static_cast<double>(evaluation_budget(f, ThresholdMode::kFixed)) *
+             (rounds + (a.compare_global ? 6 : 0)) +  // the comparison: 6 fixed runs
+         70.0 * rounds * static_cast<double>(evaluation_budget(d, ThresholdMode::kAdaptive)));
     DesignPoint middle;
     for (int i = 0; i < kNumDesignVariables; ++i)
       middle[i] = 0.5 * (problem.bounds[i].min + problem.bounds[i].max);
@@ -244,7 +254,6 @@ int run_optimize(const OptimizeArgs& a) {
   OutputFolder folder(a.out_dir, "optimize");
   const std::string out_dir = folder.staging();
 
-  DesignEvaluator ev(problem, a.threads, IntegratorKind::kFast);
   // What "feasible" means for the objective (max_speed: only the lowest speed must be kept).
   const char* const kept = problem.objective == Objective::kMaxSpeed
                                ? "the lowest speed within every limit"
@@ -263,14 +272,29 @@ int run_optimize(const OptimizeArgs& a) {
     auto bar = std::make_shared<Progress>(label, total);
     return std::make_pair(bar, ProgressCallback([bar](const ProgressInfo&) { bar->advance(); }));
   };
-  auto [fixed_bar, fixed_cb] =
-      progress_for("optimize fixed threshold", evaluation_budget(fixed_s, ThresholdMode::kFixed));
-  const OptimizationResult fixed_r = optimize_design(ev, ThresholdMode::kFixed, fixed_s, fixed_cb);
-  fixed_bar->finish();
-  std::fprintf(stderr, "  fixed: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
-               fixed_r.evaluation.objective,
-               fixed_r.evaluation.feasible ? "feasible" : "infeasible", fixed_r.evaluations,
-               fixed_r.simulations, fixed_r.wall_time);
+  // ---- issue 12: the optimisation, nominal then robust rounds (optim/robust_design.h) ----
+  const ModeOptimizer run_mode = [&](const std::string& label, const DesignEvaluator& e,
+                                     ThresholdMode mode, const OptimizerSettings& s) {
+    auto [bar, cb] = progress_for("optimize " + label, evaluation_budget(s, mode));
+    OptimizationResult r = optimize_design(e, mode, s, cb);
+    bar->finish();
+    std::fprintf(stderr, "  %s: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
+                 label.c_str(), r.evaluation.objective,
+                 r.evaluation.feasible ? "feasible" : "infeasible", r.evaluations, r.simulations,
+                 r.wall_time);
+    return r;
+  };
+  const RobustOptimization robust =
+      optimize_robust(problem, fixed_s, adaptive_s, a.threads, run_mode, a.robust_rounds);
+  problem = robust.problem;
+  DesignEvaluator ev(problem, a.threads, IntegratorKind::kFast);
+  const OptimizationResult& fixed_r = robust.fixed;
+  const OptimizationResult& adaptive_r = robust.adaptive;
+  // The global-stage comparison runs on the nominal problem (one case: cheap).
+  DesignProblem nominal_problem = problem;
+  nominal_problem.cases.clear();
+  DesignEvaluator compare_ev(nominal_problem, a.threads, IntegratorKind::kFast);
+  // ---- end issue 12 ----
   // The global stage measured: the fixed mode again with the other algorithms, same budgets
   // and seed (why the default is what it is; see optim/nlopt_driver.h).
   json comparison = json::array();
@@ -301,7 +325,7 @@ int run_optimize(const OptimizeArgs& a) {
                            std::to_string(r.evaluations), std::to_string(r.simulations),
                            std::to_string(r.too_many_switches), fx(r.wall_time, 2)});
   };
-  add_comparison(fixed_r);
+  add_comparison(robust.robust ? robust.nominal_fixed : fixed_r);
   if (a.compare_global) {
     // Stochastic algorithms at three seeds (seed, seed + 1, seed + 2); DIRECT-L is
     // deterministic (one run). Six runs of the fixed mode: progress with the time left.
@@ -316,22 +340,12 @@ int run_optimize(const OptimizeArgs& a) {
         if (g == fixed_s.global_algorithm && other.seed == fixed_s.seed) continue;
         std::fprintf(stderr, "  comparing the global stage: fixed mode with %s, seed %lu\n",
                      global_algorithm_name(g), other.seed);
-        add_comparison(optimize_design(ev, ThresholdMode::kFixed, other));
+        add_comparison(optimize_design(compare_ev, ThresholdMode::kFixed, other));
         compare_bar.advance();
       }
     }
     compare_bar.finish();
   }
-
-  auto [adaptive_bar, adaptive_cb] = progress_for(
-      "optimize adaptive threshold", evaluation_budget(adaptive_s, ThresholdMode::kAdaptive));
-  const OptimizationResult adaptive_r =
-      optimize_design(ev, ThresholdMode::kAdaptive, adaptive_s, adaptive_cb);
-  adaptive_bar->finish();
-  std::fprintf(
-      stderr, "  adaptive: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
-      adaptive_r.evaluation.objective, adaptive_r.evaluation.feasible ? "feasible" : "infeasible",
-      adaptive_r.evaluations, adaptive_r.simulations, adaptive_r.wall_time);
 
   // 4. The paper's device on the same impacts.
   const Config paper = default_config();
@@ -352,6 +366,24 @@ int run_optimize(const OptimizeArgs& a) {
   const DesignEvaluation fixed_cvode = cvode_ev.evaluate_fixed(fixed_r.point);
   const DesignEvaluation adaptive_cvode =
       cvode_ev.evaluate_schedule(adaptive_r.point, adaptive_r.force_refs);
+
+  // ---- issue 12: robust checks on CVODE (worst cases, samples) and the ideal relay ----
+  DesignCheck fixed_check, adaptive_check;
+  if (robust.robust) {
+    std::fprintf(stderr,
+                 "paa optimize: checking on CVODE at the worst cases and on %ld samples "
+                 "(seed %lu)\n",
+                 a.samples, a.seed);
+    fixed_check = check_design(problem, fixed_r.point, fixed_r.force_refs, robust.fixed_worst,
+                               a.samples, a.seed, static_cast<int>(a.threads));
+    adaptive_check =
+        check_design(problem, adaptive_r.point, adaptive_r.force_refs, robust.adaptive_worst,
+                     a.samples, a.seed, static_cast<int>(a.threads));
+  }
+  const IdealComparison ideal = a.ideal ? compare_ideal_relay(problem, fixed_r, adaptive_r, fixed_s,
+                                                              adaptive_s, a.threads, run_mode)
+                                        : IdealComparison{};
+  // ---- end issue 12 ----
 
   // 6. The Ipopt bound at the top speed, for each design's hardware and the paper's device.
   const double v_top = problem.speeds.back();
@@ -534,15 +566,22 @@ int run_optimize(const OptimizeArgs& a) {
       std::fprintf(stderr, "paa optimize: plot: %s\n", e.c_str());
   }
 
-  const long simulations =
-      ev.counters().simulations + paper_ev.counters().simulations + cvode_ev.counters().simulations;
-  const long capped = ev.counters().too_many_switches + paper_ev.counters().too_many_switches;
+  const long simulations = robust.simulations + compare_ev.counters().simulations +
+                           ev.counters().simulations + paper_ev.counters().simulations +
+                           cvode_ev.counters().simulations + ideal.simulations +
+                           fixed_check.cvode_worst.runs + fixed_check.samples.runs +
+                           adaptive_check.cvode_worst.runs + adaptive_check.samples.runs;
+  const long capped = fixed_r.too_many_switches + adaptive_r.too_many_switches +
+                      compare_ev.counters().too_many_switches + ev.counters().too_many_switches +
+                      paper_ev.counters().too_many_switches;
   const double wall = now_seconds() - t_start;
   // [us] mean wall time inside simulate() of a fast-path impact (threads counted separately;
   // inflated when other processes share the cores).
   const double mean_sim_us =
-      static_cast<double>(ev.counters().microseconds + paper_ev.counters().microseconds) /
-      std::max<long>(1, ev.counters().simulations + paper_ev.counters().simulations);
+      static_cast<double>(ev.counters().microseconds + paper_ev.counters().microseconds +
+                          compare_ev.counters().microseconds) /
+      std::max<long>(1, ev.counters().simulations + paper_ev.counters().simulations +
+                            compare_ev.counters().simulations);
 
   // report.json
   auto mode_json = [&](const OptimizationResult& r, const DesignEvaluation& cv) {
@@ -589,6 +628,8 @@ int run_optimize(const OptimizeArgs& a) {
         {"best_fixed", evaluation_json(paper_fixed)},
         {"adaptive", evaluation_json(paper_adaptive)}}},
       {"ipopt_bound", bound_json},
+      {"robust", robust_report_json(problem, robust, fixed_check, adaptive_check)},  // issue 12
+      {"ideal_relay", ideal_report_json(ideal)},                                     // issue 12
       {"global_comparison", comparison},
       {"simulations", simulations},
       {"too_many_switches", capped},
@@ -690,6 +731,9 @@ int run_optimize(const OptimizeArgs& a) {
   md << fmt::format("Adaptively (objective {:.4f}, {}):\n\n", paper_adaptive.objective,
                     paper_adaptive.feasible ? kept : "limits broken")
      << speed_table(paper_adaptive) << "\n";
+  // issue 12: robust design and the controller as built (studies/optimize_report_robust.h).
+  md << robust_report_md(problem, robust, fixed_check, adaptive_check)
+     << ideal_report_md(problem, fixed_r, adaptive_r, ideal);
   md << "## CVODE check (rtol 1e-9, no safety margin)\n\n";
   md << fmt::format("Fixed design: {}.\n\n", fixed_cvode.feasible
                                                  ? "every limit kept at every speed"
@@ -710,7 +754,8 @@ int run_optimize(const OptimizeArgs& a) {
       "fast-path impact {:.1f} us (per thread, with whatever else shared the cores).\n\n",
       simulations, fixed_r.simulations, adaptive_r.simulations, capped, problem.max_valve_switches,
       100.0 * capped /
-          std::max<long>(1, ev.counters().simulations + paper_ev.counters().simulations),
+          std::max<long>(1, ev.counters().simulations + paper_ev.counters().simulations +
+                                compare_ev.counters().simulations),
       a.threads == 0 ? std::thread::hardware_concurrency() : a.threads, wall, fixed_r.wall_time,
       adaptive_r.wall_time, mean_sim_us);
   md << "Files: design.toml (fixed design, `paa simulate` runs it at the top speed), "
@@ -770,6 +815,17 @@ void register_optimize(CLI::App& app) {
   cmd->add_flag("--no-compare-global{false}", args->compare_global,
                 "skip the measured comparison of the global algorithms (fixed mode)");
   cmd->add_flag("--no-bound{false}", args->bound, "skip the Ipopt bound");
+  cmd->add_option("--samples", args->samples,
+                  "robust design: fresh seeded samples of the uncertain parameters each design "
+                  "is checked on (CVODE); 0 skips")
+      ->check(CLI::Range(0L, 100000L))
+      ->capture_default_str();
+  cmd->add_option("--robust-rounds", args->robust_rounds,
+                  "robust design: most rounds of optimisation on a growing set of worst cases")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->add_flag("--no-ideal{false}", args->ideal,
+                "skip the ideal relay's optimum (what the ideal relay promises)");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
   cmd->callback([args]() {
     // Exit code 3: infeasible problem, 4: no feasible design (after every file was written).

@@ -27,6 +27,11 @@ struct OptimizeArgs {
   int bound_intervals = 100;   // collocation intervals of the bound
   std::string write_problem;   // write the problem as TOML here and stop
   bool force = false;          // start a job estimated above 30 min (work_estimate.h)
+  // Robust design (issue 12): fresh samples of the uncertain parameters each design is checked
+  // on (CVODE), and the most robust rounds (optim/robust_design.h optimize_robust).
+  long samples = 200;
+  int robust_rounds = 2;
+  bool ideal = true;  // the ideal relay's promise against the controller as built
 };
 
 int run_optimize(const OptimizeArgs& args);

@@ -12,8 +12,4 @@ plot 'curves/adaptive_0.csv' using (column('z')*1000):(column('F_e')) with lines
      'curves/adaptive_1.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '1.5 m/s', \
      'curves/adaptive_2.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '2 m/s', \
      'curves/adaptive_3.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '2.5 m/s', \
-     'curves/adaptive_4.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '3 m/s', \
-     'curves/adaptive_5.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '3.5 m/s', \
-     'curves/adaptive_6.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '4 m/s', \
-     'curves/adaptive_7.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '4.5 m/s', \
-     'curves/adaptive_8.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '5 m/s'
+     'curves/adaptive_4.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 title '3 m/s'

@@ -91,10 +91,19 @@ TEST(DesignProblem, CommittedDefaultFileIsTheBuiltInDefault) {
 TEST(DesignProblem, DefaultMatchesTheIssue) {
   const DesignProblem d = default_design_problem();
   EXPECT_EQ(d.mass, 3.0);
-  ASSERT_EQ(d.speeds.size(), 9u);
+  // Issue 12: goods of 2 to 4 kg at 1 to 3 m/s (5 m/s is out of reach for that mass range at
+  // 15 g within 90 mm), the controller as built, the device's tolerances.
+  ASSERT_EQ(d.speeds.size(), 5u);
   EXPECT_EQ(d.speeds.front(), 1.0);
-  EXPECT_EQ(d.speeds.back(), 5.0);
+  EXPECT_EQ(d.speeds.back(), 3.0);
+  EXPECT_EQ(d.mass_range(), (std::pair<double, double>{2.0, 4.0}));
+  EXPECT_EQ(d.uncertainty.size(), 5u);
+  EXPECT_EQ(d.base.controller.sample_period, 1e-3);
+  EXPECT_EQ(d.base.controller.delay, 1e-3);
   EXPECT_EQ(d.deceleration_limit, 15 * 9.80665);
+  // The two-level bound of the default's comment: 4.2 m/s.
+  const double a = d.deceleration_limit, s = d.stroke_limit;
+  EXPECT_NEAR(std::sqrt(4.0 * a * s / (4.0 - 2.0 / 2)), 4.2, 0.01);
   // No chamber empties: V_C0 - A1 s > 0 at the lower bound.
   const Geometry& g = d.base.device.geometry;
   EXPECT_GT(d.bounds[kVarVolumeC0].min - g.piston_area * g.stroke, 0.0);
@@ -159,6 +168,7 @@ TEST(DesignProblem, BadFilesGetStrictErrors) {
 
 TEST(DesignProblem, ADecelerationLimitBelowTheIdealForceIsInfeasible) {
   DesignProblem p = default_design_problem();
+  p.speeds = {1.0, 3.0, 5.0};
   const double ideal = 5.0 * 5.0 / (2 * 0.09);  // [m/s^2] v^2 / (2 s) = 138.9
   p.deceleration_limit = 0.9 * ideal;
   const std::vector<std::string> r = infeasibility_reasons(p);
@@ -172,8 +182,10 @@ TEST(DesignProblem, ADecelerationLimitBelowTheIdealForceIsInfeasible) {
 
 TEST(DesignEvaluator, FailedRunsAreInfeasibleAndCounted) {
   DesignProblem p = default_design_problem();
+  p.base.controller.sample_period = p.base.controller.delay = 0.0;  // the ideal relay chatters
   p.speeds = {5.0};
-  p.max_valve_switches = 1;  // any relay that switches twice fails
+  p.max_valve_switches = 1;  // the simulation stops past switch_cap() = 12 switches
+  ASSERT_EQ(p.switch_cap(), 12);
   DesignEvaluator ev(p, 1);
   // A hardware that switches at 5 m/s (the adaptive design of the default problem, rounded).
   const DesignPoint x = {9.0e-5, 3.2e-6, 0.98e6, 19e-6, 400.0, 17.0};
@@ -190,12 +202,35 @@ TEST(DesignEvaluator, FailedRunsAreInfeasibleAndCounted) {
   EXPECT_EQ(d.objective, 0.0);  // a failed run absorbs nothing in the objective
 }
 
+// The switch limit is a constraint like the others (a margin, a violation with a slope), not
+// only the simulation's cap.
+TEST(DesignEvaluator, SwitchLimitIsAConstraint) {
+  DesignProblem p = default_design_problem();
+  p.speeds = {5.0};
+  const DesignPoint x = {9.0e-5, 3.2e-6, 0.98e6, 19e-6, 400.0, 17.0};
+  const SpeedEvaluation free_run = DesignEvaluator(p, 1).evaluate_speed(x, 5.0);
+  ASSERT_EQ(free_run.status, Status::kOk);
+  const long n = free_run.valve_switches;
+  ASSERT_GE(n, 4);
+  p.max_valve_switches = n;  // exactly at the limit: the margin is 0, the limit kept
+  const SpeedEvaluation at = DesignEvaluator(p, 1).evaluate_speed(x, 5.0);
+  EXPECT_EQ(at.margin_switches, 0.0);
+  EXPECT_EQ(at.feasible, free_run.feasible);
+  p.max_valve_switches = n - 2;  // two over: the run completes, the design is infeasible
+  const SpeedEvaluation over = DesignEvaluator(p, 1).evaluate_speed(x, 5.0);
+  EXPECT_EQ(over.status, Status::kOk);
+  EXPECT_EQ(over.valve_switches, n);
+  EXPECT_FALSE(over.feasible);
+  EXPECT_DOUBLE_EQ(over.margin_switches, -2.0 / (n - 2));
+  EXPECT_GE(over.violation(), 2.0 / (n - 2));
+}
+
 TEST(DesignEvaluator, MarginsMatchTheFigures) {
   DesignProblem p = default_design_problem();
   DesignEvaluator ev(p, 2);
   const DesignPoint x = {9.0e-5, 3.2e-6, 0.98e6, 19e-6, 400.0, 17.0};
   const DesignEvaluation d = ev.evaluate_fixed(x);
-  ASSERT_EQ(d.speeds.size(), 9u);
+  ASSERT_EQ(d.speeds.size(), p.speeds.size());
   double min_absorbed = 1.0;
   for (const SpeedEvaluation& e : d.speeds) {
     ASSERT_EQ(e.status, Status::kOk);
@@ -219,6 +254,8 @@ TEST(DesignEvaluator, MarginsMatchTheFigures) {
 // one), and keeps the limits when a feasible threshold exists.
 TEST(DesignEvaluator, InnerSearchBeatsAPlainScan) {
   DesignProblem p = default_design_problem();
+  // The ideal relay: this hardware keeps every limit at 4 m/s with it.
+  p.base.controller.sample_period = p.base.controller.delay = 0.0;
   DesignEvaluator ev(p, 1);
   const DesignPoint x = {9.0e-5, 3.2e-6, 0.98e6, 19e-6, 0.0, 17.0};
   const SpeedEvaluation best = ev.best_force_ref(x, 4.0);
@@ -261,7 +298,7 @@ TEST(DesignEvaluator, ObjectivesAggregateTheSpeeds) {
     e.figures.absorbed_fraction = absorbed;
     // The margins below stand for figures that are defined (their values do not matter here).
     e.figures.stroke_used = e.figures.peak_deceleration = e.figures.peak_pressure = 1.0;
-    e.margin_stroke = e.margin_pressure = 0.5;
+    e.margin_stroke = e.margin_pressure = e.margin_switches = 0.5;
     e.margin_deceleration = feasible ? 0.5 : -0.2;  // violation 0.2 when infeasible
     return e;
   };

@@ -19,7 +19,9 @@ constexpr double kStrokeLimit = 0.09;  // [m]
 // A relay design that stops 3 kg at 5 m/s within 0.09 m below 15 g (found by `paa optimize`
 // on the default problem, rounded).
 Scenario relay_impact() {
-  const DesignProblem p = default_design_problem();
+  DesignProblem p = default_design_problem();
+  // The ideal relay this adaptive design of the issue-3 problem was found with.
+  p.base.controller.sample_period = p.base.controller.delay = 0.0;
   const DesignPoint x = {8.85e-5, 3.4e-6, 0.99e6, 21.5e-6, 406.0, 18.4};
   return design_scenario(p, x, 5.0);
 }

@@ -109,7 +109,11 @@ std::string sensitivity_study() {
 }
 
 std::string problem_toml() {
-  std::string t = design_problem_toml(default_design_problem());
+  // One mass (the catalogue of issue 8; the [uncertainty] reader has its own bad-input test in
+  // tests/optim/robust_design_test.cpp).
+  DesignProblem p = default_design_problem();
+  p.uncertainty.clear();
+  std::string t = design_problem_toml(p);
   const size_t at = t.find("speeds = [");
   t.replace(at, t.find('\n', at) - at, "speeds = [3.0, 5.0]");
   return t;

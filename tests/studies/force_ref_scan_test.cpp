@@ -18,7 +18,7 @@ namespace paa {
 namespace {
 
 ForceRefScan small_scan() {
-  DesignProblem p = default_design_problem();
+  DesignProblem p = ideal_relay_design_problem();  // the relay's threshold: the ideal relay
   p.speeds = {2.0, 4.5};
   ForceRefScanSettings s;
   s.full_points = 30;

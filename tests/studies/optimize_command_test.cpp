@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
   const fs::path dir = testing::fresh_dir("infeasible");
   DesignProblem p = default_design_problem();
+  p.speeds = {1.0, 5.0};
   p.deceleration_limit = 10 * kStandardGravity;  // below v^2/(2 s) = 14.16 g at 5 m/s
   const fs::path file = dir / "problem.toml";
   write_file_atomic(file.string(), design_problem_toml(p));
@@ -61,8 +62,8 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
 
 TEST(OptimizeCommand, SmallProblemEndToEnd) {
   const fs::path dir = testing::fresh_dir("small");
-  DesignProblem p = default_design_problem();
-  p.speeds = {2.0, 5.0};
+  DesignProblem p = default_design_problem();  // robust: 2 to 4 kg, the device's tolerances
+  p.speeds = {1.5, 3.0};
   const fs::path file = dir / "problem.toml";
   write_file_atomic(file.string(), design_problem_toml(p));
   OptimizeArgs a;
@@ -73,6 +74,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.compare_global = false;
   a.plots = false;
   a.bound_intervals = 20;
+  a.samples = 20;
   ASSERT_EQ(run_optimize(a), 0);
   const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
   EXPECT_EQ(r["seed"], 1);
@@ -83,8 +85,21 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   // design.toml loads with the device config reader and is the fixed design at 5 m/s.
   const Config c = load_config((dir / "out" / "design.toml").string());
   EXPECT_EQ(c.drive.kind, DriveKind::kImpact);
-  EXPECT_EQ(c.drive.impact.speed, 5.0);
-  EXPECT_EQ(c.drive.impact.mass, 3.0);
+  EXPECT_EQ(c.drive.impact.speed, 3.0);
+  EXPECT_EQ(c.drive.impact.mass, 3.0);  // the centre of the mass range
+  // Robust design (issue 12): the worst cases re-run on CVODE, the samples counted with their
+  // bound, the ideal relay's promise beside the controller as built.
+  const nlohmann::json& robust = r["robust"];
+  ASSERT_TRUE(robust.is_object());
+  EXPECT_GE(robust["working_set"].size(), 2u);
+  EXPECT_EQ(robust["fixed"]["samples_cvode"]["samples"], 20);
+  EXPECT_EQ(robust["fixed"]["samples_cvode"]["seed"], 1);
+  EXPECT_EQ(robust["fixed"]["worst_cases_cvode"]["speeds"].size(), 2u);
+  EXPECT_LE(robust["fixed"]["samples_cvode"]["breaks_any"].get<long>(), 20);
+  EXPECT_TRUE(r["ideal_relay"].is_object());
+  const std::string md = read_file((dir / "out" / "report.md").string());
+  EXPECT_NE(md.find("## Robust design"), std::string::npos);
+  EXPECT_NE(md.find("## The ideal relay against the controller as built"), std::string::npos);
   EXPECT_EQ(c.controller.force_ref, r["fixed"]["design"]["force_ref"].get<double>());
   EXPECT_EQ(c.device.valve_area, r["fixed"]["design"]["valve_area"].get<double>());
   for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {

@@ -1,0 +1,28 @@
+// optimize_report_robust.h: the sections of `paa optimize`'s report on robust design and on
+// the controller as built (issue 12), from computed results (optim/robust_design.h): Markdown
+// text and JSON, nothing computed here.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "optim/robust_design.h"
+
+namespace paa {
+
+// "## Robust design": the uncertain parameters, how the worst case was found and checked,
+// the worst-case objective and its mean, per design the worst case of every limit at every
+// speed (fast path and CVODE), the probability of breaking each limit from the samples with
+// its Clopper-Pearson bound, and the nominal optimum's fate over the same uncertainty.
+std::string robust_report_md(const DesignProblem& problem, const RobustOptimization& robust,
+                             const DesignCheck& fixed_check, const DesignCheck& adaptive_check);
+nlohmann::json robust_report_json(const DesignProblem& problem, const RobustOptimization& robust,
+                                  const DesignCheck& fixed_check,
+                                  const DesignCheck& adaptive_check);
+
+// "## The ideal relay against the controller as built".
+std::string ideal_report_md(const DesignProblem& problem, const OptimizationResult& fixed,
+                            const OptimizationResult& adaptive, const IdealComparison& ideal);
+nlohmann::json ideal_report_json(const IdealComparison& ideal);
+
+}  // namespace paa
