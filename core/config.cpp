@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <initializer_list>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/check.h"
@@ -112,6 +115,37 @@ void read_controller(const Section& s, Controller* c) {
   c->sample_period = s.ranged("sample_period", s.optional_number("sample_period").value_or(0));
   c->delay = s.ranged("delay", s.optional_number("delay").value_or(0));
   c->min_dwell = s.ranged("min_dwell", s.optional_number("min_dwell").value_or(0));
+  c->speed_error = s.ranged("speed_error", s.optional_number("speed_error").value_or(0));
+  // [controller.force_ref_schedule]: "speed" = force_ref, the keys quoted speeds [m/s].
+  const TomlTable t = s.subtable("force_ref_schedule");
+  if (!t.present()) return;
+  std::vector<std::pair<double, double>> points;
+  for (auto&& [key, node] : *t.table()) {
+    const std::string k(key.str());
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(k.data(), k.data() + k.size(), v);
+    if (ec != std::errc() || end != k.data() + k.size() || !std::isfinite(v)) {
+      t.fail(k, "must be a measured impact speed [m/s] as a quoted number (\"2.5\" = 400.0)");
+    }
+    if (std::string rule = physical_rule(*find_parameter("test.speed"), v); !rule.empty())
+      t.fail(k, rule);
+    const double f = toml_number(node, t.at(k));
+    if (std::string rule = physical_rule(*find_parameter("controller.force_ref"), f); !rule.empty())
+      t.fail_value(k, num(f), rule);
+    points.emplace_back(v, f);
+  }
+  if (points.empty())
+    fail(fmt::format("{}: must list at least one speed", s.at("force_ref_schedule")));
+  std::sort(points.begin(), points.end());
+  for (size_t i = 1; i < points.size(); ++i) {
+    if (points[i].first == points[i - 1].first)
+      fail(fmt::format("{}: speed {} listed twice", s.at("force_ref_schedule"),
+                       num(points[i].first)));
+  }
+  for (const auto& [v, f] : points) {
+    c->schedule_speed.push_back(v);
+    c->schedule_force_ref.push_back(f);
+  }
 }
 
 int read_cycles(const Section& s) {
@@ -177,7 +211,8 @@ Config parse_tables(const toml::table& root, const std::string& source, const st
     read_initial(s, &c.initial);
   }
   if (Section s = section("controller"); s.present()) {
-    s.allow({"force_ref", "hysteresis", "sample_period", "delay", "min_dwell"});
+    s.allow({"force_ref", "hysteresis", "sample_period", "delay", "min_dwell", "speed_error",
+             "force_ref_schedule"});
     read_controller(s, &c.controller);
   }
 
@@ -351,6 +386,16 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
   real("delay", config.controller.delay);
   // Written only when set: files of the relay without a dwell stay as they were.
   if (config.controller.min_dwell > 0) real("min_dwell", config.controller.min_dwell);
+  if (config.controller.speed_error != 0) real("speed_error", config.controller.speed_error);
+  if (!config.controller.schedule_speed.empty()) {
+    out +=
+        "\n[controller.force_ref_schedule]  # measured impact speed [m/s] = F_ref [N], linear "
+        "between, clamped\n";
+    for (size_t i = 0; i < config.controller.schedule_speed.size(); ++i) {
+      out += fmt::format("\"{}\" = {}\n", toml_float(config.controller.schedule_speed[i]),
+                         toml_float(config.controller.schedule_force_ref[i]));
+    }
+  }
 
   out += "\n[test]\n";
   const DriveSpec& drive = config.drive;

@@ -17,8 +17,10 @@
 // - The project's own files (parse_config, load_config): every TABLE is optional and an absent
 //   one keeps default_config()'s values; a table that is present must be complete: its keys
 //   are required as in a recording (only piston_area, the per-chamber initial values,
-//   sample_period, delay, min_dwell, note, impact max_time and kinematic recording are optional).
-//   No table is ever half-defaulted.
+//   sample_period, delay, min_dwell, speed_error, note, impact max_time and kinematic recording
+//   are optional; [controller.force_ref_schedule] is an optional table of quoted measured
+//   impact speeds [m/s] = F_ref [N], the adaptive schedule, core/device.h). No table is ever
+//   half-defaulted.
 // - A recording's NAME.toml (parse_config_strict, used by load_recording): every table is
 //   required too, [test] drive must be "kinematic" and takes no `recording` key (z(t) is always
 //   the NAME.csv beside it, which load_recording reads once and sets as the table drive).

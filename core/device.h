@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/names.h"
 
@@ -56,6 +57,12 @@ struct Controller {
   // relay defers a change due earlier to the end of the dwell (and decides there on the force
   // then), the sampled one to its first tick after it.
   double min_dwell = 0.0;
+  // The adaptive schedule (issue 12): F_ref as a function of the impact speed the controller
+  // measures, v_measured = v0 (1 + speed_error), linear between the points and clamped at the
+  // ends ([controller.force_ref_schedule]). Empty: force_ref for every impact. An impact only.
+  std::vector<double> schedule_speed;      // [m/s] strictly increasing, > 0
+  std::vector<double> schedule_force_ref;  // [N] one per speed
+  double speed_error = 0.0;                // [-] relative error of the measured impact speed
 };
 
 // Initial gas state of both chambers (absolute pressure, temperature).

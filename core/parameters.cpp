@@ -408,6 +408,22 @@ std::vector<ParameterSpec> make_registry() {
                {},
                [](const Config& c) { return c.controller.min_dwell; },
                [](Config* c, double v) { c->controller.min_dwell = v; }});
+  // [controller.force_ref_schedule] ("speed" = F_ref, [m/s] = [N], linear, clamped) is a table,
+  // not one number: config.h documents it; its speeds keep test.speed's range and its
+  // thresholds controller.force_ref's.
+  r.push_back({"controller.speed_error",
+               "-",
+               "relative error of the measured impact speed the schedule is read at",
+               {-0.9, 10.0},
+               "-90 % to +1000 %",
+               {-0.2, 0.2},
+               {},
+               true,
+               false,
+               false,
+               {},
+               [](const Config& c) { return c.controller.speed_error; },
+               [](Config* c, double v) { c->controller.speed_error = v; }});
   // The [test] drive.
   r.push_back({"test.amplitude",
                "m",

@@ -6,6 +6,18 @@
 
 namespace paa {
 
+double scheduled_force_ref(const Controller& c, double impact_speed) {
+  const std::vector<double>& v = c.schedule_speed;
+  const std::vector<double>& f = c.schedule_force_ref;
+  if (v.empty()) return c.force_ref;
+  const double x = impact_speed * (1.0 + c.speed_error);
+  if (x <= v.front()) return f.front();
+  if (x >= v.back()) return f.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(v.begin(), v.end(), x) - v.begin());
+  const double w = (x - v[k - 1]) / (v[k] - v[k - 1]);
+  return f[k - 1] + w * (f[k] - f[k - 1]);
+}
+
 RelayController::RelayController(const Controller& controller, double delay, bool has_valve,
                                  const ValveSchedule* replay)
     : controller_(controller), delay_(delay), replay_(replay) {

@@ -25,6 +25,10 @@ struct ValveSchedule {
   std::vector<int> command;  // 0 closed, 1 open
 };
 
+// The threshold an impact at `impact_speed` runs with: the schedule at the measured speed
+// impact_speed (1 + speed_error) (linear, clamped), or force_ref without a schedule.
+double scheduled_force_ref(const Controller& controller, double impact_speed);
+
 class RelayController {
  public:
   enum class Kind {

@@ -127,7 +127,16 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     return finish_failed(Status::kNonPhysical, e.what());
   }
   const bool has_valve = sc.device.valve_area > 0.0;
-  RelayController relay(sc.controller, sc.controller.delay + sc.effects.valve_delay, has_valve,
+  // The relay's settings (scalars only: nothing allocates); an impact's threshold from the
+  // schedule at the measured speed.
+  Controller settings;
+  settings.force_ref =
+      impact ? scheduled_force_ref(sc.controller, sc.drive.impact.speed) : sc.controller.force_ref;
+  settings.hysteresis = sc.controller.hysteresis;
+  settings.sample_period = sc.controller.sample_period;
+  settings.delay = sc.controller.delay;
+  settings.min_dwell = sc.controller.min_dwell;
+  RelayController relay(settings, sc.controller.delay + sc.effects.valve_delay, has_valve,
                         has_valve && sc.valve_replay ? &*sc.valve_replay : nullptr);
   HybridSystem sys(model, relay, y);
   std::optional<FastIntegrator> fast;

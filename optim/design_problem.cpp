@@ -114,6 +114,18 @@ DesignProblem default_design_problem() {
   mass.max = 4.0;
   p.uncertainty.push_back(mass);
   // In the order the file reader gives them back (TOML tables are read in key order).
+  // The impact speed the adaptive controller reads its schedule at is measured to +-3 %
+  // (assumption: a light barrier pair timed at 1 kHz over its spacing); an absolute offset of
+  // the relative error controller.speed_error. The optimiser sets the threshold per sampled
+  // speed (no measurement in the loop): the error acts in the worst-case search and the checks
+  // of the adaptive design, whose controller reads the schedule.
+  {
+    UncertainParameter e;
+    e.key = "controller.speed_error";
+    e.min = -0.03;
+    e.max = 0.03;
+    p.uncertainty.push_back(e);
+  }
   relative("device.discharge_coefficient", 0.10);
   relative("device.friction", 0.30);
   relative("device.heat_transfer_coefficient", 0.50);

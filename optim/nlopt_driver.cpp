@@ -27,7 +27,8 @@ class Run {
         mode_(mode),
         nested_(mode == ThresholdMode::kAdaptive || s.nested_fixed),
         space_(ev.problem(), nested_),
-        progress_(progress) {
+        progress_(progress),
+        on_evaluation_(s.on_evaluation) {
     budget_ = evaluation_budget(s, mode);
   }
 
@@ -128,6 +129,7 @@ class Run {
     h.best_objective = best_.objective;
     h.best_feasible = best_.feasible;
     history_.push_back(h);
+    if (on_evaluation_) on_evaluation_(evaluations_, stage_, x, e);
     if (progress_) {
       ProgressInfo p{mode_, stage_, evaluations_, budget_, best_.objective, best_.feasible};
       progress_(p);
@@ -139,6 +141,8 @@ class Run {
   bool nested_;
   DesignSpace space_;
   const ProgressCallback& progress_;
+  std::function<void(long, const std::string&, const DesignPoint&, const DesignEvaluation&)>
+      on_evaluation_;
   long budget_ = 0;
   long evaluations_ = 0;
   std::string stage_ = "global";

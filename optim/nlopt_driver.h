@@ -71,6 +71,11 @@ struct OptimizerSettings {
   unsigned long seed = 1;
   double local_initial_step = 0.05;  // [-] COBYLA's first step on the unit cube
   double local_xtol = 1e-5;          // [-] COBYLA's stop on the unit cube
+  // Called after every design evaluation, in order, on the optimiser's thread (issue 12: the
+  // evaluation log): the evaluation's number (1-based), its stage, the design (adaptive: the
+  // force_ref of the first speed) and its evaluation.
+  std::function<void(long, const std::string&, const DesignPoint&, const DesignEvaluation&)>
+      on_evaluation;
 };
 
 struct ProgressInfo {

@@ -296,6 +296,13 @@ SampleCheck sample_design(const DesignEvaluator& ev, const DesignPoint& x,
 
 namespace paa {
 
+DesignProblem with_schedule(const DesignProblem& problem, const OptimizationResult& adaptive) {
+  DesignProblem p = problem;
+  p.base.controller.schedule_speed = problem.speeds;
+  p.base.controller.schedule_force_ref = adaptive.force_refs;
+  return p;
+}
+
 RobustOptimization optimize_robust(const DesignProblem& problem, const OptimizerSettings& fixed_s,
                                    const OptimizerSettings& adaptive_s, unsigned threads,
                                    const ModeOptimizer& optimize, int max_rounds,
@@ -307,8 +314,13 @@ RobustOptimization optimize_robust(const DesignProblem& problem, const Optimizer
   const int n_threads = static_cast<int>(threads);
   auto searches = [&](const DesignEvaluator& ev) {
     out.fixed_worst = find_worst_cases(ev, out.fixed.point, out.fixed.force_refs, n_threads);
+    // The adaptive design as built: its schedule read at the measured speed, so that an
+    // uncertain controller.speed_error acts (the fixed design has no schedule).
+    DesignProblem scheduled = with_schedule(ev.problem(), out.adaptive);
+    scheduled.cases.clear();
+    const DesignEvaluator sev(scheduled, 1, IntegratorKind::kFast);
     out.adaptive_worst =
-        find_worst_cases(ev, out.adaptive.point, out.adaptive.force_refs, n_threads);
+        find_worst_cases(sev, out.adaptive.point, out.adaptive.force_refs, n_threads);
     out.simulations += out.fixed_worst.runs + out.adaptive_worst.runs;
     out.fixed_holds = worst_cases_hold(out.fixed_worst, ev.required_margin());
     out.adaptive_holds = worst_cases_hold(out.adaptive_worst, ev.required_margin());

@@ -137,6 +137,11 @@ struct RobustOptimization {
   long simulations = 0;                              // every run of every round and search
 };
 
+// The problem whose controller reads the adaptive design's schedule at the measured impact
+// speed ([controller.force_ref_schedule], core/relay_controller.h scheduled_force_ref): the
+// adaptive design as built, where an uncertain controller.speed_error acts.
+DesignProblem with_schedule(const DesignProblem& problem, const OptimizationResult& adaptive);
+
 using ModeOptimizer =
     std::function<OptimizationResult(const std::string& label, const DesignEvaluator& evaluator,
                                      ThresholdMode mode, const OptimizerSettings& settings)>;

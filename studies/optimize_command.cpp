@@ -20,7 +20,8 @@
 // Outputs in DIR (default results/optimize): design.toml (fixed design, impact at the top
 // speed; `paa simulate DIR/design.toml` runs it), design_adaptive.toml (adaptive hardware with
 // the top speed's threshold; the schedule in its note and the report), report.md, report.json,
-// speeds.csv, history_fixed.csv, history_adaptive.csv, curves/*.csv and PNG plots. SI units in
+// speeds.csv, history_fixed.csv, history_adaptive.csv, evaluations.csv (every evaluation of
+// every run with its design, appended as it goes), curves/*.csv and PNG plots. SI units in
 // the files (the report's tables say where g, mm or MPa are shown).
 // Exit codes: 0 done; 3 the problem is infeasible before optimising (nothing written);
 // 4 no design kept every limit (the report is written, no design.toml).
@@ -273,10 +274,19 @@ int run_optimize(const OptimizeArgs& a) {
     return std::make_pair(bar, ProgressCallback([bar](const ProgressInfo&) { bar->advance(); }));
   };
   // ---- issue 12: the optimisation, nominal then robust rounds (optim/robust_design.h) ----
+  // Every evaluation logged as it goes (evaluations.csv, flushed per line; the folder's staging
+  // copy until the end, studies/output_folder.h).
+  EvaluationLog evaluation_log((fs::path(out_dir) / "evaluations.csv").string());
   const ModeOptimizer run_mode = [&](const std::string& label, const DesignEvaluator& e,
                                      ThresholdMode mode, const OptimizerSettings& s) {
     auto [bar, cb] = progress_for("optimize " + label, evaluation_budget(s, mode));
-    OptimizationResult r = optimize_design(e, mode, s, cb);
+    OptimizerSettings logged = s;
+    logged.on_evaluation = [&evaluation_log, label](long n, const std::string& stage,
+                                                    const DesignPoint& x,
+                                                    const DesignEvaluation& ev) {
+      evaluation_log.append(label, n, stage, x, ev);
+    };
+    OptimizationResult r = optimize_design(e, mode, logged, cb);
     bar->finish();
     std::fprintf(stderr, "  %s: objective %.6g (%s), %ld evaluations, %ld simulations, %.1f s\n",
                  label.c_str(), r.evaluation.objective,
@@ -377,9 +387,13 @@ int run_optimize(const OptimizeArgs& a) {
     fixed_check = check_design(problem, fixed_r.point, fixed_r.force_refs, robust.fixed_worst,
                                a.samples, a.seed, static_cast<int>(a.threads));
     adaptive_check =
-        check_design(problem, adaptive_r.point, adaptive_r.force_refs, robust.adaptive_worst,
-                     a.samples, a.seed, static_cast<int>(a.threads));
+        check_design(with_schedule(problem, adaptive_r), adaptive_r.point, adaptive_r.force_refs,
+                     robust.adaptive_worst, a.samples, a.seed, static_cast<int>(a.threads));
   }
+  // The adaptive schedule at the centre case: what `paa simulate design_adaptive.toml --speeds`
+  // reproduces (design_adaptive.toml holds the centre's mass and the schedule).
+  const DesignEvaluation adaptive_nominal =
+      compare_ev.evaluate_schedule(adaptive_r.point, adaptive_r.force_refs);
   const IdealComparison ideal = a.ideal ? compare_ideal_relay(problem, fixed_r, adaptive_r, fixed_s,
                                                               adaptive_s, a.threads, run_mode)
                                         : IdealComparison{};
@@ -399,8 +413,13 @@ int run_optimize(const OptimizeArgs& a) {
     t.add_row({"any", "ideal rectangular force, v^2/(2 s_lim)", fx(ideal / kStandardGravity, 3),
                fx(problem.stroke_limit * 1e3, 2), "-", "-", "-"});
     auto bound_for = [&](const std::string& name, const DesignProblem& prob, DesignPoint x,
-                         double force_ref, const SpeedEvaluation& relay) {
+                         double force_ref, const SpeedEvaluation& /*envelope*/) {
       x[kVarForceRef] = force_ref;
+      // issue 12: the relay on the same impact as the bound (the centre case), not the
+      // envelope over the uncertainty.
+      DesignProblem centre = prob;
+      centre.cases.clear();
+      const SpeedEvaluation relay = DesignEvaluator(centre, 1).evaluate_speed(x, v_top);
       const double tb = now_seconds();
       const ValveBoundResult b = valve_control_bound(design_scenario(prob, x, v_top), bs);
       const double bound_time = now_seconds() - tb;
@@ -422,7 +441,7 @@ int run_optimize(const OptimizeArgs& a) {
                  b.solved ? fx(b.peak_deceleration / kStandardGravity, 3) : "not solved",
                  b.solved ? fx(b.final_stroke * 1e3, 2) : "-", b.status,
                  std::to_string(b.iterations), fx(bound_time, 2)});
-      t.add_row({name, fmt::format("relay, F_ref = {:.1f} N", force_ref),
+      t.add_row({name, fmt::format("relay as built, F_ref = {:.1f} N", force_ref),
                  fx(relay.figures.peak_deceleration, 1.0 / kStandardGravity, 3),
                  fx(relay.figures.stroke_used, 1e3, 2), "-", "-", "-"});
     };
@@ -475,6 +494,9 @@ int run_optimize(const OptimizeArgs& a) {
     x[kVarForceRef] = adaptive_r.force_refs.back();
     Config c = design_config(problem, x, v_top);
     c.note = schedule_note(adaptive_r);
+    // issue 12: the schedule as the controller uses it ([controller.force_ref_schedule]).
+    c.controller.schedule_speed = problem.speeds;
+    c.controller.schedule_force_ref = adaptive_r.force_refs;
     write_file_atomic((fs::path(out_dir) / "design_adaptive.toml").string(), to_toml(c));
   }
 
@@ -629,7 +651,8 @@ int run_optimize(const OptimizeArgs& a) {
         {"adaptive", evaluation_json(paper_adaptive)}}},
       {"ipopt_bound", bound_json},
       {"robust", robust_report_json(problem, robust, fixed_check, adaptive_check)},  // issue 12
-      {"ideal_relay", ideal_report_json(ideal)},                                     // issue 12
+      {"ideal_relay", ideal_report_json(ideal)},
+      {"adaptive_schedule_nominal", evaluation_json(adaptive_nominal)},  // issue 12 // issue 12
       {"global_comparison", comparison},
       {"simulations", simulations},
       {"too_many_switches", capped},
@@ -690,7 +713,9 @@ int run_optimize(const OptimizeArgs& a) {
      << comparison_md.str()
      << "\n\"best after global\": the best design of the global stage alone, before COBYLA and "
         "the force_ref scan.\n\n";
-  md << "## The designs and their bounds\n\n" << design_table(problem, fixed_r, adaptive_r) << "\n";
+  md << "## The designs and their bounds\n\n"
+     << design_table(problem, fixed_r, adaptive_r) << "\n"
+     << active_bounds_md(problem, fixed_r, adaptive_r);  // issue 12
   md << fmt::format(
       "Objective ({}): fixed threshold {:.4f} ({}), adaptive threshold {:.4f} ({}); "
       "paper device with its 600 N: {:.4f} ({}).\n\n",
@@ -734,6 +759,14 @@ int run_optimize(const OptimizeArgs& a) {
   // issue 12: robust design and the controller as built (studies/optimize_report_robust.h).
   md << robust_report_md(problem, robust, fixed_check, adaptive_check)
      << ideal_report_md(problem, fixed_r, adaptive_r, ideal);
+  md << fmt::format(
+            "## The adaptive schedule as the controller uses it\n\ndesign_adaptive.toml holds it "
+            "as [controller.force_ref_schedule] (measured impact speed = F_ref, linear between, "
+            "clamped); `paa simulate design_adaptive.toml --speeds {}:{}:{} --rtol {}` runs it at "
+            "the sampled speeds for the centre case ({} kg, nominal device):\n\n",
+            problem.speeds.front(), problem.speeds.back(), problem.speeds.size(), problem.rtol,
+            problem.mass)
+     << speed_table(adaptive_nominal) << "\n";
   md << "## CVODE check (rtol 1e-9, no safety margin)\n\n";
   md << fmt::format("Fixed design: {}.\n\n", fixed_cvode.feasible
                                                  ? "every limit kept at every speed"
@@ -759,7 +792,9 @@ int run_optimize(const OptimizeArgs& a) {
       a.threads == 0 ? std::thread::hardware_concurrency() : a.threads, wall, fixed_r.wall_time,
       adaptive_r.wall_time, mean_sim_us);
   md << "Files: design.toml (fixed design, `paa simulate` runs it at the top speed), "
-        "design_adaptive.toml, report.json, speeds.csv, history_*.csv, curves/*.csv; plots "
+        "design_adaptive.toml (with its [controller.force_ref_schedule]), report.json, speeds.csv, "
+        "history_*.csv, evaluations.csv (every evaluation, its design and responses), "
+        "curves/*.csv; plots "
         "force_stroke_fixed.png, force_stroke_adaptive.png, absorbed_vs_speed.png, "
         "deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png, history.png.\n";
   if (!plot_errors.empty()) md << "\nPlots not made: " << plot_errors.size() << " (gnuplot).\n";

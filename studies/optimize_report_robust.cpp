@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/parameters.h"
+#include "core/text.h"
 #include "studies/io.h"
 #include "studies/summary.h"
 
@@ -268,6 +270,58 @@ json robust_report_json(const DesignProblem& p, const RobustOptimization& r, con
               {"nominal_fixed_objective", r.nominal_fixed.evaluation.objective},
               {"fixed", design(r.fixed, r.fixed_worst, r.fixed_holds, fc)},
               {"adaptive", design(r.adaptive, r.adaptive_worst, r.adaptive_holds, ac)}};
+}
+
+std::string active_bounds_md(const DesignProblem& p, const OptimizationResult& fixed,
+                             const OptimizationResult& adaptive) {
+  std::string out;
+  for (const auto& [name, r] : {std::pair<const char*, const OptimizationResult*>{"fixed", &fixed},
+                                {"adaptive", &adaptive}}) {
+    for (int i = 0; i < kNumDesignVariables; ++i) {
+      const VariableBounds& b = p.bounds[i];
+      if (!b.free() || (i == kVarForceRef && r == &adaptive)) continue;
+      const double x = r->point[i], span = b.max - b.min;
+      // Assumption: within 0.1 % of the range from a bound is on it.
+      const char* which = x <= b.min + 1e-3 * span   ? "minimum"
+                          : x >= b.max - 1e-3 * span ? "maximum"
+                                                     : nullptr;
+      if (which == nullptr) continue;
+      out += fmt::format(
+          "- **{} design: {} = {:.6g} {} is at its {} ({:.6g})**: the optimum leans on this bound; "
+          "COBYLA gives no multiplier, so what widening it buys is measured by re-running with "
+          "[design] {} widened (the objective can only stay or improve).\n",
+          name, design_variable_name(i), x, design_variable_unit(i), which,
+          which[1] == 'i' ? b.min : b.max, design_variable_name(i));
+    }
+  }
+  if (!out.empty()) out = "Active bounds:\n\n" + out + "\n";
+  return out;
+}
+
+EvaluationLog::EvaluationLog(const std::string& path) : path_(path), out_(path) {
+  if (!out_) throw std::runtime_error(path + ": cannot be written");
+  out_ << "run,evaluation,stage,objective,violation,feasible,mean_absorbed,min_margin_stroke,"
+          "min_margin_deceleration,min_margin_pressure,min_margin_switches";
+  for (int i = 0; i < kNumDesignVariables; ++i) out_ << "," << design_variable_name(i);
+  out_ << "\n" << std::flush;
+}
+
+void EvaluationLog::append(const std::string& run, long evaluation, const std::string& stage,
+                           const DesignPoint& x, const DesignEvaluation& e) {
+  std::array<double, 4> m = {1e300, 1e300, 1e300, 1e300};
+  for (const SpeedEvaluation& s : e.speeds) {
+    m[0] = std::min(m[0], s.margin_stroke);
+    m[1] = std::min(m[1], s.margin_deceleration);
+    m[2] = std::min(m[2], s.margin_pressure);
+    m[3] = std::min(m[3], s.margin_switches);
+  }
+  out_ << '"' << run << "\"," << evaluation << "," << stage << "," << format_number(e.objective)
+       << "," << format_number(e.violation) << "," << (e.feasible ? 1 : 0) << ","
+       << format_number(e.mean_absorbed);
+  for (double v : m) out_ << "," << format_number(v);
+  for (double v : x) out_ << "," << format_number(v);
+  out_ << "\n" << std::flush;
+  if (!out_) throw std::runtime_error(path_ + ": write failed");
 }
 
 std::string ideal_report_md(const DesignProblem& p, const OptimizationResult& fixed,

@@ -3,6 +3,7 @@
 // text and JSON, nothing computed here.
 #pragma once
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -19,6 +20,27 @@ std::string robust_report_md(const DesignProblem& problem, const RobustOptimizat
 nlohmann::json robust_report_json(const DesignProblem& problem, const RobustOptimization& robust,
                                   const DesignCheck& fixed_check,
                                   const DesignCheck& adaptive_check);
+
+// The free design variables within 0.1 % of the range from a bound in either design, flagged
+// with a sentence (COBYLA gives no multiplier: what widening buys is to be measured by a
+// re-run with the bound widened); "" when none is.
+std::string active_bounds_md(const DesignProblem& problem, const OptimizationResult& fixed,
+                             const OptimizationResult& adaptive);
+
+// The evaluation log: evaluations.csv, one line per design evaluation of every optimisation
+// run, appended and flushed as it goes (run label, evaluation, stage, objective, violation,
+// feasible, mean absorbed, the smallest margin of each limit over the speeds, the six design
+// variables; SI units). An output error throws std::runtime_error naming the file.
+class EvaluationLog {
+ public:
+  explicit EvaluationLog(const std::string& path);
+  void append(const std::string& run, long evaluation, const std::string& stage,
+              const DesignPoint& x, const DesignEvaluation& e);
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
 
 // "## The ideal relay against the controller as built".
 std::string ideal_report_md(const DesignProblem& problem, const OptimizationResult& fixed,

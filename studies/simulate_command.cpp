@@ -15,6 +15,7 @@
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
+#include "studies/simulate_speeds.h"
 #include "studies/summary.h"
 
 namespace paa {
@@ -119,6 +120,8 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
 }
 
 int run_simulate(const SimulateArgs& args, std::ostream& out) {
+  // issue 12: --speeds START:STOP:COUNT runs the design at many speeds (simulate_speeds.h).
+  if (!args.speeds.empty()) return run_simulate_speeds(args, parse_speed_range(args.speeds), out);
   const SimulateSetup setup = simulate_setup(args);  // throws before anything is written
   for (const std::string& w : setup.config.warnings)
     std::cerr << "paa simulate: warning: " << w << "\n";
@@ -217,6 +220,8 @@ void register_simulate(CLI::App& app) {
                   "work budget: steps allowed, rejected ones included (default: the kernel's)")
       ->check(count_check(1, 1000000000));
   cmd->add_flag("--force", args->force, "run a job larger than the size checks allow");
+  cmd->add_option("--speeds", args->speeds,
+                  "START:STOP:COUNT: run an impact config at COUNT speeds (table, speeds.csv)");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
   cmd->callback([args, integrator, model, exponent, exp_opt]() {
     SimulateArgs a = *args;

@@ -4,6 +4,7 @@
 //   paa simulate [CONFIG] [--out DIR] [--integrator fast|cvode] [--rtol X]
 //                [--model energy|polytropic] [--polytropic-exponent N]
 //                [--inlet-temperature-max] [--points N] [--max-steps N] [--no-plots]
+//                [--speeds START:STOP:COUNT]  (an impact at many speeds: simulate_speeds.h)
 //
 // Without CONFIG the built-in default (core/config.h default_config(): the paper's device,
 // impact M = 5 kg, v0 = 5 m/s, F_ref = 600 N, dF = 10 N, p_init = 0.5 MPa) is simulated.
@@ -53,6 +54,7 @@ struct SimulateArgs {
   long max_steps = 0;  // steps allowed, rejected ones included; 0 = IntegratorSettings' default
   bool plots = true;   // make the PNG plots
   bool force = false;  // allow --points above kPointsWithoutForce
+  std::string speeds;  // "START:STOP:COUNT": the impact at many speeds (simulate_speeds.h)
 };
 
 // Size checks: --points above kPointsWithoutForce needs --force (the message gives the size of

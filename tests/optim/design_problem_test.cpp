@@ -97,7 +97,7 @@ TEST(DesignProblem, DefaultMatchesTheIssue) {
   EXPECT_EQ(d.speeds.front(), 1.0);
   EXPECT_EQ(d.speeds.back(), 3.0);
   EXPECT_EQ(d.mass_range(), (std::pair<double, double>{2.0, 4.0}));
-  EXPECT_EQ(d.uncertainty.size(), 5u);
+  EXPECT_EQ(d.uncertainty.size(), 6u);
   EXPECT_EQ(d.base.controller.sample_period, 1e-3);
   EXPECT_EQ(d.base.controller.delay, 1e-3);
   EXPECT_EQ(d.deceleration_limit, 15 * 9.80665);

@@ -128,7 +128,7 @@ TEST(Uncertainty, ReadsEveryFormAndRoundTrips) {
   const std::string text = design_problem_toml(default_design_problem()) +
                            "";  // the default has a mass range and relative tolerances
   const DesignProblem d = parse_design_problem(text, "default.toml");
-  ASSERT_EQ(d.uncertainty.size(), 5u);
+  ASSERT_EQ(d.uncertainty.size(), 6u);
   EXPECT_EQ(d.uncertainty[0].key, "problem.mass");
   EXPECT_EQ(d.mass, 3.0);
   EXPECT_EQ(d.mass_range(), (std::pair<double, double>{2.0, 4.0}));
@@ -140,25 +140,27 @@ TEST(Uncertainty, ReadsEveryFormAndRoundTrips) {
     EXPECT_EQ(d.uncertainty[i].min, builtin.uncertainty[i].min);
     EXPECT_EQ(d.uncertainty[i].max, builtin.uncertainty[i].max);
   }
-  EXPECT_EQ(d.uncertainty[2].key, "device.friction");
-  EXPECT_DOUBLE_EQ(d.uncertainty[2].max, 0.3);
+  EXPECT_EQ(d.uncertainty[1].key, "controller.speed_error");
+  EXPECT_EQ(d.uncertainty[3].key, "device.friction");
+  EXPECT_DOUBLE_EQ(d.uncertainty[3].max, 0.3);
   std::string normal = text;
   normal.replace(normal.find("device.friction = { relative = [-0.3, 0.3] }"),
                  std::string("device.friction = { relative = [-0.3, 0.3] }").size(),
                  "device.friction = { sigma = 2.0, truncation = 3 }");
   const DesignProblem n = parse_design_problem(normal, "normal.toml");
-  EXPECT_EQ(n.uncertainty[2].distribution, Distribution::kNormal);
-  EXPECT_DOUBLE_EQ(n.uncertainty[2].mean, 15.0);  // the device's friction
-  EXPECT_DOUBLE_EQ(n.uncertainty[2].min, 9.0);
-  EXPECT_DOUBLE_EQ(n.uncertainty[2].max, 21.0);
+  EXPECT_EQ(n.uncertainty[3].distribution, Distribution::kNormal);
+  EXPECT_DOUBLE_EQ(n.uncertainty[3].mean, 15.0);  // the device's friction
+  EXPECT_DOUBLE_EQ(n.uncertainty[3].min, 9.0);
+  EXPECT_DOUBLE_EQ(n.uncertainty[3].max, 21.0);
   const DesignProblem again = parse_design_problem(design_problem_toml(n), "again.toml");
-  EXPECT_EQ(again.uncertainty[2].min, n.uncertainty[2].min);
-  EXPECT_EQ(again.uncertainty[2].sigma, 2.0);
+  EXPECT_EQ(again.uncertainty[3].min, n.uncertainty[3].min);
+  EXPECT_EQ(again.uncertainty[3].sigma, 2.0);
   // apply_case: relative on the design's value, absolute mass on the drive.
   Config c = design_config(d, initial_point(d), 2.0);
   const double p0 = c.initial.pressure_C;
-  ASSERT_EQ(d.uncertainty[4].key, "initial.pressure");
-  apply_case(d.uncertainty, UncertainCase{{4.0, 0.0, 0.0, 0.0, 0.05}}, &c);
+  ASSERT_EQ(d.uncertainty[5].key, "initial.pressure");
+  apply_case(d.uncertainty, UncertainCase{{4.0, 0.01, 0.0, 0.0, 0.0, 0.05}}, &c);
+  EXPECT_EQ(c.controller.speed_error, 0.01);
   EXPECT_EQ(c.drive.impact.mass, 4.0);
   EXPECT_DOUBLE_EQ(c.initial.pressure_C, 1.05 * p0);
   EXPECT_DOUBLE_EQ(c.initial.pressure_D, 1.05 * p0);

@@ -7,10 +7,12 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/config.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
+#include "studies/simulate_command.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -102,6 +104,47 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   EXPECT_NE(md.find("## The ideal relay against the controller as built"), std::string::npos);
   EXPECT_EQ(c.controller.force_ref, r["fixed"]["design"]["force_ref"].get<double>());
   EXPECT_EQ(c.device.valve_area, r["fixed"]["design"]["valve_area"].get<double>());
+  // The adaptive design's schedule run by `paa simulate --speeds` reproduces the report's rows
+  // of the schedule at the centre case (the same runs: equal figures).
+  SimulateArgs sa;
+  sa.config_path = (dir / "out" / "design_adaptive.toml").string();
+  sa.out_dir = (dir / "sim").string();
+  sa.rtol = r["problem"]["rtol"].get<double>();
+  sa.speeds = "1.5:3:2";
+  std::ostringstream table;
+  ASSERT_EQ(run_simulate(sa, table), 0) << table.str();
+  const std::string csv = read_file((dir / "sim" / "speeds.csv").string());
+  const nlohmann::json& rows = r["adaptive_schedule_nominal"]["speeds"];
+  ASSERT_EQ(rows.size(), 2u);
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // header
+  for (const nlohmann::json& row : rows) {
+    ASSERT_TRUE(std::getline(lines, line));
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 9u) << line;
+    EXPECT_EQ(std::stod(cells[0]), row["speed"].get<double>());
+    EXPECT_EQ(std::stod(cells[1]), row["force_ref"].get<double>());
+    EXPECT_EQ(std::stod(cells[3]), row["stroke_used"].get<double>());
+    EXPECT_EQ(std::stod(cells[4]), row["peak_deceleration"].get<double>());
+    EXPECT_EQ(std::stod(cells[5]), row["absorbed_fraction"].get<double>());
+    EXPECT_EQ(std::stol(cells[8]), row["valve_switches"].get<long>());
+  }
+  // The evaluation log: one line per evaluation of every optimisation run, with the design.
+  {
+    std::istringstream log(read_file((dir / "out" / "evaluations.csv").string()));
+    std::string header, line;
+    std::getline(log, header);
+    EXPECT_NE(header.find("min_margin_switches"), std::string::npos) << header;
+    EXPECT_NE(header.find("hysteresis"), std::string::npos) << header;
+    long lines = 0;
+    while (std::getline(log, line)) ++lines;
+    long expected =
+        r["fixed"]["evaluations"].get<long>() + r["adaptive"]["evaluations"].get<long>();
+    EXPECT_GT(lines, expected);  // plus the nominal round and the ideal relay's runs
+  }
   for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
