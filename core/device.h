@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/effects.h"
 #include "core/names.h"
@@ -54,6 +55,16 @@ struct Controller {
   double hysteresis = 10.0;    // [N] Delta F: opens above F_ref + dF, closes below F_ref - dF
   double sample_period = 0.0;  // [s] T_s; 0 = ideal continuous relay
   double delay = 0.0;          // [s] tau, valve dead time after its command
+  // [s] least time between two relay commands (a valve's minimum dwell); 0 = none. The ideal
+  // relay defers a change due earlier to the end of the dwell (and decides there on the force
+  // then), the sampled one to its first tick after it.
+  double min_dwell = 0.0;
+  // The adaptive schedule (issue 12): F_ref as a function of the impact speed the controller
+  // measures, v_measured = v0 (1 + speed_error), linear between the points and clamped at the
+  // ends ([controller.force_ref_schedule]). Empty: force_ref for every impact. An impact only.
+  std::vector<double> schedule_speed;      // [m/s] strictly increasing, > 0
+  std::vector<double> schedule_force_ref;  // [N] one per speed
+  double speed_error = 0.0;                // [-] relative error of the measured impact speed
 };
 
 // Initial gas state of both chambers (absolute pressure, temperature).

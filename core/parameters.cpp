@@ -192,6 +192,17 @@ void add_controller(std::vector<ParameterSpec>* r) {
   r->push_back(field("controller.delay", "s", "valve dead time tau", {0.0, 10.0}, "0 to 10 s",
                      {0.0, 0.1}, kTimeUnits,
                      [](Config& c) -> double& { return c.controller.delay; }));
+  r->push_back(field("controller.min_dwell", "s",
+                     "least time between two relay commands (valve minimum dwell; 0 = none)",
+                     {0.0, 10.0}, "0 to 10 s", {0.0, 0.1}, kTimeUnits,
+                     [](Config& c) -> double& { return c.controller.min_dwell; }));
+  // [controller.force_ref_schedule] ("speed" = F_ref, [m/s] = [N], linear, clamped) is a table,
+  // not one number: config.h documents it; its speeds keep test.speed's range and its
+  // thresholds controller.force_ref's.
+  r->push_back(field("controller.speed_error", "-",
+                     "relative error of the measured impact speed the schedule is read at",
+                     {-0.9, 10.0}, "-90 % to +1000 %", {-0.2, 0.2}, {},
+                     [](Config& c) -> double& { return c.controller.speed_error; }));
   for (size_t i = first; i < r->size(); ++i) (*r)[i].valve_only = true;
 }
 

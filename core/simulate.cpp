@@ -128,7 +128,16 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
   const bool has_valve = sc.device.valve_area > 0.0;
   // The valve_delay effect (core/effects.h: its hook is the controller) adds to the dead time.
   constexpr int kValveDelay = effect_parameter("valve_delay.delay");
-  RelayController relay(sc.controller, sc.controller.delay + sc.effects[kValveDelay], has_valve,
+  // The relay's settings (scalars only: nothing allocates); an impact's threshold from the
+  // schedule at the measured speed.
+  Controller settings;
+  settings.force_ref =
+      impact ? scheduled_force_ref(sc.controller, sc.drive.impact.speed) : sc.controller.force_ref;
+  settings.hysteresis = sc.controller.hysteresis;
+  settings.sample_period = sc.controller.sample_period;
+  settings.delay = sc.controller.delay;
+  settings.min_dwell = sc.controller.min_dwell;
+  RelayController relay(settings, sc.controller.delay + sc.effects[kValveDelay], has_valve,
                         has_valve && sc.valve_replay ? &*sc.valve_replay : nullptr);
   HybridSystem sys(model, relay, y);
   std::optional<FastIntegrator> fast;
@@ -255,13 +264,17 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     const DriveEvents::Passed passed = drive.pass(t, eps_t);
     for (int k = 0; k < passed.cycles_ended; ++k) monitor.cycle_end(y);
     sys.mode.drive_segment = drive.segment();
+    const bool command_before = relay.command();
     relay.on_time(t, eps_t, sys.gas_force(t, y));
+    // A command changed without the valve (a dead time) changes the ideal relay's event
+    // function: a restart as well.
+    const bool command_moved = relay.command() != command_before;
     const bool valve_moved = follow_valve(t);
     if (t >= t_end - eps_t) {
       if (impact) res.impact_end = ImpactEnd::kTimeLimit;
       break;
     }
-    if (passed.restart || valve_moved) integ->reset(t, y);
+    if (passed.restart || valve_moved || command_moved) integ->reset(t, y);
   }
 
   res.t_end = t;

@@ -77,6 +77,11 @@ struct OptimizerSettings {
   // the running NLopt stage is stopped (nlopt_force_stop); the result is then the best so far.
   // Null: never stopped. The flag must outlive optimize_design().
   const std::atomic<bool>* stop = nullptr;
+  // Called after every design evaluation, in order, on the optimiser's thread (issue 12: the
+  // evaluation log): the evaluation's number (1-based), its stage, the design (adaptive: the
+  // force_ref of the first speed) and its evaluation.
+  std::function<void(long, const std::string&, const DesignPoint&, const DesignEvaluation&)>
+      on_evaluation;
 };
 
 struct ProgressInfo {

@@ -40,6 +40,11 @@ struct OptimizeArgs {
   std::function<void(const std::string& stage, long done, long total)> on_progress;
   std::optional<DesignProblem> problem;  // a problem already read, used instead of problem_path
   const std::atomic<bool>* cancel = nullptr;
+  // Robust design (issue 12): fresh samples of the uncertain parameters each design is checked
+  // on (CVODE), and the most robust rounds (optim/robust_design.h optimize_robust).
+  long samples = 200;
+  int robust_rounds = 2;
+  bool ideal = true;  // the ideal relay's promise against the controller as built
 };
 
 // run_optimize's exit code when OptimizeArgs::cancel was set (as a shell reports SIGINT).

@@ -269,7 +269,11 @@ def test_sweep_bad_key_names_the_table(small_sweep):
 def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
     problem_text = open(paa_source("studies/optimize_default.toml")).read()
     problem = tomllib.loads(problem_text)
-    problem["problem"]["speeds"] = [3.0, 4.0]
+    # The plumbing, not the robustness: one mass and no [uncertainty] (the nominal stages only,
+    # named "fixed threshold" and "adaptive threshold"; optim/robust_design.h).
+    problem["problem"]["speeds"] = [2.0, 3.0]
+    problem["problem"]["mass"] = 3.0
+    problem.pop("uncertainty", None)
     path = tmp_path / "problem.toml"
     path.write_text(paa.to_toml(problem))
     stages = {}
@@ -278,10 +282,12 @@ def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
                      progress=lambda s, d, t: stages.__setitem__(s, (d, t)))
     # The command line's report.json for the same problem and flags, but for the wall times.
     out = tmp_path / "cli"
-    subprocess.run([str(paa_cli), "optimize", str(path), "--evaluations", "40",
+    cli = subprocess.run([str(paa_cli), "optimize", str(path), "--evaluations", "40",
                     "--adaptive-evaluations", "6", "--no-bound", "--no-compare-global",
                     "--no-plots", "--threads", "2", "--out", str(out)],
-                   check=True, capture_output=True)
+                   check=False, capture_output=True)
+    # Exit code 3 (no feasible design) also writes the report (the exit-code rule).
+    assert cli.returncode in (0, 3), cli.stderr
     times = {"wall_time", "mean_fast_simulation_time"}
     assert without_times(r["report"], times) == \
         without_times(json.loads((out / "report.json").read_text()), times)
@@ -290,7 +296,7 @@ def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
     report = r["report"]
     assert report["fixed"]["evaluations"] > 0
     assert set(r["tables"]) >= {"speeds", "history_fixed", "history_adaptive"}
-    np.testing.assert_array_equal(r["tables"]["speeds"]["speed"], [3.0, 4.0])
+    np.testing.assert_array_equal(r["tables"]["speeds"]["speed"], [2.0, 3.0])
     assert "optimize fixed threshold" in stages and "optimize adaptive threshold" in stages
     done, total = stages["optimize fixed threshold"]
     assert done == report["fixed"]["evaluations"] and total >= done
@@ -302,8 +308,9 @@ def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
 
 def test_optimize_infeasible_problem_is_a_status():
     problem = tomllib.loads(open(paa_source("studies/optimize_default.toml")).read())
-    # 5 m/s within 0.09 m needs at least v^2 / (2 s) = 139 m/s^2: no design meets 100.
-    problem["problem"]["deceleration_limit"] = 100.0
+    # 3 m/s (the default's top speed) within 0.09 m needs at least v^2 / (2 s) = 50 m/s^2: no
+    # design meets 40.
+    problem["problem"]["deceleration_limit"] = 40.0
     r = paa.optimize(problem, evaluations=10, adaptive_evaluations=2, bound=False,
                      compare_global=False)
     assert r["status"] == "infeasible_problem"
@@ -339,7 +346,7 @@ def paa_source(relative):
 def test_keyboard_interrupt_stops_an_optimisation_inside_nlopt():
     # OptimizerSettings::stop: the running NLopt stage ends at its next evaluation.
     problem = tomllib.loads(open(paa_source("studies/optimize_default.toml")).read())
-    problem["problem"]["speeds"] = [3.0, 4.0]
+    problem["problem"]["speeds"] = [2.0, 3.0]
     reports = []
 
     def callback(stage, done, total):
@@ -351,7 +358,8 @@ def test_keyboard_interrupt_stops_an_optimisation_inside_nlopt():
         paa.optimize(problem, evaluations=3000, bound=False, compare_global=False, threads=1,
                      progress=callback)
     stage, done, total = reports[-1]
-    assert stage == "optimize fixed threshold" and done < total
+    # The robust default's first stage (optim/robust_design.h): the nominal fixed threshold.
+    assert stage == "optimize nominal, fixed threshold" and done < total
 
 
 def test_an_exception_in_the_callback_stops_a_diagnosis():

@@ -7,10 +7,12 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/config.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
+#include "studies/simulate_command.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -21,6 +23,7 @@ namespace fs = std::filesystem;
 TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
   const fs::path dir = testing::fresh_dir("infeasible");
   DesignProblem p = default_design_problem();
+  p.speeds = {1.0, 5.0};
   p.deceleration_limit = 10 * kStandardGravity;  // below v^2/(2 s) = 14.16 g at 5 m/s
   const fs::path file = dir / "problem.toml";
   write_file_atomic(file.string(), design_problem_toml(p));
@@ -61,8 +64,8 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
 
 TEST(OptimizeCommand, SmallProblemEndToEnd) {
   const fs::path dir = testing::fresh_dir("small");
-  DesignProblem p = default_design_problem();
-  p.speeds = {2.0, 5.0};
+  DesignProblem p = default_design_problem();  // robust: 2 to 4 kg, the device's tolerances
+  p.speeds = {1.5, 3.0};
   const fs::path file = dir / "problem.toml";
   write_file_atomic(file.string(), design_problem_toml(p));
   OptimizeArgs a;
@@ -73,6 +76,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.compare_global = false;
   a.plots = false;
   a.bound_intervals = 20;
+  a.samples = 20;
   ASSERT_EQ(run_optimize(a), 0);
   const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
   EXPECT_EQ(r["seed"], 1);
@@ -83,10 +87,64 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   // design.toml loads with the device config reader and is the fixed design at 5 m/s.
   const Config c = load_config((dir / "out" / "design.toml").string());
   EXPECT_EQ(c.drive.kind, DriveKind::kImpact);
-  EXPECT_EQ(c.drive.impact.speed, 5.0);
-  EXPECT_EQ(c.drive.impact.mass, 3.0);
+  EXPECT_EQ(c.drive.impact.speed, 3.0);
+  EXPECT_EQ(c.drive.impact.mass, 3.0);  // the centre of the mass range
+  // Robust design (issue 12): the worst cases re-run on CVODE, the samples counted with their
+  // bound, the ideal relay's promise beside the controller as built.
+  const nlohmann::json& robust = r["robust"];
+  ASSERT_TRUE(robust.is_object());
+  EXPECT_GE(robust["working_set"].size(), 2u);
+  EXPECT_EQ(robust["fixed"]["samples_cvode"]["samples"], 20);
+  EXPECT_EQ(robust["fixed"]["samples_cvode"]["seed"], 1);
+  EXPECT_EQ(robust["fixed"]["worst_cases_cvode"]["speeds"].size(), 2u);
+  EXPECT_LE(robust["fixed"]["samples_cvode"]["breaks_any"].get<long>(), 20);
+  EXPECT_TRUE(r["ideal_relay"].is_object());
+  const std::string md = read_file((dir / "out" / "report.md").string());
+  EXPECT_NE(md.find("## Robust design"), std::string::npos);
+  EXPECT_NE(md.find("## The ideal relay against the controller as built"), std::string::npos);
   EXPECT_EQ(c.controller.force_ref, r["fixed"]["design"]["force_ref"].get<double>());
   EXPECT_EQ(c.device.valve_area, r["fixed"]["design"]["valve_area"].get<double>());
+  // The adaptive design's schedule run by `paa simulate --speeds` reproduces the report's rows
+  // of the schedule at the centre case (the same runs: equal figures).
+  SimulateArgs sa;
+  sa.config_path = (dir / "out" / "design_adaptive.toml").string();
+  sa.out_dir = (dir / "sim").string();
+  sa.rtol = r["problem"]["rtol"].get<double>();
+  sa.speeds = "1.5:3:2";
+  std::ostringstream table;
+  ASSERT_EQ(run_simulate(sa, table), 0) << table.str();
+  const std::string csv = read_file((dir / "sim" / "speeds.csv").string());
+  const nlohmann::json& rows = r["adaptive_schedule_nominal"]["speeds"];
+  ASSERT_EQ(rows.size(), 2u);
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // header
+  for (const nlohmann::json& row : rows) {
+    ASSERT_TRUE(std::getline(lines, line));
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 9u) << line;
+    EXPECT_EQ(std::stod(cells[0]), row["speed"].get<double>());
+    EXPECT_EQ(std::stod(cells[1]), row["force_ref"].get<double>());
+    EXPECT_EQ(std::stod(cells[3]), row["stroke_used"].get<double>());
+    EXPECT_EQ(std::stod(cells[4]), row["peak_deceleration"].get<double>());
+    EXPECT_EQ(std::stod(cells[5]), row["absorbed_fraction"].get<double>());
+    EXPECT_EQ(std::stol(cells[8]), row["valve_switches"].get<long>());
+  }
+  // The evaluation log: one line per evaluation of every optimisation run, with the design.
+  {
+    std::istringstream log(read_file((dir / "out" / "evaluations.csv").string()));
+    std::string header, line;
+    std::getline(log, header);
+    EXPECT_NE(header.find("min_margin_switches"), std::string::npos) << header;
+    EXPECT_NE(header.find("hysteresis"), std::string::npos) << header;
+    long lines = 0;
+    while (std::getline(log, line)) ++lines;
+    long expected =
+        r["fixed"]["evaluations"].get<long>() + r["adaptive"]["evaluations"].get<long>();
+    EXPECT_GT(lines, expected);  // plus the nominal round and the ideal relay's runs
+  }
   for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
