@@ -87,6 +87,11 @@ struct EffectSpec {
   bool start_from_delay_scan;  // starts from a scan of its delays instead of `starts`
   int starts;                  // the starting sizes of its parameters that are used
   const char* proof_note;      // the proof's description of the concealed size
+  // What the data may not tell apart from it (issue 11 item 3): space-separated effect ids and
+  // parameter keys (core/parameters.h) whose fit can mimic it on some test programs, and the
+  // test that would separate them (the report's hint when the diagnosis finds them confounded).
+  const char* rivals;
+  const char* separating_test;
 };
 
 // Assumed physical ranges (an error outside: no absorber of this kind has the value) and
@@ -96,39 +101,56 @@ inline constexpr EffectSpec kEffects[] = {
     {"seal_leakage", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "gas leaks past the piston seal between C and D",
      "core/model.cpp rhs: an orifice (MODEL.md 3, C_d = 1) between C and D beside the valve", 1,
-     false, false, 3, "8e-8 m^2 (a 0.32 mm hole; 4 % of the open valve's C_d A_v)"},
+     false, false, 3, "8e-8 m^2 (a 0.32 mm hole; 4 % of the open valve's C_d A_v)", "",
+     "a test with the valve held closed and a pressure difference across the piston (only the seal "
+     "lets gas pass then)"},
     {"rod_leakage", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "gas escapes from D to ambient past the rod seal",
      "core/model.cpp rhs: an orifice (C_d = 1) between D and ambient (gas that leaks in is at T_a)",
-     1, false, false, 3, "5e-9 m^2 (a 0.08 mm hole)"},
+     1, false, false, 3, "5e-9 m^2 (a 0.08 mm hole)", "",
+     "a long dwell at a chamber pressure well above ambient (only the rod seal loses gas to "
+     "ambient)"},
     {"valve_delay", EffectDomain::kDevice, EffectHook::kController,
      "the valve follows its command late",
      "core/simulate.cpp: added to the controller's dead time tau", 1, true, false, 3,
-     "3 ms dead time of the valve after its command"},
+     "3 ms dead time of the valve after its command", "",
+     "a recording of the valve position itself (the valve, not the channels, is late)"},
     {"viscous_friction", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "there is friction proportional to speed",
      "core/model.cpp friction_force: c zdot beside the Coulomb law", 1, false, false, 3,
-     "200 N s/m (50 N at 0.25 m/s)"},
+     "200 N s/m (50 N at 0.25 m/s)", "device.friction",
+     "a second speed (Coulomb friction is the same at every speed, viscous friction grows with "
+     "it)"},
     {"dead_volume", EffectDomain::kDevice, EffectHook::kGeometry,
      "the chambers hold unswept dead volume",
      "core/device.cpp chamber_geometry: added to V_C0 and V_D0 (the wetted areas follow)", 1, false,
-     false, 4, "10 cm^3 on C (11 % of V_C0), 3 cm^3 on D (26 % of V_D0)"},
+     false, 4, "10 cm^3 on C (11 % of V_C0), 3 cm^3 on D (26 % of V_D0)",
+     "initial.pressure_C initial.pressure_D",
+     "a second stroke amplitude or initial pressure measured independently (a wrong initial "
+     "pressure scales the polytrope, a dead volume flattens it at large strokes)"},
     {"temperature_sensor_lag", EffectDomain::kAcquisition, EffectHook::kFirstOrderLag,
      "the temperature sensors lag the gas",
      "core/measurement.cpp: the temperature channels read T_m with tau dT_m/dt = T - T_m", 1, false,
-     false, 3, "50 ms time constant of both temperature sensors"},
+     false, 3, "50 ms time constant of both temperature sensors", "channel_delay",
+     "a fast temperature change, e.g. a step of the displacement (a delay shifts the signal whole, "
+     "a lag rounds it)"},
     {"piston_inertia", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the moving mass adds m z'' to the force",
      "core/model.cpp: (M + m) zddot in an impact, F_e + m zddot in the reaction force", 1, false,
-     false, 3, "1.5 kg moving mass (30 N at the 20 m/s^2 blends)"},
+     false, 3, "1.5 kg moving mass (30 N at the 20 m/s^2 blends)", "viscous_friction",
+     "a second acceleration at the same speed (the inertia force follows z'', friction follows "
+     "z')"},
     {"channel_delay", EffectDomain::kAcquisition, EffectHook::kTimeShift,
      "recorded channels lag the displacement",
      "core/measurement.cpp: a channel at t reads the signal at t - delay", 0, false, true, 0,
-     "pressure channels 10 ms late (F and T on time)"},
+     "pressure channels 10 ms late (F and T on time)", "temperature_sensor_lag valve_delay",
+     "a fast change of the signal, e.g. a step of the displacement (a delay shifts it whole, a lag "
+     "rounds it, a late valve changes only what follows a switch)"},
     {"convective_heat_transfer", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "wall heat transfer grows with the gas motion",
      "core/model.cpp rhs: alpha -> alpha + k abs(zdot) in eq (12)", 1, false, false, 3,
-     "k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s)"},
+     "k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s)", "device.heat_transfer_coefficient",
+     "a second speed (only the convective term makes the wall heat transfer grow with speed)"},
 };
 
 namespace effect_sizes {

@@ -545,6 +545,7 @@ bool candidate_effect(const std::string& id, const Problem& pb, CandidateEffect*
 struct Fit {
   std::vector<Param> params;
   Eigen::VectorXd x, sigma;
+  Eigen::MatrixXd covariance;  // Gauss-Newton, zero rows/cols for bound variables
   double cost = std::numeric_limits<double>::infinity();
   std::string status = "failed";
   bool ok = false;
@@ -582,6 +583,7 @@ Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>&
   f.ok = true;
   f.x = r.x;
   f.sigma = r.sigma;
+  f.covariance = r.covariance;
   f.cost = r.cost;
   return f;
 }
@@ -767,6 +769,151 @@ std::string unit_of(const std::string& param) {
   return "-";
 }
 
+// ---- What the data cannot tell apart (issue 11 item 3) ----
+
+std::vector<std::string> split_words(const char* text) {
+  std::vector<std::string> out;
+  std::string w;
+  for (const char* c = text; *c; ++c) {
+    if (*c == ' ') {
+      if (!w.empty()) out.push_back(w);
+      w.clear();
+    } else {
+      w += *c;
+    }
+  }
+  if (!w.empty()) out.push_back(w);
+  return out;
+}
+
+bool lists(const char* rivals, const std::string& id) {
+  const std::vector<std::string> ws = split_words(rivals);
+  return std::find(ws.begin(), ws.end(), id) != ws.end();
+}
+
+// The registry's rivals of effect `id`: those its entry lists, and the effects that list it.
+std::vector<std::string> registry_rivals(const std::string& id) {
+  std::vector<std::string> out = split_words(kEffects[find_effect(id)].rivals);
+  for (const EffectSpec& e : kEffects)
+    if (lists(e.rivals, id) && std::find(out.begin(), out.end(), e.id) == out.end())
+      out.push_back(e.id);
+  return out;
+}
+
+// The test that separates effect `id` from `rival`: the hint of whichever entry lists the
+// other, else a generic sentence (a pair the data confounded that the registry did not foresee).
+std::string separating_test(const std::string& id, const std::string& rival) {
+  const EffectSpec& e = kEffects[find_effect(id)];
+  if (lists(e.rivals, rival)) return e.separating_test;
+  const int r = find_effect(rival);
+  if (r >= 0 && lists(kEffects[r].rivals, id)) return kEffects[r].separating_test;
+  return fmt::format(
+      "a test program on which the two predict different signals (none is known to the "
+      "registry for this pair: {} is separated by {})",
+      id, e.separating_test);
+}
+
+// Share of the information on one fitted variable that the variables `rival` carry as well:
+// R^2 = C_iR C_RR^-1 C_Ri / C_ii of the Gauss-Newton covariance C (the squared multiple
+// correlation; the effect's variance with the rivals held fixed is (1 - R^2) C_ii). 0 when a
+// variable sits at a bound (zero variance: no information to share).
+double shared_information(const Eigen::MatrixXd& C, long i, const std::vector<long>& rival) {
+  std::vector<long> r;
+  for (long j : rival)
+    if (C(j, j) > 0.0) r.push_back(j);
+  if (!(C(i, i) > 0.0) || r.empty()) return 0.0;
+  const long n = static_cast<long>(r.size());
+  Eigen::MatrixXd Crr(n, n);
+  Eigen::VectorXd cir(n);
+  for (long a = 0; a < n; ++a) {
+    cir[a] = C(i, r[a]);
+    for (long b = 0; b < n; ++b) Crr(a, b) = C(r[a], r[b]);
+  }
+  const double explained = cir.dot(Crr.ldlt().solve(cir));
+  return std::clamp(explained / C(i, i), 0.0, 1.0);
+}
+
+// Principle of the nominal-rival rule: the effect and the rival are confounded when at least
+// 90 % of the information on the effect's size is shared with the rival (variance inflation
+// factor 1 / (1 - R^2) >= 10, the usual threshold of serious collinearity): the effect's value
+// then rests mostly on what a different nominal value could explain as well, and its own
+// signature (what only it predicts) is a small part of the data, where model-form error of
+// the stand weighs most.
+constexpr double kConfoundedShare = 0.9;
+
+// The verdict sentence, built from what was actually checked: the BIC test always; the held-out
+// check per effect when it ran (else the reason nothing was validated); the confounds found.
+std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& opt) {
+  const double N = static_cast<double>(std::max(rep.samples, 1L));
+  const std::string unvalidated =
+      rep.not_validated_reason.empty()
+          ? std::string()
+          : "; nothing was validated on held-out data (" + rep.not_validated_reason + ")";
+  auto remaining = [&] {
+    return fmt::format(
+        "{} structured mismatch windows remain unexplained (largest {:.3g} noise "
+        "sigmas, {} of {} in {})",
+        rep.remaining.size(), rep.remaining.front().size_in_noise, rep.remaining.front().channel,
+        rep.remaining.front().recording, rep.remaining.front().phase);
+  };
+  if (rep.effects.empty()) {
+    if (rep.unexplained)
+      return fmt::format(
+          "Unexplained: after recalibration {} and no candidate effect removes "
+          "them significantly{}.",
+          remaining(), unvalidated);
+    std::string cal;
+    for (const auto& [name, v] : rep.calibrated_parameters) {
+      if (name.rfind("temperature_", 0) == 0) continue;
+      if (!cal.empty()) cal += ", ";
+      const std::string u = unit_of(name);
+      cal += fmt::format("{} = {:.3g}{}", name, v, u == "-" ? "" : " " + u);
+    }
+    // (Windows below unexplained_size may remain; they are listed in the report.)
+    return fmt::format(
+        "No missing effect: the baseline with its nominal parameters recalibrated ({}) explains "
+        "the recordings within their noise (chi2/N = {:.3f}, no structured mismatch above {} "
+        "noise sigmas left){}.",
+        cal, rep.final_chi2 / N, opt.windows.unexplained_size, unvalidated);
+  }
+  std::string what, confounds;
+  int checked = 0;
+  for (size_t i = 0; i < rep.effects.size(); ++i) {
+    const FittedEffect& e = rep.effects[i];
+    if (i) what += "; and ";
+    what += fmt::format("{} ({}:", e.id, effect_phrase(e.id));
+    bool first = true;
+    for (const auto& [name, v] : e.parameters) {
+      what += fmt::format("{} {} = {:.3g} +- {:.2g} {}", first ? "" : ",", name, v,
+                          e.uncertainty.at(name), unit_of(name));
+      first = false;
+    }
+    if (e.validated) {
+      ++checked;
+      what += fmt::format("; held out, it predicts the recordings left out better by {:.4g}",
+                          e.heldout_gain);
+    }
+    what += ")";
+    for (const Confound& c : e.confounded)
+      if (!c.settled)
+        confounds += fmt::format("; the data cannot tell {} from {} ({}): {} would separate them",
+                                 e.id, c.rival, c.evidence, c.test);
+  }
+  const std::string checks = checked == static_cast<int>(rep.effects.size())
+                                 ? std::string(" and it predicts held-out recordings better")
+                             : checked > 0
+                                 ? fmt::format(" ({} of them also on held-out recordings)", checked)
+                                 : std::string();
+  std::string changes;
+  for (const auto& [ch, v] : rep.improvement)
+    changes += fmt::format("{}{} {:.0f} %", changes.empty() ? "" : ", ", ch, 100.0 * v);
+  return fmt::format(
+      "Missing from the model: {}; named because it lowers the BIC by more than {}{}; with it "
+      "the RMSE falls against the nominal baseline by {}{}{}{}.",
+      what, opt.significance, checks, changes, rep.unexplained ? ", but " + remaining() : "",
+      confounds, unvalidated);
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------
@@ -861,6 +1008,12 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 
   std::vector<std::string> named;
   std::vector<FittedEffect> effects;
+  // The model each named effect was added to, and the effects named before it (confounds).
+  struct NamedOn {
+    Fit base;
+    std::vector<std::string> before;
+  };
+  std::map<std::string, NamedOn> named_on;
   auto try_candidate = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
     CandidateEffect spec;
     if (!candidate_effect(id, pb, &spec)) return std::nullopt;
@@ -937,14 +1090,16 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
       }
       cs.heldout_gain = std::isfinite(gain) ? gain : 0.0;
       cs.validated = gain > opt.significance && !any_worse;
-      log(fmt::format("  {}: held-out gain {:.4g}{}", id, gain, cs.validated ? "" : " (rejected)"));
-      if (!cs.validated) return false;
+      log(fmt::format("  {}: held-out gain {:.4g}{}", id, gain,
+                      *cs.validated ? "" : " (rejected)"));
+      if (!*cs.validated) return false;
       current_heldout = h;
-    } else {
-      cs.validated = true;
     }
     FittedEffect fe;
     fe.id = id;
+    fe.validated = cs.validated;
+    fe.heldout_gain = cs.heldout_gain;
+    named_on[id] = {current, named};
     for (size_t i = 0; i < f.params.size(); ++i) {
       if (f.params[i].effect != id) continue;
       fe.parameters[f.params[i].name] = f.x[static_cast<long>(i)];
@@ -1028,6 +1183,95 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     }
   }
 
+  // 5d. What the data cannot tell apart (issue 11 item 3): each named effect against its
+  // registry rivals and against the other candidates tried on the same model.
+  for (FittedEffect& fe : effects) {
+    const NamedOn& on = named_on.at(fe.id);
+    auto score_of = [&](const std::string& id) -> const CandidateScore* {
+      for (const CandidateScore& c : rep.candidates)
+        if (c.id == id && c.on_top_of == on.before && c.status != "failed") return &c;
+      return nullptr;
+    };
+    const CandidateScore* mine = score_of(fe.id);
+    if (!mine) continue;
+    auto add = [&](const std::string& rival, std::string evidence, bool settled) {
+      for (const Confound& c : fe.confounded)
+        if (c.rival == rival) return;
+      fe.confounded.push_back({rival, std::move(evidence), separating_test(fe.id, rival), settled});
+    };
+    // An effect rival: it lowers the BIC of the same model by the naming margin too, and the
+    // data prefer the named one by less than that margin (the same `significance` that names).
+    auto compare = [&](const std::string& rival, double rival_bic) {
+      const double gain = on.base.bic(N) - rival_bic, lead = rival_bic - mine->bic;
+      if (gain > opt.significance && lead < opt.significance)
+        add(rival,
+            fmt::format("on the same model {} lowers the BIC by {:.4g} and {} by {:.4g}: "
+                        "the data prefer {} by {:.3g}, less than the naming margin {}",
+                        fe.id, mine->delta_bic, rival, gain, fe.id, lead, opt.significance),
+            false);
+    };
+    for (const CandidateScore& c : rep.candidates)
+      if (c.id != fe.id && c.on_top_of == on.before && c.status != "failed" &&
+          std::find(named.begin(), named.end(), c.id) == named.end())
+        compare(c.id, c.bic);
+    for (const std::string& rival : registry_rivals(fe.id)) {
+      if (find_effect(rival) >= 0) {
+        if (score_of(rival) || std::find(named.begin(), named.end(), rival) != named.end() ||
+            std::find(ids.begin(), ids.end(), rival) == ids.end())
+          continue;
+        const std::optional<Fit> f = try_candidate(rival, on.base);
+        if (f) compare(rival, f->bic(N));
+        continue;
+      }
+      // A nominal parameter: fitted already, or freed now beside the final model's parameters
+      // (per recording for an initial-state key; assumed range +-50 % of its toml value, enough
+      // for a correlation that is evaluated at the optimum).
+      const ParameterSpec* spec = registry_entry(rival);
+      std::vector<Param> params = current.params;
+      std::vector<double> x(current.x.data(), current.x.data() + current.x.size());
+      std::vector<long> rival_index;
+      for (size_t i = 0; i < params.size(); ++i)
+        if (params[i].spec == spec) rival_index.push_back(static_cast<long>(i));
+      Fit joint = current;
+      if (rival_index.empty()) {
+        const bool per_recording = rival.rfind("initial.", 0) == 0;
+        for (int k = 0; k < (per_recording ? pb.size() : 1); ++k) {
+          const double v = spec->get(nominal.recordings[static_cast<size_t>(k)]);
+          rival_index.push_back(static_cast<long>(params.size()));
+          params.push_back({"", spec->name() + (per_recording ? ":" + pb.prepared()[k].file : ""),
+                            spec, 0.5 * v, 1.5 * v, std::max(0.01 * std::abs(v), 1e-12),
+                            per_recording ? k : -1});
+          x.push_back(v);
+        }
+        joint = run_fit(pb, nominal, params, Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()),
+                        everyone, opt.max_iterations, opt);
+        if (!joint.ok) continue;
+      }
+      double share = 0.0;
+      std::string which;
+      for (size_t i = 0; i < joint.params.size(); ++i) {
+        if (joint.params[i].effect != fe.id) continue;
+        const double r2 = shared_information(joint.covariance, static_cast<long>(i), rival_index);
+        if (r2 > share) {
+          share = r2;
+          which = joint.params[i].name;
+        }
+      }
+      log(fmt::format("  {} vs {}: {:.3g} of the information shared", fe.id, rival, share));
+      // Settled when a held-out check confirmed the effect: recordings it was not fitted on
+      // are predicted better with it, which the rival alone (free in the model it was added
+      // to) did not achieve, so the set does tell them apart.
+      const bool settled = fe.validated.value_or(false);
+      if (share >= kConfoundedShare)
+        add(rival,
+            fmt::format("{:.1f} % of the information on {} is shared with {} (its uncertainty "
+                        "grows {:.3g}-fold when {} is free): the fit trades one for the other{}",
+                        100.0 * share, which, rival, 1.0 / std::sqrt(std::max(1.0 - share, 1e-12)),
+                        rival, settled ? "; the held-out check confirmed it nonetheless" : ""),
+            settled);
+    }
+  }
+
   // 6. Final model, remaining windows and the verdict.
   ModelPoint final_point = nominal;
   apply(current.params, current.x, &final_point);
@@ -1073,61 +1317,10 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     }
   }
 
-  // The verdict, one sentence.
-  auto pct = [](double v) { return fmt::format("{:.0f} %", 100.0 * v); };
-  std::string changes;
-  for (const auto& [ch, v] : rep.improvement) {
-    if (!changes.empty()) changes += ", ";
-    changes += fmt::format("{} {}", ch, pct(v));
-  }
-  if (!effects.empty()) {
-    std::string what;
-    for (size_t i = 0; i < effects.size(); ++i) {
-      const FittedEffect& e = effects[i];
-      if (i) what += "; and ";
-      what += fmt::format("{} ({}:", e.id, effect_phrase(e.id));
-      bool first = true;
-      for (const auto& [name, v] : e.parameters) {
-        what += fmt::format("{} {} = {:.3g} +- {:.2g} {}", first ? "" : ",", name, v,
-                            e.uncertainty.at(name), unit_of(name));
-        first = false;
-      }
-      what += ")";
-    }
-    rep.verdict = fmt::format(
-        "Missing from the model: {}; named because it lowers the BIC by more than {} and holds "
-        "on held-out recordings; with it the RMSE falls against the nominal baseline by {}{}.",
-        what, opt.significance, changes,
-        rep.unexplained
-            ? fmt::format(", but {} structured mismatch windows remain unexplained "
-                          "(largest {:.3g} noise sigmas, {} of {})",
-                          rep.remaining.size(), rep.remaining.front().size_in_noise,
-                          rep.remaining.front().channel, rep.remaining.front().recording)
-            : "");
-  } else if (!rep.unexplained) {
-    // (Windows below unexplained_size may remain; they are listed in the report.)
-    rep.verdict = fmt::format(
-        "No missing effect: the baseline with its nominal parameters recalibrated ({}) explains "
-        "the recordings within their noise (chi2/N = {:.3f}, no structured mismatch above {} noise "
-        "sigmas left).",
-        [&] {
-          std::string s;
-          for (const auto& [name, v] : rep.calibrated_parameters) {
-            if (name.rfind("temperature_", 0) == 0) continue;
-            if (!s.empty()) s += ", ";
-            const std::string u = unit_of(name);
-            s += fmt::format("{} = {:.3g}{}", name, v, u == "-" ? "" : " " + u);
-          }
-          return s;
-        }(),
-        rep.final_chi2 / N, opt.windows.unexplained_size);
-  } else {
-    rep.verdict = fmt::format(
-        "Unexplained: {} structured mismatch windows remain after recalibration (largest: {} "
-        "of {} in {}, {:.3g} noise sigmas) and no candidate effect removes them significantly.",
-        rep.remaining.size(), rep.remaining.front().channel, rep.remaining.front().recording,
-        rep.remaining.front().phase, rep.remaining.front().size_in_noise);
-  }
+  if (!can_validate)
+    rep.not_validated_reason = opt.validate ? "one recording, no held-out check was possible"
+                                            : "held-out validation was switched off";
+  rep.verdict = build_verdict(rep, opt);
   rep.simulations = pb.simulations();
   rep.seconds = clock.seconds();
   log(fmt::format("done in {:.1f} s, {} simulations", rep.seconds, rep.simulations));
@@ -1152,6 +1345,17 @@ nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
   }
   return a;
 }
+// true / false, or null when no check ran.
+nlohmann::json optional_json(const std::optional<bool>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+nlohmann::json confounds_json(const std::vector<Confound>& cs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Confound& c : cs)
+    a.push_back(
+        {{"rival", c.rival}, {"evidence", c.evidence}, {"test", c.test}, {"settled", c.settled}});
+  return a;
+}
 }  // namespace
 
 std::string report_json(const DiagnosisReport& r) {
@@ -1168,7 +1372,10 @@ std::string report_json(const DiagnosisReport& r) {
     effects.push_back({{"id", e.id},
                        {"parameters", e.parameters},
                        {"uncertainty", e.uncertainty},
-                       {"evidence", e.evidence}});
+                       {"evidence", e.evidence},
+                       {"validated", optional_json(e.validated)},
+                       {"heldout_gain", e.validated ? nlohmann::json(e.heldout_gain) : nullptr},
+                       {"confounded", confounds_json(e.confounded)}});
   }
   j["effects"] = effects;
   j["final"] = {
@@ -1183,8 +1390,8 @@ std::string report_json(const DiagnosisReport& r) {
                      {"chi2", c.cost},
                      {"status", c.status},
                      {"on_top_of", c.on_top_of},
-                     {"validated", c.validated},
-                     {"heldout_gain", c.heldout_gain},
+                     {"validated", optional_json(c.validated)},
+                     {"heldout_gain", c.validated ? nlohmann::json(c.heldout_gain) : nullptr},
                      {"parameters", c.parameters}});
   }
   j["candidates"] = cands;
@@ -1192,6 +1399,9 @@ std::string report_json(const DiagnosisReport& r) {
   j["remaining"] = windows_json(r.remaining);
   j["noise"] = r.noise;
   j["verdict"] = r.verdict;
+  j["validation"] = r.not_validated_reason.empty()
+                        ? nlohmann::json({{"held_out", true}})
+                        : nlohmann::json({{"held_out", false}, {"reason", r.not_validated_reason}});
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   j["statistics"] = {{"samples", r.samples},
                      {"baseline_chi2", r.baseline_chi2},
@@ -1202,6 +1412,21 @@ std::string report_json(const DiagnosisReport& r) {
   // A recording's name in another encoding is written with U+FFFD, not an exception.
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
+
+namespace {
+// "What the data cannot tell apart": each confounded pair with the test that separates it.
+std::string confounds_markdown(const DiagnosisReport& r) {
+  std::string s;
+  for (const FittedEffect& e : r.effects)
+    for (const Confound& c : e.confounded)
+      s += fmt::format(
+          "- **{}** vs **{}**: {}. {}: {}.\n", e.id, c.rival, c.evidence,
+          c.settled ? "Separated here by the held-out check; in general" : "To separate them",
+          c.test);
+  if (s.empty()) return s;
+  return "\n## What the data cannot tell apart\n\n" + s;
+}
+}  // namespace
 
 std::string report_markdown(const DiagnosisReport& r) {
   std::string s = "# Diagnosis\n\n**Verdict.** " + r.verdict + "\n\n";
@@ -1228,7 +1453,10 @@ std::string report_markdown(const DiagnosisReport& r) {
     for (const auto& [name, v] : e.parameters)
       s +=
           fmt::format("{} = {:.4g} +- {:.2g} {}; ", name, v, e.uncertainty.at(name), unit_of(name));
-    s += e.evidence + "\n";
+    s += e.evidence;
+    s += e.validated
+             ? fmt::format("; validated on held-out recordings (gain {:.4g})\n", e.heldout_gain)
+             : "; not validated (" + r.not_validated_reason + ")\n";
   }
   s += "\nUncertainties are one sigma from the Gauss-Newton covariance of the noise-scaled "
        "residuals: they hold for the noise only, not for model-form error (the proof study, "
@@ -1248,8 +1476,10 @@ std::string report_markdown(const DiagnosisReport& r) {
   for (const CandidateScore& c : r.candidates) {
     s += fmt::format("| {} | {} | {:.6g} | {:.4g} | {} | {} |\n", c.id,
                      c.on_top_of.empty() ? "-" : fmt::format("{}", fmt::join(c.on_top_of, "+")),
-                     c.cost, c.delta_bic, c.validated ? "yes" : "-", c.status);
+                     c.cost, c.delta_bic, c.validated ? (*c.validated ? "yes" : "no") : "-",
+                     c.status);
   }
+  s += confounds_markdown(r);
   auto table = [&](const std::vector<MismatchWindow>& ws, size_t limit) {
     std::string t =
         "| recording | channel | t_start [s] | t_end [s] | phase | size | size/noise |\n"

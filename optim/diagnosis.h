@@ -37,6 +37,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -103,11 +104,27 @@ struct DiagnosisOptions {
   int drive_smoothing_points = 11;         // [-] odd
 };
 
+// A rival explanation the data cannot tell from a named effect (issue 11 item 3).
+struct Confound {
+  std::string rival;     // an effect id, or a nominal parameter key (core/parameters.h)
+  std::string evidence;  // the numbers that show it
+  std::string test;      // the test that would separate them (the registry's hint)
+  // A held-out check confirmed the effect although its fit shares most of its information
+  // with the rival: the other recordings told them apart (listed, not in the verdict).
+  bool settled = false;
+};
+
 struct FittedEffect {
   std::string id;
   std::map<std::string, double> parameters;   // SI, RECORDINGS.md parameter names
   std::map<std::string, double> uncertainty;  // one sigma, same units
   std::string evidence;
+  // Held-out validation: true when the leave-one-out check confirmed it, empty when no check
+  // was possible (one recording, or validation switched off). A named effect that failed the
+  // check is not named, so false occurs only in CandidateScore.
+  std::optional<bool> validated;
+  double heldout_gain = 0.0;  // [-] held-out chi^2 decrease (meaningful when validated is set)
+  std::vector<Confound> confounded;
 };
 
 struct CandidateScore {
@@ -117,9 +134,9 @@ struct CandidateScore {
   double cost = 0.0;                   // chi^2
   double bic = 0.0;                    // chi^2 + k ln N
   double aic = 0.0;                    // chi^2 + 2 k
-  double delta_bic = 0.0;     // BIC of the model it was added to minus its own (> 0 better)
-  double heldout_gain = 0.0;  // held-out chi^2 decrease (only for the stage's best)
-  bool validated = false;
+  double delta_bic = 0.0;         // BIC of the model it was added to minus its own (> 0 better)
+  double heldout_gain = 0.0;      // held-out chi^2 decrease (only for the stage's best)
+  std::optional<bool> validated;  // empty: no held-out check ran for it
   std::map<std::string, double> parameters;  // effect and nominal parameters
   std::map<std::string, double> rmse;        // per channel over the set
 };
@@ -150,7 +167,9 @@ struct DiagnosisReport {
   long samples = 0;                                               // N, residuals over the set
   long simulations = 0;
   double seconds = 0.0;  // wall time of diagnose()
-  std::string verdict;   // one sentence
+  std::string verdict;   // one sentence, built from what was checked
+  // Why no held-out check ran ("" when it did): one recording, or validation switched off.
+  std::string not_validated_reason;
   std::vector<ChannelTrace> traces;
   // The recordings' warnings (ignored columns, implausible toml values), in the report when any.
   std::vector<std::string> warnings;

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "core/config.h"
+#include "core/parameters.h"
 #include "core/recording.h"
 #include "core/timer.h"
 #include "tests/test_support.h"
@@ -152,6 +153,8 @@ TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
   EXPECT_EQ(r.effects[0].id, c.id);
   EXPECT_NEAR(r.effects[0].parameters.at(c.parameter) / c.value, 1.0, 0.25);
   EXPECT_GT(r.effects[0].uncertainty.at(c.parameter), 0.0);
+  // Three recordings: every named effect was checked held out.
+  EXPECT_EQ(r.effects[0].validated, std::optional<bool>(true));
   EXPECT_FALSE(r.unexplained);
   for (const auto& [ch, imp] : r.improvement) EXPECT_GT(imp, -0.05) << ch;
 }
@@ -193,6 +196,12 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
   EXPECT_TRUE(j["calibrated"]["parameters"].contains("heat_transfer_coefficient"));
   ASSERT_EQ(j["effects"].size(), 1u);
   EXPECT_EQ(j["effects"][0]["id"], "seal_leakage");
+  // Three recordings: the effect was checked on each one held out, and says so.
+  EXPECT_EQ(j["effects"][0]["validated"], true);
+  EXPECT_GT(j["effects"][0]["heldout_gain"].get<double>(), opt.significance);
+  EXPECT_EQ(j["validation"]["held_out"], true);
+  EXPECT_NE(r.verdict.find("predicts held-out recordings better"), std::string::npos) << r.verdict;
+  EXPECT_EQ(r.verdict.find("nothing was validated"), std::string::npos) << r.verdict;
   EXPECT_TRUE(j["effects"][0]["uncertainty"].contains("leak_area"));
   // improvement = 1 - final / baseline per channel.
   const double imp = j["final"]["improvement"]["p_C"];
@@ -233,6 +242,74 @@ TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   ASSERT_FALSE(r.effects.empty()) << r.verdict;
   EXPECT_EQ(r.effects[0].id, "seal_leakage");
   EXPECT_NEAR(r.effects[0].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
+}
+
+// One recording of the short set (the 300 N triangle at one speed), as a user with one test would
+// have.
+std::vector<Recording> one_recording(const EffectValues& truth, unsigned seed,
+                                     const std::string& name) {
+  for (Recording& r : short_set(truth, 25.0, seed, testing::fresh_dir(name).string()))
+    if (r.name == "tri_300N") return {r};
+  ADD_FAILURE() << "no tri_300N in the short set";
+  return {};
+}
+
+TEST(Diagnose, OneRecordingValidatesNothingAndSaysSo) {
+  EffectValues e;
+  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
+  DiagnosisOptions opt;
+  opt.candidates = {"seal_leakage", "rod_leakage"};
+  const DiagnosisReport r = diagnose(one_recording(e, 9, "one"), opt);
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].id, "seal_leakage");
+  EXPECT_FALSE(r.effects[0].validated.has_value());
+  EXPECT_NE(r.verdict.find("nothing was validated on held-out data (one recording"),
+            std::string::npos)
+      << r.verdict;
+  EXPECT_EQ(r.verdict.find("held-out recordings better"), std::string::npos) << r.verdict;
+  const nlohmann::json j = nlohmann::json::parse(report_json(r));
+  EXPECT_TRUE(j["effects"][0]["validated"].is_null());
+  EXPECT_TRUE(j["effects"][0]["heldout_gain"].is_null());
+  EXPECT_EQ(j["validation"]["held_out"], false);
+  for (const auto& c : j["candidates"]) EXPECT_TRUE(c["validated"].is_null()) << c.dump();
+}
+
+TEST(Diagnose, ConfoundedFrictionPairAtOneSpeedIsReportedWithTheSeparatingTest) {
+  // One constant-speed triangle with viscous friction in the truth: at one speed c zdot is a
+  // constant force in each stroke, the same as a larger Coulomb friction except in the short
+  // blends, so the report must say the pair is confounded and that a second speed separates it.
+  EffectValues e;
+  e.set(effect_parameter("viscous_friction.damping"), 200.0);
+  DiagnosisOptions opt;
+  opt.candidates = {"viscous_friction", "seal_leakage"};
+  const DiagnosisReport r = diagnose(one_recording(e, 31, "friction_pair"), opt);
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  ASSERT_EQ(r.effects[0].id, "viscous_friction");
+  ASSERT_EQ(r.effects[0].confounded.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].confounded[0].rival, "device.friction");
+  EXPECT_NE(r.effects[0].confounded[0].test.find("a second speed"), std::string::npos);
+  EXPECT_NE(r.verdict.find("cannot tell viscous_friction from device.friction"), std::string::npos)
+      << r.verdict;
+  EXPECT_NE(report_markdown(r).find("## What the data cannot tell apart"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(report_json(r));
+  EXPECT_EQ(j["effects"][0]["confounded"][0]["rival"], "device.friction");
+}
+
+TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparatingTest) {
+  for (const EffectSpec& e : kEffects) {
+    EXPECT_GT(std::string(e.separating_test).size(), 10u) << e.id;
+    std::string w;
+    for (const char* c = e.rivals;; ++c) {
+      if (*c == ' ' || *c == 0) {
+        if (!w.empty())
+          EXPECT_TRUE(find_effect(w) >= 0 || find_parameter(w) != nullptr) << e.id << ": " << w;
+        w.clear();
+        if (*c == 0) break;
+      } else {
+        w += *c;
+      }
+    }
+  }
 }
 
 }  // namespace
