@@ -131,9 +131,13 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
   }
   for (const Run& r : runs) {
     if (r.b - r.a + 1 < w) continue;  // structured: at least as long as the smoothing itself
-    double peak = 0.0;
-    for (int k = r.a; k <= r.b; ++k) peak = std::max(peak, std::abs(smooth[k]));
+    double peak = 0.0, energy = 0.0;
+    for (int k = r.a; k <= r.b; ++k) {
+      peak = std::max(peak, std::abs(smooth[k]));
+      energy += (smooth[k] / noise) * (smooth[k] / noise);
+    }
     MismatchWindow win;
+    win.mismatch = energy;
     win.t_start = t[r.a];
     win.t_end = t[r.b];
     win.size = peak;
@@ -1067,9 +1071,58 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   };
 
   // Accepts a fit as a named effect when the held-out recordings confirm it.
+  // Located mismatch (issue 11 item 2): the windows of a model that an engineer sees on the
+  // plot, i.e. at least `unexplained_size` noise sigmas, the same rule that makes a final verdict
+  // "unexplained". A model that leaves none is at the noise level: nothing more is added (an
+  // effect could then only fit noise, its colour, quantisation or the error of the noise
+  // estimate, which the BIC's white-noise chi^2 counts as information). An effect is named only
+  // when it removes at least one such window (the practical margin) besides lowering the BIC
+  // by `significance` (the statistical one) and the held-out cost (the prediction).
+  // Located mismatch of a model: the decisive windows and their summed mismatch (squared
+  // smoothed residual in noise units over their samples). The practical margin: an effect must
+  // remove at least as much of it as the smallest decisive window holds (unexplained_size^2
+  // over smoothing_points samples), so that a window splitting into parts does not count as
+  // progress and a shave off the noise does not count as a finding.
+  struct Located {
+    int windows = 0;
+    double mismatch = 0.0;
+  };
+  const double smallest_window = opt.windows.unexplained_size * opt.windows.unexplained_size *
+                                 static_cast<double>(std::max(1, opt.windows.smoothing_points));
+  auto decisive_windows = [&](const Fit& f) {
+    ModelPoint m = nominal;
+    apply(f.params, f.x, &m);
+    Located l;
+    for (const MismatchWindow& w : windows_of(pb, evaluate_all(pb, m, opt.threads), opt.windows)) {
+      if (w.size_in_noise < opt.windows.unexplained_size) continue;
+      ++l.windows;
+      l.mismatch += w.mismatch;
+    }
+    return l;
+  };
+  Located current_windows = decisive_windows(current);
+  auto at_noise_level = [&] {
+    if (current_windows.windows > 0) return false;
+    rep.stopped_at_noise_level = true;
+    log("the current model leaves no mismatch window above the noise: nothing more is tried");
+    return true;
+  };
+
   auto validate_and_accept = [&](const std::string& id, const Fit& f, size_t cand_index) {
     CandidateScore& cs = rep.candidates[cand_index];
     if (cs.delta_bic <= opt.significance) return false;
+    const Located after = decisive_windows(f);
+    cs.windows_before = current_windows.windows;
+    cs.windows_after = after.windows;
+    cs.located_before = current_windows.mismatch;
+    cs.located_after = after.mismatch;
+    if (current_windows.mismatch - after.mismatch < smallest_window) {
+      log(fmt::format(
+          "  {}: removes too little located mismatch ({:.4g} -> {:.4g}, {} -> {} "
+          "windows)",
+          id, current_windows.mismatch, after.mismatch, current_windows.windows, after.windows));
+      return false;
+    }
     if (can_validate) {
       if (current_heldout.empty()) current_heldout = heldout_costs(current);
       const std::vector<double> h = heldout_costs(f);
@@ -1114,11 +1167,12 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     effects.push_back(fe);
     named.push_back(id);
     current = f;
+    current_windows = after;
     return true;
   };
 
   // 5a. Timing first: channel_delay.
-  if (std::find(ids.begin(), ids.end(), "channel_delay") != ids.end()) {
+  if (std::find(ids.begin(), ids.end(), "channel_delay") != ids.end() && !at_noise_level()) {
     const Fit on = current;
     const std::optional<Fit> f = try_candidate("channel_delay", on);
     const size_t ci = record_candidate("channel_delay", f ? &*f : nullptr, on);
@@ -1126,7 +1180,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     if (f) validate_and_accept("channel_delay", *f, ci);
   }
   // 5b. Greedy forward selection over the gas-physics effects.
-  for (int round = 0; round < opt.max_effects; ++round) {
+  for (int round = 0; round < opt.max_effects && !at_noise_level(); ++round) {
     const Fit on = current;
     std::optional<Fit> best;
     std::string best_id;
@@ -1391,6 +1445,10 @@ std::string report_json(const DiagnosisReport& r) {
                      {"status", c.status},
                      {"on_top_of", c.on_top_of},
                      {"validated", optional_json(c.validated)},
+                     {"windows_before", c.windows_before},
+                     {"windows_after", c.windows_after},
+                     {"located_mismatch_before", c.located_before},
+                     {"located_mismatch_after", c.located_after},
                      {"heldout_gain", c.validated ? nlohmann::json(c.heldout_gain) : nullptr},
                      {"parameters", c.parameters}});
   }
@@ -1448,6 +1506,9 @@ std::string report_markdown(const DiagnosisReport& r) {
   }
   s += "## Effects named\n\n";
   if (r.effects.empty()) s += "None.\n";
+  if (r.stopped_at_noise_level)
+    s += "(The model left no mismatch window of at least the decisive size: at the noise level "
+         "no further effect was tried.)\n";
   for (const FittedEffect& e : r.effects) {
     s += fmt::format("- **{}**: ", e.id);
     for (const auto& [name, v] : e.parameters)
@@ -1509,6 +1570,17 @@ std::string report_markdown(const DiagnosisReport& r) {
 // ------------------------------------------------------------------------------------------
 // Synthetic recordings
 // ------------------------------------------------------------------------------------------
+
+std::vector<SyntheticTest> three_test_program() {
+  std::vector<SyntheticTest> tests(3);
+  tests[0].name = "tri_300N";
+  tests[1].name = "tri_500N_p3";
+  tests[1].force_ref = 500.0;
+  tests[1].pressure = 0.3e6;
+  tests[2].name = "sine";
+  tests[2].sine = true;
+  return tests;
+}
 
 Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
                                const Device& truth_device, const EffectValues& truth_effects,
@@ -1596,19 +1668,33 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   truth.drive.table.z = z;  // the true motion; the recording gets it with noise
   truth.drive.table.source = test.name + " (truth)";
 
+  // The channels' true sampling times: the logged row times, jittered (sorted, inside the run).
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> sampled = t;
+  if (noise.jitter > 0.0) {
+    for (size_t i = 1; i + 1 < sampled.size(); ++i)
+      sampled[i] = std::clamp(t[i] + noise.jitter * gauss(rng), t.front(), t.back());
+    std::sort(sampled.begin(), sampled.end());
+  }
   std::vector<double> out_times;
   std::vector<double> delays = {0.0};  // the true signal's times, then each time shift's
   for (int i = 0; i < kEffectParameterCount; ++i)
     if (kEffects[find_effect(kEffectParameters[i].effect)].hook == EffectHook::kTimeShift)
       delays.push_back(truth_effects[i]);
   for (double d : delays) {
-    const std::vector<double> mt = measurement_times(t, d, t.front(), t.back());
-    out_times.insert(out_times.end(), mt.begin(), mt.end());
+    for (const std::vector<double>* ts : {&t, &sampled}) {
+      const std::vector<double> mt = measurement_times(*ts, d, t.front(), t.back());
+      out_times.insert(out_times.end(), mt.begin(), mt.end());
+    }
   }
   std::sort(out_times.begin(), out_times.end());
   out_times.erase(std::unique(out_times.begin(), out_times.end()), out_times.end());
   SimulationOptions so;
   so.settings.rtol = 1e-10;
+  if (noise.truth_on_cvode) {
+    so.integrator = IntegratorKind::kCvode;
+    so.settings.rtol = 1e-12;
+  }
   so.output_times = out_times;
   Trajectory traj;
   const SimulationResult res = simulate(truth, so, &traj);
@@ -1617,20 +1703,34 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   Recording rec;
   rec.name = test.name;
   rec.t = t;
-  std::normal_distribution<double> gauss(0.0, 1.0);
   for (double zz : z) rec.z.push_back(zz + noise.z * gauss(rng));
   for (Quantity q : {Quantity::kForce, Quantity::kPressureC, Quantity::kPressureD,
                      Quantity::kTemperatureC, Quantity::kTemperatureD}) {
     const bool temperature = q == Quantity::kTemperatureC || q == Quantity::kTemperatureD;
-    std::vector<double> times;
-    for (size_t i = 0; i < t.size(); ++i)
-      if (!temperature || i % static_cast<size_t>(noise.temperature_every) == 0)
+    std::vector<double> times, true_times;
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (!temperature || i % static_cast<size_t>(noise.temperature_every) == 0) {
         times.push_back(t[i]);
-    const std::vector<double> v = measure_channel(traj.samples, q, times, truth_effects);
+        true_times.push_back(sampled[i]);
+      }
+    }
+    const std::vector<double> v = measure_channel(traj.samples, q, true_times, truth_effects);
     const double sd = q == Quantity::kForce ? noise.F : (temperature ? noise.T : noise.p);
+    const double quantum =
+        q == Quantity::kForce ? noise.quantum_F : (temperature ? noise.quantum_T : noise.quantum_p);
     Channel ch;
     ch.t = times;
-    for (double x : v) ch.value.push_back(x + sd * gauss(rng));
+    // AR(1) noise of standard deviation sd: e_i = phi e_(i-1) + sqrt(1 - phi^2) sd g_i.
+    // One draw per sample, in sample order (the white proof recordings are unchanged).
+    const double phi = std::clamp(noise.colour, 0.0, 0.999);
+    double e = 0.0;
+    for (size_t i = 0; i < v.size(); ++i) {
+      const double g = sd * gauss(rng);
+      e = i == 0 ? g : phi * e + std::sqrt(1.0 - phi * phi) * g;
+      double y = v[i] + e;
+      if (quantum > 0.0) y = quantum * std::round(y / quantum);
+      ch.value.push_back(y);
+    }
     rec.channels[quantity_name(q)] = ch;
   }
   // The command decided at row i is held until row i + 1; a trajectory sample at a tick shows

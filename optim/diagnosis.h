@@ -22,8 +22,11 @@
 //     each fitted together with the nominal parameters, from the best of a few starting sizes.
 //     Score: BIC = chi^2 + k ln N on the noise-scaled residuals (chi^2 = sum of squares, N
 //     samples, k fitted parameters). An effect is named only when it lowers the BIC of the
-//     model it is added to by more than `significance` AND it lowers the summed cost of the
-//     recordings held out of the fit (leave-one-out) by more than `significance` too. Greedy
+//     model it is added to by more than `significance`, removes located mismatch (the summed
+//     squared smoothed residual of the decisive windows, >= unexplained_size noise sigmas, that
+//     model left) by at least the smallest decisive window's, AND it lowers the summed cost
+//     of the recordings held out of the fit (leave-one-out) by more than `significance` too.
+//     A model that leaves no decisive window is at the noise level: nothing more is tried. Greedy
 //     forward selection then tries a second (and further, up to max_effects) effect on top.
 //     Backward elimination then drops a named effect whose removal costs less than
 //     `significance` in BIC (an early channel_delay that only stood in for a later effect).
@@ -77,6 +80,7 @@ struct MismatchWindow {
   std::string phase;           // e.g. "valve closed, compression"
   double size = 0.0;           // [channel unit] largest |smoothed residual| inside the window
   double size_in_noise = 0.0;  // [-] size / noise
+  double mismatch = 0.0;       // [-] sum over its samples of (smoothed residual / noise)^2
 };
 
 // The windows of a residual (model - measured) at times t where it is larger than noise and
@@ -137,8 +141,12 @@ struct CandidateScore {
   double delta_bic = 0.0;         // BIC of the model it was added to minus its own (> 0 better)
   double heldout_gain = 0.0;      // held-out chi^2 decrease (only for the stage's best)
   std::optional<bool> validated;  // empty: no held-out check ran for it
-  std::map<std::string, double> parameters;  // effect and nominal parameters
-  std::map<std::string, double> rmse;        // per channel over the set
+  // Decisive mismatch windows (>= unexplained_size noise sigmas) of the model it was added to
+  // and of the model with it (-1: not counted, only the stage's best passing the BIC test).
+  int windows_before = -1, windows_after = -1;
+  double located_before = 0.0, located_after = 0.0;  // [-] their summed mismatch (see below)
+  std::map<std::string, double> parameters;          // effect and nominal parameters
+  std::map<std::string, double> rmse;                // per channel over the set
 };
 
 // A channel of a recording with the measured and modelled values (for plots).
@@ -163,6 +171,9 @@ struct DiagnosisReport {
   std::vector<FittedEffect> effects;
   std::vector<CandidateScore> candidates;
   bool unexplained = false;
+  // The forward selection stopped because the model left no decisive window (at the noise
+  // level, issue 11 item 2).
+  bool stopped_at_noise_level = false;
   double baseline_chi2 = 0, calibrated_chi2 = 0, final_chi2 = 0;  // [-] noise-scaled
   long samples = 0;                                               // N, residuals over the set
   long simulations = 0;
@@ -211,6 +222,11 @@ struct SyntheticTest {
   double pressure = 0.5e6;   // [Pa] initial pressure of both chambers
 };
 
+// The short test program of the identification tests and the false-discovery study: triangles
+// at CTRL 300 N / 0.5 MPa ("tri_300N") and 500 N / 0.3 MPa ("tri_500N_p3") and a 1 Hz sine
+// ("sine"), the other fields at their defaults.
+std::vector<SyntheticTest> three_test_program();
+
 struct SyntheticNoise {
   double z = 20e-6;            // [m] standard deviations of white Gaussian noise
   double F = 3.0;              // [N]
@@ -218,6 +234,14 @@ struct SyntheticNoise {
   double T = 0.3;              // [K]
   int temperature_every = 10;  // [-] temperature sampled every n-th row (empty cells between)
   double row_period = 1e-3;    // [s] stand sampling period of z, F, p (and of the controller)
+  // Nuisances a real stand has and the diagnosis's model does not (issue 11 item 2); all off
+  // by default (the proof's recordings).
+  double colour = 0.0;  // [-] AR(1) coefficient of the F, p, T noise (its sigma kept)
+  double quantum_F = 0.0, quantum_p = 0.0, quantum_T = 0.0;  // sensor resolution, 0 = none
+  // [s] standard deviation of the true sampling time of F, p, T around the logged row time
+  // (z is logged at the row time: the channels jitter against the displacement).
+  double jitter = 0.0;
+  bool truth_on_cvode = false;  // truth by CVODE at rtol 1e-12 (else the fast path at 1e-10)
 };
 
 // Simulates the truth (truth_device with truth_effects, the relay sampled every row period as

@@ -14,6 +14,7 @@ void register_thresholds(CLI::App& app);       // studies/thresholds.cpp
 void register_sensitivity(CLI::App& app);      // studies/sensitivity.cpp
 void register_diagnose(CLI::App& app);         // studies/diagnose_command.cpp
 void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
+void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
 void register_force_ref_scan(CLI::App& app);   // studies/force_ref_scan.cpp
 
 }  // namespace paa

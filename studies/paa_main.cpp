@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   paa::register_sensitivity(app);
   paa::register_diagnose(app);
   paa::register_diagnosis_proof(app);
+  paa::register_diagnosis_fdr(app);
   paa::register_force_ref_scan(app);
   // Exit codes: 0 done; 1 bad input (a flag, a file, an output folder) or an error, with a
   // message naming it; 2 a simulation failed (simulate, paper); 3 simulate: the impact bottomed

@@ -77,15 +77,8 @@ std::vector<Recording> short_set(const EffectValues& truth_effects, double truth
   truth.heat_transfer_coefficient = truth_alpha;
   std::mt19937_64 rng(seed);
   SyntheticNoise noise;
-  std::vector<SyntheticTest> tests(3);
-  tests[0].name = "tri_300N";
-  tests[1].name = "tri_500N_p3";
-  tests[1].force_ref = 500.0;
-  tests[1].pressure = 0.3e6;
-  tests[2].name = "sine";
-  tests[2].sine = true;
   std::filesystem::remove_all(dir);
-  for (const SyntheticTest& st : tests)
+  for (const SyntheticTest& st : three_test_program())
     write_recording(
         synthesize_recording(st, nominal, truth, truth_effects, truth_options(), noise, rng), dir);
   return load_recording_set(dir);
@@ -147,6 +140,9 @@ TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
   if (c.id == "none") {
     EXPECT_TRUE(r.effects.empty());
     EXPECT_FALSE(r.unexplained);
+    // At the noise level after recalibration: no candidate is even tried (issue 11 item 2).
+    EXPECT_TRUE(r.stopped_at_noise_level);
+    EXPECT_TRUE(r.candidates.empty());
     return;
   }
   ASSERT_EQ(r.effects.size(), 1u) << r.verdict;

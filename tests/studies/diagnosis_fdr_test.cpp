@@ -1,0 +1,37 @@
+// Tests of studies/diagnosis_fdr.h: the false-discovery study in its smallest size (one set of
+// each kind); the full study (20 + 20 sets) is `paa diagnosis-fdr` (results/diagnosis/fdr.md).
+#include "studies/diagnosis_fdr.h"
+
+#include <gtest/gtest.h>
+
+#include "core/effects.h"
+
+namespace paa {
+namespace {
+
+TEST(DiagnosisFdr, TwoSetsWithStandNuisancesGetNoFalseName) {
+  FdrSpec spec;
+  spec.sets = 1;
+  spec.seed = 1;
+  const FdrResult r = run_diagnosis_fdr(spec);
+  ASSERT_EQ(r.sets.size(), 2u);
+  // Set 1: no effect, 1 kHz stand; set 2: the registry's first effect id, also 1 kHz.
+  EXPECT_TRUE(r.sets[0].true_effect.empty());
+  EXPECT_EQ(r.sets[1].true_effect, effect_ids().front());
+  EXPECT_EQ(r.sets[0].seed, 1u);
+  EXPECT_EQ(r.sets[1].seed, 2u);
+  EXPECT_DOUBLE_EQ(r.sets[0].row_rate, 1000.0);
+  for (const FdrSetResult& s : r.sets) {
+    EXPECT_EQ(s.false_names, 0) << s.name << ": " << s.nuisances;
+    int named_false = 0;
+    for (const std::string& id : s.named) named_false += id != s.true_effect ? 1 : 0;
+    EXPECT_EQ(named_false, s.false_names) << s.name;
+  }
+  EXPECT_TRUE(r.sets[1].right_found) << r.sets[1].name;
+  const std::string md = fdr_markdown(r), csv = fdr_csv(r);
+  EXPECT_NE(md.find("No-effect sets: **0 false names in 1 sets**"), std::string::npos) << md;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;  // header + 2 rows
+}
+
+}  // namespace
+}  // namespace paa
