@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   paa::register_sensitivity(app);
   paa::register_diagnose(app);
   paa::register_diagnosis_proof(app);
+  paa::register_diagnosis_fdr(app);
   paa::register_force_ref_scan(app);
   app.set_version_flag("--version", paa::version_line());
   app.footer(std::string("\n") + paa::kExitCodeRule + "\n");  // the one rule (cli_checks.h)
