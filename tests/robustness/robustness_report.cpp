@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       "byte for byte.\n\n**{} inputs in {} classes, {} got what the catalogue says.**\n\n",
       total, classes.size(), passed);
   md +=
-      "| class | inputs | refused by name | warned | status (exit 2-4) | ran | hang | crash | "
+      "| class | inputs | refused by name | warned | status (exit 2 or 3) | ran | hang | crash | "
       "as expected | time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& cls : classes) {
     Row& r = rows[cls];
