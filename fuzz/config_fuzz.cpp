@@ -1,5 +1,5 @@
 // config_fuzz.cpp: libFuzzer target for parse_config. Any input must either parse or throw
-// InputError / InputError; a parsed Config must survive to_toml -> parse_config unchanged.
+// InputError; a parsed Config must survive to_toml -> parse_config unchanged.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,8 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   paa::Config config;
   try {
     config = paa::parse_config(text, "fuzz.toml", ".");
-  } catch (const paa::InputError&) {
-    return 0;
   } catch (const paa::InputError&) {
     return 0;
   }

@@ -1,7 +1,6 @@
 // problem_fuzz.cpp: libFuzzer target for the design problem reader (optim/design_problem.h
-// parse_design_problem). Any input must either be read or throw InputError /
-// InputError / InputError; a problem that was read must survive design_problem_toml ->
-// parse_design_problem with the same text.
+// parse_design_problem). Any input must either be read or throw InputError; a problem that was read
+// must survive design_problem_toml -> parse_design_problem with the same text.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -15,10 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   paa::DesignProblem problem;
   try {
     problem = paa::parse_design_problem(text, "fuzz.toml", ".");
-  } catch (const paa::InputError&) {
-    return 0;
-  } catch (const paa::InputError&) {
-    return 0;
   } catch (const paa::InputError&) {
     return 0;
   }

@@ -1,6 +1,6 @@
 // study_fuzz.cpp: libFuzzer target for the study reader (studies/study_file.h parse_study and
-// studies/sweep.h read_sweep_study). Any input must either be read or throw InputError /
-// InputError / InputError naming the file; anything else (a crash, another exception, a
+// studies/sweep.h read_sweep_study). Any input must either be read or throw InputError
+// naming the file; anything else (a crash, another exception, a
 // sanitizer report) is a bug.
 #include <cstddef>
 #include <cstdint>
@@ -17,8 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const paa::StudyFile file = paa::parse_study(text, "fuzz.toml", {"sweep"});
     const paa::SweepStudy study = paa::read_sweep_study(file);
     if (!(paa::sweep_point_count(study) >= 1)) __builtin_trap();  // a design has a point
-  } catch (const paa::InputError&) {
-  } catch (const paa::InputError&) {
   } catch (const paa::InputError&) {
   }
   return 0;

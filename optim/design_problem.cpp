@@ -31,8 +31,6 @@ std::string num(double x) { return fmt::format("{}", x); }
 
 // Lower bounds of the variables (a [design] value below it is an error): all strictly
 // positive except force_ref (>= 0, a valve that opens at once).
-bool variable_value_ok(int index, double v) { return index == kVarForceRef ? v >= 0.0 : v > 0.0; }
-
 }  // namespace
 
 const char* design_variable_name(int index) {
@@ -236,11 +234,9 @@ void read_design(const TomlTable& dt, DesignProblem* p) {
     } else {
       b.min = b.max = toml_number(node, w);
     }
-    if (!variable_value_ok(index, b.min)) {
-      fail(fmt::format("{}: {} = {}: must be {}", w, b.free() ? "min" : "value", num(b.min),
-                       index == kVarForceRef ? ">= 0" : "> 0"));
-    }
-    // Both ends inside the physical range of the config key the variable sets.
+    // Both ends inside the physical range of the config key the variable sets: the one rule,
+    // the same as for a device table's value (an absent variable takes that value, so a
+    // written problem must read back: valve_area = 0, a sealed gas spring, is valid).
     for (const auto& [end, v] : {std::pair<const char*, double>{"min", b.min}, {"max", b.max}}) {
       const ParameterSpec* spec = find_parameter(design_variable_key(index));
       if (std::string rule = physical_rule(*spec, v); !rule.empty()) {

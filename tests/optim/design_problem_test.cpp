@@ -75,6 +75,26 @@ TEST(DesignProblem, DefaultRoundTripsThroughToml) {
   EXPECT_EQ(to_toml(p.base), to_toml(d.base));
 }
 
+// A variable absent from [design] takes the device tables' value, and the written problem
+// names it: that value must read back. Found by the fuzzer: a sealed gas spring
+// ([device] valve_area = 0) was read, then refused as "[design] valve_area = 0: must be > 0".
+TEST(DesignProblem, AnAbsentVariableWithAnEdgeValueRoundTrips) {
+  std::string text = kSmallProblem;
+  const std::string free_area = "valve_area = [0.5e-6, 40e-6]\n";
+  text.erase(text.find(free_area), free_area.size());
+  Config sealed = default_config();
+  sealed.device.valve_area = 0.0;
+  const std::string device = to_toml(sealed);
+  text = device.substr(0, device.find("\n[test]")) + "\n" + text;
+  const DesignProblem p = parse_design_problem(text, "sealed.toml");
+  EXPECT_EQ(p.bounds[kVarValveArea].min, 0.0);
+  EXPECT_FALSE(p.bounds[kVarValveArea].free());
+  const std::string written = design_problem_toml(p);
+  const DesignProblem back = parse_design_problem(written, "sealed-roundtrip.toml");
+  EXPECT_EQ(back.bounds[kVarValveArea].min, 0.0);
+  EXPECT_EQ(design_problem_toml(back), written);
+}
+
 // studies/optimize_default.toml is the built-in default written out
 // (`paa optimize --write-problem studies/optimize_default.toml`).
 TEST(DesignProblem, CommittedDefaultFileIsTheBuiltInDefault) {
@@ -134,7 +154,7 @@ TEST(DesignProblem, BadFilesGetStrictErrors) {
       {with("valve_area = [0.5e-6, 40e-6]", "valve_area = [40e-6, 0.5e-6]"),
        {"[design] valve_area", "min must be <= max"}},
       {with("valve_area = [0.5e-6, 40e-6]", "valve_area = [-1e-6, 40e-6]"),
-       {"[design] valve_area", "must be > 0"}},
+       {"[design] valve_area", "min = -1e-06", "must be >= 0"}},
       {with("valve_area = [0.5e-6, 40e-6]", "valve_area = [1e-6, 2e-6, 3e-6]"),
        {"[design] valve_area", "[min, max]"}},
       {with("valve_area = [0.5e-6, 40e-6]", "valve_area = \"big\""),
