@@ -349,8 +349,9 @@ Config default_config() {
 }
 
 Config parse_config(std::string_view toml_text, const std::string& source,
-                    const std::string& base_dir) {
-  const toml::table root = parse_toml(toml_text, source, TomlSyntax::kScalars);
+                    const std::string& base_dir, const Overrides& overrides) {
+  toml::table root = parse_toml(toml_text, source, TomlSyntax::kScalars);
+  apply_overrides(root, overrides, source);
   Config c = parse_tables(root, source, base_dir, /*strict=*/false, {});
   if (root.empty()) {
     c.warnings.push_back(source +
@@ -371,11 +372,11 @@ Config parse_config_table(const toml::table& root, const std::string& source,
   return parse_tables(root, source, base_dir, /*strict=*/false, options);
 }
 
-Config load_config(const std::string& path) {
+Config load_config(const std::string& path, const Overrides& overrides) {
   const fs::path p(path);
   const std::string text = read_input_file(path, kConfigFile);
   const fs::path dir = p.parent_path();
-  return parse_config(text, path, dir.empty() ? "." : dir.string());
+  return parse_config(text, path, dir.empty() ? "." : dir.string(), overrides);
 }
 
 std::string to_toml(const Config& config, const std::string& recording_path) {

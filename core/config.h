@@ -48,6 +48,7 @@
 #include "core/drives.h"
 #include "core/effects.h"
 #include "core/input_error.h"
+#include "core/overrides.h"
 #include "core/toml_reader.h"
 
 namespace paa {
@@ -77,9 +78,10 @@ struct ConfigTableOptions {
 Config default_config();
 
 // Parses TOML text; `source` names it in messages. `base_dir` resolves a relative
-// [test] recording path. Throws InputError.
+// [test] recording path. `overrides` (core/overrides.h: --set table.key=value) replace values
+// of the text before it is read, under the same rules. Throws InputError.
 Config parse_config(std::string_view toml_text, const std::string& source,
-                    const std::string& base_dir = ".");
+                    const std::string& base_dir = ".", const Overrides& overrides = {});
 
 // As parse_config, for a recording's NAME.toml (RECORDINGS.md): every table and every key it
 // marks required must be present, and [test] drive must be "kinematic"; the table drive is left
@@ -96,7 +98,7 @@ Config parse_config_table(const toml::table& root, const std::string& source,
 
 // Reads and parses a file. A kinematic test without `recording` uses the csv beside it with
 // the same stem. Throws InputError (also for an unreadable file).
-Config load_config(const std::string& path);
+Config load_config(const std::string& path, const Overrides& overrides = {});
 
 // Serialises a Config back to TOML that parse_config accepts (for design.toml and the like):
 // every table and key, floats in shortest round-trip form, so parsing the text gives back the

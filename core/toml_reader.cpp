@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "core/overrides.h"
 
 namespace paa {
 
@@ -222,6 +223,8 @@ std::string key_where(std::string_view key) {
 std::string toml_position(const toml::table& root, const std::string& source,
                           std::string_view dotted_key) {
   const toml::node* node = root.at_path(dotted_key).node();
+  if (node != nullptr && is_override_node(*node))
+    return fmt::format("{} ({}): {}", source, *node->source().path, key_where(dotted_key));
   if (node == nullptr || !node->source().begin)
     return fmt::format("{}: {}", source, key_where(dotted_key));
   return fmt::format("{}:{}:{}: {}", source, node->source().begin.line, node->source().begin.column,
@@ -237,6 +240,8 @@ std::string TomlTable::where(std::string_view key) const {
 
 std::string TomlTable::at(std::string_view key) const {
   const toml::node* n = node(key);
+  if (n != nullptr && is_override_node(*n))
+    return fmt::format("{} ({}): [{}] {}", source_, *n->source().path, name_, key);
   if (n == nullptr || !n->source().begin) return where(key);
   return fmt::format("{}:{}:{}: [{}] {}", source_, n->source().begin.line, n->source().begin.column,
                      name_, key);

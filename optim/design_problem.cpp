@@ -379,8 +379,9 @@ void read_uncertainty(const toml::table& root, const std::string& source, Design
 }  // namespace
 
 DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
-                                   const std::string& base_dir) {
-  const toml::table root = parse_toml(toml_text, source, TomlSyntax::kArrays);
+                                   const std::string& base_dir, const Overrides& overrides) {
+  toml::table root = parse_toml(toml_text, source, TomlSyntax::kArrays);
+  apply_overrides(root, overrides, source);
   const toml::node* problem_node = root.get("problem");
   const toml::node* design_node = root.get("design");
   if (problem_node == nullptr) fail(fmt::format("{}: [problem]: missing table (required)", source));
@@ -488,10 +489,10 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   return p;
 }
 
-DesignProblem load_design_problem(const std::string& path) {
+DesignProblem load_design_problem(const std::string& path, const Overrides& overrides) {
   const std::string text = read_input_file(path, kProblemFile);
   const fs::path dir = fs::path(path).parent_path();
-  return parse_design_problem(text, path, dir.empty() ? "." : dir.string());
+  return parse_design_problem(text, path, dir.empty() ? "." : dir.string(), overrides);
 }
 
 std::string design_problem_toml(const DesignProblem& p) {

@@ -122,7 +122,7 @@ DesignProblem default_design_problem();
 DesignProblem ideal_relay_design_problem();
 
 // TOML: [problem] and [design] tables beside the device tables of core/config.h ([test] is
-// not allowed: the impacts come from [problem]). Throws InputError / InputError.
+// not allowed: the impacts come from [problem]). Throws InputError.
 //   [problem] mass, stroke_limit, deceleration_limit [m/s^2], pressure_limit [Pa]  (required)
 //             speeds = N (integer >= 1, with speed_min and speed_max) or a list of speeds
 //             objective = "min_absorbed" | "mean_absorbed" | "max_speed" (optional)
@@ -130,9 +130,12 @@ DesignProblem ideal_relay_design_problem();
 //             safety_margin (optional, in [0, 0.1])
 //   [design]  each of the six variables: a number (fixed) or [min, max] (free); an absent
 //             variable is fixed at the device tables' value.
+// `overrides` (core/overrides.h: --set table.key=value) replace values of the file before it
+// is read, under the same rules.
 DesignProblem parse_design_problem(std::string_view toml_text, const std::string& source,
-                                   const std::string& base_dir = ".");
-DesignProblem load_design_problem(const std::string& path);
+                                   const std::string& base_dir = ".",
+                                   const Overrides& overrides = {});
+DesignProblem load_design_problem(const std::string& path, const Overrides& overrides = {});
 // The problem written back as TOML that parse_design_problem() accepts.
 std::string design_problem_toml(const DesignProblem& problem);
 

@@ -6,7 +6,7 @@
 // is written); 4 no design kept every limit (report written, no design.toml). The output
 // folder is locked before the work and written all at once at the end
 // (studies/output_folder.h); a job estimated above 30 min needs force (work_estimate.h). Bad
-// problem files throw InputError / InputError naming the file, the key and the rule.
+// problem files throw InputError naming the file, the key and the rule.
 #pragma once
 
 #include <atomic>

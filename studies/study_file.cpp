@@ -8,11 +8,12 @@
 namespace paa {
 
 StudyFile parse_study(const std::string& text, const std::string& source,
-                      const std::vector<std::string>& study_tables) {
+                      const std::vector<std::string>& study_tables, const Overrides& overrides) {
   StudyFile f;
   f.path = source;
   f.text = text;
   f.study = parse_toml(text, source, TomlSyntax::kArrays);
+  apply_overrides(f.study, overrides, source);
   const toml::table& root = f.study;
   for (auto&& [key, node] : root) {
     const std::string k(key.str());
@@ -33,8 +34,9 @@ StudyFile parse_study(const std::string& text, const std::string& source,
   return f;
 }
 
-StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables) {
-  return parse_study(read_input_file(path, kStudyFile), path, study_tables);
+StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables,
+                     const Overrides& overrides) {
+  return parse_study(read_input_file(path, kStudyFile), path, study_tables, overrides);
 }
 
 TomlTable study_table(const StudyFile& file, const std::string& name) {

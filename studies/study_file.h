@@ -27,11 +27,15 @@ struct StudyFile {
 
 // Reads PATH (core/input_file.h: at most 16 MiB); `study_tables` are the top-level tables the
 // command accepts besides the config tables.
-StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables);
+// `overrides` (core/overrides.h: --set table.key=value) replace values of the file before it
+// is read, under the same rules.
+StudyFile read_study(const std::string& path, const std::vector<std::string>& study_tables,
+                     const Overrides& overrides = {});
 
 // As read_study on text; `source` names it in messages.
 StudyFile parse_study(const std::string& text, const std::string& source,
-                      const std::vector<std::string>& study_tables);
+                      const std::vector<std::string>& study_tables,
+                      const Overrides& overrides = {});
 
 // The study's table `name` (a TomlTable that is not present when the file has none).
 TomlTable study_table(const StudyFile& file, const std::string& name);
