@@ -129,6 +129,32 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
   fs::remove_all(r.out_dir);
 }
 
+// The resume key is of the parsed study: a comment, a blank line or another spelling of the
+// same value changes nothing and the parts are taken in; a --set override is part of the study
+// (core/overrides.h): one that changes a value is refused like an edited file, one that writes
+// the file's own value resumes.
+TEST(Sweep, AStudyWhoseCommentChangesStillResumes) {
+  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
+  SweepRunOptions o;
+  o.plots = false;
+  o.quiet = true;
+  o.threads = 1;
+  o.out_dir = temp_dir("comment");
+  EXPECT_EQ(run_sweep(s, o).computed, 18);
+  std::string commented = std::string("# a note added after the run\n") + kStudy;
+  commented.replace(commented.find("force_ref = 400.0"), 17, "force_ref = 4.0e2  # [N]\n");
+  const SweepStudy same = read_sweep_study(parse_study(commented, "edited.toml", {"sweep"}));
+  EXPECT_EQ(run_sweep(same, o).computed, 0);
+  const SweepStudy set_same = read_sweep_study(
+      parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=400"})));
+  EXPECT_EQ(run_sweep(set_same, o).computed, 0);
+  const SweepStudy set_other = read_sweep_study(
+      parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=450"})));
+  EXPECT_EQ(set_other.base.controller.force_ref, 450.0);
+  EXPECT_THROW(run_sweep(set_other, o), InputError);
+  fs::remove_all(o.out_dir);
+}
+
 TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
