@@ -16,6 +16,7 @@ void FigureMonitor::start(double t, const double* y, const Mode& mode, int direc
   end_.p_C = f.p_C;
   end_.p_D = f.p_D;
   end_.F_gas = f.F_gas;
+  end_.T = model_.temperatures(t, y, nullptr, mode);
   end_t_ = t;
   end_valid_ = false;  // no rates yet
 }
@@ -25,6 +26,9 @@ ForceState FigureMonitor::add(double t, const double* y, const Mode& mode, int d
   const ForceState f = model_.forces(t, y, ydot, mode, direction, rates);
   p_C_.add(f.p_C);
   p_D_.add(f.p_D);
+  const TemperatureState T = model_.temperatures(t, y, nullptr, mode);
+  T_C_.add(T.T_C);
+  T_D_.add(T.T_D);
   F_gas_.add(f.F_gas);
   // The impact's F_e is the contact force times M / (M + m) (Model::reaction_force): its peak
   // follows from the contact force's (measure()).
@@ -45,6 +49,7 @@ void FigureMonitor::rates(double t, const double* y, const double* ydot, const M
   p->dp_C = r.dp_C;
   p->dp_D = r.dp_D;
   p->dF_gas = r.dF_gas;
+  p->T = model_.temperatures(t, y, ydot, mode);
 }
 
 void FigureMonitor::step(const Integrator& integ, const Mode& mode) {
@@ -62,6 +67,7 @@ void FigureMonitor::step(const Integrator& integ, const Mode& mode) {
   b.dp_C = rb.dp_C;
   b.dp_D = rb.dp_D;
   b.dF_gas = rb.dF_gas;
+  b.T = model_.temperatures(tb, yb, ydb, mode);
   if (tb > ta) {
     const bool same_start = end_valid_ && ta == end_t_ &&
                             std::equal(yda, yda + n_, end_ydot_);  // no restart in between
@@ -96,6 +102,16 @@ void FigureMonitor::step(const Integrator& integ, const Mode& mode) {
         rates(t, ys, yds, mode, &m);
         return m.dp_D;
       });
+    if (a.T.dT_C > 0.0 && b.T.dT_C < 0.0)
+      extremum(a.T.T_C, b.T.T_C, a.T.dT_C, b.T.dT_C, [&](double t) {
+        rates(t, ys, yds, mode, &m);
+        return m.T.dT_C;
+      });
+    if (a.T.dT_D > 0.0 && b.T.dT_D < 0.0)
+      extremum(a.T.T_D, b.T.T_D, a.T.dT_D, b.T.dT_D, [&](double t) {
+        rates(t, ys, yds, mode, &m);
+        return m.T.dT_D;
+      });
     if ((a.dF_gas > 0.0 && b.dF_gas < 0.0) || (a.dF_gas < 0.0 && b.dF_gas > 0.0))
       extremum(a.F_gas, b.F_gas, a.dF_gas, b.dF_gas, [&](double t) {
         rates(t, ys, yds, mode, &m);
@@ -122,6 +138,8 @@ void FigureMonitor::measure(ImpactMeasurements* m) const {
   m->peak_reaction_force = F_contact_.max * m->body_mass / m->moving_mass;
   m->peak_gas_force = std::max(F_gas_.max, -F_gas_.min);
   m->peak_pressure = std::max(p_C_.max, p_D_.max);
+  m->peak_temperature_C = T_C_.max;
+  m->peak_temperature_D = T_D_.max;
 }
 
 void FigureMonitor::measure(KinematicMeasurements* m) const {
@@ -130,13 +148,16 @@ void FigureMonitor::measure(KinematicMeasurements* m) const {
   m->peak_gas_force = std::max(F_gas_.max, -F_gas_.min);
   m->peak_pressure_C = p_C_.max;
   m->peak_pressure_D = p_D_.max;
+  m->peak_temperature_C = T_C_.max;
+  m->peak_temperature_D = T_D_.max;
   m->energy_per_cycle = cycle_work_;
 }
 
 bool FigureMonitor::finite() const {
   const Extremum& F = model_.is_impact() ? F_contact_ : F_e_;
-  return std::isfinite(p_C_.max) && std::isfinite(p_D_.max) && std::isfinite(F.max) &&
-         std::isfinite(F.min) && std::isfinite(F_gas_.max) && std::isfinite(F_gas_.min);
+  return std::isfinite(p_C_.max) && std::isfinite(p_D_.max) && std::isfinite(T_C_.max) &&
+         std::isfinite(T_D_.max) && std::isfinite(F.max) && std::isfinite(F.min) &&
+         std::isfinite(F_gas_.max) && std::isfinite(F_gas_.min);
 }
 
 }  // namespace paa

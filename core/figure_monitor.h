@@ -1,8 +1,8 @@
 // figure_monitor.h: the running peaks of one simulation (MODEL.md 6), updated step by step:
-// the chamber pressures, the reaction force F_e, |F_gas| and (impact) the contact force
-// F_gas + F_f, and the work of each drive cycle. Peaks inside a step are located where their
-// rate changes sign (the zero of the rate on the step's interpolant, root_locator.h), so the
-// figures do not depend on where the steps fall.
+// the chamber pressures, the gas temperatures, the reaction force F_e, |F_gas| and (impact)
+// the contact force F_gas + F_f, and the work of each drive cycle. Peaks inside a step are located
+// where their rate changes sign (the zero of the rate on the step's interpolant, root_locator.h),
+// so the figures do not depend on where the steps fall.
 //
 // Contract: start() takes the first state, step() each integrator step in the mode it was
 // taken in (the direction of motion over a step is the model's: Model::direction_over), and
@@ -45,10 +45,11 @@ class FigureMonitor {
       if (v < min) min = v;
     }
   };
-  // The pressures and F_gas of a state, and their rates.
+  // The pressures, F_gas and temperatures of a state, and their rates.
   struct Point {
     double p_C = 0, p_D = 0, F_gas = 0;     // [Pa], [N]
     double dp_C = 0, dp_D = 0, dF_gas = 0;  // [Pa/s], [N/s]
+    TemperatureState T;                     // [K], [K/s]
   };
   // Adds the point (t, y) in `mode` with motion in `direction`; returns its forces (and, with
   // ydot, their rates).
@@ -65,7 +66,7 @@ class FigureMonitor {
   double end_t_ = 0.0;
   double end_ydot_[16];
   bool end_valid_ = false;
-  Extremum p_C_, p_D_, F_e_, F_contact_, F_gas_;
+  Extremum p_C_, p_D_, F_e_, F_contact_, F_gas_, T_C_, T_D_;
   double cycle_start_work_ = 0.0;
   std::vector<double> cycle_work_;
 };

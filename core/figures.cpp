@@ -69,6 +69,8 @@ ImpactFigures impact_figures(Outcome outcome, const ImpactMeasurements& m) {
   f.peak_force = m.peak_reaction_force;
   f.peak_gas_force = m.peak_gas_force;
   f.peak_pressure = m.peak_pressure;
+  f.peak_temperature_C = m.peak_temperature_C;
+  f.peak_temperature_D = m.peak_temperature_D;
   f.contact_time = m.duration;
   f.rebound_speed = v_r;
   f.dissipated_energy = 0.5 * m.body_mass * (m.impact_speed * m.impact_speed - v_r * v_r);
@@ -87,6 +89,8 @@ KinematicFigures kinematic_figures(Outcome outcome, const KinematicMeasurements&
   f.peak_gas_force = m.peak_gas_force;
   f.peak_pressure_C = m.peak_pressure_C;
   f.peak_pressure_D = m.peak_pressure_D;
+  f.peak_temperature_C = m.peak_temperature_C;
+  f.peak_temperature_D = m.peak_temperature_D;
   f.energy_per_cycle = m.energy_per_cycle;
   return f;
 }

@@ -115,6 +115,8 @@ struct ImpactFigures {
   std::optional<double> absorbed_fraction;        // [-] dissipated_energy / (1/2 M v0^2)
   std::optional<double> force_stroke_efficiency;  // [-] 1/2 M v0^2 / (peak_force z_max)
   std::optional<double> peak_pressure;            // [Pa] max over both chambers
+  std::optional<double> peak_temperature_C;       // [K] max T_C (the seals' limit)
+  std::optional<double> peak_temperature_D;       // [K] max T_D
   std::optional<double> work_to_stop;       // [J] int F_e dz from contact to the stop (or z = s)
   std::optional<double> speed_at_end_stop;  // [m/s] bottomed out: the speed that hits the stop
   std::optional<double> contact_time;       // [s]
@@ -122,11 +124,13 @@ struct ImpactFigures {
 };
 
 struct KinematicFigures {
-  std::optional<double> peak_force;       // [N] max F_e
-  std::optional<double> min_force;        // [N] min F_e
-  std::optional<double> peak_gas_force;   // [N] max |F_gas|, the relay's input
-  std::optional<double> peak_pressure_C;  // [Pa]
-  std::optional<double> peak_pressure_D;  // [Pa]
+  std::optional<double> peak_force;          // [N] max F_e
+  std::optional<double> min_force;           // [N] min F_e
+  std::optional<double> peak_gas_force;      // [N] max |F_gas|, the relay's input
+  std::optional<double> peak_pressure_C;     // [Pa]
+  std::optional<double> peak_pressure_D;     // [Pa]
+  std::optional<double> peak_temperature_C;  // [K] max T_C (the seals' limit)
+  std::optional<double> peak_temperature_D;  // [K] max T_D
   // [J] loop integral of F_e dz of each cycle; empty when the run failed.
   std::vector<double> energy_per_cycle;
   int cycles = 0;  // [-] the drive's number of cycles (whatever the outcome)
@@ -145,12 +149,15 @@ struct ImpactMeasurements {
   double peak_reaction_force = 0;  // [N] max F_e
   double peak_gas_force = 0;       // [N] max |F_gas|
   double peak_pressure = 0;        // [Pa]
+  double peak_temperature_C = 0;   // [K]
+  double peak_temperature_D = 0;   // [K]
   double duration = 0;             // [s]
 };
 
 struct KinematicMeasurements {
   double peak_force = 0, min_force = 0, peak_gas_force = 0;  // [N]
   double peak_pressure_C = 0, peak_pressure_D = 0;           // [Pa]
+  double peak_temperature_C = 0, peak_temperature_D = 0;     // [K]
   std::vector<double> energy_per_cycle;                      // [J] completed cycles
   int cycles = 0;
 };

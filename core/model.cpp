@@ -290,6 +290,28 @@ void Model::pressure_rates(double t, const double* y, const double* ydot, const 
   *dp_D = r.dp_D;
 }
 
+TemperatureState Model::temperatures(double t, const double* y, const double* ydot,
+                                     const Mode& mode) const {
+  double z = 0.0, zdot = 0.0, zddot = 0.0;
+  kinematics(t, y, mode, &z, &zdot, &zddot);
+  const Chambers c = chambers<true, true>(y, z);
+  TemperatureState s;
+  s.T_C = c.T_C;
+  s.T_D = c.T_D;
+  if (ydot == nullptr) return s;
+  const Gas& gas = device_.gas;
+  if (options_.gas_model == GasModel::kEnergy) {
+    // T = U / (m c_v): dT/dt = (dU/dt - c_v T dm/dt) / (m c_v).
+    s.dT_C = (ydot[kGasC] - gas.cv * c.T_C * ydot[kMassC]) / (y[kMassC] * gas.cv);
+    s.dT_D = (ydot[kGasD] - gas.cv * c.T_D * ydot[kMassD]) / (y[kMassD] * gas.cv);
+  } else {
+    // T = p V / (m R): dT/T = dp/p + dV/V - dm/m, with dV_C/dt = -A_1 zdot, dV_D/dt = A_D zdot.
+    s.dT_C = c.T_C * (ydot[kGasC] / c.p_C - geom_.A1 * zdot / c.V_C - ydot[kMassC] / y[kMassC]);
+    s.dT_D = c.T_D * (ydot[kGasD] / c.p_D + geom_.AD * zdot / c.V_D - ydot[kMassD] / y[kMassD]);
+  }
+  return s;
+}
+
 double Model::internal_energy(double t, const double* y, const Mode& mode) const {
   if (options_.gas_model == GasModel::kEnergy) return y[kGasC] + y[kGasD];
   const Observables o = observe(t, y, mode);

@@ -92,6 +92,12 @@ struct ForceState {
   double zddot = 0;         // [m/s^2] the kinematic drive's (an impact's: not computed)
 };
 
+// The gas temperatures of a state and their rates along the solution.
+struct TemperatureState {
+  double T_C = 0, T_D = 0;    // [K]
+  double dT_C = 0, dT_D = 0;  // [K/s] (0 when no derivative was given)
+};
+
 // The rates of the pressures and of F_gas along the solution.
 struct ForceRates {
   double dp_C = 0, dp_D = 0;  // [Pa/s]
@@ -161,6 +167,11 @@ class Model {
   // inside a step), from a state and its derivative.
   void pressure_rates(double t, const double* y, const double* ydot, const Mode& mode, double* dp_C,
                       double* dp_D) const;
+
+  // The gas temperatures of a state and, from its derivative ydot (may be null), their rates
+  // (for locating temperature peaks inside a step: the seals' limit).
+  TemperatureState temperatures(double t, const double* y, const double* ydot,
+                                const Mode& mode) const;
 
   // Total internal energy U_C + U_D [J] (energy model; for the polytropic model the same
   // formula m c_v T evaluated from the gas law).

@@ -237,4 +237,57 @@ bool plot_timeseries(const std::string& dir, const std::string& csv_file, const 
   return ok;
 }
 
+bool plot_simulation(const std::string& dir, const std::string& name, const std::string& csv_file,
+                     const std::string& title, const SimulationMarks& marks, std::string* error) {
+  const std::string f = gnuplot_file(csv_file);
+  const std::string t = column_expr("t", 1.0);
+  std::string s = gnuplot_png_terminal(1000, 1350);
+  s += "set datafile separator ','\n";
+  s += "set datafile columnheaders\n";
+  s += "set grid\n";
+  s += "set autoscale xfix\n";
+  // The same plot area in every panel (the time axes line up), the legends right of it.
+  s += "set lmargin at screen 0.10\nset rmargin at screen 0.70\n";
+  s += "set offsets 0, 0, graph 0.06, graph 0.06\n";  // no curve or mark on a frame
+  s += "set key outside right top\n";
+  s += "set multiplot layout 5,1 title " + gnuplot_quote(title) + "\n";
+  s += "set format x ''\n";
+  s += "set ylabel 'z [mm]'\n";
+  s += "plot " + f + " using " + t + ":" + column_expr("z", 1e3) +
+       " with lines lw 1.5 title 'z', \\\n";
+  s += "     " + format_number(marks.stroke * 1e3) + " with lines dt 2 lw 1.5 lc rgb 'red' title " +
+       gnuplot_quote("stroke s = " + format_number(marks.stroke * 1e3) + " mm") + "\n";
+  s += "set ylabel 'force [N]'\n";
+  s += "plot " + f + " using " + t + ":(abs(" + column_expr("F_gas", 1.0) +
+       ")) with lines lw 1.5 title '|F_gas|, the relay input', \\\n";
+  s += "     " + f + " using " + t + ":" + column_expr("F_e", 1.0) +
+       " with lines lw 1 lc rgb 'gray40' title 'F_e (reaction)'";
+  if (marks.valve) {
+    s += ", \\\n     " + format_number(marks.force_ref + marks.hysteresis) +
+         " with lines dt 2 lw 1.5 lc rgb 'red' title " +
+         gnuplot_quote("opens: F_ref + dF = " + format_number(marks.force_ref + marks.hysteresis) +
+                       " N") +
+         ", \\\n     " + format_number(marks.force_ref - marks.hysteresis) +
+         " with lines dt 3 lw 1.5 lc rgb 'dark-green' title " +
+         gnuplot_quote("closes: F_ref - dF = " + format_number(marks.force_ref - marks.hysteresis) +
+                       " N");
+  }
+  s += "\n";
+  s += "set ylabel 'valve'\nset yrange [-0.15:1.15]\nset ytics ('closed' 0, 'open' 1)\n";
+  s += "plot " + f + " using " + t + ":" + column_expr("valve", 1.0) + " with steps lw 1.5 title " +
+       gnuplot_quote(marks.valve ? "valve state" : "valve state (no valve)") + "\n";
+  s += "set autoscale y\nset ytics autofreq\n";
+  s += "set ylabel 'p [MPa, absolute]'\n";
+  s += "plot " + f + " using " + t + ":" + column_expr("p_C", 1e-6) +
+       " with lines lw 1.5 title 'p_C', \\\n     " + f + " using " + t + ":" +
+       column_expr("p_D", 1e-6) + " with lines lw 1.5 title 'p_D'\n";
+  s += "set format x '% g'\nset xlabel 't [s]'\n";
+  s += "set ylabel 'T [K]'\n";
+  s += "plot " + f + " using " + t + ":" + column_expr("T_C", 1.0) +
+       " with lines lw 1.5 title 'T_C', \\\n     " + f + " using " + t + ":" +
+       column_expr("T_D", 1.0) + " with lines lw 1.5 title 'T_D'\n";
+  s += "unset multiplot\n";
+  return run_gnuplot(dir, name, s, error);
+}
+
 }  // namespace paa

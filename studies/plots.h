@@ -73,6 +73,22 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
 // (error: every failure, one per line) when any plot failed; the others are still made.
 // An empty prefix names them displacement.png, force.png, ... `written` (optional) receives the
 // names of the PNG files made.
+// What a reviewer reads a simulation against: the stroke s, the relay's thresholds
+// F_ref +- dF (on |F_gas|, MODEL.md 5) and whether there is a valve at all.
+struct SimulationMarks {
+  double stroke = 0.0;      // [m]
+  double force_ref = 0.0;   // [N] the run's F_ref (an impact's scheduled one)
+  double hysteresis = 0.0;  // [N] dF
+  bool valve = true;        // false: a sealed gas spring (no thresholds drawn)
+};
+
+// DIR/NAME.png: one figure of a simulation from a timeseries.csv (studies/summary.h), five
+// panels on one time axis: z [mm] with the stroke s; |F_gas| (the relay's input) and F_e [N]
+// with F_ref + dF (opens) and F_ref - dF (closes); the valve state; p_C, p_D [MPa absolute];
+// T_C, T_D [K]. Legends outside the panels, right. Returns false (error) when gnuplot failed.
+bool plot_simulation(const std::string& dir, const std::string& name, const std::string& csv_file,
+                     const std::string& title, const SimulationMarks& marks, std::string* error);
+
 bool plot_timeseries(const std::string& dir, const std::string& csv_file, const std::string& prefix,
                      const std::string& title, std::string* error,
                      std::vector<std::string>* written = nullptr);

@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "core/effects.h"
+#include "core/relay_controller.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
@@ -186,6 +187,19 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
     const std::string title =
         setup.config.source + " (" + drive_name(setup.scenario.drive.kind) + ")";
     plot_timeseries(folder.staging(), "timeseries.csv", "", title, &plot_error, &written);
+    const Controller& ctrl = setup.config.controller;
+    SimulationMarks marks;
+    marks.stroke = setup.config.device.geometry.stroke;
+    marks.force_ref = setup.scenario.drive.kind == DriveKind::kImpact
+                          ? scheduled_force_ref(ctrl, setup.scenario.drive.impact.speed)
+                          : ctrl.force_ref;
+    marks.hysteresis = ctrl.hysteresis;
+    marks.valve = setup.config.device.valve_area > 0.0;
+    std::string e;
+    if (plot_simulation(folder.staging(), "simulation", "timeseries.csv", title, marks, &e))
+      written.push_back("simulation.png");
+    else
+      plot_error += e + "\n";
   }
   folder.commit();
   out << human_summary(setup, result, run_time);

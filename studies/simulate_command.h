@@ -9,12 +9,14 @@
 // Without CONFIG the built-in default (core/config.h default_config(): the paper's device,
 // impact M = 5 kg, v0 = 5 m/s, F_ref = 600 N, dF = 10 N, p_init = 0.5 MPa) is simulated.
 // Writes, in DIR (default out/simulate):
-//   timeseries.csv   t, z, zdot, F_e, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units),
+//   timeseries.csv   t, z, zdot, F_e, F_gas, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units),
 //                    --points N intervals over the run (default 2000)
 //   summary.json     summary_json() (studies/summary.h) plus config_source, integrator,
 //                    rtol, gas_model, polytropic_exponent (polytropic only),
 //                    inlet_temperature_max, run_time_s (one run without trajectory output);
-//                    SI units, stated in the file
+//                    SI units, stated in the file; peak temperatures of both chambers
+//   simulation.png   z with the stroke, |F_gas| and F_e with F_ref +- dF, the valve, the
+//                    pressures and both gas temperatures on one time axis (plots.h)
 //   displacement.png, force.png, pressures.png, force_displacement.png (plots.h)
 // and a short human summary on stdout.
 // Errors: a bad CONFIG (or an inconsistent flag) throws InputError naming the file / flag and

@@ -24,7 +24,7 @@ std::string json_text(const nlohmann::json& document) {
 
 nlohmann::json summary_json(const SimulationResult& r) {
   nlohmann::json j;
-  j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s";
+  j["units"] = "SI: m, m/s, m/s^2, N, Pa, J, s, K";
   j["status"] = outcome_name(r.outcome);
   if (!r.ok()) j["message"] = r.message;
   j["drive"] = r.impact ? "impact" : "kinematic";
@@ -40,6 +40,8 @@ nlohmann::json summary_json(const SimulationResult& r) {
     j["force_stroke_efficiency"] = figure_json(f.force_stroke_efficiency);
     j["bottomed_out"] = f.bottomed_out;
     j["peak_pressure"] = figure_json(f.peak_pressure);
+    j["peak_temperature_C"] = figure_json(f.peak_temperature_C);
+    j["peak_temperature_D"] = figure_json(f.peak_temperature_D);
     j["work_to_stop"] = figure_json(f.work_to_stop);
     j["contact_time"] = figure_json(f.contact_time);
     j["speed_at_end_stop"] = figure_json(f.speed_at_end_stop);
@@ -50,6 +52,8 @@ nlohmann::json summary_json(const SimulationResult& r) {
     j["peak_gas_force"] = figure_json(k.peak_gas_force);
     j["peak_pressure_C"] = figure_json(k.peak_pressure_C);
     j["peak_pressure_D"] = figure_json(k.peak_pressure_D);
+    j["peak_temperature_C"] = figure_json(k.peak_temperature_C);
+    j["peak_temperature_D"] = figure_json(k.peak_temperature_D);
     if (r.ok())
       j["energy_per_cycle"] = k.energy_per_cycle;
     else
@@ -75,13 +79,17 @@ std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
          {"absorbed_fraction", f.absorbed_fraction},
          {"force_stroke_efficiency", f.force_stroke_efficiency},
          {"bottomed_out", f.bottomed_out ? 1.0 : 0.0},
-         {"peak_pressure", f.peak_pressure}};
+         {"peak_pressure", f.peak_pressure},
+         {"peak_temperature_C", f.peak_temperature_C},
+         {"peak_temperature_D", f.peak_temperature_D}};
   } else {
     const KinematicFigures& k = r.kinematic_figures;
     c = {{"peak_force", k.peak_force},
          {"min_force", k.min_force},
          {"peak_pressure_C", k.peak_pressure_C},
-         {"peak_pressure_D", k.peak_pressure_D}};
+         {"peak_pressure_D", k.peak_pressure_D},
+         {"peak_temperature_C", k.peak_temperature_C},
+         {"peak_temperature_D", k.peak_temperature_D}};
     const bool defined = static_cast<int>(k.energy_per_cycle.size()) == k.cycles;
     double sum = 0;
     for (int i = 0; i < k.cycles; ++i) {
@@ -103,12 +111,12 @@ std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
 }
 
 std::string timeseries_csv(const Trajectory& trajectory) {
-  CsvTable t({"t", "z", "zdot", "F_e", "p_C", "p_D", "T_C", "T_D", "m_C", "m_D", "valve"});
+  CsvTable t({"t", "z", "zdot", "F_e", "F_gas", "p_C", "p_D", "T_C", "T_D", "m_C", "m_D", "valve"});
   for (const Sample& s : trajectory.samples) {
     t.add_row({format_number(s.t), format_number(s.z), format_number(s.zdot), format_number(s.F_e),
-               format_number(s.p_C), format_number(s.p_D), format_number(s.T_C),
-               format_number(s.T_D), format_number(s.m_C), format_number(s.m_D),
-               std::to_string(s.valve)});
+               format_number(s.F_gas), format_number(s.p_C), format_number(s.p_D),
+               format_number(s.T_C), format_number(s.T_D), format_number(s.m_C),
+               format_number(s.m_D), std::to_string(s.valve)});
   }
   return t.str();
 }

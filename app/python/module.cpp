@@ -149,7 +149,7 @@ rtol, model "energy" | "polytropic", polytropic_exponent, inlet_temperature_max,
 
 Returns a dict:
   summary    summary.json as a dict (status, figures in SI units, null -> None)
-  series     timeseries.csv as numpy arrays: t [s], z [m], zdot [m/s], F_e [N], p_C, p_D [Pa,
+  series     timeseries.csv as numpy arrays: t [s], z [m], zdot [m/s], F_e, F_gas [N], p_C, p_D [Pa,
              absolute], T_C, T_D [K], m_C, m_D [kg], valve (int, 1 open); {} for a failed
              simulation (the command writes no timeseries.csv then)
   status     summary["status"] (completed, separated, returned, at_rest, bottomed_out,

@@ -742,6 +742,10 @@ void expect_paths_agree(const Scenario& sc, const std::string& what) {
     EXPECT_LT(rel(f.dissipated_energy.value(), g.dissipated_energy.value()), kPathAgreement)
         << what;
     EXPECT_LT(rel(f.peak_pressure.value(), g.peak_pressure.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_temperature_C.value(), g.peak_temperature_C.value()), kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.peak_temperature_D.value(), g.peak_temperature_D.value()), kPathAgreement)
+        << what;
     EXPECT_LT(rel(f.peak_force.value(), g.peak_force.value()), kPathAgreement) << what;
     EXPECT_LT(rel(f.rebound_speed.value(), g.rebound_speed.value(), sc.drive.impact.speed),
               kPathAgreement)
@@ -753,6 +757,10 @@ void expect_paths_agree(const Scenario& sc, const std::string& what) {
     EXPECT_LT(rel(f.min_force.value(), g.min_force.value()), kPathAgreement) << what;
     EXPECT_LT(rel(f.peak_pressure_C.value(), g.peak_pressure_C.value()), kPathAgreement) << what;
     EXPECT_LT(rel(f.peak_pressure_D.value(), g.peak_pressure_D.value()), kPathAgreement) << what;
+    EXPECT_LT(rel(f.peak_temperature_C.value(), g.peak_temperature_C.value()), kPathAgreement)
+        << what;
+    EXPECT_LT(rel(f.peak_temperature_D.value(), g.peak_temperature_D.value()), kPathAgreement)
+        << what;
     ASSERT_EQ(f.energy_per_cycle.size(), g.energy_per_cycle.size()) << what;
     for (size_t i = 0; i < f.energy_per_cycle.size(); ++i)
       EXPECT_LT(rel(f.energy_per_cycle[i], g.energy_per_cycle[i]), kPathAgreement)
@@ -768,4 +776,31 @@ TEST(PathsAgree, TableFromSine) {
 }
 
 }  // namespace
+// The peak gas temperatures are located inside the steps (the zero of their rate, as the
+// pressure peaks): never below the densest sampling of the trajectory (every 20 us), and above
+// it by no more than that sampling can miss (0.05 K: T changes by at most ~0.1 K in 20 us
+// near its peak on the default impact).
+TEST(PeakTemperatures, LocatedInsideTheStepsOnBothPaths) {
+  for (const IntegratorKind kind : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
+    SimulationOptions o = options_for(kind, 1e-9);
+    o.output_interval = 2e-5;  // [s]
+    Trajectory trajectory;
+    const SimulationResult r = simulate(testing::reference_impact(), o, &trajectory);
+    ASSERT_TRUE(r.ok()) << r.message;
+    double sampled_C = 0.0, sampled_D = 0.0;
+    for (const Sample& s : trajectory.samples) {
+      sampled_C = std::max(sampled_C, s.T_C);
+      sampled_D = std::max(sampled_D, s.T_D);
+    }
+    const double peak_C = r.impact_figures.peak_temperature_C.value();
+    const double peak_D = r.impact_figures.peak_temperature_D.value();
+    EXPECT_GE(peak_C, sampled_C * (1 - 1e-12)) << integrator_name(kind);
+    EXPECT_GE(peak_D, sampled_D * (1 - 1e-12)) << integrator_name(kind);
+    EXPECT_LT(peak_C - sampled_C, 0.05) << integrator_name(kind);  // [K]
+    EXPECT_LT(peak_D - sampled_D, 0.05) << integrator_name(kind);  // [K]
+    // Compression heats the gas above its start (292 K): a figure that means what it says.
+    EXPECT_GT(peak_D, 400.0);
+  }
+}
+
 }  // namespace paa

@@ -62,7 +62,7 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   std::ostringstream out;
   ASSERT_EQ(run_simulate(args, out), 0);
   for (const char* f : {"timeseries.csv", "summary.json", "displacement.png", "force.png",
-                        "pressures.png", "force_displacement.png"})
+                        "pressures.png", "force_displacement.png", "simulation.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   // A PNG file starts with its signature.
   const std::string png = read_file((dir / "force.png").string());
@@ -88,6 +88,17 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   const SimulationResult direct = simulate(make_scenario(default_config()), o);
   ASSERT_TRUE(direct.ok());
   expect_summary_matches(s, direct);
+  EXPECT_EQ(s["peak_temperature_C"].get<double>(),
+            direct.impact_figures.peak_temperature_C.value());
+  EXPECT_EQ(s["peak_temperature_D"].get<double>(),
+            direct.impact_figures.peak_temperature_D.value());
+  // The review figure draws what the run is read against: the stroke and the relay's
+  // thresholds F_ref +- dF of the default (600 +- 10 N).
+  const std::string script = read_file((dir / "simulation.gp").string());
+  EXPECT_NE(script.find("stroke s = 100 mm"), std::string::npos);
+  EXPECT_NE(script.find("opens: F_ref + dF = 610 N"), std::string::npos);
+  EXPECT_NE(script.find("closes: F_ref - dF = 590 N"), std::string::npos);
+  EXPECT_NE(script.find("column('T_D')"), std::string::npos);
   // The default impact stops the body inside the stroke (MODEL.md 6 figures are sensible).
   EXPECT_FALSE(s["bottomed_out"].get<bool>());
   EXPECT_GT(s["stroke_used"].get<double>(), 0.0);
@@ -95,7 +106,7 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
 
   // The time series: the columns, starting at rest on the rod at z = 0 with v0.
   const std::string csv = read_file((dir / "timeseries.csv").string());
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,z,zdot,F_e,p_C,p_D,T_C,T_D,m_C,m_D,valve");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,z,zdot,F_e,F_gas,p_C,p_D,T_C,T_D,m_C,m_D,valve");
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 100);
   EXPECT_NE(out.str().find("peak force"), std::string::npos);
   EXPECT_NE(out.str().find(" N\n"), std::string::npos);
