@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "core/check.h"
+#include "core/input_error.h"
 
 namespace paa {
 
@@ -126,6 +127,37 @@ std::string text_hash(std::string_view text) {
   Fnv64 f;
   f.add(text);
   return f.hex();
+}
+
+std::vector<double> parse_start_stop_count(const std::string& text, const std::string& flag) {
+  const std::string where = flag + " " + text;
+  const size_t a = text.find(':');
+  const size_t b = a == std::string::npos ? a : text.find(':', a + 1);
+  if (a == std::string::npos || b == std::string::npos ||
+      text.find(':', b + 1) != std::string::npos)
+    throw InputError(where, "must be START:STOP:COUNT (e.g. 1:5:9)");
+  const std::string_view s(text);
+  auto number = [&](std::string_view part) {
+    const std::optional<double> v = parse_finite_number(part);
+    if (!v) {
+      throw InputError(where,
+                       fmt::format("'{}' is not a number (START:STOP:COUNT, e.g. 1:5:9)", part));
+    }
+    return *v;
+  };
+  const double lo = number(s.substr(0, a));
+  const double hi = number(s.substr(a + 1, b - a - 1));
+  const double n = number(s.substr(b + 1));
+  if (!(n >= 1 && n <= 10000 && n == std::floor(n)))
+    throw InputError(where, "COUNT must be an integer in [1, 10000]");
+  if (hi < lo) throw InputError(where, "STOP must be >= START");
+  if (n == 1 && hi != lo) throw InputError(where, "COUNT 1 needs START = STOP");
+  if (n > 1 && hi == lo) throw InputError(where, "START = STOP needs COUNT 1");
+  std::vector<double> values;
+  const long count = static_cast<long>(n);
+  for (long i = 0; i < count; ++i)
+    values.push_back(count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1));
+  return values;
 }
 
 }  // namespace paa

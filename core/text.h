@@ -47,4 +47,9 @@ class Fnv64 {
 // Fnv64 of a text, as 16 hex digits.
 std::string text_hash(std::string_view text);
 
+// "START:STOP:COUNT" -> COUNT values evenly spaced from START to STOP ("1:5:9" -> 1, 1.5, ...,
+// 5; COUNT an integer in [1, 10000]; COUNT 1 needs START = STOP and START = STOP needs COUNT
+// 1). Throws InputError "<flag> <text>: <rule>" (e.g. "--speeds 5:1:3: STOP must be >= START").
+std::vector<double> parse_start_stop_count(const std::string& text, const std::string& flag);
+
 }  // namespace paa

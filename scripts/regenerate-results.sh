@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 PAA=./build/paa
 $PAA paper --out results/paper
 $PAA optimize --out results/optimize
+$PAA tradeoffs --out results/tradeoffs
 rm -rf results/studies/sweep/parts  # computed by an older build: start afresh
 $PAA sweep studies/sweep_default.toml --out results/studies/sweep
 $PAA thresholds studies/thresholds_default.toml --out results/studies/thresholds

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -19,48 +18,14 @@
 #include "studies/summary.h"
 
 namespace paa {
-namespace {
-
-double parse_number(std::string_view s, const std::string& text) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-    throw InputError(
-        fmt::format("--speeds {}: '{}' is not a number (START:STOP:COUNT, e.g. "
-                    "1:5:9)",
-                    text, s));
-  }
-  return v;
-}
-
-}  // namespace
 
 std::vector<double> parse_speed_range(const std::string& text) {
-  const size_t a = text.find(':');
-  const size_t b = a == std::string::npos ? a : text.find(':', a + 1);
-  if (a == std::string::npos || b == std::string::npos ||
-      text.find(':', b + 1) != std::string::npos)
-    throw InputError("--speeds " + text + ": must be START:STOP:COUNT (e.g. 1:5:9)");
-  const std::string_view s(text);
-  const double lo = parse_number(s.substr(0, a), text);
-  const double hi = parse_number(s.substr(a + 1, b - a - 1), text);
-  const double n = parse_number(s.substr(b + 1), text);
-  if (!(n >= 1 && n <= 10000 && n == std::floor(n)))
-    throw InputError(fmt::format("--speeds {}: COUNT must be an integer in [1, 10000]", text));
-  if (hi < lo) throw InputError(fmt::format("--speeds {}: STOP must be >= START", text));
-  if (n == 1 && hi != lo)
-    throw InputError(fmt::format("--speeds {}: COUNT 1 needs START = STOP", text));
-  if (n > 1 && hi == lo)
-    throw InputError(fmt::format("--speeds {}: START = STOP needs COUNT 1", text));
+  const std::vector<double> speeds = parse_start_stop_count(text, "--speeds");
   const ParameterSpec& spec = *find_parameter("test.speed");
-  for (double v : {lo, hi}) {
+  for (double v : {speeds.front(), speeds.back()}) {
     if (std::string rule = physical_rule(spec, v); !rule.empty())
       throw InputError(fmt::format("--speeds {}: {} m/s: {}", text, format_number(v), rule));
   }
-  std::vector<double> speeds;
-  const long count = static_cast<long>(n);
-  for (long i = 0; i < count; ++i)
-    speeds.push_back(count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1));
   return speeds;
 }
 

@@ -754,6 +754,11 @@ void odd_names() {
       {"optimize", "--evaluations", "5", "--adaptive-evaluations", "2", "--no-bound",
        "--no-compare-global", "--threads", "2"},
       {});
+  odd("tradeoffs",
+      {"tradeoffs", "--deceleration-limits", "15:20:2", "--stroke-limits", "90:90:1",
+       "--evaluations", "5", "--adaptive-evaluations", "2", "--robust-rounds", "1", "--threads",
+       "2"},
+      {});
   odd("sweep (with a heat map)", {"sweep", kHostileStem + ".toml", "--threads", "2"},
       file(kHostileStem + ".toml",
            sweep_study("heatmap = { figure = \"peak_force\", x = \"test.speed\", y = "

@@ -1,0 +1,141 @@
+#include "studies/tradeoffs.h"
+
+#include <fmt/format.h>
+
+#include "core/input_error.h"
+#include "core/text.h"
+#include "core/timer.h"
+#include "optim/robust_design.h"
+
+namespace paa {
+
+namespace {
+
+const char* axis_name(TradeoffAxis axis) {
+  return axis == TradeoffAxis::kDeceleration ? "deceleration_limit" : "stroke_limit";
+}
+
+TradeoffMode mode_of(const OptimizationResult& r, bool robust, bool worst_cases_hold) {
+  TradeoffMode m;
+  m.optimised = true;
+  m.feasible = r.evaluation.feasible;
+  // A robust design holds when its fast-path worst cases keep every limit too; a nominal one
+  // when the optimiser's best keeps them (there is nothing else to check).
+  m.holds = m.feasible && (!robust || worst_cases_hold);
+  m.objective = r.evaluation.objective;
+  m.point = r.point;
+  m.force_refs = r.force_refs;
+  return m;
+}
+
+TradeoffPoint optimise_point(const TradeoffSpec& spec, TradeoffAxis axis, double limit) {
+  const double t0 = now_seconds();
+  TradeoffPoint pt;
+  pt.axis = axis;
+  pt.limit = limit;
+  pt.problem = spec.problem;
+  if (axis == TradeoffAxis::kDeceleration)
+    pt.problem.deceleration_limit = limit;
+  else
+    pt.problem.stroke_limit = limit;
+  pt.infeasible = infeasibility_reasons(pt.problem);
+  if (!pt.infeasible.empty()) return pt;
+  // As paa optimize optimises (studies/optimize_command.cpp): the same stages, budgets and
+  // seed, without its progress bars and evaluation log.
+  const ModeOptimizer run_mode = [](const std::string&, const DesignEvaluator& evaluator,
+                                    ThresholdMode mode, const OptimizerSettings& settings) {
+    return optimize_design(evaluator, mode, settings);
+  };
+  const RobustOptimization r = optimize_robust(pt.problem, spec.fixed, spec.adaptive, spec.threads,
+                                               run_mode, spec.robust_rounds);
+  pt.problem = r.problem;  // with the working set its designs were optimised on
+  pt.fixed = mode_of(r.fixed, r.robust, r.fixed_holds);
+  pt.adaptive = mode_of(r.adaptive, r.robust, r.adaptive_holds);
+  pt.wall_time = now_seconds() - t0;
+  return pt;
+}
+
+std::string mode_line(const TradeoffMode& m) {
+  if (!m.feasible) return "no feasible design";
+  return fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
+}
+
+nlohmann::json mode_json(const TradeoffMode& m) {
+  nlohmann::json j;
+  j["feasible"] = m.feasible;
+  j["holds"] = m.holds;
+  if (!m.feasible) {
+    j["objective"] = nullptr;
+    return j;
+  }
+  j["objective"] = m.objective;
+  nlohmann::json x;
+  for (int i = 0; i < kNumDesignVariables; ++i) x[design_variable_name(i)] = m.point[i];
+  j["design"] = x;
+  j["force_refs"] = m.force_refs;
+  return j;
+}
+
+}  // namespace
+
+std::vector<double> parse_limit_range(const std::string& text, const std::string& flag,
+                                      double scale) {
+  std::vector<double> values = parse_start_stop_count(text, flag);
+  for (double& v : values) {
+    if (!(v > 0.0)) throw InputError(flag + " " + text, "every limit must be > 0");
+    v *= scale;
+  }
+  return values;
+}
+
+TradeoffResult run_tradeoffs(const TradeoffSpec& spec,
+                             const std::function<void(const std::string&)>& progress) {
+  const double t0 = now_seconds();
+  TradeoffResult result;
+  result.seed = spec.fixed.seed;
+  result.source = spec.problem.source;
+  const size_t total = spec.deceleration_limits.size() + spec.stroke_limits.size();
+  auto run = [&](TradeoffAxis axis, double limit, const std::string& shown) {
+    result.points.push_back(optimise_point(spec, axis, limit));
+    const TradeoffPoint& pt = result.points.back();
+    if (!progress) return;
+    if (!pt.infeasible.empty()) {
+      progress(fmt::format("[{}/{}] {} {}: infeasible before optimising ({})", result.points.size(),
+                           total, axis_name(axis), shown, pt.infeasible.front()));
+    } else {
+      progress(fmt::format("[{}/{}] {} {}: fixed {}, adaptive {}, {:.1f} s", result.points.size(),
+                           total, axis_name(axis), shown, mode_line(pt.fixed),
+                           mode_line(pt.adaptive), pt.wall_time));
+    }
+  };
+  for (double a : spec.deceleration_limits)
+    run(TradeoffAxis::kDeceleration, a, fmt::format("{:.4g} g", a / kStandardGravity));
+  for (double s : spec.stroke_limits)
+    run(TradeoffAxis::kStroke, s, fmt::format("{:.4g} mm", s * 1e3));
+  result.wall_time = now_seconds() - t0;
+  return result;
+}
+
+nlohmann::json to_json(const TradeoffResult& r) {
+  nlohmann::json j;
+  j["format"] = "paa-tradeoffs/1";
+  j["units"] = "SI: m, m/s^2, Pa, m^3, m^2, N";
+  j["problem"] = r.source;
+  j["seed"] = r.seed;
+  j["wall_time_s"] = r.wall_time;
+  nlohmann::json points = nlohmann::json::array();
+  for (const TradeoffPoint& pt : r.points) {
+    nlohmann::json p;
+    p["axis"] = axis_name(pt.axis);
+    p["limit"] = pt.limit;
+    p["infeasible"] = pt.infeasible;
+    p["fixed"] = mode_json(pt.fixed);
+    p["adaptive"] = mode_json(pt.adaptive);
+    p["wall_time_s"] = pt.wall_time;
+    points.push_back(p);
+  }
+  j["points"] = points;
+  return j;
+}
+
+}  // namespace paa

@@ -1,0 +1,77 @@
+// tradeoffs.h: `paa tradeoffs` (issue 12 item 4), what each limit buys: the best fixed and
+// adaptive designs of a problem against its deceleration limit and against its stroke limit.
+//
+// Each point is the problem with one limit replaced, optimised exactly as `paa optimize`
+// optimises it (optim/robust_design.h optimize_robust: the nominal round, then the robust
+// rounds over the problem's [uncertainty]; the same budgets, algorithm and seed at every
+// point), so the objective is the worst-case smallest absorbed fraction over speeds and
+// uncertainty (problem objective min_absorbed) and `holds` says whether its fast-path worst
+// cases keep every limit. A limit that no design can meet (design_problem.h
+// infeasibility_reasons, e.g. a deceleration below v^2/(2 s)) is a point with its reason and
+// no optimisation.
+//
+// run_tradeoffs computes (no files, no stderr; progress through the callback);
+// write_tradeoffs writes DIR/tradeoffs.csv (one row per point and mode, SI units in the
+// column names), tradeoffs.md, tradeoffs_deceleration.png, tradeoffs_stroke.png and
+// designs/<axis>_<value>_<mode>.toml (each a config `paa simulate` runs, the adaptive one with
+// its [controller.force_ref_schedule]).
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "optim/design_problem.h"
+#include "optim/nlopt_driver.h"
+
+namespace paa {
+
+enum class TradeoffAxis { kDeceleration, kStroke };
+
+struct TradeoffSpec {
+  DesignProblem problem;
+  std::vector<double> deceleration_limits;  // [m/s^2]
+  std::vector<double> stroke_limits;        // [m], each <= the device's stroke
+  OptimizerSettings fixed, adaptive;        // as paa optimize's stages (seed included)
+  unsigned threads = 0;                     // 0: all cores
+  int robust_rounds = 2;
+};
+
+struct TradeoffMode {
+  bool optimised = false;  // false: the limit is infeasible before optimising
+  bool feasible = false;   // the optimiser's best keeps every limit on the working set
+  bool holds = false;      // and its fast-path worst cases too (robust problems)
+  double objective = 0.0;  // [-] worst-case smallest absorbed fraction
+  DesignPoint point{};
+  std::vector<double> force_refs;  // [N] per speed (fixed: all equal)
+};
+
+struct TradeoffPoint {
+  TradeoffAxis axis = TradeoffAxis::kDeceleration;
+  double limit = 0.0;                   // [m/s^2] or [m]
+  std::vector<std::string> infeasible;  // infeasibility_reasons (then no optimisation)
+  TradeoffMode fixed, adaptive;
+  double wall_time = 0.0;  // [s]
+  DesignProblem problem;   // the problem of this point (the limit replaced)
+};
+
+struct TradeoffResult {
+  std::vector<TradeoffPoint> points;
+  unsigned long seed = 0;
+  std::string source;  // the problem's
+  double wall_time = 0.0;
+};
+
+// progress(line): one line per finished point, on the calling thread.
+TradeoffResult run_tradeoffs(const TradeoffSpec& spec,
+                             const std::function<void(const std::string&)>& progress = {});
+
+nlohmann::json to_json(const TradeoffResult& result);
+
+// "10:25:6" -> 6 values from 10 to 25 (COUNT >= 1; COUNT = 1 needs START = STOP), each times
+// `scale` (g -> m/s^2, mm -> m). Throws InputError naming `flag`.
+std::vector<double> parse_limit_range(const std::string& text, const std::string& flag,
+                                      double scale);
+
+}  // namespace paa
