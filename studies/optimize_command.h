@@ -1,20 +1,18 @@
-// optimize_command.h: `paa optimize` (studies/optimize_command.cpp states what it does and
-// writes) as a function, so that tests run it in-process.
+// optimize_command.h: `paa optimize [PROBLEM.toml] [--out DIR] [--seed N] [--evaluations N]`:
+// the flags to the job's spec (studies/optimize.h states the steps), the run, the files
+// (studies/optimize_report.h) and the exit code, as a function so that tests run it
+// in-process.
 //
-// Contract: run_optimize() returns the process exit code: 0 done; 3 the problem is
-// infeasible before optimising (a message on stderr names the limit and by how much, nothing
-// is written); 4 no design kept every limit (report written, no design.toml). The output
-// folder is locked before the work and written all at once at the end
-// (studies/output_folder.h); a job estimated above 30 min needs force (work_estimate.h). Bad
-// problem files throw InputError / InputError naming the file, the key and the rule.
+// Contract: optimize_command() returns the process exit code (studies/cli_checks.h ExitCode):
+// 0 done; 3 the problem is infeasible before optimising (a message on stderr names the limit
+// and by how much, nothing is written) or no design kept every limit (report written, no
+// design.toml). The output folder is locked before the work and written all at once at the end
+// (studies/output_folder.h); evaluations.csv is appended to as the run goes; a job estimated
+// above 30 min needs force (work_estimate.h). Bad problem files throw InputError naming the
+// file, the key and the rule.
 #pragma once
 
-#include <atomic>
-#include <functional>
-#include <optional>
 #include <string>
-
-#include "optim/design_problem.h"
 
 namespace paa {
 
@@ -32,24 +30,11 @@ struct OptimizeArgs {
   int bound_intervals = 100;   // collocation intervals of the bound
   std::string write_problem;   // write the problem as TOML here and stop
   bool force = false;          // start a job estimated above 30 min (work_estimate.h)
-  // Hooks of in-process callers (the Python module). on_progress(stage, done, total) is called
-  // on the calling thread after every evaluation of the fixed and adaptive stages and after
-  // each run of the global-algorithm comparison; it must not throw (it runs inside NLopt).
-  // cancel: when another thread sets it, the NLopt stages stop (OptimizerSettings::stop) and
-  // run_optimize returns kOptimizeCancelled at its next stage, with nothing written.
-  std::function<void(const std::string& stage, long done, long total)> on_progress;
-  std::optional<DesignProblem> problem;  // a problem already read, used instead of problem_path
-  const std::atomic<bool>* cancel = nullptr;
-  // Robust design (issue 12): fresh samples of the uncertain parameters each design is checked
-  // on (CVODE), and the most robust rounds (optim/robust_design.h optimize_robust).
-  long samples = 200;
-  int robust_rounds = 2;
-  bool ideal = true;  // the ideal relay's promise against the controller as built
+  long samples = 200;          // robust design: CVODE samples of each design
+  int robust_rounds = 2;       // robust design: most rounds
+  bool ideal = true;           // the ideal relay's promise against the controller as built
 };
 
-// run_optimize's exit code when OptimizeArgs::cancel was set (as a shell reports SIGINT).
-constexpr int kOptimizeCancelled = 130;
-
-int run_optimize(const OptimizeArgs& args);
+int optimize_command(const OptimizeArgs& args);  // register_optimize: studies/commands.h
 
 }  // namespace paa

@@ -18,7 +18,8 @@
 #include "optim/diagnosis.h"
 #include "optim/nlopt_driver.h"
 #include "studies/io.h"
-#include "studies/optimize_command.h"
+#include "studies/optimize.h"
+#include "studies/optimize_report.h"
 #include "studies/simulate_command.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"
@@ -29,14 +30,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A CSV file the suite wrote (core/text.h split_csv_line), as cells.
-Table read_table(const std::string& path) {
+// A CSV text the suite wrote (core/text.h split_csv_line), as cells; `name` in messages.
+Table table_from_csv(const std::string& text, const std::string& name) {
   Table table;
-  const std::vector<std::string> lines = text_lines(read_file(path));
+  const std::vector<std::string> lines = text_lines(text);
   for (size_t i = 0; i < lines.size(); ++i) {
     std::vector<std::string> cells;
     if (!split_csv_line(lines[i], &cells))
-      throw std::runtime_error(path + ":" + std::to_string(i + 1) + ": not a CSV line");
+      throw std::runtime_error(name + ":" + std::to_string(i + 1) + ": not a CSV line");
     if (i == 0) {
       table.header = std::move(cells);
     } else {
@@ -45,6 +46,9 @@ Table read_table(const std::string& path) {
   }
   return table;
 }
+
+// A CSV file the suite wrote, as cells.
+Table read_table(const std::string& path) { return table_from_csv(read_file(path), path); }
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_file(path)); }
 
@@ -130,53 +134,47 @@ SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
   return out;
 }
 
-// paa optimize: parse_design_problem / load_design_problem, then run_optimize()
-// (studies/optimize_command.h) into a temporary folder without plots; report.json, the CSV
-// tables and the design files read back. Progress through OptimizeArgs::on_progress, cancel
-// through OptimizeArgs::cancel (run_optimize returns kOptimizeCancelled).
+// paa optimize: read_optimize / read_optimize_text, run_optimize (studies/optimize.h) and its
+// report as values (studies/optimize_report.h: to_json, the CSV tables, the design files and
+// report.md as text); nothing written. Progress and cancel through paa::JobContext (a
+// cancelled run's status is kCancelled: thrown here as Cancelled).
 OptimizeOutcome optimize_job(const OptimizeRequest& r, JobContext& context) {
-  OptimizeArgs args;
-  args.problem = !r.problem.path.empty() ? load_design_problem(r.problem.path)
-                 : r.problem.given()
-                     ? parse_design_problem(r.problem.text, r.problem.source, r.problem.base_dir)
-                     : default_design_problem();
-  kGlobalAlgorithmNames.parse(r.global, "global");  // the name checked before any work
-  args.seed = r.seed;
-  args.evaluations = r.evaluations;
-  args.adaptive_evaluations = r.adaptive_evaluations;
-  args.global = r.global;
-  args.threads = static_cast<unsigned>(context.threads());
-  args.plots = false;
-  args.bound = r.bound;
-  args.compare_global = r.compare_global;
-  args.bound_intervals = r.bound_intervals;
-  args.force = r.force;
-  args.cancel = context.cancel_flag();
-  args.on_progress = [&context](const std::string& stage, long done, long total) {
+  OptimizeSpec spec = !r.problem.path.empty() ? read_optimize(r.problem.path)
+                      : r.problem.given()
+                          ? read_optimize_text(r.problem.text, r.problem.source, r.problem.base_dir)
+                          : read_optimize("");
+  spec.global = kGlobalAlgorithmNames.parse(r.global, "global");  // checked before any work
+  spec.seed = r.seed;
+  spec.evaluations = r.evaluations;
+  spec.adaptive_evaluations = r.adaptive_evaluations;
+  spec.bound = r.bound;
+  spec.compare_global = r.compare_global;
+  spec.bound_intervals = r.bound_intervals;
+  paa::JobContext job;
+  job.threads = static_cast<unsigned>(context.threads());
+  job.cancel = context.cancel_flag();
+  job.progress = [&context](const std::string& stage, long done, long total) {
     context.progress(stage, done, total);
   };
   OptimizeOutcome out;
-  out.warnings = args.problem->base.warnings;
-  out.reasons = infeasibility_reasons(*args.problem);
+  out.warnings = spec.problem.base.warnings;
+  if (infeasibility_reasons(spec.problem).empty())  // as the command: the size of a feasible one
+    check_optimize_work(spec, job.threads, r.force, "paa optimize");
   context.check_cancel();
-  const TempDir dir;
-  args.out_dir = dir.file("optimize");
-  const int code = run_optimize(args);
-  if (code == kOptimizeCancelled) throw Cancelled();
-  if (code == 3) {
-    out.status = "infeasible_problem";
-    return out;
-  }
-  out.status = code == 4 ? "no_feasible_design" : "ok";
-  out.report = read_json(dir.file("optimize/report.json"));
-  for (const char* name : {"speeds", "history_fixed", "history_adaptive"}) {
-    const std::string path = dir.file(std::string("optimize/") + name + ".csv");
-    if (fs::exists(path)) out.tables[name] = read_table(path);
-  }
-  for (const char* name : {"design.toml", "design_adaptive.toml", "report.md"}) {
-    const std::string path = dir.file(std::string("optimize/") + name);
-    if (fs::exists(path)) out.files[name] = read_file(path);
-  }
+  const OptimizeResult result = run_optimize(spec, job);
+  if (result.status == OptimizeStatus::kCancelled) throw Cancelled();
+  out.status = optimize_status_name(result.status);
+  out.reasons = result.reasons;
+  if (result.status == OptimizeStatus::kInfeasibleProblem) return out;
+  out.report = to_json(result);
+  out.tables["speeds"] = table_from_csv(speeds_csv(result), "speeds.csv");
+  out.tables["history_fixed"] =
+      table_from_csv(history_csv(result.robust.fixed), "history_fixed.csv");
+  out.tables["history_adaptive"] =
+      table_from_csv(history_csv(result.robust.adaptive), "history_adaptive.csv");
+  if (const auto t = design_toml(result)) out.files["design.toml"] = *t;
+  if (const auto t = design_adaptive_toml(result)) out.files["design_adaptive.toml"] = *t;
+  out.files["report.md"] = optimize_report_md(result);
   return out;
 }
 

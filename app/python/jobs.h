@@ -8,9 +8,10 @@
 // file, key or line, rule) before any work; a numerical outcome (a failed simulation, an
 // infeasible problem) is a status in the outcome, never an exception; progress goes to
 // JobContext::progress and a cancel request (JobContext::cancelled) makes the job throw
-// Cancelled (runner.h) at its next progress point. Assumption: a job that writes files today
-// is run with an output folder in a fresh temporary directory (removed afterwards) and its
-// JSON and CSV files are read back; the refactor's to_json will replace that.
+// Cancelled (runner.h) at its next progress point. A job split into run_x + to_json (issue 10:
+// optimize) is called as a function and its result converted, nothing written; the others
+// (simulate, sweep) are still run with an output folder in a fresh temporary directory (removed
+// afterwards) and their JSON and CSV files are read back.
 #pragma once
 
 #include <map>
@@ -70,7 +71,7 @@ struct SweepOutcome {
 };
 SweepOutcome sweep_job(const SweepRequest& request, JobContext& context);
 
-// paa optimize (studies/optimize_command.h). Defaults as the command line's.
+// paa optimize (studies/optimize.h). Defaults as the command line's.
 struct OptimizeRequest {
   TomlInput problem;  // not given: the built-in default problem
   unsigned long seed = 1;
@@ -80,7 +81,7 @@ struct OptimizeRequest {
   bool bound = true;
   bool compare_global = true;
   int bound_intervals = 100;
-  bool force = false;
+  bool force = false;  // start an optimisation estimated above 30 min (work_estimate.h)
 };
 struct OptimizeOutcome {
   std::string status;                        // "ok", "infeasible_problem", "no_feasible_design"

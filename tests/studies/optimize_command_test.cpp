@@ -31,7 +31,7 @@ TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing)
   a.problem_path = file.string();
   a.out_dir = (dir / "out").string();
   ::testing::internal::CaptureStderr();
-  const int code = run_optimize(a);
+  const int code = optimize_command(a);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(code, 3);
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -51,7 +51,7 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
   a.problem_path = file.string();
   a.out_dir = (dir / "out").string();
   try {
-    run_optimize(a);
+    optimize_command(a);
     FAIL() << "accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -77,7 +77,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.plots = false;
   a.bound_intervals = 20;
   a.samples = 20;
-  ASSERT_EQ(run_optimize(a), 0);
+  ASSERT_EQ(optimize_command(a), 0);
   const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
   EXPECT_EQ(r["seed"], 1);
   ASSERT_TRUE(r["fixed"]["evaluation"]["feasible"].get<bool>());
