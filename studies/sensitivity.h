@@ -1,5 +1,7 @@
-// sensitivity.h: `paa sensitivity STUDY.toml [--out DIR] [--threads N]`
-// Local and global sensitivity of the absorber's figures to its parameters.
+// sensitivity.h: local and global sensitivity of the absorber's figures to its parameters, as a
+// job (issue 10): read_sensitivity (study file to spec), run_sensitivity (spec to result: no
+// file, no stderr), and in studies/sensitivity_report.h what is written of it. `paa
+// sensitivity STUDY.toml [--out DIR] [--threads N]` (studies/sensitivity_command.cpp) runs it.
 //
 // Local: normalised sensitivities d ln y / d ln p = (p / y) dy/dp at the design point of the
 // study file, for the parameters volume_C0, volume_D0, initial pressure, valve_area,
@@ -44,15 +46,87 @@
 //   name = "device.valve_area"  # study_file.h names
 //   min = 1e-6
 //   max = 6e-6
-// Output in DIR (default out/sensitivity): local.csv, local.md, global_morris.csv,
-// global_sobol.csv, global.md, morris_<figure>.png, sobol_<figure>.png, sensitivity.md
-// (everything in one page).
+// read_sensitivity throws InputError (file, key, rule) for a bad file, before any work;
+// run_sensitivity throws InputError when the design point itself fails to simulate. Progress
+// stages: "paa sensitivity (global, Morris)" and "paa sensitivity (global, Sobol)" (reported
+// from the worker threads).
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/scenario.h"
+#include "optim/forward_sensitivity.h"
+#include "optim/global_sensitivity.h"
+#include "studies/job_context.h"
 
 namespace paa {
 
-void register_sensitivity(CLI::App& app);
+struct SensitivityRange {
+  std::string name;  // registry key (core/parameters.h)
+  double min = 0, max = 0;
+};
+
+struct SensitivitySpec {
+  std::string path;             // the study file as given (messages, the report)
+  Config config;                // the design point
+  double rtol = 1e-10;          // local runs
+  double relative_step = 1e-3;  // h
+  SineDrive sine;               // the kinematic tests
+  bool global = false;          // [sensitivity.global] given
+  MorrisOptions morris;         // its seed: the table's seed
+  SaltelliOptions saltelli;     // its seed: the table's seed + 1
+  double global_rtol = 1e-8;
+  std::vector<SensitivityRange> ranges;
+  std::vector<std::string> warnings;  // implausible values (the config's and the study's)
+};
+SensitivitySpec read_sensitivity(const std::string& path);
+
+// One normalised central difference d ln y / d ln p.
+struct LocalEntry {
+  bool ok = false;                   // all three runs succeeded
+  double value = 0;                  // d ln y / d ln p (central)
+  double forward = 0, backward = 0;  // one-sided, normalised
+  bool smooth = true;
+  std::string note;
+};
+
+// The parameters of the local tables, in table order.
+extern const SensitivityParameter kLocalParameters[9];
+// The impact figures of the local and global tables, in table order.
+extern const char* const kSensitivityFigures[3];
+
+// The kinematic sine with the valve open: CVODES forward against central differences.
+struct KinematicOpenRow {
+  SensitivityParameter parameter{};
+  double value = 0;   // p at the design point
+  double cvodes = 0;  // d ln E / d ln p, CVODES forward
+  LocalEntry fd;      // central differences (CVODE path)
+};
+
+struct SensitivityResult {
+  SensitivitySpec spec;
+  Scenario base;                                 // the design point
+  int impact_switches = 0;                       // valve switches at the design point
+  std::vector<std::vector<LocalEntry>> impact;   // [parameter][figure]
+  KinematicSensitivity kinematic;                // CVODES, valve open
+  double kinematic_energy = 0;                   // [J] mean energy per cycle (valve open)
+  std::vector<KinematicOpenRow> kinematic_rows;  // only when kinematic.ok
+  Scenario relay_scenario;                       // the sine with the relay
+  int relay_switches = 0;
+  std::vector<LocalEntry> relay;  // [parameter]
+  // Global (spec.global): runs of each design, per figure the runs without it and the indices
+  // (nullopt where a run lacks the figure).
+  size_t morris_runs = 0, sobol_runs = 0;
+  std::vector<long> morris_failures, sobol_failures;
+  std::vector<std::optional<MorrisIndices>> morris;
+  std::vector<std::optional<SobolIndices>> sobol;
+};
+SensitivityResult run_sensitivity(const SensitivitySpec& spec, const JobContext& context);
+
+// The size before work (studies/work_estimate.h check_work; threads 0: every core).
+void check_sensitivity_work(const SensitivitySpec& spec, int threads, bool force);
 
 }  // namespace paa
