@@ -1,21 +1,21 @@
+// thresholds.cpp: the thresholds job (studies/thresholds.h): the study file read and checked
+// whole, then one search per cell of the grid. Nothing here writes a file.
 #include "studies/thresholds.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include "core/parallel.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/text.h"
-#include "studies/cli_checks.h"
-#include "studies/io.h"
-#include "studies/output_folder.h"
-#include "studies/plots.h"
+#include "core/toml_reader.h"
+#include "studies/study_file.h"
 #include "studies/work_estimate.h"
 
 namespace paa {
@@ -125,198 +125,119 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
   return cell;
 }
 
-void register_thresholds(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "thresholds", "Optimal relay force_ref (and hysteresis) per body mass and impact speed");
-  auto study = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out/thresholds");
-  auto threads = std::make_shared<int>(0);
-  cmd->add_option("study", *study, "study TOML file ([thresholds] and config tables)")->required();
-  cmd->add_option("--out", *out, "output folder")->capture_default_str();
-  auto force = std::make_shared<bool>(false);
-  cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
-      ->check(threads_check());
-  cmd->add_flag("--force", *force, "start a table estimated to run longer than 30 min");
-  cmd->callback([=] {
-    const StudyFile file = read_study(*study, {"thresholds"});
-    const toml::table* tt = file.study["thresholds"].as_table();
-    if (!tt) throw InputError(file.path + ": [thresholds]: missing table");
-    TomlTable t(file.path, "thresholds", tt);
-    t.allow({"masses", "speeds", "stroke_limit", "hysteresis", "force_ref", "refine_tolerance",
-             "rtol"});
-    if (file.config.drive.kind != DriveKind::kImpact) {
-      throw InputError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
-    }
-    std::vector<std::string> warnings = file.config.warnings;
-    // Every listed value inside the physical range of its config key (core/parameters.h).
-    auto check_list = [&](const TomlTable& table, const std::string& key, const char* parameter,
-                          const std::vector<double>& values) {
-      for (size_t i = 0; i < values.size(); ++i) {
-        if (std::string rule = check_parameter_value(parameter, values[i], &warnings);
-            !rule.empty()) {
-          table.fail(key,
-                     fmt::format("{}= {}: {}", values.size() > 1 ? fmt::format("[{}] ", i) : "",
-                                 format_number(values[i]), rule));
-        }
-      }
-    };
-    const std::vector<double> masses = t.numbers("masses"), speeds = t.numbers("speeds");
-    check_list(t, "masses", "test.mass", masses);
-    check_list(t, "speeds", "test.speed", speeds);
-    if (static_cast<double>(masses.size()) * static_cast<double>(speeds.size()) > 1e6) {
-      t.fail("masses", "masses x speeds is more than 1e6 cells");
-    }
-    ThresholdSearch s;
-    const double stroke = file.config.device.geometry.stroke;
-    s.stroke_limit = t.number_or("stroke_limit", stroke);
-    if (!(s.stroke_limit > 0 && s.stroke_limit <= stroke)) {
-      t.fail("stroke_limit", fmt::format("must be in (0, stroke = {}]", stroke));
-    }
-    s.hysteresis = t.has("hysteresis") ? t.numbers("hysteresis")
-                                       : std::vector<double>{file.config.controller.hysteresis};
-    for (double h : s.hysteresis) {
-      if (!(h > 0)) t.fail("hysteresis", "every hysteresis must be > 0 (ideal relay)");
-    }
-    check_list(t, "hysteresis", "controller.hysteresis", s.hysteresis);
-    if (const toml::table* f = t.subtable("force_ref").table()) {
-      TomlTable ft(file.path, "thresholds.force_ref", f);
-      ft.allow({"min", "max", "points"});
-      s.force_min = ft.number("min");
-      s.force_max = ft.number("max");
-      s.force_points = static_cast<int>(ft.integer_or("points", 126, 3, 100000));
-      if (!(s.force_min >= 0)) ft.fail("min", "must be >= 0");
-      if (!(s.force_max > s.force_min)) ft.fail("max", "must be > min");
-      check_list(ft, "min", "controller.force_ref", {s.force_min});
-      check_list(ft, "max", "controller.force_ref", {s.force_max});
-    } else {
-      t.fail("force_ref", "missing: { min = .., max = .., points = .. } [N]");
-    }
-    s.refine_tolerance = t.number_or("refine_tolerance", 0.5);
-    // 1e-6 N: far below any force a stand measures, and 1e10 times the floating-point spacing of
-    // forces of some 1000 N (a smaller tolerance could never be reached).
-    if (!(s.refine_tolerance >= 1e-6 && s.refine_tolerance <= s.force_max - s.force_min)) {
-      t.fail_value("refine_tolerance", format_number(s.refine_tolerance),
-                   fmt::format("must be in [1e-6, force_ref max - min = {}] N",
-                               format_number(s.force_max - s.force_min)));
-    }
-    s.rtol = t.number_or("rtol", 1e-8);
-    if (!(s.rtol >= 1e-13 && s.rtol <= 1e-3)) t.fail("rtol", "must be in [1e-13, 1e-3]");
-    for (const std::string& w : warnings)
-      std::fprintf(stderr, "paa thresholds: warning: %s\n", w.c_str());
+namespace {
 
-    // Size before work: scan + golden-section steps per cell and hysteresis.
-    const double df = (s.force_max - s.force_min) / (s.force_points - 1);
-    const double refine_steps =
-        std::min<double>(kMaxRefineSteps,
-                         std::max(0.0, std::log(2 * df / s.refine_tolerance) / std::log(1.618))) +
-        2;
-    SimulationOptions probe;
-    probe.settings.rtol = s.rtol;
-    const int n_threads = *threads > 0 ? *threads : default_threads();
-    check_work("paa thresholds",
-               static_cast<double>(masses.size() * speeds.size() * s.hysteresis.size()) *
-                   (s.force_points + refine_steps),
-               time_one_simulation(file.config, probe), n_threads, *force);
-    OutputFolder folder(*out, "thresholds");
+// Every listed value inside the physical range of its config key (core/parameters.h).
+void check_list(const TomlTable& table, const std::string& key, const char* parameter,
+                const std::vector<double>& values, std::vector<std::string>* warnings) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (std::string rule = check_parameter_value(parameter, values[i], warnings); !rule.empty()) {
+      table.fail(key, fmt::format("{}= {}: {}", values.size() > 1 ? fmt::format("[{}] ", i) : "",
+                                  format_number(values[i]), rule));
+    }
+  }
+}
 
-    std::vector<ThresholdCell> cells(masses.size() * speeds.size());
-    Progress progress("paa thresholds", static_cast<long>(cells.size()));
-    parallel_for(static_cast<long>(cells.size()), *threads, [&](long k) {
-      cells[k] =
-          find_threshold(file.config, masses[k / speeds.size()], speeds[k % speeds.size()], s);
-      progress.advance();
-    });
-    progress.finish();
+// [thresholds.force_ref] = { min, max, points }: the scan.
+void read_force_scan(const StudyFile& file, const TomlTable& t, ThresholdsSpec* spec) {
+  ThresholdSearch& s = spec->search;
+  const toml::table* f = t.subtable("force_ref").table();
+  if (f == nullptr) t.fail("force_ref", "missing: { min = .., max = .., points = .. } [N]");
+  TomlTable ft(file.path, "thresholds.force_ref", f);
+  ft.allow({"min", "max", "points"});
+  s.force_min = ft.number("min");
+  s.force_max = ft.number("max");
+  s.force_points = static_cast<int>(ft.integer_or("points", 126, 3, 100000));
+  if (!(s.force_min >= 0)) ft.fail("min", "must be >= 0");
+  if (!(s.force_max > s.force_min)) ft.fail("max", "must be > min");
+  check_list(ft, "min", "controller.force_ref", {s.force_min}, &spec->warnings);
+  check_list(ft, "max", "controller.force_ref", {s.force_max}, &spec->warnings);
+}
 
-    CsvTable csv({"mass", "speed", "impact_energy", "ideal_force", "status", "force_ref",
-                  "hysteresis", "peak_deceleration", "stroke_used", "peak_force",
-                  "absorbed_fraction", "rebound_speed", "valve_switches", "scan_force_ref",
-                  "scan_peak_deceleration", "simulations"});
-    MarkdownTable md({"M [kg]", "v0 [m/s]", "E [J]", "F_ideal [N]", "force_ref [N]", "dF [N]",
-                      "peak decel [m/s^2]", "stroke used [mm]", "absorbed [-]"});
-    long sims = 0;
-    for (const ThresholdCell& c : cells) {
-      const double energy = 0.5 * c.mass * c.speed * c.speed;
-      const double ideal = energy / s.stroke_limit;
-      sims += c.simulations;
-      if (c.feasible) {
-        csv.add_row({format_number(c.mass), format_number(c.speed), format_number(energy),
-                     format_number(ideal), "ok", format_number(c.force_ref),
-                     format_number(c.hysteresis), format_number(c.peak_deceleration),
-                     format_number(c.stroke_used), format_number(c.peak_force),
-                     format_number(c.absorbed_fraction), format_number(c.rebound_speed),
-                     std::to_string(c.valve_switches), format_number(c.scan_best_force),
-                     format_number(c.scan_best_deceleration), std::to_string(c.simulations)});
-        md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
-                    fmt::format("{:.1f}", ideal), fmt::format("{:.1f}", c.force_ref),
-                    fmt::format("{:g}", c.hysteresis), fmt::format("{:.1f}", c.peak_deceleration),
-                    fmt::format("{:.2f}", 1e3 * c.stroke_used),
-                    fmt::format("{:.3f}", c.absorbed_fraction)});
-      } else {
-        csv.add_row({format_number(c.mass), format_number(c.speed), format_number(energy),
-                     format_number(ideal), "infeasible: no force_ref in the scan stops the body",
-                     "", "", "", "", "", "", "", "", "", "", std::to_string(c.simulations)});
-        md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
-                    fmt::format("{:.1f}", ideal), "infeasible", "", "", "", ""});
-      }
-    }
-    folder.write("thresholds.csv", csv.str());
-    std::string hyst;
-    for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + format_number(h);
-    std::string text = fmt::format(
-        "# Optimal relay thresholds\n\nStudy `{}`. For each body mass M and impact speed v0: the "
-        "force_ref and hysteresis dF (candidates {} N) with the lowest peak deceleration among "
-        "the runs that stop the body without bottoming out and with stroke_used <= {} m. "
-        "Method: the peak deceleration is a non-smooth (sawtooth-like) function of force_ref, so "
-        "force_ref is scanned densely ({} values in [{}, {}] N) and the best scan point refined "
-        "by golden-section search on its neighbours' bracket down to {} N. F_ideal = M v0^2 / "
-        "(2 stroke_limit) is the constant force that stops the body exactly at the limit. "
-        "Ties go to the lowest force_ref: where the table shows 0 N, every force_ref below the "
-        "gas preload gives the same run (the valve opens at contact and stays open). "
-        "Fast integrator, rtol {}; {} simulations in all.\n\n",
-        *study, hyst, format_number(s.stroke_limit), s.force_points, format_number(s.force_min),
-        format_number(s.force_max), format_number(s.refine_tolerance), format_number(s.rtol), sims);
-    text += md.str();
-    if (!warnings.empty()) {
-      text += "\nWarnings (implausible values of the study file):\n\n";
-      for (const std::string& w : warnings) text += "- " + w + "\n";
-    }
-    // Plot: force_ref against the impact energy, with the ideal line.
-    CsvTable line({"energy", "ideal_force"});
-    double emax = 0;
-    for (const ThresholdCell& c : cells) emax = std::max(emax, 0.5 * c.mass * c.speed * c.speed);
-    for (int i = 0; i <= 50; ++i) {
-      const double e = emax * i / 50.0;
-      line.add_row({format_number(e), format_number(e / s.stroke_limit)});
-    }
-    folder.write("ideal_force.csv", line.str());
-    std::string error;
-    Curve optimal;
-    optimal.data_file = "thresholds.csv";
-    optimal.x = "impact_energy";
-    optimal.y = "force_ref";
-    optimal.legend = "optimal force_ref";
-    optimal.style = "points";
-    optimal.options = "pt 7 ps 1.2";
-    Curve ideal_line;
-    ideal_line.data_file = "ideal_force.csv";
-    ideal_line.x = "energy";
-    ideal_line.y = "ideal_force";
-    ideal_line.legend = "ideal M v0^2 / (2 stroke_limit)";
-    PlotStyle style;
-    style.key = "top left";
-    if (plot_lines(folder.staging(), "force_ref_vs_energy",
-                   "Optimal force_ref against impact energy", "impact energy 1/2 M v0^2 [J]",
-                   "force [N]", {optimal, ideal_line}, &error, style)) {
-      text += "\n![force_ref against impact energy](force_ref_vs_energy.png)\n";
-    } else {
-      text += "\n(plot not drawn: " + error + ")\n";
-    }
-    folder.write("thresholds.md", text);
-    folder.commit();
-    std::printf("paa thresholds: %zu cells, %ld simulations; %s/thresholds.csv, thresholds.md\n",
-                cells.size(), sims, out->c_str());
+// The search's keys of [thresholds]: stroke limit, hysteresis candidates, scan, refinement.
+void read_search(const StudyFile& file, const TomlTable& t, ThresholdsSpec* spec) {
+  ThresholdSearch& s = spec->search;
+  const double stroke = file.config.device.geometry.stroke;
+  s.stroke_limit = t.number_or("stroke_limit", stroke);
+  if (!(s.stroke_limit > 0 && s.stroke_limit <= stroke)) {
+    t.fail("stroke_limit", fmt::format("must be in (0, stroke = {}]", stroke));
+  }
+  s.hysteresis = t.has("hysteresis") ? t.numbers("hysteresis")
+                                     : std::vector<double>{file.config.controller.hysteresis};
+  for (double h : s.hysteresis) {
+    if (!(h > 0)) t.fail("hysteresis", "every hysteresis must be > 0 (ideal relay)");
+  }
+  check_list(t, "hysteresis", "controller.hysteresis", s.hysteresis, &spec->warnings);
+  read_force_scan(file, t, spec);
+  s.refine_tolerance = t.number_or("refine_tolerance", 0.5);
+  // 1e-6 N: far below any force a stand measures, and 1e10 times the floating-point spacing of
+  // forces of some 1000 N (a smaller tolerance could never be reached).
+  if (!(s.refine_tolerance >= 1e-6 && s.refine_tolerance <= s.force_max - s.force_min)) {
+    t.fail_value("refine_tolerance", format_number(s.refine_tolerance),
+                 fmt::format("must be in [1e-6, force_ref max - min = {}] N",
+                             format_number(s.force_max - s.force_min)));
+  }
+  s.rtol = t.number_or("rtol", 1e-8);
+  if (!(s.rtol >= 1e-13 && s.rtol <= 1e-3)) t.fail("rtol", "must be in [1e-13, 1e-3]");
+}
+
+}  // namespace
+
+ThresholdsSpec read_thresholds(const std::string& path) {
+  const StudyFile file = read_study(path, {"thresholds"});
+  const toml::table* tt = file.study["thresholds"].as_table();
+  if (!tt) throw InputError(file.path + ": [thresholds]: missing table");
+  TomlTable t(file.path, "thresholds", tt);
+  t.allow(
+      {"masses", "speeds", "stroke_limit", "hysteresis", "force_ref", "refine_tolerance", "rtol"});
+  if (file.config.drive.kind != DriveKind::kImpact) {
+    throw InputError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
+  }
+  ThresholdsSpec spec;
+  spec.path = path;
+  spec.config = file.config;
+  spec.warnings = file.config.warnings;
+  spec.masses = t.numbers("masses");
+  spec.speeds = t.numbers("speeds");
+  check_list(t, "masses", "test.mass", spec.masses, &spec.warnings);
+  check_list(t, "speeds", "test.speed", spec.speeds, &spec.warnings);
+  if (static_cast<double>(spec.masses.size()) * static_cast<double>(spec.speeds.size()) > 1e6) {
+    t.fail("masses", "masses x speeds is more than 1e6 cells");
+  }
+  read_search(file, t, &spec);
+  return spec;
+}
+
+void check_thresholds_work(const ThresholdsSpec& spec, int threads, bool force) {
+  const ThresholdSearch& s = spec.search;
+  const double df = (s.force_max - s.force_min) / (s.force_points - 1);
+  const double refine_steps =
+      std::min<double>(kMaxRefineSteps,
+                       std::max(0.0, std::log(2 * df / s.refine_tolerance) / std::log(1.618))) +
+      2;
+  SimulationOptions probe;
+  probe.settings.rtol = s.rtol;
+  const int n_threads = threads > 0 ? threads : default_threads();
+  check_work("paa thresholds",
+             static_cast<double>(spec.masses.size() * spec.speeds.size() * s.hysteresis.size()) *
+                 (s.force_points + refine_steps),
+             time_one_simulation(spec.config, probe), n_threads, force);
+}
+
+ThresholdsResult run_thresholds(const ThresholdsSpec& spec, const JobContext& context) {
+  ThresholdsResult out;
+  out.spec = spec;
+  const size_t n_speeds = spec.speeds.size();
+  out.cells.resize(spec.masses.size() * n_speeds);
+  const long total = static_cast<long>(out.cells.size());
+  std::atomic<long> done{0};
+  parallel_for(total, static_cast<int>(context.threads), [&](long k) {
+    out.cells[k] = find_threshold(spec.config, spec.masses[k / n_speeds], spec.speeds[k % n_speeds],
+                                  spec.search);
+    context.report("paa thresholds", ++done, total);
   });
+  for (const ThresholdCell& c : out.cells) out.simulations += c.simulations;
+  return out;
 }
 
 }  // namespace paa

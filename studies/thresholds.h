@@ -1,4 +1,7 @@
-// thresholds.h: `paa thresholds STUDY.toml [--out DIR] [--threads N]`
+// thresholds.h: the thresholds study as a job (issue 10): read_thresholds (study file to
+// spec), run_thresholds (spec to result: no file, no stderr) and, in
+// studies/thresholds_report.h, what is written of it. `paa thresholds STUDY.toml [--out DIR]
+// [--threads N]` (studies/thresholds_command.cpp) runs it.
 // The lookup table a controller holds: for each body mass M and impact speed v0 of a grid, the
 // relay threshold force_ref (and the hysteresis dF, from a list) that gives the lowest peak
 // deceleration while stopping the body within the stroke limit: feasible = simulation ok, not
@@ -23,18 +26,15 @@
 //   rtol = 1e-8
 // Masses, speeds, hysteresis and force_ref values are checked against the parameter registry
 // (core/parameters.h); a table estimated to run longer than 30 min needs --force
-// (work_estimate.h); progress with the time left on stderr. Output in DIR (default
-// out/thresholds), written all at once at the end (studies/output_folder.h): thresholds.csv,
-// thresholds.md, force_ref_vs_energy.png (force_ref against the impact energy 1/2 M v0^2, with the
-// ideal constant force M v0^2 / (2 stroke_limit) that stops the body exactly at the limit).
+// (work_estimate.h); progress per cell (stage "paa thresholds", reported from the worker
+// threads). Output: studies/thresholds_report.h.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "core/config.h"
-#include "studies/study_file.h"
+#include "studies/job_context.h"
 
 namespace paa {
 
@@ -69,6 +69,25 @@ struct ThresholdCell {
 ThresholdCell find_threshold(const Config& base, double mass, double speed,
                              const ThresholdSearch& search);
 
-void register_thresholds(CLI::App& app);
+struct ThresholdsSpec {
+  std::string path;                    // the study file as given (the report names it)
+  Config config;                       // the base device ([test]: an impact)
+  std::vector<double> masses, speeds;  // [kg], [m/s] the grid
+  ThresholdSearch search;
+  std::vector<std::string> warnings;  // implausible values (the config's and the study's)
+};
+// Throws InputError naming the file, the key and the rule for a bad study file.
+ThresholdsSpec read_thresholds(const std::string& path);
+
+struct ThresholdsResult {
+  ThresholdsSpec spec;
+  std::vector<ThresholdCell> cells;  // mass-major: cells[i * speeds + j]
+  long simulations = 0;              // of every cell
+};
+ThresholdsResult run_thresholds(const ThresholdsSpec& spec, const JobContext& context);
+
+// The size before work (studies/work_estimate.h check_work; threads 0: every core): scan +
+// golden-section steps per cell and hysteresis.
+void check_thresholds_work(const ThresholdsSpec& spec, int threads, bool force);
 
 }  // namespace paa

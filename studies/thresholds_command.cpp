@@ -1,0 +1,56 @@
+// thresholds_command.cpp: `paa thresholds STUDY.toml [--out DIR] [--threads N] [--force]`
+// (studies/thresholds.h): the study read, its warnings and size, the run, the files
+// (studies/thresholds_report.h) into a locked output folder written all at once.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "studies/cli_checks.h"
+#include "studies/commands.h"
+#include "studies/output_folder.h"
+#include "studies/terminal_context.h"
+#include "studies/thresholds.h"
+#include "studies/thresholds_report.h"
+
+namespace paa {
+namespace {
+
+struct ThresholdsArgs {
+  std::string study;
+  std::string out = "out/thresholds";
+  int threads = 0;  // 0: every core
+  bool force = false;
+};
+
+int thresholds_command(const ThresholdsArgs& a) {
+  const ThresholdsSpec spec = read_thresholds(a.study);
+  for (const std::string& w : spec.warnings)
+    std::fprintf(stderr, "paa thresholds: warning: %s\n", w.c_str());
+  check_thresholds_work(spec, a.threads, a.force);
+  OutputFolder folder(a.out, "thresholds");
+  TerminalContext terminal(static_cast<unsigned>(a.threads));
+  const ThresholdsResult result = run_thresholds(spec, terminal.context());
+  terminal.finish();
+  write_thresholds(result, folder.staging());
+  folder.commit();
+  std::printf("paa thresholds: %zu cells, %ld simulations; %s/thresholds.csv, thresholds.md\n",
+              result.cells.size(), result.simulations, a.out.c_str());
+  return exit_code(ExitCode::kDone);
+}
+
+}  // namespace
+
+void register_thresholds(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "thresholds", "Optimal relay force_ref (and hysteresis) per body mass and impact speed");
+  auto args = std::make_shared<ThresholdsArgs>();
+  cmd->add_option("study", args->study, "study TOML file ([thresholds] and config tables)")
+      ->required();
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--force", args->force, "start a table estimated to run longer than 30 min");
+  cmd->callback([args] { command_exit_code() = thresholds_command(*args); });
+}
+
+}  // namespace paa

@@ -1,0 +1,134 @@
+// thresholds_report.cpp: the files of `paa thresholds` from its result
+// (studies/thresholds_report.h).
+#include "studies/thresholds_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/text.h"
+#include "studies/io.h"
+#include "studies/plots.h"
+
+namespace paa {
+namespace {
+
+double impact_energy(const ThresholdCell& c) { return 0.5 * c.mass * c.speed * c.speed; }
+
+std::string thresholds_table_md(const ThresholdsResult& res) {
+  MarkdownTable md({"M [kg]", "v0 [m/s]", "E [J]", "F_ideal [N]", "force_ref [N]", "dF [N]",
+                    "peak decel [m/s^2]", "stroke used [mm]", "absorbed [-]"});
+  for (const ThresholdCell& c : res.cells) {
+    const double energy = impact_energy(c);
+    const double ideal = energy / res.spec.search.stroke_limit;
+    if (c.feasible) {
+      md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
+                  fmt::format("{:.1f}", ideal), fmt::format("{:.1f}", c.force_ref),
+                  fmt::format("{:g}", c.hysteresis), fmt::format("{:.1f}", c.peak_deceleration),
+                  fmt::format("{:.2f}", 1e3 * c.stroke_used),
+                  fmt::format("{:.3f}", c.absorbed_fraction)});
+    } else {
+      md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
+                  fmt::format("{:.1f}", ideal), "infeasible", "", "", "", ""});
+    }
+  }
+  return md.str();
+}
+
+std::string thresholds_md(const ThresholdsResult& res) {
+  const ThresholdSearch& s = res.spec.search;
+  std::string hyst;
+  for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + format_number(h);
+  std::string text = fmt::format(
+      "# Optimal relay thresholds\n\nStudy `{}`. For each body mass M and impact speed v0: the "
+      "force_ref and hysteresis dF (candidates {} N) with the lowest peak deceleration among "
+      "the runs that stop the body without bottoming out and with stroke_used <= {} m. "
+      "Method: the peak deceleration is a non-smooth (sawtooth-like) function of force_ref, so "
+      "force_ref is scanned densely ({} values in [{}, {}] N) and the best scan point refined "
+      "by golden-section search on its neighbours' bracket down to {} N. F_ideal = M v0^2 / "
+      "(2 stroke_limit) is the constant force that stops the body exactly at the limit. "
+      "Ties go to the lowest force_ref: where the table shows 0 N, every force_ref below the "
+      "gas preload gives the same run (the valve opens at contact and stays open). "
+      "Fast integrator, rtol {}; {} simulations in all.\n\n",
+      res.spec.path, hyst, format_number(s.stroke_limit), s.force_points,
+      format_number(s.force_min), format_number(s.force_max), format_number(s.refine_tolerance),
+      format_number(s.rtol), res.simulations);
+  text += thresholds_table_md(res);
+  if (!res.spec.warnings.empty()) {
+    text += "\nWarnings (implausible values of the study file):\n\n";
+    for (const std::string& w : res.spec.warnings) text += "- " + w + "\n";
+  }
+  return text;
+}
+
+// The ideal line over the cells' energies, 51 points.
+std::string ideal_force_csv(const ThresholdsResult& res) {
+  CsvTable line({"energy", "ideal_force"});
+  double emax = 0;
+  for (const ThresholdCell& c : res.cells) emax = std::max(emax, impact_energy(c));
+  for (int i = 0; i <= 50; ++i) {
+    const double e = emax * i / 50.0;
+    line.add_row({format_number(e), format_number(e / res.spec.search.stroke_limit)});
+  }
+  return line.str();
+}
+
+// force_ref against the impact energy, with the ideal line; the Markdown that shows it.
+std::string plot_md(const std::string& dir) {
+  std::string error;
+  Curve optimal;
+  optimal.data_file = "thresholds.csv";
+  optimal.x = "impact_energy";
+  optimal.y = "force_ref";
+  optimal.legend = "optimal force_ref";
+  optimal.style = "points";
+  optimal.options = "pt 7 ps 1.2";
+  Curve ideal_line;
+  ideal_line.data_file = "ideal_force.csv";
+  ideal_line.x = "energy";
+  ideal_line.y = "ideal_force";
+  ideal_line.legend = "ideal M v0^2 / (2 stroke_limit)";
+  PlotStyle style;
+  style.key = "top left";
+  if (plot_lines(dir, "force_ref_vs_energy", "Optimal force_ref against impact energy",
+                 "impact energy 1/2 M v0^2 [J]", "force [N]", {optimal, ideal_line}, &error,
+                 style)) {
+    return "\n![force_ref against impact energy](force_ref_vs_energy.png)\n";
+  }
+  return "\n(plot not drawn: " + error + ")\n";
+}
+
+}  // namespace
+
+std::string thresholds_csv(const ThresholdsResult& res) {
+  CsvTable csv({"mass", "speed", "impact_energy", "ideal_force", "status", "force_ref",
+                "hysteresis", "peak_deceleration", "stroke_used", "peak_force", "absorbed_fraction",
+                "rebound_speed", "valve_switches", "scan_force_ref", "scan_peak_deceleration",
+                "simulations"});
+  for (const ThresholdCell& c : res.cells) {
+    const double energy = impact_energy(c);
+    const double ideal = energy / res.spec.search.stroke_limit;
+    if (c.feasible) {
+      csv.add_row({format_number(c.mass), format_number(c.speed), format_number(energy),
+                   format_number(ideal), "ok", format_number(c.force_ref),
+                   format_number(c.hysteresis), format_number(c.peak_deceleration),
+                   format_number(c.stroke_used), format_number(c.peak_force),
+                   format_number(c.absorbed_fraction), format_number(c.rebound_speed),
+                   std::to_string(c.valve_switches), format_number(c.scan_best_force),
+                   format_number(c.scan_best_deceleration), std::to_string(c.simulations)});
+    } else {
+      csv.add_row({format_number(c.mass), format_number(c.speed), format_number(energy),
+                   format_number(ideal), "infeasible: no force_ref in the scan stops the body", "",
+                   "", "", "", "", "", "", "", "", "", std::to_string(c.simulations)});
+    }
+  }
+  return csv.str();
+}
+
+void write_thresholds(const ThresholdsResult& res, const std::string& dir) {
+  write_file_atomic(dir + "/thresholds.csv", thresholds_csv(res));
+  write_file_atomic(dir + "/ideal_force.csv", ideal_force_csv(res));
+  write_file_atomic(dir + "/thresholds.md", thresholds_md(res) + plot_md(dir));
+}
+
+}  // namespace paa
