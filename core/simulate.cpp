@@ -94,6 +94,264 @@ Status status_of(FailureKind kind) {
                                           : Status::kIntegratorFailure;
 }
 
+// The relay's settings (scalars only: nothing allocates); an impact's threshold from the
+// schedule at the measured speed.
+Controller relay_settings(const Scenario& sc, bool impact) {
+  Controller settings;
+  settings.force_ref =
+      impact ? scheduled_force_ref(sc.controller, sc.drive.impact.speed) : sc.controller.force_ref;
+  settings.hysteresis = sc.controller.hysteresis;
+  settings.sample_period = sc.controller.sample_period;
+  settings.delay = sc.controller.delay;
+  settings.min_dwell = sc.controller.min_dwell;
+  return settings;
+}
+
+// The valve_delay effect (core/effects.h: its hook is the controller) adds to the dead time.
+double relay_dead_time(const Scenario& sc) {
+  constexpr int kValveDelay = effect_parameter("valve_delay.delay");
+  return sc.controller.delay + sc.effects[kValveDelay];
+}
+
+// One run's event loop: the integrator between the time events (drive knots, the relay's
+// sampling and dead-time instants) and the roots of the event functions (relay threshold,
+// bottom, stop, separation), the discrete state changed at each, the figures monitored and the
+// trajectory recorded. Lifetimes: every reference and pointer given to the constructor (the
+// scenario, options, model, the state y, the trajectory and the result) must outlive the loop.
+class EventLoop {
+ public:
+  EventLoop(const Scenario& sc, const SimulationOptions& opt, const Model& model, double t0,
+            double t_end, double* y, Trajectory* traj, SimulationResult* res)
+      : sc_(sc),
+        opt_(opt),
+        model_(model),
+        impact_(model.is_impact()),
+        n_(model.size()),
+        t0_(t0),
+        t_end_(t_end),
+        y_(y),
+        res_(*res),
+        relay_(relay_settings(sc, impact_), relay_dead_time(sc), sc.device.valve_area > 0.0,
+               sc.device.valve_area > 0.0 && sc.valve_replay ? &*sc.valve_replay : nullptr),
+        sys_(model, relay_, y),
+        integ_(make_integrator()),
+        drive_(model.motion(), sc.drive.kind),
+        monitor_(model),
+        recorder_(traj, model, opt.output_times, opt.output_interval, t0, t_end),
+        t_(t0) {
+    res_.mass_start = y_[kMassC] + y_[kMassD];
+    res_.energy_start = model.internal_energy(t0, y_, sys_.mode);
+  }
+
+  // Runs to an impact end, the drive's end, a failure or a stall.
+  void run();
+  // The end state, the counters and the figures into the result.
+  void finish();
+
+ private:
+  Integrator* make_integrator();
+  void start();
+  bool follow_valve(double t);
+  // A root at t_: the event's change of the discrete state; true when the run ends there.
+  bool on_root(int event);
+  // kStop at t_ (the step began at t_before): the time events due; false when the run ends.
+  bool on_time_events(double t_before);
+
+  static constexpr double kEpsT = 1e-12;  // [s] time events within this of a step's end are due
+  // A run of kStop returns without progress longer than any legitimate pile of time events.
+  static constexpr int kMaxStalls = 1000;
+
+  const Scenario& sc_;
+  const SimulationOptions& opt_;
+  const Model& model_;
+  const bool impact_;
+  const int n_;
+  const double t0_, t_end_;
+  double* const y_;  // the state the events act on (16 entries)
+  SimulationResult& res_;
+  RelayController relay_;
+  HybridSystem sys_;
+  std::optional<FastIntegrator> fast_;
+  std::optional<CvodeIntegrator> cvode_;
+  Integrator* integ_;
+  DriveEvents drive_;
+  FigureMonitor monitor_;
+  TrajectoryRecorder recorder_;
+  ImpactMeasurements impact_m_;
+  // The step size each valve state last allowed: a restart after a switch resumes with the
+  // one last used in the new state (valve-open phases are fast, closed ones slow).
+  double step_hint_[2] = {0.0, 0.0};
+  long switches_seen_ = 0;
+  int stalls_ = 0;
+  double t_;
+};
+
+Integrator* EventLoop::make_integrator() {
+  if (opt_.integrator == IntegratorKind::kFast) return &fast_.emplace(sys_, opt_.settings);
+  CvodeSettings cs;
+  cs.adams = opt_.cvode_adams;
+  return &cvode_.emplace(sys_, opt_.settings, cs);
+}
+
+// After the controller acted at t: follow its valve (true when it moved: a restart).
+bool EventLoop::follow_valve(double t) {
+  if (relay_.switches() == switches_seen_) return false;
+  for (; switches_seen_ < relay_.switches(); ++switches_seen_) recorder_.valve_switch(t);
+  const bool open = relay_.valve_open();
+  if (open == sys_.mode.valve_open) return true;  // switched and back at the same instant
+  step_hint_[sys_.mode.valve_open ? 1 : 0] = integ_->step_proposal();
+  if (step_hint_[open ? 1 : 0] > 0.0) integ_->set_step_proposal(step_hint_[open ? 1 : 0]);
+  sys_.mode.valve_open = open;
+  return true;
+}
+
+void EventLoop::start() {
+  relay_.start(t0_, sys_.gas_force(t0_, y_));  // the relay may open at t0: the run starts so
+  for (; switches_seen_ < relay_.switches(); ++switches_seen_) recorder_.valve_switch(t0_);
+  sys_.mode.valve_open = relay_.valve_open();
+  sys_.mode.drive_segment = drive_.segment();
+  integ_->reset(t0_, y_);
+  recorder_.start(t0_, y_, sys_.mode, relay_.command());
+  monitor_.start(
+      t0_, y_, sys_.mode,
+      impact_ ? 1 : model_.direction_over(t0_, std::min(t_end_, drive_.next_knot()), sys_.mode));
+  impact_m_.body_mass = model_.body_mass();
+  impact_m_.impact_speed = model_.impact_speed();
+  impact_m_.moving_mass = model_.body_mass() + model_.piston_mass();
+}
+
+bool EventLoop::on_root(int event) {
+  double* const y = y_;
+  if (event == kEventRelay) {
+    relay_.on_threshold(t_);
+    follow_valve(t_);
+    return false;
+  }
+  if (event == kEventBottom) {
+    impact_m_.z_max = sc_.device.geometry.stroke;
+    impact_m_.work_to_stop = y[kWorkGas] + y[kWorkFriction];
+    impact_m_.end_speed = std::abs(y[kVelocity]);
+    res_.impact_end = ImpactEnd::kBottomedOut;
+    return true;
+  }
+  if (event == kEventStop && sys_.mode.friction_sign > 0) {
+    impact_m_.stopped = true;
+    impact_m_.z_max = y[kPosition];
+    impact_m_.work_to_stop = y[kWorkGas] + y[kWorkFriction];
+    y[kVelocity] = 0.0;
+    if (sys_.gas_force(t_, y) <= model_.parameter(kPFriction)) {
+      res_.impact_end = ImpactEnd::kAtRest;  // static friction holds the rod
+      return true;
+    }
+    if (y[kPosition] <= 0.0) {
+      res_.impact_end = ImpactEnd::kReturned;  // it never entered (v0 ~ 0)
+      return true;
+    }
+    sys_.mode.friction_sign = -1;
+    return false;
+  }
+  if (event == kEventStop) {
+    res_.impact_end = ImpactEnd::kReturned;
+    return true;
+  }
+  if (event == kEventSeparation) {
+    res_.impact_end = ImpactEnd::kSeparated;
+    return true;
+  }
+  return false;
+}
+
+bool EventLoop::on_time_events(double t_before) {
+  stalls_ = t_ > t_before ? 0 : stalls_ + 1;
+  if (stalls_ > kMaxStalls) {
+    res_.status = Status::kIntegratorFailure;
+    res_.message = "the event loop stopped advancing at t = " + std::to_string(t_) + " s";
+    return false;
+  }
+  const DriveEvents::Passed passed = drive_.pass(t_, kEpsT);
+  for (int k = 0; k < passed.cycles_ended; ++k) monitor_.cycle_end(y_);
+  sys_.mode.drive_segment = drive_.segment();
+  const bool command_before = relay_.command();
+  relay_.on_time(t_, kEpsT, sys_.gas_force(t_, y_));
+  // A command changed without the valve (a dead time) changes the ideal relay's event
+  // function: a restart as well.
+  const bool command_moved = relay_.command() != command_before;
+  const bool valve_moved = follow_valve(t_);
+  if (t_ >= t_end_ - kEpsT) {
+    if (impact_) res_.impact_end = ImpactEnd::kTimeLimit;
+    return false;
+  }
+  if (passed.restart || valve_moved || command_moved) integ_->reset(t_, y_);
+  return true;
+}
+
+void EventLoop::run() {
+  start();
+  for (;;) {
+    if (relay_.switches() > opt_.max_valve_switches) {
+      res_.status = Status::kTooManySwitches;
+      res_.message = "more than " + std::to_string(opt_.max_valve_switches) +
+                     " valve switches (the relay chatters)";
+      return;
+    }
+    const double t_stop = std::min({t_end_, drive_.next_knot(), relay_.next_time()});
+    const StepResult r = integ_->step(t_stop);
+    if (r == StepResult::kFailure) {
+      res_.status = status_of(integ_->failure_kind());
+      res_.message = integ_->failure_reason();
+      std::copy(integ_->y(), integ_->y() + n_, y_);  // the last state reached
+      return;
+    }
+    const double t_before = t_;
+    t_ = integ_->t();
+    monitor_.step(*integ_, sys_.mode);
+    recorder_.step(*integ_, sys_.mode, relay_.command());
+    if (r == StepResult::kStep) continue;
+    std::copy(integ_->y(), integ_->y() + n_, y_);  // the state the events below act on
+    if (r == StepResult::kRoot) {
+      if (on_root(integ_->root_index())) return;
+      // Every root changes an event function or the right-hand side: restart there.
+      integ_->reset(t_, y_);
+      continue;
+    }
+    if (!on_time_events(t_before)) return;
+  }
+}
+
+void EventLoop::finish() {
+  const double t = t_;
+  const double* const y = y_;
+  res_.t_end = t;
+  recorder_.finish(t, y, sys_.mode, relay_.command());
+  res_.stats = integ_->stats();
+  res_.valve_switches = relay_.switches();
+  res_.mass_end = y[kMassC] + y[kMassD];
+  res_.energy_end = model_.internal_energy(t, y, sys_.mode);
+  res_.work_gas = y[kWorkGas];
+  res_.work_friction = y[kWorkFriction];
+  res_.heat = y[kHeat];
+  if (res_.ok()) {
+    // Final guard: a figure that is not finite is a numerical failure, never a table entry.
+    if (!(monitor_.finite() && std::isfinite(res_.energy_end) && std::isfinite(res_.mass_end))) {
+      res_.status = Status::kIntegratorFailure;
+      res_.message = "non-finite figure";
+    }
+  }
+  res_.outcome = outcome_of(res_.status, impact_, res_.impact_end);
+  if (impact_) {
+    // The speed at the end (bottomed out: the one that hit the stop, set there).
+    if (res_.impact_end != ImpactEnd::kBottomedOut) impact_m_.end_speed = std::abs(y[kVelocity]);
+    impact_m_.duration = t - t0_;
+    monitor_.measure(&impact_m_);
+    res_.impact_figures = impact_figures(res_.outcome, impact_m_);
+  } else {
+    KinematicMeasurements km;
+    monitor_.measure(&km);
+    km.cycles = static_cast<int>(model_.motion()->cycle_bounds().size()) - 1;
+    res_.kinematic_figures = kinematic_figures(res_.outcome, km);
+  }
+}
+
 }  // namespace
 
 SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Trajectory* traj) {
@@ -104,7 +362,6 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
   const Model model(sc.device, sc.effects, sc.options, sc.drive);
   const bool impact = model.is_impact();
   res.impact = impact;
-  const int n = model.size();
   const KinematicMotion* motion = model.motion();
   const double t0 = impact ? 0.0 : motion->start_time();
   const double t_end = impact ? sc.drive.impact.max_time : motion->end_time();
@@ -121,191 +378,12 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt, Traj
     return finish_failed(Status::kNonPhysical, "the drive's time span [" + std::to_string(t0) +
                                                    ", " + std::to_string(t_end) +
                                                    "] s is empty or not finite");
-
   double y[16] = {};
   if (std::string why; !model.initial_state(sc.initial, t0, y, &why))
     return finish_failed(Status::kNonPhysical, why);
-  const bool has_valve = sc.device.valve_area > 0.0;
-  // The valve_delay effect (core/effects.h: its hook is the controller) adds to the dead time.
-  constexpr int kValveDelay = effect_parameter("valve_delay.delay");
-  // The relay's settings (scalars only: nothing allocates); an impact's threshold from the
-  // schedule at the measured speed.
-  Controller settings;
-  settings.force_ref =
-      impact ? scheduled_force_ref(sc.controller, sc.drive.impact.speed) : sc.controller.force_ref;
-  settings.hysteresis = sc.controller.hysteresis;
-  settings.sample_period = sc.controller.sample_period;
-  settings.delay = sc.controller.delay;
-  settings.min_dwell = sc.controller.min_dwell;
-  RelayController relay(settings, sc.controller.delay + sc.effects[kValveDelay], has_valve,
-                        has_valve && sc.valve_replay ? &*sc.valve_replay : nullptr);
-  HybridSystem sys(model, relay, y);
-  std::optional<FastIntegrator> fast;
-  std::optional<CvodeIntegrator> cvode;
-  Integrator* integ;
-  if (opt.integrator == IntegratorKind::kFast) {
-    integ = &fast.emplace(sys, opt.settings);
-  } else {
-    CvodeSettings cs;
-    cs.adams = opt.cvode_adams;
-    integ = &cvode.emplace(sys, opt.settings, cs);
-  }
-  res.mass_start = y[kMassC] + y[kMassD];
-  res.energy_start = model.internal_energy(t0, y, sys.mode);
-
-  DriveEvents drive(motion, sc.drive.kind);
-  FigureMonitor monitor(model);
-  TrajectoryRecorder recorder(traj, model, opt.output_times, opt.output_interval, t0, t_end);
-
-  // The step size each valve state last allowed: a restart after a switch resumes with the
-  // one last used in the new state (valve-open phases are fast, closed ones slow).
-  double step_hint[2] = {0.0, 0.0};
-  long switches_seen = 0;
-  // After the controller acted at t: follow its valve (true when it moved: a restart).
-  auto follow_valve = [&](double t) {
-    if (relay.switches() == switches_seen) return false;
-    for (; switches_seen < relay.switches(); ++switches_seen) recorder.valve_switch(t);
-    const bool open = relay.valve_open();
-    if (open == sys.mode.valve_open) return true;  // switched and back at the same instant
-    step_hint[sys.mode.valve_open ? 1 : 0] = integ->step_proposal();
-    if (step_hint[open ? 1 : 0] > 0.0) integ->set_step_proposal(step_hint[open ? 1 : 0]);
-    sys.mode.valve_open = open;
-    return true;
-  };
-
-  relay.start(t0, sys.gas_force(t0, y));  // the relay may open at t0: the run starts so
-  for (; switches_seen < relay.switches(); ++switches_seen) recorder.valve_switch(t0);
-  sys.mode.valve_open = relay.valve_open();
-  sys.mode.drive_segment = drive.segment();
-  integ->reset(t0, y);
-  recorder.start(t0, y, sys.mode, relay.command());
-  monitor.start(
-      t0, y, sys.mode,
-      impact ? 1 : model.direction_over(t0, std::min(t_end, drive.next_knot()), sys.mode));
-
-  ImpactMeasurements impact_m;
-  impact_m.body_mass = model.body_mass();
-  impact_m.impact_speed = model.impact_speed();
-  impact_m.moving_mass = model.body_mass() + model.piston_mass();
-  const double eps_t = 1e-12;  // [s] time events within this of a step's end are due there
-  // The loop ends on an impact end, the drive's end, a failure, or when it stops advancing:
-  // a run of kStop returns without progress longer than any legitimate pile of time events.
-  constexpr int kMaxStalls = 1000;
-  int stalls = 0;
-  double t = t0;
-  bool done = false;
-
-  while (!done) {
-    if (relay.switches() > opt.max_valve_switches) {
-      res.status = Status::kTooManySwitches;
-      res.message = "more than " + std::to_string(opt.max_valve_switches) +
-                    " valve switches (the relay chatters)";
-      break;
-    }
-    const double t_stop = std::min({t_end, drive.next_knot(), relay.next_time()});
-    const StepResult r = integ->step(t_stop);
-    if (r == StepResult::kFailure) {
-      res.status = status_of(integ->failure_kind());
-      res.message = integ->failure_reason();
-      std::copy(integ->y(), integ->y() + n, y);  // the last state reached
-      break;
-    }
-    const double t_before = t;
-    t = integ->t();
-    monitor.step(*integ, sys.mode);
-    recorder.step(*integ, sys.mode, relay.command());
-    if (r == StepResult::kStep) continue;
-    std::copy(integ->y(), integ->y() + n, y);  // the state the events below act on
-
-    if (r == StepResult::kRoot) {
-      const int event = integ->root_index();
-      if (event == kEventRelay) {
-        relay.on_threshold(t);
-        follow_valve(t);
-      } else if (event == kEventBottom) {
-        impact_m.z_max = sc.device.geometry.stroke;
-        impact_m.work_to_stop = y[kWorkGas] + y[kWorkFriction];
-        impact_m.end_speed = std::abs(y[kVelocity]);
-        res.impact_end = ImpactEnd::kBottomedOut;
-        done = true;
-      } else if (event == kEventStop && sys.mode.friction_sign > 0) {
-        impact_m.stopped = true;
-        impact_m.z_max = y[kPosition];
-        impact_m.work_to_stop = y[kWorkGas] + y[kWorkFriction];
-        y[kVelocity] = 0.0;
-        if (sys.gas_force(t, y) <= model.parameter(kPFriction)) {
-          res.impact_end = ImpactEnd::kAtRest;  // static friction holds the rod
-          done = true;
-        } else if (y[kPosition] <= 0.0) {
-          res.impact_end = ImpactEnd::kReturned;  // it never entered (v0 ~ 0)
-          done = true;
-        } else {
-          sys.mode.friction_sign = -1;
-        }
-      } else if (event == kEventStop) {
-        res.impact_end = ImpactEnd::kReturned;
-        done = true;
-      } else if (event == kEventSeparation) {
-        res.impact_end = ImpactEnd::kSeparated;
-        done = true;
-      }
-      // Every root changes an event function or the right-hand side: restart there.
-      if (!done) integ->reset(t, y);
-      continue;
-    }
-
-    // kStop: the time events due at t.
-    stalls = t > t_before ? 0 : stalls + 1;
-    if (stalls > kMaxStalls) {
-      res.status = Status::kIntegratorFailure;
-      res.message = "the event loop stopped advancing at t = " + std::to_string(t) + " s";
-      break;
-    }
-    const DriveEvents::Passed passed = drive.pass(t, eps_t);
-    for (int k = 0; k < passed.cycles_ended; ++k) monitor.cycle_end(y);
-    sys.mode.drive_segment = drive.segment();
-    const bool command_before = relay.command();
-    relay.on_time(t, eps_t, sys.gas_force(t, y));
-    // A command changed without the valve (a dead time) changes the ideal relay's event
-    // function: a restart as well.
-    const bool command_moved = relay.command() != command_before;
-    const bool valve_moved = follow_valve(t);
-    if (t >= t_end - eps_t) {
-      if (impact) res.impact_end = ImpactEnd::kTimeLimit;
-      break;
-    }
-    if (passed.restart || valve_moved || command_moved) integ->reset(t, y);
-  }
-
-  res.t_end = t;
-  recorder.finish(t, y, sys.mode, relay.command());
-  res.stats = integ->stats();
-  res.valve_switches = relay.switches();
-  res.mass_end = y[kMassC] + y[kMassD];
-  res.energy_end = model.internal_energy(t, y, sys.mode);
-  res.work_gas = y[kWorkGas];
-  res.work_friction = y[kWorkFriction];
-  res.heat = y[kHeat];
-  if (res.ok()) {
-    // Final guard: a figure that is not finite is a numerical failure, never a table entry.
-    if (!(monitor.finite() && std::isfinite(res.energy_end) && std::isfinite(res.mass_end))) {
-      res.status = Status::kIntegratorFailure;
-      res.message = "non-finite figure";
-    }
-  }
-  res.outcome = outcome_of(res.status, impact, res.impact_end);
-  if (impact) {
-    // The speed at the end (bottomed out: the one that hit the stop, set there).
-    if (res.impact_end != ImpactEnd::kBottomedOut) impact_m.end_speed = std::abs(y[kVelocity]);
-    impact_m.duration = t - t0;
-    monitor.measure(&impact_m);
-    res.impact_figures = impact_figures(res.outcome, impact_m);
-  } else {
-    KinematicMeasurements km;
-    monitor.measure(&km);
-    km.cycles = static_cast<int>(motion->cycle_bounds().size()) - 1;
-    res.kinematic_figures = kinematic_figures(res.outcome, km);
-  }
+  EventLoop loop(sc, opt, model, t0, t_end, y, traj, &res);
+  loop.run();
+  loop.finish();
   return res;
 }
 
