@@ -1,5 +1,7 @@
-// force_ref_scan.h: `paa force-ref-scan [PROBLEM.toml] --out DIR`, the optimiser's force_ref
-// scan through the valve-opening boundary (issue 9, item 1).
+// force_ref_scan.h: the optimiser's force_ref scan through the valve-opening boundary (issue 9,
+// item 1) as a job: run_force_ref_scan (problem and settings to the scan: no file, no stderr);
+// what is written of it: studies/force_ref_scan_report.h; the command `paa force-ref-scan
+// [PROBLEM.toml] --out DIR`: studies/force_ref_scan_command.cpp.
 //
 // The design optimiser's inner search (optim/design_problem.h, best_force_ref) scans force_ref
 // at each impact speed, and the valve starts to open where the threshold F_ref + dF meets the
@@ -17,10 +19,10 @@
 // runs that open is not the closed run. The hysteresis table shows that step shrinking with
 // dF at the top speed, as the physics says (it vanishes with dF).
 //
-// Writes, in DIR: force_ref_scan.csv (every run: speed, force_ref, offset = force_ref - F*,
-// path, outcome, valve_switches, absorbed_fraction, peak_deceleration, stroke_used,
-// expected_open, consistent), force_ref_scan_full.csv and force_ref_scan_boundary.csv (the
-// plotted curves, one column per speed), force_ref_scan.md (the boundaries, the checks, the
+// Files (studies/force_ref_scan_report.h), in DIR: force_ref_scan.csv (every run: speed, force_ref,
+// offset = force_ref - F*, path, outcome, valve_switches, absorbed_fraction, peak_deceleration,
+// stroke_used, expected_open, consistent), force_ref_scan_full.csv and force_ref_scan_boundary.csv
+// (the plotted curves, one column per speed), force_ref_scan.md (the boundaries, the checks, the
 // step against dF), force_ref_scan.png and force_ref_scan_boundary.png.
 #pragma once
 
@@ -30,6 +32,7 @@
 
 #include "core/figures.h"
 #include "optim/design_problem.h"
+#include "studies/job_context.h"
 
 namespace paa {
 
@@ -71,20 +74,36 @@ struct HysteresisStep {
   std::optional<double> step_fast, step_cvode;  // absorbed fraction, open limit - closed
 };
 
+// Runs within this fraction of the peak of F*, where the located peak and the threshold
+// coincide to the integration error, are not held to the open / closed decision.
+constexpr double kUndecidedBand = 1e-6;
+
+// The checks of the runs at one speed (index as ForceRefScan::boundaries).
+struct BoundaryCheck {
+  long inconsistent_fast = 0, inconsistent_cvode = 0;  // decidable runs that disagree
+  // The largest change of the absorbed fraction between neighbouring window points (fast
+  // path), between the offsets window_lo and window_hi; < 0: none.
+  double largest_window_change = -1.0;
+  double window_lo = 0.0, window_hi = 0.0;  // [N]
+  double max_path_difference = 0.0;         // max |fast - cvode| absorbed fraction, same force_ref
+  std::optional<double> step;               // open limit - closed absorbed fraction
+  bool step_at_boundary() const {
+    return largest_window_change >= 0.0 && window_lo < 0.0 && window_hi > 0.0;
+  }
+};
+
 struct ForceRefScan {
   DesignProblem problem;
   DesignPoint point;
   ForceRefScanSettings settings;
   std::vector<ForceRefBoundary> boundaries;
+  std::vector<BoundaryCheck> checks;  // per boundary
   std::vector<ForceRefScanRun> runs;
   std::vector<HysteresisStep> hysteresis;
 };
 
-ForceRefScan run_force_ref_scan(const DesignProblem& problem, const ForceRefScanSettings& settings);
-
-// The files above; plots only when `plots` (a missing gnuplot is a warning in the report).
-class OutputFolder;
-void write_force_ref_scan(const OutputFolder& folder, const ForceRefScan& scan, bool plots,
-                          const std::string& command);
+// Progress: stage "paa force-ref-scan", one step per speed.
+ForceRefScan run_force_ref_scan(const DesignProblem& problem, const ForceRefScanSettings& settings,
+                                const JobContext& context = JobContext{});
 
 }  // namespace paa

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "studies/force_ref_scan_report.h"
 #include "studies/io.h"
-#include "studies/output_folder.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -94,11 +94,7 @@ TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
 TEST(ForceRefScan, WritesItsFiles) {
   const ForceRefScan scan = small_scan();
   const std::filesystem::path dir = testing::fresh_dir();
-  {
-    OutputFolder folder(dir.string(), "force-ref-scan");
-    write_force_ref_scan(folder, scan, false, "test");
-    folder.commit();
-  }
+  EXPECT_TRUE(write_force_ref_scan(scan, dir.string(), {false, "test"}).empty());
   for (const char* f : {"force_ref_scan.csv", "force_ref_scan_full.csv",
                         "force_ref_scan_boundary.csv", "force_ref_scan.md"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;

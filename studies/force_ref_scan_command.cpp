@@ -1,0 +1,57 @@
+// force_ref_scan_command.cpp: `paa force-ref-scan [PROBLEM.toml] [--out DIR] [--no-plots]`
+// (studies/force_ref_scan.h): the problem read, the scan run, its files
+// (studies/force_ref_scan_report.h) into a locked output folder written all at once.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "studies/commands.h"
+#include "studies/force_ref_scan.h"
+#include "studies/force_ref_scan_report.h"
+#include "studies/output_folder.h"
+#include "studies/terminal_context.h"
+
+namespace paa {
+namespace {
+
+struct ForceRefScanArgs {
+  std::string problem_path;  // empty: the issue-3 problem with the ideal relay
+  std::string out = "out/force-ref-scan";
+  bool plots = true;
+};
+
+void force_ref_scan_command(const ForceRefScanArgs& a) {
+  const DesignProblem problem =
+      a.problem_path.empty() ? ideal_relay_design_problem() : load_design_problem(a.problem_path);
+  std::string command = "paa force-ref-scan";
+  if (!a.problem_path.empty()) command += " " + a.problem_path;
+  command += " --out " + a.out;
+  OutputFolder folder(a.out, "force-ref-scan");  // locked before the work, written at the end
+  TerminalContext terminal(1);
+  const ForceRefScan scan = run_force_ref_scan(problem, ForceRefScanSettings{}, terminal.context());
+  terminal.finish();
+  for (const std::string& e : write_force_ref_scan(scan, folder.staging(), {a.plots, command}))
+    std::fprintf(stderr, "paa force-ref-scan: warning: plots: %s\n", e.c_str());
+  folder.commit();
+  std::printf(
+      "paa force-ref-scan: wrote %s/force_ref_scan.md, force_ref_scan.csv, "
+      "force_ref_scan_full.csv, force_ref_scan_boundary.csv%s\n",
+      a.out.c_str(), a.plots ? ", force_ref_scan.png, force_ref_scan_boundary.png" : "");
+}
+
+}  // namespace
+
+void register_force_ref_scan(CLI::App& app) {
+  auto args = std::make_shared<ForceRefScanArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "force-ref-scan",
+      "the optimiser's force_ref scan through the valve-opening boundary, both paths (issue 9)");
+  cmd->add_option(
+      "problem", args->problem_path,
+      "problem file (TOML, as paa optimize); default: the issue-3 problem with the ideal relay");
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
+  cmd->callback([args] { force_ref_scan_command(*args); });
+}
+
+}  // namespace paa

@@ -1,0 +1,178 @@
+// force_ref_scan_report.cpp: the files of `paa force-ref-scan` from its scan
+// (studies/force_ref_scan_report.h).
+#include "studies/force_ref_scan_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "studies/io.h"
+#include "studies/plots.h"
+#include "studies/summary.h"
+
+namespace paa {
+namespace {
+
+const char* path_name(IntegratorKind k) { return integrator_name(k); }
+
+std::string runs_csv(const ForceRefScan& scan) {
+  CsvTable all({"series", "speed", "force_ref", "offset", "path", "outcome", "valve_switches",
+                "absorbed_fraction", "peak_deceleration", "stroke_used", "expected_open",
+                "consistent"});
+  const char* series_name[] = {"full", "window", "margins"};
+  for (const ForceRefScanRun& r : scan.runs) {
+    all.add_row({series_name[r.series], format_number(r.speed), format_number(r.force_ref),
+                 format_number(r.offset), path_name(r.path), outcome_name(r.outcome),
+                 std::to_string(r.valve_switches), figure_cell(r.absorbed_fraction),
+                 figure_cell(r.peak_deceleration), figure_cell(r.stroke_used),
+                 r.expected_open ? "1" : "0", r.consistent() ? "1" : "0"});
+  }
+  return all.str();
+}
+
+// The plotted curves of one series: one column per speed (and path), rows in scan order.
+std::string wide_csv(const ForceRefScan& scan, int series, const std::string& x_name, bool offset,
+                     bool both) {
+  const std::vector<double>& speeds = scan.problem.speeds;
+  std::vector<std::string> header = {x_name};
+  std::vector<std::vector<const ForceRefScanRun*>> columns;
+  for (IntegratorKind k : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
+    if (k == IntegratorKind::kCvode && !both) continue;
+    for (double v : speeds) {
+      header.push_back(fmt::format("{}_{:g}", path_name(k), v));
+      columns.emplace_back();
+      for (const ForceRefScanRun& r : scan.runs)
+        if (r.series == series && r.speed == v && r.path == k) columns.back().push_back(&r);
+    }
+  }
+  CsvTable t(header);
+  for (size_t i = 0; !columns.empty() && i < columns[0].size(); ++i) {
+    const ForceRefScanRun& first = *columns[0][i];
+    std::vector<std::string> row = {format_number(offset ? first.offset : first.force_ref)};
+    for (const auto& c : columns)
+      row.push_back(i < c.size() ? figure_cell(c[i]->absorbed_fraction) : "");
+    t.add_row(row);
+  }
+  return t.str();
+}
+
+std::string header_md(const ForceRefScan& scan, const std::string& command) {
+  const ForceRefScanSettings& s = scan.settings;
+  const std::vector<double>& speeds = scan.problem.speeds;
+  std::string md;
+  md += "# The optimiser's force_ref scan through the valve-opening boundary\n\n";
+  md += "Written by `" + command + "` (studies/force_ref_scan.cpp); do not edit by hand.\n\n";
+  md += fmt::format(
+      "Problem: {} (M = {} kg, speeds {} to {} m/s). Design point: the problem's initial point "
+      "(the middle of the bounds): V_C0 = {:.4g} m^3, V_D0 = {:.4g} m^3, p_init = {:.4g} Pa, "
+      "A_v = {:.4g} m^2, dF = {:.4g} N. Every run is the optimiser's own evaluation "
+      "(DesignEvaluator::evaluate_speed): the fast path at rtol {:g}, CVODE at rtol {:g}.\n\n",
+      scan.problem.source, format_number(scan.problem.mass), format_number(speeds.front()),
+      format_number(speeds.back()), scan.point[kVarVolumeC0], scan.point[kVarVolumeD0],
+      scan.point[kVarInitialPressure], scan.point[kVarValveArea], scan.point[kVarHysteresis],
+      scan.problem.rtol, std::min(scan.problem.rtol, 1e-9));
+  md += fmt::format(
+      "The valve starts to open where the threshold F_ref + dF meets the peak |F_gas| of the "
+      "closed-valve impact: F* = peak - dF. Scanned: {} force_ref values over [{:g}, {:g}] N, "
+      "{} in F* +- {:g} N, and margins from 1 N down to {:g} of the peak on both sides of F*. "
+      "A run is consistent when its valve opens exactly when F_ref + dF is below the located "
+      "peak (runs within {:g} of the peak of F* are not counted).\n\n",
+      s.full_points, scan.problem.bounds[kVarForceRef].min, scan.problem.bounds[kVarForceRef].max,
+      s.window_points, s.window, kUndecidedBand, kUndecidedBand);
+  return md;
+}
+
+// The boundaries with their checks, and the verdict over every speed.
+std::string boundaries_md(const ForceRefScan& scan) {
+  MarkdownTable b({"v [m/s]", "peak abs(F_gas) [N]", "F* [N]", "absorbed, closed",
+                   "absorbed, open limit", "step at F*", "inconsistent runs (fast / cvode)",
+                   "largest window change at offset [N]", "max abs(fast - cvode), absorbed"});
+  long inconsistent_total = 0;
+  size_t step_at_boundary = 0;  // speeds whose largest window change is across F*
+  for (size_t i = 0; i < scan.boundaries.size(); ++i) {
+    const ForceRefBoundary& bd = scan.boundaries[i];
+    const BoundaryCheck& c = scan.checks[i];
+    inconsistent_total += c.inconsistent_fast + c.inconsistent_cvode;
+    if (c.step_at_boundary()) ++step_at_boundary;
+    b.add_row({format_number(bd.speed), fmt::format("{:.6f}", bd.peak_gas_force),
+               fmt::format("{:.6f}", bd.boundary), figure_cell(bd.closed_absorbed, 1.0, 6),
+               figure_cell(bd.open_limit, 1.0, 6), figure_cell(c.step, 1.0, 6),
+               fmt::format("{} / {}", c.inconsistent_fast, c.inconsistent_cvode),
+               fmt::format("{:.4f} .. {:.4f}", c.window_lo, c.window_hi),
+               fmt::format("{:.2e}", c.max_path_difference)});
+  }
+  return b.str() + "\n" +
+         fmt::format(
+             "Inconsistent runs in all: {}. The largest change between neighbouring window points "
+             "(fast path) lies in the interval that holds F* (offset 0) at {} of {} speeds{}.\n\n",
+             inconsistent_total, step_at_boundary, scan.boundaries.size(),
+             inconsistent_total == 0 && step_at_boundary == scan.boundaries.size()
+                 ? ": the scan's only step is where the located peak meets the threshold, on both "
+                   "paths alike"
+                 : "");
+}
+
+std::string hysteresis_md(const ForceRefScan& scan) {
+  std::string md =
+      "## The step at F* is the relay's hysteresis (MODEL.md 5), not a numerical one\n\n";
+  md += fmt::format(
+      "A valve that opens at the force peak stays open until |F_gas| has fallen below F_ref - "
+      "dF, 2 dF below the opening threshold: the runs that open keep a finite open phase as the "
+      "margin goes to zero, so their limit is not the closed run. The step shrinks with dF "
+      "(top speed, {} m/s; absorbed fraction just below F* minus the closed run's):\n\n",
+      format_number(scan.problem.speeds.back()));
+  MarkdownTable h({"dF [N]", "F* [N]", "step, fast", "step, cvode"});
+  for (const HysteresisStep& st : scan.hysteresis)
+    h.add_row({format_number(st.hysteresis), fmt::format("{:.4f}", st.boundary),
+               figure_cell(st.step_fast, 1.0, 6), figure_cell(st.step_cvode, 1.0, 6)});
+  md += h.str() + "\n";
+  md +=
+      "Plots: force_ref_scan.png (absorbed fraction against force_ref, the whole range, "
+      "fast path), force_ref_scan_boundary.png (against force_ref - F* in the window: fast "
+      "path lines, CVODE points).\n";
+  return md;
+}
+
+std::vector<std::string> write_plots(const ForceRefScan& scan, const std::string& dir) {
+  const std::vector<double>& speeds = scan.problem.speeds;
+  std::string err;
+  std::vector<Curve> full, window;
+  int column = 2;
+  for (double v : speeds)
+    full.push_back(
+        {"force_ref_scan_full.csv", "1", std::to_string(column++), fmt::format("{:g} m/s", v)});
+  for (size_t i = 0; i < speeds.size(); ++i)
+    window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(i + 2),
+                      fmt::format("{:g} m/s", speeds[i]), 1.0, 1.0, "lines",
+                      fmt::format("lc {}", i + 1)});
+  for (size_t i = 0; i < speeds.size(); ++i)
+    window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(column++), "", 1.0, 1.0,
+                      "points", fmt::format("lc {} pt 7 ps 0.4", i + 1)});
+  std::vector<std::string> errors;
+  if (!plot_lines(dir, "force_ref_scan", "absorbed fraction against force_ref (fast path)",
+                  "force_ref [N]", "absorbed fraction [-]", full, &err, {900, 600, "outside"}))
+    errors.push_back(err);
+  if (!plot_lines(dir, "force_ref_scan_boundary",
+                  "at the valve-opening boundary F* (lines: fast path, points: CVODE)",
+                  "force_ref - F* [N]", "absorbed fraction [-]", window, &err,
+                  {900, 600, "outside"}))
+    errors.push_back(err);
+  return errors;
+}
+
+}  // namespace
+
+std::vector<std::string> write_force_ref_scan(const ForceRefScan& scan, const std::string& dir,
+                                              const ForceRefScanWriteOptions& options) {
+  write_file_atomic(dir + "/force_ref_scan.csv", runs_csv(scan));
+  write_file_atomic(dir + "/force_ref_scan_full.csv", wide_csv(scan, 0, "force_ref", false, false));
+  write_file_atomic(dir + "/force_ref_scan_boundary.csv", wide_csv(scan, 1, "offset", true, true));
+  std::string md = header_md(scan, options.command) + boundaries_md(scan) + hysteresis_md(scan);
+  const std::vector<std::string> errors =
+      options.plots ? write_plots(scan, dir) : std::vector<std::string>{};
+  for (const std::string& e : errors) md += "\nPlot failed: " + e + "\n";
+  write_file_atomic(dir + "/force_ref_scan.md", md);
+  return errors;
+}
+
+}  // namespace paa
