@@ -65,20 +65,6 @@ std::vector<std::string> figure_names(const Config& base) {
   return names;
 }
 
-// A CSV line of this sweep's own text (written by CsvTable: always well formed).
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> cells;
-  if (!split_csv_line(line, &cells)) throw std::logic_error("sweep: a malformed line of its own");
-  return cells;
-}
-
-// A figure or parameter cell of a validated row (sweep_parts.h: empty or a finite number).
-double cell_value(const std::string& cell) {
-  const std::optional<double> v = parse_finite_number(cell);
-  if (!v) throw std::logic_error("sweep: a cell that validation should have refused");
-  return *v;
-}
-
 }  // namespace
 
 SweepStudy read_sweep_study(const StudyFile& file) {
@@ -405,7 +391,9 @@ int mpi_rank() {
 #endif
   return 0;
 }
-int mpi_size() {
+}  // namespace
+
+int sweep_mpi_size() {
 #ifdef PAA_WITH_MPI
   int init = 0;
   PMPI_Initialized(&init);
@@ -417,175 +405,6 @@ int mpi_size() {
 #endif
   return 1;
 }
-
-struct HeatSlice {
-  std::string label;  // the fixed values of the other parameters
-  std::string file;
-};
-
-// summary.md and heat maps from the merged sweep.csv.
-void write_reports(const SweepStudy& s, const std::string& dir, const std::string& merged,
-                   const SweepRunReport& report, int threads) {
-  const std::vector<std::string> lines = text_lines(merged);
-  const std::vector<std::string> header = cells_of(lines.at(0));
-  std::vector<std::vector<std::string>> rows;
-  for (size_t i = 1; i < lines.size(); ++i) rows.push_back(cells_of(lines[i]));
-  const size_t np = s.parameters.size();
-  const size_t status_col = 1 + np;
-  std::map<std::string, long> status_count;
-  for (auto& r : rows) {
-    std::string st = r[status_col];
-    const auto colon = st.find(':');
-    if (colon != std::string::npos) st = st.substr(0, colon);
-    ++status_count[st];
-  }
-  std::string md = "# Design-space sweep\n\n";
-  md += fmt::format("Study file: `{}` (FNV-1a hash {}). Design: {}", s.source, s.hash,
-                    s.lhs ? fmt::format("Latin hypercube, {} samples, seed {}", s.samples, s.seed)
-                          : "full-factorial grid");
-  md += fmt::format(". {} points, integrator {} at rtol {}.\n\n", rows.size(),
-                    integrator_name(s.integrator), format_number(s.rtol));
-  md += "Base design: the study file's config tables; swept parameters:\n\n";
-  MarkdownTable pt({"parameter", "values"});
-  for (auto& p : s.parameters) {
-    std::string v;
-    if (p.ranged) {
-      v = fmt::format("LHS in [{}, {}]", format_number(p.min), format_number(p.max));
-    } else {
-      v = fmt::format("{} values, {} .. {}", p.values.size(), format_number(p.values.front()),
-                      format_number(p.values.back()));
-    }
-    pt.add_row({p.name, v});
-  }
-  md += pt.str() + "\n";
-  if (!s.limits.empty()) {
-    md += "Limits (a point breaking one has status limit_broken):\n\n";
-    for (auto& l : s.limits) {
-      md += fmt::format("- {}{}{}\n", l.figure,
-                        std::isfinite(l.min) ? " >= " + format_number(l.min) : "",
-                        std::isfinite(l.max) ? " <= " + format_number(l.max) : "");
-    }
-    md += "\n";
-  }
-  if (!s.warnings.empty()) {
-    md += "Warnings (implausible values of the study file):\n\n";
-    for (const std::string& w : s.warnings) md += "- " + w + "\n";
-    md += "\n";
-  }
-  MarkdownTable st({"status", "points"});
-  for (auto& [k, v] : status_count) st.add_row({k, std::to_string(v)});
-  md += "Status of the points (feasible = ok):\n\n" + st.str() + "\n";
-  // Range of every figure over the feasible points.
-  MarkdownTable ft({"figure", "min (feasible)", "max (feasible)"});
-  for (size_t c = status_col + 1; c < header.size(); ++c) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (auto& r : rows) {
-      if (r[status_col] != "ok" || r[c].empty()) continue;
-      const double v = cell_value(r[c]);
-      lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    if (std::isfinite(lo)) ft.add_row({header[c], format_number(lo), format_number(hi)});
-  }
-  md += "Figures over the feasible points (SI units):\n\n" + ft.str() + "\n";
-
-  if (!s.heat_figure.empty()) {
-    const size_t fcol = std::find(header.begin(), header.end(), s.heat_figure) - header.begin();
-    size_t xi = 0, yi = 0;
-    for (size_t i = 0; i < np; ++i) {
-      if (s.parameters[i].name == s.heat_x) xi = i;
-      if (s.parameters[i].name == s.heat_y) yi = i;
-    }
-    // One slice per combination of the other parameters' values.
-    std::map<std::vector<std::string>, std::vector<size_t>> slices;
-    for (size_t k = 0; k < rows.size(); ++k) {
-      std::vector<std::string> key;
-      for (size_t i = 0; i < np; ++i) {
-        if (i != xi && i != yi) key.push_back(rows[k][1 + i]);
-      }
-      slices[key].push_back(k);
-    }
-    md += fmt::format(
-        "Heat maps of {} over {} (x) and {} (y); the white line is the boundary of the feasible "
-        "region (the 0.5 contour of the indicator status == ok, linearly interpolated on the "
-        "grid); infeasible points are shown too, failures are blank.\n\n",
-        s.heat_figure, s.heat_x, s.heat_y);
-    int n = 0;
-    for (auto& [key, idx] : slices) {
-      ++n;
-      std::string label;
-      size_t ki = 0;
-      for (size_t i = 0; i < np; ++i) {
-        if (i == xi || i == yi) continue;
-        label += (label.empty() ? "" : ", ") + s.parameters[i].name + " = " + key[ki++];
-      }
-      // gnuplot grid data: blocks of constant x separated by blank lines.
-      std::vector<size_t> sorted = idx;
-      std::sort(sorted.begin(), sorted.end(), [&](size_t a, size_t b) {
-        const double xa = cell_value(rows[a][1 + xi]), xb = cell_value(rows[b][1 + xi]);
-        if (xa != xb) return xa < xb;
-        return cell_value(rows[a][1 + yi]) < cell_value(rows[b][1 + yi]);
-      });
-      long feasible = 0;
-      for (size_t k : idx) feasible += rows[k][status_col] == "ok";
-      std::string dat = "# x y figure feasible\n";
-      std::string last_x;
-      for (size_t k : sorted) {
-        const auto& r = rows[k];
-        if (!last_x.empty() && r[1 + xi] != last_x) dat += "\n";
-        last_x = r[1 + xi];
-        dat += fmt::format("{} {} {} {}\n", r[1 + xi], r[1 + yi], r[fcol].empty() ? "?" : r[fcol],
-                           r[status_col] == "ok" ? 1 : 0);
-      }
-      const std::string name = fmt::format("heatmap_{}", n);
-      write_file_atomic(dir + "/" + name + ".dat", dat);
-      const std::string script = fmt::format(
-          "{}\nset datafile missing '?'\n"
-          "set table '{}_boundary.dat'\nset contour base\nset cntrparam levels discrete 0.5\n"
-          "unset surface\nsplot '{}.dat' using 1:2:4 notitle\nunset table\n"
-          "unset contour\nset surface\nset view map\n"
-          "set title {}\nset xlabel {}\nset ylabel {}\nset cblabel {}\n"
-          "set key outside bottom center\n"
-          "plot '{}.dat' using 1:2:3 with image notitle, "
-          "'{}_boundary.dat' using 1:2 with lines lw 3 lc rgb 'white' title 'feasible boundary', "
-          "'{}.dat' using 1:($4>0.5?$2:1/0) with points pt 7 ps 0.5 lc rgb 'black' "
-          "title 'feasible points'\n",
-          gnuplot_png_terminal(900, 700), name, name,
-          gnuplot_quote(s.heat_figure + (label.empty() ? "" : " at " + label)),
-          gnuplot_quote(s.heat_x + " [" + parameter_unit(s.heat_x) + "]"),
-          gnuplot_quote(s.heat_y + " [" + parameter_unit(s.heat_y) + "]"),
-          gnuplot_quote(s.heat_figure + " [SI]"), name, name, name);
-      std::string error;
-      if (run_gnuplot(dir, name, script, &error)) {
-        md += fmt::format("![{}]({}.png)\n\n{}: `{}.png`\n\n", label, name,
-                          label.empty() ? "all points" : label, name);
-        md +=
-            fmt::format("{} of {} points feasible{}.\n\n", feasible, idx.size(),
-                        feasible == 0 ? " (no boundary: none feasible)"
-                        : feasible == static_cast<long>(idx.size()) ? " (no boundary: all feasible)"
-                                                                    : "");
-      } else {
-        md += fmt::format("(heat map {} not drawn: {})\n\n", name, one_line(error));
-        std::fprintf(stderr, "paa sweep: warning: %s\n", error.c_str());
-      }
-    }
-  }
-  if (report.computed > 0) {
-    md += fmt::format(
-        "This run: {} points simulated in {:.2f} s on {} thread(s){} ({:.0f} simulations/s); {} of "
-        "{} chunks were already on disk{}.\n",
-        report.computed, report.seconds, threads,
-        mpi_size() > 1 ? fmt::format(" x {} MPI ranks", mpi_size()) : "",
-        report.computed / std::max(report.seconds, 1e-9), report.chunks_skipped, report.chunks,
-        report.chunks_rejected > 0
-            ? fmt::format(" ({} invalid parts were computed again)", report.chunks_rejected)
-            : "");
-  } else {
-    md += "This run: every chunk was already on disk (nothing simulated).\n";
-  }
-  write_file_atomic(dir + "/summary.md", md);
-}
-
-}  // namespace
 
 namespace {
 
@@ -634,10 +453,78 @@ std::string prepare_parts(const std::string& out_dir, const std::string& key, bo
   return "";
 }
 
+// Rank 0: the valid parts on disk into chunk_text; the others (absent, short, cut, foreign)
+// marked missing, an invalid one reported on stderr and counted.
+void read_parts(const SweepStudy& s, const std::string& out_dir,
+                const std::vector<std::vector<double>>& points, const std::string& header_line,
+                std::vector<std::string>* chunk_text, std::vector<char>* missing, long* rejected) {
+  for (long c = 0; c < static_cast<long>(missing->size()); ++c) {
+    const std::string path = chunk_path(out_dir, c);
+    std::error_code ec;
+    if (!fs::exists(path, ec)) {
+      (*missing)[c] = 1;
+      continue;
+    }
+    std::string text, why;
+    try {
+      text = read_file(path);
+      why = check_part(text, expected_part(s, points, header_line, c));
+    } catch (const std::runtime_error& e) {
+      why = e.what();
+    }
+    if (why.empty()) {
+      (*chunk_text)[c] = std::move(text);
+    } else {
+      (*missing)[c] = 1;
+      ++*rejected;
+      std::fprintf(stderr, "paa sweep: warning: %s: %s: not used, computed again\n", path.c_str(),
+                   why.c_str());
+    }
+  }
+}
+
+#ifdef PAA_WITH_MPI
+// Gather: every rank sends its (chunk, text) pairs to rank 0, which writes them; rank 0's
+// `computed` becomes the sum over the ranks.
+void gather_parts(const std::string& out_dir, const std::vector<long>& todo,
+                  const std::vector<std::string>& texts, std::vector<std::string>* chunk_text,
+                  long* computed) {
+  const int rank = mpi_rank(), size = sweep_mpi_size();
+  long total = 0;
+  if (rank != 0) {
+    long n = static_cast<long>(todo.size());
+    PMPI_Send(&n, 1, MPI_LONG, 0, 1, MPI_COMM_WORLD);
+    for (size_t k = 0; k < todo.size(); ++k) {
+      long meta[2] = {todo[k], static_cast<long>(texts[k].size())};
+      PMPI_Send(meta, 2, MPI_LONG, 0, 2, MPI_COMM_WORLD);
+      PMPI_Send(texts[k].data(), static_cast<int>(texts[k].size()), MPI_CHAR, 0, 3, MPI_COMM_WORLD);
+    }
+    PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+    return;
+  }
+  for (long c : todo) write_file_atomic(chunk_path(out_dir, c), (*chunk_text)[c]);
+  for (int r = 1; r < size; ++r) {
+    long n = 0;
+    PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    for (long k = 0; k < n; ++k) {
+      long meta[2];
+      PMPI_Recv(meta, 2, MPI_LONG, r, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::string text(meta[1], '\0');
+      PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
+                MPI_STATUS_IGNORE);
+      write_file_atomic(chunk_path(out_dir, meta[0]), text);
+      (*chunk_text)[meta[0]] = std::move(text);
+    }
+  }
+  PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+  *computed = total;
+}
+#endif
+
 }  // namespace
 
 SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
-  const int rank = mpi_rank(), size = mpi_size();
+  const int rank = mpi_rank(), size = sweep_mpi_size();
   SweepRunReport rep;
   rep.root = rank == 0;
   const int threads = o.threads > 0 ? o.threads : default_threads();
@@ -665,29 +552,8 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
     } catch (const std::exception& e) {
       refusal = e.what();
     }
-    for (long c = 0; refusal.empty() && c < rep.chunks; ++c) {
-      const std::string path = chunk_path(o.out_dir, c);
-      std::error_code ec;
-      if (!fs::exists(path, ec)) {
-        missing[c] = 1;
-        continue;
-      }
-      std::string text, why;
-      try {
-        text = read_file(path);
-        why = check_part(text, expected_part(s, points, header_line, c));
-      } catch (const std::runtime_error& e) {
-        why = e.what();
-      }
-      if (why.empty()) {
-        chunk_text[c] = std::move(text);
-      } else {
-        missing[c] = 1;
-        ++rep.chunks_rejected;
-        std::fprintf(stderr, "paa sweep: warning: %s: %s: not used, computed again\n", path.c_str(),
-                     why.c_str());
-      }
-    }
+    if (refusal.empty())
+      read_parts(s, o.out_dir, points, header_line, &chunk_text, &missing, &rep.chunks_rejected);
   }
 #ifdef PAA_WITH_MPI
   if (size > 1) {
@@ -737,39 +603,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
     for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
   }
 #ifdef PAA_WITH_MPI
-  if (size > 1) {
-    // Gather: every rank sends its (chunk, text) pairs to rank 0, which writes them.
-    if (rank != 0) {
-      long n = static_cast<long>(todo.size());
-      PMPI_Send(&n, 1, MPI_LONG, 0, 1, MPI_COMM_WORLD);
-      for (size_t k = 0; k < todo.size(); ++k) {
-        long meta[2] = {todo[k], static_cast<long>(texts[k].size())};
-        PMPI_Send(meta, 2, MPI_LONG, 0, 2, MPI_COMM_WORLD);
-        PMPI_Send(texts[k].data(), static_cast<int>(texts[k].size()), MPI_CHAR, 0, 3,
-                  MPI_COMM_WORLD);
-      }
-      long total = 0;
-      PMPI_Reduce(&rep.computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-    } else {
-      for (long c : todo) write_file_atomic(chunk_path(o.out_dir, c), chunk_text[c]);
-      for (int r = 1; r < size; ++r) {
-        long n = 0;
-        PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        for (long k = 0; k < n; ++k) {
-          long meta[2];
-          PMPI_Recv(meta, 2, MPI_LONG, r, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-          std::string text(meta[1], '\0');
-          PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
-                    MPI_STATUS_IGNORE);
-          write_file_atomic(chunk_path(o.out_dir, meta[0]), text);
-          chunk_text[meta[0]] = std::move(text);
-        }
-      }
-      long total = 0;
-      PMPI_Reduce(&rep.computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-      rep.computed = total;
-    }
-  }
+  if (size > 1) gather_parts(o.out_dir, todo, texts, &chunk_text, &rep.computed);
 #endif
   rep.seconds = now_seconds() - t0;
   if (progress) progress->finish();
@@ -785,101 +619,9 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
     merged.append(text, body + 1, std::string::npos);
   }
   folder->write("sweep.csv", merged);
-  if (o.plots) write_reports(s, folder->staging(), merged, rep, threads);
+  if (o.write_reports) o.write_reports(folder->staging(), merged, rep);
   folder->commit();
   return rep;
-}
-
-void register_sweep(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "sweep", "Design-space sweep (grid or Latin hypercube) of a study file, resumable");
-  auto study = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out/sweep");
-  auto threads = std::make_shared<int>(0);
-  auto restart = std::make_shared<bool>(false);
-  auto throughput = std::make_shared<std::string>();
-  cmd->add_option("study", *study, "study TOML file ([sweep] table and config tables)")->required();
-  cmd->add_option("--out", *out, "output folder (parts/, sweep.csv, summary.md, heat maps)")
-      ->capture_default_str();
-  auto force = std::make_shared<bool>(false);
-  cmd->add_option("--threads", *threads, "worker threads (default: all cores)")
-      ->check(threads_check());
-  cmd->add_flag("--restart", *restart,
-                "discard the parts of another study (another file, drive CSV or program)");
-  cmd->add_flag("--force", *force, "start a sweep estimated to run longer than 30 min");
-  cmd->add_option("--throughput-report", *throughput,
-                  "instead of the sweep: time every point on 1 and 2 threads, write FILE (md)");
-  cmd->callback([=] {
-    const SweepStudy s = read_sweep_study(read_study(*study, {"sweep"}));
-    for (const std::string& w : s.warnings)
-      std::fprintf(stderr, "paa sweep: warning: %s\n", w.c_str());
-    if (!throughput->empty()) {
-      SimulationOptions probe;
-      probe.integrator = s.integrator;
-      probe.settings.rtol = s.rtol;
-      // At least 2 s per thread count, and every point once on 1 and on 2 threads.
-      check_work("paa sweep --throughput-report", 1.5 * sweep_point_count(s),
-                 time_one_simulation(s.base, probe), 1, *force);
-      const auto points = sweep_points(s);
-      std::string md = "# Sweep throughput\n\n";
-      md += fmt::format(
-          "Generated by `paa sweep {} --throughput-report {}`: every point of the study ({} "
-          "simulations per pass, integrator {}, rtol {}) simulated in memory (no files), passes "
-          "repeated for at least 2 s of wall time per thread count.\n\n",
-          *study, *throughput, points.size(), integrator_name(s.integrator), format_number(s.rtol));
-      MarkdownTable t({"threads", "simulations", "wall time [s]", "simulations/s"});
-      double first = 0;
-      // The whole point set is run again until at least 2 s have passed (a timing of a few
-      // milliseconds would say nothing); the rate is simulations / wall time.
-      std::string load = "unknown";
-      try {
-        load = text_lines(read_file("/proc/loadavg")).at(0);
-      } catch (const std::exception&) {
-      }
-      for (int n : {1, 2}) {
-        const double t0 = now_seconds();
-        long sims = 0;
-        do {
-          parallel_for(static_cast<long>(points.size()), n,
-                       [&](long i) { sweep_row(s, i, points[i]); });
-          sims += static_cast<long>(points.size());
-        } while (now_seconds() - t0 < 2.0);
-        const double dt = now_seconds() - t0;
-        const double rate = sims / dt;
-        if (n == 1) first = rate;
-        t.add_row({std::to_string(n), std::to_string(sims), fmt::format("{:.3f}", dt),
-                   fmt::format("{:.0f}", rate)});
-        std::printf("%d thread(s): %ld simulations in %.3f s (%.0f /s)\n", n, sims, dt, rate);
-        if (n == 2) {
-          md += t.str() + fmt::format(
-                              "\nSpeed-up on 2 threads: {:.2f}. Machine: {} hardware "
-                              "threads reported; other work on the machine at the same "
-                              "time lowers these rates (load average before the run, "
-                              "/proc/loadavg: {}).\n",
-                              rate / first, default_threads(), load);
-        }
-      }
-      make_directories(fs::path(*throughput).parent_path().empty()
-                           ? "."
-                           : fs::path(*throughput).parent_path().string());
-      write_file_atomic(*throughput, md);
-      return;
-    }
-    SweepRunOptions o;
-    o.out_dir = *out;
-    o.threads = *threads;
-    o.restart = *restart;
-    o.force = *force;
-    const SweepRunReport r = run_sweep(s, o);
-    if (r.root) {
-      std::printf(
-          "paa sweep: %ld points (%s%s), %ld simulated now in %.2f s on %d MPI rank(s), %ld/%ld "
-          "chunks reused; %s/sweep.csv, %s/summary.md\n",
-          r.points, s.lhs ? "lhs, seed " : "grid", s.lhs ? std::to_string(s.seed).c_str() : "",
-          r.computed, r.seconds, mpi_size(), r.chunks_skipped, r.chunks, out->c_str(),
-          out->c_str());
-    }
-  });
 }
 
 }  // namespace paa

@@ -1,8 +1,8 @@
-// sweep.h: `paa sweep STUDY.toml [--out DIR] [--threads N] [--restart]
-//                                [--throughput-report FILE]`
-// A design-space sweep: a full-factorial grid or a seeded Latin hypercube over config
-// parameters (study_file.h names: "device.valve_area", "initial.pressure", "test.speed", ...),
-// one simulate() per point, one CSV row per point.
+// sweep.h: the design-space sweep job behind `paa sweep STUDY.toml [--out DIR] [--threads N]
+// [--restart] [--throughput-report FILE]` (studies/sweep_command.cpp; its reports:
+// studies/sweep_report.h). A design-space sweep: a full-factorial grid or a seeded Latin hypercube
+// over config parameters (study_file.h names: "device.valve_area", "initial.pressure",
+// "test.speed", ...), one simulate() per point, one CSV row per point.
 //
 // Study file: the config tables (core/config.h) give the base design; then
 //   [sweep]
@@ -40,7 +40,6 @@
 // 0 receives every part, writes the files and the merged csv.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -111,21 +110,6 @@ std::vector<std::string> sweep_header(const SweepStudy& study);
 std::vector<std::string> sweep_row(const SweepStudy& study, long index,
                                    const std::vector<double>& inputs);
 
-struct SweepRunOptions {
-  std::string out_dir = "out/sweep";
-  int threads = 0;       // 0 = all cores
-  bool restart = false;  // discard parts of a different study file
-  bool plots = true;     // summary.md and heat maps
-  bool quiet = false;
-  bool force = false;  // start a sweep estimated above kForceAboveSeconds (work_estimate.h)
-  // Hook of in-process callers (the Python module): called after every chunk this run
-  // computes with (points computed so far by this run, points it computes in all), from the
-  // worker threads, possibly at the same time (it must be thread-safe). It may throw to stop
-  // the sweep: no further chunk is started and run_sweep rethrows the exception once the
-  // running chunks are done (their parts stay on disk, nothing else is written).
-  std::function<void(long done, long total)> on_progress;
-};
-
 struct SweepRunReport {
   long points = 0;
   long computed = 0;  // points simulated by this run (this rank)
@@ -136,8 +120,29 @@ struct SweepRunReport {
   bool root = true;          // false on MPI ranks other than 0 (they write nothing)
 };
 
+struct SweepRunOptions {
+  std::string out_dir = "out/sweep";
+  int threads = 0;       // 0 = all cores
+  bool restart = false;  // discard parts of a different study file
+  // The reports beside sweep.csv (summary.md and heat maps: studies/sweep_report.h
+  // write_sweep_reports), called on rank 0 with the staging folder, the merged CSV text and the
+  // run's report before the folder is committed; empty: none.
+  std::function<void(const std::string& dir, const std::string& merged,
+                     const SweepRunReport& report)>
+      write_reports;
+  bool quiet = false;
+  bool force = false;  // start a sweep estimated above kForceAboveSeconds (work_estimate.h)
+  // Hook of in-process callers (the Python module): called after every chunk this run
+  // computes with (points computed so far by this run, points it computes in all), from the
+  // worker threads, possibly at the same time (it must be thread-safe). It may throw to stop
+  // the sweep: no further chunk is started and run_sweep rethrows the exception once the
+  // running chunks are done (their parts stay on disk, nothing else is written).
+  std::function<void(long done, long total)> on_progress;
+};
+
 SweepRunReport run_sweep(const SweepStudy& study, const SweepRunOptions& options);
 
-void register_sweep(CLI::App& app);
+// The MPI ranks of this run (1 without MPI or outside mpirun).
+int sweep_mpi_size();
 
 }  // namespace paa

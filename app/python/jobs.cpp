@@ -100,7 +100,6 @@ SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
   SweepRunOptions options;
   options.out_dir = dir.file("sweep");
   options.threads = context.threads();
-  options.plots = false;
   options.quiet = true;
   options.force = r.force;
   options.on_progress = [&context](long done, long total) {

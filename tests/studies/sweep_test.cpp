@@ -89,7 +89,6 @@ TEST(Sweep, PointEqualsDirectSimulation) {
 TEST(Sweep, ResumedEqualsUninterrupted) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.plots = false;
   o.quiet = true;
   o.threads = 2;
   o.out_dir = temp_dir("full");
@@ -132,7 +131,6 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
 TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.plots = false;
   o.quiet = true;
   o.threads = 1;
   o.out_dir = temp_dir("progress");
