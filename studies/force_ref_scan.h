@@ -1,7 +1,7 @@
 // force_ref_scan.h: the optimiser's force_ref scan through the valve-opening boundary (issue 9,
 // item 1) as a job: run_force_ref_scan (problem and settings to the scan: no file, no stderr);
-// what is written of it: studies/force_ref_scan_report.h; the command `paa force-ref-scan
-// [PROBLEM.toml] --out DIR`: studies/force_ref_scan_command.cpp.
+// what is written of it: app/force_ref_scan_report.h; the command `paa force-ref-scan
+// [PROBLEM.toml] --out DIR`: app/force_ref_scan_command.cpp.
 //
 // The design optimiser's inner search (optim/design_problem.h, best_force_ref) scans force_ref
 // at each impact speed, and the valve starts to open where the threshold F_ref + dF meets the
@@ -19,7 +19,7 @@
 // runs that open is not the closed run. The hysteresis table shows that step shrinking with
 // dF at the top speed, as the physics says (it vanishes with dF).
 //
-// Files (studies/force_ref_scan_report.h), in DIR: force_ref_scan.csv (every run: speed, force_ref,
+// Files (app/force_ref_scan_report.h), in DIR: force_ref_scan.csv (every run: speed, force_ref,
 // offset = force_ref - F*, path, outcome, valve_switches, absorbed_fraction, peak_deceleration,
 // stroke_used, expected_open, consistent), force_ref_scan_full.csv and force_ref_scan_boundary.csv
 // (the plotted curves, one column per speed), force_ref_scan.md (the boundaries, the checks, the

@@ -5,7 +5,7 @@
 // `threads`, reports progress and log lines through the two callbacks and stops at its next
 // stage once `cancel` is set (its result then says so). Persistence during a run (the
 // optimisation's evaluation log) goes through `evaluation_sink`, an interface the front-end
-// implements (the command line: evaluations.csv, studies/optimize_report_robust.h
+// implements (the command line: evaluations.csv, app/optimize_report_robust.h
 // EvaluationLog). Every member may be left empty: a context by default runs silently on every
 // core. Lifetimes: `cancel` and `evaluation_sink` are borrowed and must outlive the run; the
 // callbacks are called on the calling thread of run_x (assumption of every job today: their

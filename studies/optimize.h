@@ -1,7 +1,7 @@
 // optimize.h: the design optimisation of issue 3 as a job (issue 10): read_optimize (a problem
 // file or text to the spec), run_optimize (the spec to the result: no file, no stderr) and,
-// in studies/optimize_report.h, what is written of the result. The command line
-// (`paa optimize`, studies/optimize_command.h) and the Python module (app/python/jobs.cpp)
+// in app/optimize_report.h, what is written of the result. The command line
+// (`paa optimize`, app/optimize_command.h) and the Python module (app/python/jobs.cpp)
 // both run it. The steps (studies/optimize.cpp):
 //   1. Pre-check (optim/design_problem.h infeasibility_reasons): a deceleration limit below the
 //      ideal rectangular force's v_max^2 / (2 stroke_limit) (MODEL.md 6) cannot be met by any

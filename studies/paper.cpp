@@ -8,9 +8,9 @@
 #include <limits>
 #include <map>
 
+#include "app/commands.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"

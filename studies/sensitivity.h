@@ -1,7 +1,7 @@
 // sensitivity.h: local and global sensitivity of the absorber's figures to its parameters, as a
 // job (issue 10): read_sensitivity (study file to spec), run_sensitivity (spec to result: no
-// file, no stderr), and in studies/sensitivity_report.h what is written of it. `paa
-// sensitivity STUDY.toml [--out DIR] [--threads N]` (studies/sensitivity_command.cpp) runs it.
+// file, no stderr), and in app/sensitivity_report.h what is written of it. `paa
+// sensitivity STUDY.toml [--out DIR] [--threads N]` (app/sensitivity_command.cpp) runs it.
 //
 // Local: normalised sensitivities d ln y / d ln p = (p / y) dy/dp at the design point of the
 // study file, for the parameters volume_C0, volume_D0, initial pressure, valve_area,

@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/commands.h"
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"

@@ -1,6 +1,6 @@
 // sweep.h: the design-space sweep job behind `paa sweep STUDY.toml [--out DIR] [--threads N]
-// [--restart] [--throughput-report FILE]` (studies/sweep_command.cpp; its reports:
-// studies/sweep_report.h). A design-space sweep: a full-factorial grid or a seeded Latin hypercube
+// [--restart] [--throughput-report FILE]` (app/sweep_command.cpp; its reports:
+// app/sweep_report.h). A design-space sweep: a full-factorial grid or a seeded Latin hypercube
 // over config parameters (study_file.h names: "device.valve_area", "initial.pressure",
 // "test.speed", ...), one simulate() per point, one CSV row per point.
 //
@@ -124,7 +124,7 @@ struct SweepRunOptions {
   std::string out_dir = "out/sweep";
   int threads = 0;       // 0 = all cores
   bool restart = false;  // discard parts of a different study file
-  // The reports beside sweep.csv (summary.md and heat maps: studies/sweep_report.h
+  // The reports beside sweep.csv (summary.md and heat maps: app/sweep_report.h
   // write_sweep_reports), called on rank 0 with the staging folder, the merged CSV text and the
   // run's report before the folder is committed; empty: none.
   std::function<void(const std::string& dir, const std::string& merged,

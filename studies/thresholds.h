@@ -1,7 +1,7 @@
 // thresholds.h: the thresholds study as a job (issue 10): read_thresholds (study file to
 // spec), run_thresholds (spec to result: no file, no stderr) and, in
-// studies/thresholds_report.h, what is written of it. `paa thresholds STUDY.toml [--out DIR]
-// [--threads N]` (studies/thresholds_command.cpp) runs it.
+// app/thresholds_report.h, what is written of it. `paa thresholds STUDY.toml [--out DIR]
+// [--threads N]` (app/thresholds_command.cpp) runs it.
 // The lookup table a controller holds: for each body mass M and impact speed v0 of a grid, the
 // relay threshold force_ref (and the hysteresis dF, from a list) that gives the lowest peak
 // deceleration while stopping the body within the stroke limit: feasible = simulation ok, not
@@ -27,7 +27,7 @@
 // Masses, speeds, hysteresis and force_ref values are checked against the parameter registry
 // (core/parameters.h); a table estimated to run longer than 30 min needs --force
 // (work_estimate.h); progress per cell (stage "paa thresholds", reported from the worker
-// threads). Output: studies/thresholds_report.h.
+// threads). Output: app/thresholds_report.h.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
-# One test executable per source directory, mirroring core/, optim/ and studies/ file by file.
+# One test executable per source directory, mirroring core/, optim/, studies/ and app/ file by
+# file.
 include(GoogleTest)
-foreach(area core optim studies)
+foreach(area core optim studies app)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(_tests)
     add_executable(${area}_tests ${_tests} ${CMAKE_CURRENT_SOURCE_DIR}/reference_problems.cpp)
@@ -12,10 +13,13 @@ foreach(area core optim studies)
                          PROPERTIES ENVIRONMENT "PAA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
-# studies_tests also runs the built `paa` (tests/studies/cli_checks_test.cpp: `paa --help`).
-if(TARGET paa AND TARGET studies_tests)
-  add_dependencies(studies_tests paa)
-endif()
+# studies_tests and app_tests also run the built `paa` (tests/studies/cli_checks_test.cpp:
+# `paa --help`).
+foreach(_t studies_tests app_tests)
+  if(TARGET paa AND TARGET ${_t})
+    add_dependencies(${_t} paa)
+  endif()
+endforeach()
 
 # The bad-input suite (issue 8): a catalogue of bad inputs run on the built `paa` binary, one
 # test per class (robustness_tests), and the writer of results/robustness.md (robustness_report,

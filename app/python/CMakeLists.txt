@@ -7,6 +7,6 @@ pybind11_add_module(paa_python
   module.cpp jobs.cpp runner.cpp convert.cpp toml_text.cpp errors.cpp)
 set_target_properties(paa_python PROPERTIES OUTPUT_NAME paa
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(paa_python PRIVATE paa_studies paa_optim paa_core Python::NumPy
+target_link_libraries(paa_python PRIVATE paa_app paa_studies paa_optim paa_core Python::NumPy
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_compile_definitions(paa_python PRIVATE PAA_VERSION="${PROJECT_VERSION}")

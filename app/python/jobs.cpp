@@ -19,7 +19,7 @@
 #include "optim/nlopt_driver.h"
 #include "studies/io.h"
 #include "studies/optimize.h"
-#include "studies/optimize_report.h"
+#include "app/optimize_report.h"
 #include "studies/simulate_command.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"
@@ -134,7 +134,7 @@ SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
 }
 
 // paa optimize: read_optimize / read_optimize_text, run_optimize (studies/optimize.h) and its
-// report as values (studies/optimize_report.h: to_json, the CSV tables, the design files and
+// report as values (app/optimize_report.h: to_json, the CSV tables, the design files and
 // report.md as text); nothing written. Progress and cancel through paa::JobContext (a
 // cancelled run's status is kCancelled: thrown here as Cancelled).
 OptimizeOutcome optimize_job(const OptimizeRequest& r, JobContext& context) {

@@ -1,7 +1,7 @@
 // force_ref_scan_test.cpp: studies/force_ref_scan.h on a small problem (two speeds, coarse
 // scans): every run opens the valve exactly where the located peak crosses the threshold, on
 // both paths; the only step of the window is at F*; the paths agree elsewhere; the step at F*
-// shrinks with the hysteresis; the files are written.
+// shrinks with the hysteresis. (The files: tests/app/force_ref_scan_report_test.cpp.)
 #include "studies/force_ref_scan.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include "studies/force_ref_scan_report.h"
 #include "studies/io.h"
 #include "tests/test_support.h"
 
@@ -89,17 +88,6 @@ TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
   EXPECT_GT(small.step_fast.value(), 0.0);
   EXPECT_LT(small.step_fast.value(), 0.2 * large.step_fast.value());
   EXPECT_NEAR(small.step_fast.value(), small.step_cvode.value(), 1e-5);
-}
-
-TEST(ForceRefScan, WritesItsFiles) {
-  const ForceRefScan scan = small_scan();
-  const std::filesystem::path dir = testing::fresh_dir();
-  EXPECT_TRUE(write_force_ref_scan(scan, dir.string(), {false, "test"}).empty());
-  for (const char* f : {"force_ref_scan.csv", "force_ref_scan_full.csv",
-                        "force_ref_scan_boundary.csv", "force_ref_scan.md"})
-    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
-  const std::string md = read_file((dir / "force_ref_scan.md").string());
-  EXPECT_NE(md.find("Inconsistent runs in all: 0."), std::string::npos) << md;
 }
 
 }  // namespace

@@ -1,16 +1,15 @@
 // sensitivity_command.cpp: `paa sensitivity STUDY.toml [--out DIR] [--threads N] [--force]`
 // (studies/sensitivity.h): the study read, its warnings and size, the run, the files
-// (studies/sensitivity_report.h) into a locked output folder written all at once.
+// (app/sensitivity_report.h) into a locked output folder written all at once.
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/commands.h"
+#include "app/sensitivity_report.h"
+#include "app/study_command.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
-#include "studies/output_folder.h"
 #include "studies/sensitivity.h"
-#include "studies/sensitivity_report.h"
-#include "studies/terminal_context.h"
 
 namespace paa {
 namespace {
@@ -24,20 +23,15 @@ struct SensitivityArgs {
 
 int sensitivity_command(const SensitivityArgs& a) {
   const SensitivitySpec spec = read_sensitivity(a.study);
-  for (const std::string& w : spec.warnings)
-    std::fprintf(stderr, "paa sensitivity: warning: %s\n", w.c_str());
-  check_sensitivity_work(spec, a.threads, a.force);
-  OutputFolder folder(a.out, "sensitivity");
   if (spec.global) {
     std::printf("paa sensitivity: global seed %llu (Morris), %llu (Saltelli)\n",
                 static_cast<unsigned long long>(spec.morris.seed),
                 static_cast<unsigned long long>(spec.saltelli.seed));
   }
-  TerminalContext terminal(static_cast<unsigned>(a.threads));
-  const SensitivityResult result = run_sensitivity(spec, terminal.context());
-  terminal.finish();
-  write_sensitivity(result, folder.staging());
-  folder.commit();
+  run_study_command(
+      "sensitivity", spec, a.out, a.threads,
+      [&a](const SensitivitySpec& s) { check_sensitivity_work(s, a.threads, a.force); },
+      run_sensitivity, write_sensitivity);
   std::printf("paa sensitivity: %s/sensitivity.md, local.csv%s\n", a.out.c_str(),
               spec.global ? ", global_morris.csv, global_sobol.csv" : "");
   return exit_code(ExitCode::kDone);

@@ -1,6 +1,6 @@
 // sweep_report.cpp: summary.md, the heat maps and the throughput report of a sweep
-// (studies/sweep_report.h).
-#include "studies/sweep_report.h"
+// (app/sweep_report.h).
+#include "app/sweep_report.h"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 // sensitivity_report.cpp: the files of `paa sensitivity` from its result
-// (studies/sensitivity_report.h).
-#include "studies/sensitivity_report.h"
+// (app/sensitivity_report.h).
+#include "app/sensitivity_report.h"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 // thresholds_report.cpp: the files of `paa thresholds` from its result
-// (studies/thresholds_report.h).
-#include "studies/thresholds_report.h"
+// (app/thresholds_report.h).
+#include "app/thresholds_report.h"
 
 #include <fmt/format.h>
 

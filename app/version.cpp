@@ -1,4 +1,4 @@
-#include "studies/version.h"
+#include "app/version.h"
 
 namespace paa {
 

@@ -1,15 +1,15 @@
 // force_ref_scan_command.cpp: `paa force-ref-scan [PROBLEM.toml] [--out DIR] [--no-plots]`
 // (studies/force_ref_scan.h): the problem read, the scan run, its files
-// (studies/force_ref_scan_report.h) into a locked output folder written all at once.
+// (app/force_ref_scan_report.h) into a locked output folder written all at once.
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include "studies/commands.h"
+#include "app/commands.h"
+#include "app/force_ref_scan_report.h"
+#include "app/terminal_context.h"
 #include "studies/force_ref_scan.h"
-#include "studies/force_ref_scan_report.h"
 #include "studies/output_folder.h"
-#include "studies/terminal_context.h"
 
 namespace paa {
 namespace {

@@ -1,8 +1,8 @@
-// optimize_command.cpp: `paa optimize` (studies/optimize_command.h): flags to the spec, the
+// optimize_command.cpp: `paa optimize` (app/optimize_command.h): flags to the spec, the
 // pre-checks (the problem written out, what no design can do, the size of the job), the run
 // (studies/optimize.h) with its progress and evaluation log, the files
-// (studies/optimize_report.h) and the exit code.
-#include "studies/optimize_command.h"
+// (app/optimize_report.h) and the exit code.
+#include "app/optimize_command.h"
 
 #include <fmt/format.h>
 
@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "app/commands.h"
+#include "app/optimize_report.h"
+#include "app/optimize_report_robust.h"
+#include "app/terminal_context.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/io.h"
 #include "studies/optimize.h"
-#include "studies/optimize_report.h"
-#include "studies/optimize_report_robust.h"
 #include "studies/output_folder.h"
-#include "studies/terminal_context.h"
 
 namespace paa {
 namespace {

@@ -1,6 +1,6 @@
 // optimize_report_robust.cpp: report sections of robust design and of the controller as
 // built (optimize_report_robust.h).
-#include "studies/optimize_report_robust.h"
+#include "app/optimize_report_robust.h"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 // terminal_context.cpp: progress lines and log lines of a job on stderr
-// (studies/terminal_context.h).
-#include "studies/terminal_context.h"
+// (app/terminal_context.h).
+#include "app/terminal_context.h"
 
 #include <algorithm>
 #include <cstdio>

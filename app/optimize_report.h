@@ -9,7 +9,7 @@
 // feasible), report.md, report.json, speeds.csv, history_fixed.csv, history_adaptive.csv,
 // curves/{fixed,adaptive}_<i>.csv and, with plots, force_stroke_{fixed,adaptive}.png,
 // absorbed_vs_speed.png, deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png,
-// history.png. evaluations.csv is written during the run (studies/optimize_report_robust.h
+// history.png. evaluations.csv is written during the run (app/optimize_report_robust.h
 // EvaluationLog, through JobContext::evaluation_sink). SI units in the files (the report's
 // tables say where g, mm or MPa are shown). Output errors throw std::runtime_error naming the
 // file. The result must be of status kDone or kNoFeasibleDesign (a programmer error otherwise).

@@ -1,6 +1,6 @@
 // optimize_command.h: `paa optimize [PROBLEM.toml] [--out DIR] [--seed N] [--evaluations N]`:
 // the flags to the job's spec (studies/optimize.h states the steps), the run, the files
-// (studies/optimize_report.h) and the exit code, as a function so that tests run it
+// (app/optimize_report.h) and the exit code, as a function so that tests run it
 // in-process.
 //
 // Contract: optimize_command() returns the process exit code (studies/cli_checks.h ExitCode):
@@ -35,6 +35,6 @@ struct OptimizeArgs {
   bool ideal = true;           // the ideal relay's promise against the controller as built
 };
 
-int optimize_command(const OptimizeArgs& args);  // register_optimize: studies/commands.h
+int optimize_command(const OptimizeArgs& args);  // register_optimize: app/commands.h
 
 }  // namespace paa

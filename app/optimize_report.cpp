@@ -1,5 +1,5 @@
-// optimize_report.cpp: the files of `paa optimize` from its result (studies/optimize_report.h).
-#include "studies/optimize_report.h"
+// optimize_report.cpp: the files of `paa optimize` from its result (app/optimize_report.h).
+#include "app/optimize_report.h"
 
 #include <fmt/format.h>
 
@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/optimize_report_robust.h"
 #include "core/check.h"
 #include "core/config.h"
 #include "studies/io.h"
-#include "studies/optimize_report_robust.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
 
@@ -350,7 +350,7 @@ std::string md_paper_device(const OptimizeResult& res) {
 std::string md_checks(const OptimizeResult& res) {
   const DesignProblem& problem = res.problem();
   std::ostringstream md;
-  // issue 12: robust design and the controller as built (studies/optimize_report_robust.h).
+  // issue 12: robust design and the controller as built (app/optimize_report_robust.h).
   md << robust_report_md(problem, res.robust, res.fixed_check, res.adaptive_check)
      << ideal_report_md(problem, res.robust.fixed, res.robust.adaptive, res.ideal);
   md << fmt::format(

@@ -1,6 +1,6 @@
 // force_ref_scan_report.cpp: the files of `paa force-ref-scan` from its scan
-// (studies/force_ref_scan_report.h).
-#include "studies/force_ref_scan_report.h"
+// (app/force_ref_scan_report.h).
+#include "app/force_ref_scan_report.h"
 
 #include <fmt/format.h>
 

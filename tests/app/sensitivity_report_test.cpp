@@ -1,18 +1,19 @@
-// sensitivity_test.cpp: the sensitivity job (studies/sensitivity.h) against its committed
+// sensitivity_report_test.cpp: the sensitivity job (studies/sensitivity.h) and its local.csv
+// (app/sensitivity_report.h) against its committed
 // results (results/studies/sensitivity/local.csv, `paa sensitivity
 // studies/sensitivity_default.toml`): the local tables of the default study, rerun without the
 // global part, agree entry by entry; and its physics: valve_area and discharge_coefficient enter
 // only as C_d A_v (MODEL.md eq 20), so their rows are equal.
-#include "studies/sensitivity.h"
+#include "app/sensitivity_report.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
+#include "app/sensitivity_report.h"
 #include "core/text.h"
 #include "studies/io.h"
-#include "studies/sensitivity_report.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -1,7 +1,7 @@
-// optimize_command_test.cpp: `paa optimize` (studies/optimize_command.h) run in-process: an
+// optimize_command_test.cpp: `paa optimize` (app/optimize_command.h) run in-process: an
 // infeasible problem ends with exit code 3 and writes nothing; a small problem end to end
 // writes a design that `paa simulate` can load and that keeps every limit on CVODE.
-#include "studies/optimize_command.h"
+#include "app/optimize_command.h"
 
 #include <gtest/gtest.h>
 

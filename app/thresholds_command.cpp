@@ -1,16 +1,15 @@
 // thresholds_command.cpp: `paa thresholds STUDY.toml [--out DIR] [--threads N] [--force]`
 // (studies/thresholds.h): the study read, its warnings and size, the run, the files
-// (studies/thresholds_report.h) into a locked output folder written all at once.
+// (app/thresholds_report.h) into a locked output folder written all at once.
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/commands.h"
+#include "app/study_command.h"
+#include "app/thresholds_report.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
-#include "studies/output_folder.h"
-#include "studies/terminal_context.h"
 #include "studies/thresholds.h"
-#include "studies/thresholds_report.h"
 
 namespace paa {
 namespace {
@@ -23,16 +22,10 @@ struct ThresholdsArgs {
 };
 
 int thresholds_command(const ThresholdsArgs& a) {
-  const ThresholdsSpec spec = read_thresholds(a.study);
-  for (const std::string& w : spec.warnings)
-    std::fprintf(stderr, "paa thresholds: warning: %s\n", w.c_str());
-  check_thresholds_work(spec, a.threads, a.force);
-  OutputFolder folder(a.out, "thresholds");
-  TerminalContext terminal(static_cast<unsigned>(a.threads));
-  const ThresholdsResult result = run_thresholds(spec, terminal.context());
-  terminal.finish();
-  write_thresholds(result, folder.staging());
-  folder.commit();
+  const ThresholdsResult result = run_study_command(
+      "thresholds", read_thresholds(a.study), a.out, a.threads,
+      [&a](const ThresholdsSpec& s) { check_thresholds_work(s, a.threads, a.force); },
+      run_thresholds, write_thresholds);
   std::printf("paa thresholds: %zu cells, %ld simulations; %s/thresholds.csv, thresholds.md\n",
               result.cells.size(), result.simulations, a.out.c_str());
   return exit_code(ExitCode::kDone);

@@ -4,10 +4,10 @@
 #include <new>
 #include <string>
 
+#include "app/commands.h"
+#include "app/version.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/output_folder.h"
-#include "studies/version.h"
 
 #ifdef PAA_WITH_MPI
 #include <mpi.h>

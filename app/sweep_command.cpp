@@ -1,6 +1,6 @@
 // sweep_command.cpp: `paa sweep STUDY.toml [--out DIR] [--threads N] [--restart] [--force]
 // [--throughput-report FILE]` (studies/sweep.h): the study read and its warnings, then either
-// the sweep (run_sweep with its reports, studies/sweep_report.h) or the throughput measurement.
+// the sweep (run_sweep with its reports, app/sweep_report.h) or the throughput measurement.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -8,13 +8,13 @@
 #include <memory>
 #include <string>
 
+#include "app/commands.h"
+#include "app/sweep_report.h"
 #include "core/parallel.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/io.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"
-#include "studies/sweep_report.h"
 #include "studies/work_estimate.h"
 
 namespace paa {

@@ -1,0 +1,22 @@
+// commands.h: the subcommands of `paa`. Each command's registration (flags -> spec, run, write,
+// exit code) lives in its own file and adds itself to the command line here; app/paa_main.cpp
+// calls every register function. The simulate, paper and diagnosis commands still live beside
+// their jobs in studies/ (ARCHITECTURE.md "Not yet").
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace paa {
+
+void register_simulate(CLI::App& app);         // studies/simulate_command.cpp
+void register_paper(CLI::App& app);            // studies/paper.cpp
+void register_optimize(CLI::App& app);         // app/optimize_command.cpp
+void register_sweep(CLI::App& app);            // app/sweep_command.cpp
+void register_thresholds(CLI::App& app);       // app/thresholds_command.cpp
+void register_sensitivity(CLI::App& app);      // app/sensitivity_command.cpp
+void register_diagnose(CLI::App& app);         // studies/diagnose_command.cpp
+void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
+void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
+void register_force_ref_scan(CLI::App& app);   // app/force_ref_scan_command.cpp
+
+}  // namespace paa
