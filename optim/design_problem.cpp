@@ -19,6 +19,7 @@
 #include "core/scenario.h"
 #include "core/timer.h"
 #include "core/toml_reader.h"
+#include "optim/line_search.h"
 
 namespace paa {
 namespace {
@@ -890,26 +891,8 @@ void search_force_ref(const VariableBounds& b, double lo, double hi, int scan_po
     spacing /= 4.0;
   }
   // Golden section on [best - 2 spacing, best + 2 spacing] (the best seen overall is kept).
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = std::max(b.min, best_f - 2 * spacing);
-  double c = std::min(b.max, best_f + 2 * spacing);
-  double x1 = c - phi * (c - a), x2 = a + phi * (c - a);
-  double s1 = run(x1), s2 = run(x2);
-  for (int it = 0; it < golden_steps; ++it) {
-    if (s1 >= s2) {
-      c = x2;
-      x2 = x1;
-      s2 = s1;
-      x1 = c - phi * (c - a);
-      s1 = run(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      s1 = s2;
-      x2 = a + phi * (c - a);
-      s2 = run(x2);
-    }
-  }
+  golden_section_max(std::max(b.min, best_f - 2 * spacing), std::min(b.max, best_f + 2 * spacing),
+                     run, golden_steps);
 }
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include "core/simulate.h"
 #include "core/text.h"
 #include "core/toml_reader.h"
+#include "optim/line_search.h"
 #include "studies/study_file.h"
 #include "studies/work_estimate.h"
 
@@ -81,32 +82,20 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
       consider(f, h, std::move(t));
     }
     if (!std::isfinite(obj[arg])) continue;
-    // Golden-section refinement on the bracket of the best scan point's neighbours.
-    double a = s.force_min + df * std::max(arg - 1, 0);
-    double b = s.force_min + df * std::min(arg + 1, n - 1);
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    auto eval = [&](double f) {
-      Trial t = run(base, f, h, s);
-      const double v = t.objective;
-      consider(f, h, std::move(t));
-      return v;
-    };
-    double f1 = eval(x1), f2 = eval(x2);
-    // Capped: each step shrinks the bracket by 0.618, so kMaxRefineSteps (100) reach a factor
-    // 1e-21, far below any tolerance the study file may set; a tolerance below the floating
-    // point spacing of the forces can then not make the loop endless.
-    for (int step = 0; b - a > s.refine_tolerance && step < kMaxRefineSteps; ++step) {
-      if (f1 <= f2) {
-        b = x2, x2 = x1, f2 = f1;
-        x1 = b - g * (b - a);
-        f1 = eval(x1);
-      } else {
-        a = x1, x1 = x2, f1 = f2;
-        x2 = a + g * (b - a);
-        f2 = eval(x2);
-      }
-    }
+    // Golden-section refinement on the bracket of the best scan point's neighbours
+    // (optim/line_search.h; minimising: the score is minus the peak deceleration). Capped: each
+    // step shrinks the bracket by 0.618, so kMaxRefineSteps (100) reach a factor 1e-21, far
+    // below any tolerance the study file may set; a tolerance below the floating point spacing
+    // of the forces can then not make the loop endless.
+    golden_section_max(
+        s.force_min + df * std::max(arg - 1, 0), s.force_min + df * std::min(arg + 1, n - 1),
+        [&](double f) {
+          Trial t = run(base, f, h, s);
+          const double v = t.objective;
+          consider(f, h, std::move(t));
+          return -v;
+        },
+        kMaxRefineSteps, s.refine_tolerance);
     if (h == s.hysteresis.front() || obj[arg] < cell.scan_best_deceleration) {
       cell.scan_best_force = s.force_min + df * arg;
       cell.scan_best_deceleration = obj[arg];

@@ -10,6 +10,7 @@
 #include "core/simulate.h"
 #include "studies/io.h"
 #include "studies/summary.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -49,12 +50,6 @@ points = 3
 stroke_used = { max = 0.06 }
 )";
 
-std::string temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("paa_sweep_test_" + name);
-  fs::remove_all(p);
-  return p.string();
-}
-
 TEST(Sweep, PointEqualsDirectSimulation) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   const auto points = sweep_points(s);
@@ -91,7 +86,7 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
   SweepRunOptions o;
   o.quiet = true;
   o.threads = 2;
-  o.out_dir = temp_dir("full");
+  o.out_dir = testing::fresh_dir("full").string();
   const SweepRunReport full = run_sweep(s, o);
   EXPECT_EQ(full.points, 18);
   EXPECT_EQ(full.chunks, 5);
@@ -102,7 +97,7 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
 
   // "Interrupted": two chunks and the merged file lost.
   SweepRunOptions r = o;
-  r.out_dir = temp_dir("resumed");
+  r.out_dir = testing::fresh_dir("resumed").string();
   r.threads = 1;
   run_sweep(s, r);
   fs::remove(r.out_dir + "/parts/chunk_000001.csv");
@@ -133,7 +128,7 @@ TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   SweepRunOptions o;
   o.quiet = true;
   o.threads = 1;
-  o.out_dir = temp_dir("progress");
+  o.out_dir = testing::fresh_dir("progress").string();
   std::vector<std::pair<long, long>> reports;
   o.on_progress = [&](long done, long total) { reports.emplace_back(done, total); };
   run_sweep(s, o);
@@ -145,7 +140,7 @@ TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   // A hook that throws at the second chunk: no further chunk starts (one thread), run_sweep
   // rethrows, the two finished parts stay and no sweep.csv is written.
   SweepRunOptions stop = o;
-  stop.out_dir = temp_dir("stopped");
+  stop.out_dir = testing::fresh_dir("stopped").string();
   long calls = 0;
   stop.on_progress = [&](long, long) {
     if (++calls == 2) throw std::runtime_error("stop");
