@@ -18,7 +18,8 @@ namespace {
 
 enum EventIndex : int { kEventRelay = 0, kEventBottom = 1, kEventStop = 2, kEventSeparation = 3 };
 
-// The model with its discrete state, as the integrators see it.
+// The model with its discrete state, as the integrators see it. The model and the relay are
+// borrowed: both must outlive the system (simulate() owns all three, EventLoop holds them).
 class HybridSystem final : public OdeSystem {
  public:
   HybridSystem(const Model& model, const RelayController& relay, const double* y0)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/optimize_report.h"
 #include "app/python/runner.h"
 #include "app/python/temp_dir.h"
 #include "core/config.h"
@@ -19,7 +20,6 @@
 #include "optim/nlopt_driver.h"
 #include "studies/io.h"
 #include "studies/optimize.h"
-#include "app/optimize_report.h"
 #include "studies/simulate_command.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"

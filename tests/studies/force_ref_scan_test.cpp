@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
+#include "core/text.h"
 #include "studies/io.h"
 #include "tests/test_support.h"
 
@@ -88,6 +90,45 @@ TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
   EXPECT_GT(small.step_fast.value(), 0.0);
   EXPECT_LT(small.step_fast.value(), 0.2 * large.step_fast.value());
   EXPECT_NEAR(small.step_fast.value(), small.step_cvode.value(), 1e-5);
+}
+
+// The committed results/kernel/force_ref_scan.md (`paa force-ref-scan --out results/kernel`):
+// its boundaries recomputed, the closed-valve peak |F_gas| of the optimiser's own evaluation at
+// the problem's initial point per speed (what run_force_ref_scan starts from), within the
+// table's 6 decimals.
+TEST(ForceRefScan, CommittedBoundariesAreReproduced) {
+  const DesignProblem p = ideal_relay_design_problem();
+  const DesignEvaluator fast(p, 1, IntegratorKind::kFast);
+  DesignPoint closed = initial_point(p);
+  closed[kVarForceRef] = 1e12;  // [N] the relay never opens
+  const std::vector<std::string> lines =
+      text_lines(read_file(testing::source_path("results/kernel/force_ref_scan.md").string()));
+  int checked = 0;
+  for (const std::string& line : lines) {
+    if (line.rfind("## ", 0) == 0) break;  // the boundaries' table is the first one
+    if (line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2])))
+      continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    for (char ch : line.substr(1)) {
+      if (ch == '|') {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += ch;
+      }
+    }
+    if (cells.size() < 3) continue;
+    const double speed = std::stod(cells[0]);
+    if (std::find(p.speeds.begin(), p.speeds.end(), speed) == p.speeds.end()) continue;
+    const SpeedEvaluation e = fast.evaluate_speed(closed, speed);
+    ASSERT_TRUE(e.figures.peak_gas_force.has_value()) << line;
+    EXPECT_NEAR(*e.figures.peak_gas_force, std::stod(cells[1]), 1e-6) << line;  // 6 decimals
+    EXPECT_NEAR(*e.figures.peak_gas_force - closed[kVarHysteresis], std::stod(cells[2]), 1e-6)
+        << line;
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(p.speeds.size()));
 }
 
 }  // namespace

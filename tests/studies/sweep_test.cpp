@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/text.h"
 #include "studies/io.h"
 #include "studies/summary.h"
 #include "tests/test_support.h"
@@ -235,6 +237,40 @@ TEST(Sweep, StudyErrorsNameFileTableAndKey) {
       std::string::npos);
   // A config rule is still the config reader's, with its message.
   EXPECT_NE(message(with("mass = 3.0", "mass = -3.0")).find("[test] mass"), std::string::npos);
+}
+
+// The committed results/studies/sweep/sweep.csv (`paa sweep studies/sweep_default.toml`):
+// every 50th point recomputed by sweep_row gives its row: the same status and every figure
+// within kSameRunTolerance.
+TEST(Sweep, CommittedSweepRowsAreReproduced) {
+  const SweepStudy s = read_sweep_study(
+      read_study(testing::source_path("studies/sweep_default.toml").string(), {"sweep"}));
+  const auto points = sweep_points(s);
+  const std::vector<std::string> lines =
+      text_lines(read_file(testing::source_path("results/studies/sweep/sweep.csv").string()));
+  ASSERT_EQ(lines.size(), points.size() + 1);
+  // [-] relative: the same simulation at the same rtol; only the summation order of a figure
+  // may differ between builds (1e-12 relative), far inside this.
+  constexpr double kSameRunTolerance = 1e-9;
+  const size_t status = 1 + s.parameters.size();
+  int checked = 0;
+  for (size_t i = 0; i < points.size(); i += 50, ++checked) {
+    std::vector<std::string> committed;
+    ASSERT_TRUE(split_csv_line(lines[i + 1], &committed));
+    const std::vector<std::string> ours = sweep_row(s, static_cast<long>(i), points[i]);
+    ASSERT_EQ(ours.size(), committed.size());
+    EXPECT_EQ(ours[status], committed[status]) << lines[i + 1];
+    for (size_t c = status + 1; c < ours.size(); ++c) {
+      if (committed[c].empty()) {
+        EXPECT_TRUE(ours[c].empty()) << lines[i + 1];
+        continue;
+      }
+      const double v = std::stod(committed[c]);
+      EXPECT_NEAR(std::stod(ours[c]), v, kSameRunTolerance * std::abs(v) + 1e-300)
+          << "column " << c << ": " << lines[i + 1];
+    }
+  }
+  EXPECT_GE(checked, 30);
 }
 
 }  // namespace
