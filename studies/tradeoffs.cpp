@@ -28,7 +28,8 @@ TradeoffMode mode_of(const OptimizationResult& r, bool robust, bool worst_cases_
   return m;
 }
 
-TradeoffPoint optimise_point(const TradeoffSpec& spec, TradeoffAxis axis, double limit) {
+TradeoffPoint optimise_point(const TradeoffSpec& spec, unsigned threads, TradeoffAxis axis,
+                             double limit) {
   const double t0 = now_seconds();
   TradeoffPoint pt;
   pt.axis = axis;
@@ -46,8 +47,8 @@ TradeoffPoint optimise_point(const TradeoffSpec& spec, TradeoffAxis axis, double
                                     ThresholdMode mode, const OptimizerSettings& settings) {
     return optimize_design(evaluator, mode, settings);
   };
-  const RobustOptimization r = optimize_robust(pt.problem, spec.fixed, spec.adaptive, spec.threads,
-                                               run_mode, spec.robust_rounds);
+  const RobustOptimization r =
+      optimize_robust(pt.problem, spec.fixed, spec.adaptive, threads, run_mode, spec.robust_rounds);
   pt.problem = r.problem;  // with the working set its designs were optimised on
   pt.fixed = mode_of(r.fixed, r.robust, r.fixed_holds);
   pt.adaptive = mode_of(r.adaptive, r.robust, r.adaptive_holds);
@@ -88,24 +89,28 @@ std::vector<double> parse_limit_range(const std::string& text, const std::string
   return values;
 }
 
-TradeoffResult run_tradeoffs(const TradeoffSpec& spec,
-                             const std::function<void(const std::string&)>& progress) {
+TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context) {
   const double t0 = now_seconds();
   TradeoffResult result;
   result.seed = spec.fixed.seed;
   result.source = spec.problem.source;
   const size_t total = spec.deceleration_limits.size() + spec.stroke_limits.size();
   auto run = [&](TradeoffAxis axis, double limit, const std::string& shown) {
-    result.points.push_back(optimise_point(spec, axis, limit));
+    if (context.cancelled()) {
+      result.cancelled = true;
+      return;
+    }
+    result.points.push_back(optimise_point(spec, context.resolved_threads(), axis, limit));
     const TradeoffPoint& pt = result.points.back();
-    if (!progress) return;
+    context.report("tradeoffs", static_cast<long>(result.points.size()), static_cast<long>(total));
     if (!pt.infeasible.empty()) {
-      progress(fmt::format("[{}/{}] {} {}: infeasible before optimising ({})", result.points.size(),
-                           total, axis_name(axis), shown, pt.infeasible.front()));
+      context.say(fmt::format("[{}/{}] {} {}: infeasible before optimising ({})",
+                              result.points.size(), total, axis_name(axis), shown,
+                              pt.infeasible.front()));
     } else {
-      progress(fmt::format("[{}/{}] {} {}: fixed {}, adaptive {}, {:.1f} s", result.points.size(),
-                           total, axis_name(axis), shown, mode_line(pt.fixed),
-                           mode_line(pt.adaptive), pt.wall_time));
+      context.say(fmt::format("[{}/{}] {} {}: fixed {}, adaptive {}, {:.1f} s",
+                              result.points.size(), total, axis_name(axis), shown,
+                              mode_line(pt.fixed), mode_line(pt.adaptive), pt.wall_time));
     }
   };
   for (double a : spec.deceleration_limits)

@@ -10,20 +10,20 @@
 // infeasibility_reasons, e.g. a deceleration below v^2/(2 s)) is a point with its reason and
 // no optimisation.
 //
-// run_tradeoffs computes (no files, no stderr; progress through the callback);
-// write_tradeoffs writes DIR/tradeoffs.csv (one row per point and mode, SI units in the
-// column names), tradeoffs.md, tradeoffs_deceleration.png, tradeoffs_stroke.png and
-// designs/<axis>_<value>_<mode>.toml (each a config `paa simulate` runs, the adaptive one with
-// its [controller.force_ref_schedule]).
+// run_tradeoffs computes (no files, no stderr; threads, progress, a log line per point and
+// cancel, between points, through the JobContext); app/tradeoffs_report.h write_tradeoffs writes
+// DIR/tradeoffs.csv (one row per point and mode, SI units in the column names), tradeoffs.md,
+// tradeoffs_deceleration.png, tradeoffs_stroke.png and designs/<axis>_<value>_<mode>.toml (each a
+// config `paa simulate` runs, the adaptive one with its [controller.force_ref_schedule]).
 #pragma once
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
+#include "studies/job_context.h"
 
 namespace paa {
 
@@ -34,8 +34,8 @@ struct TradeoffSpec {
   std::vector<double> deceleration_limits;  // [m/s^2]
   std::vector<double> stroke_limits;        // [m], each <= the device's stroke
   OptimizerSettings fixed, adaptive;        // as paa optimize's stages (seed included)
-  unsigned threads = 0;                     // 0: all cores
   int robust_rounds = 2;
+  std::vector<std::string> warnings;  // the problem's (its device tables' plausibility)
 };
 
 struct TradeoffMode {
@@ -58,14 +58,13 @@ struct TradeoffPoint {
 
 struct TradeoffResult {
   std::vector<TradeoffPoint> points;
+  bool cancelled = false;  // the context's cancel was set: the points so far
   unsigned long seed = 0;
   std::string source;  // the problem's
   double wall_time = 0.0;
 };
 
-// progress(line): one line per finished point, on the calling thread.
-TradeoffResult run_tradeoffs(const TradeoffSpec& spec,
-                             const std::function<void(const std::string&)>& progress = {});
+TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context = {});
 
 nlohmann::json to_json(const TradeoffResult& result);
 

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/text.h"
 #include "studies/io.h"
 #include "studies/summary.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -49,12 +52,6 @@ points = 3
 stroke_used = { max = 0.06 }
 )";
 
-std::string temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("paa_sweep_test_" + name);
-  fs::remove_all(p);
-  return p.string();
-}
-
 TEST(Sweep, PointEqualsDirectSimulation) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   const auto points = sweep_points(s);
@@ -89,10 +86,9 @@ TEST(Sweep, PointEqualsDirectSimulation) {
 TEST(Sweep, ResumedEqualsUninterrupted) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.plots = false;
   o.quiet = true;
   o.threads = 2;
-  o.out_dir = temp_dir("full");
+  o.out_dir = testing::fresh_dir("full").string();
   const SweepRunReport full = run_sweep(s, o);
   EXPECT_EQ(full.points, 18);
   EXPECT_EQ(full.chunks, 5);
@@ -103,7 +99,7 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
 
   // "Interrupted": two chunks and the merged file lost.
   SweepRunOptions r = o;
-  r.out_dir = temp_dir("resumed");
+  r.out_dir = testing::fresh_dir("resumed").string();
   r.threads = 1;
   run_sweep(s, r);
   fs::remove(r.out_dir + "/parts/chunk_000001.csv");
@@ -136,10 +132,9 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
 TEST(Sweep, AStudyWhoseCommentChangesStillResumes) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.plots = false;
   o.quiet = true;
   o.threads = 1;
-  o.out_dir = temp_dir("comment");
+  o.out_dir = testing::fresh_dir("comment").string();
   EXPECT_EQ(run_sweep(s, o).computed, 18);
   std::string commented = std::string("# a note added after the run\n") + kStudy;
   commented.replace(commented.find("force_ref = 400.0"), 17, "force_ref = 4.0e2  # [N]\n");
@@ -158,10 +153,9 @@ TEST(Sweep, AStudyWhoseCommentChangesStillResumes) {
 TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.plots = false;
   o.quiet = true;
   o.threads = 1;
-  o.out_dir = temp_dir("progress");
+  o.out_dir = testing::fresh_dir("progress").string();
   std::vector<std::pair<long, long>> reports;
   o.on_progress = [&](long done, long total) { reports.emplace_back(done, total); };
   run_sweep(s, o);
@@ -173,7 +167,7 @@ TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   // A hook that throws at the second chunk: no further chunk starts (one thread), run_sweep
   // rethrows, the two finished parts stay and no sweep.csv is written.
   SweepRunOptions stop = o;
-  stop.out_dir = temp_dir("stopped");
+  stop.out_dir = testing::fresh_dir("stopped").string();
   long calls = 0;
   stop.on_progress = [&](long, long) {
     if (++calls == 2) throw std::runtime_error("stop");
@@ -268,6 +262,40 @@ TEST(Sweep, StudyErrorsNameFileTableAndKey) {
       std::string::npos);
   // A config rule is still the config reader's, with its message.
   EXPECT_NE(message(with("mass = 3.0", "mass = -3.0")).find("[test] mass"), std::string::npos);
+}
+
+// The committed results/studies/sweep/sweep.csv (`paa sweep studies/sweep_default.toml`):
+// every 50th point recomputed by sweep_row gives its row: the same status and every figure
+// within kSameRunTolerance.
+TEST(Sweep, CommittedSweepRowsAreReproduced) {
+  const SweepStudy s = read_sweep_study(
+      read_study(testing::source_path("studies/sweep_default.toml").string(), {"sweep"}));
+  const auto points = sweep_points(s);
+  const std::vector<std::string> lines =
+      text_lines(read_file(testing::source_path("results/studies/sweep/sweep.csv").string()));
+  ASSERT_EQ(lines.size(), points.size() + 1);
+  // [-] relative: the same simulation at the same rtol; only the summation order of a figure
+  // may differ between builds (1e-12 relative), far inside this.
+  constexpr double kSameRunTolerance = 1e-9;
+  const size_t status = 1 + s.parameters.size();
+  int checked = 0;
+  for (size_t i = 0; i < points.size(); i += 50, ++checked) {
+    std::vector<std::string> committed;
+    ASSERT_TRUE(split_csv_line(lines[i + 1], &committed));
+    const std::vector<std::string> ours = sweep_row(s, static_cast<long>(i), points[i]);
+    ASSERT_EQ(ours.size(), committed.size());
+    EXPECT_EQ(ours[status], committed[status]) << lines[i + 1];
+    for (size_t c = status + 1; c < ours.size(); ++c) {
+      if (committed[c].empty()) {
+        EXPECT_TRUE(ours[c].empty()) << lines[i + 1];
+        continue;
+      }
+      const double v = std::stod(committed[c]);
+      EXPECT_NEAR(std::stod(ours[c]), v, kSameRunTolerance * std::abs(v) + 1e-300)
+          << "column " << c << ": " << lines[i + 1];
+    }
+  }
+  EXPECT_GE(checked, 30);
 }
 
 }  // namespace

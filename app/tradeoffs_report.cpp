@@ -1,17 +1,13 @@
-// tradeoffs_command.cpp: `paa tradeoffs [PROBLEM.toml]` (studies/tradeoffs.h): flags -> spec,
-// run, write, exit code; and write_tradeoffs, the report of a TradeoffResult.
-#include "studies/tradeoffs_command.h"
+// tradeoffs_report.cpp: write_tradeoffs, the report of a TradeoffResult (app/tradeoffs_report.h).
+#include "app/tradeoffs_report.h"
 
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
+#include <filesystem>
 
+#include "app/tradeoffs_report.h"
 #include "core/text.h"
-#include "studies/cli_checks.h"
-#include "studies/commands.h"
 #include "studies/io.h"
-#include "studies/output_folder.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
 
@@ -62,8 +58,11 @@ std::string plot_cell(const TradeoffMode& m) {
 
 }  // namespace
 
-void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
+void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots,
                      const std::string& command) {
+  const auto file = [&dir](const std::string& name) {
+    return (std::filesystem::path(dir) / name).string();
+  };
   std::vector<std::string> header = {
       "axis",         "deceleration_limit [m/s^2]", "stroke_limit [m]", "mode", "feasible", "holds",
       "objective [-]"};
@@ -87,7 +86,7 @@ void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
                         "fixed design file", "adaptive design file"});
   MarkdownTable md_str({"stroke limit", "fixed", "adaptive", "adaptive - fixed",
                         "fixed design file", "adaptive design file"});
-  make_directories(folder.path("designs"));
+  make_directories(file("designs"));
   for (const TradeoffPoint& p : r.points) {
     std::string files[2];
     int k = 0;
@@ -104,7 +103,7 @@ void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
         row.push_back(m->feasible ? format_number(m->point[i]) : "");
       if (m->feasible) {
         files[k] = design_file(p, name);
-        folder.write(files[k], design_toml(p, *m, k == 1, r.seed));
+        write_file_atomic(file(files[k]), design_toml(p, *m, k == 1, r.seed));
       }
       row.push_back(files[k]);
       row.push_back(p.infeasible.empty() ? "" : p.infeasible.front());
@@ -130,10 +129,10 @@ void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
       str.add_row({format_number(p.limit * 1e3), plot_cell(p.fixed), plot_cell(p.adaptive)});
     }
   }
-  folder.write("tradeoffs.csv", csv.str());
-  folder.write("tradeoffs.json", json_text(to_json(r)));
-  folder.write("tradeoffs_deceleration.csv", dec.str());
-  folder.write("tradeoffs_stroke.csv", str.str());
+  write_file_atomic(file("tradeoffs.csv"), csv.str());
+  write_file_atomic(file("tradeoffs.json"), json_text(to_json(r)));
+  write_file_atomic(file("tradeoffs_deceleration.csv"), dec.str());
+  write_file_atomic(file("tradeoffs_stroke.csv"), str.str());
   md += "## Against the deceleration limit\n\n" + md_dec.str() + "\n";
   md += "## Against the stroke limit\n\n" + md_str.str() + "\n";
   if (plots) {
@@ -144,12 +143,12 @@ void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
           {file, "1", "3", "adaptive threshold", 1.0, 1.0, "linespoints", "pt 5"}};
     };
     const PlotStyle style(900, 600, "outside right top", 1.5, /*x_tight=*/false);
-    if (!plot_lines(folder.staging(), "tradeoffs_deceleration",
+    if (!plot_lines(dir, "tradeoffs_deceleration",
                     "Best worst-case absorbed fraction against the deceleration limit",
                     "deceleration limit [g]", "worst-case absorbed fraction [-]",
                     curves("tradeoffs_deceleration.csv"), &err, style))
       md += "\nPlot failed: " + err + "\n";
-    if (!plot_lines(folder.staging(), "tradeoffs_stroke",
+    if (!plot_lines(dir, "tradeoffs_stroke",
                     "Best worst-case absorbed fraction against the stroke limit",
                     "stroke limit [mm]", "worst-case absorbed fraction [-]",
                     curves("tradeoffs_stroke.csv"), &err, style))
@@ -158,92 +157,7 @@ void write_tradeoffs(OutputFolder& folder, const TradeoffResult& r, bool plots,
         "\nPlots: tradeoffs_deceleration.png, tradeoffs_stroke.png (a missing point: no "
         "feasible design).\n";
   }
-  folder.write("tradeoffs.md", md);
-}
-
-void register_tradeoffs(CLI::App& app) {
-  struct Args {
-    std::string problem_path;
-    std::string out = "out/tradeoffs";
-    std::string deceleration = "10:25:6";
-    std::string stroke = "50:90:5";
-    unsigned long seed = 1;
-    long evaluations = 3000, adaptive_evaluations = 300;
-    unsigned threads = 0;
-    int robust_rounds = 2;
-    bool plots = true;
-  };
-  auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "tradeoffs",
-      "what each limit buys: the best fixed and adaptive designs against the deceleration limit "
-      "and against the stroke limit (issue 12)");
-  cmd->add_option("problem", a->problem_path,
-                  "problem file (TOML, as paa optimize); default: "
-                  "built-in");
-  cmd->add_option("--out", a->out, "output folder")->capture_default_str();
-  cmd->add_option("--deceleration-limits", a->deceleration,
-                  "START:STOP:COUNT in g (9.80665 m/s^2), at the problem's stroke limit")
-      ->capture_default_str();
-  cmd->add_option("--stroke-limits", a->stroke,
-                  "START:STOP:COUNT in mm, at the problem's deceleration limit")
-      ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed of the stochastic stages (printed)")
-      ->check(seed_check())
-      ->capture_default_str();
-  cmd->add_option("--evaluations", a->evaluations, "as paa optimize --evaluations")
-      ->check(CLI::Range(1L, 1000000L))
-      ->capture_default_str();
-  cmd->add_option("--adaptive-evaluations", a->adaptive_evaluations,
-                  "as paa optimize --adaptive-evaluations")
-      ->check(CLI::Range(1L, 1000000L))
-      ->capture_default_str();
-  cmd->add_option("--robust-rounds", a->robust_rounds, "as paa optimize --robust-rounds")
-      ->check(CLI::Range(1, 5))
-      ->capture_default_str();
-  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")
-      ->check(threads_check());
-  cmd->add_flag("--no-plots{false}", a->plots, "skip the PNG plots");
-  cmd->callback([a]() {
-    TradeoffSpec spec;
-    spec.problem =
-        a->problem_path.empty() ? default_design_problem() : load_design_problem(a->problem_path);
-    spec.deceleration_limits =
-        parse_limit_range(a->deceleration, "--deceleration-limits", kStandardGravity);
-    spec.stroke_limits = parse_limit_range(a->stroke, "--stroke-limits", 1e-3);
-    const double stroke = spec.problem.base.device.geometry.stroke;
-    if (spec.stroke_limits.back() > stroke) {
-      throw InputError("--stroke-limits " + a->stroke,
-                       fmt::format("every stroke limit must be <= [device] stroke = {} mm",
-                                   format_number(stroke * 1e3)));
-    }
-    // paa optimize's stages (studies/optimize_command.cpp).
-    spec.fixed.seed = a->seed;
-    spec.fixed.global_evaluations = a->evaluations;
-    spec.fixed.local_evaluations = std::max<long>(1, a->evaluations / 5);
-    spec.adaptive = spec.fixed;
-    spec.adaptive.global_evaluations = a->adaptive_evaluations;
-    spec.adaptive.local_evaluations = std::max<long>(1, a->adaptive_evaluations / 3);
-    spec.threads = a->threads;
-    spec.robust_rounds = a->robust_rounds;
-    std::string command = "paa tradeoffs";
-    if (!a->problem_path.empty()) command += " " + a->problem_path;
-    command += " --deceleration-limits " + a->deceleration + " --stroke-limits " + a->stroke +
-               " --seed " + std::to_string(a->seed) + " --out " + a->out;
-    OutputFolder folder(a->out, "tradeoffs");  // locked before the work, written at the end
-    std::cerr << fmt::format("paa tradeoffs: {}, seed {}, {} points\n", spec.problem.source,
-                             a->seed, spec.deceleration_limits.size() + spec.stroke_limits.size());
-    const TradeoffResult r =
-        run_tradeoffs(spec, [](const std::string& line) { std::cerr << "  " << line << "\n"; });
-    write_tradeoffs(folder, r, a->plots, command);
-    folder.commit();
-    std::cout << "paa tradeoffs: wrote " << a->out
-              << "/tradeoffs.md, tradeoffs.csv, tradeoffs.json, designs/"
-              << (a->plots ? ", tradeoffs_deceleration.png, tradeoffs_stroke.png" : "") << "\n";
-    bool any = false;
-    for (const TradeoffPoint& p : r.points) any = any || p.fixed.feasible || p.adaptive.feasible;
-    if (!any) command_exit_code() = exit_code(ExitCode::kNegative);
-  });
+  write_file_atomic(file("tradeoffs.md"), md);
 }
 
 }  // namespace paa

@@ -1,7 +1,7 @@
-// optimize_command_test.cpp: `paa optimize` (studies/optimize_command.h) run in-process: an
+// optimize_command_test.cpp: `paa optimize` (app/optimize_command.h) run in-process: an
 // infeasible problem ends with exit code 3 and writes nothing; a small problem end to end
 // writes a design that `paa simulate` can load and that keeps every limit on CVODE.
-#include "studies/optimize_command.h"
+#include "app/optimize_command.h"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing)
   a.problem_path = file.string();
   a.out_dir = (dir / "out").string();
   ::testing::internal::CaptureStderr();
-  const int code = run_optimize(a);
+  const int code = optimize_command(a);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(code, 3);
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -51,7 +51,7 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
   a.problem_path = file.string();
   a.out_dir = (dir / "out").string();
   try {
-    run_optimize(a);
+    optimize_command(a);
     FAIL() << "accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -77,7 +77,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.plots = false;
   a.bound_intervals = 20;
   a.samples = 20;
-  ASSERT_EQ(run_optimize(a), 0);
+  ASSERT_EQ(optimize_command(a), 0);
   const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
   EXPECT_EQ(r["seed"], 1);
   ASSERT_TRUE(r["fixed"]["evaluation"]["feasible"].get<bool>());

@@ -1,13 +1,13 @@
-// paa tradeoffs (studies/tradeoffs.h): a point is the problem with one limit replaced and
-// optimised as paa optimize optimises it; a limit no design can meet is named, not optimised;
-// every feasible design is a file paa simulate loads.
+// paa tradeoffs (studies/tradeoffs.h, its report app/tradeoffs_report.h): a point is the
+// problem with one limit replaced and optimised as paa optimize optimises it; a limit no
+// design can meet is named, not optimised; every feasible design is a file paa simulate loads.
 #include "studies/tradeoffs.h"
 
 #include <gtest/gtest.h>
 
+#include "app/tradeoffs_report.h"
 #include "core/input_error.h"
 #include "optim/robust_design.h"
-#include "studies/tradeoffs_command.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -25,7 +25,6 @@ TradeoffSpec small_spec() {
   s.adaptive = s.fixed;
   s.adaptive.global_evaluations = 6;
   s.adaptive.local_evaluations = 2;
-  s.threads = 2;
   return s;
 }
 
@@ -35,7 +34,10 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
   spec.deceleration_limits = {2.0 * kStandardGravity, 15.0 * kStandardGravity};
   spec.stroke_limits = {0.08};
   std::vector<std::string> lines;
-  const TradeoffResult r = run_tradeoffs(spec, [&](const std::string& l) { lines.push_back(l); });
+  JobContext context;
+  context.threads = 2;
+  context.log = [&](const std::string& l) { lines.push_back(l); };
+  const TradeoffResult r = run_tradeoffs(spec, context);
   ASSERT_EQ(r.points.size(), 3u);
   EXPECT_EQ(lines.size(), 3u);
   EXPECT_EQ(r.seed, 3u);
@@ -53,7 +55,7 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
   const ModeOptimizer plain = [](const std::string&, const DesignEvaluator& e, ThresholdMode m,
                                  const OptimizerSettings& s) { return optimize_design(e, m, s); };
   const RobustOptimization direct =
-      optimize_robust(p, spec.fixed, spec.adaptive, spec.threads, plain, spec.robust_rounds);
+      optimize_robust(p, spec.fixed, spec.adaptive, 2, plain, spec.robust_rounds);
   const TradeoffPoint& at15 = r.points[1];
   EXPECT_TRUE(at15.infeasible.empty());
   EXPECT_EQ(at15.problem.deceleration_limit, p.deceleration_limit);
@@ -68,11 +70,7 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
 
   // The report: every feasible design is a config paa simulate loads, with the point's limit.
   const std::filesystem::path dir = testing::fresh_dir();
-  {
-    OutputFolder folder(dir.string(), "tradeoffs");
-    write_tradeoffs(folder, r, /*plots=*/false, "paa tradeoffs (test)");
-    folder.commit();
-  }
+  write_tradeoffs(r, dir.string(), /*plots=*/false, "paa tradeoffs (test)");
   for (const char* f : {"tradeoffs.csv", "tradeoffs.json", "tradeoffs.md"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   ASSERT_TRUE(at15.fixed.feasible && at15.adaptive.feasible);  // 15 g at 2-3 m/s: easy

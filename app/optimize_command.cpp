@@ -1,0 +1,167 @@
+// optimize_command.cpp: `paa optimize` (app/optimize_command.h): flags to the spec, the
+// pre-checks (the problem written out, what no design can do, the size of the job), the run
+// (studies/optimize.h) with its progress and evaluation log, the files
+// (app/optimize_report.h) and the exit code.
+#include "app/optimize_command.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/optimize_report.h"
+#include "app/optimize_report_robust.h"
+#include "app/terminal_context.h"
+#include "optim/design_problem.h"
+#include "optim/nlopt_driver.h"
+#include "studies/cli_checks.h"
+#include "studies/io.h"
+#include "studies/optimize.h"
+#include "studies/output_folder.h"
+
+namespace paa {
+namespace {
+
+namespace fs = std::filesystem;
+
+OptimizeSpec spec_from(const OptimizeArgs& a) {
+  OptimizeSpec spec = read_optimize(a.problem_path);
+  spec.seed = a.seed;
+  spec.evaluations = a.evaluations;
+  spec.adaptive_evaluations = a.adaptive_evaluations;
+  spec.global = kGlobalAlgorithmNames.parse(a.global, "--global");
+  spec.bound = a.bound;
+  spec.compare_global = a.compare_global;
+  spec.bound_intervals = a.bound_intervals;
+  spec.samples = a.samples;
+  spec.robust_rounds = a.robust_rounds;
+  spec.ideal = a.ideal;
+  return spec;
+}
+
+void write_problem_file(const OptimizeArgs& a, const DesignProblem& problem) {
+  write_file_atomic(a.write_problem,
+                    "# Design problem of `paa optimize` (optim/design_problem.h), written by\n"
+                    "# `paa optimize" +
+                        (a.problem_path.empty() ? std::string() : " " + a.problem_path) +
+                        " --write-problem " + a.write_problem + "`. SI units.\n" +
+                        design_problem_toml(problem));
+  std::fprintf(stderr, "paa optimize: wrote %s\n", a.write_problem.c_str());
+}
+
+// The run's evaluations into evaluations.csv of the staging folder, flushed per line.
+class EvaluationFile : public EvaluationSink {
+ public:
+  explicit EvaluationFile(const std::string& path) : log_(path) {}
+  void append(const std::string& run, long evaluation, const std::string& stage,
+              const DesignPoint& x, const DesignEvaluation& e) override {
+    log_.append(run, evaluation, stage, x, e);
+  }
+
+ private:
+  EvaluationLog log_;
+};
+
+}  // namespace
+
+int optimize_command(const OptimizeArgs& a) {
+  const OptimizeSpec spec = spec_from(a);
+  const DesignProblem& problem = spec.problem;
+  if (!a.write_problem.empty()) {
+    write_problem_file(a, problem);
+    return exit_code(ExitCode::kDone);
+  }
+  std::fprintf(stderr, "paa optimize: %s, seed %lu, global %s, %ld evaluations\n",
+               problem.source.c_str(), a.seed, a.global.c_str(), a.evaluations);
+  // 1. What no design can do: refused before the folder is touched.
+  const std::vector<std::string> reasons = infeasibility_reasons(problem);
+  if (!reasons.empty()) {
+    for (const std::string& r : reasons) {
+      std::fprintf(stderr, "paa optimize: infeasible problem %s: %s\n", problem.source.c_str(),
+                   r.c_str());
+    }
+    std::fprintf(stderr, "paa optimize: nothing written\n");
+    return exit_code(ExitCode::kNegative);
+  }
+  for (const std::string& w : problem.base.warnings)
+    std::fprintf(stderr, "paa optimize: warning: %s\n", w.c_str());
+  check_optimize_work(spec, a.threads, a.force, "paa optimize");
+  // Locked before any work; nothing in the folder changes until the whole report is staged.
+  OutputFolder folder(a.out_dir, "optimize");
+  EvaluationFile evaluations((fs::path(folder.staging()) / "evaluations.csv").string());
+  TerminalContext terminal(a.threads);
+  terminal.context().evaluation_sink = &evaluations;
+  const OptimizeResult result = run_optimize(spec, terminal.context());
+  terminal.finish();
+  for (const std::string& e : write_optimize(result, folder.staging(), {a.plots}))
+    std::fprintf(stderr, "paa optimize: plot: %s\n", e.c_str());
+  folder.commit();
+  std::fprintf(stderr, "paa optimize: wrote %s (%ld simulations, %.1f s)\n", a.out_dir.c_str(),
+               result.simulations, result.wall_time);
+  if (!result.any_feasible()) {
+    std::fprintf(stderr, "paa optimize: no design kept every limit: no design.toml written\n");
+    return exit_code(ExitCode::kNegative);
+  }
+  return exit_code(ExitCode::kDone);
+}
+
+void register_optimize(CLI::App& app) {
+  auto args = std::make_shared<OptimizeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize",
+      "design optimisation over an impact-speed range: fixed and adaptive force thresholds "
+      "(NLopt), CVODE check, Ipopt bound; exit code 3 for an infeasible problem or no feasible "
+      "design");
+  cmd->add_option("problem", args->problem_path,
+                  "problem file (TOML: [problem], [design] and device tables); default: built-in");
+  cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the stochastic stages (printed)")
+      ->check(seed_check())
+      ->capture_default_str();
+  cmd->add_option("--evaluations", args->evaluations,
+                  "global-stage design evaluations of the fixed mode (COBYLA: N/5)")
+      ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  cmd->add_option("--adaptive-evaluations", args->adaptive_evaluations,
+                  "global-stage design evaluations of the adaptive mode (COBYLA: N/3); each runs "
+                  "the inner force_ref search at every speed (~70 simulations per speed)")
+      ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  cmd->add_option("--global", args->global, "NLopt global algorithm")
+      ->check(CLI::IsMember(kGlobalAlgorithmNames.names()))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")
+      ->check(threads_check());
+  cmd->add_flag("--force", args->force, "start a job estimated to run longer than 30 min");
+  cmd->add_option("--bound-intervals", args->bound_intervals,
+                  "collocation intervals of the Ipopt bound")
+      ->check(CLI::Range(10, 2000))
+      ->capture_default_str();
+  cmd->add_option("--write-problem", args->write_problem,
+                  "write the problem (default: the built-in one) as TOML to this file and stop");
+  cmd->add_flag("--no-compare-global{false}", args->compare_global,
+                "skip the measured comparison of the global algorithms (fixed mode)");
+  cmd->add_flag("--no-bound{false}", args->bound, "skip the Ipopt bound");
+  cmd->add_option("--samples", args->samples,
+                  "robust design: fresh seeded samples of the uncertain parameters each design "
+                  "is checked on (CVODE); 0 skips")
+      ->check(CLI::Range(0L, 100000L))
+      ->capture_default_str();
+  cmd->add_option("--robust-rounds", args->robust_rounds,
+                  "robust design: most rounds of optimisation on a growing set of worst cases")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->add_flag("--no-ideal{false}", args->ideal,
+                "skip the ideal relay's optimum (what the ideal relay promises)");
+  cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
+  cmd->callback([args]() {
+    // Exit code 3: infeasible problem, 4: no feasible design (after every file was written).
+    command_exit_code() = optimize_command(*args);
+  });
+}
+
+}  // namespace paa

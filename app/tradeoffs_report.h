@@ -1,0 +1,17 @@
+// tradeoffs_report.h: the report of `paa tradeoffs` (studies/tradeoffs.h says what it holds).
+#pragma once
+
+#include <string>
+
+#include "studies/tradeoffs.h"
+
+namespace paa {
+
+// Writes in `dir` (the command's staging folder, app/study_command.h): tradeoffs.csv,
+// tradeoffs.json, tradeoffs.md, tradeoffs_deceleration.csv / tradeoffs_stroke.csv (the plots'
+// data), the PNG plots (when `plots`) and designs/*.toml. `command` is the command line the report
+// names.
+void write_tradeoffs(const TradeoffResult& result, const std::string& dir, bool plots,
+                     const std::string& command);
+
+}  // namespace paa
