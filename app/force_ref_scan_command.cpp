@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/force_ref_scan_report.h"
 #include "app/terminal_context.h"
+#include "studies/cli_checks.h"
 #include "studies/force_ref_scan.h"
 #include "studies/output_folder.h"
 
@@ -15,14 +16,15 @@ namespace paa {
 namespace {
 
 struct ForceRefScanArgs {
-  std::string problem_path;  // empty: the issue-3 problem with the ideal relay
+  std::string problem_path;       // empty: the issue-3 problem with the ideal relay
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
   std::string out = "out/force-ref-scan";
   bool plots = true;
 };
 
 void force_ref_scan_command(const ForceRefScanArgs& a) {
   const DesignProblem problem =
-      a.problem_path.empty() ? ideal_relay_design_problem() : load_design_problem(a.problem_path);
+      load_design_problem_or(a.problem_path, parse_overrides(a.sets), ideal_relay_design_problem);
   std::string command = "paa force-ref-scan";
   if (!a.problem_path.empty()) command += " " + a.problem_path;
   command += " --out " + a.out;
@@ -46,6 +48,7 @@ void register_force_ref_scan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "force-ref-scan",
       "the optimiser's force_ref scan through the valve-opening boundary, both paths (issue 9)");
+  add_set_option(cmd, &args->sets, "problem file (or the built-in problem)");
   cmd->add_option(
       "problem", args->problem_path,
       "problem file (TOML, as paa optimize); default: the issue-3 problem with the ideal relay");

@@ -29,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 OptimizeSpec spec_from(const OptimizeArgs& a) {
-  OptimizeSpec spec = read_optimize(a.problem_path);
+  OptimizeSpec spec = read_optimize(a.problem_path, parse_overrides(a.sets));
   spec.seed = a.seed;
   spec.evaluations = a.evaluations;
   spec.adaptive_evaluations = a.adaptive_evaluations;
@@ -116,6 +116,7 @@ void register_optimize(CLI::App& app) {
       "design optimisation over an impact-speed range: fixed and adaptive force thresholds "
       "(NLopt), CVODE check, Ipopt bound; exit code 3 for an infeasible problem or no feasible "
       "design");
+  add_set_option(cmd, &args->sets, "problem file (or the built-in problem)");
   cmd->add_option("problem", args->problem_path,
                   "problem file (TOML: [problem], [design] and device tables); default: built-in");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();

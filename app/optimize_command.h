@@ -13,11 +13,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace paa {
 
 struct OptimizeArgs {
-  std::string problem_path;  // empty: the built-in default problem
+  std::string problem_path;       // empty: the built-in default problem
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
   std::string out_dir = "out/optimize";
   unsigned long seed = 1;              // of the stochastic stages (printed)
   long evaluations = 3000;             // fixed mode's global stage (COBYLA: N/5 per start)

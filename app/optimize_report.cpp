@@ -503,6 +503,8 @@ nlohmann::json to_json(const OptimizeResult& res) {
   const DesignProblem& problem = res.problem();
   const DesignPoint& paper_x = res.paper_point;
   return {
+      {"format", "paa-optimize/1"},
+      {"provenance", provenance_json(problem.base, res.spec.seed)},
       {"units", "SI: m, m^2, m^3, kg, s, N, Pa (absolute), m/s^2; margins (limit - value)/limit"},
       {"problem", problem_json(problem)},
       {"seed", res.spec.seed},

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/commands.h"
-#include "app/version.h"
+#include "core/version.h"
 #include "studies/cli_checks.h"
 #include "studies/output_folder.h"
 

@@ -16,13 +16,14 @@ namespace {
 
 struct SensitivityArgs {
   std::string study;
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
   std::string out = "out/sensitivity";
   int threads = 0;  // 0: every core
   bool force = false;
 };
 
 int sensitivity_command(const SensitivityArgs& a) {
-  const SensitivitySpec spec = read_sensitivity(a.study);
+  const SensitivitySpec spec = read_sensitivity(a.study, parse_overrides(a.sets));
   if (spec.global) {
     std::printf("paa sensitivity: global seed %llu (Morris), %llu (Saltelli)\n",
                 static_cast<unsigned long long>(spec.morris.seed),
@@ -44,6 +45,7 @@ void register_sensitivity(CLI::App& app) {
                                  "Local (CVODES / finite differences) and global (Morris, Sobol) "
                                  "sensitivity tables of a design point");
   auto args = std::make_shared<SensitivityArgs>();
+  add_set_option(cmd, &args->sets, "study file");
   cmd->add_option("study", args->study, "study TOML file ([sensitivity] and config tables)")
       ->required();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();

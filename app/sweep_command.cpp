@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 
 struct SweepArgs {
   std::string study;
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
   std::string out = "out/sweep";
   int threads = 0;  // 0: every core
   bool restart = false;
@@ -50,7 +51,7 @@ void throughput_command(const SweepArgs& a, const SweepStudy& s) {
 }
 
 void sweep_command(const SweepArgs& a) {
-  const SweepStudy s = read_sweep_study(read_study(a.study, {"sweep"}));
+  const SweepStudy s = read_sweep_study(read_study(a.study, {"sweep"}, parse_overrides(a.sets)));
   for (const std::string& w : s.warnings)
     std::fprintf(stderr, "paa sweep: warning: %s\n", w.c_str());
   if (!a.throughput.empty()) return throughput_command(a, s);
@@ -80,6 +81,7 @@ void register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sweep", "Design-space sweep (grid or Latin hypercube) of a study file, resumable");
   auto args = std::make_shared<SweepArgs>();
+  add_set_option(cmd, &args->sets, "study file");
   cmd->add_option("study", args->study, "study TOML file ([sweep] table and config tables)")
       ->required();
   cmd->add_option("--out", args->out, "output folder (parts/, sweep.csv, summary.md, heat maps)")

@@ -16,6 +16,7 @@ namespace {
 
 struct ThresholdsArgs {
   std::string study;
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
   std::string out = "out/thresholds";
   int threads = 0;  // 0: every core
   bool force = false;
@@ -23,7 +24,7 @@ struct ThresholdsArgs {
 
 int thresholds_command(const ThresholdsArgs& a) {
   const ThresholdsResult result = run_study_command(
-      "thresholds", read_thresholds(a.study), a.out, a.threads,
+      "thresholds", read_thresholds(a.study, parse_overrides(a.sets)), a.out, a.threads,
       [&a](const ThresholdsSpec& s) { check_thresholds_work(s, a.threads, a.force); },
       run_thresholds, write_thresholds);
   std::printf("paa thresholds: %zu cells, %ld simulations; %s/thresholds.csv, thresholds.md\n",
@@ -37,6 +38,7 @@ void register_thresholds(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "thresholds", "Optimal relay force_ref (and hysteresis) per body mass and impact speed");
   auto args = std::make_shared<ThresholdsArgs>();
+  add_set_option(cmd, &args->sets, "study file");
   cmd->add_option("study", args->study, "study TOML file ([thresholds] and config tables)")
       ->required();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();

@@ -19,6 +19,7 @@ namespace paa {
 void register_tradeoffs(CLI::App& app) {
   struct Args {
     std::string problem_path;
+    std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
     std::string out = "out/tradeoffs";
     std::string deceleration = "10:25:4";
     std::string stroke = "60:90:4";
@@ -36,6 +37,7 @@ void register_tradeoffs(CLI::App& app) {
   cmd->add_option("problem", a->problem_path,
                   "problem file (TOML, as paa optimize); default: "
                   "built-in");
+  add_set_option(cmd, &a->sets, "problem file (or the built-in problem)");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--deceleration-limits", a->deceleration,
                   "START:STOP:COUNT in g (9.80665 m/s^2), at the problem's stroke limit")
@@ -62,7 +64,7 @@ void register_tradeoffs(CLI::App& app) {
   cmd->callback([a]() {
     TradeoffSpec spec;
     spec.problem =
-        a->problem_path.empty() ? default_design_problem() : load_design_problem(a->problem_path);
+        load_design_problem_or(a->problem_path, parse_overrides(a->sets), default_design_problem);
     spec.deceleration_limits =
         parse_limit_range(a->deceleration, "--deceleration-limits", kStandardGravity);
     spec.stroke_limits = parse_limit_range(a->stroke, "--stroke-limits", 1e-3);

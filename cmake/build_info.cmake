@@ -1,6 +1,6 @@
 # build_info.cmake: writes build_info.cpp (the git commit of the source tree, with "-dirty" when
 # it has uncommitted changes) at every build, touching the file only when its content changes so
-# that nothing recompiles otherwise. Run by the paa_build_info target (app/CMakeLists.txt):
+# that nothing recompiles otherwise. Run by the paa_build_info target (core/CMakeLists.txt):
 #   cmake -DSOURCE_DIR=... -DOUTPUT=... -P build_info.cmake
 # Outside a git checkout (a source tarball) the commit is "unknown".
 set(commit "unknown")

@@ -1,6 +1,19 @@
 # paa_core: the physics and the integrators. Knows nothing of optimisers or studies.
 file(GLOB PAA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(paa_core STATIC ${PAA_CORE_SOURCES})
+# The git commit, with the version and the build type, is what `paa --version` prints and every
+# report's provenance names (core/version.h).
+target_compile_definitions(paa_core PRIVATE PAA_VERSION="${PROJECT_VERSION}"
+                                            PAA_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+set(PAA_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_custom_target(paa_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PAA_BUILD_INFO}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${PAA_BUILD_INFO}
+  COMMENT "paa: the git commit of the sources"
+  VERBATIM)
+target_sources(paa_core PRIVATE ${PAA_BUILD_INFO})
+add_dependencies(paa_core paa_build_info)
 target_link_libraries(paa_core PUBLIC
   SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
   SUNDIALS::sunlinsoldense_shared

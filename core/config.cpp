@@ -21,6 +21,7 @@
 #include "core/input_file.h"
 #include "core/parameters.h"
 #include "core/recording.h"
+#include "core/text.h"
 #include "core/toml_reader.h"
 
 namespace paa {
@@ -353,6 +354,8 @@ Config parse_config(std::string_view toml_text, const std::string& source,
   toml::table root = parse_toml(toml_text, source, TomlSyntax::kScalars);
   apply_overrides(root, overrides, source);
   Config c = parse_tables(root, source, base_dir, /*strict=*/false, {});
+  c.source_hash = text_hash(toml_text);
+  for (const Override& o : overrides) c.overrides.push_back(o.text);
   if (root.empty()) {
     c.warnings.push_back(source +
                          ": no table at all (an empty file?): every value is the built-in default "
@@ -377,6 +380,14 @@ Config load_config(const std::string& path, const Overrides& overrides) {
   const std::string text = read_input_file(path, kConfigFile);
   const fs::path dir = p.parent_path();
   return parse_config(text, path, dir.empty() ? "." : dir.string(), overrides);
+}
+
+Config load_config_or_default(const std::string& path, const Overrides& overrides) {
+  if (!path.empty()) return load_config(path, overrides);
+  if (overrides.empty()) return default_config();
+  Config c = parse_config(to_toml(default_config()), "<built-in default>", ".", overrides);
+  c.source_hash.clear();  // not a file
+  return c;
 }
 
 std::string to_toml(const Config& config, const std::string& recording_path) {

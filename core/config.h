@@ -61,6 +61,10 @@ struct Config {
   DriveSpec drive;
   std::string note;    // [test] note
   std::string source;  // the file it came from, "<built-in default>" otherwise
+  // Provenance: the FNV-1a hash of the file's text (core/text.h text_hash; empty for the
+  // built-in default) and the --set overrides applied to it (core/overrides.h), as given.
+  std::string source_hash;
+  std::vector<std::string> overrides;
   // Implausible but possible values found when reading, one line each ("a.toml:3:9: [initial]
   // pressure = 20000: below the ambient pressure ..."); empty for default_config().
   std::vector<std::string> warnings;
@@ -99,6 +103,9 @@ Config parse_config_table(const toml::table& root, const std::string& source,
 // Reads and parses a file. A kinematic test without `recording` uses the csv beside it with
 // the same stem. Throws InputError (also for an unreadable file).
 Config load_config(const std::string& path, const Overrides& overrides = {});
+// load_config(path, overrides), or for an empty path the built-in default with the overrides
+// applied (under the same rules, as if the default were a file named "<built-in default>").
+Config load_config_or_default(const std::string& path, const Overrides& overrides);
 
 // Serialises a Config back to TOML that parse_config accepts (for design.toml and the like):
 // every table and key, floats in shortest round-trip form, so parsing the text gives back the

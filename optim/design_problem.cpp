@@ -17,6 +17,7 @@
 #include "core/input_file.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
+#include "core/text.h"
 #include "core/timer.h"
 #include "core/toml_reader.h"
 #include "optim/line_search.h"
@@ -383,6 +384,8 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
                                    const std::string& base_dir, const Overrides& overrides) {
   toml::table root = parse_toml(toml_text, source, TomlSyntax::kArrays);
   apply_overrides(root, overrides, source);
+  std::vector<std::string> override_texts;
+  for (const Override& o : overrides) override_texts.push_back(o.text);
   const toml::node* problem_node = root.get("problem");
   const toml::node* design_node = root.get("design");
   if (problem_node == nullptr) fail(fmt::format("{}: [problem]: missing table (required)", source));
@@ -406,6 +409,8 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
   table_options.test_table = false;
   DesignProblem p;
   p.base = parse_config_table(root, source, base_dir, table_options);
+  p.base.source_hash = text_hash(toml_text);
+  p.base.overrides = override_texts;
   p.source = source;
   const TomlTable pt(source, "problem", problem_node->as_table());
   pt.allow({"mass", "speed_min", "speed_max", "speeds", "stroke_limit", "deceleration_limit",
@@ -494,6 +499,17 @@ DesignProblem load_design_problem(const std::string& path, const Overrides& over
   const std::string text = read_input_file(path, kProblemFile);
   const fs::path dir = fs::path(path).parent_path();
   return parse_design_problem(text, path, dir.empty() ? "." : dir.string(), overrides);
+}
+
+DesignProblem load_design_problem_or(const std::string& path, const Overrides& overrides,
+                                     DesignProblem (*fallback)()) {
+  if (!path.empty()) return load_design_problem(path, overrides);
+  const DesignProblem built_in = fallback();
+  if (overrides.empty()) return built_in;
+  DesignProblem p =
+      parse_design_problem(design_problem_toml(built_in), built_in.source, ".", overrides);
+  p.base.source_hash.clear();  // not a file
+  return p;
 }
 
 std::string design_problem_toml(const DesignProblem& p) {

@@ -136,6 +136,10 @@ DesignProblem parse_design_problem(std::string_view toml_text, const std::string
                                    const std::string& base_dir = ".",
                                    const Overrides& overrides = {});
 DesignProblem load_design_problem(const std::string& path, const Overrides& overrides = {});
+// load_design_problem(path, overrides), or for an empty path `fallback()` (a built-in problem)
+// with the overrides applied to its written form (design_problem_toml) under the same rules.
+DesignProblem load_design_problem_or(const std::string& path, const Overrides& overrides,
+                                     DesignProblem (*fallback)());
 // The problem written back as TOML that parse_design_problem() accepts.
 std::string design_problem_toml(const DesignProblem& problem);
 

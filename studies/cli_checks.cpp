@@ -93,4 +93,14 @@ int& command_exit_code() {
   return code;
 }
 
+void add_set_option(CLI::App* command, std::vector<std::string>* sets, const std::string& what) {
+  command
+      ->add_option("--set", *sets,
+                   "table.key=value: replaces (or adds) one value of the " + what +
+                       " before it is read, under the same rules (repeatable; e.g. --set "
+                       "device.friction=20); recorded in the report's provenance")
+      ->expected(1)  // one value per --set, so a positional argument after it stays one
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 }  // namespace paa

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace paa {
 
@@ -18,6 +19,11 @@ CLI::Validator rtol_check();
 
 // Worker threads: an integer in [1, 1024]. (Leave the flag out for every core.)
 CLI::Validator threads_check();
+
+// `--set table.key=value` (repeatable; core/overrides.h): what-if runs without editing the
+// command's config, problem or study file (`what` names it in the help). The texts are parsed
+// by parse_overrides when the file is read.
+void add_set_option(CLI::App* command, std::vector<std::string>* sets, const std::string& what);
 
 // A seed: an integer in [0, 2^64 - 1] written without a sign.
 CLI::Validator seed_check();

@@ -244,9 +244,9 @@ const char* optimize_status_name(OptimizeStatus status) {
   return "";
 }
 
-OptimizeSpec read_optimize(const std::string& path) {
+OptimizeSpec read_optimize(const std::string& path, const Overrides& overrides) {
   OptimizeSpec spec;
-  spec.problem = path.empty() ? default_design_problem() : load_design_problem(path);
+  spec.problem = load_design_problem_or(path, overrides, default_design_problem);
   return spec;
 }
 

@@ -60,7 +60,9 @@ struct OptimizeSpec {
 // The spec of a problem file (path empty: the built-in default problem) or of a TOML text
 // named `source` in messages (relative file names inside it resolve in base_dir). Bad input
 // throws InputError naming the file, the key and the rule (optim/design_problem.h).
-OptimizeSpec read_optimize(const std::string& path);
+// `overrides`: --set table.key=value (core/overrides.h), applied to the file (or the built-in
+// problem) before it is read.
+OptimizeSpec read_optimize(const std::string& path, const Overrides& overrides = {});
 OptimizeSpec read_optimize_text(std::string_view toml_text, const std::string& source,
                                 const std::string& base_dir = ".");
 

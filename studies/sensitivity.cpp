@@ -302,8 +302,8 @@ void global_indices(const SensitivitySpec& spec, const JobContext& context,
 
 }  // namespace
 
-SensitivitySpec read_sensitivity(const std::string& path) {
-  const StudyFile file = read_study(path, {"sensitivity"});
+SensitivitySpec read_sensitivity(const std::string& path, const Overrides& overrides) {
+  const StudyFile file = read_study(path, {"sensitivity"}, overrides);
   const toml::table* st = file.study["sensitivity"].as_table();
   if (!st) throw InputError(file.path + ": [sensitivity]: missing table");
   if (file.config.drive.kind != DriveKind::kImpact) {

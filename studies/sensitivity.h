@@ -82,7 +82,7 @@ struct SensitivitySpec {
   std::vector<SensitivityRange> ranges;
   std::vector<std::string> warnings;  // implausible values (the config's and the study's)
 };
-SensitivitySpec read_sensitivity(const std::string& path);
+SensitivitySpec read_sensitivity(const std::string& path, const Overrides& overrides = {});
 
 // One normalised central difference d ln y / d ln p.
 struct LocalEntry {

@@ -105,9 +105,8 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
     throw InputError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
                      ": must be a finite number in (0, 10]");
 
-  s.config = args.config                ? *args.config
-             : args.config_path.empty() ? default_config()
-                                        : load_config(args.config_path);
+  s.config = args.config ? *args.config
+                         : load_config_or_default(args.config_path, parse_overrides(args.sets));
   s.scenario = make_scenario(s.config);
   if (polytropic) {
     s.scenario.options.gas_model = GasModel::kPolytropic;
@@ -149,6 +148,8 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   }
 
   nlohmann::json summary = summary_json(result);
+  summary["format"] = "paa-simulate/1";
+  summary["provenance"] = provenance_json(setup.config);
   summary["config_source"] = setup.config.source;
   summary["integrator"] = integrator_name(setup.options.integrator);
   summary["rtol"] = setup.options.settings.rtol;
@@ -221,6 +222,7 @@ void register_simulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Simulate one configuration (TOML; the built-in default without CONFIG)");
   cmd->add_option("config", args->config_path, "configuration file (TOML, RECORDINGS.md keys)");
+  add_set_option(cmd, &args->sets, "config (or the built-in default)");
   cmd->add_option("--out", args->out_dir, "output folder")->capture_default_str();
   cmd->add_option("--integrator", *integrator, "integration path")
       ->check(CLI::IsMember(kIntegratorNames.names()))

@@ -62,6 +62,7 @@ struct SimulateArgs {
   // TOML text), simulated instead of config_path's.
   std::optional<Config> config;
   std::string speeds;  // "START:STOP:COUNT": the impact at many speeds (simulate_speeds.h)
+  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
 };
 
 // Size checks: --points above kPointsWithoutForce needs --force (the message gives the size of

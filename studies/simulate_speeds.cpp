@@ -71,7 +71,9 @@ int run_simulate_speeds(const SimulateArgs& args, const std::vector<double>& spe
       code = 3;
     }
   }
-  nlohmann::json summary = {{"config_source", setup.config.source},
+  nlohmann::json summary = {{"format", "paa-simulate-speeds/1"},
+                            {"provenance", provenance_json(setup.config)},
+                            {"config_source", setup.config.source},
                             {"integrator", integrator_name(setup.options.integrator)},
                             {"rtol", setup.options.settings.rtol},
                             {"speeds", rows},

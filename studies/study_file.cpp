@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/input_file.h"
+#include "core/text.h"
 #include "core/toml_reader.h"
 
 namespace paa {
@@ -31,6 +32,8 @@ StudyFile parse_study(const std::string& text, const std::string& source,
   ConfigTableOptions options;
   options.other_tables = study_tables;
   f.config = parse_config_table(root, source, dir, options);
+  f.config.source_hash = text_hash(text);
+  for (const Override& o : overrides) f.config.overrides.push_back(o.text);
   return f;
 }
 

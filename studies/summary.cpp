@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/version.h"
 #include "studies/io.h"
 
 namespace paa {
@@ -20,6 +21,20 @@ std::string figure_cell(const std::optional<double>& value, double scale, int di
 
 std::string json_text(const nlohmann::json& document) {
   return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed) {
+  nlohmann::json j;
+  j["paa"] = version_line();
+  j["version"] = version_number();
+  j["commit"] = build_commit();
+  j["build_type"] = build_type();
+  j["input"] = input.source;
+  j["input_hash"] =
+      input.source_hash.empty() ? nlohmann::json() : nlohmann::json(input.source_hash);
+  j["overrides"] = input.overrides;
+  j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json();
+  return j;
 }
 
 nlohmann::json summary_json(const SimulationResult& r) {

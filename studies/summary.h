@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config.h"
 #include "core/simulate.h"
 
 namespace paa {
@@ -28,6 +29,12 @@ nlohmann::json summary_json(const SimulationResult& result);
 // `scale` multiplies it, `digits` > 0 gives fixed decimals instead of format_number()).
 nlohmann::json figure_json(const std::optional<double>& value);
 std::string figure_cell(const std::optional<double>& value, double scale = 1.0, int digits = 0);
+
+// The provenance every report's JSON carries (issue 13 section 3): {"paa": version line,
+// "version", "commit", "build_type" (core/version.h), "input" (the config's source), its
+// "input_hash" (FNV-1a of the file's text; null for the built-in default), the --set
+// "overrides" applied to it, and "seed" when the job draws random numbers (null otherwise)}.
+nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed = {});
 
 // A JSON document as the suite writes it: 2-space indent, a final newline, and any text that is
 // not UTF-8 (a file name in another encoding) written with U+FFFD in its place rather than an

@@ -172,8 +172,8 @@ void read_search(const StudyFile& file, const TomlTable& t, ThresholdsSpec* spec
 
 }  // namespace
 
-ThresholdsSpec read_thresholds(const std::string& path) {
-  const StudyFile file = read_study(path, {"thresholds"});
+ThresholdsSpec read_thresholds(const std::string& path, const Overrides& overrides) {
+  const StudyFile file = read_study(path, {"thresholds"}, overrides);
   const toml::table* tt = file.study["thresholds"].as_table();
   if (!tt) throw InputError(file.path + ": [thresholds]: missing table");
   TomlTable t(file.path, "thresholds", tt);

@@ -77,7 +77,7 @@ struct ThresholdsSpec {
   std::vector<std::string> warnings;  // implausible values (the config's and the study's)
 };
 // Throws InputError naming the file, the key and the rule for a bad study file.
-ThresholdsSpec read_thresholds(const std::string& path);
+ThresholdsSpec read_thresholds(const std::string& path, const Overrides& overrides = {});
 
 struct ThresholdsResult {
   ThresholdsSpec spec;

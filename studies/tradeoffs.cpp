@@ -6,6 +6,7 @@
 #include "core/text.h"
 #include "core/timer.h"
 #include "optim/robust_design.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -94,6 +95,7 @@ TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context
   TradeoffResult result;
   result.seed = spec.fixed.seed;
   result.source = spec.problem.source;
+  result.input = spec.problem.base;
   const size_t total = spec.deceleration_limits.size() + spec.stroke_limits.size();
   auto run = [&](TradeoffAxis axis, double limit, const std::string& shown) {
     if (context.cancelled()) {
@@ -124,6 +126,7 @@ TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context
 nlohmann::json to_json(const TradeoffResult& r) {
   nlohmann::json j;
   j["format"] = "paa-tradeoffs/1";
+  j["provenance"] = provenance_json(r.input, r.seed);
   j["units"] = "SI: m, m/s^2, Pa, m^3, m^2, N";
   j["problem"] = r.source;
   j["seed"] = r.seed;

@@ -61,6 +61,7 @@ struct TradeoffResult {
   bool cancelled = false;  // the context's cancel was set: the points so far
   unsigned long seed = 0;
   std::string source;  // the problem's
+  Config input;        // the problem's device tables (its provenance: file hash, --set)
   double wall_time = 0.0;
 };
 

@@ -112,6 +112,42 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   EXPECT_NE(out.str().find(" N\n"), std::string::npos);
 }
 
+// --set table.key=value (core/overrides.h) on the command: the run is the config with that
+// value, and summary.json's provenance records it (with the format tag and the build).
+TEST(SimulateCommand, SetOverridesAValueAndTheProvenanceRecordsIt) {
+  const fs::path root = testing::fresh_dir();
+  SimulateArgs args;
+  args.out_dir = (root / "o").string();
+  args.plots = false;
+  args.sets = {"device.friction=40", "test.speed=3"};
+  std::ostringstream out;
+  ASSERT_EQ(run_simulate(args, out), 0);
+  const nlohmann::json s = read_json(root / "o" / "summary.json");
+  EXPECT_EQ(s["format"], "paa-simulate/1");
+  EXPECT_EQ(s["provenance"]["overrides"],
+            nlohmann::json::array({"device.friction=40", "test.speed=3"}));
+  EXPECT_EQ(s["provenance"]["input"], "<built-in default>");
+  EXPECT_FALSE(s["provenance"]["commit"].get<std::string>().empty());
+  Config c = default_config();
+  c.device.friction = 40;
+  c.drive.impact.speed = 3;
+  SimulationOptions o;
+  o.settings.rtol = 1e-8;
+  const SimulationResult direct = simulate(make_scenario(c), o);
+  ASSERT_TRUE(direct.ok());
+  EXPECT_EQ(s["stroke_used"].get<double>(), direct.impact_figures.stroke_used.value());
+  // A bad override is refused like the same value in a file, naming the override.
+  args.sets = {"device.friction=-1"};
+  try {
+    run_simulate(args, out);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(--set device.friction=-1): [device] friction"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A config's [effects] tables reach the simulation (issue 11 writes calibrated.toml this way):
 // viscous friction brakes the impact in a shorter stroke, and summary.json names the effect.
 TEST(SimulateCommand, EffectsTablesOfTheConfigAreSimulatedAndReported) {
