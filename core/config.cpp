@@ -278,10 +278,12 @@ Config parse_tables(const toml::table& root, const std::string& source, const st
         c.drive.impact.max_time = s.ranged("max_time", *t);
     } else if (*drive == "kinematic") {
       if (strict) {
-        s.allow({"drive", "note"}, " in a recording (z(t) is the csv beside the toml)");
+        s.allow({"drive", "note", "acquisition"},
+                " in a recording (z(t) is the csv beside the toml)");
       } else {
-        s.allow({"drive", "note", "recording"}, " for drive = \"kinematic\"");
+        s.allow({"drive", "note", "recording", "acquisition"}, " for drive = \"kinematic\"");
       }
+      c.acquisition = s.optional_string("acquisition").value_or("");
       fs::path csv = fs::path(source).stem();
       csv += ".csv";
       if (auto r = s.optional_string("recording")) {
@@ -466,6 +468,7 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
       break;
   }
   line("note", toml_string(config.note));
+  if (!config.acquisition.empty()) line("acquisition", toml_string(config.acquisition));
   return out;
 }
 

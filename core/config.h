@@ -58,7 +58,12 @@ struct Config {
   InitialState initial;
   Controller controller;
   DriveSpec drive;
-  std::string note;    // [test] note
+  std::string note;  // [test] note
+  // [test] acquisition (recordings only, RECORDINGS.md): the name of the measurement chain a
+  // recording was made with. Recordings of a set with the same non-empty name were made
+  // together (one logger, one session) and share the acquisition-domain effects (core/effects.h,
+  // e.g. channel_delay); without it each recording has its own.
+  std::string acquisition;
   std::string source;  // the file it came from, "<built-in default>" otherwise
   // Implausible but possible values found when reading, one line each ("a.toml:3:9: [initial]
   // pressure = 20000: below the ambient pressure ..."); empty for default_config().

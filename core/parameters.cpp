@@ -93,8 +93,12 @@ void add_geometry_and_losses(std::vector<ParameterSpec>* r) {
   r->push_back(field("device.volume_D0", "m^3", "volume of chamber D at z = 0", {1e-9, 1.0},
                      "1 mm^3 to 1 m^3", {1e-8, 0.05}, kVolumeUnits,
                      [](Config& c) -> double& { return c.device.geometry.volume_D0; }));
+  // Plausible up to 3 m: real gas springs reach metres; the MBARI wave-energy buoy's two-chamber
+  // nitrogen spring has a 2.03 m stroke (../shared/data/mbari/README.md, from osrf/mbari_wec_gz
+  // buoy_tests/worlds/TestMachine.sdf); 3 m is an assumed margin above it. (Up to 1 m gave that
+  // real device a misleading "given in cm?" warning.)
   r->push_back(field("device.stroke", "m", "usable stroke s", {1e-4, 10.0}, "0.1 mm to 10 m",
-                     {5e-3, 1.0}, kLengthUnits,
+                     {5e-3, 3.0}, kLengthUnits,
                      [](Config& c) -> double& { return c.device.geometry.stroke; }));
   // Valve and losses.
   ParameterSpec valve =

@@ -177,6 +177,13 @@ struct Param {
   double lower, upper;        // bounds, SI
   double scale;               // typical size, SI (LM variable scaling and difference step)
   int recording = -1;         // per-recording parameter (initial temperatures), -1: all
+  // An acquisition-domain parameter (core/effects.h EffectDomain::kAcquisition) of one
+  // acquisition: the recordings it is set on (empty: see `recording`).
+  std::vector<int> group = {};
+  bool acts_on(int k) const {
+    if (!group.empty()) return std::find(group.begin(), group.end(), k) != group.end();
+    return recording < 0 || recording == k;
+  }
 };
 
 const ParameterSpec* registry_entry(const std::string& key) {
@@ -246,7 +253,7 @@ void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoin
     const double v = x[static_cast<long>(i)];
     const Param& p = params[i];
     for (size_t k = 0; k < m->recordings.size(); ++k)
-      if (p.recording < 0 || p.recording == static_cast<int>(k)) p.spec->set(&m->recordings[k], v);
+      if (p.acts_on(static_cast<int>(k))) p.spec->set(&m->recordings[k], v);
   }
 }
 
@@ -262,7 +269,16 @@ class Problem {
   Problem(const std::vector<Recording>& recs, const DiagnosisOptions& opt) : opt_(opt) {
     for (const Recording& r : recs) prepare(r);
     for (const Prepared& p : prep_) samples_ += p.samples;
+    group_acquisitions(recs);
   }
+
+  // The acquisitions of the set (issue 11 item 1): recordings whose toml names the same
+  // [test] acquisition were made together and share one; any other recording has its own.
+  struct Acquisition {
+    std::string label;  // the toml's name, or the recording's file when it names none
+    std::vector<int> members;
+  };
+  const std::vector<Acquisition>& acquisitions() const { return acquisitions_; }
 
   const std::vector<Prepared>& prepared() const { return prep_; }
   long samples() const { return samples_; }
@@ -291,6 +307,9 @@ class Problem {
     for (const Prepared& p : prep_) {
       Config c;
       c.device = prep_.front().scenario.device;
+      // A recording's toml has no effects (RECORDINGS.md); a replay's model (replay_recording)
+      // brings its calibrated ones.
+      c.effects = prep_.front().scenario.effects;
       c.initial = p.scenario.initial;
       m.recordings.push_back(c);
     }
@@ -472,7 +491,22 @@ class Problem {
     prep_.push_back(std::move(p));
   }
 
+  void group_acquisitions(const std::vector<Recording>& recs) {
+    for (size_t k = 0; k < recs.size(); ++k) {
+      const std::string& name = recs[k].config.acquisition;
+      auto same =
+          std::find_if(acquisitions_.begin(), acquisitions_.end(),
+                       [&](const Acquisition& a) { return !name.empty() && a.label == name; });
+      if (same != acquisitions_.end()) {
+        same->members.push_back(static_cast<int>(k));
+      } else {
+        acquisitions_.push_back({name.empty() ? prep_[k].file : name, {static_cast<int>(k)}});
+      }
+    }
+  }
+
   const DiagnosisOptions& opt_;
+  std::vector<Acquisition> acquisitions_;
   std::vector<Prepared> prep_;
   long samples_ = 0;
   mutable std::atomic<long> simulations_{0};
@@ -528,14 +562,33 @@ bool candidate_effect(const std::string& id, const Problem& pb, CandidateEffect*
   refs.volume_C0 = d.geometry.volume_C0;
   refs.volume_D0 = d.geometry.volume_D0;
   const ParameterSpan span = effect_parameters(e);
+  // A device effect has one value for the set; an acquisition effect one per acquisition
+  // (named "<parameter>:<acquisition>" when the set has more than one).
+  const bool per_acquisition =
+      effect.domain == EffectDomain::kAcquisition && pb.acquisitions().size() > 1;
   std::vector<int> used;
   for (int i = span.first; i < span.first + span.count; ++i) {
     const EffectParameterSpec& ps = kEffectParameters[i];
     if (!pb.has_group(ps.group)) continue;
-    used.push_back(i);
-    out->params.push_back(
-        {id, ps.name, registry_entry(fmt::format("effects.{}.{}", ps.effect, ps.name)),
-         fit_size(ps.lower, refs), fit_size(ps.upper, refs), fit_size(ps.scale, refs), -1});
+    const Param p{id,
+                  ps.name,
+                  registry_entry(fmt::format("effects.{}.{}", ps.effect, ps.name)),
+                  fit_size(ps.lower, refs),
+                  fit_size(ps.upper, refs),
+                  fit_size(ps.scale, refs),
+                  -1,
+                  {}};
+    if (!per_acquisition) {
+      used.push_back(i);
+      out->params.push_back(p);
+      continue;
+    }
+    for (const Problem::Acquisition& a : pb.acquisitions()) {
+      used.push_back(i);
+      out->params.push_back(p);
+      out->params.back().name += ":" + a.label;
+      out->params.back().group = a.members;
+    }
   }
   out->scan_delays = effect.start_from_delay_scan;
   for (int k = 0; k < effect.starts; ++k) {
@@ -722,7 +775,7 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
     for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) {
       double cost = 0.0;
       for (int k = 0; k < pb.size(); ++k) {
-        if (dense[k].empty()) continue;
+        if (dense[k].empty() || !dp.acts_on(k)) continue;
         // Every time-shift parameter at d (the scan of one group reads only its channels).
         EffectValues e = m.recordings[k].effects;
         for (int i = 0; i < kEffectParameterCount; ++i)
@@ -746,6 +799,96 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
     out.push_back(best);
   }
   return out;
+}
+
+// Leave-one-out held-out cost (chi^2) of each recording j for a parameter set, warm-started
+// from its full-set fit f (issue 11 item 1): the parameters that act on another recording (the
+// device, and an acquisition shared with another recording) are fitted on the others; those
+// that act on j alone (its own acquisition's channel delays and sensor lags, its initial
+// temperatures without a temperature channel) are not determined by them and are then fitted
+// on j alone with the rest held. Infinity where a fit or simulation failed.
+std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, const Fit& f,
+                                 const DiagnosisOptions& opt) {
+  std::vector<double> out(pb.size(), std::numeric_limits<double>::infinity());
+  ModelPoint full = nominal;
+  apply(f.params, f.x, &full);
+  for (int j = 0; j < pb.size(); ++j) {
+    std::vector<int> train;
+    for (int k = 0; k < pb.size(); ++k)
+      if (k != j) train.push_back(k);
+    std::vector<Param> shared, own;
+    std::vector<double> x_shared, x_own;
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      bool elsewhere = false;
+      for (int k : train) elsewhere = elsewhere || f.params[i].acts_on(k);
+      (elsewhere ? shared : own).push_back(f.params[i]);
+      (elsewhere ? x_shared : x_own).push_back(f.x[static_cast<long>(i)]);
+    }
+    auto as_vector = [](const std::vector<double>& v) {
+      return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())).eval();
+    };
+    ModelPoint m = full;
+    if (!shared.empty()) {
+      const Fit ft =
+          run_fit(pb, full, shared, as_vector(x_shared), train, opt.validation_iterations, opt);
+      if (!ft.ok) continue;
+      apply(shared, ft.x, &m);
+    }
+    if (!own.empty()) {
+      const Fit fo = run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt);
+      if (!fo.ok) continue;
+      apply(own, fo.x, &m);
+    }
+    out[j] = costs(pb, m, {}, {Eigen::VectorXd()}, {j})[0];
+  }
+  return out;
+}
+
+// Channel c of a recording as measured (the model columns left empty).
+ChannelTrace measured_trace(const Prepared& p, size_t c) {
+  ChannelTrace tr;
+  tr.recording = p.file;
+  tr.channel = p.channels[c].name;
+  tr.noise = p.channels[c].noise;
+  tr.t = p.channels[c].t;
+  tr.measured = p.channels[c].y;
+  return tr;
+}
+
+// The values of effect fe->id in fit f, and per recording for a per-acquisition parameter.
+void fill_values(const Problem& pb, const Fit& f, FittedEffect* fe) {
+  fe->parameters.clear();
+  fe->uncertainty.clear();
+  fe->per_recording.clear();
+  for (size_t i = 0; i < f.params.size(); ++i) {
+    const Param& p = f.params[i];
+    if (p.effect != fe->id) continue;
+    fe->parameters[p.name] = f.x[static_cast<long>(i)];
+    fe->uncertainty[p.name] = f.sigma[static_cast<long>(i)];
+    const std::string base = p.name.substr(0, p.name.find(':'));
+    for (int k : p.group)
+      fe->per_recording[pb.prepared()[k].file][base] = f.x[static_cast<long>(i)];
+  }
+}
+
+// The calibrated model (issue 11 item 5): the set's nominal config (the first recording's toml;
+// one device) with the final fit's values of every parameter that holds for the whole set: the
+// nominal ones and the named device effects, and the acquisition effects when the set has one
+// acquisition. Per-recording values (an acquisition of several, initial temperatures) stay in
+// the report.
+void set_calibrated_model(const Problem& pb, const Config& nominal, const Fit& f,
+                          DiagnosisReport* rep) {
+  Config c = nominal;
+  c.effects = EffectValues{};
+  c.acquisition.clear();
+  c.note.clear();
+  c.warnings.clear();
+  for (size_t i = 0; i < f.params.size(); ++i)
+    if (f.params[i].recording < 0 && f.params[i].group.empty())
+      f.params[i].spec->set(&c, f.x[static_cast<long>(i)]);
+  rep->calibrated_model = c;
+  rep->calibrated_from = pb.prepared().front().file;
+  rep->single_acquisition = pb.acquisitions().size() == 1;
 }
 
 std::map<std::string, double> named_values(const std::vector<Param>& ps, const Eigen::VectorXd& x) {
@@ -949,6 +1092,8 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     rep.warnings.insert(rep.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
   }
   rep.samples = pb.samples();
+  for (const Problem::Acquisition& a : pb.acquisitions())
+    for (int k : a.members) rep.acquisition[pb.prepared()[k].file] = a.label;
   for (const Prepared& p : pb.prepared()) {
     rep.recordings.push_back(p.file);
     for (const ChannelData& c : p.channels) rep.noise[p.file][c.name] = c.noise;
@@ -994,19 +1139,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   }
   log(fmt::format("calibrated chi2/N = {:.4g} ({})", current.cost / N, current.status));
 
-  // Leave-one-out held-out cost of a parameter set, warm-started from its full-set fit.
-  auto heldout_costs = [&](const Fit& f) {
-    std::vector<double> out(pb.size(), std::numeric_limits<double>::infinity());
-    for (int j = 0; j < pb.size(); ++j) {
-      std::vector<int> train;
-      for (int k = 0; k < pb.size(); ++k)
-        if (k != j) train.push_back(k);
-      const Fit ft = run_fit(pb, nominal, f.params, f.x, train, opt.validation_iterations, opt);
-      if (!ft.ok) continue;
-      out[j] = costs(pb, nominal, f.params, {ft.x}, {j})[0];
-    }
-    return out;
-  };
+  auto heldout_costs = [&](const Fit& f) { return heldout_cost(pb, nominal, f, opt); };
   std::vector<double> current_heldout;
   const bool can_validate = opt.validate && pb.size() >= 2;
 
@@ -1153,11 +1286,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     fe.validated = cs.validated;
     fe.heldout_gain = cs.heldout_gain;
     named_on[id] = {current, named};
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      if (f.params[i].effect != id) continue;
-      fe.parameters[f.params[i].name] = f.x[static_cast<long>(i)];
-      fe.uncertainty[f.params[i].name] = f.sigma[static_cast<long>(i)];
-    }
+    fill_values(pb, f, &fe);
     fe.evidence = fmt::format(
         "BIC lower by {:.4g} than without it (chi2 {:.6g} -> {:.6g} over N = {}){}", cs.delta_bic,
         current.cost, f.cost, N,
@@ -1229,13 +1358,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     ++e;
   }
   // The named effects' sizes and uncertainties from the final joint fit.
-  for (FittedEffect& fe : effects) {
-    for (size_t i = 0; i < current.params.size(); ++i) {
-      if (current.params[i].effect != fe.id) continue;
-      fe.parameters[current.params[i].name] = current.x[static_cast<long>(i)];
-      fe.uncertainty[current.params[i].name] = current.sigma[static_cast<long>(i)];
-    }
-  }
+  for (FittedEffect& fe : effects) fill_values(pb, current, &fe);
 
   // 5d. What the data cannot tell apart (issue 11 item 3): each named effect against its
   // registry rivals and against the other candidates tried on the same model.
@@ -1340,6 +1463,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
       rep.final_parameters[current.params[i].name] = current.x[static_cast<long>(i)];
   rep.remaining = windows_of(pb, final_ev, opt.windows);
   rep.effects = effects;
+  set_calibrated_model(pb, recordings.front().config, current, &rep);
   // Unexplained: a remaining window whose bias an engineer sees on the plot (above
   // `unexplained_size` noise sigmas); smaller structured windows are listed but not decisive.
   rep.unexplained = false;
@@ -1358,12 +1482,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   for (int k = 0; k < pb.size(); ++k) {
     const Prepared& p = pb.prepared()[k];
     for (size_t c = 0; c < p.channels.size(); ++c) {
-      ChannelTrace tr;
-      tr.recording = p.file;
-      tr.channel = p.channels[c].name;
-      tr.noise = p.channels[c].noise;
-      tr.t = p.channels[c].t;
-      tr.measured = p.channels[c].y;
+      ChannelTrace tr = measured_trace(p, c);
       if (base_ev[k].ok) tr.baseline = base_ev[k].prediction[c];
       if (cal_ev[k].ok) tr.calibrated = cal_ev[k].prediction[c];
       if (final_ev[k].ok) tr.final_model = final_ev[k].prediction[c];
@@ -1421,11 +1540,13 @@ std::string report_json(const DiagnosisReport& r) {
                      {"uncertainty", r.calibrated_uncertainty},
                      {"rmse", r.calibrated_rmse}};
   j["mismatch"] = windows_json(r.mismatch);
+  j["acquisition"] = r.acquisition;
   nlohmann::json effects = nlohmann::json::array();
   for (const FittedEffect& e : r.effects) {
     effects.push_back({{"id", e.id},
                        {"parameters", e.parameters},
                        {"uncertainty", e.uncertainty},
+                       {"per_recording", e.per_recording},
                        {"evidence", e.evidence},
                        {"validated", optional_json(e.validated)},
                        {"heldout_gain", e.validated ? nlohmann::json(e.heldout_gain) : nullptr},
@@ -1484,6 +1605,36 @@ std::string confounds_markdown(const DiagnosisReport& r) {
   if (s.empty()) return s;
   return "\n## What the data cannot tell apart\n\n" + s;
 }
+
+// Acquisition effects fitted per acquisition: one row per recording, its values side by side.
+std::string per_recording_markdown(const DiagnosisReport& r) {
+  std::string s;
+  for (const FittedEffect& e : r.effects) {
+    if (e.per_recording.empty()) continue;
+    std::vector<std::string> names;
+    for (const auto& [rec, values] : e.per_recording)
+      for (const auto& [name, v] : values)
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    s += fmt::format(
+        "\n**{}** per recording (each acquisition fitted on its own recordings):\n\n"
+        "| recording | acquisition |",
+        e.id);
+    for (const std::string& n : names) s += fmt::format(" {} [{}] |", n, unit_of(n));
+    s += "\n|---|---|";
+    for (size_t i = 0; i < names.size(); ++i) s += "---|";
+    s += "\n";
+    for (const std::string& rec : r.recordings) {
+      if (!e.per_recording.count(rec)) continue;
+      s += fmt::format("| {} | {} |", rec, r.acquisition.count(rec) ? r.acquisition.at(rec) : "");
+      for (const std::string& n : names) {
+        const auto& values = e.per_recording.at(rec);
+        s += values.count(n) ? fmt::format(" {:.4g} |", values.at(n)) : std::string(" - |");
+      }
+      s += "\n";
+    }
+  }
+  return s;
+}
 }  // namespace
 
 std::string report_markdown(const DiagnosisReport& r) {
@@ -1519,6 +1670,7 @@ std::string report_markdown(const DiagnosisReport& r) {
              ? fmt::format("; validated on held-out recordings (gain {:.4g})\n", e.heldout_gain)
              : "; not validated (" + r.not_validated_reason + ")\n";
   }
+  s += per_recording_markdown(r);
   s += "\nUncertainties are one sigma from the Gauss-Newton covariance of the noise-scaled "
        "residuals: they hold for the noise only, not for model-form error (the proof study, "
        "results/diagnosis/proof.md, shows the actual errors).\n";
@@ -1565,6 +1717,123 @@ std::string report_markdown(const DiagnosisReport& r) {
     s += "\n";
   }
   return s;
+}
+
+// ------------------------------------------------------------------------------------------
+// The calibrated model as a file, and the replay of a recording on it (issue 11 item 5)
+// ------------------------------------------------------------------------------------------
+
+std::string calibrated_toml(const DiagnosisReport& r) {
+  std::string s = fmt::format(
+      "# Calibrated model written by `paa diagnose` (optim/diagnosis.h calibrated_toml): the "
+      "nominal\n# device of {} with the values fitted on {}.\n# Verdict: {}\n#\n"
+      "# Loadable as a config (`paa simulate FILE`: no [test] table, so the default impact "
+      "drive;\n# add a [test] table for your test), as the device tables of a `paa optimize` "
+      "problem\n# file or a `paa sweep` study, and by `paa replay FILE R.csv`, which drives it "
+      "with a\n# recording's z(t) and valve column and reports the residual per channel.\n#\n",
+      r.calibrated_from, fmt::join(r.recordings, ", "), r.verdict);
+  // The measurement chain is not the device (RECORDINGS.md): its values belong to a recording.
+  bool any_acquisition = false;
+  for (const FittedEffect& e : r.effects) {
+    const int id = find_effect(e.id);
+    if (id < 0 || kEffects[id].domain != EffectDomain::kAcquisition) continue;
+    any_acquisition = true;
+    if (r.single_acquisition) {
+      s += fmt::format(
+          "# [effects.{}] describes the measurement chain, not the device: it is the acquisition "
+          "of\n# {} (one acquisition). A recording made with another logger or sensor needs its "
+          "own:\n# `paa replay FILE R.csv --fit-acquisition` fits it on that recording.\n",
+          e.id, fmt::join(r.recordings, ", "));
+      continue;
+    }
+    s += fmt::format(
+        "# {} (measurement chain, not the device) differs per acquisition and is left out of "
+        "the\n# tables; replay one of these recordings with `--fit-acquisition` (or add the "
+        "table):\n",
+        e.id);
+    for (const auto& [rec, values] : e.per_recording) {
+      s += "#   " + rec + ":";
+      for (const auto& [name, v] : values) s += fmt::format(" {} = {:.6g}", name, v);
+      s += "\n";
+    }
+  }
+  if (!any_acquisition) s += "# No acquisition effect (channel delay, sensor lag) was named.\n";
+  std::string fitted_initial;
+  for (const auto& [name, v] : r.final_parameters)
+    if (name.rfind("temperature_", 0) == 0)
+      fitted_initial += fmt::format(" {} = {:.6g} K;", name, v);
+  s += fmt::format(
+      "# [initial] is the state at the first sample of {} (its toml){}.\n"
+      "# Modelling choices of the diagnosis that are not config keys: Coulomb friction smoothed "
+      "as\n# f tanh(zdot / v_s) and the recorded z smoothed before it drives the model "
+      "(DiagnosisOptions).\n\n",
+      r.calibrated_from,
+      fitted_initial.empty()
+          ? std::string()
+          : "; the initial temperatures the diagnosis fitted per recording\n# (no temperature "
+            "channel) were:" +
+                fitted_initial);
+  // Everything but [test]: the drive is the user's (a recording's table drive would need its csv).
+  const std::string tables = to_toml(r.calibrated_model);
+  return s + tables.substr(0, tables.find("\n[test]\n")) + "\n";
+}
+
+ReplayResult replay_recording(const Config& model, const Recording& recording,
+                              const DiagnosisOptions& opt, bool fit_acquisition) {
+  // The model's device and effects with the recording's own initial state, controller and drive
+  // (the same model, options and measurement chain as the diagnosis's, Problem::evaluate).
+  Recording r = recording;
+  r.config.device = model.device;
+  r.config.effects = model.effects;
+  r.config.acquisition.clear();
+  const Problem pb({r}, opt);
+  const ModelPoint nominal = pb.nominal();
+  // What the model cannot know about a recording is fitted on it, as the held-out validation
+  // does: its initial temperatures without a temperature channel (RECORDINGS.md) and, when
+  // asked, its acquisition (the measurement-chain effects, from the model's values).
+  std::vector<Param> params;
+  for (const Param& p : nominal_params(pb))
+    if (p.recording >= 0) params.push_back(p);
+  if (fit_acquisition) {
+    for (const EffectSpec& e : kEffects) {
+      CandidateEffect ce;
+      if (e.domain == EffectDomain::kAcquisition && candidate_effect(e.id, pb, &ce))
+        params.insert(params.end(), ce.params.begin(), ce.params.end());
+    }
+  }
+  ReplayResult out;
+  out.recording = pb.prepared().front().file;
+  for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
+  ModelPoint m = nominal;
+  if (!params.empty()) {
+    Eigen::VectorXd x0(static_cast<long>(params.size()));
+    for (size_t i = 0; i < params.size(); ++i)
+      x0[static_cast<long>(i)] =
+          std::clamp(params[i].spec->get(nominal.recordings[0]), params[i].lower, params[i].upper);
+    const Fit f = run_fit(pb, nominal, params, x0, {0}, opt.max_iterations, opt);
+    out.fit_status = f.status;
+    if (!f.ok) {
+      out.failure = "the fit of the recording's own parameters failed: " + f.status;
+      return out;
+    }
+    apply(params, f.x, &m);
+    out.fitted = named_values(params, f.x);
+  }
+  const std::vector<Evaluation> evs = evaluate_all(pb, m, 1);
+  if (!evs[0].ok) {
+    out.failure = "the replay's simulation failed: " + evs[0].failure;
+    return out;
+  }
+  out.rmse = rmse_of(pb, evs, &out.chi2);
+  const Prepared& p = pb.prepared().front();
+  for (size_t c = 0; c < p.channels.size(); ++c) {
+    ChannelTrace tr = measured_trace(p, c);
+    tr.final_model = evs[0].prediction[c];
+    out.samples[tr.channel] = static_cast<long>(tr.t.size());
+    out.traces.push_back(std::move(tr));
+  }
+  out.ok = true;
+  return out;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -1755,6 +2024,10 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   c.drive.table.z = rec.z;
   c.drive.table.source = test.name + ".csv";
   c.note = "synthetic recording of paa diagnosis-proof";
+  // One simulated stand and logger make every recording of a synthetic set with the same truth
+  // effects (its channel_delay too): the recordings were made together (RECORDINGS.md [test]
+  // acquisition) and share their acquisition-domain effects.
+  c.acquisition = "synthetic stand";
   rec.has_initial_temperature = true;
   return rec;
 }

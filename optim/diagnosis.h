@@ -33,9 +33,15 @@
 //  6. Verdict: the named effects; or none when the recalibrated model leaves no mismatch
 //     window above `unexplained_size` noise sigmas; or "unexplained" when such windows remain
 //     on the final model (with them listed).
+//  Device and acquisition (issue 11 item 1): the parameters of a device effect and the nominal
+//  ones are shared by the set; those of an acquisition effect (core/effects.h
+//  EffectDomain::kAcquisition: channel_delay, temperature_sensor_lag) are fitted once per
+//  acquisition, a recording's own unless its toml's [test] acquisition names one that other
+//  recordings name too (made together). A held-out recording is predicted with the device
+//  fitted on the others and its own acquisition (and initial temperatures, without a
+//  temperature channel) fitted on it alone, the device held (heldout_cost in diagnosis.cpp).
 // Assumptions (stated where they are made in diagnosis.cpp too): noise is white per channel;
-// the toml's initial pressures are right; a recording's per-recording parameters (initial
-// temperatures) keep their full-set values when it is held out.
+// the toml's initial pressures are right.
 #pragma once
 
 #include <functional>
@@ -122,6 +128,10 @@ struct FittedEffect {
   std::string id;
   std::map<std::string, double> parameters;   // SI, RECORDINGS.md parameter names
   std::map<std::string, double> uncertainty;  // one sigma, same units
+  // An acquisition effect (core/effects.h EffectDomain::kAcquisition) on a set of several
+  // acquisitions is fitted once per acquisition: `parameters` then holds "<name>:<acquisition>"
+  // and this the same values side by side, recording (csv file) -> parameter name -> value.
+  std::map<std::string, std::map<std::string, double>> per_recording;
   std::string evidence;
   // Held-out validation: true when the leave-one-out check confirmed it, empty when no check
   // was possible (one recording, or validation switched off). A named effect that failed the
@@ -157,7 +167,10 @@ struct ChannelTrace {
 };
 
 struct DiagnosisReport {
-  std::vector<std::string> recordings;          // csv file names
+  std::vector<std::string> recordings;  // csv file names
+  // Recording (csv file) -> the acquisition it belongs to: its toml's [test] acquisition, or
+  // its own file name when it names none (issue 11 item 1).
+  std::map<std::string, std::string> acquisition;
   std::map<std::string, double> baseline_rmse;  // per channel over the set
   std::map<std::string, double> calibrated_rmse;
   std::map<std::string, double> final_rmse;
@@ -184,6 +197,13 @@ struct DiagnosisReport {
   std::vector<ChannelTrace> traces;
   // The recordings' warnings (ignored columns, implausible toml values), in the report when any.
   std::vector<std::string> warnings;
+  // The calibrated model (issue 11 item 5, calibrated_toml): the nominal config of the first
+  // recording (`calibrated_from`) with the final nominal values and the named device effects;
+  // the acquisition effects too when every recording of the set had one acquisition
+  // (`single_acquisition`), else none (they are per recording, in FittedEffect::per_recording).
+  Config calibrated_model;
+  std::string calibrated_from;
+  bool single_acquisition = true;
 };
 
 // Every effect id of RECORDINGS.md, in the order the diagnosis tries them.
@@ -201,6 +221,41 @@ inline DiagnosisReport diagnose(const std::vector<Recording>& recordings) {
 // RECORDINGS.md "paa-diagnosis/1" JSON, and the Markdown report (verdict first).
 std::string report_json(const DiagnosisReport& report);
 std::string report_markdown(const DiagnosisReport& report);
+
+// ------------------------------------------------------------------------------------------
+// The calibrated model as a file (issue 11 item 5)
+// ------------------------------------------------------------------------------------------
+
+// calibrated.toml: the report's calibrated_model as config tables (core/config.h to_toml,
+// without [test]: the drive is the user's), headed by comments that name the recordings it was
+// fitted on, the verdict, which recordings' acquisition an acquisition effect's table holds (or,
+// with several acquisitions, their per-recording values, left out of the tables), and the
+// fitted initial temperatures. parse_config reads it back to the same values.
+std::string calibrated_toml(const DiagnosisReport& report);
+
+// A recording replayed on a model (`paa replay`).
+struct ReplayResult {
+  std::string recording;  // csv file name
+  bool ok = false;
+  std::string failure;                   // why not ok
+  std::map<std::string, double> rmse;    // per channel [channel unit]
+  std::map<std::string, long> samples;   // per channel
+  std::map<std::string, double> noise;   // per channel, estimated from the data (1 sigma)
+  double chi2 = 0.0;                     // [-] noise-scaled, as the diagnosis's
+  std::map<std::string, double> fitted;  // what was fitted on the recording itself
+  std::string fit_status;                // its LM status ("" when nothing was fitted)
+  std::vector<ChannelTrace> traces;      // measured and final_model (the replay)
+};
+
+// Drives `model` (its device and effects; e.g. a calibrated.toml) with the recording's z(t) and
+// valve column, from the recording's own initial state and controller, with the diagnosis's
+// model and measurement chain (`opt`: rtol, smoothing). Fitted on the recording first, as the
+// held-out validation does: its initial chamber temperatures when it has no temperature channel
+// and, with fit_acquisition, its acquisition effects (channel delays, sensor lags) from the
+// model's values. On a recording of the diagnosed set (single acquisition) its RMSE is the
+// diagnosis's final RMSE on that recording. A failure is a status (ok = false), never a throw.
+ReplayResult replay_recording(const Config& model, const Recording& recording,
+                              const DiagnosisOptions& opt, bool fit_acquisition = false);
 
 // ------------------------------------------------------------------------------------------
 // Synthetic recordings (the proof study and the identification tests): the project's own
