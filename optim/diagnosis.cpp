@@ -1792,13 +1792,24 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   // does: its initial temperatures without a temperature channel (RECORDINGS.md) and, when
   // asked, its acquisition (the measurement-chain effects, from the model's values).
   std::vector<Param> params;
-  for (const Param& p : nominal_params(pb))
-    if (p.recording >= 0) params.push_back(p);
+  std::vector<double> x;
+  for (const Param& p : nominal_params(pb)) {
+    if (p.recording < 0) continue;
+    params.push_back(p);
+    x.push_back(p.spec->get(nominal.recordings[0]));
+  }
   if (fit_acquisition) {
     for (const EffectSpec& e : kEffects) {
       CandidateEffect ce;
-      if (e.domain == EffectDomain::kAcquisition && candidate_effect(e.id, pb, &ce))
-        params.insert(params.end(), ce.params.begin(), ce.params.end());
+      if (e.domain != EffectDomain::kAcquisition || !candidate_effect(e.id, pb, &ce)) continue;
+      // From a delay scan where the diagnosis starts from one (the cost of a delay has many
+      // local minima, one per period of the motion), else from the model's values.
+      const std::vector<double> start =
+          ce.scan_delays ? scan_delays(pb, nominal, ce.params, 1) : std::vector<double>{};
+      for (size_t i = 0; i < ce.params.size(); ++i) {
+        params.push_back(ce.params[i]);
+        x.push_back(start.empty() ? ce.params[i].spec->get(nominal.recordings[0]) : start[i]);
+      }
     }
   }
   ReplayResult out;
@@ -1808,8 +1819,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   if (!params.empty()) {
     Eigen::VectorXd x0(static_cast<long>(params.size()));
     for (size_t i = 0; i < params.size(); ++i)
-      x0[static_cast<long>(i)] =
-          std::clamp(params[i].spec->get(nominal.recordings[0]), params[i].lower, params[i].upper);
+      x0[static_cast<long>(i)] = std::clamp(x[i], params[i].lower, params[i].upper);
     const Fit f = run_fit(pb, nominal, params, x0, {0}, opt.max_iterations, opt);
     out.fit_status = f.status;
     if (!f.ok) {

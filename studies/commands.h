@@ -16,5 +16,6 @@ void register_diagnose(CLI::App& app);         // studies/diagnose_command.cpp
 void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
 void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
 void register_force_ref_scan(CLI::App& app);   // studies/force_ref_scan.cpp
+void register_replay(CLI::App& app);           // studies/replay.cpp
 
 }  // namespace paa

@@ -45,6 +45,7 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
   make_directories(dir);
   write_file_atomic(dir + "/report.json", report_json(rep));
   write_file_atomic(dir + "/report.md", report_markdown(rep));
+  write_file_atomic(dir + "/calibrated.toml", calibrated_toml(rep));
   make_directories(dir + "/traces");
   std::string errors;
   int plotted = 0;

@@ -20,7 +20,8 @@
 
 namespace paa {
 
-// Writes report.json, report.md, per recording channel DIR/traces/REC_CH.csv and one plot
+// Writes report.json, report.md, calibrated.toml (optim/diagnosis.h calibrated_toml), per
+// recording channel DIR/traces/REC_CH.csv and one plot
 // per recording (DIR/REC.png: each channel measured with the baseline and final model, and
 // the residuals with the mismatch windows shaded). Returns the plot errors, one per line
 // (empty when every plot was made; a missing gnuplot is not fatal). `max_plots` limits the

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   paa::register_diagnosis_proof(app);
   paa::register_diagnosis_fdr(app);
   paa::register_force_ref_scan(app);
+  paa::register_replay(app);
   app.set_version_flag("--version", paa::version_line());
   app.footer(std::string("\n") + paa::kExitCodeRule + "\n");  // the one rule (cli_checks.h)
   // The first word that is not a flag names the command: an unknown one is said as such

@@ -3,6 +3,7 @@
 // core/recording.h.
 #include "optim/diagnosis.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -238,6 +239,82 @@ TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   ASSERT_FALSE(r.effects.empty()) << r.verdict;
   EXPECT_EQ(r.effects[0].id, "seal_leakage");
   EXPECT_NEAR(r.effects[0].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
+}
+
+// The set's RMSE per channel from the replays of its recordings (sqrt of the sample-weighted
+// mean square).
+std::map<std::string, double> replayed_rmse(const Config& model, const std::vector<Recording>& set,
+                                            bool fit_acquisition = false) {
+  std::map<std::string, double> sum;
+  std::map<std::string, long> count;
+  for (const Recording& r : set) {
+    const ReplayResult rr = replay_recording(model, r, DiagnosisOptions{}, fit_acquisition);
+    EXPECT_TRUE(rr.ok) << rr.failure;
+    for (const auto& [ch, v] : rr.rmse) {
+      sum[ch] += v * v * static_cast<double>(rr.samples.at(ch));
+      count[ch] += rr.samples.at(ch);
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [ch, s] : sum) out[ch] = std::sqrt(s / static_cast<double>(count.at(ch)));
+  return out;
+}
+
+TEST(CalibratedModel, RoundTripsThroughItsFileAndReplaysToTheFinalResidual) {
+  // A device effect and an acquisition effect of one acquisition (the synthetic stand): both in
+  // the file's tables; the nominal values as fitted.
+  EffectValues e;
+  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
+  e.set(effect_parameter("channel_delay.delay_p"), 0.01);
+  const std::string dir = testing::fresh_dir("set").string();
+  const std::vector<Recording> set = short_set(e, 25.0, 9, dir);
+  DiagnosisOptions opt;
+  opt.candidates = {"channel_delay", "seal_leakage"};
+  const DiagnosisReport r = diagnose(set, opt);
+  ASSERT_EQ(r.effects.size(), 2u) << r.verdict;
+  const std::string text = calibrated_toml(r);
+  EXPECT_NE(text.find("is the acquisition of"), std::string::npos) << text;
+  const Config back = parse_config(text, "calibrated.toml");
+  EXPECT_EQ(back.effects, r.calibrated_model.effects);
+  EXPECT_EQ(back.device.heat_transfer_coefficient,
+            r.final_parameters.at("heat_transfer_coefficient"));
+  EXPECT_EQ(back.device.friction, r.final_parameters.at("friction"));
+  EXPECT_EQ(back.effects[effect_parameter("seal_leakage.leak_area")],
+            r.effects[1].parameters.at("leak_area"));
+  EXPECT_TRUE(back.warnings.empty());
+  // The same model, options and measurement chain: the replay is the diagnosis's final model
+  // simulated again, so the RMSE agrees to rounding (1e-9 relative: the shortest round-trip
+  // floats of the file are exact, the sums run in another order).
+  const std::map<std::string, double> replayed = replayed_rmse(back, set);
+  ASSERT_EQ(replayed.size(), r.final_rmse.size());
+  for (const auto& [ch, v] : r.final_rmse) EXPECT_NEAR(replayed.at(ch) / v, 1.0, 1e-9) << ch;
+}
+
+TEST(CalibratedModel, SeveralAcquisitionsAreLeftOutOfTheTablesAndFittedOnReplay) {
+  // The same set with each recording its own acquisition: the delays are per recording, so the
+  // file lists them in comments only, and a replay fits the recording's own.
+  EffectValues e;
+  e.set(effect_parameter("channel_delay.delay_p"), 0.01);
+  std::vector<Recording> set = short_set(e, 25.0, 13, testing::fresh_dir("set").string());
+  for (Recording& rec : set) rec.config.acquisition.clear();
+  DiagnosisOptions opt;
+  opt.candidates = {"channel_delay"};
+  const DiagnosisReport r = diagnose(set, opt);
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].per_recording.size(), set.size());
+  const Config back = parse_config(calibrated_toml(r), "calibrated.toml");
+  EXPECT_FALSE(back.effects.any());
+  EXPECT_NE(
+      calibrated_toml(r).find(fmt::format(
+          " delay_p = {:.6g}\n", r.effects[0].per_recording.at("tri_300N.csv").at("delay_p"))),
+      std::string::npos);
+  // Fitted on each recording alone with the device held, its delay and the residual are the
+  // diagnosis's (LM from the file's 0 to the same optimum: 1e-4 relative, far below the 5 %
+  // a wrong delay of a tenth of a millisecond would cost here).
+  const std::map<std::string, double> replayed = replayed_rmse(back, set, true);
+  for (const auto& [ch, v] : r.final_rmse) EXPECT_NEAR(replayed.at(ch) / v, 1.0, 1e-4) << ch;
+  const std::map<std::string, double> unfitted = replayed_rmse(back, set, false);
+  EXPECT_GT(unfitted.at("p_C"), 2.0 * r.final_rmse.at("p_C"));
 }
 
 // One recording of the short set (the 300 N triangle at one speed), as a user with one test would

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# results/diagnosis/real/ (issue 11, "What shows it"): the real MBARI bench recording
+# (../shared/data/mbari, README there) diagnosed whole, and out of sample: diagnosed on its first
+# half (t < 200 s), the second half (t >= 200 s) replayed on the first half's calibrated.toml.
+# The halves are cut here: rows by t, the second half's toml with its [initial] pressures from
+# its first row (RECORDINGS.md: the state at the recording's first sample). About 10 minutes on
+# 2 threads. Usage: bash scripts/diagnosis-real.sh [MBARI_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PAA=./build/paa
+SRC=${1:-../shared/data/mbari}
+STEM=FrictionIDMovesWithBiasCurr
+OUT=results/diagnosis/real
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+mkdir -p "$WORK/whole" "$WORK/first" "$WORK/second"
+cp "$SRC/$STEM.csv" "$SRC/$STEM.toml" "$WORK/whole/"
+awk -F, 'NR == 1 || $1 < 200' "$SRC/$STEM.csv" > "$WORK/first/${STEM}_first.csv"
+cp "$SRC/$STEM.toml" "$WORK/first/${STEM}_first.toml"
+awk -F, 'NR == 1 || $1 >= 200' "$SRC/$STEM.csv" > "$WORK/second/${STEM}_second.csv"
+read -r PC PD < <(awk -F, 'NR == 2 {print $3, $4}' "$WORK/second/${STEM}_second.csv")
+sed -e "/^\[initial\]/,/^\[/ s/^pressure = .*/pressure = $PC  # both chambers; per-chamber below/" \
+    -e "/^\[initial\]/,/^\[/ s/^pressure_C = .*/pressure_C = $PC/" \
+    -e "/^\[initial\]/,/^\[/ s/^pressure_D = .*/pressure_D = $PD/" \
+    "$SRC/$STEM.toml" > "$WORK/second/${STEM}_second.toml"
+$PAA diagnose "$WORK/whole" --out "$OUT/whole" --threads 2
+$PAA diagnose "$WORK/first" --out "$OUT/first_half" --threads 2
+$PAA replay "$OUT/first_half/calibrated.toml" "$WORK/second/${STEM}_second.csv" \
+  --out "$OUT/second_half_replay"
+$PAA replay "$OUT/whole/calibrated.toml" "$WORK/whole/$STEM.csv" --out "$OUT/whole_replay"
+python3 scripts/diagnosis_real_table.py "$OUT" > "$OUT/README.md.tmp"
+mv "$OUT/README.md.tmp" "$OUT/README.md"

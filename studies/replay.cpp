@@ -1,0 +1,141 @@
+// `paa replay`: studies/replay.h.
+#include "studies/replay.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/config.h"
+#include "core/recording.h"
+#include "core/text.h"
+#include "studies/cli_checks.h"
+#include "studies/io.h"
+#include "studies/output_folder.h"
+#include "studies/plots.h"
+
+namespace paa {
+
+namespace {
+
+const char* unit_of_channel(const std::string& ch) {
+  if (ch == "F") return "N";
+  if (ch == "p_C" || ch == "p_D") return "kPa";
+  return "K";
+}
+double display_scale(const std::string& ch) { return (ch == "p_C" || ch == "p_D") ? 1e-3 : 1.0; }
+
+std::string replay_json(const ReplayResult& r, const std::string& model_path) {
+  nlohmann::json j;
+  j["format"] = "paa-replay/1";
+  j["model"] = model_path;
+  j["recording"] = r.recording;
+  j["ok"] = r.ok;
+  if (!r.ok) j["failure"] = r.failure;
+  j["rmse"] = r.rmse;
+  j["samples"] = r.samples;
+  j["noise"] = r.noise;
+  j["chi2"] = r.chi2;
+  j["fitted"] = r.fitted;
+  j["fit_status"] = r.fit_status;
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::string replay_markdown(const ReplayResult& r, const std::string& model_path) {
+  std::string s = fmt::format("# Replay of {} on {}\n\n", r.recording, model_path);
+  if (!r.ok) return s + "**Failed:** " + r.failure + "\n";
+  s += "| channel | RMSE | noise (1 sigma, from the data) | samples |\n|---|---|---|---|\n";
+  for (const auto& [ch, v] : r.rmse)
+    s += fmt::format("| {} | {:.4g} {} | {:.3g} {} | {} |\n", ch, v * display_scale(ch),
+                     unit_of_channel(ch), r.noise.at(ch) * display_scale(ch), unit_of_channel(ch),
+                     r.samples.at(ch));
+  s += "\nThe model's device and effects drive the recording's z(t) and valve column from its own "
+       "initial state and controller.";
+  if (r.fitted.empty()) {
+    s += " Nothing was fitted on the recording.\n";
+  } else {
+    s += fmt::format(" Fitted on the recording itself ({}):", r.fit_status);
+    for (const auto& [name, v] : r.fitted) s += fmt::format(" {} = {:.6g};", name, v);
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string write_replay(const ReplayResult& r, const std::string& model_path,
+                         const std::string& dir) {
+  make_directories(dir + "/traces");
+  write_file_atomic(dir + "/summary.json", replay_json(r, model_path));
+  write_file_atomic(dir + "/replay.md", replay_markdown(r, model_path));
+  if (!r.ok || r.traces.empty()) return "";
+  const int rows = static_cast<int>(r.traces.size());
+  std::string s = gnuplot_png_terminal(1100, 260 * rows);
+  s += "set datafile separator ','\nset datafile columnheaders\nset grid\nset key below\n";
+  s += fmt::format("set multiplot layout {},1 title {}\n", rows,
+                   gnuplot_quote(r.recording + " replayed on " + model_path));
+  for (const ChannelTrace& tr : r.traces) {
+    CsvTable csv({"t", "measured", "model", "residual"});
+    auto g = [](double v) { return fmt::format("{:.7g}", v); };
+    for (size_t i = 0; i < tr.t.size(); ++i)
+      csv.add_row({format_number(tr.t[i]), g(tr.measured[i]), g(tr.final_model[i]),
+                   g(tr.final_model[i] - tr.measured[i])});
+    const std::string name = "traces/" + tr.channel + ".csv";
+    write_file_atomic(dir + "/" + name, csv.str());
+    const std::string file = gnuplot_file(name);
+    s += "set xlabel 't [s]'\nset ylabel " +
+         gnuplot_quote(tr.channel + " [" + unit_of_channel(tr.channel) + "]") + "\n";
+    // The model line first, the measured points after it: drawn above the line.
+    s += fmt::format(
+        "plot {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE {2:.3g} "
+        "{3})', {0} using 1:($2*{1}) with points pt 7 ps 0.3 lc rgb '#d62728' title 'measured'\n",
+        file, format_number(display_scale(tr.channel)),
+        r.rmse.at(tr.channel) * display_scale(tr.channel), unit_of_channel(tr.channel));
+  }
+  s += "unset multiplot\n";
+  std::string err;
+  if (!run_gnuplot(dir, "replay", s, &err)) return err;
+  return "";
+}
+
+void register_replay(CLI::App& app) {
+  struct Args {
+    std::string model, recording, out = "out/replay";
+    bool fit_acquisition = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Replay a recording on a model (e.g. calibrated.toml of paa diagnose): RMSE per "
+      "channel, measured against simulated");
+  cmd->add_option("model", args->model, "config file of the model (device tables, [effects.*])")
+      ->required();
+  cmd->add_option("recording", args->recording, "NAME.csv (or NAME.toml) of a recording")
+      ->required();
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_flag("--fit-acquisition", args->fit_acquisition,
+                "fit the recording's own measurement chain (channel delays, sensor lags) first: "
+                "for a recording made with another logger or sensor than the model's");
+  cmd->callback([args]() {
+    const Config model = load_config(args->model);
+    for (const std::string& w : model.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    const Recording rec = load_recording(args->recording);
+    for (const std::string& w : rec.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    OutputFolder folder(args->out, "replay");
+    const ReplayResult r = replay_recording(model, rec, DiagnosisOptions{}, args->fit_acquisition);
+    const std::string plot_error = write_replay(r, args->model, folder.staging());
+    folder.commit();
+    if (!plot_error.empty()) std::fprintf(stderr, "plot: %s\n", plot_error.c_str());
+    if (!r.ok) {
+      std::fprintf(stderr, "paa replay: %s\n", r.failure.c_str());
+      command_exit_code() = exit_code(ExitCode::kRunFailed);
+      return;
+    }
+    for (const auto& [ch, v] : r.rmse)
+      std::printf("%s RMSE %.4g %s\n", ch.c_str(), v * display_scale(ch), unit_of_channel(ch));
+    std::printf("report: %s/replay.md\n", args->out.c_str());
+  });
+}
+
+}  // namespace paa
