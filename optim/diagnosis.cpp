@@ -911,7 +911,8 @@ std::string unit_of(const std::string& param) {
   if (param == "mass") return "kg";
   if (param == "speed_coefficient") return "W/(m^2 K) per m/s";
   if (param == "heat_transfer_coefficient") return "W/(m^2 K)";
-  if (param == "friction") return "N";
+  if (param == "friction" || param == "breakaway_force") return "N";
+  if (param == "stribeck_speed") return "m/s";
   if (param.rfind("temperature_", 0) == 0) return "K";
   return "-";
 }
@@ -1126,7 +1127,10 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     const double v = nom[i].spec->get(nominal.recordings[static_cast<size_t>(k)]);
     x0[static_cast<long>(i)] = v;
   }
+  rep.time_split["baseline"] = clock.seconds();
+  const Stopwatch recalibration;
   Fit current = run_fit(pb, nominal, nom, x0, everyone, opt.max_iterations, opt);
+  rep.time_split["recalibration"] = recalibration.seconds();
   if (!current.ok) throw std::runtime_error("diagnose: the recalibration could not start");
   {
     ModelPoint m = nominal;
@@ -1139,7 +1143,12 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   }
   log(fmt::format("calibrated chi2/N = {:.4g} ({})", current.cost / N, current.status));
 
-  auto heldout_costs = [&](const Fit& f) { return heldout_cost(pb, nominal, f, opt); };
+  auto heldout_costs = [&](const Fit& f) {
+    const Stopwatch sw;
+    std::vector<double> h = heldout_cost(pb, nominal, f, opt);
+    rep.time_split["validation"] += sw.seconds();
+    return h;
+  };
   std::vector<double> current_heldout;
   const bool can_validate = opt.validate && pb.size() >= 2;
 
@@ -1151,7 +1160,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     std::vector<std::string> before;
   };
   std::map<std::string, NamedOn> named_on;
-  auto try_candidate = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
+  auto try_candidate_untimed = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
     CandidateEffect spec;
     if (!candidate_effect(id, pb, &spec)) return std::nullopt;
     std::vector<Param> params = on.params;
@@ -1179,6 +1188,13 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     }
     Fit f = run_fit(pb, nominal, params, starts[best], everyone, opt.max_iterations, opt);
     if (!f.ok) return std::nullopt;
+    return f;
+  };
+
+  auto try_candidate = [&](const std::string& id, const Fit& on) {
+    const Stopwatch sw;
+    std::optional<Fit> f = try_candidate_untimed(id, on);
+    rep.time_split["candidate fits"] += sw.seconds();
     return f;
   };
 
@@ -1496,6 +1512,9 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   rep.verdict = build_verdict(rep, opt);
   rep.simulations = pb.simulations();
   rep.seconds = clock.seconds();
+  double accounted = 0.0;
+  for (const auto& [phase, t] : rep.time_split) accounted += t;
+  rep.time_split["other (windows, confounds, final model, traces)"] = rep.seconds - accounted;
   log(fmt::format("done in {:.1f} s, {} simulations", rep.seconds, rep.simulations));
   return rep;
 }
@@ -1582,6 +1601,7 @@ std::string report_json(const DiagnosisReport& r) {
                         ? nlohmann::json({{"held_out", true}})
                         : nlohmann::json({{"held_out", false}, {"reason", r.not_validated_reason}});
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
+  j["time_split"] = r.time_split;
   j["statistics"] = {{"samples", r.samples},
                      {"baseline_chi2", r.baseline_chi2},
                      {"calibrated_chi2", r.calibrated_chi2},
@@ -1710,6 +1730,8 @@ std::string report_markdown(const DiagnosisReport& r) {
   s += r.mismatch.empty() ? std::string("None.\n") : table(r.mismatch, 15);
   s += fmt::format("\n## Mismatch left by the final model ({} windows)\n\n", r.remaining.size());
   s += r.remaining.empty() ? std::string("None.\n") : table(r.remaining, 15);
+  s += "\n## Time split (wall time, s)\n\n| phase | s |\n|---|---|\n";
+  for (const auto& [phase, t] : r.time_split) s += fmt::format("| {} | {:.2f} |\n", phase, t);
   s += "\n## Noise estimated from the data (1 sigma)\n\n";
   for (const auto& [rec, chans] : r.noise) {
     s += "- " + rec + ":";

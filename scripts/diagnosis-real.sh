@@ -3,8 +3,8 @@
 # (../shared/data/mbari, README there) diagnosed whole, and out of sample: diagnosed on its first
 # half (t < 200 s), the second half (t >= 200 s) replayed on the first half's calibrated.toml.
 # The halves are cut here: rows by t, the second half's toml with its [initial] pressures from
-# its first row (RECORDINGS.md: the state at the recording's first sample). About 10 minutes on
-# 2 threads. Usage: bash scripts/diagnosis-real.sh [MBARI_DIR]
+# its first row (RECORDINGS.md: the state at the recording's first sample). About 2 minutes on
+# 2 threads. The traces/ CSVs behind the plots (6 MB) are not kept. Usage: bash scripts/diagnosis-real.sh [MBARI_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PAA=./build/paa
@@ -27,6 +27,10 @@ $PAA diagnose "$WORK/whole" --out "$OUT/whole" --threads 2
 $PAA diagnose "$WORK/first" --out "$OUT/first_half" --threads 2
 $PAA replay "$OUT/first_half/calibrated.toml" "$WORK/second/${STEM}_second.csv" \
   --out "$OUT/second_half_replay"
+# The same with the second half's own acquisition (its pressure delay) fitted on it.
+$PAA replay "$OUT/first_half/calibrated.toml" "$WORK/second/${STEM}_second.csv" \
+  --out "$OUT/second_half_replay_own_delay" --fit-acquisition
 $PAA replay "$OUT/whole/calibrated.toml" "$WORK/whole/$STEM.csv" --out "$OUT/whole_replay"
+rm -rf "$OUT"/*/traces
 python3 scripts/diagnosis_real_table.py "$OUT" > "$OUT/README.md.tmp"
 mv "$OUT/README.md.tmp" "$OUT/README.md"

@@ -25,11 +25,12 @@ def main(out):
     first = load(out / "first_half" / "report.json")
     replay_whole = load(out / "whole_replay" / "summary.json")
     replay_second = load(out / "second_half_replay" / "summary.json")
+    replay_own = load(out / "second_half_replay_own_delay" / "summary.json")
     lines = ["# The MBARI bench recording diagnosed (issue 11)", ""]
     lines += [
         "Real bench data: MBARI's wave-energy buoy gas spring on its test machine "
         "(`../shared/data/mbari/`, 50 Hz, 400 s, no temperature channel). Regenerate: "
-        "`bash scripts/diagnosis-real.sh` (about 10 minutes on 2 threads).",
+        "`bash scripts/diagnosis-real.sh` (about 2 minutes on 2 threads).",
         "",
         f"**Verdict (whole recording).** {whole['verdict']}",
         "",
@@ -71,6 +72,9 @@ def main(out):
         f"{kpa(first['final']['rmse']['p_D'])} |",
         f"| second half, out of sample (replay) | {kpa(replay_second['rmse']['p_C'])} | "
         f"{kpa(replay_second['rmse']['p_D'])} |",
+        f"| second half, out of sample, its own pressure delay fitted on it "
+        f"(`--fit-acquisition`: delay_p = {replay_own['fitted'].get('delay_p', float('nan')):.4g} s) | "
+        f"{kpa(replay_own['rmse']['p_C'])} | {kpa(replay_own['rmse']['p_D'])} |",
         "",
         "First half's effects: " + (", ".join(
             e["id"] + " (" + ", ".join(f"{k} = {v:.4g}" for k, v in sorted(e["parameters"].items()))
