@@ -327,8 +327,8 @@ def test_diagnose_returns_the_report_json(tmp_path, paa_cli):
     subprocess.run([str(paa_cli), "diagnose", recordings, "--candidates", "seal_leakage",
                     "--no-validation", "--threads", "2", "--out", str(out)],
                    check=True, capture_output=True)
-    assert without_times(report, {"seconds"}) == \
-        without_times(json.loads((out / "report.json").read_text()), {"seconds"})
+    assert without_times(report, {"seconds", "time_split"}) == \
+        without_times(json.loads((out / "report.json").read_text()), {"seconds", "time_split"})
     assert report["format"] == "paa-diagnosis/1"
     assert len(report["recordings"]) == 4
     assert report["effects"] == []  # the set without effects: nothing named
