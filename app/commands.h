@@ -19,5 +19,6 @@ void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
 void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
 void register_force_ref_scan(CLI::App& app);   // app/force_ref_scan_command.cpp
 void register_tradeoffs(CLI::App& app);        // app/tradeoffs_command.cpp
+void register_replay(CLI::App& app);           // studies/replay.cpp
 
 }  // namespace paa

@@ -59,7 +59,12 @@ struct Config {
   InitialState initial;
   Controller controller;
   DriveSpec drive;
-  std::string note;    // [test] note
+  std::string note;  // [test] note
+  // [test] acquisition (recordings only, RECORDINGS.md): the name of the measurement chain a
+  // recording was made with. Recordings of a set with the same non-empty name were made
+  // together (one logger, one session) and share the acquisition-domain effects (core/effects.h,
+  // e.g. channel_delay); without it each recording has its own.
+  std::string acquisition;
   std::string source;  // the file it came from, "<built-in default>" otherwise
   // Provenance: the FNV-1a hash of the file's text (core/text.h text_hash; empty for the
   // built-in default) and the --set overrides applied to it (core/overrides.h), as given.
