@@ -1,5 +1,5 @@
 // `paa diagnose RECORDINGS_DIR [--out DIR]`: where and why recordings and the baseline model
-// differ (optim/diagnosis.h for the method, RECORDINGS.md for the formats). Writes
+// differ (studies/diagnosis.h for the method, RECORDINGS.md for the formats). Writes
 // report.json ("paa-diagnosis/1"), report.md (verdict first) and one plot per recording.
 // The flags and the candidate ids are checked before the recordings are read; the recordings
 // (core/recording.h: strict reading and the toml-against-csv consistency checks) before any fit;

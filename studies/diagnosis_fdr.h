@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 
 namespace paa {
 

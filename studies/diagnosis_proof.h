@@ -16,11 +16,11 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 
 namespace paa {
 
-// Writes report.json, report.md, calibrated.toml (optim/diagnosis.h calibrated_toml), per
+// Writes report.json, report.md, calibrated.toml (studies/diagnosis.h calibrated_toml), per
 // recording channel DIR/traces/REC_CH.csv and one plot
 // per recording (DIR/REC.png: each channel measured with the baseline and final model, and
 // the residuals with the mismatch windows shaded). Returns the plot errors, one per line

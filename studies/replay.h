@@ -1,13 +1,13 @@
 // replay.h: `paa replay MODEL.toml RECORDING [--out DIR] [--fit-acquisition]` (issue 11 item 5):
 // a recording replayed on a model, e.g. the calibrated.toml of `paa diagnose`, the way a user
-// checks a diagnosis on a recording it has not seen. The method is optim/diagnosis.h
+// checks a diagnosis on a recording it has not seen. The method is studies/diagnosis.h
 // replay_recording; this file writes its summary.json, replay.md, traces and plot.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 
 namespace paa {
 

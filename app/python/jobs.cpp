@@ -16,7 +16,7 @@
 #include "core/text.h"
 #include "core/toml_reader.h"
 #include "optim/design_problem.h"
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 #include "optim/nlopt_driver.h"
 #include "studies/io.h"
 #include "studies/optimize.h"
@@ -178,7 +178,7 @@ OptimizeOutcome optimize_job(const OptimizeRequest& r, JobContext& context) {
 }
 
 // paa diagnose: load_recording_set (core/recording.h), diagnose() and report_json /
-// report_markdown (optim/diagnosis.h); nothing written. Progress: diagnose's log lines.
+// report_markdown (studies/diagnosis.h); nothing written. Progress: diagnose's log lines.
 // Assumption (read in diagnosis.cpp): `log` is called on the calling thread, outside any
 // parallel_for or try block, so Cancelled thrown from it leaves diagnose() at that line.
 DiagnoseOutcome diagnose_job(const DiagnoseRequest& r, JobContext& context) {

@@ -93,7 +93,7 @@ struct OptimizeOutcome {
 };
 OptimizeOutcome optimize_job(const OptimizeRequest& request, JobContext& context);
 
-// paa diagnose (optim/diagnosis.h). Defaults as the command line's.
+// paa diagnose (studies/diagnosis.h). Defaults as the command line's.
 struct DiagnoseRequest {
   std::string recordings_dir;
   double significance = 10.0;

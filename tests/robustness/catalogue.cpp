@@ -25,7 +25,7 @@
 #include "core/parameters.h"
 #include "core/recording.h"
 #include "optim/design_problem.h"
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 
 namespace paa::robustness {
 

@@ -1,7 +1,7 @@
-// Tests of optim/diagnosis.h: the noise estimate, the window finder, and the identification
+// Tests of studies/diagnosis.h: the noise estimate, the window finder, and the identification
 // of concealed effects on short synthetic recording sets written and read back through
 // core/recording.h.
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

@@ -194,7 +194,7 @@ struct DiagnosisReport {
   // Its split [s]: baseline, recalibration, candidate fits (each candidate's starts and LM fit),
   // validation (the leave-one-out fits), and the rest.
   std::map<std::string, double> time_split;
-  std::string verdict;   // one sentence, built from what was checked
+  std::string verdict;  // one sentence, built from what was checked
   // Why no held-out check ran ("" when it did): one recording, or validation switched off.
   std::string not_validated_reason;
   std::vector<ChannelTrace> traces;

@@ -1,4 +1,4 @@
-// Tests of optim/diagnosis.h issue 11 item 1: the measurement chain belongs to a recording's
+// Tests of studies/diagnosis.h issue 11 item 1: the measurement chain belongs to a recording's
 // acquisition. A set cut from the real MBARI bench recording (../shared/data/mbari, skipped when
 // absent) whose segments are given different pressure-channel delays by whole-row shifts.
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/recording.h"
-#include "optim/diagnosis.h"
+#include "studies/diagnosis.h"
 #include "tests/test_support.h"
 
 namespace paa {
