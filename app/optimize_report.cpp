@@ -199,7 +199,8 @@ json problem_json(const DesignProblem& problem) {
           {"max_valve_switches", problem.max_valve_switches},
           {"rtol", problem.rtol},
           {"safety_margin", problem.safety_margin},
-          {"bounds", bounds}};
+          {"bounds", bounds},
+          {"effects", effects_json(problem.base.effects)}};
 }
 
 // What "feasible" means for the objective (max_speed: only the lowest speed must be kept).
@@ -260,6 +261,10 @@ std::string md_problem_and_optimiser(const OptimizeResult& res) {
       problem.deceleration_limit / kStandardGravity, problem.pressure_limit * 1e-6,
       objective_name(problem.objective), problem.rtol, problem.safety_margin,
       problem.max_valve_switches);
+  // Issue 12 item 5: which model the design was made on (a calibrated.toml of paa diagnose as
+  // the problem's device tables brings its named effects).
+  md << fmt::format("Device model designed on: the device tables of {}; effects: {}.\n\n",
+                    problem.source, effects_text(problem.base.effects));
   md << fmt::format(
       "Optimiser: NLopt {} global stage ({} evaluations fixed, {} adaptive) on the penalised "
       "objective, LN_COBYLA polish ({} / {} evaluations) with one inequality per speed and "

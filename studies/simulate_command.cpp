@@ -156,16 +156,7 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   summary["gas_model"] = kGasModelNames.name(setup.scenario.options.gas_model);
   // The effects switched on ([effects.<id>] tables, core/effects.h), by id and parameter; the
   // key is absent for the baseline model (no effect on), as before issue 10.
-  if (setup.scenario.effects.any()) {
-    nlohmann::json effects = nlohmann::json::object();
-    for (int e = 0; e < kEffectCount; ++e) {
-      if (!setup.scenario.effects.active(e)) continue;
-      const ParameterSpan span = effect_parameters(e);
-      for (int i = span.first; i < span.first + span.count; ++i)
-        effects[kEffects[e].id][kEffectParameters[i].name] = setup.scenario.effects[i];
-    }
-    summary["effects"] = effects;
-  }
+  if (setup.scenario.effects.any()) summary["effects"] = effects_json(setup.scenario.effects);
   if (setup.scenario.options.gas_model == GasModel::kPolytropic)
     summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
   summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;

@@ -1,7 +1,10 @@
 #include "studies/summary.h"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
+#include "core/effects.h"
 #include "core/version.h"
 #include "studies/io.h"
 
@@ -35,6 +38,32 @@ nlohmann::json provenance_json(const Config& input, std::optional<unsigned long>
   j["overrides"] = input.overrides;
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json();
   return j;
+}
+
+nlohmann::json effects_json(const EffectValues& effects) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int e = 0; e < kEffectCount; ++e) {
+    if (!effects.active(e)) continue;
+    const ParameterSpan span = effect_parameters(e);
+    for (int i = span.first; i < span.first + span.count; ++i)
+      j[kEffects[e].id][kEffectParameters[i].name] = effects[i];
+  }
+  return j;
+}
+
+std::string effects_text(const EffectValues& effects) {
+  std::string out;
+  for (int e = 0; e < kEffectCount; ++e) {
+    if (!effects.active(e)) continue;
+    const ParameterSpan span = effect_parameters(e);
+    std::string values;
+    for (int i = span.first; i < span.first + span.count; ++i) {
+      values += fmt::format("{}{} = {:.4g} {}", values.empty() ? "" : ", ",
+                            kEffectParameters[i].name, effects[i], kEffectParameters[i].unit);
+    }
+    out += fmt::format("{}{} ({})", out.empty() ? "" : "; ", kEffects[e].id, values);
+  }
+  return out.empty() ? "none: the baseline MODEL.md model" : out;
 }
 
 nlohmann::json summary_json(const SimulationResult& r) {

@@ -36,6 +36,12 @@ std::string figure_cell(const std::optional<double>& value, double scale = 1.0, 
 // "overrides" applied to it, and "seed" when the job draws random numbers (null otherwise)}.
 nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed = {});
 
+// The effects switched on ([effects.<id>] tables, core/effects.h) by id and parameter
+// ({"viscous_friction": {"damping": 200}}; {} for the baseline model), and the same as text
+// for people ("viscous_friction (damping = 200 N s/m)"; "none: the baseline MODEL.md model").
+nlohmann::json effects_json(const EffectValues& effects);
+std::string effects_text(const EffectValues& effects);
+
 // A JSON document as the suite writes it: 2-space indent, a final newline, and any text that is
 // not UTF-8 (a file name in another encoding) written with U+FFFD in its place rather than an
 // exception after the whole run.

@@ -62,6 +62,38 @@ TEST(OptimizeCommand, BadProblemFileThrowsNamingFileAndKey) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// Issue 12 item 5: a calibrated model (the device plus named effects, as paa diagnose writes
+// calibrated.toml) as the problem's device tables: the design is made on it, the report says
+// so, and the written design carries the effects to paa simulate.
+TEST(OptimizeCommand, DesignsOnACalibratedModelAndSaysSo) {
+  const fs::path dir = testing::fresh_dir("calibrated");
+  DesignProblem p = ideal_relay_design_problem();
+  p.speeds = {2.0, 3.0};
+  p.base.effects.set(effect_parameter("viscous_friction.damping"), 50.0);
+  const fs::path file = dir / "problem.toml";
+  write_file_atomic(file.string(), design_problem_toml(p));
+  EXPECT_NE(read_file(file.string()).find("[effects.viscous_friction]"), std::string::npos);
+  OptimizeArgs a;
+  a.problem_path = file.string();
+  a.out_dir = (dir / "out").string();
+  a.evaluations = 60;
+  a.adaptive_evaluations = 4;
+  a.compare_global = false;
+  a.bound = false;
+  a.ideal = false;
+  a.plots = false;
+  a.samples = 0;
+  ASSERT_EQ(optimize_command(a), 0);
+  const nlohmann::json r = nlohmann::json::parse(read_file((dir / "out" / "report.json").string()));
+  EXPECT_EQ(r["problem"]["effects"]["viscous_friction"]["damping"], 50.0);
+  EXPECT_EQ(r["format"], "paa-optimize/1");
+  EXPECT_EQ(r["provenance"]["input"], file.string());
+  const std::string md = read_file((dir / "out" / "report.md").string());
+  EXPECT_NE(md.find("effects: viscous_friction (damping = 50 N s/m)"), std::string::npos) << md;
+  const Config c = load_config((dir / "out" / "design.toml").string());
+  EXPECT_EQ(c.effects[effect_parameter("viscous_friction.damping")], 50.0);
+}
+
 TEST(OptimizeCommand, SmallProblemEndToEnd) {
   const fs::path dir = testing::fresh_dir("small");
   DesignProblem p = default_design_problem();  // robust: 2 to 4 kg, the device's tolerances
