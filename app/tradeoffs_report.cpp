@@ -52,6 +52,29 @@ std::string objective_cell(const TradeoffMode& m) {
   return fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
 }
 
+// A looser limit admits every design a tighter one does (the same worst cases, a larger
+// margin), so its optimum is at least the tighter one's: an objective below the best of a
+// tighter limit of the same axis is the optimiser's reach, not physics, and is said so.
+std::string reach_note(const TradeoffResult& r, const TradeoffPoint& p, bool adaptive) {
+  const TradeoffMode& m = adaptive ? p.adaptive : p.fixed;
+  if (!m.holds) return "";
+  const TradeoffPoint* best = nullptr;
+  for (const TradeoffPoint& q : r.points) {
+    const TradeoffMode& n = adaptive ? q.adaptive : q.fixed;
+    if (q.axis != p.axis || !(q.limit < p.limit) || !n.holds) continue;
+    if (best == nullptr || n.objective > (adaptive ? best->adaptive : best->fixed).objective)
+      best = &q;
+  }
+  if (best == nullptr) return "";
+  const double b = (adaptive ? best->adaptive : best->fixed).objective;
+  // 1e-6: far above the figures' rounding, far below a difference a designer acts on.
+  if (!(m.objective < b - 1e-6)) return "";
+  return fmt::format(
+      " (below {:.4f} at the tighter {}, whose design keeps this limit too: "
+      "the optimiser's reach)",
+      b, limit_text(*best));
+}
+
 std::string plot_cell(const TradeoffMode& m) {
   return m.feasible ? format_number(m.objective) : "";  // gnuplot: a missing point
 }
@@ -113,13 +136,14 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
     const std::string gain = p.fixed.feasible && p.adaptive.feasible
                                  ? fmt::format("{:+.4f}", p.adaptive.objective - p.fixed.objective)
                                  : "";
-    const std::vector<std::string> md_row = {
-        limit_text(p),
-        p.infeasible.empty() ? objective_cell(p.fixed) : "infeasible: " + p.infeasible.front(),
-        objective_cell(p.adaptive),
-        gain,
-        files[0].empty() ? "" : "`" + files[0] + "`",
-        files[1].empty() ? "" : "`" + files[1] + "`"};
+    const std::vector<std::string> md_row = {limit_text(p),
+                                             p.infeasible.empty()
+                                                 ? objective_cell(p.fixed) + reach_note(r, p, false)
+                                                 : "infeasible: " + p.infeasible.front(),
+                                             objective_cell(p.adaptive) + reach_note(r, p, true),
+                                             gain,
+                                             files[0].empty() ? "" : "`" + files[0] + "`",
+                                             files[1].empty() ? "" : "`" + files[1] + "`"};
     if (deceleration(p)) {
       md_dec.add_row(md_row);
       dec.add_row(

@@ -104,15 +104,20 @@ TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context
     }
     result.points.push_back(optimise_point(spec, context.resolved_threads(), axis, limit));
     const TradeoffPoint& pt = result.points.back();
-    context.report("tradeoffs", static_cast<long>(result.points.size()), static_cast<long>(total));
+    // The progress of a long run (one point takes 10 s to minutes): done, elapsed, left, in
+    // the point's log line (a terminal bar would be ended by each log line).
+    const double elapsed = now_seconds() - t0;
+    const size_t done = result.points.size();
+    const std::string eta =
+        fmt::format("{:.0f} s elapsed, about {:.0f} s left", elapsed,
+                    elapsed / static_cast<double>(done) * static_cast<double>(total - done));
     if (!pt.infeasible.empty()) {
-      context.say(fmt::format("[{}/{}] {} {}: infeasible before optimising ({})",
-                              result.points.size(), total, axis_name(axis), shown,
-                              pt.infeasible.front()));
+      context.say(fmt::format("[{}/{}] {} {}: infeasible before optimising ({}); {}", done, total,
+                              axis_name(axis), shown, pt.infeasible.front(), eta));
     } else {
-      context.say(fmt::format("[{}/{}] {} {}: fixed {}, adaptive {}, {:.1f} s",
-                              result.points.size(), total, axis_name(axis), shown,
-                              mode_line(pt.fixed), mode_line(pt.adaptive), pt.wall_time));
+      context.say(fmt::format("[{}/{}] {} {}: fixed {}, adaptive {}, {:.1f} s; {}", done, total,
+                              axis_name(axis), shown, mode_line(pt.fixed), mode_line(pt.adaptive),
+                              pt.wall_time, eta));
     }
   };
   for (double a : spec.deceleration_limits)

@@ -8,6 +8,7 @@
 #include "app/tradeoffs_report.h"
 #include "core/input_error.h"
 #include "optim/robust_design.h"
+#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -85,6 +86,31 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
   EXPECT_EQ(j["format"], "paa-tradeoffs/1");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_TRUE(j["points"][0]["fixed"]["objective"].is_null());
+}
+
+// A looser limit admits every design of a tighter one: an optimum below a tighter limit's is
+// the optimiser's reach, and the report says so (here made by hand: 20 g worse than 15 g).
+TEST(Tradeoffs, ALooserLimitBelowATighterOneIsFlagged) {
+  TradeoffResult r;
+  for (const auto& [g, objective] : {std::pair{15.0, 0.999}, {20.0, 0.99}, {25.0, 0.9995}}) {
+    TradeoffPoint p;
+    p.axis = TradeoffAxis::kDeceleration;
+    p.limit = g * kStandardGravity;
+    p.problem = ideal_relay_design_problem();
+    p.problem.deceleration_limit = p.limit;
+    for (TradeoffMode* m : {&p.fixed, &p.adaptive}) {
+      m->optimised = m->feasible = m->holds = true;
+      m->objective = objective;
+      m->point = initial_point(p.problem);
+      m->force_refs.assign(p.problem.speeds.size(), m->point[kVarForceRef]);
+    }
+    r.points.push_back(p);
+  }
+  const std::filesystem::path dir = testing::fresh_dir();
+  write_tradeoffs(r, dir.string(), /*plots=*/false, "paa tradeoffs (test)");
+  const std::string md = read_file((dir / "tradeoffs.md").string());
+  EXPECT_NE(md.find("| 20 g | 0.9900 (below 0.9990 at the tighter 15 g"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| 25 g | 0.9995 (below"), std::string::npos) << md;
 }
 
 TEST(Tradeoffs, LimitRangesAreStrict) {
