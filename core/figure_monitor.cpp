@@ -12,21 +12,22 @@ FigureMonitor::FigureMonitor(const Model& model) : model_(model), n_(model.size(
 void FigureMonitor::start(double t, const double* y, const Mode& mode, int direction) {
   std::copy(y, y + n_, y_prev_);
   cycle_start_work_ = y[kWorkGas] + y[kWorkFriction];
-  const ForceState f = add(t, y, mode, direction);
+  const ForceState f = add(t, y, mode, direction, nullptr, nullptr, &end_.T);
   end_.p_C = f.p_C;
   end_.p_D = f.p_D;
   end_.F_gas = f.F_gas;
-  end_.T = model_.temperatures(t, y, nullptr, mode);
   end_t_ = t;
   end_valid_ = false;  // no rates yet
 }
 
 ForceState FigureMonitor::add(double t, const double* y, const Mode& mode, int direction,
-                              const double* ydot, ForceRates* rates) {
+                              const double* ydot, ForceRates* rates,
+                              TemperatureState* temperatures) {
   const ForceState f = model_.forces(t, y, ydot, mode, direction, rates);
   p_C_.add(f.p_C);
   p_D_.add(f.p_D);
-  const TemperatureState T = model_.temperatures(t, y, nullptr, mode);
+  const TemperatureState T = model_.temperatures(t, y, ydot, mode);
+  if (temperatures) *temperatures = T;
   T_C_.add(T.T_C);
   T_D_.add(T.T_D);
   F_gas_.add(f.F_gas);
@@ -59,15 +60,14 @@ void FigureMonitor::step(const Integrator& integ, const Mode& mode) {
   double yda[16], ydb[16];
   integ.end_derivatives(yda, ydb);
   ForceRates rb;
-  const ForceState fb = add(tb, yb, mode, direction, ydb, &rb);
   Point a = end_, b;
+  const ForceState fb = add(tb, yb, mode, direction, ydb, &rb, &b.T);
   b.p_C = fb.p_C;
   b.p_D = fb.p_D;
   b.F_gas = fb.F_gas;
   b.dp_C = rb.dp_C;
   b.dp_D = rb.dp_D;
   b.dF_gas = rb.dF_gas;
-  b.T = model_.temperatures(tb, yb, ydb, mode);
   if (tb > ta) {
     const bool same_start = end_valid_ && ta == end_t_ &&
                             std::equal(yda, yda + n_, end_ydot_);  // no restart in between

@@ -52,9 +52,11 @@ class FigureMonitor {
     TemperatureState T;                     // [K], [K/s]
   };
   // Adds the point (t, y) in `mode` with motion in `direction`; returns its forces (and, with
-  // ydot, their rates).
+  // ydot, their rates) and, in `temperatures` (may be null), its gas temperatures (with ydot,
+  // their rates too): one evaluation per point.
   ForceState add(double t, const double* y, const Mode& mode, int direction,
-                 const double* ydot = nullptr, ForceRates* rates = nullptr);
+                 const double* ydot = nullptr, ForceRates* rates = nullptr,
+                 TemperatureState* temperatures = nullptr);
   void rates(double t, const double* y, const double* ydot, const Mode& mode, Point* p) const;
 
   const Model& model_;
