@@ -46,10 +46,18 @@ std::string design_toml(const TradeoffPoint& p, const TradeoffMode& m, bool adap
   return to_toml(c);
 }
 
-std::string objective_cell(const TradeoffMode& m) {
+std::string objective_cell(const TradeoffPoint& p, const TradeoffMode& m) {
   if (!m.optimised) return "infeasible limit";
   if (!m.feasible) return "no feasible design";
-  return fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
+  std::string cell =
+      fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
+  if (m.carried_from > 0.0) {
+    TradeoffPoint from = p;
+    from.limit = m.carried_from;
+    cell += fmt::format(" (the {} design; this limit's own optimisation reached {:.4f})",
+                        limit_text(from), m.own_objective);
+  }
+  return cell;
 }
 
 // A looser limit admits every design a tighter one does (the same worst cases, a larger
@@ -102,7 +110,10 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
       "replaced, optimised as `paa optimize` optimises it (nominal round, then robust rounds "
       "over its [uncertainty]); objective: the worst-case smallest absorbed fraction over the "
       "speeds and the uncertain parameters. \"worst case breaks a limit\": the optimiser's best "
-      "keeps the limits on its working set but not at every fast-path worst case. Each feasible "
+      "keeps the limits on its working set but not at every fast-path worst case. A looser limit "
+      "admits every design of a tighter one: where the tighter limit's design, evaluated on the "
+      "looser problem, beats the looser limit's own optimum, it is that limit's design (the cell "
+      "says so and what the own optimisation reached). Each feasible "
       "point's design is a file `paa simulate` runs.\n\n",
       command, r.source, r.seed, r.wall_time);
   MarkdownTable md_dec({"deceleration limit", "fixed", "adaptive", "adaptive - fixed",
@@ -136,14 +147,14 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
     const std::string gain = p.fixed.feasible && p.adaptive.feasible
                                  ? fmt::format("{:+.4f}", p.adaptive.objective - p.fixed.objective)
                                  : "";
-    const std::vector<std::string> md_row = {limit_text(p),
-                                             p.infeasible.empty()
-                                                 ? objective_cell(p.fixed) + reach_note(r, p, false)
-                                                 : "infeasible: " + p.infeasible.front(),
-                                             objective_cell(p.adaptive) + reach_note(r, p, true),
-                                             gain,
-                                             files[0].empty() ? "" : "`" + files[0] + "`",
-                                             files[1].empty() ? "" : "`" + files[1] + "`"};
+    const std::vector<std::string> md_row = {
+        limit_text(p),
+        p.infeasible.empty() ? objective_cell(p, p.fixed) + reach_note(r, p, false)
+                             : "infeasible: " + p.infeasible.front(),
+        objective_cell(p, p.adaptive) + reach_note(r, p, true),
+        gain,
+        files[0].empty() ? "" : "`" + files[0] + "`",
+        files[1].empty() ? "" : "`" + files[1] + "`"};
     if (deceleration(p)) {
       md_dec.add_row(md_row);
       dec.add_row(

@@ -23,7 +23,7 @@ TradeoffMode mode_of(const OptimizationResult& r, bool robust, bool worst_cases_
   // A robust design holds when its fast-path worst cases keep every limit too; a nominal one
   // when the optimiser's best keeps them (there is nothing else to check).
   m.holds = m.feasible && (!robust || worst_cases_hold);
-  m.objective = r.evaluation.objective;
+  m.objective = m.own_objective = r.evaluation.objective;
   m.point = r.point;
   m.force_refs = r.force_refs;
   return m;
@@ -57,6 +57,32 @@ TradeoffPoint optimise_point(const TradeoffSpec& spec, unsigned threads, Tradeof
   return pt;
 }
 
+// The tighter limits' designs on each looser point of the same axis (TradeoffMode::carried_from):
+// the curve of the best design against a limit is then monotone, as the physics says it is.
+void carry_tighter_designs(TradeoffResult* r, unsigned threads) {
+  for (TradeoffPoint& k : r->points) {
+    if (!k.infeasible.empty()) continue;
+    const DesignEvaluator evaluator(k.problem, threads, IntegratorKind::kFast);
+    for (const TradeoffPoint& j : r->points) {
+      if (j.axis != k.axis || !(j.limit < k.limit)) continue;
+      for (const bool adaptive : {false, true}) {
+        const TradeoffMode& from = adaptive ? j.adaptive : j.fixed;
+        TradeoffMode& to = adaptive ? k.adaptive : k.fixed;
+        if (!from.holds) continue;
+        const DesignEvaluation e = adaptive
+                                       ? evaluator.evaluate_schedule(from.point, from.force_refs)
+                                       : evaluator.evaluate_fixed(from.point);
+        if (!e.feasible || (to.feasible && !(e.objective > to.objective))) continue;
+        to.feasible = to.holds = true;  // it held at the tighter limit's worst cases
+        to.objective = e.objective;
+        to.point = from.point;
+        to.force_refs = from.force_refs;
+        to.carried_from = j.limit;
+      }
+    }
+  }
+}
+
 std::string mode_line(const TradeoffMode& m) {
   if (!m.feasible) return "no feasible design";
   return fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
@@ -71,6 +97,9 @@ nlohmann::json mode_json(const TradeoffMode& m) {
     return j;
   }
   j["objective"] = m.objective;
+  j["own_objective"] = m.own_objective;
+  j["carried_from_limit"] =
+      m.carried_from > 0.0 ? nlohmann::json(m.carried_from) : nlohmann::json();
   nlohmann::json x;
   for (int i = 0; i < kNumDesignVariables; ++i) x[design_variable_name(i)] = m.point[i];
   j["design"] = x;
@@ -124,6 +153,7 @@ TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context
     run(TradeoffAxis::kDeceleration, a, fmt::format("{:.4g} g", a / kStandardGravity));
   for (double s : spec.stroke_limits)
     run(TradeoffAxis::kStroke, s, fmt::format("{:.4g} mm", s * 1e3));
+  if (!result.cancelled) carry_tighter_designs(&result, context.resolved_threads());
   result.wall_time = now_seconds() - t0;
   return result;
 }

@@ -45,6 +45,13 @@ struct TradeoffMode {
   double objective = 0.0;  // [-] worst-case smallest absorbed fraction
   DesignPoint point{};
   std::vector<double> force_refs;  // [N] per speed (fixed: all equal)
+  // A looser limit admits every design a tighter one does (the same worst cases, a larger
+  // margin): when the design of a tighter limit of the same axis, evaluated on this point's
+  // problem, beats this point's own optimum, it is this point's design. carried_from is that
+  // limit ([m/s^2] or [m]; 0: the point's own optimum), own_objective what the point's own
+  // optimisation reached.
+  double carried_from = 0.0;
+  double own_objective = 0.0;
 };
 
 struct TradeoffPoint {

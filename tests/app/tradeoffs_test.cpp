@@ -88,6 +88,30 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
   EXPECT_TRUE(j["points"][0]["fixed"]["objective"].is_null());
 }
 
+// A looser limit's design is at least the tighter limit's design evaluated on its problem (it
+// admits it): the tighter design is carried over where it is better, and says so.
+TEST(Tradeoffs, ALooserLimitKeepsAtLeastTheTighterLimitsDesign) {
+  TradeoffSpec spec = small_spec();
+  spec.deceleration_limits = {12.0 * kStandardGravity, 20.0 * kStandardGravity};
+  JobContext context;
+  context.threads = 2;
+  const TradeoffResult r = run_tradeoffs(spec, context);
+  ASSERT_EQ(r.points.size(), 2u);
+  const TradeoffPoint &tight = r.points[0], &loose = r.points[1];
+  ASSERT_TRUE(tight.fixed.holds && loose.fixed.holds);
+  const DesignEvaluator evaluator(loose.problem, 2, IntegratorKind::kFast);
+  const DesignEvaluation e = evaluator.evaluate_fixed(tight.fixed.point);
+  ASSERT_TRUE(e.feasible);
+  EXPECT_GE(loose.fixed.objective, e.objective);
+  if (loose.fixed.carried_from > 0.0) {
+    EXPECT_EQ(loose.fixed.carried_from, tight.limit);
+    EXPECT_EQ(loose.fixed.point, tight.fixed.point);
+    EXPECT_GT(loose.fixed.objective, loose.fixed.own_objective);
+  } else {
+    EXPECT_EQ(loose.fixed.objective, loose.fixed.own_objective);
+  }
+}
+
 // A looser limit admits every design of a tighter one: an optimum below a tighter limit's is
 // the optimiser's reach, and the report says so (here made by hand: 20 g worse than 15 g).
 TEST(Tradeoffs, ALooserLimitBelowATighterOneIsFlagged) {
