@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,39 @@ std::string format_number(double value) {
     if (std::strtod(buf, nullptr) == value) break;
   }
   return buf;
+}
+
+std::string table_number(double value, int significant) {
+  PAA_CHECK(std::isfinite(value),
+            "table_number: non-finite value: a writer did not check a figure "
+            "before formatting it");
+  PAA_CHECK(significant >= 1 && significant <= 17, "table_number: significant figures in 1..17");
+  if (value == 0.0) return "0";
+  // Rounded to `significant` figures first, so that 999.96 becomes 1000 and its exponent is the
+  // rounded value's.
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", significant - 1, value);
+  const double rounded = std::strtod(buf, nullptr);
+  const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(rounded))));
+  std::string text;
+  if (exponent >= -3 && exponent < 6) {
+    text = fmt::format("{:.{}f}", rounded, std::max(0, significant - 1 - exponent));
+    if (text.find('.') != std::string::npos) {
+      while (text.back() == '0') text.pop_back();
+      if (text.back() == '.') text.pop_back();
+    }
+  } else {
+    // d.ddde+XX with the mantissa's trailing zeros dropped.
+    const std::string_view sci(buf);
+    const size_t e = sci.find('e');
+    std::string_view mantissa = sci.substr(0, e);
+    if (mantissa.find('.') != std::string_view::npos) {
+      while (mantissa.back() == '0') mantissa.remove_suffix(1);
+      if (mantissa.back() == '.') mantissa.remove_suffix(1);
+    }
+    text = fmt::format("{}{}", mantissa, sci.substr(e));
+  }
+  return text == "-0" ? "0" : text;
 }
 
 DecimalStatus parse_decimal(std::string_view s, double* value) {

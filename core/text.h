@@ -1,8 +1,9 @@
 // text.h: the text codecs every reader and writer of the suite shares, written once.
 //
 // - Numbers: format_number() is the shortest "%.17g"-trimmed text that reads back to the same
-//   double (C locale); parse_decimal() reads a C-locale decimal that takes the whole text (no
-//   spaces, no nan/inf, no hex, at most one leading '+', never "+-").
+//   double (C locale), for machines; table_number() is 4 significant figures, for people;
+//   parse_decimal() reads a C-locale decimal that takes the whole text (no spaces, no nan/inf, no
+//   hex, at most one leading '+', never "+-").
 // - CSV lines (RFC 4180): csv_line() quotes a cell where it must; split_csv_line() is its
 //   strict inverse for one line without an embedded newline.
 // - Fnv64: the FNV-1a 64-bit hash (resume keys: a study, its drive table and the program).
@@ -19,6 +20,12 @@ namespace paa {
 // A number as text: the shortest form that round-trips. A non-finite value is a programmer's
 // error here (every writer checks a figure before it formats it): ProgrammerError.
 std::string format_number(double value);
+
+// A number for people (Markdown tables, report sentences): `significant` significant figures
+// (default 4), trailing zeros of a fraction dropped; plain decimals for 1e-3 <= |v| < 1e6
+// ("0.9994", "259800", "20"), scientific notation outside ("8.846e-05"). Not for machines: CSV
+// and JSON keep format_number(). A non-finite value is a programmer's error, as above.
+std::string table_number(double value, int significant = 4);
 
 enum class DecimalStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
 DecimalStatus parse_decimal(std::string_view text, double* value);
