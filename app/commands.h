@@ -1,14 +1,14 @@
 // commands.h: the subcommands of `paa`. Each command's registration (flags -> spec, run, write,
 // exit code) lives in its own file and adds itself to the command line here; app/paa_main.cpp
-// calls every register function. The simulate, paper and diagnosis commands still live beside
-// their jobs in studies/ (ARCHITECTURE.md "Not yet").
+// calls every register function. The paper and diagnosis commands still live beside their jobs
+// in studies/ (ARCHITECTURE.md "Not yet").
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 namespace paa {
 
-void register_simulate(CLI::App& app);         // studies/simulate_command.cpp
+void register_simulate(CLI::App& app);         // app/simulate_command.cpp
 void register_paper(CLI::App& app);            // studies/paper.cpp
 void register_optimize(CLI::App& app);         // app/optimize_command.cpp
 void register_sweep(CLI::App& app);            // app/sweep_command.cpp

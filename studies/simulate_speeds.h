@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "studies/simulate_command.h"
+#include "studies/simulate_job.h"
 
 namespace paa {
 

@@ -9,6 +9,7 @@
 #include "app/optimize_report.h"
 #include "app/python/runner.h"
 #include "app/python/temp_dir.h"
+#include "app/simulate_command.h"
 #include "core/config.h"
 #include "core/input_error.h"
 #include "core/parallel.h"
@@ -20,8 +21,8 @@
 #include "studies/diagnosis.h"
 #include "studies/io.h"
 #include "studies/optimize.h"
-#include "studies/simulate_command.h"
 #include "studies/study_file.h"
+#include "studies/summary.h"
 #include "studies/sweep.h"
 
 namespace paa::python {
@@ -54,9 +55,11 @@ nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse
 
 }  // namespace
 
-// paa simulate: run_simulate() (studies/simulate_command.h) into a temporary folder without
-// plots; summary.json and timeseries.csv read back. A TOML text is read by parse_config (the
-// reader load_config uses for a file) and handed over in SimulateArgs::config.
+// paa simulate: the job (studies/simulate_job.h) called directly, nothing written: summary.json's
+// content from simulate_summary_json, the series from timeseries_csv's text (the same cells as
+// the command's timeseries.csv), the human summary and exit code as the command gives them. A
+// TOML text is read by parse_config (the reader load_config uses for a file) and handed over in
+// SimulateArgs::config.
 SimulateOutcome simulate_job(const SimulateRequest& r, JobContext& context) {
   SimulateArgs args;
   if (!r.config.path.empty()) {
@@ -71,19 +74,16 @@ SimulateOutcome simulate_job(const SimulateRequest& r, JobContext& context) {
   args.inlet_temperature_max = r.inlet_temperature_max;
   args.points = r.points;
   args.max_steps = r.max_steps;
-  args.plots = false;
   args.force = true;  // Assumption: the caller asked for the points; the array is in memory
+  const SimulateSetup setup = simulate_setup(args);  // throws InputError before any work
   context.check_cancel();
   context.progress("simulate", 0, 1);
-  const TempDir dir;
-  args.out_dir = dir.file("simulate");
+  const SimulateRun run = run_simulate_job(setup, args.points);
   SimulateOutcome out;
-  std::ostringstream text;
-  out.exit_code = run_simulate(args, text);
-  out.text = text.str();
-  out.summary = read_json(dir.file("simulate/summary.json"));
-  if (fs::exists(dir.file("simulate/timeseries.csv")))
-    out.series = read_table(dir.file("simulate/timeseries.csv"));
+  out.exit_code = simulate_exit_code(run.result);
+  out.text = simulate_human_summary(setup, run);
+  out.summary = simulate_summary_json(setup, run);
+  if (run.result.ok()) out.series = table_from_csv(timeseries_csv(run.trajectory), "timeseries");
   context.progress("simulate", 1, 1);
   return out;
 }

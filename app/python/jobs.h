@@ -9,9 +9,9 @@
 // infeasible problem) is a status in the outcome, never an exception; progress goes to
 // JobContext::progress and a cancel request (JobContext::cancelled) makes the job throw
 // Cancelled (runner.h) at its next progress point. A job split into run_x + to_json (issue 10:
-// optimize) is called as a function and its result converted, nothing written; the others
-// (simulate, sweep) are still run with an output folder in a fresh temporary directory (removed
-// afterwards) and their JSON and CSV files are read back.
+// optimize, simulate) is called as a function and its result converted, nothing written; the
+// sweep is still run with an output folder in a fresh temporary directory (removed afterwards)
+// and its CSV read back (its resume parts are files: studies/sweep_parts.h).
 #pragma once
 
 #include <map>
@@ -39,7 +39,7 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
 };
 
-// paa simulate (studies/simulate_command.h). Defaults as the command line's.
+// paa simulate (studies/simulate_job.h, app/simulate_command.h). Defaults as the command line's.
 struct SimulateRequest {
   TomlInput config;  // not given: the built-in default config
   std::string integrator = "fast";

@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/simulate_command.h"
 #include "core/config.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
-#include "studies/simulate_command.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -1,4 +1,4 @@
-#include "studies/simulate_command.h"
+#include "app/simulate_command.h"
 
 #include <fmt/format.h>
 
@@ -30,8 +30,11 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-// The key figures with units, for a human.
-std::string human_summary(const SimulateSetup& setup, const SimulationResult& r, double run_time) {
+}  // namespace
+
+std::string simulate_human_summary(const SimulateSetup& setup, const SimulateRun& run) {
+  const SimulationResult& r = run.result;
+  const double run_time = run.run_time;
   std::ostringstream o;
   o << "paa simulate: " << setup.config.source << " (" << drive_name(setup.scenario.drive.kind)
     << " drive, " << kGasModelNames.name(setup.scenario.options.gas_model) << " model, "
@@ -76,52 +79,6 @@ std::string human_summary(const SimulateSetup& setup, const SimulationResult& r,
   return o.str();
 }
 
-}  // namespace
-
-SimulateSetup simulate_setup(const SimulateArgs& args) {
-  SimulateSetup s;
-  // Rules of the flags, checked before anything is read or written (the command line checks
-  // them too, cli_checks.h; these hold for in-process callers).
-  if (!(args.rtol >= 1e-14 && args.rtol <= 1e-2))
-    throw InputError("--rtol " + fmt::format("{}", args.rtol) +
-                     ": must be a finite number in [1e-14, 1e-2] (a relative tolerance)");
-  if (args.points < 0 || args.points > kMaxPoints)
-    throw InputError("--points " + std::to_string(args.points) + ": must be in [0, " +
-                     std::to_string(kMaxPoints) + "]");
-  if (args.points > kPointsWithoutForce && !args.force) {
-    throw InputError(fmt::format(
-        "--points {}: timeseries.csv would have {} rows (about {:.0f} MB, one row ~ 200 bytes); "
-        "at most {} without --force",
-        args.points, args.points + 1, 200e-6 * static_cast<double>(args.points),
-        kPointsWithoutForce));
-  }
-  if (args.max_steps < 0)
-    throw InputError("--max-steps " + std::to_string(args.max_steps) + ": must be >= 1");
-  const bool polytropic = args.gas_model && *args.gas_model == GasModel::kPolytropic;
-  if (args.polytropic_exponent && !polytropic)
-    throw InputError("--polytropic-exponent: needs --model polytropic");
-  if (args.polytropic_exponent &&
-      !(*args.polytropic_exponent > 0.0 && *args.polytropic_exponent <= 10.0))
-    throw InputError("--polytropic-exponent " + fmt::format("{}", *args.polytropic_exponent) +
-                     ": must be a finite number in (0, 10]");
-
-  s.config = args.config ? *args.config
-                         : load_config_or_default(args.config_path, parse_overrides(args.sets));
-  s.scenario = make_scenario(s.config);
-  if (polytropic) {
-    s.scenario.options.gas_model = GasModel::kPolytropic;
-    // Assumption: without an explicit exponent the polytropic model uses kappa' = 1 + R/c_v,
-    // the adiabatic exponent of the energy model (MODEL.md 2), not the valve law's kappa.
-    s.scenario.options.polytropic_exponent =
-        args.polytropic_exponent ? *args.polytropic_exponent : s.scenario.device.gas.kappa_energy();
-  }
-  s.scenario.options.inlet_temperature_max = args.inlet_temperature_max;
-  s.options.integrator = args.integrator;
-  s.options.settings.rtol = args.rtol;
-  if (args.max_steps > 0) s.options.settings.max_steps = args.max_steps;
-  return s;
-}
-
 int run_simulate(const SimulateArgs& args, std::ostream& out) {
   // issue 12: --speeds START:STOP:COUNT runs the design at many speeds (simulate_speeds.h).
   if (!args.speeds.empty()) return run_simulate_speeds(args, parse_speed_range(args.speeds), out);
@@ -132,46 +89,19 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   // whole run is staged (studies/output_folder.h).
   OutputFolder folder(args.out_dir, "simulate");
 
-  // A first run without a trajectory: its wall time is the simulation's cost, and it gives
-  // the run's length (an impact ends on an event), over which the trajectory run then takes
-  // `points` intervals. The trajectory only interpolates the same steps: same figures.
-  SimulationOptions options = setup.options;
-  const Stopwatch clock;
-  const SimulationResult probe = simulate(setup.scenario, options);
-  const double run_time = clock.seconds();
-  Trajectory trajectory;
-  SimulationResult result = probe;
-  if (probe.ok()) {
-    if (args.points > 0 && probe.t_end > probe.t_start)
-      options.output_interval = (probe.t_end - probe.t_start) / static_cast<double>(args.points);
-    result = simulate(setup.scenario, options, &trajectory);
-  }
-
-  nlohmann::json summary = summary_json(result);
-  summary["format"] = "paa-simulate/1";
-  summary["provenance"] = provenance_json(setup.config);
-  summary["config_source"] = setup.config.source;
-  summary["integrator"] = integrator_name(setup.options.integrator);
-  summary["rtol"] = setup.options.settings.rtol;
-  summary["gas_model"] = kGasModelNames.name(setup.scenario.options.gas_model);
-  // The effects switched on ([effects.<id>] tables, core/effects.h), by id and parameter; the
-  // key is absent for the baseline model (no effect on), as before issue 10.
-  if (setup.scenario.effects.any()) summary["effects"] = effects_json(setup.scenario.effects);
-  if (setup.scenario.options.gas_model == GasModel::kPolytropic)
-    summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
-  summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;
-  summary["run_time_s"] = run_time;  // wall time of one simulation without trajectory output
-  summary["warnings"] = setup.config.warnings;
+  const SimulateRun run = run_simulate_job(setup, args.points);
+  const SimulationResult& result = run.result;
+  const nlohmann::json summary = simulate_summary_json(setup, run);
 
   const std::string dir = args.out_dir;
   if (!result.ok()) {
     folder.write("summary.json", json_text(summary));
     folder.commit();  // the folder now holds this (failed) run only: old series and plots go
-    out << human_summary(setup, result, run_time);
+    out << simulate_human_summary(setup, run);
     out << "  wrote " << dir << "/summary.json (failed simulation: no time series, no plots)\n";
-    return exit_code(ExitCode::kRunFailed);
+    return simulate_exit_code(result);
   }
-  folder.write("timeseries.csv", timeseries_csv(trajectory));
+  folder.write("timeseries.csv", timeseries_csv(run.trajectory));
   folder.write("summary.json", json_text(summary));
   std::vector<std::string> written;
   std::string plot_error;
@@ -194,15 +124,13 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
       plot_error += e + "\n";
   }
   folder.commit();
-  out << human_summary(setup, result, run_time);
-  out << "  wrote " << dir << "/timeseries.csv (" << trajectory.samples.size() << " rows), " << dir
-      << "/summary.json";
+  out << simulate_human_summary(setup, run);
+  out << "  wrote " << dir << "/timeseries.csv (" << run.trajectory.samples.size() << " rows), "
+      << dir << "/summary.json";
   for (const std::string& w : written) out << ", " << dir << "/" << w;
   out << "\n";
   if (!plot_error.empty()) std::cerr << "paa simulate: warning: plots: " << plot_error << "\n";
-  // The run ended, but not in a stop of the body (some figures are null): the answer is no.
-  return exit_code(result.impact && !stopped_the_body(result.outcome) ? ExitCode::kNegative
-                                                                      : ExitCode::kDone);
+  return simulate_exit_code(result);
 }
 
 void register_simulate(CLI::App& app) {

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "app/simulate_command.h"
 #include "core/config.h"
 #include "core/input_error.h"
 #include "core/simulate.h"

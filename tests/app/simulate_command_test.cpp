@@ -1,8 +1,8 @@
-// simulate_command_test.cpp: `paa simulate` (studies/simulate_command.h) run in-process into
+// simulate_command_test.cpp: `paa simulate` (app/simulate_command.h) run in-process into
 // a temporary folder: the files it writes, summary.json against a direct simulate() call, the
 // flags, a bad configuration (InputError naming the file, nothing written) and a failed
 // simulation (exit code 2, summary.json with the status).
-#include "studies/simulate_command.h"
+#include "app/simulate_command.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // simulate_command.h: `paa simulate [CONFIG] [--out DIR] ...`, one simulation of one
-// configuration with its outputs.
+// configuration with its outputs: the job is studies/simulate_job.h (setup, run, summary JSON);
+// this is its command and writer (output folder, CSV, plots, the human summary).
 //
 //   paa simulate [CONFIG] [--out DIR] [--integrator fast|cvode] [--rtol X]
 //                [--model energy|polytropic] [--polytropic-exponent N]
@@ -34,53 +35,17 @@
 #pragma once
 
 #include <iosfwd>
-#include <optional>
-#include <string>
 
-#include "core/config.h"
-#include "core/device.h"
-#include "core/integrator.h"
-#include "core/scenario.h"
-#include "core/simulate.h"
+#include "studies/simulate_job.h"
 
 namespace paa {
-
-struct SimulateArgs {
-  std::string config_path;  // empty: default_config()
-  std::string out_dir = "out/simulate";
-  IntegratorKind integrator = IntegratorKind::kFast;
-  double rtol = 1e-8;                 // [-] IntegratorSettings::rtol
-  std::optional<GasModel> gas_model;  // absent: energy model (baseline)
-  // [-] n of the polytropic model; absent: kappa' = 1 + R/c_v of the configured gas.
-  std::optional<double> polytropic_exponent;
-  bool inlet_temperature_max = false;  // paper eq 19: T_0 = max(T_C, T_D)
-  long points = 2000;  // trajectory intervals over the run; 0 = simulate()'s default sampling
-  long max_steps = 0;  // steps allowed, rejected ones included; 0 = IntegratorSettings' default
-  bool plots = true;   // make the PNG plots
-  bool force = false;  // allow --points above kPointsWithoutForce
-  // Hook of in-process callers (the Python module): a config already read (parse_config of a
-  // TOML text), simulated instead of config_path's.
-  std::optional<Config> config;
-  std::string speeds;  // "START:STOP:COUNT": the impact at many speeds (simulate_speeds.h)
-  std::vector<std::string> sets;  // --set table.key=value (core/overrides.h)
-};
-
-// Size checks: --points above kPointsWithoutForce needs --force (the message gives the size of
-// timeseries.csv); above kMaxPoints it is refused.
-constexpr long kPointsWithoutForce = 1'000'000;
-constexpr long kMaxPoints = 100'000'000;
-
-// The scenario and options run_simulate() simulates (exposed for tests and other studies).
-// Throws InputError for a bad file or inconsistent flags.
-struct SimulateSetup {
-  Config config;
-  Scenario scenario;
-  SimulationOptions options;  // no trajectory sampling set (run_simulate() adds it)
-};
-SimulateSetup simulate_setup(const SimulateArgs& args);
 
 // Runs the command; returns the process exit code (0, 2 or 3, see above). Human summary
 // on `out`. Throws InputError (nothing written) or std::runtime_error (an output failed).
 int run_simulate(const SimulateArgs& args, std::ostream& out);
+
+// The key figures of a run with units, for a human (what run_simulate prints before the
+// "wrote" line).
+std::string simulate_human_summary(const SimulateSetup& setup, const SimulateRun& run);
 
 }  // namespace paa
