@@ -13,6 +13,7 @@
 #include "core/input_error.h"
 #include "core/text.h"
 #include "studies/cli_checks.h"
+#include "studies/optimize.h"
 
 namespace paa {
 
@@ -74,13 +75,11 @@ void register_tradeoffs(CLI::App& app) {
                        fmt::format("every stroke limit must be <= [device] stroke = {} mm",
                                    format_number(stroke * 1e3)));
     }
-    // paa optimize's stages (studies/optimize_command.cpp).
-    spec.fixed.seed = a->seed;
-    spec.fixed.global_evaluations = a->evaluations;
-    spec.fixed.local_evaluations = std::max<long>(1, a->evaluations / 5);
-    spec.adaptive = spec.fixed;
-    spec.adaptive.global_evaluations = a->adaptive_evaluations;
-    spec.adaptive.local_evaluations = std::max<long>(1, a->adaptive_evaluations / 3);
+    // paa optimize's stages (studies/optimize.h optimizer_stage_settings).
+    const StageSettings stages = optimizer_stage_settings(GlobalAlgorithm::kDirectL, a->seed,
+                                                          a->evaluations, a->adaptive_evaluations);
+    spec.fixed = stages.fixed;
+    spec.adaptive = stages.adaptive;
     spec.robust_rounds = a->robust_rounds;
     std::string command = "paa tradeoffs";
     if (!a->problem_path.empty()) command += " " + a->problem_path;

@@ -82,6 +82,16 @@ class Run {
   const DesignPoint& best_point() const { return best_x_; }
   const DesignEvaluation& best() const { return best_; }
   std::vector<HistoryEntry>& history() { return history_; }
+  // A segment of the run (one start of the local stage): its own best evaluation, beside the
+  // run's.
+  void begin_segment() {
+    segment_have_ = false;
+    segment_begin_ = evaluations_;
+  }
+  bool segment_have_best() const { return segment_have_; }
+  const DesignPoint& segment_best_point() const { return segment_x_; }
+  const DesignEvaluation& segment_best() const { return segment_best_; }
+  long segment_evaluations() const { return evaluations_ - segment_begin_; }
   static bool is_better(const DesignEvaluation& a, const DesignEvaluation& b) {
     return better(a, b);
   }
@@ -128,6 +138,11 @@ class Run {
       best_x_ = x;
       have_best_ = true;
     }
+    if (!segment_have_ || better(e, segment_best_)) {
+      segment_best_ = e;
+      segment_x_ = x;
+      segment_have_ = true;
+    }
     HistoryEntry h;
     h.evaluation = evaluations_;
     h.stage = stage_;
@@ -161,6 +176,10 @@ class Run {
   bool have_best_ = false;
   DesignPoint best_x_{};
   DesignEvaluation best_;
+  bool segment_have_ = false;
+  long segment_begin_ = 0;
+  DesignPoint segment_x_{};
+  DesignEvaluation segment_best_;
   std::vector<HistoryEntry> history_;
   std::vector<std::pair<double, DesignPoint>> candidates_;  // global stage: (penalised, x)
 };
@@ -197,7 +216,8 @@ void local_constraints(unsigned m, double* c, unsigned n, const double* u, doubl
 }  // namespace
 
 long evaluation_budget(const OptimizerSettings& s, ThresholdMode mode) {
-  if (mode == ThresholdMode::kAdaptive) return s.global_evaluations + s.local_evaluations;
+  if (mode == ThresholdMode::kAdaptive)
+    return s.global_evaluations + std::max(1, s.starts) * s.local_evaluations;
   if (s.nested_fixed) return s.global_evaluations + std::max(1, s.starts) * s.local_evaluations;
   return s.global_evaluations + std::max(1, s.starts) * (s.scan_evaluations + s.local_evaluations) +
          s.scan_evaluations;
@@ -353,17 +373,26 @@ OptimizationResult optimize_design(const DesignEvaluator& ev, ThresholdMode mode
       nlopt_destroy(opt);
     }
     // Local stage(s): from each of the best distinct global points (fixed mode: after a
-    // force_ref scan of its hardware), COBYLA with the limits as inequality constraints.
-    const size_t starts = mode == ThresholdMode::kFixed ? std::max(1, s.starts) : 1;
+    // force_ref scan of its hardware), COBYLA with the limits as inequality constraints; each
+    // start's own best is kept beside the run's (the spread of optima).
+    const size_t starts = static_cast<size_t>(std::max(1, s.starts));
     std::vector<DesignPoint> begin = run.best_candidates(starts, 0.05);
     if (begin.empty() && run.have_best()) begin.push_back(run.best_point());
     for (const DesignPoint& start : begin) {
+      run.begin_segment();
       DesignPoint x = start;
       if (mode == ThresholdMode::kFixed && !run.nested()) x = scan_force_ref(run, x, s);
       if (s.local_evaluations > 0) {
         const int code = polish(run, x, s);
         if (&start == &begin.front()) result.local_code = code;
       }
+      if (!run.segment_have_best()) continue;  // cancelled before this start evaluated
+      StartResult r;
+      r.start = start;
+      r.point = run.segment_best_point();
+      r.evaluation = run.segment_best();
+      r.evaluations = run.segment_evaluations();
+      result.starts.push_back(std::move(r));
     }
   }
   // Fixed mode: a last force_ref scan with the best hardware.

@@ -65,9 +65,9 @@ struct OptimizerSettings {
   // 300 + 100 outer evaluations reached 0.655 with 250k. Hence the default.
   bool nested_fixed = false;
   long scan_evaluations = 120;  // [-] non-nested fixed mode: the final 1-D force_ref scan
-  // Fixed mode: the local stage starts from this many distinct best points of the global stage
-  // (each first gets a force_ref scan of its hardware); the best result is kept. The adaptive
-  // mode polishes the best point only.
+  // Multistart (both modes): the local stage starts from this many distinct best points of the
+  // global stage (fixed mode: each first gets a force_ref scan of its hardware); the best result
+  // is kept, and each start's own best is in OptimizationResult::starts (the spread of optima).
   int starts = 4;
   unsigned long seed = 1;
   double local_initial_step = 0.05;  // [-] COBYLA's first step on the unit cube
@@ -103,17 +103,27 @@ struct HistoryEntry {
   bool best_feasible = false;
 };
 
+// One start of the local stage: the global point it began from and the best design its own
+// evaluations (fixed mode: its force_ref scan and polish; adaptive: its polish) reached.
+struct StartResult {
+  DesignPoint start{};
+  DesignPoint point{};
+  DesignEvaluation evaluation;  // of `point`
+  long evaluations = 0;         // outer evaluations of this start
+};
+
 struct OptimizationResult {
   ThresholdMode mode = ThresholdMode::kFixed;
   DesignPoint point{};             // the best design (adaptive: force_ref unused)
   std::vector<double> force_refs;  // [N] per sampled speed (fixed: all the same)
   DesignEvaluation evaluation;     // of the best design
   std::vector<HistoryEntry> history;
-  long evaluations = 0;        // outer design evaluations
-  long simulations = 0;        // simulate() calls of this run
-  long too_many_switches = 0;  // runs of this run that hit max_valve_switches
-  long failures = 0;           // runs of this run with status != kOk
-  double wall_time = 0.0;      // [s]
+  std::vector<StartResult> starts;  // the local stage's starts, in the order they ran
+  long evaluations = 0;             // outer design evaluations
+  long simulations = 0;             // simulate() calls of this run
+  long too_many_switches = 0;       // runs of this run that hit max_valve_switches
+  long failures = 0;                // runs of this run with status != kOk
+  double wall_time = 0.0;           // [s]
   std::string global_algorithm;
   int global_code = 0, local_code = 0;  // nlopt_result of each stage
   unsigned long seed = 0;

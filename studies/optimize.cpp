@@ -13,21 +13,36 @@
 #include "studies/work_estimate.h"
 
 namespace paa {
+
+StageSettings optimizer_stage_settings(GlobalAlgorithm global, unsigned long seed, long evaluations,
+                                       long adaptive_evaluations) {
+  StageSettings s;
+  OptimizerSettings& f = s.fixed;
+  f.global_algorithm = global;
+  f.seed = seed;
+  f.global_evaluations = evaluations;
+  f.local_evaluations = std::max<long>(1, evaluations / 5);
+  OptimizerSettings& d = s.adaptive;
+  d = f;
+  d.global_evaluations = adaptive_evaluations;
+  d.local_evaluations = std::max<long>(1, adaptive_evaluations / 3);
+  // Assumption: three adaptive starts (the fixed mode's four cost ~70x less each: the inner
+  // search per speed); measured on the default problem, see results/optimize/report.md
+  // "Multistart".
+  d.starts = kAdaptiveStarts;
+  return s;
+}
+
 namespace {
 
 // Evaluations of the fixed and adaptive stages (adaptive evaluations cost ~70x more
 // simulations each: the inner search per speed).
 void choose_settings(const OptimizeSpec& spec, const JobContext& context, OptimizeResult* out) {
-  OptimizerSettings& f = out->fixed_settings;
-  f.global_algorithm = spec.global;
-  f.seed = spec.seed;
-  f.global_evaluations = spec.evaluations;
-  f.local_evaluations = std::max<long>(1, spec.evaluations / 5);
-  f.stop = context.cancel;
-  OptimizerSettings& d = out->adaptive_settings;
-  d = f;
-  d.global_evaluations = spec.adaptive_evaluations;
-  d.local_evaluations = std::max<long>(1, spec.adaptive_evaluations / 3);
+  const StageSettings s =
+      optimizer_stage_settings(spec.global, spec.seed, spec.evaluations, spec.adaptive_evaluations);
+  out->fixed_settings = s.fixed;
+  out->adaptive_settings = s.adaptive;
+  out->fixed_settings.stop = out->adaptive_settings.stop = context.cancel;
 }
 
 // One optimisation run of one mode, with its progress stage and every evaluation passed to the
@@ -260,11 +275,9 @@ OptimizeSpec read_optimize_text(std::string_view toml_text, const std::string& s
 void check_optimize_work(const OptimizeSpec& spec, unsigned threads, bool force,
                          const std::string& command) {
   const DesignProblem& problem = spec.problem;
-  OptimizerSettings f, d;
-  f.global_evaluations = spec.evaluations;
-  f.local_evaluations = std::max<long>(1, spec.evaluations / 5);
-  d.global_evaluations = spec.adaptive_evaluations;
-  d.local_evaluations = std::max<long>(1, spec.adaptive_evaluations / 3);
+  const StageSettings stages =
+      optimizer_stage_settings(spec.global, spec.seed, spec.evaluations, spec.adaptive_evaluations);
+  const OptimizerSettings &f = stages.fixed, &d = stages.adaptive;
   const double speeds = static_cast<double>(problem.speeds.size());
   // Robust (issue 12): the nominal round, the ideal relay's and about 6 working cases in one
   // robust round (assumption), 7 optimisations in all; else 1 (+1 for the ideal relay). The

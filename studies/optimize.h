@@ -41,6 +41,16 @@
 
 namespace paa {
 
+// The stage settings of `paa optimize` (and of every job that optimises as it does: tradeoffs):
+// fixed mode `evaluations` global + N/5 COBYLA per start, adaptive `adaptive_evaluations` global
+// + N/3 per start, kAdaptiveStarts starts; the seed and global algorithm of both.
+constexpr int kAdaptiveStarts = 3;
+struct StageSettings {
+  OptimizerSettings fixed, adaptive;
+};
+StageSettings optimizer_stage_settings(GlobalAlgorithm global, unsigned long seed, long evaluations,
+                                       long adaptive_evaluations);
+
 struct OptimizeSpec {
   DesignProblem problem;
   unsigned long seed = 1;           // of the stochastic stages (printed by the caller)

@@ -32,6 +32,7 @@ TEST(NloptDriver, AdaptiveReachesTheIdealForceWithinFivePercent) {
   OptimizerSettings s;
   s.global_evaluations = 150;
   s.local_evaluations = 50;
+  s.starts = 2;
   const OptimizationResult r = optimize_design(ev, ThresholdMode::kAdaptive, s);
   ASSERT_TRUE(r.evaluation.feasible) << "objective " << r.evaluation.objective;
   const SpeedEvaluation& e = r.evaluation.speeds.at(0);
@@ -130,6 +131,54 @@ TEST(NloptDriver, HistoryAndProgressFollowEveryEvaluation) {
     if (!h.best_feasible) continue;
     EXPECT_GE(h.best_objective, best);
     best = h.best_objective;
+  }
+}
+
+// Multistart in both modes: the local stage starts from up to `starts` distinct best points of
+// the global stage, each start's own best is reported (the spread of optima), no start beats
+// the result, and the evaluations add up.
+TEST(NloptDriver, BothModesStartFromDistinctPointsAndReportEachStartsBest) {
+  DesignProblem p = default_design_problem();
+  p.speeds = {3.0};
+  DesignEvaluator ev(p, 2);
+  OptimizerSettings s;
+  s.global_evaluations = 60;
+  s.local_evaluations = 12;
+  s.scan_evaluations = 16;
+  s.starts = 3;
+  for (const ThresholdMode mode : {ThresholdMode::kFixed, ThresholdMode::kAdaptive}) {
+    SCOPED_TRACE(mode == ThresholdMode::kFixed ? "fixed" : "adaptive");
+    const OptimizationResult r = optimize_design(ev, mode, s);
+    ASSERT_GE(r.starts.size(), 2u);
+    ASSERT_LE(r.starts.size(), 3u);
+    const DesignSpace space(p, mode == ThresholdMode::kAdaptive);
+    long global = 0, local = 0;
+    for (const HistoryEntry& h : r.history) global += h.stage == "global";
+    for (size_t i = 0; i < r.starts.size(); ++i) {
+      const StartResult& a = r.starts[i];
+      local += a.evaluations;
+      EXPECT_GT(a.evaluations, 0);
+      // No start is better than the result (the run keeps the best of all).
+      if (a.evaluation.feasible) {
+        EXPECT_TRUE(r.evaluation.feasible);
+        EXPECT_LE(a.evaluation.objective, r.evaluation.objective);
+      }
+      // The starts are distinct: more than 0.05 apart in the unit cube's max-norm.
+      std::vector<double> ua(space.dimension()), ub(space.dimension());
+      space.unit(a.start, ua.data());
+      for (size_t j = 0; j < i; ++j) {
+        space.unit(r.starts[j].start, ub.data());
+        double d = 0.0;
+        for (int k = 0; k < space.dimension(); ++k) d = std::max(d, std::abs(ua[k] - ub[k]));
+        EXPECT_GT(d, 0.05);
+      }
+    }
+    // Fixed mode adds one last force_ref scan of the best hardware after the starts.
+    if (mode == ThresholdMode::kAdaptive) {
+      EXPECT_EQ(global + local, r.evaluations);
+    } else {
+      EXPECT_LT(global + local, r.evaluations);
+    }
   }
 }
 
