@@ -40,6 +40,38 @@ nlohmann::json provenance_json(const Config& input, std::optional<unsigned long>
   return j;
 }
 
+std::string provenance_text(const nlohmann::json& p) {
+  auto text = [&p](const char* key) -> std::string {
+    return p.contains(key) && p[key].is_string() ? p[key].get<std::string>() : std::string();
+  };
+  std::string out = "Made by " + (text("paa").empty() ? std::string("paa") : text("paa"));
+  if (!text("input").empty()) {
+    out += " from " + text("input");
+    if (!text("input_hash").empty()) out += " (FNV-1a " + text("input_hash") + ")";
+  }
+  if (p.contains("recordings") && p["recordings"].is_array() && !p["recordings"].empty()) {
+    std::string list;
+    for (const nlohmann::json& r : p["recordings"]) {
+      if (!r.is_object()) continue;
+      list += fmt::format("{}{}", list.empty() ? "" : ", ", r.value("file", std::string("?")));
+      if (r.contains("hash") && r["hash"].is_string())
+        list += " (FNV-1a " + r["hash"].get<std::string>() + ")";
+    }
+    out += fmt::format(" on {} recording{}: {}", p["recordings"].size(),
+                       p["recordings"].size() == 1 ? "" : "s", list);
+  }
+  if (p.contains("overrides") && p["overrides"].is_array() && !p["overrides"].empty()) {
+    std::string sets;
+    for (const nlohmann::json& o : p["overrides"])
+      sets += (sets.empty() ? "" : " ") + std::string("--set ") +
+              (o.is_string() ? o.get<std::string>() : o.dump());
+    out += ", with " + sets;
+  }
+  if (p.contains("seed") && p["seed"].is_number_unsigned())
+    out += fmt::format("; seed {}", p["seed"].get<unsigned long>());
+  return out + ".";
+}
+
 nlohmann::json effects_json(const EffectValues& effects) {
   nlohmann::json j = nlohmann::json::object();
   for (int e = 0; e < kEffectCount; ++e) {

@@ -36,6 +36,12 @@ std::string figure_cell(const std::optional<double>& value, double scale = 1.0, 
 // "overrides" applied to it, and "seed" when the job draws random numbers (null otherwise)}.
 nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed = {});
 
+// The same for people, one Markdown paragraph every report.md carries: "Made by paa 0.1.0
+// (commit ..., Release build) from INPUT (FNV-1a ...), with --set a.b=1; seed 1." Reads the keys
+// of provenance_json (any absent or null key is left out), and a "recordings" array of
+// {"file", "hash"} where a job's input is a set of recordings.
+std::string provenance_text(const nlohmann::json& provenance);
+
 // The effects switched on ([effects.<id>] tables, core/effects.h) by id and parameter
 // ({"viscous_friction": {"damping": 200}}; {} for the baseline model), and the same as text
 // for people ("viscous_friction (damping = 200 N s/m)"; "none: the baseline MODEL.md model").
