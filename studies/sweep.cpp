@@ -22,6 +22,7 @@
 #include "core/timer.h"
 #include "optim/global_sensitivity.h"
 #include "studies/cli_checks.h"
+#include "studies/display_units.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
@@ -191,10 +192,10 @@ SweepStudy read_sweep_study(const StudyFile& file) {
       hm.fail("figure", "unknown figure (figures: " + figure_list + ")");
     for (const std::string* axis : {&s.heat_x, &s.heat_y}) {
       bool found = false;
-      for (auto& p : s.parameters) found = found || (p.name == *axis && !p.ranged);
+      for (auto& p : s.parameters) found = found || p.name == *axis;
       if (!found) {
         hm.fail_value(axis == &s.heat_x ? "x" : "y", "\"" + *axis + "\"",
-                      "must name a grid (non-lhs) [[sweep.parameter]]");
+                      "must name a [[sweep.parameter]]");
       }
     }
     if (s.heat_x == s.heat_y) hm.fail("y", "must differ from x");
@@ -297,11 +298,13 @@ Config point_config(const SweepStudy& s, const std::vector<double>& inputs) {
   return c;
 }
 
+std::vector<std::string> sweep_figure_names(const SweepStudy& s) { return figure_names(s.base); }
+
 std::vector<std::string> sweep_header(const SweepStudy& s) {
   std::vector<std::string> h = {"point"};
-  for (auto& p : s.parameters) h.push_back(p.name);
+  for (auto& p : s.parameters) h.push_back(with_unit(p.name, parameter_unit(p.name)));
   h.push_back("status");
-  for (auto& f : figure_names(s.base)) h.push_back(f);
+  for (auto& f : figure_names(s.base)) h.push_back(with_unit(f, figure_si_unit(f)));
   return h;
 }
 

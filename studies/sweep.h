@@ -12,6 +12,9 @@
 //   chunk_size = 32                  # points per part file (resume granularity)
 //   rtol = 1e-8                      # integrator tolerance; integrator = "fast" | "cvode"
 //   heatmap = { figure = "peak_deceleration", x = "initial.pressure", y = "device.valve_area" }
+//                                    # x, y: grid parameters (a heat map) or lhs ranged ones (a
+//                                    #   scatter plot of the samples); also the figure of the
+//                                    #   report's "best feasible point"
 //   [[sweep.parameter]]              # in order: the last one varies fastest
 //   name = "initial.pressure"
 //   min = 2e5                        # grid: min, max, points (linear) ...
@@ -103,7 +106,12 @@ std::vector<std::vector<double>> sweep_points(const SweepStudy& study);
 // The config of one point (the base with the point's parameters applied).
 Config point_config(const SweepStudy& study, const std::vector<double>& inputs);
 
-// CSV header: point, the parameter names, status, the figure columns (figure_columns()).
+// The figure names of the study's drive (figure_columns() of studies/summary.h), in column order.
+std::vector<std::string> sweep_figure_names(const SweepStudy& study);
+
+// CSV header: point, the parameters and the figures (figure_columns()) with their SI unit in the
+// column name ("initial.pressure [Pa]", "stroke_used [m]", "valve_switches [-]":
+// studies/display_units.h), status between them. The rows hold SI values (format_number).
 std::vector<std::string> sweep_header(const SweepStudy& study);
 
 // One point simulated: its CSV cells (as sweep_header).

@@ -167,7 +167,8 @@ the same for any count. force: start a sweep estimated above 30 minutes.
 
 Returns a dict:
   table     sweep.csv as columns: point (int), the swept parameters, status (str), the figures
-            (float, nan where a figure is undefined or the point failed); SI units
+            (float, nan where a figure is undefined or the point failed); SI units, each
+            key the CSV column's name with its unit ("initial.pressure [Pa]")
   run       points, computed, chunks, seconds, threads
   study     source, design, samples, seed, rtol, integrator, parameters, limits
   warnings  implausible values of the study)");

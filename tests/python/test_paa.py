@@ -164,7 +164,7 @@ def test_sweep_reports_progress_and_ends_at_the_total(small_sweep):
     table = r["table"]
     assert list(table["point"]) == list(range(8))
     assert table["status"][0] in ("ok", "bottomed_out") or table["status"][0].startswith("limit")
-    np.testing.assert_array_equal(table["test.speed"], [3.0] * 4 + [5.0] * 4)
+    np.testing.assert_array_equal(table["test.speed [m/s]"], [3.0] * 4 + [5.0] * 4)
 
 
 def test_sweep_table_equals_the_command_lines_sweep_csv(small_sweep, tmp_path, paa_cli):

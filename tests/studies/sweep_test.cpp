@@ -10,6 +10,7 @@
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/text.h"
+#include "studies/display_units.h"
 #include "studies/io.h"
 #include "studies/summary.h"
 #include "tests/test_support.h"
@@ -74,7 +75,7 @@ TEST(Sweep, PointEqualsDirectSimulation) {
   ASSERT_EQ(row.size(), header.size());
   ASSERT_EQ(header.size(), 1 + 3 + 1 + figures.size());
   for (size_t i = 0; i < figures.size(); ++i) {
-    EXPECT_EQ(header[5 + i], figures[i].first);
+    EXPECT_EQ(header[5 + i], with_unit(figures[i].first, figure_si_unit(figures[i].first)));
     EXPECT_EQ(row[5 + i], figure_cell(figures[i].second)) << figures[i].first;
   }
   const bool over = r.impact_figures.stroke_used.value() > 0.06;
