@@ -25,9 +25,12 @@ struct SensitivityArgs {
 int sensitivity_command(const SensitivityArgs& a) {
   const SensitivitySpec spec = read_sensitivity(a.study, parse_overrides(a.sets));
   if (spec.global) {
-    std::printf("paa sensitivity: global seed %llu (Morris), %llu (Saltelli)\n",
-                static_cast<unsigned long long>(spec.morris.seed),
-                static_cast<unsigned long long>(spec.saltelli.seed));
+    std::printf(
+        "paa sensitivity: global seed %llu (Morris), %llu (Saltelli), %llu (Morris mu* "
+        "bootstrap)\n",
+        static_cast<unsigned long long>(spec.morris.seed),
+        static_cast<unsigned long long>(spec.saltelli.seed),
+        static_cast<unsigned long long>(spec.morris_bootstrap.seed));
   }
   run_study_command(
       "sensitivity", spec, a.out, a.threads,

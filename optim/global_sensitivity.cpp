@@ -26,6 +26,15 @@ namespace {
 void shuffle(std::vector<int>& v, UnitRandom& rng) {
   for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
 }
+
+// The q-quantile of v, linearly interpolated between order statistics.
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
 }  // namespace
 
 UnitDesign latin_hypercube(int n, int k, uint64_t seed) {
@@ -72,12 +81,15 @@ UnitDesign morris_design(int k, const MorrisOptions& o) {
   return d;
 }
 
-MorrisIndices morris_indices(const UnitDesign& design, const std::vector<double>& y, int k) {
+MorrisIndices morris_indices(const UnitDesign& design, const std::vector<double>& y, int k,
+                             const MorrisBootstrap& bootstrap) {
   if (design.size() != y.size() || design.size() % (k + 1) != 0) {
     throw std::invalid_argument("morris_indices: design and outputs do not match");
   }
   const size_t r = design.size() / (k + 1);
-  std::vector<std::vector<double>> ee(k);
+  // ee[t][j]: the elementary effect of factor j on trajectory t (each step moves one factor,
+  // each factor once per trajectory).
+  std::vector<std::vector<double>> ee(r, std::vector<double>(k, NAN));
   for (size_t t = 0; t < r; ++t) {
     for (int s = 0; s < k; ++s) {
       const auto& a = design[t * (k + 1) + s];
@@ -87,22 +99,43 @@ MorrisIndices morris_indices(const UnitDesign& design, const std::vector<double>
         if (a[c] != b[c]) j = c;
       }
       if (j < 0) throw std::invalid_argument("morris_indices: a step changes no factor");
-      ee[j].push_back((y[t * (k + 1) + s + 1] - y[t * (k + 1) + s]) / (b[j] - a[j]));
+      ee[t][j] = (y[t * (k + 1) + s + 1] - y[t * (k + 1) + s]) / (b[j] - a[j]);
+    }
+  }
+  for (const auto& e : ee) {
+    for (double v : e) {
+      if (std::isnan(v)) throw std::invalid_argument("morris_indices: a factor not moved");
     }
   }
   MorrisIndices m;
+  const double n = static_cast<double>(r);
   for (int j = 0; j < k; ++j) {
-    const auto& e = ee[j];
-    const double n = static_cast<double>(e.size());
     double mean = 0, mean_abs = 0;
-    for (double v : e) mean += v, mean_abs += std::abs(v);
+    for (size_t t = 0; t < r; ++t) mean += ee[t][j], mean_abs += std::abs(ee[t][j]);
     mean /= n;
     mean_abs /= n;
     double ss = 0;
-    for (double v : e) ss += (v - mean) * (v - mean);
+    for (size_t t = 0; t < r; ++t) ss += (ee[t][j] - mean) * (ee[t][j] - mean);
     m.mu.push_back(mean);
     m.mu_star.push_back(mean_abs);
     m.sigma.push_back(n > 1 ? std::sqrt(ss / (n - 1)) : 0.0);
+  }
+  if (bootstrap.resamples > 0) {
+    UnitRandom rng(bootstrap.seed);
+    std::vector<std::vector<double>> star(k, std::vector<double>(bootstrap.resamples));
+    for (int b = 0; b < bootstrap.resamples; ++b) {
+      std::vector<double> sum(k, 0.0);
+      for (size_t i = 0; i < r; ++i) {
+        const size_t t = rng.below(r);
+        for (int j = 0; j < k; ++j) sum[j] += std::abs(ee[t][j]);
+      }
+      for (int j = 0; j < k; ++j) star[j][b] = sum[j] / n;
+    }
+    const double a = (1 - bootstrap.confidence) / 2;
+    for (int j = 0; j < k; ++j) {
+      m.mu_star_low.push_back(percentile(star[j], a));
+      m.mu_star_high.push_back(percentile(star[j], 1 - a));
+    }
   }
   return m;
 }
@@ -162,13 +195,6 @@ void sobol_estimate(const std::vector<double>& y, int k, int n, const std::vecto
   *variance = var;
 }
 
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
 }  // namespace
 
 SobolIndices sobol_indices(const std::vector<double>& y, int k, const SaltelliOptions& o) {

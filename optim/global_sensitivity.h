@@ -12,6 +12,8 @@
 // - Morris (1991) elementary effects on a p-level grid, r one-at-a-time trajectories of k+1
 //   points, step Delta = p / (2 (p - 1)); mu* = mean |EE|, sigma = std dev of EE (Campolongo
 //   2007). Effects are per unit of the normalised input (i.e. per full parameter range).
+//   Confidence interval of mu*: percentile bootstrap over the r trajectories (each holds one
+//   elementary effect per factor: a resample of trajectories with replacement, mu* of each).
 // - Sobol indices with Saltelli sampling: matrices A, B (N x k, independent uniform) and
 //   AB_i (A with column i from B), N (k + 2) model runs. First order (Saltelli 2010):
 //   S_i = mean((f_B - mean f) (f_ABi - f_A)) / V (centred: same expectation, less variance); total
@@ -54,10 +56,21 @@ struct MorrisIndices {
   std::vector<double> mu;       // mean EE, per factor
   std::vector<double> mu_star;  // mean |EE|
   std::vector<double> sigma;    // standard deviation of EE (n - 1 denominator)
+  // Bootstrap interval of mu* (MorrisBootstrap below); empty when no resamples were asked for.
+  std::vector<double> mu_star_low, mu_star_high;
+};
+
+// The bootstrap of mu*: `resamples` resamples of the trajectories (0 = no interval), a
+// two-sided percentile interval at `confidence`, seeded (the same seed gives the same interval).
+struct MorrisBootstrap {
+  int resamples = 0;
+  double confidence = 0.95;
+  uint64_t seed = 1;
 };
 
 // y: the model output at every row of `design` (as made by morris_design with k factors).
-MorrisIndices morris_indices(const UnitDesign& design, const std::vector<double>& y, int k);
+MorrisIndices morris_indices(const UnitDesign& design, const std::vector<double>& y, int k,
+                             const MorrisBootstrap& bootstrap = {});
 
 struct SaltelliOptions {
   int base_samples = 1024;   // N

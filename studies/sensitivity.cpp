@@ -175,6 +175,8 @@ void read_global(const StudyFile& file, const TomlTable& t, SensitivitySpec* spe
   so.base_samples = static_cast<int>(g.integer_or("sobol_samples", 256, 2, 100'000'000));
   so.bootstrap = static_cast<int>(g.integer_or("bootstrap", 200, 0, 100000));
   so.seed = seed + 1;
+  // The interval of Morris mu*: as many resamples as the Sobol intervals, its own seed.
+  spec->morris_bootstrap = MorrisBootstrap{so.bootstrap, so.confidence, seed + 2};
   const toml::array* pa = g.array_of_tables("parameter");
   if (!pa || pa->empty()) g.fail("parameter", "missing: [[sensitivity.global.parameter]]");
   for (size_t i = 0; i < pa->size(); ++i)
@@ -295,7 +297,8 @@ void global_indices(const SensitivitySpec& spec, const JobContext& context,
   out->morris.resize(kNumFigures);
   out->sobol.resize(kNumFigures);
   for (size_t f = 0; f < kNumFigures; ++f) {
-    if (out->morris_failures[f] == 0) out->morris[f] = morris_indices(md_design, ym[f], k);
+    if (out->morris_failures[f] == 0)
+      out->morris[f] = morris_indices(md_design, ym[f], k, spec.morris_bootstrap);
     if (out->sobol_failures[f] == 0) out->sobol[f] = sobol_indices(ys[f], k, spec.saltelli);
   }
 }

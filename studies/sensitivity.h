@@ -41,7 +41,8 @@
 //   morris_trajectories = 20
 //   morris_levels = 4
 //   sobol_samples = 256       # N: N (k + 2) runs
-//   bootstrap = 200
+//   bootstrap = 200           # resamples of the Sobol intervals and of Morris mu*'s interval
+//                             #   (over the trajectories; seed + 2, Sobol's seed + 1)
 //   [[sensitivity.global.parameter]]
 //   name = "device.valve_area"  # study_file.h names
 //   min = 1e-6
@@ -70,14 +71,15 @@ struct SensitivityRange {
 };
 
 struct SensitivitySpec {
-  std::string path;             // the study file as given (messages, the report)
-  Config config;                // the design point
-  double rtol = 1e-10;          // local runs
-  double relative_step = 1e-3;  // h
-  SineDrive sine;               // the kinematic tests
-  bool global = false;          // [sensitivity.global] given
-  MorrisOptions morris;         // its seed: the table's seed
-  SaltelliOptions saltelli;     // its seed: the table's seed + 1
+  std::string path;                  // the study file as given (messages, the report)
+  Config config;                     // the design point
+  double rtol = 1e-10;               // local runs
+  double relative_step = 1e-3;       // h
+  SineDrive sine;                    // the kinematic tests
+  bool global = false;               // [sensitivity.global] given
+  MorrisOptions morris;              // its seed: the table's seed
+  SaltelliOptions saltelli;          // its seed: the table's seed + 1
+  MorrisBootstrap morris_bootstrap;  // mu*'s interval: `bootstrap` resamples, seed + 2
   double global_rtol = 1e-8;
   std::vector<SensitivityRange> ranges;
   std::vector<std::string> warnings;  // implausible values (the config's and the study's)

@@ -89,6 +89,64 @@ TEST(GlobalSensitivity, MorrisRanking) {
   EXPECT_LE(m.mu[0], 14.0);
 }
 
+// The bootstrap interval of mu* (over the trajectories): it brackets mu*, it is reproducible for
+// a seed and moves with another, it has zero width for a linear term (every trajectory has the
+// same effect), and the 95 % interval of a noisy effect covers its true mean |EE| in most of
+// independent repetitions (a percentile bootstrap's coverage, checked loosely: >= 80 of 100).
+TEST(GlobalSensitivity, MorrisMuStarIntervalBracketsAndIsReproducible) {
+  auto f = [](const std::vector<double>& x) {
+    return 10 * x[0] + 5 * x[1] + x[2] + 4 * x[0] * x[1];
+  };
+  MorrisOptions o;
+  o.trajectories = 30;
+  o.seed = 3;
+  const UnitDesign d = morris_design(3, o);
+  std::vector<double> y;
+  for (const auto& x : d) y.push_back(f(x));
+  const MorrisBootstrap b{500, 0.95, 11};
+  const MorrisIndices m = morris_indices(d, y, 3, b);
+  ASSERT_EQ(m.mu_star_low.size(), 3u);
+  ASSERT_EQ(m.mu_star_high.size(), 3u);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LE(m.mu_star_low[j], m.mu_star[j]) << j;
+    EXPECT_GE(m.mu_star_high[j], m.mu_star[j]) << j;
+  }
+  EXPECT_LT(m.mu_star_low[0], m.mu_star_high[0]);  // x1's effect varies with x2: a width
+  EXPECT_NEAR(m.mu_star_low[2], 1.0, 1e-12);       // linear: every resample gives 1
+  EXPECT_NEAR(m.mu_star_high[2], 1.0, 1e-12);
+  const MorrisIndices again = morris_indices(d, y, 3, b);
+  EXPECT_EQ(again.mu_star_low, m.mu_star_low);
+  EXPECT_EQ(again.mu_star_high, m.mu_star_high);
+  const MorrisIndices other = morris_indices(d, y, 3, MorrisBootstrap{500, 0.95, 12});
+  EXPECT_NE(other.mu_star_low, m.mu_star_low);
+  EXPECT_EQ(other.mu_star, m.mu_star);  // the estimate itself does not depend on the seed
+  // No resamples: no interval.
+  EXPECT_TRUE(morris_indices(d, y, 3).mu_star_low.empty());
+
+  // Coverage: EE of x1 = 10 + 4 x2 (x2 where the design has it when x1 moves); the true mu*
+  // is its mean over the design's distribution, taken from 20000 trajectories (its standard
+  // error, ~1.2 / sqrt(20000) < 0.01, is far below the intervals' width, ~0.8 at r = 30).
+  MorrisOptions big = o;
+  big.trajectories = 20000;
+  big.seed = 999;
+  const UnitDesign db = morris_design(3, big);
+  std::vector<double> yb;
+  for (const auto& x : db) yb.push_back(f(x));
+  const double truth = morris_indices(db, yb, 3).mu_star[0];
+  int covered = 0;
+  for (int rep = 0; rep < 100; ++rep) {
+    MorrisOptions orep = o;
+    orep.seed = 100 + rep;
+    const UnitDesign dr = morris_design(3, orep);
+    UnitRandom noise(1000 + rep);
+    std::vector<double> yr;
+    for (const auto& x : dr) yr.push_back(f(x) + 0.1 * (noise.next() - 0.5));
+    const MorrisIndices mr = morris_indices(dr, yr, 3, MorrisBootstrap{300, 0.95, 7});
+    covered += mr.mu_star_low[0] <= truth && truth <= mr.mu_star_high[0];
+  }
+  EXPECT_GE(covered, 80);
+}
+
 TEST(GlobalSensitivity, LatinHypercubeStratified) {
   const int n = 50, k = 3;
   const UnitDesign d = latin_hypercube(n, k, 99);
