@@ -5,7 +5,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
+#include "core/text.h"
 #include "studies/io.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
@@ -16,9 +19,9 @@ namespace {
 const char* path_name(IntegratorKind k) { return integrator_name(k); }
 
 std::string runs_csv(const ForceRefScan& scan) {
-  CsvTable all({"series", "speed", "force_ref", "offset", "path", "outcome", "valve_switches",
-                "absorbed_fraction", "peak_deceleration", "stroke_used", "expected_open",
-                "consistent"});
+  CsvTable all({"series", "speed [m/s]", "force_ref [N]", "offset [N]", "path", "outcome",
+                "valve_switches [-]", "absorbed_fraction [-]", "peak_deceleration [m/s^2]",
+                "stroke_used [m]", "expected_open [-]", "consistent [-]"});
   const char* series_name[] = {"full", "window", "margins"};
   for (const ForceRefScanRun& r : scan.runs) {
     all.add_row({series_name[r.series], format_number(r.speed), format_number(r.force_ref),
@@ -39,7 +42,7 @@ std::string wide_csv(const ForceRefScan& scan, int series, const std::string& x_
   for (IntegratorKind k : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
     if (k == IntegratorKind::kCvode && !both) continue;
     for (double v : speeds) {
-      header.push_back(fmt::format("{}_{:g}", path_name(k), v));
+      header.push_back(fmt::format("absorbed_fraction_{}_v{:g} [-]", path_name(k), v));
       columns.emplace_back();
       for (const ForceRefScanRun& r : scan.runs)
         if (r.series == series && r.speed == v && r.path == k) columns.back().push_back(&r);
@@ -64,29 +67,34 @@ std::string header_md(const ForceRefScan& scan, const std::string& command) {
   md += "Written by `" + command + "` (studies/force_ref_scan.cpp); do not edit by hand.\n\n";
   md += fmt::format(
       "Problem: {} (M = {} kg, speeds {} to {} m/s). Design point: the problem's initial point "
-      "(the middle of the bounds): V_C0 = {:.4g} m^3, V_D0 = {:.4g} m^3, p_init = {:.4g} Pa, "
-      "A_v = {:.4g} m^2, dF = {:.4g} N. Every run is the optimiser's own evaluation "
-      "(DesignEvaluator::evaluate_speed): the fast path at rtol {:g}, CVODE at rtol {:g}.\n\n",
-      scan.problem.source, format_number(scan.problem.mass), format_number(speeds.front()),
-      format_number(speeds.back()), scan.point[kVarVolumeC0], scan.point[kVarVolumeD0],
-      scan.point[kVarInitialPressure], scan.point[kVarValveArea], scan.point[kVarHysteresis],
-      scan.problem.rtol, std::min(scan.problem.rtol, 1e-9));
+      "(the middle of the bounds): V_C0 = {} cm^3, V_D0 = {} cm^3, p_init = {} kPa, "
+      "A_v = {} mm^2, dF = {} N. Every run is the optimiser's own evaluation "
+      "(DesignEvaluator::evaluate_speed): the fast path at rtol {}, CVODE at rtol {}.\n\n",
+      scan.problem.source, table_number(scan.problem.mass), table_number(speeds.front()),
+      table_number(speeds.back()), table_number(1e6 * scan.point[kVarVolumeC0]),
+      table_number(1e6 * scan.point[kVarVolumeD0]),
+      table_number(1e-3 * scan.point[kVarInitialPressure]),
+      table_number(1e6 * scan.point[kVarValveArea]), table_number(scan.point[kVarHysteresis]),
+      table_number(scan.problem.rtol), table_number(std::min(scan.problem.rtol, 1e-9)));
   md += fmt::format(
       "The valve starts to open where the threshold F_ref + dF meets the peak |F_gas| of the "
-      "closed-valve impact: F* = peak - dF. Scanned: {} force_ref values over [{:g}, {:g}] N, "
-      "{} in F* +- {:g} N, and margins from 1 N down to {:g} of the peak on both sides of F*. "
+      "closed-valve impact: F* = peak - dF. Scanned: {} force_ref values over [{}, {}] N, "
+      "{} in F* +- {} N, and margins from 1 N down to {} of the peak on both sides of F*. "
       "A run is consistent when its valve opens exactly when F_ref + dF is below the located "
-      "peak (runs within {:g} of the peak of F* are not counted).\n\n",
-      s.full_points, scan.problem.bounds[kVarForceRef].min, scan.problem.bounds[kVarForceRef].max,
-      s.window_points, s.window, kUndecidedBand, kUndecidedBand);
+      "peak (runs within {} of the peak of F* are not counted).\n\n",
+      s.full_points, table_number(scan.problem.bounds[kVarForceRef].min),
+      table_number(scan.problem.bounds[kVarForceRef].max), s.window_points, table_number(s.window),
+      table_number(kUndecidedBand), table_number(kUndecidedBand));
   return md;
 }
 
 // The boundaries with their checks, and the verdict over every speed.
 std::string boundaries_md(const ForceRefScan& scan) {
-  MarkdownTable b({"v [m/s]", "peak abs(F_gas) [N]", "F* [N]", "absorbed, closed",
-                   "absorbed, open limit", "step at F*", "inconsistent runs (fast / cvode)",
-                   "largest window change at offset [N]", "max abs(fast - cvode), absorbed"});
+  // 4 significant figures (core/text.h table_number); the CSV files keep every digit.
+  const auto n = [](const std::optional<double>& v) { return v ? table_number(*v) : ""; };
+  MarkdownTable b({"v [m/s]", "peak abs(F_gas) [N]", "F* [N]", "absorbed, closed [-]",
+                   "absorbed, open limit [-]", "step at F* [-]", "inconsistent runs (fast / cvode)",
+                   "largest window change at offset [N]", "max abs(fast - cvode), absorbed [-]"});
   long inconsistent_total = 0;
   size_t step_at_boundary = 0;  // speeds whose largest window change is across F*
   for (size_t i = 0; i < scan.boundaries.size(); ++i) {
@@ -94,12 +102,11 @@ std::string boundaries_md(const ForceRefScan& scan) {
     const BoundaryCheck& c = scan.checks[i];
     inconsistent_total += c.inconsistent_fast + c.inconsistent_cvode;
     if (c.step_at_boundary()) ++step_at_boundary;
-    b.add_row({format_number(bd.speed), fmt::format("{:.6f}", bd.peak_gas_force),
-               fmt::format("{:.6f}", bd.boundary), figure_cell(bd.closed_absorbed, 1.0, 6),
-               figure_cell(bd.open_limit, 1.0, 6), figure_cell(c.step, 1.0, 6),
+    b.add_row({table_number(bd.speed), table_number(bd.peak_gas_force), table_number(bd.boundary),
+               n(bd.closed_absorbed), n(bd.open_limit), n(c.step),
                fmt::format("{} / {}", c.inconsistent_fast, c.inconsistent_cvode),
-               fmt::format("{:.4f} .. {:.4f}", c.window_lo, c.window_hi),
-               fmt::format("{:.2e}", c.max_path_difference)});
+               table_number(c.window_lo) + " .. " + table_number(c.window_hi),
+               table_number(c.max_path_difference)});
   }
   return b.str() + "\n" +
          fmt::format(
@@ -120,11 +127,12 @@ std::string hysteresis_md(const ForceRefScan& scan) {
       "dF, 2 dF below the opening threshold: the runs that open keep a finite open phase as the "
       "margin goes to zero, so their limit is not the closed run. The step shrinks with dF "
       "(top speed, {} m/s; absorbed fraction just below F* minus the closed run's):\n\n",
-      format_number(scan.problem.speeds.back()));
-  MarkdownTable h({"dF [N]", "F* [N]", "step, fast", "step, cvode"});
+      table_number(scan.problem.speeds.back()));
+  const auto n = [](const std::optional<double>& v) { return v ? table_number(*v) : ""; };
+  MarkdownTable h({"dF [N]", "F* [N]", "step, fast [-]", "step, cvode [-]"});
   for (const HysteresisStep& st : scan.hysteresis)
-    h.add_row({format_number(st.hysteresis), fmt::format("{:.4f}", st.boundary),
-               figure_cell(st.step_fast, 1.0, 6), figure_cell(st.step_cvode, 1.0, 6)});
+    h.add_row({table_number(st.hysteresis), table_number(st.boundary), n(st.step_fast),
+               n(st.step_cvode)});
   md += h.str() + "\n";
   md +=
       "Plots: force_ref_scan.png (absorbed fraction against force_ref, the whole range, "
@@ -133,21 +141,37 @@ std::string hysteresis_md(const ForceRefScan& scan) {
   return md;
 }
 
+// The colour of speed i of n: a ramp (viridis, dark = slow, light = fast, the last stop kept
+// darker than viridis' yellow to stay visible on white), so that more than 8 speeds never repeat
+// gnuplot's 8 default colours.
+std::string speed_colour(size_t i, size_t n) {
+  static const double stops[][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {200, 190, 20}};
+  const double t = n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+  const double pos = t * 4.0;
+  const size_t k = std::min<size_t>(static_cast<size_t>(pos), 3);
+  const double f = pos - static_cast<double>(k);
+  int rgb[3];
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = static_cast<int>(std::lround(stops[k][c] + f * (stops[k + 1][c] - stops[k][c])));
+  return fmt::format("lc rgb '#{:02x}{:02x}{:02x}'", rgb[0], rgb[1], rgb[2]);
+}
+
 std::vector<std::string> write_plots(const ForceRefScan& scan, const std::string& dir) {
   const std::vector<double>& speeds = scan.problem.speeds;
+  const size_t n = speeds.size();
   std::string err;
   std::vector<Curve> full, window;
   int column = 2;
-  for (double v : speeds)
-    full.push_back(
-        {"force_ref_scan_full.csv", "1", std::to_string(column++), fmt::format("{:g} m/s", v)});
-  for (size_t i = 0; i < speeds.size(); ++i)
+  for (size_t i = 0; i < n; ++i)
+    full.push_back({"force_ref_scan_full.csv", "1", std::to_string(column++),
+                    fmt::format("{:g} m/s", speeds[i]), 1.0, 1.0, "lines", speed_colour(i, n)});
+  for (size_t i = 0; i < n; ++i)
     window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(i + 2),
-                      fmt::format("{:g} m/s", speeds[i]), 1.0, 1.0, "lines",
-                      fmt::format("lc {}", i + 1)});
-  for (size_t i = 0; i < speeds.size(); ++i)
+                      fmt::format("{:g} m/s", speeds[i]), 1.0, 1.0, "lines", speed_colour(i, n)});
+  for (size_t i = 0; i < n; ++i)
     window.push_back({"force_ref_scan_boundary.csv", "1", std::to_string(column++), "", 1.0, 1.0,
-                      "points", fmt::format("lc {} pt 7 ps 0.4", i + 1)});
+                      "points", speed_colour(i, n) + " pt 7 ps 0.4"});
   std::vector<std::string> errors;
   if (!plot_lines(dir, "force_ref_scan", "absorbed fraction against force_ref (fast path)",
                   "force_ref [N]", "absorbed fraction [-]", full, &err, {900, 600, "outside"}))
@@ -165,8 +189,10 @@ std::vector<std::string> write_plots(const ForceRefScan& scan, const std::string
 std::vector<std::string> write_force_ref_scan(const ForceRefScan& scan, const std::string& dir,
                                               const ForceRefScanWriteOptions& options) {
   write_file_atomic(dir + "/force_ref_scan.csv", runs_csv(scan));
-  write_file_atomic(dir + "/force_ref_scan_full.csv", wide_csv(scan, 0, "force_ref", false, false));
-  write_file_atomic(dir + "/force_ref_scan_boundary.csv", wide_csv(scan, 1, "offset", true, true));
+  write_file_atomic(dir + "/force_ref_scan_full.csv",
+                    wide_csv(scan, 0, "force_ref [N]", false, false));
+  write_file_atomic(dir + "/force_ref_scan_boundary.csv",
+                    wide_csv(scan, 1, "offset [N]", true, true));
   std::string md = header_md(scan, options.command) + boundaries_md(scan) + hysteresis_md(scan);
   const std::vector<std::string> errors =
       options.plots ? write_plots(scan, dir) : std::vector<std::string>{};

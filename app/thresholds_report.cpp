@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/text.h"
+#include "optim/design_problem.h"
 #include "studies/io.h"
 #include "studies/plots.h"
 
@@ -16,20 +17,20 @@ namespace {
 double impact_energy(const ThresholdCell& c) { return 0.5 * c.mass * c.speed * c.speed; }
 
 std::string thresholds_table_md(const ThresholdsResult& res) {
+  // 4 significant figures (core/text.h table_number); the deceleration in g as every table
+  // of the suite (studies/display_units.h).
   MarkdownTable md({"M [kg]", "v0 [m/s]", "E [J]", "F_ideal [N]", "force_ref [N]", "dF [N]",
-                    "peak decel [m/s^2]", "stroke used [mm]", "absorbed [-]"});
+                    "peak decel [g]", "stroke used [mm]", "absorbed [-]"});
+  const auto n = [](double v) { return table_number(v); };
   for (const ThresholdCell& c : res.cells) {
     const double energy = impact_energy(c);
     const double ideal = energy / res.spec.search.stroke_limit;
     if (c.feasible) {
-      md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
-                  fmt::format("{:.1f}", ideal), fmt::format("{:.1f}", c.force_ref),
-                  fmt::format("{:g}", c.hysteresis), fmt::format("{:.1f}", c.peak_deceleration),
-                  fmt::format("{:.2f}", 1e3 * c.stroke_used),
-                  fmt::format("{:.3f}", c.absorbed_fraction)});
+      md.add_row({n(c.mass), n(c.speed), n(energy), n(ideal), n(c.force_ref), n(c.hysteresis),
+                  n(c.peak_deceleration / kStandardGravity), n(1e3 * c.stroke_used),
+                  n(c.absorbed_fraction)});
     } else {
-      md.add_row({format_number(c.mass), format_number(c.speed), fmt::format("{:.2f}", energy),
-                  fmt::format("{:.1f}", ideal), "infeasible", "", "", "", ""});
+      md.add_row({n(c.mass), n(c.speed), n(energy), n(ideal), "infeasible", "", "", "", ""});
     }
   }
   return md.str();
@@ -38,11 +39,11 @@ std::string thresholds_table_md(const ThresholdsResult& res) {
 std::string thresholds_md(const ThresholdsResult& res) {
   const ThresholdSearch& s = res.spec.search;
   std::string hyst;
-  for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + format_number(h);
+  for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + table_number(h);
   std::string text = fmt::format(
       "# Optimal relay thresholds\n\nStudy `{}`. For each body mass M and impact speed v0: the "
       "force_ref and hysteresis dF (candidates {} N) with the lowest peak deceleration among "
-      "the runs that stop the body without bottoming out and with stroke_used <= {} m. "
+      "the runs that stop the body without bottoming out and with stroke_used <= {} mm. "
       "Method: the peak deceleration is a non-smooth (sawtooth-like) function of force_ref, so "
       "force_ref is scanned densely ({} values in [{}, {}] N) and the best scan point refined "
       "by golden-section search on its neighbours' bracket down to {} N. F_ideal = M v0^2 / "
@@ -50,9 +51,9 @@ std::string thresholds_md(const ThresholdsResult& res) {
       "Ties go to the lowest force_ref: where the table shows 0 N, every force_ref below the "
       "gas preload gives the same run (the valve opens at contact and stays open). "
       "Fast integrator, rtol {}; {} simulations in all.\n\n",
-      res.spec.path, hyst, format_number(s.stroke_limit), s.force_points,
-      format_number(s.force_min), format_number(s.force_max), format_number(s.refine_tolerance),
-      format_number(s.rtol), res.simulations);
+      res.spec.path, hyst, table_number(1e3 * s.stroke_limit), s.force_points,
+      table_number(s.force_min), table_number(s.force_max), table_number(s.refine_tolerance),
+      table_number(s.rtol), res.simulations);
   text += thresholds_table_md(res);
   if (!res.spec.warnings.empty()) {
     text += "\nWarnings (implausible values of the study file):\n\n";
@@ -63,7 +64,7 @@ std::string thresholds_md(const ThresholdsResult& res) {
 
 // The ideal line over the cells' energies, 51 points.
 std::string ideal_force_csv(const ThresholdsResult& res) {
-  CsvTable line({"energy", "ideal_force"});
+  CsvTable line({"energy [J]", "ideal_force [N]"});
   double emax = 0;
   for (const ThresholdCell& c : res.cells) emax = std::max(emax, impact_energy(c));
   for (int i = 0; i <= 50; ++i) {
@@ -78,20 +79,20 @@ std::string plot_md(const std::string& dir) {
   std::string error;
   Curve optimal;
   optimal.data_file = "thresholds.csv";
-  optimal.x = "impact_energy";
-  optimal.y = "force_ref";
+  optimal.x = "3";  // impact_energy [J] (thresholds_csv)
+  optimal.y = "6";  // force_ref [N]
   optimal.legend = "optimal force_ref";
   optimal.style = "points";
   optimal.options = "pt 7 ps 1.2";
   Curve ideal_line;
   ideal_line.data_file = "ideal_force.csv";
-  ideal_line.x = "energy";
-  ideal_line.y = "ideal_force";
+  ideal_line.x = "1";  // energy [J]
+  ideal_line.y = "2";  // ideal_force [N]
   ideal_line.legend = "ideal M v0^2 / (2 stroke_limit)";
   PlotStyle style;
-  style.key = "top left";
+  style.key = "outside bottom center horizontal";  // off the data
   if (plot_lines(dir, "force_ref_vs_energy", "Optimal force_ref against impact energy",
-                 "impact energy 1/2 M v0^2 [J]", "force [N]", {optimal, ideal_line}, &error,
+                 "impact energy 1/2 M v0^2 [J]", "force_ref [N]", {optimal, ideal_line}, &error,
                  style)) {
     return "\n![force_ref against impact energy](force_ref_vs_energy.png)\n";
   }
@@ -101,10 +102,11 @@ std::string plot_md(const std::string& dir) {
 }  // namespace
 
 std::string thresholds_csv(const ThresholdsResult& res) {
-  CsvTable csv({"mass", "speed", "impact_energy", "ideal_force", "status", "force_ref",
-                "hysteresis", "peak_deceleration", "stroke_used", "peak_force", "absorbed_fraction",
-                "rebound_speed", "valve_switches", "scan_force_ref", "scan_peak_deceleration",
-                "simulations"});
+  CsvTable csv({"mass [kg]", "speed [m/s]", "impact_energy [J]", "ideal_force [N]", "status",
+                "force_ref [N]", "hysteresis [N]", "peak_deceleration [m/s^2]", "stroke_used [m]",
+                "peak_force [N]", "absorbed_fraction [-]", "rebound_speed [m/s]",
+                "valve_switches [-]", "scan_force_ref [N]", "scan_peak_deceleration [m/s^2]",
+                "simulations [-]"});
   for (const ThresholdCell& c : res.cells) {
     const double energy = impact_energy(c);
     const double ideal = energy / res.spec.search.stroke_limit;

@@ -2,7 +2,8 @@
 // Nothing here computes a figure of the search: every number comes from the ThresholdsResult.
 //
 // Files of write_thresholds in DIR (an existing folder, the command's staging copy):
-// thresholds.csv (one row per cell, SI units), thresholds.md, ideal_force.csv and
+// thresholds.csv (one row per cell, SI units, the unit in the column name), thresholds.md (4
+// significant figures, the deceleration in g), ideal_force.csv and
 // force_ref_vs_energy.png (force_ref against the impact energy 1/2 M v0^2, with the ideal
 // constant force M v0^2 / (2 stroke_limit) that stops the body exactly at the limit). Output
 // errors throw std::runtime_error naming the file.

@@ -36,6 +36,17 @@ TEST(ForceRefScanReport, WritesItsFiles) {
   EXPECT_NE(md.find("Inconsistent runs in all: " + std::to_string(inconsistent) + "."),
             std::string::npos)
       << md;
+  // Every CSV column with numbers carries its unit, "name [unit]" (the text columns do not).
+  for (const char* f :
+       {"force_ref_scan.csv", "force_ref_scan_full.csv", "force_ref_scan_boundary.csv"}) {
+    std::vector<std::string> header;
+    ASSERT_TRUE(split_csv_line(text_lines(read_file((dir / f).string())).at(0), &header)) << f;
+    for (const std::string& h : header) {
+      if (h == "series" || h == "path" || h == "outcome") continue;
+      EXPECT_TRUE(h.size() > 3 && h.find(" [") != std::string::npos && h.back() == ']')
+          << f << ": " << h;
+    }
+  }
 }
 
 }  // namespace

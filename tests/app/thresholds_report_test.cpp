@@ -25,7 +25,16 @@ TEST(ThresholdsReport, DefaultStudyMatchesTheCommittedTable) {
   const std::vector<std::string> committed = text_lines(
       read_file(testing::source_path("results/studies/thresholds/thresholds.csv").string()));
   ASSERT_EQ(ours.size(), committed.size());
-  ASSERT_EQ(ours[0], committed[0]);  // the header
+  // The header: the same columns as the committed one (compared without their units, so that a
+  // table written before the units were put in the header compares too), each with its unit.
+  std::vector<std::string> oh, ch;
+  ASSERT_TRUE(split_csv_line(ours[0], &oh) && split_csv_line(committed[0], &ch));
+  ASSERT_EQ(oh.size(), ch.size());
+  for (size_t i = 0; i < oh.size(); ++i) {
+    const auto bare = [](const std::string& h) { return h.substr(0, h.find(" [")); };
+    EXPECT_EQ(bare(oh[i]), bare(ch[i]));
+    if (oh[i] != "status") EXPECT_EQ(oh[i].back(), ']') << oh[i] << ": a column without its unit";
+  }
   // [-] relative: the objective carries integration noise of ~1e-7 relative at the study's
   // rtol 1e-8, and a refinement that ends elsewhere within the 0.5 N bracket changes the peak by
   // far less than 1e-4 of it on a tooth (the teeth are some 10 N wide; thresholds.h).
