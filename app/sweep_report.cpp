@@ -279,10 +279,16 @@ std::string slice_script(const SweepStudy& s, const SlicePlot& h, const std::str
       format_number(h.cb_max));
   if (h.scatter) {
     gp += fmt::format(
-        "set grid\nplot '{0}.dat' using {1}:{2}:($4>0.5?{3}:1/0) with points pt 7 ps 1.3 "
-        "lc palette title 'feasible', "
-        "'{0}.dat' using {1}:{2}:($4>0.5?1/0:{3}) with points pt 6 ps 1.3 lw 2 lc palette "
-        "title 'infeasible'\n",
+        "set grid\nplot '{0}.dat' using {1}:{2}:($4>0.5?{3}:1/0) with points pt 7 ps 2 "
+        "lc palette notitle, "
+        "'{0}.dat' using {1}:{2}:($4>0.5?1/0:{3}) with points pt 6 ps 2 lw 2 lc palette "
+        "notitle, "
+        // A NaN figure (NaN != NaN): bottomed out or failed, drawn as a black cross.
+        "'{0}.dat' using {1}:($3==$3?1/0:${2}) with points pt 2 ps 1.5 lw 2 lc rgb 'black' "
+        "title 'no figure', "
+        // The key's samples in grey (a palette colour has no single sample colour).
+        "NaN with points pt 7 ps 2 lc rgb 'gray40' title 'feasible', "
+        "NaN with points pt 6 ps 2 lw 2 lc rgb 'gray40' title 'infeasible'\n",
         name, x, y, f);
   } else {
     gp += fmt::format(
@@ -358,8 +364,8 @@ std::string slices_md(const SweepStudy& s, const SweepTable& t, const std::strin
       h.scatter
           ? fmt::format(
                 "Scatter plots of the Latin-hypercube samples: {} (colour) over {} (x) and {} "
-                "(y); filled circles are feasible, open ones infeasible, failures are not "
-                "drawn; one colour scale for every plot.\n\n",
+                "(y); filled circles are feasible, open ones infeasible, black crosses "
+                "have no figure (bottomed out or failed); one colour scale for every plot.\n\n",
                 s.heat_figure, s.heat_x, s.heat_y)
           : fmt::format(
                 "Heat maps of {} over {} (x) and {} (y); the black-and-white line is the "

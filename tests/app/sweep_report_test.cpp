@@ -177,7 +177,8 @@ TEST(SweepReport, LatinHypercubeGetsScatterPlots) {
   EXPECT_FALSE(fs::exists(dir / "scatter_3.png"));
   EXPECT_FALSE(fs::exists(dir / "heatmap_1.png"));
   const std::string gp = testing::read_text(dir / "scatter_1.gp");
-  EXPECT_NE(gp.find("lc palette title 'feasible'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("lc palette notitle"), std::string::npos) << gp;  // coloured by the figure
+  EXPECT_NE(gp.find("title 'feasible'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set xlabel 'initial.pressure [kPa]'"), std::string::npos);
   EXPECT_EQ(line_starting(gp, "set cbrange"),
             line_starting(testing::read_text(dir / "scatter_2.gp"), "set cbrange"));
