@@ -10,6 +10,7 @@
 #include "app/optimize_report_robust.h"
 #include "core/check.h"
 #include "core/config.h"
+#include "core/text.h"
 #include "studies/io.h"
 #include "studies/plots.h"
 #include "studies/summary.h"
@@ -30,6 +31,12 @@ json margin_json(double margin, const std::optional<double>& figure) {
 // A figure in a Markdown cell with fixed digits, empty where undefined.
 std::string fx(const std::optional<double>& v, double scale, int digits) {
   return figure_cell(v, scale, digits);
+}
+
+// A figure in a Markdown cell with 4 significant figures (core/text.h table_number), empty
+// where undefined.
+std::string tn(const std::optional<double>& v, double scale = 1.0) {
+  return v ? table_number(*v * scale) : std::string();
 }
 
 json speed_json(const SpeedEvaluation& e) {
@@ -83,12 +90,12 @@ std::string speed_table(const DesignEvaluation& ev) {
     const ImpactFigures& f = e.figures;
     // Undefined figures and their margins are empty cells (core/figures.h).
     auto margin = [](double m, const std::optional<double>& figure) {
-      return figure ? fx(m, 5) : std::string();
+      return figure ? table_number(m) : std::string();
     };
-    t.add_row({fx(e.speed, 2), fx(e.force_ref, 1), outcome_name(e.outcome),
-               fx(f.stroke_used, 1e3, 2), fx(f.peak_deceleration, 1.0 / kStandardGravity, 3),
+    t.add_row({table_number(e.speed), table_number(e.force_ref), outcome_name(e.outcome),
+               tn(f.stroke_used, 1e3), tn(f.peak_deceleration, 1.0 / kStandardGravity),
                fx(f.absorbed_fraction, 1.0, 4), fx(f.force_stroke_efficiency, 1.0, 4),
-               fx(f.peak_pressure, 1e-6, 3), std::to_string(e.valve_switches),
+               tn(f.peak_pressure, 1e-6), std::to_string(e.valve_switches),
                margin(e.margin_stroke, f.stroke_used),
                margin(e.margin_deceleration, f.peak_deceleration),
                margin(e.margin_pressure, f.peak_pressure),
@@ -102,9 +109,10 @@ std::string design_table(const DesignProblem& p, const OptimizationResult& fixed
   MarkdownTable t({"variable", "unit", "min", "max", "fixed threshold", "adaptive threshold"});
   for (int i = 0; i < kNumDesignVariables; ++i) {
     const VariableBounds& b = p.bounds[i];
-    t.add_row({design_variable_name(i), design_variable_unit(i), format_number(b.min),
-               format_number(b.max), fmt::format("{:.6g}", fixed_r.point[i]),
-               i == kVarForceRef ? "schedule below" : fmt::format("{:.6g}", adaptive_r.point[i])});
+    const DisplayUnit d = design_variable_display(i);
+    t.add_row({design_variable_name(i), d.unit, table_number(b.min * d.scale),
+               table_number(b.max * d.scale), table_number(fixed_r.point[i] * d.scale),
+               i == kVarForceRef ? "schedule below" : table_number(adaptive_r.point[i] * d.scale)});
   }
   return t.str();
 }
@@ -239,9 +247,16 @@ std::string comparison_table(const std::vector<GlobalComparisonRun>& comparison)
                c.feasible ? "yes" : "no",
                c.best_after_global_feasible ? fx(c.best_after_global, 4) : "infeasible",
                std::to_string(c.evaluations), std::to_string(c.simulations),
-               std::to_string(c.too_many_switches), fx(c.wall_time, 2)});
+               std::to_string(c.too_many_switches), table_number(c.wall_time)});
   }
   return t.str();
+}
+
+// The sampled speeds for people: "1.5, 2, ..." (4 significant figures each).
+std::string speeds_text(const std::vector<double>& speeds) {
+  std::string s;
+  for (double v : speeds) s += (s.empty() ? "" : ", ") + table_number(v);
+  return s;
 }
 
 // The problem, the optimiser and the measured comparison of the global stage.
@@ -252,15 +267,16 @@ std::string md_problem_and_optimiser(const OptimizeResult& res) {
   md << "# Design optimisation: `paa optimize`\n\n";
   md << fmt::format(
       "Problem: {}. Body mass {} kg; impact speeds {} m/s ({} points); limits: stroke {} mm, "
-      "peak deceleration {:.4g} m/s^2 ({:.3g} g), peak chamber pressure {} MPa (absolute). "
+      "peak deceleration {} m/s^2 ({} g), peak chamber pressure {} MPa (absolute). "
       "Objective: {} (larger is better). Fast path (DOPRI5) at rtol {}, a safety margin of "
       "{} (relative) kept on every limit; a relay switching more than {} times in one impact "
       "counts as infeasible.\n\n",
-      problem.source, problem.mass, fmt::join(problem.speeds, ", "), problem.speeds.size(),
-      problem.stroke_limit * 1e3, problem.deceleration_limit,
-      problem.deceleration_limit / kStandardGravity, problem.pressure_limit * 1e-6,
-      objective_name(problem.objective), problem.rtol, problem.safety_margin,
-      problem.max_valve_switches);
+      problem.source, table_number(problem.mass), speeds_text(problem.speeds),
+      problem.speeds.size(), table_number(problem.stroke_limit * 1e3),
+      table_number(problem.deceleration_limit),
+      table_number(problem.deceleration_limit / kStandardGravity),
+      table_number(problem.pressure_limit * 1e-6), objective_name(problem.objective),
+      table_number(problem.rtol), table_number(problem.safety_margin), problem.max_valve_switches);
   // Issue 12 item 5: which model the design was made on (a calibrated.toml of paa diagnose as
   // the problem's device tables brings its named effects).
   md << fmt::format("Device model designed on: the device tables of {}; effects: {}.\n\n",
@@ -298,10 +314,10 @@ std::string adaptivity_table(const OptimizeResult& res) {
     const std::optional<double> af = fe.speeds[i].figures.absorbed_fraction;
     const std::optional<double> aa = ae.speeds[i].figures.absorbed_fraction;
     const std::optional<double> gain = af && aa ? std::optional<double>(*aa - *af) : std::nullopt;
-    t.add_row({fx(v, 2), fx(af, 1.0, 4), fx(aa, 1.0, 4), fx(gain, 1.0, 4),
-               fx(fe.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity, 3),
-               fx(ae.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity, 3),
-               fx(v * v / (2 * problem.stroke_limit) / kStandardGravity, 3)});
+    t.add_row({table_number(v), fx(af, 1.0, 4), fx(aa, 1.0, 4), fx(gain, 1.0, 4),
+               tn(fe.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity),
+               tn(ae.speeds[i].figures.peak_deceleration, 1.0 / kStandardGravity),
+               table_number(v * v / (2 * problem.stroke_limit) / kStandardGravity)});
   }
   return t.str();
 }
@@ -336,13 +352,14 @@ std::string md_paper_device(const OptimizeResult& res) {
   const DesignPoint& x = res.paper_point;
   std::ostringstream md;
   md << fmt::format(
-      "## The paper's device on the same impacts\n\nMODEL.md table device (V_C0 = {} m^3, "
-      "V_D0 = {} m^3, p_init = {} MPa, A_v = {} mm^2, dF = {} N).\n\nWith its F_ref = {} N:\n\n",
-      x[kVarVolumeC0], x[kVarVolumeD0], x[kVarInitialPressure] * 1e-6, x[kVarValveArea] * 1e6,
-      x[kVarHysteresis], x[kVarForceRef]);
+      "## The paper's device on the same impacts\n\nMODEL.md table device (V_C0 = {} cm^3, "
+      "V_D0 = {} cm^3, p_init = {} MPa, A_v = {} mm^2, dF = {} N).\n\nWith its F_ref = {} N:\n\n",
+      table_number(x[kVarVolumeC0] * 1e6), table_number(x[kVarVolumeD0] * 1e6),
+      table_number(x[kVarInitialPressure] * 1e-6), table_number(x[kVarValveArea] * 1e6),
+      table_number(x[kVarHysteresis]), table_number(x[kVarForceRef]));
   md << speed_table(res.paper_own) << "\n";
-  md << fmt::format("With the best fixed threshold for it ({:.1f} N, objective {:.4f}, {}):\n\n",
-                    res.paper_best_point[kVarForceRef], res.paper_fixed.objective,
+  md << fmt::format("With the best fixed threshold for it ({} N, objective {:.4f}, {}):\n\n",
+                    table_number(res.paper_best_point[kVarForceRef]), res.paper_fixed.objective,
                     res.paper_fixed.feasible ? kept : "limits broken")
      << speed_table(res.paper_fixed) << "\n";
   md << fmt::format("Adaptively (objective {:.4f}, {}):\n\n", res.paper_adaptive.objective,
@@ -385,17 +402,17 @@ std::string md_bound(const OptimizeResult& res) {
   MarkdownTable t({"hardware", "controller", "peak deceleration [g]", "stroke [mm]", "Ipopt status",
                    "iterations", "wall [s]"});
   t.add_row({"any", "ideal rectangular force, v^2/(2 s_lim)",
-             fx(ideal_deceleration(problem) / kStandardGravity, 3),
-             fx(problem.stroke_limit * 1e3, 2), "-", "-", "-"});
+             table_number(ideal_deceleration(problem) / kStandardGravity),
+             table_number(problem.stroke_limit * 1e3), "-", "-", "-"});
   for (const BoundRun& r : res.bounds) {
     const ValveBoundResult& b = r.bound;
     t.add_row({r.hardware, "Ipopt bound: any valve opening u(t) in [0, 1]",
-               b.solved ? fx(b.peak_deceleration / kStandardGravity, 3) : "not solved",
-               b.solved ? fx(b.final_stroke * 1e3, 2) : "-", b.status, std::to_string(b.iterations),
-               fx(r.wall_time, 2)});
-    t.add_row({r.hardware, fmt::format("relay as built, F_ref = {:.1f} N", r.force_ref),
-               fx(r.relay.figures.peak_deceleration, 1.0 / kStandardGravity, 3),
-               fx(r.relay.figures.stroke_used, 1e3, 2), "-", "-", "-"});
+               b.solved ? table_number(b.peak_deceleration / kStandardGravity) : "not solved",
+               b.solved ? table_number(b.final_stroke * 1e3) : "-", b.status,
+               std::to_string(b.iterations), table_number(r.wall_time)});
+    t.add_row({r.hardware, fmt::format("relay as built, F_ref = {} N", table_number(r.force_ref)),
+               tn(r.relay.figures.peak_deceleration, 1.0 / kStandardGravity),
+               tn(r.relay.figures.stroke_used, 1e3), "-", "-", "-"});
   }
   std::string md = fmt::format(
       "Direct collocation (trapezoidal, {} intervals, free final time) of MODEL.md 2-4 with a "
@@ -404,14 +421,15 @@ std::string md_bound(const OptimizeResult& res) {
       "deceleration (F_gas + F_f)/M; Ipopt with a limited-memory Hessian, started from the "
       "relay's trajectory. No relay on that hardware can do better (up to the collocation "
       "error); nothing can beat the ideal rectangular force.\n\n",
-      res.spec.bound_intervals, problem.mass, v_top, problem.stroke_limit * 1e3);
+      res.spec.bound_intervals, table_number(problem.mass), table_number(v_top),
+      table_number(problem.stroke_limit * 1e3));
   md += t.str();
   if (res.half_bound.solved) {
     md += fmt::format(
         "\nCollocation error: on the adaptive design's hardware the bound with {} intervals is "
-        "{:.3f} g ({}); the difference is the order of the discretisation error of the table "
+        "{} g ({}); the difference is the order of the discretisation error of the table "
         "(trapezoidal rule, second order), so a relay within that of its bound is at it.\n",
-        res.half_intervals, res.half_bound.peak_deceleration / kStandardGravity,
+        res.half_intervals, table_number(res.half_bound.peak_deceleration / kStandardGravity),
         res.half_bound.status);
   }
   return md;
@@ -450,54 +468,198 @@ void check_written(const OptimizeResult& res) {
             "only a finished optimisation is written");
 }
 
+// The plots' key: outside the plot area, right of it, so that it never covers the data.
+constexpr const char* kKeyOutside = "outside right top";
+// Above this many curves the default colours repeat (gnuplot cycles 8): a colour ramp by speed.
+constexpr size_t kMaxDistinctCurves = 8;
+
+// The label of a limit drawn as a horizontal line (its curve, from speeds.csv) at y (display
+// units), just above the line at the left.
+std::string horizontal_limit_label(double y, const std::string& label) {
+  return "set label " + gnuplot_quote(label) + " at graph 0.02, first " + format_number(y) +
+         " offset 0, 0.8 front\n";
+}
+
+// A limit as a labelled vertical dashed line at x (display units) across the plot.
+std::string vertical_limit(double x, const std::string& label) {
+  const std::string at = format_number(x);
+  return "set arrow from first " + at + ", graph 0 to first " + at +
+         ", graph 1 nohead dt 2 lw 2 lc rgb 'black' front\n" + "set label " + gnuplot_quote(label) +
+         " at first " + at + ", graph 0.96 right offset -0.8, 0 front\n";
+}
+
+// The largest of a limit and the defined figures (display units: `scale` times SI).
+double largest(double limit, const std::vector<const DesignEvaluation*>& evaluations,
+               std::optional<double> ImpactFigures::*figure, double scale) {
+  double m = limit;
+  for (const DesignEvaluation* e : evaluations) {
+    for (const SpeedEvaluation& s : e->speeds) {
+      if (const std::optional<double>& v = s.figures.*figure) m = std::max(m, *v * scale);
+    }
+  }
+  return m;
+}
+
+// The y range [0, top] with headroom above the largest value (the limit's line and its label
+// stay inside the plot, not on its border). Assumption: 15 % headroom is enough for the label.
+std::string y_headroom(double largest_value) {
+  return "set yrange [0:" + format_number(1.15 * largest_value) + "]\n";
+}
+
+// Force-stroke curves of one mode: one curve per speed, the stroke limit as a vertical line;
+// more than kMaxDistinctCurves speeds are coloured by a ramp keyed by speed (a colour box names
+// it) instead of a key entry each.
+bool plot_force_stroke(const OptimizeResult& res, const std::string& dir, const char* mode,
+                       const std::vector<Trajectory>& trajectories, std::string* err) {
+  const DesignProblem& problem = res.problem();
+  const double limit_mm = problem.stroke_limit * 1e3;
+  double z_max = limit_mm;
+  for (const Trajectory& t : trajectories)
+    for (const Sample& s : t.samples) z_max = std::max(z_max, s.z * 1e3);
+  const bool ramp = problem.speeds.size() > kMaxDistinctCurves;
+  std::string pre = "set xrange [0:" + format_number(1.05 * z_max) + "]\n" +
+                    vertical_limit(limit_mm, "stroke limit " + table_number(limit_mm) + " mm");
+  if (ramp) {
+    const double lo = problem.speeds.front(), hi = problem.speeds.back();
+    // Viridis-like, its pale yellow end left out (it vanishes on white).
+    pre +=
+        "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#b8a000')\n"
+        "set cbrange [" +
+        format_number(lo) + ":" + format_number(hi > lo ? hi : lo + 1.0) + "]\n" +
+        "set cblabel 'impact speed [m/s]'\nset colorbox\n";
+  }
+  std::vector<Curve> curves;
+  for (size_t i = 0; i < problem.speeds.size(); ++i) {
+    const std::string speed = table_number(problem.speeds[i]);
+    curves.push_back({fmt::format("curves/{}_{}.csv", mode, i), "z", "F_e",
+                      ramp ? "" : speed + " m/s", 1e3, 1.0, "lines",
+                      ramp ? "lc palette cb " + format_number(problem.speeds[i]) : ""});
+  }
+  const PlotStyle style(900, 600, ramp ? "off" : kKeyOutside, 1.5, /*x_tight=*/false, pre);
+  return plot_lines(dir, fmt::format("force_stroke_{}", mode),
+                    fmt::format("Force-stroke curves, {} threshold (M = {} kg)", mode,
+                                table_number(problem.mass)),
+                    "stroke z [mm]", "force F_e [N]", curves, err, style);
+}
+
+// history.png: the feasible evaluations' objective and the running best feasible per mode
+// (top), the infeasible evaluations' constraint violation on a log axis (bottom).
+bool plot_history(const OptimizeResult& res, const std::string& dir, std::string* err) {
+  struct Run {
+    const char* file;
+    const char* mode;
+    const char* colour;
+    const OptimizationResult* r;
+  };
+  const Run runs[2] = {{"history_fixed.csv", "fixed", "#1f77b4", &res.robust.fixed},
+                       {"history_adaptive.csv", "adaptive", "#d62728", &res.robust.adaptive}};
+  // A panel with no point at all makes gnuplot fail: such a panel says so instead.
+  size_t feasible = 0, infeasible = 0, evaluations = 1;
+  for (const Run& run : runs) {
+    for (const HistoryEntry& h : run.r->history) {
+      (h.violation == 0.0 ? feasible : infeasible) += 1;
+      evaluations = std::max<size_t>(evaluations, h.evaluation);
+    }
+  }
+  const std::string ev = "(column('evaluation [-]'))";
+  std::string s = gnuplot_png_terminal(900, 800);
+  s += "set datafile separator ','\nset datafile columnheaders\n";
+  s += "set multiplot layout 2,1 title " +
+       gnuplot_quote(fmt::format("Optimiser history ({} objective; evaluations in run order)",
+                                 objective_name(res.problem().objective))) +
+       "\n";
+  // The same margins on both panels (their keys differ in width), the key right of them; a
+  // little room above the best objective so that its line is not on the border.
+  s += "set grid\nset key outside right top\nset lmargin 12\nset rmargin at screen 0.7\n";
+  s += "set offsets 0, 0, graph 0.05, 0\nset xrange [1:" + std::to_string(evaluations) + "]\n";
+  s += "set xlabel 'evaluation [-]'\nset ylabel 'objective [-]'\n";
+  s += "set title 'feasible evaluations (points) and the best feasible design so far (line)'\n";
+  std::vector<std::string> top, bottom;
+  for (const Run& run : runs) {
+    const std::string f = gnuplot_file(run.file), lc = std::string(" lc rgb '") + run.colour + "'";
+    top.push_back(f + " using " + ev +
+                  ":(column('violation [-]') == 0 ? column('objective [-]') : 1/0) with points "
+                  "pt 7 ps 0.5" +
+                  lc + " title " + gnuplot_quote(std::string(run.mode) + ": feasible evaluation"));
+    top.push_back(f + " using " + ev +
+                  ":(column('best_feasible [-]') == 1 ? column('best_objective [-]') : 1/0) "
+                  "with lines lw 2" +
+                  lc + " title " + gnuplot_quote(std::string(run.mode) + ": best feasible"));
+    bottom.push_back(f + " using " + ev +
+                     ":(column('violation [-]') > 0 ? column('violation [-]') : 1/0) with points "
+                     "pt 7 ps 0.5" +
+                     lc + " title " + gnuplot_quote(std::string(run.mode) + ": infeasible"));
+  }
+  auto panel = [&](size_t points, const std::vector<std::string>& elements, const char* none) {
+    if (points == 0) {
+      s += "set yrange [0:1]\nset label 1 " + gnuplot_quote(none) +
+           " at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n"
+           "set autoscale y\n";
+      return;
+    }
+    s += "plot " + fmt::format("{}", fmt::join(elements, ", \\\n     ")) + "\n";
+  };
+  panel(feasible, top, "no feasible evaluation");
+  s += "set title 'infeasible evaluations: their constraint violation (sum over the speeds)'\n";
+  s += "set ylabel 'violation [-]'\nset logscale y\n";
+  panel(infeasible, bottom, "no infeasible evaluation");
+  s += "unset multiplot\n";
+  return run_gnuplot(dir, "history", s, err);
+}
+
 std::vector<std::string> write_plots(const OptimizeResult& res, const std::string& dir) {
   const DesignProblem& problem = res.problem();
   std::vector<std::string> plot_errors;
   std::string err;
   auto plot = [&](const std::string& name, const std::string& title, const std::string& xl,
-                  const std::string& yl, const std::vector<Curve>& curves) {
-    if (!plot_lines(dir, name, title, xl, yl, curves, &err)) plot_errors.push_back(err);
+                  const std::string& yl, const std::vector<Curve>& curves,
+                  const std::string& preamble = "") {
+    const PlotStyle style(900, 600, kKeyOutside, 1.5, /*x_tight=*/true, preamble);
+    if (!plot_lines(dir, name, title, xl, yl, curves, &err, style)) plot_errors.push_back(err);
   };
-  for (const char* mode : {"fixed", "adaptive"}) {
-    std::vector<Curve> curves;
-    for (size_t i = 0; i < problem.speeds.size(); ++i) {
-      curves.push_back({fmt::format("curves/{}_{}.csv", mode, i), "z", "F_e",
-                        fmt::format("{} m/s", problem.speeds[i]), 1e3, 1.0, "lines"});
-    }
-    plot(fmt::format("force_stroke_{}", mode),
-         fmt::format("Force-stroke curves, {} threshold (M = {} kg)", mode, problem.mass),
-         "stroke z [mm]", "force F_e [N]", curves);
-  }
+  if (!plot_force_stroke(res, dir, "fixed", res.fixed_curves, &err)) plot_errors.push_back(err);
+  if (!plot_force_stroke(res, dir, "adaptive", res.adaptive_curves, &err))
+    plot_errors.push_back(err);
+  const std::vector<const DesignEvaluation*> shown = {
+      &res.robust.fixed.evaluation, &res.robust.adaptive.evaluation, &res.paper_own};
+  const double g = 1.0 / kStandardGravity;
+  const std::string v = "speed [m/s]";
   plot("absorbed_vs_speed", "Absorbed fraction against impact speed", "impact speed [m/s]",
        "absorbed fraction [-]",
-       {{"speeds.csv", "speed", "fixed_absorbed", "fixed threshold", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "adaptive_absorbed", "adaptive threshold", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "paper_absorbed", "paper device, 600 N", 1, 1, "linespoints"}});
-  plot("deceleration_vs_speed", "Peak deceleration against impact speed", "impact speed [m/s]",
-       "peak deceleration [g]",
-       {{"speeds.csv", "speed", "fixed_deceleration_g", "fixed threshold", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "adaptive_deceleration_g", "adaptive threshold", 1, 1,
-         "linespoints"},
-        {"speeds.csv", "speed", "paper_deceleration_g", "paper device, 600 N", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "ideal_deceleration_g", "ideal v^2/(2 s_lim)", 1, 1, "lines"},
-        {"speeds.csv", "speed", "limit_deceleration_g", "limit", 1, 1, "lines"}});
+       {{"speeds.csv", v, "fixed_absorbed [-]", "fixed threshold", 1, 1, "linespoints"},
+        {"speeds.csv", v, "adaptive_absorbed [-]", "adaptive threshold", 1, 1, "linespoints"},
+        {"speeds.csv", v, "paper_absorbed [-]", "paper device, 600 N", 1, 1, "linespoints"}},
+       "set yrange [0:1.05]\n");  // a fraction: 1 below the top border
+  const double limit_g = problem.deceleration_limit * g;
+  const double ideal_g = ideal_deceleration(problem) * g;
+  plot(
+      "deceleration_vs_speed", "Peak deceleration against impact speed", "impact speed [m/s]",
+      "peak deceleration [g]",
+      {{"speeds.csv", v, "fixed_deceleration [m/s^2]", "fixed threshold", 1, g, "linespoints"},
+       {"speeds.csv", v, "adaptive_deceleration [m/s^2]", "adaptive threshold", 1, g,
+        "linespoints"},
+       {"speeds.csv", v, "paper_deceleration [m/s^2]", "paper device, 600 N", 1, g, "linespoints"},
+       {"speeds.csv", v, "ideal_deceleration [m/s^2]", "ideal v^2/(2 s_lim)", 1, g, "lines",
+        "dt 3 lc rgb 'gray40'"},
+       {"speeds.csv", v, "limit_deceleration [m/s^2]",
+        "deceleration limit " + table_number(limit_g) + " g", 1, g, "lines",
+        "dt 2 lc rgb 'black'"}},
+      y_headroom(std::max(ideal_g, largest(limit_g, shown, &ImpactFigures::peak_deceleration, g))) +
+          horizontal_limit_label(limit_g, "deceleration limit " + table_number(limit_g) + " g"));
+  const double limit_mm = problem.stroke_limit * 1e3;
   plot("stroke_vs_speed", "Stroke used against impact speed", "impact speed [m/s]",
        "stroke used [mm]",
-       {{"speeds.csv", "speed", "fixed_stroke_mm", "fixed threshold", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "adaptive_stroke_mm", "adaptive threshold", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "paper_stroke_mm", "paper device, 600 N", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "limit_stroke_mm", "limit", 1, 1, "lines"}});
+       {{"speeds.csv", v, "fixed_stroke [m]", "fixed threshold", 1, 1e3, "linespoints"},
+        {"speeds.csv", v, "adaptive_stroke [m]", "adaptive threshold", 1, 1e3, "linespoints"},
+        {"speeds.csv", v, "paper_stroke [m]", "paper device, 600 N", 1, 1e3, "linespoints"},
+        {"speeds.csv", v, "limit_stroke [m]", "stroke limit " + table_number(limit_mm) + " mm", 1,
+         1e3, "lines", "dt 2 lc rgb 'black'"}},
+       y_headroom(largest(limit_mm, shown, &ImpactFigures::stroke_used, 1e3)) +
+           horizontal_limit_label(limit_mm, "stroke limit " + table_number(limit_mm) + " mm"));
   plot("schedule", "Force threshold against impact speed", "impact speed [m/s]", "force_ref [N]",
-       {{"speeds.csv", "speed", "adaptive_force_ref", "adaptive schedule", 1, 1, "linespoints"},
-        {"speeds.csv", "speed", "fixed_force_ref", "fixed threshold", 1, 1, "lines"}});
-  plot(
-      "history",
-      "Optimiser history (merit = objective - 10 violation, clipped at -1; best: feasible)",
-      "evaluation", "objective [-]",
-      {{"history_fixed.csv", "evaluation", "merit", "fixed: each evaluation", 1, 1, "points"},
-       {"history_fixed.csv", "evaluation", "best", "fixed: best feasible", 1, 1, "lines"},
-       {"history_adaptive.csv", "evaluation", "merit", "adaptive: each evaluation", 1, 1, "points"},
-       {"history_adaptive.csv", "evaluation", "best", "adaptive: best feasible", 1, 1, "lines"}});
+       {{"speeds.csv", v, "adaptive_force_ref [N]", "adaptive schedule", 1, 1, "linespoints"},
+        {"speeds.csv", v, "fixed_force_ref [N]", "fixed threshold", 1, 1, "lines"}});
+  if (!plot_history(res, dir, &err)) plot_errors.push_back(err);
   return plot_errors;
 }
 
@@ -544,17 +706,15 @@ std::string optimize_report_md(const OptimizeResult& res, size_t plot_errors) {
   return md + md_cost(res, plot_errors);
 }
 
-// History: "merit" = objective - kPenaltyWeight * violation clipped at -1 (so that the plot
-// shows the feasible range), "best" = the best feasible objective so far, -1 before any.
+// History: every evaluation's objective and violation (feasible: violation 0, design_problem.h)
+// and the best feasible objective so far (best_feasible 0 before any feasible design).
 std::string history_csv(const OptimizationResult& r) {
-  CsvTable t({"evaluation", "stage", "objective", "violation", "merit", "best_objective",
-              "best_feasible", "best"});
+  CsvTable t({"evaluation [-]", "stage", "objective [-]", "violation [-]", "best_objective [-]",
+              "best_feasible [-]"});
   for (const HistoryEntry& h : r.history) {
     t.add_row({std::to_string(h.evaluation), h.stage, format_number(h.objective),
-               format_number(h.violation),
-               format_number(std::max(-1.0, h.objective - kPenaltyWeight * h.violation)),
-               format_number(h.best_objective), h.best_feasible ? "1" : "0",
-               format_number(h.best_feasible ? h.best_objective : -1.0)});
+               format_number(h.violation), format_number(h.best_objective),
+               h.best_feasible ? "1" : "0"});
   }
   return t.str();
 }
@@ -563,27 +723,27 @@ std::string speeds_csv(const OptimizeResult& res) {
   const DesignProblem& problem = res.problem();
   const OptimizationResult& fixed_r = res.robust.fixed;
   const OptimizationResult& adaptive_r = res.robust.adaptive;
-  CsvTable sp({"speed", "fixed_absorbed", "adaptive_absorbed", "paper_absorbed",
-               "fixed_deceleration_g", "adaptive_deceleration_g", "paper_deceleration_g",
-               "ideal_deceleration_g", "limit_deceleration_g", "fixed_stroke_mm",
-               "adaptive_stroke_mm", "paper_stroke_mm", "limit_stroke_mm", "fixed_efficiency",
-               "adaptive_efficiency", "fixed_force_ref", "adaptive_force_ref"});
+  // SI, the unit in each column's name (as tradeoffs.csv); the plots scale to mm and g.
+  CsvTable sp({"speed [m/s]", "fixed_absorbed [-]", "adaptive_absorbed [-]", "paper_absorbed [-]",
+               "fixed_deceleration [m/s^2]", "adaptive_deceleration [m/s^2]",
+               "paper_deceleration [m/s^2]", "ideal_deceleration [m/s^2]",
+               "limit_deceleration [m/s^2]", "fixed_stroke [m]", "adaptive_stroke [m]",
+               "paper_stroke [m]", "limit_stroke [m]", "fixed_efficiency [-]",
+               "adaptive_efficiency [-]", "fixed_force_ref [N]", "adaptive_force_ref [N]"});
   for (size_t i = 0; i < problem.speeds.size(); ++i) {
     const double v = problem.speeds[i];
     const ImpactFigures& f = fixed_r.evaluation.speeds[i].figures;
     const ImpactFigures& d = adaptive_r.evaluation.speeds[i].figures;
     const ImpactFigures& q = res.paper_own.speeds[i].figures;
-    const double g = 1.0 / kStandardGravity;
     sp.add_row({format_number(v), figure_cell(f.absorbed_fraction),
                 figure_cell(d.absorbed_fraction), figure_cell(q.absorbed_fraction),
-                figure_cell(f.peak_deceleration, g), figure_cell(d.peak_deceleration, g),
-                figure_cell(q.peak_deceleration, g),
-                format_number(v * v / (2 * problem.stroke_limit) / kStandardGravity),
-                format_number(problem.deceleration_limit / kStandardGravity),
-                figure_cell(f.stroke_used, 1e3), figure_cell(d.stroke_used, 1e3),
-                figure_cell(q.stroke_used, 1e3), format_number(problem.stroke_limit * 1e3),
-                figure_cell(f.force_stroke_efficiency), figure_cell(d.force_stroke_efficiency),
-                format_number(fixed_r.force_refs[i]), format_number(adaptive_r.force_refs[i])});
+                figure_cell(f.peak_deceleration), figure_cell(d.peak_deceleration),
+                figure_cell(q.peak_deceleration), format_number(v * v / (2 * problem.stroke_limit)),
+                format_number(problem.deceleration_limit), figure_cell(f.stroke_used),
+                figure_cell(d.stroke_used), figure_cell(q.stroke_used),
+                format_number(problem.stroke_limit), figure_cell(f.force_stroke_efficiency),
+                figure_cell(d.force_stroke_efficiency), format_number(fixed_r.force_refs[i]),
+                format_number(adaptive_r.force_refs[i])});
   }
   return sp.str();
 }

@@ -48,7 +48,7 @@ std::string worst_cell(const DesignProblem& p, const WorstCaseSearch& s, int kin
     if (!at || sp.worst[kind].value < at->worst[kind].value) at = &sp;
   }
   if (!at) return "";
-  return fmt::format("{:.5f} at {} m/s{}", at->worst[kind].value, at->speed,
+  return fmt::format("{} at {} m/s{}", table_number(at->worst[kind].value), table_number(at->speed),
                      at->worst[kind].interior ? " (interior)" : "");
 }
 
@@ -60,10 +60,10 @@ std::string worst_table(const DesignProblem& p, const WorstCaseSearch& fast,
     for (int kind = 0; kind < kNumWorstKinds; ++kind) {
       const WorstCase& w = fast.speeds[i].worst[kind];
       const WorstCase* c = i < cvode.speeds.size() ? &cvode.speeds[i].worst[kind] : nullptr;
-      t.add_row({fx(fast.speeds[i].speed, 2),
+      t.add_row({table_number(fast.speeds[i].speed),
                  kind == kWorstAbsorbed ? "absorbed fraction (objective)" : worst_kind_name(kind),
-                 fx(w.value, 5), c ? fx(c->value, 5) : "", w.interior ? "line search" : "corner",
-                 case_label(p.uncertainty, w.c)});
+                 table_number(w.value), c ? table_number(c->value) : "",
+                 w.interior ? "line search" : "corner", case_label(p.uncertainty, w.c)});
     }
   }
   return t.str();
@@ -71,14 +71,14 @@ std::string worst_table(const DesignProblem& p, const WorstCaseSearch& fast,
 
 // Largest figure over the speeds (undefined where any is).
 std::string max_cell(const DesignEvaluation& e, std::optional<double> ImpactFigures::*figure,
-                     double scale, int digits) {
+                     double scale) {
   double m = 0.0;
   for (const SpeedEvaluation& s : e.speeds) {
     const std::optional<double>& v = s.figures.*figure;
     if (!v) return "undefined (bottomed out or failed)";
     m = std::max(m, *v);
   }
-  return fx(m * scale, digits);
+  return table_number(m * scale);
 }
 
 int speeds_broken(const DesignEvaluation& e) {
@@ -94,6 +94,14 @@ long max_switches(const DesignEvaluation& e) {
 }
 
 }  // namespace
+
+DisplayUnit design_variable_display(int index) {
+  const std::string unit = design_variable_unit(index);
+  if (unit == "m^3") return {"cm^3", 1e6};
+  if (unit == "m^2") return {"mm^2", 1e6};
+  if (unit == "Pa") return {"MPa", 1e-6};
+  return {design_variable_unit(index), 1.0};
+}
 
 std::string robust_report_md(const DesignProblem& p, const RobustOptimization& r,
                              const DesignCheck& fc, const DesignCheck& ac) {
@@ -145,11 +153,11 @@ std::string robust_report_md(const DesignProblem& p, const RobustOptimization& r
   o.add_row({"fixed threshold", fx(r.fixed.evaluation.objective, 4),
              fx(r.fixed.evaluation.mean_absorbed, 4), fx(min_absorbed(r.fixed_worst), 4),
              fc.samples.samples ? fx(fc.samples.mean_absorbed, 4) : "-",
-             fx(min_margin(fc.cvode_worst), 5)});
+             table_number(min_margin(fc.cvode_worst))});
   o.add_row({"adaptive threshold", fx(r.adaptive.evaluation.objective, 4),
              fx(r.adaptive.evaluation.mean_absorbed, 4), fx(min_absorbed(r.adaptive_worst), 4),
              ac.samples.samples ? fx(ac.samples.mean_absorbed, 4) : "-",
-             fx(min_margin(ac.cvode_worst), 5)});
+             table_number(min_margin(ac.cvode_worst))});
   md << "Objective: the worst-case smallest absorbed fraction over the speeds and the working "
         "set, its mean beside it; the search's worst absorbed fraction is over the whole box.\n\n"
      << o.str() << "\n";
@@ -165,8 +173,8 @@ std::string robust_report_md(const DesignProblem& p, const RobustOptimization& r
     md << fmt::format(
         "The nominal fixed optimum (round 0, designed for the centre of the box) for comparison: "
         "objective {:.4f} at the centre; over the box its worst absorbed fraction is {:.4f} and "
-        "its worst limit margin {:.5f} ({}).\n\n",
-        r.nominal_fixed.evaluation.objective, worst_absorbed, worst_margin,
+        "its worst limit margin {} ({}).\n\n",
+        r.nominal_fixed.evaluation.objective, worst_absorbed, table_number(worst_margin),
         worst_margin >= 0 ? "every limit kept" : "a limit broken");
   }
   for (const auto& [name, check, fast] :
@@ -286,12 +294,13 @@ std::string active_bounds_md(const DesignProblem& p, const OptimizationResult& f
                           : x >= b.max - 1e-3 * span ? "maximum"
                                                      : nullptr;
       if (which == nullptr) continue;
+      const DisplayUnit d = design_variable_display(i);
       out += fmt::format(
-          "- **{} design: {} = {:.6g} {} is at its {} ({:.6g})**: the optimum leans on this bound; "
+          "- **{} design: {} = {} {} is at its {} ({})**: the optimum leans on this bound; "
           "COBYLA gives no multiplier, so what widening it buys is measured by re-running with "
           "[design] {} widened (the objective can only stay or improve).\n",
-          name, design_variable_name(i), x, design_variable_unit(i), which,
-          which[1] == 'i' ? b.min : b.max, design_variable_name(i));
+          name, design_variable_name(i), table_number(x * d.scale), d.unit, which,
+          table_number((which[1] == 'i' ? b.min : b.max) * d.scale), design_variable_name(i));
     }
   }
   if (!out.empty()) out = "Active bounds:\n\n" + out + "\n";
@@ -300,9 +309,11 @@ std::string active_bounds_md(const DesignProblem& p, const OptimizationResult& f
 
 EvaluationLog::EvaluationLog(const std::string& path) : path_(path), out_(path) {
   if (!out_) throw std::runtime_error(path + ": cannot be written");
-  out_ << "run,evaluation,stage,objective,violation,feasible,mean_absorbed,min_margin_stroke,"
-          "min_margin_deceleration,min_margin_pressure,min_margin_switches";
-  for (int i = 0; i < kNumDesignVariables; ++i) out_ << "," << design_variable_name(i);
+  out_ << "run,evaluation [-],stage,objective [-],violation [-],feasible [-],mean_absorbed [-],"
+          "min_margin_stroke [-],min_margin_deceleration [-],min_margin_pressure [-],"
+          "min_margin_switches [-]";
+  for (int i = 0; i < kNumDesignVariables; ++i)
+    out_ << "," << design_variable_name(i) << " [" << design_variable_unit(i) << "]";
   out_ << "\n" << std::flush;
 }
 
@@ -336,7 +347,8 @@ std::string ideal_report_md(const DesignProblem& p, const OptimizationResult& fi
       "dwell) is what the optimiser promised before. Rows: a design, the controller it is "
       "simulated with, and the cases (centre: the nominal load and device; working set: the "
       "worst over it).\n\n",
-      c.sample_period * 1e3, c.delay * 1e3, c.min_dwell * 1e3, p.max_valve_switches);
+      table_number(c.sample_period * 1e3), table_number(c.delay * 1e3),
+      table_number(c.min_dwell * 1e3), p.max_valve_switches);
   MarkdownTable t({"design", "controller", "cases", "objective", "limits", "speeds broken",
                    "a_peak max [g]", "stroke max [mm]", "switches max"});
   const bool robust = !p.cases.empty();
@@ -345,8 +357,8 @@ std::string ideal_report_md(const DesignProblem& p, const OptimizationResult& fi
                  const DesignEvaluation& e) {
     t.add_row({design, controller, cases, fx(e.objective, 4), e.feasible ? "kept" : "BROKEN",
                std::to_string(speeds_broken(e)),
-               max_cell(e, &ImpactFigures::peak_deceleration, 1.0 / kStandardGravity, 3),
-               max_cell(e, &ImpactFigures::stroke_used, 1e3, 2), std::to_string(max_switches(e))});
+               max_cell(e, &ImpactFigures::peak_deceleration, 1.0 / kStandardGravity),
+               max_cell(e, &ImpactFigures::stroke_used, 1e3), std::to_string(max_switches(e))});
   };
   row("ideal-relay optimum, fixed", "ideal relay (its promise)", "centre",
       d.ideal_fixed.evaluation);

@@ -27,10 +27,20 @@ nlohmann::json robust_report_json(const DesignProblem& problem, const RobustOpti
 std::string active_bounds_md(const DesignProblem& problem, const OptimizationResult& fixed,
                              const OptimizationResult& adaptive);
 
+// A design variable as people read it in the reports' tables: volumes in cm^3, the valve area
+// in mm^2, the initial pressure in MPa (absolute), forces in N; `scale` converts the SI value
+// (displayed = scale * SI). Files for machines (CSV, JSON, TOML) keep SI.
+struct DisplayUnit {
+  const char* unit;
+  double scale;
+};
+DisplayUnit design_variable_display(int index);
+
 // The evaluation log: evaluations.csv, one line per design evaluation of every optimisation
 // run, appended and flushed as it goes (run label, evaluation, stage, objective, violation,
 // feasible, mean absorbed, the smallest margin of each limit over the speeds, the six design
-// variables; SI units). An output error throws std::runtime_error naming the file.
+// variables; SI units, each numeric column's unit in its header as "name [unit]", [-]
+// dimensionless). An output error throws std::runtime_error naming the file.
 class EvaluationLog {
  public:
   explicit EvaluationLog(const std::string& path);

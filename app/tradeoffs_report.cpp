@@ -18,8 +18,8 @@ namespace {
 bool deceleration(const TradeoffPoint& p) { return p.axis == TradeoffAxis::kDeceleration; }
 
 std::string limit_text(const TradeoffPoint& p) {
-  return deceleration(p) ? fmt::format("{:.4g} g", p.limit / kStandardGravity)
-                         : fmt::format("{:.4g} mm", p.limit * 1e3);
+  return deceleration(p) ? table_number(p.limit / kStandardGravity) + " g"
+                         : table_number(p.limit * 1e3) + " mm";
 }
 
 std::string design_file(const TradeoffPoint& p, const char* mode) {
@@ -94,19 +94,24 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
   const auto file = [&dir](const std::string& name) {
     return (std::filesystem::path(dir) / name).string();
   };
-  std::vector<std::string> header = {
-      "axis",         "deceleration_limit [m/s^2]", "stroke_limit [m]", "mode", "feasible", "holds",
-      "objective [-]"};
+  std::vector<std::string> header = {"axis",
+                                     "deceleration_limit [m/s^2]",
+                                     "stroke_limit [m]",
+                                     "mode",
+                                     "feasible [-]",
+                                     "holds [-]",
+                                     "objective [-]"};
   for (int i = 0; i < kNumDesignVariables; ++i)
     header.push_back(fmt::format("{} [{}]", design_variable_name(i), design_variable_unit(i)));
   header.push_back("design_file");
   header.push_back("infeasible_reason");
   CsvTable csv(header);
-  CsvTable dec({"deceleration_limit [g]", "fixed", "adaptive"});
-  CsvTable str({"stroke_limit [mm]", "fixed", "adaptive"});
+  // The plots' data, in the plots' units (g, mm: the axis they are drawn on).
+  CsvTable dec({"deceleration_limit [g]", "fixed_objective [-]", "adaptive_objective [-]"});
+  CsvTable str({"stroke_limit [mm]", "fixed_objective [-]", "adaptive_objective [-]"});
   std::string md = "# What each limit buys (paa tradeoffs)\n\n";
   md += fmt::format(
-      "Written by `{}`. Problem: {}; seed {}; {:.1f} s. Each point is the problem with one limit "
+      "Written by `{}`. Problem: {}; seed {}; {} s. Each point is the problem with one limit "
       "replaced, optimised as `paa optimize` optimises it (nominal round, then robust rounds "
       "over its [uncertainty]); objective: the worst-case smallest absorbed fraction over the "
       "speeds and the uncertain parameters. \"worst case breaks a limit\": the optimiser's best "
@@ -115,7 +120,7 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
       "looser problem, beats the looser limit's own optimum, it is that limit's design (the cell "
       "says so and what the own optimisation reached). Each feasible "
       "point's design is a file `paa simulate` runs.\n\n",
-      command, r.source, r.seed, r.wall_time);
+      command, r.source, r.seed, table_number(r.wall_time));
   MarkdownTable md_dec({"deceleration limit", "fixed", "adaptive", "adaptive - fixed",
                         "fixed design file", "adaptive design file"});
   MarkdownTable md_str({"stroke limit", "fixed", "adaptive", "adaptive - fixed",

@@ -185,6 +185,8 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
   } else {
     s += "set key " + style.key + "\n";
   }
+  s += style.preamble;
+  if (!style.preamble.empty() && style.preamble.back() != '\n') s += "\n";
   s += "plot ";
   for (size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];

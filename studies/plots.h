@@ -47,18 +47,22 @@ struct Curve {
 // Axis and image settings of a plot. Brace-initialisable in field order.
 struct PlotStyle {
   PlotStyle(int width_ = 900, int height_ = 600, std::string key_ = "top right",
-            double line_width_ = 1.5, bool x_tight_ = true)
+            double line_width_ = 1.5, bool x_tight_ = true, std::string preamble_ = "")
       : width(width_),
         height(height_),
         key(std::move(key_)),
         line_width(line_width_),
-        x_tight(x_tight_) {}
+        x_tight(x_tight_),
+        preamble(std::move(preamble_)) {}
 
   int width;          // [px]
   int height;         // [px]
   std::string key;    // gnuplot `set key` argument, e.g. "top left", "below"; "off" hides it
   double line_width;  // [-] gnuplot lw
   bool x_tight;       // x axis ends at the data (gnuplot `set autoscale xfix`)
+  // gnuplot commands put right before `plot` (after the axes and the key): ranges, limit lines
+  // (`set arrow`), their labels, a palette and its colour box; empty = none.
+  std::string preamble;
 };
 
 // DIR/NAME.png: every curve on one pair of axes.

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/text.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
 #include "studies/simulate_command.h"
@@ -19,6 +20,82 @@ namespace paa {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The significant figures of a number as written for people: digits without sign, exponent,
+// leading zeros and (for an integer) trailing zeros ("0.0012" 2, "259800" 4, "8.846e-05" 4,
+// "0.9994" 4); nothing for a text that is not a number.
+std::optional<int> significant_figures(const std::string& cell) {
+  if (!parse_finite_number(cell)) return std::nullopt;
+  std::string mantissa = cell.substr(0, cell.find_first_of("eE"));
+  if (!mantissa.empty() && (mantissa[0] == '-' || mantissa[0] == '+')) mantissa.erase(0, 1);
+  const bool integer = mantissa.find('.') == std::string::npos;
+  std::string digits;
+  for (char c : mantissa)
+    if (c != '.') digits += c;
+  digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size()));
+  if (integer) digits.erase(std::min(digits.find_last_not_of('0') + 1, digits.size()));
+  return static_cast<int>(digits.size());
+}
+
+// Every number in the Markdown tables of `md` with more than 4 significant figures, as
+// "header: cell", except the deliberate ones: the objective columns (fixed 4 decimals, which a
+// max_speed objective or a penalised -1 - violation can make longer) and counts (evaluations,
+// simulations, switches, seeds, iterations, samples: exact integers, not measurements).
+std::vector<std::string> long_table_numbers(const std::string& md) {
+  std::vector<std::string> found, header;
+  bool in_table = false;
+  for (const std::string& line : text_lines(md)) {
+    if (line.empty() || line[0] != '|') {
+      in_table = false;
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');) {
+      const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    }
+    if (!in_table) {
+      header = cells;
+      in_table = true;
+      continue;
+    }
+    if (!cells.empty() && cells[0].rfind("---", 0) == 0) continue;  // the separator row
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) {
+      const std::optional<int> n = significant_figures(cells[i]);
+      if (!n || *n <= 4) continue;
+      const std::string& h = header[i];
+      const bool integer = cells[i].find_first_of(".eE") == std::string::npos;
+      bool deliberate = h.find("objective") != std::string::npos ||
+                        h.find("best after global") != std::string::npos;
+      for (const char* count : {"evaluations", "simulations", "switch", "seed", "iterations",
+                                "samples", "of", "speeds broken"})
+        deliberate = deliberate || (integer && h.find(count) != std::string::npos);
+      if (!deliberate) found.push_back(h + ": " + cells[i]);
+    }
+  }
+  return found;
+}
+
+// The header cells of a CSV text whose column holds numbers but whose name carries no unit
+// ("name [unit]", [-] for a dimensionless one); text columns (stage, run) need none.
+std::vector<std::string> numeric_columns_without_unit(const std::string& csv) {
+  const std::vector<std::string> lines = text_lines(csv);
+  std::vector<std::string> header, cells, missing;
+  if (lines.size() < 2 || !split_csv_line(lines[0], &header)) return {"(no header and row)"};
+  std::vector<bool> numeric(header.size(), false);
+  for (size_t l = 1; l < lines.size(); ++l) {
+    if (!split_csv_line(lines[l], &cells)) return {"(bad line " + lines[l] + ")"};
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      numeric[i] = numeric[i] || parse_finite_number(cells[i]).has_value();
+  }
+  for (size_t i = 0; i < header.size(); ++i) {
+    const size_t open = header[i].rfind(" [");
+    const bool unit = open != std::string::npos && header[i].back() == ']';
+    if (numeric[i] && !unit) missing.push_back(header[i]);
+  }
+  return missing;
+}
 
 TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
   const fs::path dir = testing::fresh_dir("infeasible");
@@ -106,7 +183,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.evaluations = 400;
   a.adaptive_evaluations = 20;
   a.compare_global = false;
-  a.plots = false;
+  a.plots = true;  // the gnuplot scripts are checked below (issue 13 section 2)
   a.bound_intervals = 20;
   a.samples = 20;
   ASSERT_EQ(optimize_command(a), 0);
@@ -180,6 +257,47 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
+  // Issue 13 section 2: the report's tables for people hold 4 significant figures.
+  EXPECT_EQ(long_table_numbers(md), std::vector<std::string>{});
+  EXPECT_NE(md.find("| volume_C0 | cm^3 |"), std::string::npos);  // people's units
+  // Issue 13 section 3: every CSV optimize writes names each numeric column's unit. The
+  // curves (curves/*.csv) are simulate's timeseries.csv (studies/summary.h timeseries_csv,
+  // SI without units in the names, shared with simulate and paper): left out here.
+  for (const char* f :
+       {"speeds.csv", "history_fixed.csv", "history_adaptive.csv", "evaluations.csv"}) {
+    EXPECT_EQ(numeric_columns_without_unit(read_file((dir / "out" / f).string())),
+              std::vector<std::string>{})
+        << f;
+  }
+  // The JSON report carries its format and provenance.
+  EXPECT_EQ(r["format"], "paa-optimize/1");
+  EXPECT_TRUE(r["provenance"].contains("commit"));
+  // The plots draw the limits: the stroke limit on the stroke and both force-stroke plots, the
+  // deceleration limit on its plot (the scripts kept beside the PNGs, studies/plots.h).
+  const std::string stroke = "stroke limit " + table_number(p.stroke_limit * 1e3) + " mm";
+  const std::string decel =
+      "deceleration limit " + table_number(p.deceleration_limit / kStandardGravity) + " g";
+  for (const auto& [plot, mark] :
+       {std::pair<const char*, const std::string*>{"stroke_vs_speed", &stroke},
+        {"force_stroke_fixed", &stroke},
+        {"force_stroke_adaptive", &stroke},
+        {"deceleration_vs_speed", &decel}}) {
+    const fs::path gp = dir / "out" / (std::string(plot) + ".gp");
+    ASSERT_TRUE(fs::exists(gp)) << gp << " (gnuplot is needed by this test)";
+    const std::string text = read_file(gp.string());
+    EXPECT_NE(text.find(*mark), std::string::npos) << plot;
+    EXPECT_NE(text.find("set key outside"), std::string::npos) << plot;  // key off the data
+  }
+  // The force-stroke stroke limit is a vertical line at it; the stroke axis has headroom above
+  // the limit (the line is not on the border).
+  EXPECT_NE(read_file((dir / "out" / "force_stroke_fixed.gp").string())
+                .find("set arrow from first " + format_number(p.stroke_limit * 1e3) + ", graph 0"),
+            std::string::npos);
+  // history.png: feasible objectives and the infeasible violations on their own log axis.
+  const std::string history = read_file((dir / "out" / "history.gp").string());
+  EXPECT_NE(history.find("set multiplot layout 2,1"), std::string::npos);
+  EXPECT_NE(history.find("set logscale y"), std::string::npos);
+  EXPECT_EQ(history.find("merit"), std::string::npos);
 }
 
 }  // namespace

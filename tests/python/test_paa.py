@@ -297,7 +297,7 @@ def test_optimize_returns_the_report_json_and_progress(tmp_path, paa_cli):
     report = r["report"]
     assert report["fixed"]["evaluations"] > 0
     assert set(r["tables"]) >= {"speeds", "history_fixed", "history_adaptive"}
-    np.testing.assert_array_equal(r["tables"]["speeds"]["speed"], [2.0, 3.0])
+    np.testing.assert_array_equal(r["tables"]["speeds"]["speed [m/s]"], [2.0, 3.0])
     assert "optimize fixed threshold" in stages and "optimize adaptive threshold" in stages
     done, total = stages["optimize fixed threshold"]
     assert done == report["fixed"]["evaluations"] and total >= done
