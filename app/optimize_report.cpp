@@ -548,11 +548,13 @@ bool plot_history(const OptimizeResult& res, const std::string& dir, std::string
   struct Run {
     const char* file;
     const char* mode;
-    const char* colour;
+    const char* colour;       // of the evaluations
+    const char* best_colour;  // of the best-so-far line: darker, to stand out of its points
     const OptimizationResult* r;
   };
-  const Run runs[2] = {{"history_fixed.csv", "fixed", "#1f77b4", &res.robust.fixed},
-                       {"history_adaptive.csv", "adaptive", "#d62728", &res.robust.adaptive}};
+  const Run runs[2] = {
+      {"history_fixed.csv", "fixed", "#6baed6", "#08306b", &res.robust.fixed},
+      {"history_adaptive.csv", "adaptive", "#fc9272", "#a50f15", &res.robust.adaptive}};
   // A panel with no point at all makes gnuplot fail: such a panel says so instead.
   size_t feasible = 0, infeasible = 0, evaluations = 1;
   for (const Run& run : runs) {
@@ -570,21 +572,25 @@ bool plot_history(const OptimizeResult& res, const std::string& dir, std::string
        "\n";
   // The same margins on both panels (their keys differ in width), the key right of them; a
   // little room above the best objective so that its line is not on the border.
-  s += "set grid\nset key outside right top\nset lmargin 12\nset rmargin at screen 0.7\n";
+  s += "set grid\nset key outside right top\nset lmargin 12\nset rmargin at screen 0.72\n";
+  // Log evaluation axis: the adaptive run (a tenth of the fixed one's evaluations) and the early
+  // progress of both stay readable beside the fixed run's thousands.
+  s += "set logscale x\n";
   s += "set offsets 0, 0, graph 0.05, 0\nset xrange [1:" + std::to_string(evaluations) + "]\n";
-  s += "set xlabel 'evaluation [-]'\nset ylabel 'objective [-]'\n";
+  s += "set xlabel 'evaluation [-] (log)'\nset ylabel 'objective [-]'\n";
   s += "set title 'feasible evaluations (points) and the best feasible design so far (line)'\n";
-  std::vector<std::string> top, bottom;
+  std::vector<std::string> top, lines, bottom;  // the best-so-far lines drawn over the points
   for (const Run& run : runs) {
     const std::string f = gnuplot_file(run.file), lc = std::string(" lc rgb '") + run.colour + "'";
     top.push_back(f + " using " + ev +
                   ":(column('violation [-]') == 0 ? column('objective [-]') : 1/0) with points "
                   "pt 7 ps 0.5" +
-                  lc + " title " + gnuplot_quote(std::string(run.mode) + ": feasible evaluation"));
-    top.push_back(f + " using " + ev +
-                  ":(column('best_feasible [-]') == 1 ? column('best_objective [-]') : 1/0) "
-                  "with lines lw 2" +
-                  lc + " title " + gnuplot_quote(std::string(run.mode) + ": best feasible"));
+                  lc + " title " + gnuplot_quote(std::string(run.mode) + ": feasible"));
+    lines.push_back(f + " using " + ev +
+                    ":(column('best_feasible [-]') == 1 ? column('best_objective [-]') : 1/0) "
+                    "with steps lw 2.5 lc rgb '" +
+                    run.best_colour + "'" + " title " +
+                    gnuplot_quote(std::string(run.mode) + ": best so far"));
     bottom.push_back(f + " using " + ev +
                      ":(column('violation [-]') > 0 ? column('violation [-]') : 1/0) with points "
                      "pt 7 ps 0.5" +
@@ -599,6 +605,7 @@ bool plot_history(const OptimizeResult& res, const std::string& dir, std::string
     }
     s += "plot " + fmt::format("{}", fmt::join(elements, ", \\\n     ")) + "\n";
   };
+  top.insert(top.end(), lines.begin(), lines.end());
   panel(feasible, top, "no feasible evaluation");
   s += "set title 'infeasible evaluations: their constraint violation (sum over the speeds)'\n";
   s += "set ylabel 'violation [-]'\nset logscale y\n";

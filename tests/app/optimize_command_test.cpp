@@ -258,6 +258,11 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
   // Issue 13 section 2: the report's tables for people hold 4 significant figures.
+  // (The checks themselves find what they look for: a float artefact, a column without unit.)
+  EXPECT_EQ(long_table_numbers("| V [m^3] | runs |\n|---|---|\n| 8.846200000000001e-05 | 12 |\n"),
+            std::vector<std::string>{"V [m^3]: 8.846200000000001e-05"});
+  EXPECT_EQ(numeric_columns_without_unit("speed,stage,t [s]\n1,global,2\n"),
+            std::vector<std::string>{"speed"});
   EXPECT_EQ(long_table_numbers(md), std::vector<std::string>{});
   EXPECT_NE(md.find("| volume_C0 | cm^3 |"), std::string::npos);  // people's units
   // Issue 13 section 3: every CSV optimize writes names each numeric column's unit. The
