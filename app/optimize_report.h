@@ -10,8 +10,13 @@
 // curves/{fixed,adaptive}_<i>.csv and, with plots, force_stroke_{fixed,adaptive}.png,
 // absorbed_vs_speed.png, deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png,
 // history.png. evaluations.csv is written during the run (app/optimize_report_robust.h
-// EvaluationLog, through JobContext::evaluation_sink). SI units in the files (the report's
-// tables say where g, mm or MPa are shown). Output errors throw std::runtime_error naming the
+// EvaluationLog, through JobContext::evaluation_sink). SI units in the files, each numeric CSV
+// column's unit in its name ("speed [m/s]", "[-]" dimensionless; curves/*.csv are simulate's
+// timeseries.csv, studies/summary.h); the report's tables are for people: 4 significant
+// figures (core/text.h table_number) in g, mm, MPa, cm^3, mm^2 (the unit in the header), the
+// objective, absorbed fraction and efficiency with 4 fixed decimals. The plots draw the limits
+// (stroke on stroke_vs_speed and both force-stroke plots, deceleration on
+// deceleration_vs_speed), their keys outside the plot area. Output errors throw std::runtime_error naming the
 // file. The result must be of status kDone or kNoFeasibleDesign (a programmer error otherwise).
 #pragma once
 

@@ -21,82 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The significant figures of a number as written for people: digits without sign, exponent,
-// leading zeros and (for an integer) trailing zeros ("0.0012" 2, "259800" 4, "8.846e-05" 4,
-// "0.9994" 4); nothing for a text that is not a number.
-std::optional<int> significant_figures(const std::string& cell) {
-  if (!parse_finite_number(cell)) return std::nullopt;
-  std::string mantissa = cell.substr(0, cell.find_first_of("eE"));
-  if (!mantissa.empty() && (mantissa[0] == '-' || mantissa[0] == '+')) mantissa.erase(0, 1);
-  const bool integer = mantissa.find('.') == std::string::npos;
-  std::string digits;
-  for (char c : mantissa)
-    if (c != '.') digits += c;
-  digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size()));
-  if (integer) digits.erase(std::min(digits.find_last_not_of('0') + 1, digits.size()));
-  return static_cast<int>(digits.size());
-}
-
-// Every number in the Markdown tables of `md` with more than 4 significant figures, as
-// "header: cell", except the deliberate ones: the objective columns (fixed 4 decimals, which a
-// max_speed objective or a penalised -1 - violation can make longer) and counts (evaluations,
-// simulations, switches, seeds, iterations, samples: exact integers, not measurements).
-std::vector<std::string> long_table_numbers(const std::string& md) {
-  std::vector<std::string> found, header;
-  bool in_table = false;
-  for (const std::string& line : text_lines(md)) {
-    if (line.empty() || line[0] != '|') {
-      in_table = false;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    for (std::string cell; std::getline(row, cell, '|');) {
-      const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-    }
-    if (!in_table) {
-      header = cells;
-      in_table = true;
-      continue;
-    }
-    if (!cells.empty() && cells[0].rfind("---", 0) == 0) continue;  // the separator row
-    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) {
-      const std::optional<int> n = significant_figures(cells[i]);
-      if (!n || *n <= 4) continue;
-      const std::string& h = header[i];
-      const bool integer = cells[i].find_first_of(".eE") == std::string::npos;
-      bool deliberate = h.find("objective") != std::string::npos ||
-                        h.find("best after global") != std::string::npos;
-      for (const char* count : {"evaluations", "simulations", "switch", "seed", "iterations",
-                                "samples", "of", "speeds broken"})
-        deliberate = deliberate || (integer && h.find(count) != std::string::npos);
-      if (!deliberate) found.push_back(h + ": " + cells[i]);
-    }
-  }
-  return found;
-}
-
-// The header cells of a CSV text whose column holds numbers but whose name carries no unit
-// ("name [unit]", [-] for a dimensionless one); text columns (stage, run) need none.
-std::vector<std::string> numeric_columns_without_unit(const std::string& csv) {
-  const std::vector<std::string> lines = text_lines(csv);
-  std::vector<std::string> header, cells, missing;
-  if (lines.size() < 2 || !split_csv_line(lines[0], &header)) return {"(no header and row)"};
-  std::vector<bool> numeric(header.size(), false);
-  for (size_t l = 1; l < lines.size(); ++l) {
-    if (!split_csv_line(lines[l], &cells)) return {"(bad line " + lines[l] + ")"};
-    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
-      numeric[i] = numeric[i] || parse_finite_number(cells[i]).has_value();
-  }
-  for (size_t i = 0; i < header.size(); ++i) {
-    const size_t open = header[i].rfind(" [");
-    const bool unit = open != std::string::npos && header[i].back() == ']';
-    if (numeric[i] && !unit) missing.push_back(header[i]);
-  }
-  return missing;
-}
-
 TEST(OptimizeCommand, InfeasibleDecelerationLimitExitsWithThreeAndWritesNothing) {
   const fs::path dir = testing::fresh_dir("infeasible");
   DesignProblem p = default_design_problem();
@@ -259,18 +183,19 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   }
   // Issue 13 section 2: the report's tables for people hold 4 significant figures.
   // (The checks themselves find what they look for: a float artefact, a column without unit.)
-  EXPECT_EQ(long_table_numbers("| V [m^3] | runs |\n|---|---|\n| 8.846200000000001e-05 | 12 |\n"),
+  EXPECT_EQ(testing::long_table_numbers(
+                "| V [m^3] | runs |\n|---|---|\n| 8.846200000000001e-05 | 12 |\n"),
             std::vector<std::string>{"V [m^3]: 8.846200000000001e-05"});
-  EXPECT_EQ(numeric_columns_without_unit("speed,stage,t [s]\n1,global,2\n"),
+  EXPECT_EQ(testing::numeric_columns_without_unit("speed,stage,t [s]\n1,global,2\n"),
             std::vector<std::string>{"speed"});
-  EXPECT_EQ(long_table_numbers(md), std::vector<std::string>{});
+  EXPECT_EQ(testing::long_table_numbers(md), std::vector<std::string>{});
   EXPECT_NE(md.find("| volume_C0 | cm^3 |"), std::string::npos);  // people's units
   // Issue 13 section 3: every CSV optimize writes names each numeric column's unit. The
   // curves (curves/*.csv) are simulate's timeseries.csv (studies/summary.h timeseries_csv,
   // SI without units in the names, shared with simulate and paper): left out here.
   for (const char* f :
        {"speeds.csv", "history_fixed.csv", "history_adaptive.csv", "evaluations.csv"}) {
-    EXPECT_EQ(numeric_columns_without_unit(read_file((dir / "out" / f).string())),
+    EXPECT_EQ(testing::numeric_columns_without_unit(read_file((dir / "out" / f).string())),
               std::vector<std::string>{})
         << f;
   }

@@ -81,9 +81,18 @@ TEST(Tradeoffs, EachPointIsTheProblemWithItsLimitOptimisedAsOptimizeDoes) {
   const Config adaptive = load_config((dir / "designs/deceleration_15g_adaptive.toml").string());
   EXPECT_EQ(adaptive.controller.schedule_force_ref, at15.adaptive.force_refs);
   EXPECT_FALSE(std::filesystem::exists(dir / "designs/deceleration_2g_fixed.toml"));
+  // Issue 13: the tables for people hold 4 significant figures (the objective's fixed 4
+  // decimals aside), every numeric CSV column names its unit.
+  EXPECT_EQ(testing::long_table_numbers(testing::read_text(dir / "tradeoffs.md")),
+            std::vector<std::string>{});
+  for (const char* f : {"tradeoffs.csv", "tradeoffs_deceleration.csv", "tradeoffs_stroke.csv"})
+    EXPECT_EQ(testing::numeric_columns_without_unit(testing::read_text(dir / f)),
+              std::vector<std::string>{})
+        << f;
 
   const nlohmann::json j = to_json(r);
   EXPECT_EQ(j["format"], "paa-tradeoffs/1");
+  EXPECT_TRUE(j["provenance"].contains("commit"));
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_TRUE(j["points"][0]["fixed"]["objective"].is_null());
 }
