@@ -472,6 +472,10 @@ void check_written(const OptimizeResult& res) {
 constexpr const char* kKeyOutside = "outside right top";
 // Above this many curves the default colours repeat (gnuplot cycles 8): a colour ramp by speed.
 constexpr size_t kMaxDistinctCurves = 8;
+// Eight colours that stay apart on white (ColorBrewer Dark2: no pale yellow, unlike gnuplot's
+// default 5th colour), one per speed up to kMaxDistinctCurves.
+constexpr const char* kDistinctColours[kMaxDistinctCurves] = {
+    "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666"};
 
 // The label of a limit drawn as a horizontal line (its curve, from speeds.csv) at y (display
 // units), just above the line at the left.
@@ -533,7 +537,8 @@ bool plot_force_stroke(const OptimizeResult& res, const std::string& dir, const 
     const std::string speed = table_number(problem.speeds[i]);
     curves.push_back({fmt::format("curves/{}_{}.csv", mode, i), "z", "F_e",
                       ramp ? "" : speed + " m/s", 1e3, 1.0, "lines",
-                      ramp ? "lc palette cb " + format_number(problem.speeds[i]) : ""});
+                      ramp ? "lc palette cb " + format_number(problem.speeds[i])
+                           : std::string("lc rgb '") + kDistinctColours[i] + "'"});
   }
   const PlotStyle style(900, 600, ramp ? "off" : kKeyOutside, 1.5, /*x_tight=*/false, pre);
   return plot_lines(dir, fmt::format("force_stroke_{}", mode),
