@@ -11,6 +11,7 @@
 
 #include "app/simulate_command.h"
 #include "core/config.h"
+#include "core/text.h"
 #include "optim/design_problem.h"
 #include "studies/io.h"
 #include "tests/test_support.h"
@@ -106,7 +107,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   a.evaluations = 400;
   a.adaptive_evaluations = 20;
   a.compare_global = false;
-  a.plots = false;
+  a.plots = true;  // the gnuplot scripts are checked below (issue 13 section 2)
   a.bound_intervals = 20;
   a.samples = 20;
   ASSERT_EQ(optimize_command(a), 0);
@@ -180,6 +181,53 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   for (const char* f : {"report.md", "speeds.csv", "history_fixed.csv", "history_adaptive.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
+  // Issue 13 section 2: the report's tables for people hold 4 significant figures.
+  // (The checks themselves find what they look for: a float artefact, a column without unit.)
+  EXPECT_EQ(testing::long_table_numbers(
+                "| V [m^3] | runs |\n|---|---|\n| 8.846200000000001e-05 | 12 |\n"),
+            std::vector<std::string>{"V [m^3]: 8.846200000000001e-05"});
+  EXPECT_EQ(testing::numeric_columns_without_unit("speed,stage,t [s]\n1,global,2\n"),
+            std::vector<std::string>{"speed"});
+  EXPECT_EQ(testing::long_table_numbers(md), std::vector<std::string>{});
+  EXPECT_NE(md.find("| volume_C0 | cm^3 |"), std::string::npos);  // people's units
+  // Issue 13 section 3: every CSV optimize writes names each numeric column's unit. The
+  // curves (curves/*.csv) are simulate's timeseries.csv (studies/summary.h timeseries_csv,
+  // SI without units in the names, shared with simulate and paper): left out here.
+  for (const char* f :
+       {"speeds.csv", "history_fixed.csv", "history_adaptive.csv", "evaluations.csv"}) {
+    EXPECT_EQ(testing::numeric_columns_without_unit(read_file((dir / "out" / f).string())),
+              std::vector<std::string>{})
+        << f;
+  }
+  // The JSON report carries its format and provenance.
+  EXPECT_EQ(r["format"], "paa-optimize/1");
+  EXPECT_TRUE(r["provenance"].contains("commit"));
+  // The plots draw the limits: the stroke limit on the stroke and both force-stroke plots, the
+  // deceleration limit on its plot (the scripts kept beside the PNGs, studies/plots.h).
+  const std::string stroke = "stroke limit " + table_number(p.stroke_limit * 1e3) + " mm";
+  const std::string decel =
+      "deceleration limit " + table_number(p.deceleration_limit / kStandardGravity) + " g";
+  for (const auto& [plot, mark] :
+       {std::pair<const char*, const std::string*>{"stroke_vs_speed", &stroke},
+        {"force_stroke_fixed", &stroke},
+        {"force_stroke_adaptive", &stroke},
+        {"deceleration_vs_speed", &decel}}) {
+    const fs::path gp = dir / "out" / (std::string(plot) + ".gp");
+    ASSERT_TRUE(fs::exists(gp)) << gp << " (gnuplot is needed by this test)";
+    const std::string text = read_file(gp.string());
+    EXPECT_NE(text.find(*mark), std::string::npos) << plot;
+    EXPECT_NE(text.find("set key outside"), std::string::npos) << plot;  // key off the data
+  }
+  // The force-stroke stroke limit is a vertical line at it; the stroke axis has headroom above
+  // the limit (the line is not on the border).
+  EXPECT_NE(read_file((dir / "out" / "force_stroke_fixed.gp").string())
+                .find("set arrow from first " + format_number(p.stroke_limit * 1e3) + ", graph 0"),
+            std::string::npos);
+  // history.png: feasible objectives and the infeasible violations on their own log axis.
+  const std::string history = read_file((dir / "out" / "history.gp").string());
+  EXPECT_NE(history.find("set multiplot layout 2,1"), std::string::npos);
+  EXPECT_NE(history.find("set logscale y"), std::string::npos);
+  EXPECT_EQ(history.find("merit"), std::string::npos);
 }
 
 }  // namespace
