@@ -368,6 +368,8 @@ Recording load_recording(const std::string& path) {
   rec.toml_path = toml.string();
   const std::string csv_text = read_input_file(csv.string(), kRecordingFile);
   const std::string toml_text = read_input_file(toml.string(), kRecordingFile);
+  rec.csv_hash = text_hash(csv_text);
+  rec.toml_hash = text_hash(toml_text);
   parse_recording_csv(csv_text, rec.csv_path, &rec);
   const fs::path dir = stem.parent_path();
   rec.config = parse_config_strict(toml_text, rec.toml_path, dir.empty() ? "." : dir.string());

@@ -26,6 +26,9 @@ struct Recording {
   std::string name;  // the stem, e.g. "tri_300N"
   std::string csv_path;
   std::string toml_path;
+  // FNV-1a hashes (core/text.h text_hash) of the csv's and the toml's text as read (provenance);
+  // empty for a recording made in memory (synthesize_recording) and not read from files.
+  std::string csv_hash, toml_hash;
   std::vector<double> t;  // [s] every row's time
   std::vector<double> z;  // [m] displacement, one per row (z is required in every row)
   // Optional channels by RECORDINGS.md name: "F", "p_C", "p_D", "T_C", "T_D", "valve".

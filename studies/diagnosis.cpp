@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -19,8 +20,10 @@
 #include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/text.h"
 #include "core/timer.h"
 #include "optim/least_squares.h"
+#include "studies/diagnosis_plots.h"
 
 namespace paa {
 
@@ -237,6 +240,7 @@ struct Prepared {
   double t0 = 0.0, t_end = 0.0;
   bool fit_temperature = false;
   std::vector<double> rz_t, zdot;  // smoothed speed at the rows, for phases
+  std::vector<double> rz;          // [m] the recorded z at the rows (plots)
   double zdot_max = 0.0;           // max |zdot| (computed once: phase_label runs per window)
   Channel valve;                   // recorded command (may be empty)
   long samples = 0;
@@ -449,6 +453,7 @@ class Problem {
     p.t0 = r.t.front();
     p.t_end = r.t.back();
     p.rz_t = r.t;
+    p.rz = r.z;
     // Speed for phase labels: central difference over +-5 rows (noise of z averaged out).
     const size_t n = r.t.size();
     p.zdot.assign(n, 0.0);
@@ -844,6 +849,12 @@ std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, c
   return out;
 }
 
+// A number of a Markdown table (core/text.h table_number, `significant` figures); "-" for a
+// value that is not finite (a failed candidate's cost).
+std::string finite_cell(double v, int significant = 4) {
+  return std::isfinite(v) ? table_number(v, significant) : std::string("-");
+}
+
 // Channel c of a recording as measured (the model columns left empty).
 ChannelTrace measured_trace(const Prepared& p, size_t c) {
   ChannelTrace tr;
@@ -853,6 +864,18 @@ ChannelTrace measured_trace(const Prepared& p, size_t c) {
   tr.t = p.channels[c].t;
   tr.measured = p.channels[c].y;
   return tr;
+}
+
+// A recording's z and valve command, and the valve of the model evaluated as `ev` (plots).
+DriveTrace drive_trace(const Prepared& p, const Evaluation& ev) {
+  DriveTrace d;
+  d.recording = p.file;
+  d.t = p.rz_t;
+  d.z = p.rz;
+  d.command_t = p.valve.t;
+  d.command = p.valve.value;
+  if (ev.ok) d.model_valve = ev.valve;
+  return d;
 }
 
 // The values of effect fe->id in fit f, and per recording for a per-acquisition parameter.
@@ -1068,6 +1091,25 @@ std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& op
 // The pipeline
 // ------------------------------------------------------------------------------------------
 
+std::vector<InputFile> recording_inputs(const std::vector<Recording>& recordings) {
+  std::vector<InputFile> files;
+  for (const Recording& r : recordings) {
+    files.push_back({r.csv_path.empty() ? r.name + ".csv" : r.csv_path, r.csv_hash});
+    files.push_back({r.toml_path.empty() ? r.name + ".toml" : r.toml_path, r.toml_hash});
+  }
+  return files;
+}
+
+std::string recording_set_name(const std::vector<Recording>& recordings) {
+  std::optional<std::string> folder;
+  for (const Recording& r : recordings) {
+    const std::string dir = std::filesystem::path(r.csv_path).parent_path().string();
+    if (folder && *folder != dir) return "recording set";
+    folder = dir;
+  }
+  return folder && !folder->empty() ? *folder : "recording set";
+}
+
 DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
                          const std::function<void(const std::string&)>& log_fn) {
   const Stopwatch clock;
@@ -1088,6 +1130,8 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 
   Problem pb(recordings, opt);
   DiagnosisReport rep;
+  rep.input = recording_set_name(recordings);
+  rep.inputs = recording_inputs(recordings);
   for (const Recording& r : recordings) {
     rep.warnings.insert(rep.warnings.end(), r.warnings.begin(), r.warnings.end());
     rep.warnings.insert(rep.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
@@ -1504,6 +1548,7 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
       if (final_ev[k].ok) tr.final_model = final_ev[k].prediction[c];
       rep.traces.push_back(std::move(tr));
     }
+    rep.drives.push_back(drive_trace(p, final_ev[k]));
   }
 
   if (!can_validate)
@@ -1553,6 +1598,7 @@ nlohmann::json confounds_json(const std::vector<Confound>& cs) {
 std::string report_json(const DiagnosisReport& r) {
   nlohmann::json j;
   j["format"] = "paa-diagnosis/1";
+  j["provenance"] = provenance_json(r.input, r.inputs);
   j["recordings"] = r.recordings;
   j["baseline"] = {{"rmse", r.baseline_rmse}};
   j["calibrated"] = {{"parameters", r.calibrated_parameters},
@@ -1648,7 +1694,7 @@ std::string per_recording_markdown(const DiagnosisReport& r) {
       s += fmt::format("| {} | {} |", rec, r.acquisition.count(rec) ? r.acquisition.at(rec) : "");
       for (const std::string& n : names) {
         const auto& values = e.per_recording.at(rec);
-        s += values.count(n) ? fmt::format(" {:.4g} |", values.at(n)) : std::string(" - |");
+        s += values.count(n) ? " " + finite_cell(values.at(n)) + " |" : std::string(" - |");
       }
       s += "\n";
     }
@@ -1664,12 +1710,15 @@ std::string report_markdown(const DiagnosisReport& r) {
   s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"
        "|---|---|---|---|---|\n";
   for (const auto& [ch, b] : r.baseline_rmse) {
-    s += fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.1f} % |\n", ch, b,
-                     r.calibrated_rmse.count(ch) ? r.calibrated_rmse.at(ch) : 0.0,
-                     r.final_rmse.count(ch) ? r.final_rmse.at(ch) : 0.0,
+    const double k = channel_display_scale(ch);
+    auto at = [&](const std::map<std::string, double>& m) {
+      return m.count(ch) ? finite_cell(k * m.at(ch)) : std::string("-");
+    };
+    s += fmt::format("| {} [{}] | {} | {} | {} | {:.1f} % |\n", ch, channel_display_unit(ch),
+                     finite_cell(k * b), at(r.calibrated_rmse), at(r.final_rmse),
                      100.0 * (r.improvement.count(ch) ? r.improvement.at(ch) : 0.0));
   }
-  s += "\nUnits: F in N, p in Pa, T in K.\n\n";
+  s += "\nUnits: F in N, p in kPa, T in K (report.json: SI, p in Pa).\n\n";
   if (!r.warnings.empty()) {
     s += "## Warnings about the recordings\n\n";
     for (const std::string& w : r.warnings) s += "- " + w + "\n";
@@ -1683,12 +1732,12 @@ std::string report_markdown(const DiagnosisReport& r) {
   for (const FittedEffect& e : r.effects) {
     s += fmt::format("- **{}**: ", e.id);
     for (const auto& [name, v] : e.parameters)
-      s +=
-          fmt::format("{} = {:.4g} +- {:.2g} {}; ", name, v, e.uncertainty.at(name), unit_of(name));
+      s += fmt::format("{} = {} +- {} {}; ", name, finite_cell(v),
+                       finite_cell(e.uncertainty.at(name), 2), unit_of(name));
     s += e.evidence;
-    s += e.validated
-             ? fmt::format("; validated on held-out recordings (gain {:.4g})\n", e.heldout_gain)
-             : "; not validated (" + r.not_validated_reason + ")\n";
+    s += e.validated ? fmt::format("; validated on held-out recordings (gain {})\n",
+                                   finite_cell(e.heldout_gain))
+                     : "; not validated (" + r.not_validated_reason + ")\n";
   }
   s += per_recording_markdown(r);
   s += "\nUncertainties are one sigma from the Gauss-Newton covariance of the noise-scaled "
@@ -1698,29 +1747,31 @@ std::string report_markdown(const DiagnosisReport& r) {
        "|---|---|---|\n";
   for (const auto& [name, v] : r.calibrated_parameters) {
     const std::string u = unit_of(name);
-    s += fmt::format("| {}{} | {:.4g} +- {:.2g} | {} |\n", name, u == "-" ? "" : " [" + u + "]", v,
-                     r.calibrated_uncertainty.at(name),
-                     r.final_parameters.count(name)
-                         ? fmt::format("{:.4g}", r.final_parameters.at(name))
-                         : std::string("-"));
+    s += fmt::format("| {}{} | {} +- {} | {} |\n", name, u == "-" ? "" : " [" + u + "]",
+                     finite_cell(v), finite_cell(r.calibrated_uncertainty.at(name), 2),
+                     r.final_parameters.count(name) ? finite_cell(r.final_parameters.at(name))
+                                                    : std::string("-"));
   }
   s += "\n## Candidates (BIC = chi2 + k ln N; dBIC > 0 is better than the model it was added "
        "to)\n\n| id | on top of | chi2 | dBIC | validated | status |\n|---|---|---|---|---|---|\n";
   for (const CandidateScore& c : r.candidates) {
-    s += fmt::format("| {} | {} | {:.6g} | {:.4g} | {} | {} |\n", c.id,
+    s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c.id,
                      c.on_top_of.empty() ? "-" : fmt::format("{}", fmt::join(c.on_top_of, "+")),
-                     c.cost, c.delta_bic, c.validated ? (*c.validated ? "yes" : "no") : "-",
-                     c.status);
+                     finite_cell(c.cost), finite_cell(c.delta_bic),
+                     c.validated ? (*c.validated ? "yes" : "no") : "-", c.status);
   }
   s += confounds_markdown(r);
   auto table = [&](const std::vector<MismatchWindow>& ws, size_t limit) {
     std::string t =
-        "| recording | channel | t_start [s] | t_end [s] | phase | size | size/noise |\n"
+        "| recording | channel | t_start [s] | t_end [s] | phase | size [N, kPa, K] | "
+        "size/noise |\n"
         "|---|---|---|---|---|---|---|\n";
     for (size_t i = 0; i < ws.size() && i < limit; ++i) {
       const MismatchWindow& w = ws[i];
-      t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {} | {:.4g} | {:.3g} |\n", w.recording,
-                       w.channel, w.t_start, w.t_end, w.phase, w.size, w.size_in_noise);
+      t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {} | {} | {} |\n", w.recording, w.channel,
+                       w.t_start, w.t_end, w.phase,
+                       finite_cell(w.size * channel_display_scale(w.channel)),
+                       finite_cell(w.size_in_noise, 3));
     }
     if (ws.size() > limit) t += fmt::format("\n({} more in report.json)\n", ws.size() - limit);
     return t;
@@ -1735,7 +1786,9 @@ std::string report_markdown(const DiagnosisReport& r) {
   s += "\n## Noise estimated from the data (1 sigma)\n\n";
   for (const auto& [rec, chans] : r.noise) {
     s += "- " + rec + ":";
-    for (const auto& [ch, v] : chans) s += fmt::format(" {} {:.3g};", ch, v);
+    for (const auto& [ch, v] : chans)
+      s += fmt::format(" {} {} {};", ch, finite_cell(v * channel_display_scale(ch), 3),
+                       channel_display_unit(ch));
     s += "\n";
   }
   return s;
@@ -1802,6 +1855,9 @@ std::string calibrated_toml(const DiagnosisReport& r) {
 
 ReplayResult replay_recording(const Config& model, const Recording& recording,
                               const DiagnosisOptions& opt, bool fit_acquisition) {
+  ReplayResult out;
+  out.inputs.push_back({model.source, model.source_hash});
+  for (const InputFile& f : recording_inputs({recording})) out.inputs.push_back(f);
   // The model's device and effects with the recording's own initial state, controller and drive
   // (the same model, options and measurement chain as the diagnosis's, Problem::evaluate).
   Recording r = recording;
@@ -1834,7 +1890,6 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
       }
     }
   }
-  ReplayResult out;
   out.recording = pb.prepared().front().file;
   for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   ModelPoint m = nominal;
@@ -1864,6 +1919,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     out.samples[tr.channel] = static_cast<long>(tr.t.size());
     out.traces.push_back(std::move(tr));
   }
+  out.drive = drive_trace(p, evs[0]);
   out.ok = true;
   return out;
 }

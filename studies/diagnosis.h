@@ -53,6 +53,7 @@
 
 #include "core/effects.h"
 #include "core/recording.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -166,8 +167,26 @@ struct ChannelTrace {
   std::vector<double> t, measured, baseline, calibrated, final_model;
 };
 
+// A recording's drive and valve as the plots show them (issue 13 section 2: a displacement and
+// a valve panel under the channels): the recorded z at every row, the recorded valve command
+// (empty without a valve column) and the valve state of the model drawn in the channel panels.
+struct DriveTrace {
+  std::string recording;                   // csv file name
+  std::vector<double> t, z;                // [s], [m] every row
+  std::vector<double> command_t, command;  // [s], [-] recorded valve command (0/1)
+  std::vector<int> model_valve;            // [-] the model's valve at the rows t (empty: failed)
+};
+
+// The provenance inputs of a recording set: each recording's csv and toml with their hashes,
+// and the set's folder (the csv files' common folder, "recording set" when they have none).
+std::vector<InputFile> recording_inputs(const std::vector<Recording>& recordings);
+std::string recording_set_name(const std::vector<Recording>& recordings);
+
 struct DiagnosisReport {
   std::vector<std::string> recordings;  // csv file names
+  // Provenance (issue 13 section 3): the set's name and its files with their FNV-1a hashes.
+  std::string input;
+  std::vector<InputFile> inputs;
   // Recording (csv file) -> the acquisition it belongs to: its toml's [test] acquisition, or
   // its own file name when it names none (issue 11 item 1).
   std::map<std::string, std::string> acquisition;
@@ -198,6 +217,7 @@ struct DiagnosisReport {
   // Why no held-out check ran ("" when it did): one recording, or validation switched off.
   std::string not_validated_reason;
   std::vector<ChannelTrace> traces;
+  std::vector<DriveTrace> drives;  // one per recording; model_valve of the final model
   // The recordings' warnings (ignored columns, implausible toml values), in the report when any.
   std::vector<std::string> warnings;
   // The calibrated model (issue 11 item 5, calibrated_toml): the nominal config of the first
@@ -248,6 +268,9 @@ struct ReplayResult {
   std::map<std::string, double> fitted;  // what was fitted on the recording itself
   std::string fit_status;                // its LM status ("" when nothing was fitted)
   std::vector<ChannelTrace> traces;      // measured and final_model (the replay)
+  DriveTrace drive;                      // the recording's z and valve, the replay's valve
+  // Provenance: the model's file and the recording's csv and toml with their FNV-1a hashes.
+  std::vector<InputFile> inputs;
 };
 
 // Drives `model` (its device and effects; e.g. a calibrated.toml) with the recording's z(t) and

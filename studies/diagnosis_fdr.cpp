@@ -10,6 +10,7 @@
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/recording.h"
+#include "core/text.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
@@ -53,9 +54,10 @@ FdrSetResult run_set(const std::string& name, int effect, bool fast_stand, unsig
   noise.jitter = 0.02 * noise.row_period;
   noise.truth_on_cvode = true;
   out.row_rate = 1.0 / noise.row_period;
-  out.nuisances = fmt::format("alpha {:.3g}, friction {:.3g} N, v_s {:.3g} m/s, AR(1) {:.2f}",
-                              truth.heat_transfer_coefficient, truth.friction,
-                              truth_options.friction_smoothing_speed, noise.colour);
+  out.nuisances =
+      fmt::format("alpha {} W/(m^2 K), friction {} N, v_s {} m/s, AR(1) {:.2f}",
+                  table_number(truth.heat_transfer_coefficient), table_number(truth.friction),
+                  table_number(truth_options.friction_smoothing_speed), noise.colour);
   // Three tests per set (two triangles at one speed and a sine, as the identification tests).
   std::vector<Recording> recs;
   for (const SyntheticTest& t : three_test_program())
@@ -98,8 +100,8 @@ FdrResult run_diagnosis_fdr(const FdrSpec& spec,
 }
 
 std::string fdr_csv(const FdrResult& r) {
-  CsvTable csv({"set", "seed", "stand_hz", "true_effect", "named_effects", "false_names",
-                "right_found", "unexplained", "nuisances", "seconds"});
+  CsvTable csv({"set", "seed", "stand [Hz]", "true_effect", "named_effects", "false_names",
+                "right_found", "unexplained", "nuisances", "seconds [s]"});
   for (const FdrSetResult& s : r.sets)
     csv.add_row({s.name, std::to_string(s.seed), fmt::format("{:.0f}", s.row_rate),
                  s.true_effect.empty() ? "none" : s.true_effect,

@@ -16,8 +16,10 @@
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/recording.h"
+#include "core/text.h"
 #include "studies/cli_checks.h"
 #include "studies/commands.h"
+#include "studies/diagnosis_plots.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
@@ -30,14 +32,6 @@ std::string stem_of(const std::string& file) {
   const size_t dot = file.rfind('.');
   return dot == std::string::npos ? file : file.substr(0, dot);
 }
-
-const char* unit_label(const std::string& ch) {
-  if (ch == "F") return "[N]";
-  if (ch == "p_C" || ch == "p_D") return "[kPa]";
-  return "[K]";
-}
-
-double display_scale(const std::string& ch) { return (ch == "p_C" || ch == "p_D") ? 1e-3 : 1.0; }
 
 }  // namespace
 
@@ -63,8 +57,11 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
     for (int k = 2; !stems.insert(stem).second; ++k)
       stem = safe_file_stem(stem_of(rec)) + "_" + std::to_string(k);
     for (const ChannelTrace* tr : traces) {
-      CsvTable csv({"t", "measured", "baseline", "calibrated", "final", "residual_baseline",
-                    "residual_final"});
+      const char* u = channel_si_unit(tr->channel);
+      CsvTable csv({"t [s]", fmt::format("measured [{}]", u), fmt::format("baseline [{}]", u),
+                    fmt::format("calibrated [{}]", u), fmt::format("final [{}]", u),
+                    fmt::format("residual_baseline [{}]", u),
+                    fmt::format("residual_final [{}]", u)});
       for (size_t i = 0; i < tr->t.size(); ++i) {
         const double b = tr->baseline.empty() ? 0.0 : tr->baseline[i];
         const double c = tr->calibrated.empty() ? 0.0 : tr->calibrated[i];
@@ -76,26 +73,33 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
       }
       write_file_atomic(dir + "/traces/" + stem + "_" + tr->channel + ".csv", csv.str());
     }
-    // One image per recording: a row per channel, signals left, residuals right.
-    const int rows = static_cast<int>(traces.size());
-    std::string s = gnuplot_png_terminal(1200, 220 * rows);
-    s += "set datafile separator ','\nset datafile columnheaders\nset grid\n";
-    s += "set key top right font ',9'\n";
+    const DriveTrace* drive = nullptr;
+    for (const DriveTrace& d : rep.drives)
+      if (d.recording == rec) drive = &d;
+    // One image per recording: a row per channel, signals left, residuals right; a last row
+    // with the displacement (left) and the valve (right); one time axis.
+    const int rows = static_cast<int>(traces.size()) + (drive ? 1 : 0);
+    std::string s = gnuplot_png_terminal(1400, 260 * rows + 60);
+    const double t0 = drive && !drive->t.empty() ? drive->t.front() : traces.front()->t.front();
+    const double t1 = drive && !drive->t.empty() ? drive->t.back() : traces.front()->t.back();
+    s += panel_settings(t0, t1);
     s += fmt::format("set multiplot layout {},2 title {}\n", rows,
-                     gnuplot_quote(rec + ": measured, baseline and final model; residuals "
-                                         "(model - measured) with mismatch windows shaded"));
+                     gnuplot_quote(rec + ": model lines under the measured points (left), "
+                                         "residuals model - measured with mismatch windows "
+                                         "shaded (right)"));
     for (const ChannelTrace* tr : traces) {
       const std::string file = gnuplot_file("traces/" + stem + "_" + tr->channel + ".csv");
-      const double k = display_scale(tr->channel);
-      const std::string label = tr->channel + " " + unit_label(tr->channel);
+      const double k = channel_display_scale(tr->channel);
+      const std::string label = tr->channel + " [" + channel_display_unit(tr->channel) + "]";
       s += "unset object\n";
-      s += "set ylabel " + gnuplot_quote(label) + "\nset xlabel 't [s]'\n";
+      s += "set ylabel " + gnuplot_quote(label) + "\n";
+      // The model lines first, the measured samples last (small points above the lines).
       s += fmt::format(
-          "plot {0} using 1:($2*{1}) with points pt 7 ps 0.25 lc rgb '#888888' title "
-          "'measured', {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#d62728' title "
-          "'baseline (nominal)', {0} using 1:($5*{1}) with lines lw 1.5 lc rgb '#1f77b4' title "
-          "'final model'\n",
-          file, format_number(k));
+          "plot {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#d62728' title 'baseline "
+          "(nominal)', {0} using 1:($5*{1}) with lines lw 1.5 lc rgb '#1f77b4' title 'final "
+          "model', {0} using 1:($2*{1}){2} with points pt 7 ps 0.2 lc rgb '#000000' title "
+          "'measured'\n",
+          file, format_number(k), plot_every(tr->t.size()));
       int obj = 1;
       for (const MismatchWindow& w : rep.mismatch) {
         if (w.recording != rec || w.channel != tr->channel) continue;
@@ -117,6 +121,11 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
           "(windows: red)', {0} using 1:($7*{1}) with lines lw 1 lc rgb '#1f77b4' title "
           "'final (windows left: blue)'\n",
           file, format_number(k));
+    }
+    if (drive) {
+      s += "unset object\n";
+      const DrivePanels panels = drive_panels(*drive, dir, stem);
+      s += panels.displacement + panels.valve;
     }
     s += "unset multiplot\n";
     std::string err;
@@ -223,10 +232,12 @@ void run_proof(const ProofArgs& a) {
   // Assumed: the truth uses the same smoothed Coulomb law as the diagnosis (DiagnosisOptions).
   truth_options.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
 
+  // Units in the headers (issue 13 section 3): SI; [-] a ratio (1 = 100 %).
   CsvTable csv({"set", "seed", "true_effects", "named_effects", "correct", "parameters",
-                "max_parameter_error", "improvement_F", "improvement_p_C", "improvement_p_D",
-                "improvement_T_C", "improvement_T_D", "calibrated_alpha", "calibrated_friction",
-                "unexplained", "seconds", "simulations"});
+                "max_parameter_error [-]", "improvement_F [-]", "improvement_p_C [-]",
+                "improvement_p_D [-]", "improvement_T_C [-]", "improvement_T_D [-]",
+                "calibrated_alpha [W/(m^2 K)]", "calibrated_friction [N]", "unexplained",
+                "seconds [s]", "simulations"});
   MarkdownTable md({"set", "true effect", "named effect", "correct", "fitted vs true",
                     "improvement F / p_C / p_D / T_C / T_D", "time [s]", "seed"});
   int correct_count = 0, total = 0;
@@ -270,26 +281,27 @@ void run_proof(const ProofArgs& a) {
       }
       const double err = std::isfinite(fitted) ? std::abs(fitted / tv - 1.0) : 1.0;
       max_err = std::max(max_err, err);
-      params += fmt::format("{}{}.{} = {} (true {}, {:+.1f} %{})", params.empty() ? "" : "; ",
-                            key.first, key.second,
-                            std::isfinite(fitted) ? fmt::format("{:.4g} +- {:.2g}", fitted, sigma)
-                                                  : std::string("not named"),
-                            fmt::format("{:.4g}", tv),
-                            std::isfinite(fitted) ? 100.0 * (fitted / tv - 1.0) : -100.0, "");
+      params += fmt::format(
+          "{}{}.{} = {} (true {}, {:+.1f} %{})", params.empty() ? "" : "; ", key.first, key.second,
+          std::isfinite(fitted) ? table_number(fitted) + " +- " + table_number(sigma, 2)
+                                : std::string("not named"),
+          table_number(tv), std::isfinite(fitted) ? 100.0 * (fitted / tv - 1.0) : -100.0, "");
     }
     // Other fitted parameters of the named effects (true value 0: e.g. delay_F of channel_delay).
     for (const FittedEffect& e : rep.effects)
       for (const auto& [name, v] : e.parameters)
         if (!truth_parameters(ps).count({e.id, name}))
-          params +=
-              fmt::format("{}{}.{} = {:.3g} (true 0)", params.empty() ? "" : "; ", e.id, name, v);
+          params += fmt::format("{}{}.{} = {} (true 0)", params.empty() ? "" : "; ", e.id, name,
+                                table_number(v));
     const double alpha = rep.final_parameters.count("heat_transfer_coefficient")
                              ? rep.final_parameters.at("heat_transfer_coefficient")
                              : NAN;
     const double fric =
         rep.final_parameters.count("friction") ? rep.final_parameters.at("friction") : NAN;
-    params += fmt::format("{}alpha = {:.3g} (true {:.3g}); friction = {:.3g} (true {:.3g})",
-                          params.empty() ? "" : "; ", alpha, ps.alpha, fric, ps.friction);
+    auto cell = [](double v) { return std::isfinite(v) ? table_number(v) : std::string("-"); };
+    params +=
+        fmt::format("{}alpha = {} (true {}); friction = {} (true {})", params.empty() ? "" : "; ",
+                    cell(alpha), table_number(ps.alpha), cell(fric), table_number(ps.friction));
     const bool correct = named == truth_ids && max_err <= 0.25 && !rep.unexplained;
     correct_count += correct ? 1 : 0;
     ++total;

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "app/commands.h"
+#include "core/text.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
@@ -239,6 +240,49 @@ void figure_plots(const std::string& dir, int figure, const std::vector<TestOutc
     errors->push_back(e);
 }
 
+}  // namespace
+
+std::vector<PaperStatement> paper_statements() {
+  // Only what /work/shared/MODEL.md (sections 1, 5-7) says the paper states; the paper's
+  // plotted (measured and modelled) values are not in the project's sources.
+  const double f_slow = PaperTest{.speed = 0.25}.frequency();
+  const double f_fast = PaperTest{.speed = 0.5}.frequency();
+  const Device d;
+  return {
+      {"9, 10", "sine drive",
+       "amplitude 0.04 m at 10 Hz and 20 Hz, speeds 0-0.25 m/s and 0-0.5 m/s",
+       "amplitude 0.04 m, peak speed 0.25 and 0.5 m/s, f = " + table_number(f_slow) + " and " +
+           table_number(f_fast) + " Hz",
+       "a sine of amplitude a and frequency f peaks at 2 pi f a: 0.04 m at 20 Hz would be "
+       "5 m/s; amplitude and speed kept, f = v / (2 pi a) (MODEL.md 7)"},
+      {"9", "gas models",
+       "energy model (polytropic coefficient recalculated every step) against a "
+       "constant-polytropic one",
+       "energy model against constant-polytropic n = 1 and n = 1 + R/c_v = " +
+           table_number(d.gas.kappa_energy()),
+       "the paper's constant n is not in MODEL.md: both limits are run (MODEL.md 2)"},
+      {"11, 12", "initial pressure", "p_init 0.3 MPa and 0.5 MPa (gauge or absolute not said)",
+       "0.3 MPa (Figure 11) and 0.5 MPa (Figure 12), absolute, both chambers, T_a = 292 K",
+       "read as absolute (MODEL.md 1)"},
+      {"11, 12", "controller", "relay on the gas force, CTRL 100 N to 500 N, no hysteresis given",
+       "CTRL 100, 200, 300, 400, 500 N; ideal relay, dF = " + table_number(kHysteresis) + " N",
+       "dF is not in the paper: assumed (MODEL.md 5)"},
+      {"all", "device", "Table 1 (bore, areas, volumes, 100 mm stroke, alpha, gas properties)",
+       "Table 1 as given, stroke " + table_number(d.geometry.stroke * 1e3) + " mm",
+       "the same values (MODEL.md 1); Table 1's R differs from c_p - c_v by 0.8 J/(kg K)"},
+      {"all", "valve area, friction", "not given",
+       "A_v = " + table_number(d.valve_area) + " m^2 (C_d " +
+           table_number(d.discharge_coefficient) + "), f_f = " + table_number(d.friction) + " N",
+       "assumed (MODEL.md 1, 7)"},
+      {"9-12", "measured and modelled curves", "plotted in the paper's figures",
+       "the figures in the table above",
+       "the paper's plotted values are not in the project's "
+       "sources (MODEL.md gives none): no numeric comparison with its curves is made"},
+  };
+}
+
+namespace {
+
 std::string energy_list(const SimulationResult& r) {
   std::string s;
   for (size_t i = 0; i < r.kinematic_figures.energy_per_cycle.size(); ++i)
@@ -308,6 +352,16 @@ std::string figures_markdown(const std::vector<TestOutcome>& outcomes, const Pap
   }
 
   const double kappa_prime = Device{}.gas.kappa_energy();
+  md += "\n## What the paper states beside what we ran\n\n";
+  md +=
+      "The project's sources (MODEL.md) give the paper's test conditions, not the values of its "
+      "plotted curves: **the paper's plotted values are not in the project's sources, so no "
+      "numeric comparison with its curves is made.** What the paper states, what this "
+      "reproduction ran, and why they differ:\n\n";
+  MarkdownTable stated({"figures", "quantity", "the paper states", "we ran", "why it differs"});
+  for (const PaperStatement& p : paper_statements())
+    stated.add_row({p.figures, p.quantity, p.paper, p.ours, p.why});
+  md += stated.str();
   md += "\n## How MODEL.md section 7 was read\n\n";
   md +=
       "- **Amplitude and speed kept, frequency derived.** Figures 9 and 10 state amplitude "
@@ -399,6 +453,11 @@ int run_paper(const PaperArgs& args) {
   }
 
   nlohmann::json j;
+  j["format"] = "paa-paper/1";
+  // No input file: the built-in device (MODEL.md 1) and the tests of paper_tests().
+  Config input;
+  input.source = "<built-in default: the paper's tests>";
+  j["provenance"] = provenance_json(input);
   j["generated_by"] = "paa paper --out " + args.out_dir;
   j["units"] = "SI: m, m/s, Hz, N, Pa (absolute), J, s";
   j["cycles_per_test"] = kCycles;
@@ -408,6 +467,13 @@ int run_paper(const PaperArgs& args) {
                  {"discharge_coefficient", Device{}.discharge_coefficient},
                  {"friction", Device{}.friction},
                  {"heat_transfer_coefficient", Device{}.heat_transfer_coefficient}};
+  j["paper_states"] = nlohmann::json::array();
+  for (const PaperStatement& p : paper_statements())
+    j["paper_states"].push_back({{"figures", p.figures},
+                                 {"quantity", p.quantity},
+                                 {"paper", p.paper},
+                                 {"ours", p.ours},
+                                 {"why", p.why}});
   j["tests"] = nlohmann::json::array();
   for (const TestOutcome& o : outcomes) j["tests"].push_back(test_json(o, args.cross_check));
   if (args.cross_check) {

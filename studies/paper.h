@@ -64,6 +64,15 @@ std::vector<std::pair<std::string, double>> paper_figures(const SimulationResult
 double max_relative_difference(const SimulationResult& a, const SimulationResult& b,
                                std::string* worst_figure = nullptr);
 
+// One line of figures.md's "What the paper states beside what we ran" (and figures.json's
+// paper_states): a test condition the paper states (as MODEL.md reports it), what the
+// reproduction ran, and why they differ. The paper's plotted values are not in the project's
+// sources: no line holds a value of its curves.
+struct PaperStatement {
+  std::string figures, quantity, paper, ours, why;
+};
+std::vector<PaperStatement> paper_statements();
+
 struct PaperArgs {
   std::string out_dir = "out/paper";
   double rtol = 1e-9;       // [-] both paths

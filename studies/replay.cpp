@@ -11,24 +11,20 @@
 #include "core/recording.h"
 #include "core/text.h"
 #include "studies/cli_checks.h"
+#include "studies/diagnosis_plots.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
+#include "studies/summary.h"
 
 namespace paa {
 
 namespace {
 
-const char* unit_of_channel(const std::string& ch) {
-  if (ch == "F") return "N";
-  if (ch == "p_C" || ch == "p_D") return "kPa";
-  return "K";
-}
-double display_scale(const std::string& ch) { return (ch == "p_C" || ch == "p_D") ? 1e-3 : 1.0; }
-
 std::string replay_json(const ReplayResult& r, const std::string& model_path) {
   nlohmann::json j;
   j["format"] = "paa-replay/1";
+  j["provenance"] = provenance_json(model_path, r.inputs);
   j["model"] = model_path;
   j["recording"] = r.recording;
   j["ok"] = r.ok;
@@ -47,16 +43,17 @@ std::string replay_markdown(const ReplayResult& r, const std::string& model_path
   if (!r.ok) return s + "**Failed:** " + r.failure + "\n";
   s += "| channel | RMSE | noise (1 sigma, from the data) | samples |\n|---|---|---|---|\n";
   for (const auto& [ch, v] : r.rmse)
-    s += fmt::format("| {} | {:.4g} {} | {:.3g} {} | {} |\n", ch, v * display_scale(ch),
-                     unit_of_channel(ch), r.noise.at(ch) * display_scale(ch), unit_of_channel(ch),
-                     r.samples.at(ch));
+    s += fmt::format("| {} | {} {} | {} {} | {} |\n", ch,
+                     table_number(v * channel_display_scale(ch)), channel_display_unit(ch),
+                     table_number(r.noise.at(ch) * channel_display_scale(ch)),
+                     channel_display_unit(ch), r.samples.at(ch));
   s += "\nThe model's device and effects drive the recording's z(t) and valve column from its own "
        "initial state and controller.";
   if (r.fitted.empty()) {
     s += " Nothing was fitted on the recording.\n";
   } else {
     s += fmt::format(" Fitted on the recording itself ({}):", r.fit_status);
-    for (const auto& [name, v] : r.fitted) s += fmt::format(" {} = {:.6g};", name, v);
+    for (const auto& [name, v] : r.fitted) s += fmt::format(" {} = {};", name, table_number(v));
     s += "\n";
   }
   return s;
@@ -70,13 +67,20 @@ std::string write_replay(const ReplayResult& r, const std::string& model_path,
   write_file_atomic(dir + "/summary.json", replay_json(r, model_path));
   write_file_atomic(dir + "/replay.md", replay_markdown(r, model_path));
   if (!r.ok || r.traces.empty()) return "";
-  const int rows = static_cast<int>(r.traces.size());
-  std::string s = gnuplot_png_terminal(1100, 260 * rows);
-  s += "set datafile separator ','\nset datafile columnheaders\nset grid\nset key below\n";
+  // A row per channel (the model line under the measured points), then the displacement and
+  // the valve: one column, one time axis.
+  const int rows = static_cast<int>(r.traces.size()) + 2;
+  std::string s = gnuplot_png_terminal(1100, 240 * rows + 60);
+  const double t0 = r.drive.t.empty() ? r.traces.front().t.front() : r.drive.t.front();
+  const double t1 = r.drive.t.empty() ? r.traces.front().t.back() : r.drive.t.back();
+  s += panel_settings(t0, t1);
   s += fmt::format("set multiplot layout {},1 title {}\n", rows,
                    gnuplot_quote(r.recording + " replayed on " + model_path));
+  const std::string stem = "replay";  // traces/replay_drive.csv, traces/replay_valve.csv
   for (const ChannelTrace& tr : r.traces) {
-    CsvTable csv({"t", "measured", "model", "residual"});
+    const char* u = channel_si_unit(tr.channel);
+    CsvTable csv({"t [s]", fmt::format("measured [{}]", u), fmt::format("model [{}]", u),
+                  fmt::format("residual [{}]", u)});
     auto g = [](double v) { return fmt::format("{:.7g}", v); };
     for (size_t i = 0; i < tr.t.size(); ++i)
       csv.add_row({format_number(tr.t[i]), g(tr.measured[i]), g(tr.final_model[i]),
@@ -84,15 +88,19 @@ std::string write_replay(const ReplayResult& r, const std::string& model_path,
     const std::string name = "traces/" + tr.channel + ".csv";
     write_file_atomic(dir + "/" + name, csv.str());
     const std::string file = gnuplot_file(name);
-    s += "set xlabel 't [s]'\nset ylabel " +
-         gnuplot_quote(tr.channel + " [" + unit_of_channel(tr.channel) + "]") + "\n";
+    s += "set ylabel " + gnuplot_quote(tr.channel + " [" + channel_display_unit(tr.channel) + "]") +
+         "\n";
     // The model line first, the measured points after it: drawn above the line.
     s += fmt::format(
-        "plot {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE {2:.3g} "
-        "{3})', {0} using 1:($2*{1}) with points pt 7 ps 0.3 lc rgb '#d62728' title 'measured'\n",
-        file, format_number(display_scale(tr.channel)),
-        r.rmse.at(tr.channel) * display_scale(tr.channel), unit_of_channel(tr.channel));
+        "plot {0} using 1:($3*{1}) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE {2} "
+        "{3})', {0} using 1:($2*{1}){4} with points pt 7 ps 0.2 lc rgb '#000000' title "
+        "'measured'\n",
+        file, format_number(channel_display_scale(tr.channel)),
+        table_number(r.rmse.at(tr.channel) * channel_display_scale(tr.channel)),
+        channel_display_unit(tr.channel), plot_every(tr.t.size()));
   }
+  const DrivePanels panels = drive_panels(r.drive, dir, stem);
+  s += panels.displacement + panels.valve;
   s += "unset multiplot\n";
   std::string err;
   if (!run_gnuplot(dir, "replay", s, &err)) return err;
@@ -133,7 +141,8 @@ void register_replay(CLI::App& app) {
       return;
     }
     for (const auto& [ch, v] : r.rmse)
-      std::printf("%s RMSE %.4g %s\n", ch.c_str(), v * display_scale(ch), unit_of_channel(ch));
+      std::printf("%s RMSE %s %s\n", ch.c_str(),
+                  table_number(v * channel_display_scale(ch)).c_str(), channel_display_unit(ch));
     std::printf("report: %s/replay.md\n", args->out.c_str());
   });
 }

@@ -11,10 +11,13 @@
 
 namespace paa {
 
-// DIR/summary.json ("paa-replay/1": model, recording, RMSE per channel, what was fitted on the
-// recording), DIR/replay.md, DIR/traces/CH.csv (t, measured, model, residual) and DIR/replay.png
-// (per channel: the model as a line, the measured samples as points drawn above it). Returns
-// the plot error ("" when the plot was made; a missing gnuplot is not fatal).
+// DIR/summary.json ("paa-replay/1": provenance with the model's and the recording's files and
+// their FNV-1a hashes, model, recording, RMSE per channel, what was fitted on the recording),
+// DIR/replay.md (4 significant figures), DIR/traces/CH.csv (t [s], measured, model, residual in
+// the channel's SI unit), DIR/traces/replay_drive.csv and replay_valve.csv, and DIR/replay.png
+// (studies/diagnosis_plots.h: per channel the model as a line, the measured samples as points
+// drawn above it; then z [mm] and the valve, one time axis). Returns the plot error ("" when
+// the plot was made; a missing gnuplot is not fatal).
 std::string write_replay(const ReplayResult& result, const std::string& model_path,
                          const std::string& dir);
 

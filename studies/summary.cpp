@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/effects.h"
+#include "core/text.h"
 #include "core/version.h"
 #include "studies/io.h"
 
@@ -37,6 +38,26 @@ nlohmann::json provenance_json(const Config& input, std::optional<unsigned long>
       input.source_hash.empty() ? nlohmann::json() : nlohmann::json(input.source_hash);
   j["overrides"] = input.overrides;
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json();
+  return j;
+}
+
+nlohmann::json provenance_json(const std::string& input, const std::vector<InputFile>& files,
+                               std::optional<unsigned long> seed) {
+  Config described;
+  described.source = input;
+  nlohmann::json j = provenance_json(described, seed);
+  Fnv64 set_hash;
+  bool hashed = !files.empty();
+  nlohmann::json list = nlohmann::json::array();
+  for (const InputFile& f : files) {
+    list.push_back(
+        {{"file", f.path}, {"hash", f.hash.empty() ? nlohmann::json() : nlohmann::json(f.hash)}});
+    hashed = hashed && !f.hash.empty();
+    set_hash.add(f.hash);
+  }
+  j["input_hash"] = hashed ? nlohmann::json(set_hash.hex()) : nlohmann::json();
+  j["overrides"] = nlohmann::json::array();
+  j["inputs"] = list;
   return j;
 }
 

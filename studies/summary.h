@@ -36,6 +36,20 @@ std::string figure_cell(const std::optional<double>& value, double scale = 1.0, 
 // "overrides" applied to it, and "seed" when the job draws random numbers (null otherwise)}.
 nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed = {});
 
+// One input file of a job and the FNV-1a hash of its text (core/text.h text_hash; "" when it was
+// not read from a file).
+struct InputFile {
+  std::string path, hash;
+};
+
+// The provenance of a job whose input is a set of files rather than one config (the recordings
+// of `paa diagnose`, a replay's model and recording): the keys of provenance_json above, with
+// "input" the set's name (`input`, e.g. its folder), "input_hash" the Fnv64 over the files' hashes
+// in order (null when a file has none), "overrides" [] (no --set), and "inputs": [{"file",
+// "hash"}] one per file (hash null when it has none).
+nlohmann::json provenance_json(const std::string& input, const std::vector<InputFile>& files,
+                               std::optional<unsigned long> seed = {});
+
 // The effects switched on ([effects.<id>] tables, core/effects.h) by id and parameter
 // ({"viscous_friction": {"damping": 200}}; {} for the baseline model), and the same as text
 // for people ("viscous_friction (damping = 200 N s/m)"; "none: the baseline MODEL.md model").

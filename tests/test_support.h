@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,6 +41,45 @@ inline std::string read_text(const fs::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The most significant digits of any number written in `text` (a run of digits with at most
+// one '.', leading zeros not counted, an integer's trailing zeros not counted, an exponent not
+// counted; digits inside a name such as "tri_300N" count as a number too). A float artefact
+// ("8.846200000000001e-05") or a 17-digit number has 16 or 17; table_number() writes 4.
+inline int max_significant_digits(const std::string& text) {
+  int most = 0;
+  size_t i = 0;
+  while (i < text.size()) {
+    if (!std::isdigit(static_cast<unsigned char>(text[i]))) {
+      ++i;
+      continue;
+    }
+    // An exponent's digits ("e-05", "e+12") are not a number of their own.
+    const bool exponent = i >= 1 && (text[i - 1] == 'e' || text[i - 1] == 'E' ||
+                                     ((text[i - 1] == '-' || text[i - 1] == '+') && i >= 2 &&
+                                      (text[i - 2] == 'e' || text[i - 2] == 'E')));
+    std::string digits;
+    bool point = false;
+    for (; i < text.size(); ++i) {
+      const char c = text[i];
+      if (std::isdigit(static_cast<unsigned char>(c))) {
+        digits += c;
+      } else if (c == '.' && !point && i + 1 < text.size() &&
+                 std::isdigit(static_cast<unsigned char>(text[i + 1]))) {
+        point = true;
+      } else {
+        break;
+      }
+    }
+    if (exponent) continue;
+    const size_t first = digits.find_first_not_of('0');
+    if (first == std::string::npos) continue;
+    digits = digits.substr(first);
+    if (!point) digits = digits.substr(0, digits.find_last_not_of('0') + 1);
+    most = std::max(most, static_cast<int>(digits.size()));
+  }
+  return most;
 }
 
 // A file of the repository (PAA_SOURCE_DIR, set by tests/CMakeLists.txt).

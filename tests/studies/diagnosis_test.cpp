@@ -16,7 +16,10 @@
 #include "core/config.h"
 #include "core/parameters.h"
 #include "core/recording.h"
+#include "core/text.h"
 #include "core/timer.h"
+#include "core/version.h"
+#include "studies/diagnosis_proof.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -181,10 +184,56 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
   e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
   DiagnosisOptions opt;
   opt.candidates = {"seal_leakage", "rod_leakage"};
-  const DiagnosisReport r =
-      diagnose(short_set(e, 25.0, 9, testing::fresh_dir("format").string()), opt);
+  const std::string set_dir = testing::fresh_dir("format").string();
+  const DiagnosisReport r = diagnose(short_set(e, 25.0, 9, set_dir), opt);
   const nlohmann::json j = nlohmann::json::parse(report_json(r));
   EXPECT_EQ(j["format"], "paa-diagnosis/1");
+  // Provenance (issue 13 section 3): the program, and the set's files with their own hashes.
+  const nlohmann::json& prov = j["provenance"];
+  EXPECT_EQ(prov["version"], version_number());
+  EXPECT_EQ(prov["commit"], build_commit());
+  EXPECT_EQ(prov["input"], set_dir);
+  ASSERT_EQ(prov["inputs"].size(), 6u);  // csv and toml of each of the three recordings
+  for (const nlohmann::json& f : prov["inputs"]) {
+    const std::string file = f["file"];
+    EXPECT_EQ(f["hash"], text_hash(testing::read_text(file))) << file;
+  }
+  EXPECT_TRUE(prov["input_hash"].is_string());
+  EXPECT_TRUE(prov["seed"].is_null());
+  // The Markdown report: 4 significant figures, no float artefact nor 17-digit number.
+  const std::string md = report_markdown(r);
+  // At most 6: the sample count N (about 2e4 here) is the longest number an honest table of
+  // this set holds; an artefact has 16 or 17.
+  EXPECT_LE(testing::max_significant_digits(md), 6) << md;
+  EXPECT_EQ(testing::max_significant_digits("8.846200000000001e-05 and 259800"), 16);
+  EXPECT_NE(md.find("| p_C [kPa] |"), std::string::npos);
+  // The files and plots (studies/diagnosis_proof.h write_diagnosis; one recording plotted).
+  const std::filesystem::path out = testing::fresh_dir("format_out");
+  write_diagnosis(r, out.string(), 1);
+  const std::string stem = r.recordings.front().substr(0, r.recordings.front().rfind('.'));
+  EXPECT_EQ(
+      testing::read_text(out / "traces" / (stem + "_p_C.csv")).rfind("t [s],measured [Pa],", 0),
+      0u);
+  EXPECT_EQ(testing::read_text(out / "traces" / (stem + "_drive.csv"))
+                .rfind("t [s],z [m],valve_model [-]\n", 0),
+            0u);
+  const std::string gp = testing::read_text(out / (stem + ".gp"));
+  // Every channel's plot draws the model lines first and the measured points last.
+  size_t channel_plots = 0;
+  for (const std::string& line : text_lines(gp)) {
+    if (line.rfind("plot ", 0) != 0 || line.find("'measured'") == std::string::npos) continue;
+    ++channel_plots;
+    EXPECT_LT(line.find("'final model'"), line.find("'measured'")) << line;
+    EXPECT_LT(line.find("'baseline (nominal)'"), line.find("'measured'")) << line;
+  }
+  EXPECT_EQ(channel_plots, r.baseline_rmse.size());
+  // The displacement and valve panels, the key outside the data, units on the axes.
+  EXPECT_NE(gp.find("set ylabel 'z [mm]'"), std::string::npos);
+  EXPECT_NE(gp.find("set ylabel 'valve [-]'"), std::string::npos);
+  EXPECT_NE(gp.find("'recorded valve command'"), std::string::npos);
+  EXPECT_NE(gp.find("'model valve state'"), std::string::npos);
+  EXPECT_NE(gp.find("set key outside"), std::string::npos);
+  EXPECT_NE(gp.find("set ylabel 'p_C [kPa]'"), std::string::npos);
   EXPECT_EQ(j["recordings"].size(), 3u);
   for (const char* key :
        {"baseline", "calibrated", "mismatch", "effects", "final", "candidates", "unexplained"})

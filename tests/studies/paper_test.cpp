@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/text.h"
 #include "studies/io.h"
 #include "tests/reference_problems.h"
 
@@ -78,6 +79,29 @@ TEST(PaperTests, MaxRelativeDifferenceFindsTheWorstFigure) {
 }
 
 // The committed results/paper/figures.json, recomputed for three cheap tests.
+TEST(PaperTests, StatementsSetWhatThePaperStatesBesideWhatWeRanAndClaimNoCurveValues) {
+  // MODEL.md 7: the paper's 10 and 20 Hz beside the frequencies run (amplitude and speed kept).
+  const std::vector<PaperStatement> lines = paper_statements();
+  ASSERT_FALSE(lines.empty());
+  bool drive = false, curves = false;
+  for (const PaperStatement& p : lines) {
+    EXPECT_FALSE(p.paper.empty() || p.ours.empty() || p.why.empty()) << p.quantity;
+    if (p.quantity == "sine drive") {
+      drive = true;
+      EXPECT_NE(p.paper.find("10 Hz and 20 Hz"), std::string::npos) << p.paper;
+      EXPECT_NE(p.ours.find(table_number(PaperTest{.speed = 0.5}.frequency())), std::string::npos)
+          << p.ours;
+    }
+    // The paper's plotted values are not in the project's sources: said, and no number given.
+    if (p.quantity == "measured and modelled curves") {
+      curves = true;
+      EXPECT_NE(p.why.find("not in the project's sources"), std::string::npos) << p.why;
+    }
+  }
+  EXPECT_TRUE(drive);
+  EXPECT_TRUE(curves);
+}
+
 TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
   const std::string path = testing::source_dir() + "/results/paper/figures.json";
   ASSERT_TRUE(std::filesystem::exists(path)) << path << ": run `paa paper --out results/paper`";

@@ -8,6 +8,9 @@
 #include <random>
 
 #include "core/config.h"
+#include "core/recording.h"
+#include "core/text.h"
+#include "core/version.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -36,6 +39,52 @@ TEST(Replay, WritesTheSummaryMarkdownAndTracesOfTheReplay) {
   EXPECT_DOUBLE_EQ(j["rmse"]["p_C"].get<double>(), r.rmse.at("p_C"));
   EXPECT_NE(testing::read_text(dir / "replay.md").find("| p_C |"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "traces" / "p_C.csv"));
+  EXPECT_EQ(
+      testing::read_text(dir / "traces" / "p_C.csv").rfind("t [s],measured [Pa],model [Pa],", 0),
+      0u);
+}
+
+TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValvePanels) {
+  // The recording and the model read from files: their hashes are those of the files' text.
+  const std::filesystem::path dir = testing::fresh_dir();
+  Config model = default_config();
+  std::mt19937_64 rng(7);
+  ModelOptions truth;
+  truth.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
+  write_recording(synthesize_recording(three_test_program().front(), model.device, model.device,
+                                       EffectValues{}, truth, SyntheticNoise{}, rng),
+                  (dir / "rec").string());
+  const std::string stem = three_test_program().front().name;
+  const std::filesystem::path model_file = dir / "model.toml";
+  testing::write_file(model_file, to_toml(model));
+  model = load_config(model_file.string());
+  const Recording rec = load_recording((dir / "rec" / (stem + ".csv")).string());
+  const ReplayResult r = replay_recording(model, rec, DiagnosisOptions{});
+  ASSERT_TRUE(r.ok) << r.failure;
+  const std::filesystem::path out = dir / "out";
+  const std::string plot_error = write_replay(r, model_file.string(), out.string());
+  const nlohmann::json j = nlohmann::json::parse(testing::read_text(out / "summary.json"));
+  EXPECT_EQ(j["format"], "paa-replay/1");
+  const nlohmann::json& prov = j["provenance"];
+  EXPECT_EQ(prov["input"], model_file.string());
+  EXPECT_EQ(prov["version"], version_number());
+  ASSERT_EQ(prov["inputs"].size(), 3u);  // the model, the recording's csv and toml
+  for (const nlohmann::json& f : prov["inputs"])
+    EXPECT_EQ(f["hash"], text_hash(testing::read_text(f["file"].get<std::string>()))) << f.dump();
+  EXPECT_EQ(prov["inputs"][1]["file"], rec.csv_path);
+  EXPECT_TRUE(prov["input_hash"].is_string());
+  // The replay's Markdown: 4 significant figures (the sample count is its longest number).
+  EXPECT_LE(testing::max_significant_digits(testing::read_text(out / "replay.md")), 5);
+  // replay.png's script: the model line before the measured points, then z and the valve.
+  const std::string gp = testing::read_text(out / "replay.gp");
+  ASSERT_FALSE(gp.empty()) << plot_error;
+  for (const std::string& line : text_lines(gp))
+    if (line.rfind("plot ", 0) == 0 && line.find("'measured'") != std::string::npos)
+      EXPECT_LT(line.find("'model (RMSE"), line.find("'measured'")) << line;
+  EXPECT_NE(gp.find("set ylabel 'z [mm]'"), std::string::npos);
+  EXPECT_NE(gp.find("'recorded valve command'"), std::string::npos);
+  EXPECT_NE(gp.find("'model valve state'"), std::string::npos);
+  EXPECT_EQ(testing::read_text(out / "traces" / "replay_drive.csv").rfind("t [s],z [m],", 0), 0u);
 }
 
 }  // namespace
