@@ -84,9 +84,11 @@ def main(out):
         f"({whole['statistics']['simulations']} simulations), first half "
         f"{first['statistics']['seconds']:.0f} s, on 2 threads.",
         "",
-        "Plots: `whole/*.png` and `first_half/*.png` (measured, baseline and final model, "
-        "residuals with the mismatch windows), `whole_replay/replay.png` and "
-        "`second_half_replay/replay.png` (the model as a line, the measured samples above it).",
+        "Plots: `whole/*.png` and `first_half/*.png` (baseline and final model as lines, the "
+        "measured samples above them; residuals with the mismatch windows), "
+        "`whole_replay/replay.png` and `second_half_replay/replay.png` (the model as a line, "
+        "the measured samples above it); under the pressures of each, the recorded z [mm] and "
+        "the valve (a sealed spring: the model's valve stays closed, no command recorded).",
         "",
     ]
     print("\n".join(lines))

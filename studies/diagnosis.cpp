@@ -1348,10 +1348,10 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     named_on[id] = {current, named};
     fill_values(pb, f, &fe);
     fe.evidence = fmt::format(
-        "BIC lower by {:.4g} than without it (chi2 {:.6g} -> {:.6g} over N = {}){}", cs.delta_bic,
-        current.cost, f.cost, N,
-        can_validate ? fmt::format("; held-out chi2 lower by {:.4g} over {} leave-one-out fits",
-                                   cs.heldout_gain, pb.size())
+        "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}",
+        finite_cell(cs.delta_bic), finite_cell(current.cost), finite_cell(f.cost), N,
+        can_validate ? fmt::format("; held-out chi2 lower by {} over {} leave-one-out fits",
+                                   finite_cell(cs.heldout_gain), pb.size())
                      : std::string("; no held-out validation (one recording)"));
     effects.push_back(fe);
     named.push_back(id);

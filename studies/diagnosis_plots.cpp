@@ -42,7 +42,8 @@ std::string panel_settings(double t0, double t1) {
 
 std::string time_axis_label() { return "set xlabel 't [s]'\n"; }
 
-DrivePanels drive_panels(const DriveTrace& d, const std::string& dir, const std::string& stem) {
+DrivePanels drive_panels(const DriveTrace& d, const std::string& dir, const std::string& stem,
+                         bool z_on_last_row) {
   DrivePanels out;
   const std::string drive_name = "traces/" + stem + "_drive.csv";
   CsvTable csv({"t [s]", "z [m]", "valve_model [-]"});
@@ -52,12 +53,15 @@ DrivePanels drive_panels(const DriveTrace& d, const std::string& dir, const std:
   }
   write_file_atomic(dir + "/" + drive_name, csv.str());
   const std::string drive_file = gnuplot_file(drive_name);
-  // The last row of an image: the time axis's label under both panels.
-  out.displacement = time_axis_label() + "set ylabel 'z [mm]'\n";
+  // The time axis's label under the panels of the last row only.
+  out.displacement =
+      (z_on_last_row ? time_axis_label() : std::string("unset xlabel\n")) + "set ylabel 'z [mm]'\n";
+  // The recorded z as a line through every row: a drive reads as a curve, and a line does not
+  // hide anything under it (no thinning needed).
   out.displacement += fmt::format(
-      "plot {} using 1:($2*1e3){} with points pt 7 ps 0.2 lc rgb '#333333' title 'z of the drive "
+      "plot {} using 1:($2*1e3) with lines lw 1.2 lc rgb '#333333' title 'z of the drive "
       "(recorded)'\n",
-      drive_file, plot_every(d.t.size()));
+      drive_file);
 
   std::string plots;
   if (!d.model_valve.empty()) {

@@ -37,13 +37,17 @@ std::string panel_settings(double t0, double t1);
 
 // The displacement and valve panels of a recording: writes DIR/traces/STEM_drive.csv (t [s],
 // z [m], valve_model [-]) and, when the recording has a valve command, DIR/traces/STEM_valve.csv
-// (t [s], valve_command [-]); returns the gnuplot text of the two plots (z [mm] against t, then
-// the valve: the model's state as a wide light step line, the recorded command above it).
+// (t [s], valve_command [-]); returns the gnuplot text of the two plots (z [mm] against t as a
+// line, then the valve: the model's state as a wide light step line, the recorded command above
+// it).
 std::string time_axis_label();
 
 struct DrivePanels {
   std::string displacement, valve;
 };
-DrivePanels drive_panels(const DriveTrace& drive, const std::string& dir, const std::string& stem);
+// `z_on_last_row`: the z panel is on the image's last row too (beside the valve), so it
+// carries the time axis's label (else only the valve panel does).
+DrivePanels drive_panels(const DriveTrace& drive, const std::string& dir, const std::string& stem,
+                         bool z_on_last_row);
 
 }  // namespace paa

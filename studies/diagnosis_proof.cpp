@@ -124,7 +124,7 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
     }
     if (drive) {
       s += "unset object\n";
-      const DrivePanels panels = drive_panels(*drive, dir, stem);
+      const DrivePanels panels = drive_panels(*drive, dir, stem, true);
       s += panels.displacement + panels.valve;
     }
     s += "unset multiplot\n";
@@ -261,8 +261,15 @@ void run_proof(const ProofArgs& a) {
     const std::vector<Recording> recs = load_recording_set(rec_dir);
     DiagnosisOptions opt;
     opt.threads = a.threads;
-    const DiagnosisReport rep = diagnose(
+    DiagnosisReport rep = diagnose(
         recs, opt, [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); });
+    // Provenance names the recordings as they lie beside the report (recordings/NAME.csv), not
+    // in the staging folder the proof is written to before it is committed.
+    auto beside_report = [&](const std::string& path) {
+      return path.rfind(set_dir + "/", 0) == 0 ? path.substr(set_dir.size() + 1) : path;
+    };
+    rep.input = beside_report(rep.input);
+    for (InputFile& f : rep.inputs) f.path = beside_report(f.path);
     // Plots of the first recording of each set (all of them: paa diagnose on the folder).
     const std::string plot_err = write_diagnosis(rep, set_dir, 1);
     if (!plot_err.empty()) std::fprintf(stderr, "plots: %s\n", plot_err.c_str());

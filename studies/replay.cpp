@@ -99,7 +99,7 @@ std::string write_replay(const ReplayResult& r, const std::string& model_path,
         table_number(r.rmse.at(tr.channel) * channel_display_scale(tr.channel)),
         channel_display_unit(tr.channel), plot_every(tr.t.size()));
   }
-  const DrivePanels panels = drive_panels(r.drive, dir, stem);
+  const DrivePanels panels = drive_panels(r.drive, dir, stem, false);
   s += panels.displacement + panels.valve;
   s += "unset multiplot\n";
   std::string err;
