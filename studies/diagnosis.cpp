@@ -1348,8 +1348,8 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     named_on[id] = {current, named};
     fill_values(pb, f, &fe);
     fe.evidence = fmt::format(
-        "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}",
-        finite_cell(cs.delta_bic), finite_cell(current.cost), finite_cell(f.cost), N,
+        "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}", finite_cell(cs.delta_bic),
+        finite_cell(current.cost), finite_cell(f.cost), N,
         can_validate ? fmt::format("; held-out chi2 lower by {} over {} leave-one-out fits",
                                    finite_cell(cs.heldout_gain), pb.size())
                      : std::string("; no held-out validation (one recording)"));
