@@ -1091,12 +1091,11 @@ std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& op
 // The pipeline
 // ------------------------------------------------------------------------------------------
 
-std::vector<InputFile> recording_inputs(const std::vector<Recording>& recordings) {
-  std::vector<InputFile> files;
-  for (const Recording& r : recordings) {
-    files.push_back({r.csv_path.empty() ? r.name + ".csv" : r.csv_path, r.csv_hash});
-    files.push_back({r.toml_path.empty() ? r.name + ".toml" : r.toml_path, r.toml_hash});
-  }
+std::vector<RecordingFiles> recording_inputs(const std::vector<Recording>& recordings) {
+  std::vector<RecordingFiles> files;
+  for (const Recording& r : recordings)
+    files.push_back({r.csv_path.empty() ? r.name + ".csv" : r.csv_path, r.csv_hash,
+                     r.toml_path.empty() ? r.name + ".toml" : r.toml_path, r.toml_hash});
   return files;
 }
 
@@ -1856,8 +1855,9 @@ std::string calibrated_toml(const DiagnosisReport& r) {
 ReplayResult replay_recording(const Config& model, const Recording& recording,
                               const DiagnosisOptions& opt, bool fit_acquisition) {
   ReplayResult out;
-  out.inputs.push_back({model.source, model.source_hash});
-  for (const InputFile& f : recording_inputs({recording})) out.inputs.push_back(f);
+  out.model_source = model.source;
+  out.model_hash = model.source_hash;
+  out.recording_files = recording_inputs({recording}).front();
   // The model's device and effects with the recording's own initial state, controller and drive
   // (the same model, options and measurement chain as the diagnosis's, Problem::evaluate).
   Recording r = recording;

@@ -179,14 +179,14 @@ struct DriveTrace {
 
 // The provenance inputs of a recording set: each recording's csv and toml with their hashes,
 // and the set's folder (the csv files' common folder, "recording set" when they have none).
-std::vector<InputFile> recording_inputs(const std::vector<Recording>& recordings);
+std::vector<RecordingFiles> recording_inputs(const std::vector<Recording>& recordings);
 std::string recording_set_name(const std::vector<Recording>& recordings);
 
 struct DiagnosisReport {
   std::vector<std::string> recordings;  // csv file names
   // Provenance (issue 13 section 3): the set's name and its files with their FNV-1a hashes.
   std::string input;
-  std::vector<InputFile> inputs;
+  std::vector<RecordingFiles> inputs;
   // Recording (csv file) -> the acquisition it belongs to: its toml's [test] acquisition, or
   // its own file name when it names none (issue 11 item 1).
   std::map<std::string, std::string> acquisition;
@@ -269,8 +269,10 @@ struct ReplayResult {
   std::string fit_status;                // its LM status ("" when nothing was fitted)
   std::vector<ChannelTrace> traces;      // measured and final_model (the replay)
   DriveTrace drive;                      // the recording's z and valve, the replay's valve
-  // Provenance: the model's file and the recording's csv and toml with their FNV-1a hashes.
-  std::vector<InputFile> inputs;
+  // Provenance: the model's file (source and FNV-1a hash, core/config.h) and the recording's
+  // csv and toml with their hashes.
+  std::string model_source, model_hash;
+  RecordingFiles recording_files;
 };
 
 // Drives `model` (its device and effects; e.g. a calibrated.toml) with the recording's z(t) and

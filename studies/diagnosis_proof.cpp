@@ -269,7 +269,10 @@ void run_proof(const ProofArgs& a) {
       return path.rfind(set_dir + "/", 0) == 0 ? path.substr(set_dir.size() + 1) : path;
     };
     rep.input = beside_report(rep.input);
-    for (InputFile& f : rep.inputs) f.path = beside_report(f.path);
+    for (RecordingFiles& f : rep.inputs) {
+      f.csv = beside_report(f.csv);
+      f.toml = beside_report(f.toml);
+    }
     // Plots of the first recording of each set (all of them: paa diagnose on the folder).
     const std::string plot_err = write_diagnosis(rep, set_dir, 1);
     if (!plot_err.empty()) std::fprintf(stderr, "plots: %s\n", plot_err.c_str());

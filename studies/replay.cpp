@@ -24,7 +24,12 @@ namespace {
 std::string replay_json(const ReplayResult& r, const std::string& model_path) {
   nlohmann::json j;
   j["format"] = "paa-replay/1";
-  j["provenance"] = provenance_json(model_path, r.inputs);
+  // The model file is the input (as every config's provenance), the recording beside it.
+  Config model;
+  model.source = r.model_source.empty() ? model_path : r.model_source;
+  model.source_hash = r.model_hash;
+  j["provenance"] = provenance_json(model);
+  j["provenance"]["recordings"] = recordings_provenance_json({r.recording_files});
   j["model"] = model_path;
   j["recording"] = r.recording;
   j["ok"] = r.ok;

@@ -41,23 +41,33 @@ nlohmann::json provenance_json(const Config& input, std::optional<unsigned long>
   return j;
 }
 
-nlohmann::json provenance_json(const std::string& input, const std::vector<InputFile>& files,
+nlohmann::json recordings_provenance_json(const std::vector<RecordingFiles>& recordings) {
+  auto hash = [](const std::string& h) { return h.empty() ? nlohmann::json() : nlohmann::json(h); };
+  nlohmann::json list = nlohmann::json::array();
+  for (const RecordingFiles& r : recordings)
+    list.push_back({{"file", r.csv},
+                    {"hash", hash(r.csv_hash)},
+                    {"toml", r.toml},
+                    {"toml_hash", hash(r.toml_hash)}});
+  return list;
+}
+
+nlohmann::json provenance_json(const std::string& input,
+                               const std::vector<RecordingFiles>& recordings,
                                std::optional<unsigned long> seed) {
   Config described;
   described.source = input;
   nlohmann::json j = provenance_json(described, seed);
   Fnv64 set_hash;
-  bool hashed = !files.empty();
-  nlohmann::json list = nlohmann::json::array();
-  for (const InputFile& f : files) {
-    list.push_back(
-        {{"file", f.path}, {"hash", f.hash.empty() ? nlohmann::json() : nlohmann::json(f.hash)}});
-    hashed = hashed && !f.hash.empty();
-    set_hash.add(f.hash);
+  bool hashed = !recordings.empty();
+  for (const RecordingFiles& r : recordings) {
+    hashed = hashed && !r.csv_hash.empty() && !r.toml_hash.empty();
+    set_hash.add(r.csv_hash);
+    set_hash.add(r.toml_hash);
   }
   j["input_hash"] = hashed ? nlohmann::json(set_hash.hex()) : nlohmann::json();
   j["overrides"] = nlohmann::json::array();
-  j["inputs"] = list;
+  j["recordings"] = recordings_provenance_json(recordings);
   return j;
 }
 

@@ -36,18 +36,22 @@ std::string figure_cell(const std::optional<double>& value, double scale = 1.0, 
 // "overrides" applied to it, and "seed" when the job draws random numbers (null otherwise)}.
 nlohmann::json provenance_json(const Config& input, std::optional<unsigned long> seed = {});
 
-// One input file of a job and the FNV-1a hash of its text (core/text.h text_hash; "" when it was
-// not read from a file).
-struct InputFile {
-  std::string path, hash;
+// A recording of a job's input (core/recording.h): its csv and toml with the FNV-1a hashes of
+// their text ("" when it was not read from files).
+struct RecordingFiles {
+  std::string csv, csv_hash, toml, toml_hash;
 };
 
-// The provenance of a job whose input is a set of files rather than one config (the recordings
-// of `paa diagnose`, a replay's model and recording): the keys of provenance_json above, with
-// "input" the set's name (`input`, e.g. its folder), "input_hash" the Fnv64 over the files' hashes
-// in order (null when a file has none), "overrides" [] (no --set), and "inputs": [{"file",
-// "hash"}] one per file (hash null when it has none).
-nlohmann::json provenance_json(const std::string& input, const std::vector<InputFile>& files,
+// The "recordings" array of a provenance (the key provenance_text lists): one {"file", "hash",
+// "toml", "toml_hash"} per recording, a hash null when it has none.
+nlohmann::json recordings_provenance_json(const std::vector<RecordingFiles>& recordings);
+
+// The provenance of a job whose input is a set of recordings rather than one config (`paa
+// diagnose`): the keys of provenance_json above with "input" the set's name (`input`, e.g. its
+// folder), "input_hash" the Fnv64 over the recordings' csv and toml hashes in order (null when
+// one has none), "overrides" [] (no --set), and "recordings" (recordings_provenance_json).
+nlohmann::json provenance_json(const std::string& input,
+                               const std::vector<RecordingFiles>& recordings,
                                std::optional<unsigned long> seed = {});
 
 // The effects switched on ([effects.<id>] tables, core/effects.h) by id and parameter

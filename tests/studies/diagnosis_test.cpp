@@ -193,10 +193,11 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
   EXPECT_EQ(prov["version"], version_number());
   EXPECT_EQ(prov["commit"], build_commit());
   EXPECT_EQ(prov["input"], set_dir);
-  ASSERT_EQ(prov["inputs"].size(), 6u);  // csv and toml of each of the three recordings
-  for (const nlohmann::json& f : prov["inputs"]) {
-    const std::string file = f["file"];
-    EXPECT_EQ(f["hash"], text_hash(testing::read_text(file))) << file;
+  ASSERT_EQ(prov["recordings"].size(), 3u);  // the csv and toml of each recording
+  for (const nlohmann::json& f : prov["recordings"]) {
+    const std::string csv = f["file"], toml = f["toml"];
+    EXPECT_EQ(f["hash"], text_hash(testing::read_text(csv))) << csv;
+    EXPECT_EQ(f["toml_hash"], text_hash(testing::read_text(toml))) << toml;
   }
   EXPECT_TRUE(prov["input_hash"].is_string());
   EXPECT_TRUE(prov["seed"].is_null());

@@ -68,11 +68,13 @@ TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValv
   const nlohmann::json& prov = j["provenance"];
   EXPECT_EQ(prov["input"], model_file.string());
   EXPECT_EQ(prov["version"], version_number());
-  ASSERT_EQ(prov["inputs"].size(), 3u);  // the model, the recording's csv and toml
-  for (const nlohmann::json& f : prov["inputs"])
-    EXPECT_EQ(f["hash"], text_hash(testing::read_text(f["file"].get<std::string>()))) << f.dump();
-  EXPECT_EQ(prov["inputs"][1]["file"], rec.csv_path);
-  EXPECT_TRUE(prov["input_hash"].is_string());
+  // The model is the input, with its file's hash; the recording beside it with its own.
+  EXPECT_EQ(prov["input_hash"], text_hash(testing::read_text(model_file)));
+  ASSERT_EQ(prov["recordings"].size(), 1u);
+  const nlohmann::json& f = prov["recordings"][0];
+  EXPECT_EQ(f["file"], rec.csv_path);
+  EXPECT_EQ(f["hash"], text_hash(testing::read_text(rec.csv_path)));
+  EXPECT_EQ(f["toml_hash"], text_hash(testing::read_text(rec.toml_path)));
   // The replay's Markdown: 4 significant figures (the sample count is its longest number).
   EXPECT_LE(testing::max_significant_digits(testing::read_text(out / "replay.md")), 5);
   // replay.png's script: the model line before the measured points, then z and the valve.
