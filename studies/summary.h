@@ -42,6 +42,24 @@ nlohmann::json provenance_json(const Config& input, std::optional<unsigned long>
 // {"file", "hash"} where a job's input is a set of recordings.
 std::string provenance_text(const nlohmann::json& provenance);
 
+// A recording of a job's input (core/recording.h): its csv and toml with the FNV-1a hashes of
+// their text ("" when it was not read from files).
+struct RecordingFiles {
+  std::string csv, csv_hash, toml, toml_hash;
+};
+
+// The "recordings" array of a provenance (the key provenance_text lists): one {"file", "hash",
+// "toml", "toml_hash"} per recording, a hash null when it has none.
+nlohmann::json recordings_provenance_json(const std::vector<RecordingFiles>& recordings);
+
+// The provenance of a job whose input is a set of recordings rather than one config (`paa
+// diagnose`): the keys of provenance_json above with "input" the set's name (`input`, e.g. its
+// folder), "input_hash" the Fnv64 over the recordings' csv and toml hashes in order (null when
+// one has none), "overrides" [] (no --set), and "recordings" (recordings_provenance_json).
+nlohmann::json provenance_json(const std::string& input,
+                               const std::vector<RecordingFiles>& recordings,
+                               std::optional<unsigned long> seed = {});
+
 // The effects switched on ([effects.<id>] tables, core/effects.h) by id and parameter
 // ({"viscous_friction": {"damping": 200}}; {} for the baseline model), and the same as text
 // for people ("viscous_friction (damping = 200 N s/m)"; "none: the baseline MODEL.md model").
