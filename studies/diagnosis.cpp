@@ -88,6 +88,48 @@ std::vector<double> smooth_quadratic(const std::vector<double>& t, const std::ve
   return out;
 }
 
+namespace {
+
+// Variance about zero of differences, with the largest 1 % left out (relay switching and
+// sensor spikes are rare and large; trimming a normal sample's top 1 % of |x| scales its mean
+// square by kTrim1, corrected here). Assumption: 1 % trimming keeps the efficiency of the mean
+// square (a MAD-based variance measured 17 % high at rho 0.7 on 20000 samples: too noisy).
+double robust_variance(std::vector<double> v) {
+  if (v.size() < 8) return 0.0;
+  for (double& x : v) x = x * x;
+  const size_t keep = v.size() - v.size() / 100;
+  std::nth_element(v.begin(), v.begin() + (keep - 1), v.end());
+  double sum = 0.0;
+  for (size_t i = 0; i < keep; ++i) sum += v[i];
+  // E[x^2 | |x| < z sigma] / sigma^2 for a normal x, z = 2.5758 (the 99.5 % point):
+  // 1 - 2 z phi(z) / 0.99 = 0.92476.
+  constexpr double kTrim1 = 0.92476;
+  return sum / static_cast<double>(keep) / kTrim1;
+}
+
+}  // namespace
+
+double smoothed_noise_sd(const std::vector<double>& residual, int w) {
+  const size_t n = residual.size();
+  if (n < 16 || w < 1) return 0.0;
+  std::vector<double> d1, d2;
+  d1.reserve(n);
+  d2.reserve(n);
+  for (size_t i = 2; i < n; ++i) {
+    d1.push_back(residual[i] - residual[i - 1]);
+    d2.push_back(residual[i] - residual[i - 2]);
+  }
+  const double v1 = robust_variance(std::move(d1)), v2 = robust_variance(std::move(d2));
+  if (!(v1 > 0.0)) return 0.0;
+  const double rho = std::clamp(v2 / v1 - 1.0, 0.0, 0.95);  // 1 + rho = v2 / v1
+  const double sigma2 = v1 / (2.0 * (1.0 - rho));
+  // Variance of the mean of w consecutive AR(1) samples: sigma^2 / w * F_w.
+  const double wd = static_cast<double>(w);
+  const double f = (1.0 + rho) / (1.0 - rho) -
+                   2.0 * rho * (1.0 - std::pow(rho, wd)) / (wd * (1.0 - rho) * (1.0 - rho));
+  return std::sqrt(sigma2 * std::max(f, 1.0) / wd);
+}
+
 std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
                                          const std::vector<double>& residual, double noise,
                                          const WindowOptions& opt) {
@@ -104,10 +146,24 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
     const int a2 = std::max(0, b - w);
     smooth[i] = (prefix[b] - prefix[a2]) / (b - a2);
   }
-  // White noise: the smoothed residual has standard deviation noise / sqrt(w). A window starts
-  // where |smooth| exceeds `level`, extends (hysteresis) while it stays above level / 2 with
-  // the same sign, and windows of one sign closer than w samples are merged.
-  const double level = opt.threshold * noise / std::sqrt(static_cast<double>(w));
+  // The smoothed residual's standard deviation where the model is right: noise / sqrt(w) for
+  // white noise, more for coloured noise (a real stand's filters and drifts; the proof's AR(1)
+  // noise). The noise's lag-1 correlation rho and its marginal sigma are read from the lag-1 and
+  // lag-2 differences of the residual, which a slow mismatch (the structure looked for, at
+  // least w samples long) hardly enters: for AR(1) noise var(r_i - r_i-1) = 2 sigma^2 (1 - rho),
+  // var(r_i - r_i-2) = 2 sigma^2 (1 - rho^2) (robust variances: MAD). Assumption: the noise is
+  // AR(1)-like at the smoothing's scale; the correction only ever raises the level (rho < 0 or
+  // a sigma below `noise` count as white noise at `noise`).
+  const double white = noise / std::sqrt(static_cast<double>(w));
+  const double smoothed_sd = std::max(white, smoothed_noise_sd(residual, w));
+  // A window starts where |smooth| exceeds `level` (white noise: the smoothed residual has
+  // standard deviation noise / sqrt(w)), extends (hysteresis) while it stays above level / 2
+  // with the same sign, and windows of one sign closer than w samples are merged. The search
+  // for effects keeps the white-noise level (a coloured-noise level measured 7 of 20 right
+  // names against 18 of 20 on results/diagnosis/fdr.md's sets); the verdict counts the colour
+  // (MismatchWindow::size_in_smoothed_noise).
+  const double level = opt.threshold * white;
+  const double noise_equivalent = smoothed_sd * std::sqrt(static_cast<double>(w));
   struct Run {
     int a, b, sign;
   };
@@ -142,6 +198,7 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
     win.t_end = t[r.b];
     win.size = peak;
     win.size_in_noise = peak / noise;
+    win.size_in_smoothed_noise = peak / noise_equivalent;
     out.push_back(win);
   }
   return out;
@@ -1483,8 +1540,11 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   // Unexplained: a remaining window whose bias an engineer sees on the plot (above
   // `unexplained_size` noise sigmas); smaller structured windows are listed but not decisive.
   rep.unexplained = false;
+  // The size is counted in the noise as the smoothing sees it (coloured noise: a larger sigma,
+  // MismatchWindow::size_in_smoothed_noise), so that a stand's coloured noise alone is not a
+  // finding.
   for (const MismatchWindow& w : rep.remaining)
-    if (w.size_in_noise >= opt.windows.unexplained_size) rep.unexplained = true;
+    if (w.size_in_smoothed_noise >= opt.windows.unexplained_size) rep.unexplained = true;
 
   // Traces for the plots.
   ModelPoint calibrated_point = nominal;
@@ -1533,7 +1593,8 @@ nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
                  {"t_end", w.t_end},
                  {"phase", w.phase},
                  {"size", w.size},
-                 {"size_in_noise", w.size_in_noise}});
+                 {"size_in_noise", w.size_in_noise},
+                 {"size_in_smoothed_noise", w.size_in_smoothed_noise}});
   }
   return a;
 }

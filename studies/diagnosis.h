@@ -71,10 +71,10 @@ std::vector<double> smooth_quadratic(const std::vector<double>& t, const std::ve
 
 struct WindowOptions {
   int smoothing_points = 15;  // [-] w: moving-average length and minimum window length
-  double threshold = 4.0;     // [-] |smoothed residual| > threshold * noise / sqrt(w)
+  double threshold = 4.0;     // [-] |smoothed residual| > threshold * its noise sd (find_windows)
   // [-] a window of the final model makes the verdict "unexplained" when its peak smoothed
-  // residual exceeds this many noise sigmas (a bias an engineer sees on the plot); smaller
-  // structured windows are reported but do not decide.
+  // residual exceeds this many noise sigmas (size_in_smoothed_noise) (a bias an engineer sees on
+  // the plot); smaller structured windows are reported but do not decide.
   double unexplained_size = 2.0;
 };
 
@@ -86,11 +86,23 @@ struct MismatchWindow {
   std::string phase;           // e.g. "valve closed, compression"
   double size = 0.0;           // [channel unit] largest |smoothed residual| inside the window
   double size_in_noise = 0.0;  // [-] size / noise
-  double mismatch = 0.0;       // [-] sum over its samples of (smoothed residual / noise)^2
+  // [-] size / the noise's white equivalent, sqrt(w) x the smoothed noise's standard deviation
+  // (smoothed_noise_sd; the channel's noise for white noise, more for coloured noise): the size
+  // the verdict "unexplained" is decided on
+  double size_in_smoothed_noise = 0.0;
+  double mismatch = 0.0;  // [-] sum over its samples of (smoothed residual / noise)^2
 };
 
+// The standard deviation of the w-sample moving average of a residual's noise, for AR(1)-like
+// noise: its lag-1 correlation and marginal sigma from the robust variances of the residual's
+// lag-1 and lag-2 differences (a slow mismatch hardly enters them). 0 when it cannot be told
+// (fewer than 16 samples).
+double smoothed_noise_sd(const std::vector<double>& residual, int w);
+
 // The windows of a residual (model - measured) at times t where it is larger than noise and
-// structured (see WindowOptions), sorted by time; recording, channel and phase left empty.
+// structured (see WindowOptions), sorted by time; recording, channel and phase left empty. The
+// level is threshold x noise / sqrt(w); each window's size is also counted against
+// max(noise / sqrt(w), smoothed_noise_sd(residual, w)) (size_in_smoothed_noise).
 std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
                                          const std::vector<double>& residual, double noise,
                                          const WindowOptions& options = {});

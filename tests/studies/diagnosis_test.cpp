@@ -39,6 +39,72 @@ TEST(EstimateNoise, RecoversSigmaOfWhiteNoiseOnASmoothSignal) {
   }
 }
 
+// AR(1) noise e_i = rho e_i-1 + u_i of marginal sigma: the w-sample mean's spread is
+// sigma sqrt(F_w / w), F_w = (1+rho)/(1-rho) - 2 rho (1 - rho^w) / (w (1-rho)^2).
+std::vector<double> ar1_noise(std::mt19937_64& rng, int n, double rho, double sigma) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> e(n);
+  double x = sigma * g(rng);
+  for (int i = 0; i < n; ++i) {
+    e[i] = x;
+    x = rho * x + sigma * std::sqrt(1.0 - rho * rho) * g(rng);
+  }
+  return e;
+}
+
+double ar1_mean_sd(double rho, double sigma, int w) {
+  const double f = (1.0 + rho) / (1.0 - rho) -
+                   2.0 * rho * (1.0 - std::pow(rho, w)) / (w * (1.0 - rho) * (1.0 - rho));
+  return sigma * std::sqrt(f / w);
+}
+
+TEST(SmoothedNoiseSd, RecoversTheSpreadOfTheMeanOfColouredNoiseBesideASlowMismatch) {
+  std::mt19937_64 rng(5);
+  constexpr int kW = 15;
+  // 10 % on 20000 samples: the MAD-based variances' sampling error is about 1-2 %, the rest is
+  // room for the mismatch's own differences.
+  constexpr double kTolerance = 0.10;
+  for (double rho : {0.0, 0.3, 0.7}) {
+    std::vector<double> e = ar1_noise(rng, 20000, rho, 2.0);
+    const double exact = ar1_mean_sd(rho, 2.0, kW);
+    EXPECT_NEAR(smoothed_noise_sd(e, kW) / exact, 1.0, kTolerance) << "rho " << rho;
+    // A slow mismatch of 3 sigma (period 400 samples) hardly enters the differences.
+    for (size_t i = 0; i < e.size(); ++i) e[i] += 6.0 * std::sin(2.0 * M_PI * i / 400.0);
+    EXPECT_NEAR(smoothed_noise_sd(e, kW) / exact, 1.0, kTolerance) << "rho " << rho << " + slow";
+  }
+}
+
+TEST(FindWindows, ColouredNoiseAloneIsNotDecisiveOnceItsColourIsCountedAndABiasStillIs) {
+  std::mt19937_64 rng(13);
+  const double sigma = 2.0;
+  for (double rho : {0.5, 0.75}) {
+    std::vector<double> t(20000), e = ar1_noise(rng, 20000, rho, sigma);
+    for (size_t i = 0; i < t.size(); ++i) t[i] = i * 1e-3;
+    // `noise` as the 5-point estimator gives it on such noise (it sees the fast part only).
+    const double noise = estimate_noise(t, e);
+    const WindowOptions wo;
+    int white_decisive = 0;
+    for (const MismatchWindow& w : find_windows(t, e, noise, wo)) {
+      EXPECT_LT(w.size_in_smoothed_noise, wo.unexplained_size)
+          << "rho " << rho << " at " << w.t_start;
+      EXPECT_LE(w.size_in_smoothed_noise, w.size_in_noise);
+      white_decisive += w.size_in_noise >= wo.unexplained_size;
+    }
+    // Counted as white noise, the same noise gives decisive windows: the colour matters.
+    EXPECT_GT(white_decisive, 0) << "rho " << rho;
+    // A bias of 4 smoothed-noise spreads over 0.3 s is a window.
+    const double bias = 4.0 * ar1_mean_sd(rho, sigma, wo.smoothing_points) *
+                        std::sqrt(static_cast<double>(wo.smoothing_points));
+    for (size_t i = 0; i < t.size(); ++i)
+      if (t[i] > 10.0 && t[i] < 10.3) e[i] += bias;
+    bool found = false;
+    for (const MismatchWindow& w : find_windows(t, e, noise, wo))
+      found =
+          found || (w.t_start < 10.1 && w.t_end > 10.2 && w.size_in_noise >= wo.unexplained_size);
+    EXPECT_TRUE(found) << "rho " << rho;
+  }
+}
+
 TEST(FindWindows, FindsAPlantedBumpAndNothingInPureNoise) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> g(0.0, 1.0);
