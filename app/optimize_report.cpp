@@ -125,8 +125,24 @@ std::string schedule_note(const OptimizationResult& r) {
   return s;
 }
 
+// The local stage's starts (issue 12 item 6, the spread of optima): where each began and what
+// its own evaluations reached.
+json starts_json(const OptimizationResult& r) {
+  json starts = json::array();
+  for (const StartResult& s : r.starts) {
+    starts.push_back({{"start", point_json(s.start, r.mode == ThresholdMode::kFixed)},
+                      {"design", point_json(s.point, r.mode == ThresholdMode::kFixed)},
+                      {"objective", s.evaluation.objective},
+                      {"feasible", s.evaluation.feasible},
+                      {"violation", s.evaluation.violation},
+                      {"evaluations", s.evaluations}});
+  }
+  return starts;
+}
+
 json mode_json(const OptimizationResult& r, const DesignEvaluation& cv) {
   return json{{"design", point_json(r.point, r.mode == ThresholdMode::kFixed)},
+              {"starts", starts_json(r)},
               {"force_refs", r.force_refs},
               {"evaluation", evaluation_json(r.evaluation)},
               {"cvode_check", evaluation_json(cv)},
@@ -259,12 +275,45 @@ std::string speeds_text(const std::vector<double>& speeds) {
   return s;
 }
 
+// Multistart (issue 12 item 6): each start of the local stage of the designs' optimisation (the
+// last robust round's) and what it reached, per mode, with the spread of the optima.
+std::string md_multistart(const OptimizeResult& res) {
+  std::ostringstream md;
+  md << "### Multistart: the spread of optima\n\n"
+        "The local stage starts from several distinct best points of the global stage (more than "
+        "0.05 apart on the unit cube); the design is the best any start reached. Per start, "
+        "the best its own evaluations reached (the optimisation that made the designs, on its "
+        "working set of cases):\n\n";
+  MarkdownTable t({"mode", "start", "objective", "feasible", "evaluations"});
+  for (const OptimizationResult* r : {&res.robust.fixed, &res.robust.adaptive}) {
+    const char* mode = r->mode == ThresholdMode::kFixed ? "fixed" : "adaptive";
+    double lo = 0.0, hi = 0.0;
+    int feasible = 0;
+    for (size_t i = 0; i < r->starts.size(); ++i) {
+      const StartResult& s = r->starts[i];
+      t.add_row({mode, std::to_string(i + 1), fx(s.evaluation.objective, 4),
+                 s.evaluation.feasible ? "yes" : "no", std::to_string(s.evaluations)});
+      if (!s.evaluation.feasible) continue;
+      lo = feasible == 0 ? s.evaluation.objective : std::min(lo, s.evaluation.objective);
+      hi = feasible == 0 ? s.evaluation.objective : std::max(hi, s.evaluation.objective);
+      ++feasible;
+    }
+    md << fmt::format(
+        "- {}: {} starts, {} feasible{}.\n", mode, r->starts.size(), feasible,
+        feasible > 0 ? fmt::format(", objective {:.4f} to {:.4f} (spread {:.4f})", lo, hi, hi - lo)
+                     : std::string());
+  }
+  md << "\n" << t.str() << "\n";
+  return md.str();
+}
+
 // The problem, the optimiser and the measured comparison of the global stage.
 std::string md_problem_and_optimiser(const OptimizeResult& res) {
   const DesignProblem& problem = res.problem();
   const OptimizerSettings& fixed_s = res.fixed_settings;
   std::ostringstream md;
   md << "# Design optimisation: `paa optimize`\n\n";
+  md << provenance_text(provenance_json(problem.base, res.spec.seed)) << "\n\n";
   md << fmt::format(
       "Problem: {}. Body mass {} kg; impact speeds {} m/s ({} points); limits: stroke {} mm, "
       "peak deceleration {} m/s^2 ({} g), peak chamber pressure {} MPa (absolute). "
@@ -286,12 +335,12 @@ std::string md_problem_and_optimiser(const OptimizeResult& res) {
       "objective, LN_COBYLA polish ({} / {} evaluations) with one inequality per speed and "
       "limit; fixed mode: from each of the {} best distinct global points a 1-D force_ref scan ({} "
       "evaluations) then COBYLA, and a last scan of the best. Adaptive mode: force_ref "
-      "chosen per speed by an inner 1-D search (scan + 2 refinement rounds + golden section). "
-      "Seed {}.\n\n",
+      "chosen per speed by an inner 1-D search (scan + 2 refinement rounds + golden section), "
+      "COBYLA from each of the {} best distinct global points. Seed {}.\n\n",
       res.robust.fixed.global_algorithm, fixed_s.global_evaluations,
       res.adaptive_settings.global_evaluations, fixed_s.local_evaluations,
       res.adaptive_settings.local_evaluations, fixed_s.starts, fixed_s.scan_evaluations,
-      res.spec.seed);
+      res.adaptive_settings.starts, res.spec.seed);
   md << "The global stage is chosen by measurement: the table below runs the fixed mode with "
         "each NLopt global algorithm at the same budgets (the stochastic ones at three seeds). "
      << comparison_spread(res.comparison) << ".\n\n";
@@ -299,6 +348,7 @@ std::string md_problem_and_optimiser(const OptimizeResult& res) {
      << comparison_table(res.comparison)
      << "\n\"best after global\": the best design of the global stage alone, before COBYLA and "
         "the force_ref scan.\n\n";
+  md << md_multistart(res);
   return md.str();
 }
 

@@ -110,6 +110,7 @@ void write_tradeoffs(const TradeoffResult& r, const std::string& dir, bool plots
   CsvTable dec({"deceleration_limit [g]", "fixed_objective [-]", "adaptive_objective [-]"});
   CsvTable str({"stroke_limit [mm]", "fixed_objective [-]", "adaptive_objective [-]"});
   std::string md = "# What each limit buys (paa tradeoffs)\n\n";
+  md += provenance_text(provenance_json(r.input, r.seed)) + "\n\n";
   md += fmt::format(
       "Written by `{}`. Problem: {}; seed {}; {} s. Each point is the problem with one limit "
       "replaced, optimised as `paa optimize` optimises it (nominal round, then robust rounds "

@@ -11,7 +11,10 @@ PAA=./build/paa
 SRC=${1:-../shared/data/mbari}
 STEM=FrictionIDMovesWithBiasCurr
 OUT=results/diagnosis/real
-WORK=$(mktemp -d)
+# A fixed relative work folder (not mktemp): the reports' provenance names the recordings'
+# folder, so a rerun writes the same text.
+WORK=build/diagnosis-real-work
+rm -rf "$WORK"
 trap 'rm -rf "$WORK"' EXIT
 mkdir -p "$WORK/whole" "$WORK/first" "$WORK/second"
 cp "$SRC/$STEM.csv" "$SRC/$STEM.toml" "$WORK/whole/"

@@ -1765,6 +1765,7 @@ std::string per_recording_markdown(const DiagnosisReport& r) {
 
 std::string report_markdown(const DiagnosisReport& r) {
   std::string s = "# Diagnosis\n\n**Verdict.** " + r.verdict + "\n\n";
+  s += provenance_text(provenance_json(r.input, r.inputs)) + "\n\n";
   s += fmt::format("Recordings: {}. Samples N = {}; {} simulations in {:.1f} s.\n\n",
                    fmt::join(r.recordings, ", "), r.samples, r.simulations, r.seconds);
   s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"

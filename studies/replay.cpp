@@ -21,15 +21,20 @@ namespace paa {
 
 namespace {
 
-std::string replay_json(const ReplayResult& r, const std::string& model_path) {
-  nlohmann::json j;
-  j["format"] = "paa-replay/1";
-  // The model file is the input (as every config's provenance), the recording beside it.
+// The model file is the input (as every config's provenance), the recording beside it.
+nlohmann::json replay_provenance(const ReplayResult& r, const std::string& model_path) {
   Config model;
   model.source = r.model_source.empty() ? model_path : r.model_source;
   model.source_hash = r.model_hash;
-  j["provenance"] = provenance_json(model);
-  j["provenance"]["recordings"] = recordings_provenance_json({r.recording_files});
+  nlohmann::json p = provenance_json(model);
+  p["recordings"] = recordings_provenance_json({r.recording_files});
+  return p;
+}
+
+std::string replay_json(const ReplayResult& r, const std::string& model_path) {
+  nlohmann::json j;
+  j["format"] = "paa-replay/1";
+  j["provenance"] = replay_provenance(r, model_path);
   j["model"] = model_path;
   j["recording"] = r.recording;
   j["ok"] = r.ok;
@@ -45,6 +50,7 @@ std::string replay_json(const ReplayResult& r, const std::string& model_path) {
 
 std::string replay_markdown(const ReplayResult& r, const std::string& model_path) {
   std::string s = fmt::format("# Replay of {} on {}\n\n", r.recording, model_path);
+  s += provenance_text(replay_provenance(r, model_path)) + "\n\n";
   if (!r.ok) return s + "**Failed:** " + r.failure + "\n";
   s += "| channel | RMSE | noise (1 sigma, from the data) | samples |\n|---|---|---|---|\n";
   for (const auto& [ch, v] : r.rmse)

@@ -50,8 +50,17 @@ inline std::string read_text(const fs::path& path) {
 // The most significant digits of any number written in `text` (a run of digits with at most
 // one '.', leading zeros not counted, an integer's trailing zeros not counted, an exponent not
 // counted; digits inside a name such as "tri_300N" count as a number too). A float artefact
-// ("8.846200000000001e-05") or a 17-digit number has 16 or 17; table_number() writes 4.
-inline int max_significant_digits(const std::string& text) {
+// ("8.846200000000001e-05") or a 17-digit number has 16 or 17; table_number() writes 4. The
+// provenance paragraph ("Made by paa ...", studies/summary.h provenance_text) is left out: its
+// commit and FNV-1a hashes are hexadecimal names, not numbers.
+inline int max_significant_digits(const std::string& all) {
+  std::string text;
+  for (size_t a = 0; a < all.size();) {
+    size_t b = all.find('\n', a);
+    b = b == std::string::npos ? all.size() : b + 1;
+    if (all.compare(a, 8, "Made by ") != 0) text.append(all, a, b - a);
+    a = b;
+  }
   int most = 0;
   size_t i = 0;
   while (i < text.size()) {

@@ -135,6 +135,18 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   const std::string md = read_file((dir / "out" / "report.md").string());
   EXPECT_NE(md.find("## Robust design"), std::string::npos);
   EXPECT_NE(md.find("## The ideal relay against the controller as built"), std::string::npos);
+  // Multistart in both modes (issue 12 item 6): each start's best in the JSON and the table, no
+  // start better than the design.
+  EXPECT_NE(md.find("### Multistart: the spread of optima"), std::string::npos);
+  for (const char* mode : {"fixed", "adaptive"}) {
+    const nlohmann::json& starts = r[mode]["starts"];
+    ASSERT_GE(starts.size(), 1u) << mode;
+    for (const nlohmann::json& s : starts) {
+      EXPECT_GT(s["evaluations"].get<long>(), 0) << mode;
+      if (s["feasible"].get<bool>() && r[mode]["evaluation"]["feasible"].get<bool>())
+        EXPECT_LE(s["objective"].get<double>(), r[mode]["evaluation"]["objective"].get<double>());
+    }
+  }
   EXPECT_EQ(c.controller.force_ref, r["fixed"]["design"]["force_ref"].get<double>());
   EXPECT_EQ(c.device.valve_area, r["fixed"]["design"]["valve_area"].get<double>());
   // The adaptive design's schedule run by `paa simulate --speeds` reproduces the report's rows
