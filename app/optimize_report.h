@@ -16,8 +16,9 @@
 // figures (core/text.h table_number) in g, mm, MPa, cm^3, mm^2 (the unit in the header), the
 // objective, absorbed fraction and efficiency with 4 fixed decimals. The plots draw the limits
 // (stroke on stroke_vs_speed and both force-stroke plots, deceleration on
-// deceleration_vs_speed), their keys outside the plot area. Output errors throw std::runtime_error naming the
-// file. The result must be of status kDone or kNoFeasibleDesign (a programmer error otherwise).
+// deceleration_vs_speed), their keys outside the plot area. Output errors throw std::runtime_error
+// naming the file. The result must be of status kDone or kNoFeasibleDesign (a programmer error
+// otherwise).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -77,6 +77,21 @@ std::string reach_note(const TradeoffResult& r, const TradeoffPoint& p, bool ada
   const double b = (adaptive ? best->adaptive : best->fixed).objective;
   // 1e-6: far above the figures' rounding, far below a difference a designer acts on.
   if (!(m.objective < b - 1e-6)) return "";
+  // The tighter design was evaluated on this point's problem (carry_tighter_designs): a looser
+  // limit admits it, but this point's working set of worst cases is its own.
+  if (m.checked_from > 0.0) {
+    TradeoffPoint from = p;
+    from.limit = m.checked_from;
+    if (!m.checked_feasible)
+      return fmt::format(
+          " (below {:.4f} at the tighter {}, whose design breaks a limit on this point's worst "
+          "cases: the two robust searches found different worst cases)",
+          b, limit_text(*best));
+    return fmt::format(
+        " (below {:.4f} at the tighter {}, whose design reaches {:.4f} on this point's worst "
+        "cases: the two robust searches found different worst cases)",
+        b, limit_text(*best), m.checked_objective);
+  }
   return fmt::format(
       " (below {:.4f} at the tighter {}, whose design keeps this limit too: "
       "the optimiser's reach)",

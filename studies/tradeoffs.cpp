@@ -63,15 +63,22 @@ void carry_tighter_designs(TradeoffResult* r, unsigned threads) {
   for (TradeoffPoint& k : r->points) {
     if (!k.infeasible.empty()) continue;
     const DesignEvaluator evaluator(k.problem, threads, IntegratorKind::kFast);
-    for (const TradeoffPoint& j : r->points) {
-      if (j.axis != k.axis || !(j.limit < k.limit)) continue;
-      for (const bool adaptive : {false, true}) {
+    for (const bool adaptive : {false, true}) {
+      TradeoffMode& to = adaptive ? k.adaptive : k.fixed;
+      double best_own = 0.0;  // the checked design's own objective (at its tighter limit)
+      for (const TradeoffPoint& j : r->points) {
+        if (j.axis != k.axis || !(j.limit < k.limit)) continue;
         const TradeoffMode& from = adaptive ? j.adaptive : j.fixed;
-        TradeoffMode& to = adaptive ? k.adaptive : k.fixed;
         if (!from.holds) continue;
         const DesignEvaluation e = adaptive
                                        ? evaluator.evaluate_schedule(from.point, from.force_refs)
                                        : evaluator.evaluate_fixed(from.point);
+        if (to.checked_from == 0.0 || from.own_objective > best_own) {
+          best_own = from.own_objective;
+          to.checked_from = j.limit;
+          to.checked_feasible = e.feasible;
+          to.checked_objective = e.objective;
+        }
         if (!e.feasible || (to.feasible && !(e.objective > to.objective))) continue;
         to.feasible = to.holds = true;  // it held at the tighter limit's worst cases
         to.objective = e.objective;
@@ -98,6 +105,11 @@ nlohmann::json mode_json(const TradeoffMode& m) {
   }
   j["objective"] = m.objective;
   j["own_objective"] = m.own_objective;
+  if (m.checked_from > 0.0) {
+    j["tighter_design_checked"] = {{"limit", m.checked_from},
+                                   {"feasible", m.checked_feasible},
+                                   {"objective", m.checked_objective}};
+  }
   j["carried_from_limit"] =
       m.carried_from > 0.0 ? nlohmann::json(m.carried_from) : nlohmann::json();
   nlohmann::json x;

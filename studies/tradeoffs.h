@@ -52,6 +52,12 @@ struct TradeoffMode {
   // optimisation reached.
   double carried_from = 0.0;
   double own_objective = 0.0;
+  // The best tighter design of the axis that holds (by its own objective), evaluated on this
+  // point's problem (its working set of worst cases, which differs from the tighter point's):
+  // its limit (0: none checked), whether it keeps every limit here, and its objective here.
+  double checked_from = 0.0;
+  bool checked_feasible = false;
+  double checked_objective = 0.0;
 };
 
 struct TradeoffPoint {

@@ -7,6 +7,6 @@ set xlabel 'impact speed [m/s]'
 set ylabel 'force_ref [N]'
 set grid
 set autoscale xfix
-set key top right
-plot 'speeds.csv' using (column('speed')):(column('adaptive_force_ref')) with linespoints lw 1.5 title 'adaptive schedule', \
-     'speeds.csv' using (column('speed')):(column('fixed_force_ref')) with lines lw 1.5 title 'fixed threshold'
+set key outside right top
+plot 'speeds.csv' using (column('speed [m/s]')):(column('adaptive_force_ref [N]')) with linespoints lw 1.5 title 'adaptive schedule', \
+     'speeds.csv' using (column('speed [m/s]')):(column('fixed_force_ref [N]')) with lines lw 1.5 title 'fixed threshold'

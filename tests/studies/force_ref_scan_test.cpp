@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "core/text.h"
 #include "studies/io.h"
@@ -92,43 +93,45 @@ TEST(ForceRefScan, TheStepShrinksWithTheHysteresis) {
   EXPECT_NEAR(small.step_fast.value(), small.step_cvode.value(), 1e-5);
 }
 
-// The committed results/kernel/force_ref_scan.md (`paa force-ref-scan --out results/kernel`):
+// The committed results/kernel/force_ref_scan.csv (`paa force-ref-scan --out results/kernel`):
 // its boundaries recomputed, the closed-valve peak |F_gas| of the optimiser's own evaluation at
-// the problem's initial point per speed (what run_force_ref_scan starts from), within the
-// table's 6 decimals.
+// the problem's initial point per speed (what run_force_ref_scan starts from). Each "full" row
+// holds force_ref and its offset from the opening threshold F* = peak - dF, so
+// peak = force_ref - offset + dF; the CSV's numbers round-trip (format_number), so the only
+// difference is that subtraction's rounding (1e-9 N).
 TEST(ForceRefScan, CommittedBoundariesAreReproduced) {
   const DesignProblem p = ideal_relay_design_problem();
   const DesignEvaluator fast(p, 1, IntegratorKind::kFast);
   DesignPoint closed = initial_point(p);
   closed[kVarForceRef] = 1e12;  // [N] the relay never opens
   const std::vector<std::string> lines =
-      text_lines(read_file(testing::source_path("results/kernel/force_ref_scan.md").string()));
-  int checked = 0;
-  for (const std::string& line : lines) {
-    if (line.rfind("## ", 0) == 0) break;  // the boundaries' table is the first one
-    if (line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2])))
-      continue;
+      text_lines(read_file(testing::source_path("results/kernel/force_ref_scan.csv").string()));
+  ASSERT_FALSE(lines.empty());
+  std::vector<std::string> header;
+  ASSERT_TRUE(split_csv_line(lines[0], &header));
+  auto column = [&header](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t series = column("series"), speed_col = column("speed [m/s]"),
+               force_ref = column("force_ref [N]"), offset = column("offset [N]");
+  std::set<double> checked;
+  for (size_t i = 1; i < lines.size(); ++i) {
     std::vector<std::string> cells;
-    std::string cell;
-    for (char ch : line.substr(1)) {
-      if (ch == '|') {
-        cells.push_back(cell);
-        cell.clear();
-      } else {
-        cell += ch;
-      }
-    }
-    if (cells.size() < 3) continue;
-    const double speed = std::stod(cells[0]);
+    ASSERT_TRUE(split_csv_line(lines[i], &cells)) << lines[i];
+    if (cells[series] != "full") continue;
+    const double speed = std::stod(cells[speed_col]);
+    if (checked.count(speed) > 0) continue;
     if (std::find(p.speeds.begin(), p.speeds.end(), speed) == p.speeds.end()) continue;
     const SpeedEvaluation e = fast.evaluate_speed(closed, speed);
-    ASSERT_TRUE(e.figures.peak_gas_force.has_value()) << line;
-    EXPECT_NEAR(*e.figures.peak_gas_force, std::stod(cells[1]), 1e-6) << line;  // 6 decimals
-    EXPECT_NEAR(*e.figures.peak_gas_force - closed[kVarHysteresis], std::stod(cells[2]), 1e-6)
-        << line;
-    ++checked;
+    ASSERT_TRUE(e.figures.peak_gas_force.has_value()) << lines[i];
+    const double peak =
+        std::stod(cells[force_ref]) - std::stod(cells[offset]) + closed[kVarHysteresis];
+    EXPECT_NEAR(*e.figures.peak_gas_force, peak, 1e-9) << lines[i];
+    checked.insert(speed);
   }
-  EXPECT_EQ(checked, static_cast<int>(p.speeds.size()));
+  EXPECT_EQ(checked.size(), p.speeds.size());
 }
 
 }  // namespace

@@ -1,14 +1,11 @@
-set terminal pngcairo size 900,600 noenhanced font ',11'
+set terminal pngcairo size 900,500 noenhanced font ',11'
 set output 'morris_stroke_used.png'
 
-set title 'Morris: stroke_used'
-set ylabel 'stroke_used per parameter range'
-set style data histograms
-set style histogram errorbars gap 2 lw 1
-set style fill solid 0.7 border -1
-set boxwidth 0.9
-set xtics rotate by -30 noenhanced
-set grid ytics
-set yrange [0:*]
-set key top right
-plot 'morris_stroke_used.dat' using 2:3:4:xtic(1) title 'mu*', 'morris_stroke_used.dat' using 5:6:7 title 'sigma'
+set title 'Morris mu* (sorted): stroke_used' noenhanced
+set xlabel 'mu* of stroke_used per full range of the parameter [mm]' noenhanced
+set ytics noenhanced
+set yrange [-0.6:5.6]
+set grid xtics
+set yzeroaxis lt -1 lw 1.5
+set key outside bottom center horizontal
+plot 'morris_stroke_used.dat' using ($2/2):($0+0):(0):2:($0+-0.4):($0+0.4):ytic(1) with boxxyerror fs solid 0.7 border -1 lc 1 title 'mu*', 'morris_stroke_used.dat' using 2:($0+0):3:4 with xerrorbars pt 7 ps 0.4 lw 1.5 lc rgb 'black' title '95 % interval'

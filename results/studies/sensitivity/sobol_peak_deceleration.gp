@@ -1,14 +1,11 @@
-set terminal pngcairo size 900,600 noenhanced font ',11'
+set terminal pngcairo size 900,500 noenhanced font ',11'
 set output 'sobol_peak_deceleration.png'
 
-set title 'Sobol indices: peak_deceleration'
-set ylabel 'index [-]'
-set style data histograms
-set style histogram errorbars gap 2 lw 1
-set style fill solid 0.7 border -1
-set boxwidth 0.9
-set xtics rotate by -30 noenhanced
-set grid ytics
-set yrange [0:*]
-set key top right
-plot 'sobol_peak_deceleration.dat' using 2:3:4:xtic(1) title 'first order S1', 'sobol_peak_deceleration.dat' using 5:6:7 title 'total ST'
+set title 'Sobol indices (sorted by ST): peak_deceleration' noenhanced
+set xlabel 'index of the variance of peak_deceleration [-]' noenhanced
+set ytics noenhanced
+set yrange [-0.6:5.6]
+set grid xtics
+set yzeroaxis lt -1 lw 1.5
+set key outside bottom center horizontal
+plot 'sobol_peak_deceleration.dat' using ($2/2):($0+-0.2):(0):2:($0+-0.4):($0+0):ytic(1) with boxxyerror fs solid 0.7 border -1 lc 1 title 'total ST', 'sobol_peak_deceleration.dat' using 2:($0+-0.2):3:4 with xerrorbars pt 7 ps 0.4 lw 1.5 lc rgb 'black' title '95 % interval', 'sobol_peak_deceleration.dat' using ($5/2):($0+0.20000000000000007):(0):5:($0+5.551115123125783e-17):($0+0.4000000000000001) with boxxyerror fs solid 0.7 border -1 lc 2 title 'first order S1', 'sobol_peak_deceleration.dat' using 5:($0+0.20000000000000007):6:7 with xerrorbars pt 7 ps 0.4 lw 1.5 lc rgb 'black' notitle

@@ -4,9 +4,9 @@ set datafile separator ','
 set datafile columnheaders
 set title 'Optimal force_ref against impact energy'
 set xlabel 'impact energy 1/2 M v0^2 [J]'
-set ylabel 'force [N]'
+set ylabel 'force_ref [N]'
 set grid
 set autoscale xfix
-set key top left
-plot 'thresholds.csv' using (column('impact_energy')):(column('force_ref')) with points lw 1.5 pt 7 ps 1.2 title 'optimal force_ref', \
-     'ideal_force.csv' using (column('energy')):(column('ideal_force')) with lines lw 1.5 title 'ideal M v0^2 / (2 stroke_limit)'
+set key outside bottom center horizontal
+plot 'thresholds.csv' using (column(3)):(column(6)) with points lw 1.5 pt 7 ps 1.2 title 'optimal force_ref', \
+     'ideal_force.csv' using (column(1)):(column(2)) with lines lw 1.5 title 'ideal M v0^2 / (2 stroke_limit)'

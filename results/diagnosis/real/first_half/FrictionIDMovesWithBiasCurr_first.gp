@@ -1,14 +1,17 @@
-set terminal pngcairo size 1200,440 noenhanced font ',11'
+set terminal pngcairo size 1400,840 noenhanced font ',11'
 set output 'FrictionIDMovesWithBiasCurr_first.png'
 set datafile separator ','
 set datafile columnheaders
 set grid
-set key top right font ',9'
-set multiplot layout 2,2 title 'FrictionIDMovesWithBiasCurr_first.csv: measured, baseline and final model; residuals (model - measured) with mismatch windows shaded'
+set lmargin 11
+set rmargin 3
+set key outside top center horizontal font ',9' samplen 2
+unset xlabel
+set xrange [0:199.98]
+set multiplot layout 3,2 title 'FrictionIDMovesWithBiasCurr_first.csv: model lines under the measured points (left), residuals model - measured with mismatch windows shaded (right)'
 unset object
 set ylabel 'p_C [kPa]'
-set xlabel 't [s]'
-plot 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+plot 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($2*0.001) every 17 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 77.62, graph 0 to 96.5, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 44.94, graph 0 to 77.5, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 3 rect from 171.58, graph 0 to 199.98, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
@@ -39,8 +42,7 @@ set ylabel 'residual p_C [kPa]'
 plot 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/FrictionIDMovesWithBiasCurr_first_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_D [kPa]'
-set xlabel 't [s]'
-plot 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+plot 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($2*0.001) every 17 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 47.5, graph 0 to 80.36, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 171.44, graph 0 to 199.98, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 3 rect from 95.56, graph 0 to 159.9, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
@@ -83,4 +85,15 @@ set object 39 rect from 160.86, graph 0 to 161.5, graph 1 fc rgb '#c0d0ff' fs so
 set object 40 rect from 148.4, graph 0 to 148.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/FrictionIDMovesWithBiasCurr_first_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set xlabel 't [s]'
+set ylabel 'z [mm]'
+plot 'traces/FrictionIDMovesWithBiasCurr_first_drive.csv' using 1:($2*1e3) with lines lw 1.2 lc rgb '#333333' title 'z of the drive (recorded)'
+set xlabel 't [s]'
+set ylabel 'valve [-]'
+set yrange [-0.15:1.15]
+set ytics ('closed' 0, 'open' 1)
+plot 'traces/FrictionIDMovesWithBiasCurr_first_drive.csv' using 1:3 with steps lw 5 lc rgb '#9ecae1' title 'model valve state', keyentry title '(no valve command recorded)'
+set autoscale y
+set ytics autofreq
 unset multiplot

@@ -1,14 +1,17 @@
-set terminal pngcairo size 1200,440 noenhanced font ',11'
+set terminal pngcairo size 1400,840 noenhanced font ',11'
 set output 'FrictionIDMovesWithBiasCurr.png'
 set datafile separator ','
 set datafile columnheaders
 set grid
-set key top right font ',9'
-set multiplot layout 2,2 title 'FrictionIDMovesWithBiasCurr.csv: measured, baseline and final model; residuals (model - measured) with mismatch windows shaded'
+set lmargin 11
+set rmargin 3
+set key outside top center horizontal font ',9' samplen 2
+unset xlabel
+set xrange [0:400]
+set multiplot layout 3,2 title 'FrictionIDMovesWithBiasCurr.csv: model lines under the measured points (left), residuals model - measured with mismatch windows shaded (right)'
 unset object
 set ylabel 'p_C [kPa]'
-set xlabel 't [s]'
-plot 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+plot 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 351.5, graph 0 to 358.42, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 337.2, graph 0 to 344.24, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 3 rect from 365.54, graph 0 to 372.46, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
@@ -107,8 +110,7 @@ set ylabel 'residual p_C [kPa]'
 plot 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/FrictionIDMovesWithBiasCurr_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_D [kPa]'
-set xlabel 't [s]'
-plot 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($2*0.001) with points pt 7 ps 0.25 lc rgb '#888888' title 'measured', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model'
+plot 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 299.48, graph 0 to 310.02, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 315.28, graph 0 to 324.8, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 3 rect from 282.08, graph 0 to 294.02, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
@@ -208,4 +210,15 @@ set object 96 rect from 145.36, graph 0 to 147.06, graph 1 fc rgb '#c0d0ff' fs s
 set object 97 rect from 141.48, graph 0 to 142.1, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
+unset object
+set xlabel 't [s]'
+set ylabel 'z [mm]'
+plot 'traces/FrictionIDMovesWithBiasCurr_drive.csv' using 1:($2*1e3) with lines lw 1.2 lc rgb '#333333' title 'z of the drive (recorded)'
+set xlabel 't [s]'
+set ylabel 'valve [-]'
+set yrange [-0.15:1.15]
+set ytics ('closed' 0, 'open' 1)
+plot 'traces/FrictionIDMovesWithBiasCurr_drive.csv' using 1:3 with steps lw 5 lc rgb '#9ecae1' title 'model valve state', keyentry title '(no valve command recorded)'
+set autoscale y
+set ytics autofreq
 unset multiplot
