@@ -1770,7 +1770,11 @@ std::string report_markdown(const DiagnosisReport& r) {
                    fmt::join(r.recordings, ", "), r.samples, r.simulations, r.seconds);
   s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"
        "|---|---|---|---|---|\n";
-  for (const auto& [ch, b] : r.baseline_rmse) {
+  for (const auto& entry : r.baseline_rmse) {
+    // Named copies, not structured bindings: C++20 lets a lambda capture a binding, clang 14
+    // (the fuzz build) does not.
+    const std::string& ch = entry.first;
+    const double b = entry.second;
     const double k = channel_display_scale(ch);
     auto at = [&](const std::map<std::string, double>& m) {
       return m.count(ch) ? finite_cell(k * m.at(ch)) : std::string("-");
