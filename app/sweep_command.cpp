@@ -1,11 +1,13 @@
 // sweep_command.cpp: `paa sweep STUDY.toml [--out DIR] [--threads N] [--restart] [--force]
 // [--throughput-report FILE]` (studies/sweep.h): the study read and its warnings, then either
-// the sweep (run_sweep with its reports, app/sweep_report.h) or the throughput measurement.
+// the sweep (run_sweep_in_folder with its reports, app/sweep_report.h) or the throughput
+// measurement.
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "app/commands.h"
@@ -15,6 +17,7 @@
 #include "studies/io.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"
+#include "studies/sweep_parts.h"
 #include "studies/work_estimate.h"
 
 namespace paa {
@@ -56,16 +59,30 @@ void sweep_command(const SweepArgs& a) {
     std::fprintf(stderr, "paa sweep: warning: %s\n", w.c_str());
   if (!a.throughput.empty()) return throughput_command(a, s);
   SweepRunOptions o;
-  o.out_dir = a.out;
   o.threads = a.threads;
-  o.restart = a.restart;
   o.force = a.force;
+  // The terminal's progress bar (rank 0), in points, made at the first chunk (when the points
+  // this run computes are known).
+  std::mutex progress_mutex;
+  std::unique_ptr<Progress> progress;
+  long shown = 0;
+  if (sweep_mpi_rank() == 0) {
+    o.on_progress = [&](long done, long total) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!progress) progress = std::make_unique<Progress>("paa sweep", total);
+      if (done > shown) progress->advance(done - shown), shown = done;
+    };
+  }
+  SweepFolderOptions f;
+  f.out_dir = a.out;
+  f.restart = a.restart;
   const int threads = a.threads > 0 ? a.threads : default_threads();
-  o.write_reports = [&s, threads](const std::string& dir, const std::string& merged,
+  f.write_reports = [&s, threads](const std::string& dir, const std::string& merged,
                                   const SweepRunReport& report) {
     write_sweep_reports(s, dir, merged, report, threads);
   };
-  const SweepRunReport r = run_sweep(s, o);
+  const SweepRunReport r = run_sweep_in_folder(s, o, f);
+  if (progress) progress->finish();
   if (!r.root) return;
   std::printf(
       "paa sweep: %ld points (%s%s), %ld simulated now in %.2f s on %d MPI rank(s), %ld/%ld "

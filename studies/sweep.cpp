@@ -354,10 +354,6 @@ std::vector<std::string> sweep_row(const SweepStudy& s, long index,
 
 namespace {
 
-std::string chunk_path(const std::string& dir, long c) {
-  return fmt::format("{}/parts/chunk_{:06d}.csv", dir, c);
-}
-
 std::string compute_chunk(const SweepStudy& s, const std::vector<std::vector<double>>& points,
                           long c) {
   CsvTable t(sweep_header(s));
@@ -382,7 +378,9 @@ ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<do
   return e;
 }
 
-int mpi_rank() {
+}  // namespace
+
+int sweep_mpi_rank() {
 #ifdef PAA_WITH_MPI
   int init = 0;
   PMPI_Initialized(&init);
@@ -394,7 +392,6 @@ int mpi_rank() {
 #endif
   return 0;
 }
-}  // namespace
 
 int sweep_mpi_size() {
 #ifdef PAA_WITH_MPI
@@ -411,88 +408,13 @@ int sweep_mpi_size() {
 
 namespace {
 
-// Makes DIR/parts hold the parts of the sweep with resume key `key`: kept when its study.hash
-// is that key; otherwise refused (without --restart) or replaced whole by a fresh folder that
-// holds only the key (built beside, then swapped in by two renames: a restart that fails half-way
-// leaves either the old parts with their own key or the fresh folder, never a mix).
-// Returns the refusal, "" when the parts folder is ready. Runs under the output folder's lock.
-std::string prepare_parts(const std::string& out_dir, const std::string& key, bool restart,
-                          const std::string& source) {
-  const fs::path out(out_dir);
-  const fs::path parts = out / "parts";
-  const fs::path key_file = parts / "study.hash";
-  std::error_code ec;
-  // Folders a killed restart left behind (nobody else holds the lock).
-  for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
-    if (e.path().filename().string().rfind(".paa-parts-", 0) == 0) fs::remove_all(e.path(), ec);
-  }
-  if (fs::exists(parts, ec)) {
-    std::string old;
-    if (fs::is_regular_file(key_file, ec)) {
-      const std::vector<std::string> lines = text_lines(read_file(key_file.string()));
-      if (!lines.empty()) old = lines.front();
-    }
-    if (old == key) return "";
-    if (!restart) {
-      return fmt::format(
-          "{}: holds the parts of {} (resume key {}; {} has {}: the study, a file it names or "
-          "the program differ); rerun with --restart to discard them, or choose another --out",
-          parts.string(), old.empty() ? "an unknown sweep (no study.hash)" : "another sweep",
-          old.empty() ? "none" : old, source, key);
-    }
-  }
-  const fs::path fresh = out / (".paa-parts-new-" + std::to_string(::getpid()));
-  const fs::path retired = out / (".paa-parts-old-" + std::to_string(::getpid()));
-  fs::create_directories(fresh, ec);
-  if (ec) throw std::runtime_error(fresh.string() + ": cannot create: " + ec.message());
-  write_file_atomic((fresh / "study.hash").string(), key + "\n");
-  if (fs::exists(parts, ec)) {
-    fs::rename(parts, retired, ec);
-    if (ec) throw std::runtime_error(parts.string() + ": cannot move aside: " + ec.message());
-  }
-  fs::rename(fresh, parts, ec);
-  if (ec) throw std::runtime_error(parts.string() + ": cannot move into place: " + ec.message());
-  fs::remove_all(retired, ec);
-  return "";
-}
-
-// Rank 0: the valid parts on disk into chunk_text; the others (absent, short, cut, foreign)
-// marked missing, an invalid one reported on stderr and counted.
-void read_parts(const SweepStudy& s, const std::string& out_dir,
-                const std::vector<std::vector<double>>& points, const std::string& header_line,
-                std::vector<std::string>* chunk_text, std::vector<char>* missing, long* rejected) {
-  for (long c = 0; c < static_cast<long>(missing->size()); ++c) {
-    const std::string path = chunk_path(out_dir, c);
-    std::error_code ec;
-    if (!fs::exists(path, ec)) {
-      (*missing)[c] = 1;
-      continue;
-    }
-    std::string text, why;
-    try {
-      text = read_file(path);
-      why = check_part(text, expected_part(s, points, header_line, c));
-    } catch (const std::runtime_error& e) {
-      why = e.what();
-    }
-    if (why.empty()) {
-      (*chunk_text)[c] = std::move(text);
-    } else {
-      (*missing)[c] = 1;
-      ++*rejected;
-      std::fprintf(stderr, "paa sweep: warning: %s: %s: not used, computed again\n", path.c_str(),
-                   why.c_str());
-    }
-  }
-}
-
 #ifdef PAA_WITH_MPI
-// Gather: every rank sends its (chunk, text) pairs to rank 0, which writes them; rank 0's
-// `computed` becomes the sum over the ranks.
-void gather_parts(const std::string& out_dir, const std::vector<long>& todo,
+// Gather: every rank sends its (chunk, text) pairs to rank 0, which gives them to the store;
+// rank 0's `computed` becomes the sum over the ranks.
+void gather_parts(SweepChunkStore& store, const std::vector<long>& todo,
                   const std::vector<std::string>& texts, std::vector<std::string>* chunk_text,
                   long* computed) {
-  const int rank = mpi_rank(), size = sweep_mpi_size();
+  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
   long total = 0;
   if (rank != 0) {
     long n = static_cast<long>(todo.size());
@@ -505,7 +427,7 @@ void gather_parts(const std::string& out_dir, const std::vector<long>& todo,
     PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
     return;
   }
-  for (long c : todo) write_file_atomic(chunk_path(out_dir, c), (*chunk_text)[c]);
+  for (long c : todo) store.save(c, (*chunk_text)[c]);
   for (int r = 1; r < size; ++r) {
     long n = 0;
     PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -515,7 +437,7 @@ void gather_parts(const std::string& out_dir, const std::vector<long>& todo,
       std::string text(meta[1], '\0');
       PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
                 MPI_STATUS_IGNORE);
-      write_file_atomic(chunk_path(out_dir, meta[0]), text);
+      store.save(meta[0], text);
       (*chunk_text)[meta[0]] = std::move(text);
     }
   }
@@ -526,9 +448,10 @@ void gather_parts(const std::string& out_dir, const std::vector<long>& todo,
 
 }  // namespace
 
-SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
-  const int rank = mpi_rank(), size = sweep_mpi_size();
-  SweepRunReport rep;
+SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkStore& store) {
+  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
+  SweepResult result;
+  SweepRunReport& rep = result.report;
   rep.root = rank == 0;
   const int threads = o.threads > 0 ? o.threads : default_threads();
   // Sizes before work: the estimate from one run of the base design (work_estimate.h).
@@ -543,20 +466,27 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   rep.chunks = (rep.points + s.chunk_size - 1) / s.chunk_size;
   const std::string header_line = text_lines(CsvTable(sweep_header(s)).str()).at(0);
 
-  // Rank 0 locks the folder, checks (and may reset) the parts and reads the valid ones.
-  std::unique_ptr<OutputFolder> folder;
+  // Rank 0 opens the store (which may refuse the study) and takes the chunks it holds.
   std::string refusal;
   std::vector<std::string> chunk_text(rank == 0 ? rep.chunks : 0);
   std::vector<char> missing(rep.chunks, 0);
   if (rank == 0) {
     try {
-      folder = std::make_unique<OutputFolder>(o.out_dir, "sweep");
-      refusal = prepare_parts(o.out_dir, sweep_resume_key(s), o.restart, s.source);
+      store.open(sweep_resume_key(s));
     } catch (const std::exception& e) {
       refusal = e.what();
     }
-    if (refusal.empty())
-      read_parts(s, o.out_dir, points, header_line, &chunk_text, &missing, &rep.chunks_rejected);
+    if (refusal.empty()) {
+      for (long c = 0; c < rep.chunks; ++c) {
+        std::optional<std::string> text = store.load(c, expected_part(s, points, header_line, c));
+        if (text) {
+          chunk_text[c] = std::move(*text);
+        } else {
+          missing[c] = 1;
+        }
+      }
+      rep.chunks_rejected = store.rejected();
+    }
   }
 #ifdef PAA_WITH_MPI
   if (size > 1) {
@@ -571,7 +501,7 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
     PMPI_Bcast(missing.data(), static_cast<int>(rep.chunks), MPI_CHAR, 0, MPI_COMM_WORLD);
 #endif
 
-  // The chunks this rank computes: those without a valid part (rank 0 decided for all).
+  // The chunks this rank computes: those the store does not hold (rank 0 decided for all).
   std::vector<long> todo;
   long n_missing = 0;
   for (long c = 0; c < rep.chunks; ++c) {
@@ -580,10 +510,6 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   }
   rep.chunks_skipped = rep.chunks - n_missing;
 
-  std::unique_ptr<Progress> progress;
-  if (!o.quiet && rank == 0) {
-    progress = std::make_unique<Progress>("paa sweep", static_cast<long>(todo.size()));
-  }
   const double t0 = now_seconds();
   std::vector<std::string> texts(todo.size());
   const auto chunk_points = [&](long c) {
@@ -594,37 +520,31 @@ SweepRunReport run_sweep(const SweepStudy& s, const SweepRunOptions& o) {
   std::atomic<long> done_points{0};
   parallel_for(static_cast<long>(todo.size()), threads, [&](long k) {
     texts[k] = compute_chunk(s, points, todo[k]);
-    // Written as soon as it is done: an interrupted run keeps every finished chunk.
-    if (size == 1) write_file_atomic(chunk_path(o.out_dir, todo[k]), texts[k]);
-    if (progress) progress->advance();
+    // Kept as soon as it is done: an interrupted run keeps every finished chunk (on MPI rank 0
+    // keeps them as they arrive).
+    if (size == 1) store.save(todo[k], texts[k]);
     if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
   });
-  for (long c : todo) {
-    rep.computed += std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
-  }
+  rep.computed = todo_points;
   if (rank == 0) {
     for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
   }
 #ifdef PAA_WITH_MPI
-  if (size > 1) gather_parts(o.out_dir, todo, texts, &chunk_text, &rep.computed);
+  if (size > 1) gather_parts(store, todo, texts, &chunk_text, &rep.computed);
 #endif
   rep.seconds = now_seconds() - t0;
-  if (progress) progress->finish();
-  if (rank != 0) return rep;
+  if (rank != 0) return result;
 
   // Merge: the header once, then every chunk's rows in chunk order (all validated or computed
-  // by this run), staged with the reports and moved in together.
-  std::string merged = header_line + "\n";
+  // by this run).
+  result.csv = header_line + "\n";
   for (long c = 0; c < rep.chunks; ++c) {
     const std::string& text = chunk_text[c];
     const size_t body = text.find('\n');
     if (body == std::string::npos) throw std::logic_error("sweep: a chunk without its header");
-    merged.append(text, body + 1, std::string::npos);
+    result.csv.append(text, body + 1, std::string::npos);
   }
-  folder->write("sweep.csv", merged);
-  if (o.write_reports) o.write_reports(folder->staging(), merged, rep);
-  folder->commit();
-  return rep;
+  return result;
 }
 
 }  // namespace paa

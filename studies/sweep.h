@@ -29,8 +29,10 @@
 // "invalid: <rule>" (the point's parameters break a config rule; figure cells empty).
 // A point is feasible when its status is "ok".
 //
-// Output in DIR (default out/sweep): parts/chunk_NNNNNN.csv (each a whole CSV written
-// atomically as soon as it is computed: the resume state), parts/study.hash (the resume key,
+// The job (run_sweep) computes the chunks a SweepChunkStore does not hold and returns the merged
+// CSV; the command line's store is the output folder's parts (sweep_parts.h run_sweep_in_folder):
+// DIR (default out/sweep) gets parts/chunk_NNNNNN.csv (each a whole CSV written atomically as
+// soon as it is computed: the resume state), parts/study.hash (the resume key,
 // sweep_resume_key: a rerun with another study, drive CSV or program is refused unless
 // --restart, which swaps in a fresh parts folder whole), sweep.csv, summary.md, heatmap_*.png
 // (staged and moved in together at the end: studies/output_folder.h; the folder is locked while
@@ -46,6 +48,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,28 +132,64 @@ struct SweepRunReport {
 };
 
 struct SweepRunOptions {
-  std::string out_dir = "out/sweep";
-  int threads = 0;       // 0 = all cores
-  bool restart = false;  // discard parts of a different study file
-  // The reports beside sweep.csv (summary.md and heat maps: app/sweep_report.h
-  // write_sweep_reports), called on rank 0 with the staging folder, the merged CSV text and the
-  // run's report before the folder is committed; empty: none.
-  std::function<void(const std::string& dir, const std::string& merged,
-                     const SweepRunReport& report)>
-      write_reports;
-  bool quiet = false;
+  int threads = 0;     // 0 = all cores
   bool force = false;  // start a sweep estimated above kForceAboveSeconds (work_estimate.h)
-  // Hook of in-process callers (the Python module): called after every chunk this run
-  // computes with (points computed so far by this run, points it computes in all), from the
-  // worker threads, possibly at the same time (it must be thread-safe). It may throw to stop
-  // the sweep: no further chunk is started and run_sweep rethrows the exception once the
-  // running chunks are done (their parts stay on disk, nothing else is written).
+  // Progress: called after every chunk this run computes with (points computed so far by this
+  // run, points it computes in all), from the worker threads, possibly at the same time (it must
+  // be thread-safe). It may throw to stop the sweep: no further chunk is started and run_sweep
+  // rethrows the exception once the running chunks are done (the store keeps those chunks).
   std::function<void(long done, long total)> on_progress;
 };
 
-SweepRunReport run_sweep(const SweepStudy& study, const SweepRunOptions& options);
+// What one chunk's part must hold (sweep_parts.h), for a store to check a chunk it kept.
+struct ExpectedPart;
 
-// The MPI ranks of this run (1 without MPI or outside mpirun).
+// Where a sweep keeps its chunks (the resume state): run_sweep takes every chunk the store
+// holds and gives it every chunk it computes. On MPI only rank 0 calls it. The command line
+// keeps them in the parts folder (SweepPartsFolder, sweep_parts.h); an in-process caller may
+// keep nothing (SweepNoStore).
+class SweepChunkStore {
+ public:
+  virtual ~SweepChunkStore() = default;
+  // Called once, first, with the study's resume key (sweep_resume_key); throws InputError (or
+  // another exception naming the reason) when the store holds chunks of another sweep and may
+  // not discard them.
+  virtual void open(const std::string& resume_key) = 0;
+  // The text of chunk c (a whole CSV, header and rows) if the store holds a valid one for
+  // `expected`; an invalid one is not returned (the store reports it and counts it in
+  // rejected()).
+  virtual std::optional<std::string> load(long c, const ExpectedPart& expected) = 0;
+  // Keeps chunk c as soon as it is computed, so that an interrupted run keeps every finished
+  // chunk; called from the worker threads, possibly at the same time.
+  virtual void save(long c, const std::string& text) = 0;
+  virtual long rejected() const { return 0; }
+};
+
+// A store that keeps nothing: every chunk is computed (the Python module's sweep).
+class SweepNoStore : public SweepChunkStore {
+ public:
+  void open(const std::string&) override {}
+  std::optional<std::string> load(long, const ExpectedPart&) override { return std::nullopt; }
+  void save(long, const std::string&) override {}
+};
+
+struct SweepResult {
+  SweepRunReport report;
+  // The merged sweep.csv (sweep_header, then every point's row in point order); empty on MPI
+  // ranks other than 0.
+  std::string csv;
+};
+
+// The sweep: every chunk the store does not hold is computed (on `threads` threads, and on MPI
+// chunk c by rank c mod size, gathered on rank 0) and given to the store. No files, no terminal
+// output: the store and the caller do the I/O. Throws InputError when the store refuses the
+// study, and what on_progress throws.
+SweepResult run_sweep(const SweepStudy& study, const SweepRunOptions& options,
+                      SweepChunkStore& store);
+
+// The MPI ranks of this run (1 without MPI or outside mpirun), and this process's rank (0
+// without MPI).
 int sweep_mpi_size();
+int sweep_mpi_rank();
 
 }  // namespace paa

@@ -8,7 +8,6 @@
 
 #include "app/optimize_report.h"
 #include "app/python/runner.h"
-#include "app/python/temp_dir.h"
 #include "app/simulate_command.h"
 #include "core/config.h"
 #include "core/input_error.h"
@@ -48,11 +47,6 @@ Table table_from_csv(const std::string& text, const std::string& name) {
   return table;
 }
 
-// A CSV file the suite wrote, as cells.
-Table read_table(const std::string& path) { return table_from_csv(read_file(path), path); }
-
-nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_file(path)); }
-
 }  // namespace
 
 // paa simulate: the job (studies/simulate_job.h) called directly, nothing written: summary.json's
@@ -89,26 +83,25 @@ SimulateOutcome simulate_job(const SimulateRequest& r, JobContext& context) {
 }
 
 // paa sweep: parse_study / read_study + read_sweep_study, then run_sweep() (studies/sweep.h)
-// into a temporary folder without reports; sweep.csv read back. Progress and cancel through
-// SweepRunOptions::on_progress (after every chunk).
+// with a store that keeps nothing (no files); its CSV parsed in memory. Progress and cancel
+// through SweepRunOptions::on_progress (after every chunk).
 SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
   const StudyFile file = r.study.path.empty() ? parse_study(r.study.text, r.study.source, {"sweep"})
                                               : read_study(r.study.path, {"sweep"});
   const SweepStudy study = read_sweep_study(file);
   context.check_cancel();
-  const TempDir dir;
   SweepRunOptions options;
-  options.out_dir = dir.file("sweep");
   options.threads = context.threads();
-  options.quiet = true;
   options.force = r.force;
   options.on_progress = [&context](long done, long total) {
     context.progress("sweep", done, total);
     context.check_cancel();
   };
-  const SweepRunReport report = run_sweep(study, options);
+  SweepNoStore store;
+  const SweepResult result = run_sweep(study, options, store);
+  const SweepRunReport& report = result.report;
   SweepOutcome out;
-  out.table = read_table(dir.file("sweep/sweep.csv"));
+  out.table = table_from_csv(result.csv, "sweep");
   out.run = {{"points", report.points},
              {"computed", report.computed},
              {"chunks", report.chunks},

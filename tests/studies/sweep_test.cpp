@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
 
 #include "core/scenario.h"
 #include "core/simulate.h"
@@ -13,6 +16,7 @@
 #include "studies/display_units.h"
 #include "studies/io.h"
 #include "studies/summary.h"
+#include "studies/sweep_parts.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -87,43 +91,92 @@ TEST(Sweep, PointEqualsDirectSimulation) {
 TEST(Sweep, ResumedEqualsUninterrupted) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.quiet = true;
   o.threads = 2;
-  o.out_dir = testing::fresh_dir("full").string();
-  const SweepRunReport full = run_sweep(s, o);
+  SweepFolderOptions f;
+  f.out_dir = testing::fresh_dir("full").string();
+  const SweepRunReport full = run_sweep_in_folder(s, o, f);
   EXPECT_EQ(full.points, 18);
   EXPECT_EQ(full.chunks, 5);
   EXPECT_EQ(full.computed, 18);
-  const std::string reference = read_file(o.out_dir + "/sweep.csv");
+  const std::string reference = read_file(f.out_dir + "/sweep.csv");
   // 18 rows + header, every status present in the allowed set.
   EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 19);
 
   // "Interrupted": two chunks and the merged file lost.
-  SweepRunOptions r = o;
+  SweepRunOptions one = o;
+  one.threads = 1;
+  SweepFolderOptions r = f;
   r.out_dir = testing::fresh_dir("resumed").string();
-  r.threads = 1;
-  run_sweep(s, r);
+  run_sweep_in_folder(s, one, r);
   fs::remove(r.out_dir + "/parts/chunk_000001.csv");
   fs::remove(r.out_dir + "/parts/chunk_000004.csv");
   fs::remove(r.out_dir + "/sweep.csv");
-  const SweepRunReport resumed = run_sweep(s, r);
+  const SweepRunReport resumed = run_sweep_in_folder(s, one, r);
   EXPECT_EQ(resumed.chunks_skipped, 3);
   EXPECT_EQ(resumed.computed, 4 + 2);  // chunk 1 (4 points) and chunk 4 (the last 2)
   EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
   // Nothing left to do: a third run computes nothing and writes the same file.
-  const SweepRunReport again = run_sweep(s, r);
+  const SweepRunReport again = run_sweep_in_folder(s, one, r);
   EXPECT_EQ(again.computed, 0);
   EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
   // A changed study file is refused (its parts would mix) unless restarted.
   std::string changed = kStudy;
   changed.replace(changed.find("force_ref = 400.0"), 17, "force_ref = 500.0");
   const SweepStudy s2 = read_sweep_study(parse_study(changed, "test2.toml", {"sweep"}));
-  EXPECT_THROW(run_sweep(s2, r), InputError);
-  SweepRunOptions rr = r;
+  EXPECT_THROW(run_sweep_in_folder(s2, one, r), InputError);
+  SweepFolderOptions rr = r;
   rr.restart = true;
-  EXPECT_EQ(run_sweep(s2, rr).computed, 18);
-  fs::remove_all(o.out_dir);
+  EXPECT_EQ(run_sweep_in_folder(s2, one, rr).computed, 18);
+  fs::remove_all(f.out_dir);
   fs::remove_all(r.out_dir);
+}
+
+// A chunk store in memory: what it holds is taken in and not computed again.
+class MemoryStore : public SweepChunkStore {
+ public:
+  void open(const std::string& key) override { key_ = key; }
+  std::optional<std::string> load(long c, const ExpectedPart& expected) override {
+    const auto it = chunks_.find(c);
+    if (it == chunks_.end() || !check_part(it->second, expected).empty()) return std::nullopt;
+    return it->second;
+  }
+  void save(long c, const std::string& text) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    chunks_[c] = text;
+  }
+  std::map<long, std::string> chunks_;
+  std::string key_;
+
+ private:
+  std::mutex mutex_;
+};
+
+// The job computes apart from its files: without a store (the Python module) it returns the
+// CSV the command line writes, byte for byte; a store's chunks are reused, a chunk it lost is
+// computed again, and the result is the same.
+TEST(Sweep, TheJobWithoutFilesGivesTheCommandsCsv) {
+  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
+  SweepRunOptions o;
+  o.threads = 2;
+  SweepFolderOptions f;
+  f.out_dir = testing::fresh_dir("job_vs_folder").string();
+  run_sweep_in_folder(s, o, f);
+  const std::string written = read_file(f.out_dir + "/sweep.csv");
+  SweepNoStore none;
+  const SweepResult job = run_sweep(s, o, none);
+  EXPECT_EQ(job.csv, written);
+  EXPECT_EQ(job.report.computed, 18);
+
+  MemoryStore memory;
+  EXPECT_EQ(run_sweep(s, o, memory).csv, written);
+  EXPECT_EQ(memory.key_, sweep_resume_key(s));
+  ASSERT_EQ(memory.chunks_.size(), 5u);
+  memory.chunks_.erase(2);
+  const SweepResult again = run_sweep(s, o, memory);
+  EXPECT_EQ(again.report.computed, 4);
+  EXPECT_EQ(again.report.chunks_skipped, 4);
+  EXPECT_EQ(again.csv, written);
+  fs::remove_all(f.out_dir);
 }
 
 // The resume key is of the parsed study: a comment, a blank line or another spelling of the
@@ -133,33 +186,33 @@ TEST(Sweep, ResumedEqualsUninterrupted) {
 TEST(Sweep, AStudyWhoseCommentChangesStillResumes) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.quiet = true;
   o.threads = 1;
-  o.out_dir = testing::fresh_dir("comment").string();
-  EXPECT_EQ(run_sweep(s, o).computed, 18);
+  SweepFolderOptions f;
+  f.out_dir = testing::fresh_dir("comment").string();
+  EXPECT_EQ(run_sweep_in_folder(s, o, f).computed, 18);
   std::string commented = std::string("# a note added after the run\n") + kStudy;
   commented.replace(commented.find("force_ref = 400.0"), 17, "force_ref = 4.0e2  # [N]\n");
   const SweepStudy same = read_sweep_study(parse_study(commented, "edited.toml", {"sweep"}));
-  EXPECT_EQ(run_sweep(same, o).computed, 0);
+  EXPECT_EQ(run_sweep_in_folder(same, o, f).computed, 0);
   const SweepStudy set_same = read_sweep_study(
       parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=400"})));
-  EXPECT_EQ(run_sweep(set_same, o).computed, 0);
+  EXPECT_EQ(run_sweep_in_folder(set_same, o, f).computed, 0);
   const SweepStudy set_other = read_sweep_study(
       parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=450"})));
   EXPECT_EQ(set_other.base.controller.force_ref, 450.0);
-  EXPECT_THROW(run_sweep(set_other, o), InputError);
-  fs::remove_all(o.out_dir);
+  EXPECT_THROW(run_sweep_in_folder(set_other, o, f), InputError);
+  fs::remove_all(f.out_dir);
 }
 
 TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
-  o.quiet = true;
   o.threads = 1;
-  o.out_dir = testing::fresh_dir("progress").string();
+  SweepFolderOptions f;
+  f.out_dir = testing::fresh_dir("progress").string();
   std::vector<std::pair<long, long>> reports;
   o.on_progress = [&](long done, long total) { reports.emplace_back(done, total); };
-  run_sweep(s, o);
+  run_sweep_in_folder(s, o, f);
   // One report per chunk of 4 (the last of 2), counting points: 4, 8, 12, 16, 18 of 18.
   const std::vector<std::pair<long, long>> expected = {
       {4, 18}, {8, 18}, {12, 18}, {16, 18}, {18, 18}};
@@ -168,18 +221,19 @@ TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   // A hook that throws at the second chunk: no further chunk starts (one thread), run_sweep
   // rethrows, the two finished parts stay and no sweep.csv is written.
   SweepRunOptions stop = o;
-  stop.out_dir = testing::fresh_dir("stopped").string();
+  SweepFolderOptions stopped = f;
+  stopped.out_dir = testing::fresh_dir("stopped").string();
   long calls = 0;
   stop.on_progress = [&](long, long) {
     if (++calls == 2) throw std::runtime_error("stop");
   };
-  EXPECT_THROW(run_sweep(s, stop), std::runtime_error);
+  EXPECT_THROW(run_sweep_in_folder(s, stop, stopped), std::runtime_error);
   EXPECT_EQ(calls, 2);
-  EXPECT_TRUE(fs::exists(stop.out_dir + "/parts/chunk_000001.csv"));
-  EXPECT_FALSE(fs::exists(stop.out_dir + "/parts/chunk_000002.csv"));
-  EXPECT_FALSE(fs::exists(stop.out_dir + "/sweep.csv"));
-  fs::remove_all(o.out_dir);
-  fs::remove_all(stop.out_dir);
+  EXPECT_TRUE(fs::exists(stopped.out_dir + "/parts/chunk_000001.csv"));
+  EXPECT_FALSE(fs::exists(stopped.out_dir + "/parts/chunk_000002.csv"));
+  EXPECT_FALSE(fs::exists(stopped.out_dir + "/sweep.csv"));
+  fs::remove_all(f.out_dir);
+  fs::remove_all(stopped.out_dir);
 }
 
 TEST(Sweep, LatinHypercubeSeededAndStratified) {
