@@ -1166,111 +1166,155 @@ std::string recording_set_name(const std::vector<Recording>& recordings) {
   return folder && !folder->empty() ? *folder : "recording set";
 }
 
-DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
-                         const std::function<void(const std::string&)>& log_fn) {
-  const Stopwatch clock;
-  auto log = [&](const std::string& s) {
-    if (log_fn) log_fn(s);
+namespace {
+
+// The diagnosis of one recording set (diagnose() in diagnosis.h), its steps as methods over the
+// state they share: the problem, the report being filled, the current model and what is named.
+class Diagnoser {
+ public:
+  // `recordings`, `opt` and `log_fn` are referenced, not copied: they outlive the Diagnoser.
+  Diagnoser(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
+            const std::function<void(const std::string&)>& log_fn)
+      : recordings_(recordings),
+        opt_(opt),
+        log_fn_(log_fn),
+        ids_(checked_candidates(recordings, opt)),
+        pb_(recordings, opt),
+        N_(pb_.samples()),
+        everyone_(all_recordings(pb_)),
+        nominal_(pb_.nominal()),
+        can_validate_(opt.validate && pb_.size() >= 2),
+        smallest_window_(opt.windows.unexplained_size * opt.windows.unexplained_size *
+                         static_cast<double>(std::max(1, opt.windows.smoothing_points))) {}
+
+  DiagnosisReport run() {
+    baseline();
+    recalibrate();
+    current_windows_ = decisive_windows(current_);
+    select_effects();
+    eliminate_backward();
+    // The named effects' sizes and uncertainties from the final joint fit.
+    for (FittedEffect& fe : effects_) fill_values(pb_, current_, &fe);
+    for (FittedEffect& fe : effects_) find_confounds(fe);
+    finish();
+    return std::move(rep_);
+  }
+
+ private:
+  // Located mismatch of a model: the decisive windows and their summed mismatch (squared
+  // smoothed residual in noise units over their samples).
+  struct Located {
+    int windows = 0;
+    double mismatch = 0.0;
   };
-  if (recordings.empty()) throw std::invalid_argument("diagnose: the recording set is empty");
-  if (!(opt.significance >= 0 && std::isfinite(opt.significance))) {
-    throw std::invalid_argument(fmt::format(
-        "diagnose: significance = {}: must be a finite number >= 0 (BIC units)", opt.significance));
-  }
-  if (opt.threads < 1) throw std::invalid_argument("diagnose: threads must be >= 1");
-  std::vector<std::string> ids = opt.candidates.empty() ? effect_ids() : opt.candidates;
-  for (const std::string& id : ids)
-    if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end())
-      throw std::invalid_argument("diagnose: unknown effect id '" + id +
-                                  "' (RECORDINGS.md effect table)");
-
-  Problem pb(recordings, opt);
-  DiagnosisReport rep;
-  rep.input = recording_set_name(recordings);
-  rep.inputs = recording_inputs(recordings);
-  for (const Recording& r : recordings) {
-    rep.warnings.insert(rep.warnings.end(), r.warnings.begin(), r.warnings.end());
-    rep.warnings.insert(rep.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
-  }
-  rep.samples = pb.samples();
-  for (const Problem::Acquisition& a : pb.acquisitions())
-    for (int k : a.members) rep.acquisition[pb.prepared()[k].file] = a.label;
-  for (const Prepared& p : pb.prepared()) {
-    rep.recordings.push_back(p.file);
-    for (const ChannelData& c : p.channels) rep.noise[p.file][c.name] = c.noise;
-  }
-  const long N = pb.samples();
-  const std::vector<int> everyone = all_recordings(pb);
-
-  // 2. Baseline: the nominal device of the toml.
-  const ModelPoint nominal = pb.nominal();
-  const std::vector<Evaluation> base_ev = evaluate_all(pb, nominal, opt.threads);
-  for (size_t k = 0; k < base_ev.size(); ++k) {
-    if (!base_ev[k].ok) {
-      throw std::runtime_error(fmt::format(
-          "diagnose: the baseline simulation of recording {} (its toml's nominal device) failed: "
-          "{}",
-          pb.prepared()[k].file, base_ev[k].failure));
-    }
-  }
-  rep.baseline_rmse = rmse_of(pb, base_ev, &rep.baseline_chi2);
-  // 3. Mismatch windows of the baseline.
-  rep.mismatch = windows_of(pb, base_ev, opt.windows);
-  log(fmt::format("baseline chi2/N = {:.3g}, {} mismatch windows", rep.baseline_chi2 / N,
-                  rep.mismatch.size()));
-
-  // 4. Recalibration of the nominal parameters.
-  const std::vector<Param> nom = nominal_params(pb);
-  Eigen::VectorXd x0(static_cast<long>(nom.size()));
-  for (size_t i = 0; i < nom.size(); ++i) {
-    const int k = std::max(nom[i].recording, 0);
-    const double v = nom[i].spec->get(nominal.recordings[static_cast<size_t>(k)]);
-    x0[static_cast<long>(i)] = v;
-  }
-  rep.time_split["baseline"] = clock.seconds();
-  const Stopwatch recalibration;
-  Fit current = run_fit(pb, nominal, nom, x0, everyone, opt.max_iterations, opt);
-  rep.time_split["recalibration"] = recalibration.seconds();
-  if (!current.ok) throw std::runtime_error("diagnose: the recalibration could not start");
-  {
-    ModelPoint m = nominal;
-    apply(current.params, current.x, &m);
-    rep.calibrated_rmse = rmse_of(pb, evaluate_all(pb, m, opt.threads), &rep.calibrated_chi2);
-    for (size_t i = 0; i < nom.size(); ++i) {
-      rep.calibrated_parameters[nom[i].name] = current.x[static_cast<long>(i)];
-      rep.calibrated_uncertainty[nom[i].name] = current.sigma[static_cast<long>(i)];
-    }
-  }
-  log(fmt::format("calibrated chi2/N = {:.4g} ({})", current.cost / N, current.status));
-
-  auto heldout_costs = [&](const Fit& f) {
-    const Stopwatch sw;
-    std::vector<double> h = heldout_cost(pb, nominal, f, opt);
-    rep.time_split["validation"] += sw.seconds();
-    return h;
-  };
-  std::vector<double> current_heldout;
-  const bool can_validate = opt.validate && pb.size() >= 2;
-
-  std::vector<std::string> named;
-  std::vector<FittedEffect> effects;
   // The model each named effect was added to, and the effects named before it (confounds).
   struct NamedOn {
     Fit base;
     std::vector<std::string> before;
   };
-  std::map<std::string, NamedOn> named_on;
-  auto try_candidate_untimed = [&](const std::string& id, const Fit& on) -> std::optional<Fit> {
+
+  // The candidate ids (all of the registry when the options name none), each checked; the
+  // options' rules. Throws std::invalid_argument.
+  static std::vector<std::string> checked_candidates(const std::vector<Recording>& recordings,
+                                                     const DiagnosisOptions& opt) {
+    if (recordings.empty()) throw std::invalid_argument("diagnose: the recording set is empty");
+    if (!(opt.significance >= 0 && std::isfinite(opt.significance))) {
+      throw std::invalid_argument(
+          fmt::format("diagnose: significance = {}: must be a finite number >= 0 (BIC units)",
+                      opt.significance));
+    }
+    if (opt.threads < 1) throw std::invalid_argument("diagnose: threads must be >= 1");
+    std::vector<std::string> ids = opt.candidates.empty() ? effect_ids() : opt.candidates;
+    for (const std::string& id : ids)
+      if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end())
+        throw std::invalid_argument("diagnose: unknown effect id '" + id +
+                                    "' (RECORDINGS.md effect table)");
+    return ids;
+  }
+
+  void log(const std::string& s) const {
+    if (log_fn_) log_fn_(s);
+  }
+
+  // 1.-3. The set's description, the baseline (the nominal device of the toml) and its
+  // mismatch windows.
+  void baseline() {
+    rep_.input = recording_set_name(recordings_);
+    rep_.inputs = recording_inputs(recordings_);
+    for (const Recording& r : recordings_) {
+      rep_.warnings.insert(rep_.warnings.end(), r.warnings.begin(), r.warnings.end());
+      rep_.warnings.insert(rep_.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
+    }
+    rep_.samples = pb_.samples();
+    for (const Problem::Acquisition& a : pb_.acquisitions())
+      for (int k : a.members) rep_.acquisition[pb_.prepared()[k].file] = a.label;
+    for (const Prepared& p : pb_.prepared()) {
+      rep_.recordings.push_back(p.file);
+      for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
+    }
+
+    // 2. Baseline: the nominal device of the toml.
+    base_ev_ = evaluate_all(pb_, nominal_, opt_.threads);
+    for (size_t k = 0; k < base_ev_.size(); ++k) {
+      if (!base_ev_[k].ok) {
+        throw std::runtime_error(fmt::format(
+            "diagnose: the baseline simulation of recording {} (its toml's nominal device) failed: "
+            "{}",
+            pb_.prepared()[k].file, base_ev_[k].failure));
+      }
+    }
+    rep_.baseline_rmse = rmse_of(pb_, base_ev_, &rep_.baseline_chi2);
+    // 3. Mismatch windows of the baseline.
+    rep_.mismatch = windows_of(pb_, base_ev_, opt_.windows);
+    log(fmt::format("baseline chi2/N = {:.3g}, {} mismatch windows", rep_.baseline_chi2 / N_,
+                    rep_.mismatch.size()));
+  }
+
+  // 4. Recalibration of the nominal parameters.
+  void recalibrate() {
+    nom_ = nominal_params(pb_);
+    Eigen::VectorXd x0(static_cast<long>(nom_.size()));
+    for (size_t i = 0; i < nom_.size(); ++i) {
+      const int k = std::max(nom_[i].recording, 0);
+      const double v = nom_[i].spec->get(nominal_.recordings[static_cast<size_t>(k)]);
+      x0[static_cast<long>(i)] = v;
+    }
+    rep_.time_split["baseline"] = clock_.seconds();
+    const Stopwatch recalibration;
+    current_ = run_fit(pb_, nominal_, nom_, x0, everyone_, opt_.max_iterations, opt_);
+    rep_.time_split["recalibration"] = recalibration.seconds();
+    if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not start");
+    {
+      ModelPoint m = nominal_;
+      apply(current_.params, current_.x, &m);
+      rep_.calibrated_rmse =
+          rmse_of(pb_, evaluate_all(pb_, m, opt_.threads), &rep_.calibrated_chi2);
+      for (size_t i = 0; i < nom_.size(); ++i) {
+        rep_.calibrated_parameters[nom_[i].name] = current_.x[static_cast<long>(i)];
+        rep_.calibrated_uncertainty[nom_[i].name] = current_.sigma[static_cast<long>(i)];
+      }
+    }
+    log(fmt::format("calibrated chi2/N = {:.4g} ({})", current_.cost / N_, current_.status));
+  }
+
+  std::vector<double> heldout_costs(const Fit& f) {
+    const Stopwatch sw;
+    std::vector<double> h = heldout_cost(pb_, nominal_, f, opt_);
+    rep_.time_split["validation"] += sw.seconds();
+    return h;
+  }
+
+  std::optional<Fit> try_candidate_untimed(const std::string& id, const Fit& on) {
     CandidateEffect spec;
-    if (!candidate_effect(id, pb, &spec)) return std::nullopt;
+    if (!candidate_effect(id, pb_, &spec)) return std::nullopt;
     std::vector<Param> params = on.params;
     params.insert(params.end(), spec.params.begin(), spec.params.end());
     const long n0 = on.x.size(), ne = static_cast<long>(spec.params.size());
     std::vector<Eigen::VectorXd> starts;
     if (spec.scan_delays) {
-      ModelPoint m = nominal;
+      ModelPoint m = nominal_;
       apply(on.params, on.x, &m);
-      const std::vector<double> d = scan_delays(pb, m, spec.params, opt.threads);
+      const std::vector<double> d = scan_delays(pb_, m, spec.params, opt_.threads);
       Eigen::VectorXd s(n0 + ne);
       s << on.x, Eigen::Map<const Eigen::VectorXd>(d.data(), ne);
       starts.push_back(s);
@@ -1283,41 +1327,42 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     }
     size_t best = 0;
     if (starts.size() > 1) {
-      const std::vector<double> c = costs(pb, nominal, params, starts, everyone);
+      const std::vector<double> c = costs(pb_, nominal_, params, starts, everyone_);
       best = static_cast<size_t>(std::min_element(c.begin(), c.end()) - c.begin());
     }
-    Fit f = run_fit(pb, nominal, params, starts[best], everyone, opt.max_iterations, opt);
+    Fit f = run_fit(pb_, nominal_, params, starts[best], everyone_, opt_.max_iterations, opt_);
     if (!f.ok) return std::nullopt;
     return f;
-  };
+  }
 
-  auto try_candidate = [&](const std::string& id, const Fit& on) {
+  std::optional<Fit> try_candidate(const std::string& id, const Fit& on) {
     const Stopwatch sw;
     std::optional<Fit> f = try_candidate_untimed(id, on);
-    rep.time_split["candidate fits"] += sw.seconds();
+    rep_.time_split["candidate fits"] += sw.seconds();
     return f;
-  };
+  }
 
-  auto record_candidate = [&](const std::string& id, const Fit* f, const Fit& on) {
+  // The candidate's score in the report; its index there.
+  size_t record_candidate(const std::string& id, const Fit* f, const Fit& on) {
     CandidateScore cs;
     cs.id = id;
-    cs.on_top_of = named;
+    cs.on_top_of = named_;
     if (f) {
       cs.status = f->status;
       cs.cost = f->cost;
-      cs.bic = f->bic(N);
+      cs.bic = f->bic(N_);
       cs.aic = f->aic();
-      cs.delta_bic = on.bic(N) - cs.bic;
+      cs.delta_bic = on.bic(N_) - cs.bic;
       cs.parameters = named_values(f->params, f->x);
-      ModelPoint m = nominal;
+      ModelPoint m = nominal_;
       apply(f->params, f->x, &m);
-      cs.rmse = rmse_of(pb, evaluate_all(pb, m, opt.threads), nullptr);
+      cs.rmse = rmse_of(pb_, evaluate_all(pb_, m, opt_.threads), nullptr);
     } else {
       cs.status = "failed";
     }
-    rep.candidates.push_back(cs);
-    return rep.candidates.size() - 1;
-  };
+    rep_.candidates.push_back(cs);
+    return rep_.candidates.size() - 1;
+  }
 
   // Accepts a fit as a named effect when the held-out recordings confirm it.
   // Located mismatch (issue 11 item 2): the windows of a model that an engineer sees on the
@@ -1327,58 +1372,54 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
   // estimate, which the BIC's white-noise chi^2 counts as information). An effect is named only
   // when it removes at least one such window (the practical margin) besides lowering the BIC
   // by `significance` (the statistical one) and the held-out cost (the prediction).
-  // Located mismatch of a model: the decisive windows and their summed mismatch (squared
-  // smoothed residual in noise units over their samples). The practical margin: an effect must
+  // The practical margin: an effect must
   // remove at least as much of it as the smallest decisive window holds (unexplained_size^2
   // over smoothing_points samples), so that a window splitting into parts does not count as
   // progress and a shave off the noise does not count as a finding.
-  struct Located {
-    int windows = 0;
-    double mismatch = 0.0;
-  };
-  const double smallest_window = opt.windows.unexplained_size * opt.windows.unexplained_size *
-                                 static_cast<double>(std::max(1, opt.windows.smoothing_points));
-  auto decisive_windows = [&](const Fit& f) {
-    ModelPoint m = nominal;
+  Located decisive_windows(const Fit& f) {
+    ModelPoint m = nominal_;
     apply(f.params, f.x, &m);
     Located l;
-    for (const MismatchWindow& w : windows_of(pb, evaluate_all(pb, m, opt.threads), opt.windows)) {
-      if (w.size_in_noise < opt.windows.unexplained_size) continue;
+    for (const MismatchWindow& w :
+         windows_of(pb_, evaluate_all(pb_, m, opt_.threads), opt_.windows)) {
+      if (w.size_in_noise < opt_.windows.unexplained_size) continue;
       ++l.windows;
       l.mismatch += w.mismatch;
     }
     return l;
-  };
-  Located current_windows = decisive_windows(current);
-  auto at_noise_level = [&] {
-    if (current_windows.windows > 0) return false;
-    rep.stopped_at_noise_level = true;
+  }
+
+  bool at_noise_level() {
+    if (current_windows_.windows > 0) return false;
+    rep_.stopped_at_noise_level = true;
     log("the current model leaves no mismatch window above the noise: nothing more is tried");
     return true;
-  };
+  }
 
-  auto validate_and_accept = [&](const std::string& id, const Fit& f, size_t cand_index) {
-    CandidateScore& cs = rep.candidates[cand_index];
-    if (cs.delta_bic <= opt.significance) return false;
+  // Accepts a fit as a named effect when it passes the margins above and the held-out
+  // recordings confirm it.
+  bool validate_and_accept(const std::string& id, const Fit& f, size_t cand_index) {
+    CandidateScore& cs = rep_.candidates[cand_index];
+    if (cs.delta_bic <= opt_.significance) return false;
     const Located after = decisive_windows(f);
-    cs.windows_before = current_windows.windows;
+    cs.windows_before = current_windows_.windows;
     cs.windows_after = after.windows;
-    cs.located_before = current_windows.mismatch;
+    cs.located_before = current_windows_.mismatch;
     cs.located_after = after.mismatch;
-    if (current_windows.mismatch - after.mismatch < smallest_window) {
+    if (current_windows_.mismatch - after.mismatch < smallest_window_) {
       log(fmt::format(
           "  {}: removes too little located mismatch ({:.4g} -> {:.4g}, {} -> {} "
           "windows)",
-          id, current_windows.mismatch, after.mismatch, current_windows.windows, after.windows));
+          id, current_windows_.mismatch, after.mismatch, current_windows_.windows, after.windows));
       return false;
     }
-    if (can_validate) {
-      if (current_heldout.empty()) current_heldout = heldout_costs(current);
+    if (can_validate_) {
+      if (current_heldout_.empty()) current_heldout_ = heldout_costs(current_);
       const std::vector<double> h = heldout_costs(f);
       double gain = 0.0;
       bool any_worse = false;
-      for (int j = 0; j < pb.size(); ++j) {
-        const double g = current_heldout[j] - h[j];
+      for (int j = 0; j < pb_.size(); ++j) {
+        const double g = current_heldout_[j] - h[j];
         if (!std::isfinite(g)) {
           any_worse = true;
           continue;
@@ -1388,105 +1429,108 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
         // more than the significance and by more than 5 % of that recording's cost (assumed:
         // an effect fitted on the other recordings may fit one test a few per cent worse where
         // its own estimate is poorer, e.g. z'' near a recording's ends, without being false).
-        if (g < -std::max(opt.significance, 0.05 * current_heldout[j])) any_worse = true;
+        if (g < -std::max(opt_.significance, 0.05 * current_heldout_[j])) any_worse = true;
       }
       cs.heldout_gain = std::isfinite(gain) ? gain : 0.0;
-      cs.validated = gain > opt.significance && !any_worse;
+      cs.validated = gain > opt_.significance && !any_worse;
       log(fmt::format("  {}: held-out gain {:.4g}{}", id, gain,
                       *cs.validated ? "" : " (rejected)"));
       if (!*cs.validated) return false;
-      current_heldout = h;
+      current_heldout_ = h;
     }
     FittedEffect fe;
     fe.id = id;
     fe.validated = cs.validated;
     fe.heldout_gain = cs.heldout_gain;
-    named_on[id] = {current, named};
-    fill_values(pb, f, &fe);
+    named_on_[id] = {current_, named_};
+    fill_values(pb_, f, &fe);
     fe.evidence = fmt::format(
         "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}", finite_cell(cs.delta_bic),
-        finite_cell(current.cost), finite_cell(f.cost), N,
-        can_validate ? fmt::format("; held-out chi2 lower by {} over {} leave-one-out fits",
-                                   finite_cell(cs.heldout_gain), pb.size())
-                     : std::string("; no held-out validation (one recording)"));
-    effects.push_back(fe);
-    named.push_back(id);
-    current = f;
-    current_windows = after;
+        finite_cell(current_.cost), finite_cell(f.cost), N_,
+        can_validate_ ? fmt::format("; held-out chi2 lower by {} over {} leave-one-out fits",
+                                    finite_cell(cs.heldout_gain), pb_.size())
+                      : std::string("; no held-out validation (one recording)"));
+    effects_.push_back(fe);
+    named_.push_back(id);
+    current_ = f;
+    current_windows_ = after;
     return true;
-  };
-
-  // 5a. Timing first: channel_delay.
-  if (std::find(ids.begin(), ids.end(), "channel_delay") != ids.end() && !at_noise_level()) {
-    const Fit on = current;
-    const std::optional<Fit> f = try_candidate("channel_delay", on);
-    const size_t ci = record_candidate("channel_delay", f ? &*f : nullptr, on);
-    log(fmt::format("channel_delay: dBIC {:.4g}", rep.candidates[ci].delta_bic));
-    if (f) validate_and_accept("channel_delay", *f, ci);
   }
-  // 5b. Greedy forward selection over the gas-physics effects.
-  for (int round = 0; round < opt.max_effects && !at_noise_level(); ++round) {
-    const Fit on = current;
-    std::optional<Fit> best;
-    std::string best_id;
-    size_t best_index = 0;
-    for (const std::string& id : ids) {
-      if (id == "channel_delay" || std::find(named.begin(), named.end(), id) != named.end())
-        continue;
-      const std::optional<Fit> f = try_candidate(id, on);
-      const size_t ci = record_candidate(id, f ? &*f : nullptr, on);
-      log(fmt::format("round {} {}: dBIC {:.4g} ({})", round + 1, id, rep.candidates[ci].delta_bic,
-                      rep.candidates[ci].status));
-      if (f && (!best || f->bic(N) < best->bic(N))) {
-        best = f;
-        best_id = id;
-        best_index = ci;
+
+  // 5a and 5b.
+  void select_effects() {
+    // 5a. Timing first: channel_delay.
+    if (std::find(ids_.begin(), ids_.end(), "channel_delay") != ids_.end() && !at_noise_level()) {
+      const Fit on = current_;
+      const std::optional<Fit> f = try_candidate("channel_delay", on);
+      const size_t ci = record_candidate("channel_delay", f ? &*f : nullptr, on);
+      log(fmt::format("channel_delay: dBIC {:.4g}", rep_.candidates[ci].delta_bic));
+      if (f) validate_and_accept("channel_delay", *f, ci);
+    }
+    // 5b. Greedy forward selection over the gas-physics effects.
+    for (int round = 0; round < opt_.max_effects && !at_noise_level(); ++round) {
+      const Fit on = current_;
+      std::optional<Fit> best;
+      std::string best_id;
+      size_t best_index = 0;
+      for (const std::string& id : ids_) {
+        if (id == "channel_delay" || std::find(named_.begin(), named_.end(), id) != named_.end())
+          continue;
+        const std::optional<Fit> f = try_candidate(id, on);
+        const size_t ci = record_candidate(id, f ? &*f : nullptr, on);
+        log(fmt::format("round {} {}: dBIC {:.4g} ({})", round + 1, id,
+                        rep_.candidates[ci].delta_bic, rep_.candidates[ci].status));
+        if (f && (!best || f->bic(N_) < best->bic(N_))) {
+          best = f;
+          best_id = id;
+          best_index = ci;
+        }
       }
+      if (!best || !validate_and_accept(best_id, *best, best_index)) break;
     }
-    if (!best || !validate_and_accept(best_id, *best, best_index)) break;
   }
 
-  // 5c. Backward elimination: an effect named early (channel_delay above all, which is tried
-  // first) may only have stood in for one named later; refit without each named effect and
-  // drop it when the BIC without it is not worse by more than `significance`.
-  for (size_t e = 0; e < named.size() && named.size() > 1;) {
-    const std::string id = named[e];
-    std::vector<Param> params;
-    std::vector<double> xs;
-    for (size_t i = 0; i < current.params.size(); ++i) {
-      if (current.params[i].effect == id) continue;
-      params.push_back(current.params[i]);
-      xs.push_back(current.x[static_cast<long>(i)]);
+  void eliminate_backward() {
+    // 5c. Backward elimination: an effect named early (channel_delay above all, which is tried
+    // first) may only have stood in for one named later; refit without each named effect and
+    // drop it when the BIC without it is not worse by more than `significance`.
+    for (size_t e = 0; e < named_.size() && named_.size() > 1;) {
+      const std::string id = named_[e];
+      std::vector<Param> params;
+      std::vector<double> xs;
+      for (size_t i = 0; i < current_.params.size(); ++i) {
+        if (current_.params[i].effect == id) continue;
+        params.push_back(current_.params[i]);
+        xs.push_back(current_.x[static_cast<long>(i)]);
+      }
+      const Fit without =
+          run_fit(pb_, nominal_, params, Eigen::Map<const Eigen::VectorXd>(xs.data(), xs.size()),
+                  everyone_, opt_.max_iterations, opt_);
+      const double worse = without.ok ? without.bic(N_) - current_.bic(N_) : 1e300;
+      log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
+      if (without.ok && worse < opt_.significance) {
+        current_ = without;
+        effects_.erase(effects_.begin() + static_cast<long>(e));
+        named_.erase(named_.begin() + static_cast<long>(e));
+        current_heldout_.clear();
+        e = 0;
+        continue;
+      }
+      ++e;
     }
-    const Fit without =
-        run_fit(pb, nominal, params, Eigen::Map<const Eigen::VectorXd>(xs.data(), xs.size()),
-                everyone, opt.max_iterations, opt);
-    const double worse = without.ok ? without.bic(N) - current.bic(N) : 1e300;
-    log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
-    if (without.ok && worse < opt.significance) {
-      current = without;
-      effects.erase(effects.begin() + static_cast<long>(e));
-      named.erase(named.begin() + static_cast<long>(e));
-      current_heldout.clear();
-      e = 0;
-      continue;
-    }
-    ++e;
   }
-  // The named effects' sizes and uncertainties from the final joint fit.
-  for (FittedEffect& fe : effects) fill_values(pb, current, &fe);
 
-  // 5d. What the data cannot tell apart (issue 11 item 3): each named effect against its
+  // 5d. What the data cannot tell apart (issue 11 item 3): the named effect against its
   // registry rivals and against the other candidates tried on the same model.
-  for (FittedEffect& fe : effects) {
-    const NamedOn& on = named_on.at(fe.id);
+  void find_confounds(FittedEffect& fe) {
+    const NamedOn& on = named_on_.at(fe.id);
     auto score_of = [&](const std::string& id) -> const CandidateScore* {
-      for (const CandidateScore& c : rep.candidates)
+      for (const CandidateScore& c : rep_.candidates)
         if (c.id == id && c.on_top_of == on.before && c.status != "failed") return &c;
       return nullptr;
     };
     const CandidateScore* mine = score_of(fe.id);
-    if (!mine) continue;
+    if (!mine) return;
     auto add = [&](const std::string& rival, std::string evidence, bool settled) {
       for (const Confound& c : fe.confounded)
         if (c.rival == rival) return;
@@ -1495,49 +1539,50 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     // An effect rival: it lowers the BIC of the same model by the naming margin too, and the
     // data prefer the named one by less than that margin (the same `significance` that names).
     auto compare = [&](const std::string& rival, double rival_bic) {
-      const double gain = on.base.bic(N) - rival_bic, lead = rival_bic - mine->bic;
-      if (gain > opt.significance && lead < opt.significance)
+      const double gain = on.base.bic(N_) - rival_bic, lead = rival_bic - mine->bic;
+      if (gain > opt_.significance && lead < opt_.significance)
         add(rival,
             fmt::format("on the same model {} lowers the BIC by {:.4g} and {} by {:.4g}: "
                         "the data prefer {} by {:.3g}, less than the naming margin {}",
-                        fe.id, mine->delta_bic, rival, gain, fe.id, lead, opt.significance),
+                        fe.id, mine->delta_bic, rival, gain, fe.id, lead, opt_.significance),
             false);
     };
-    for (const CandidateScore& c : rep.candidates)
+    for (const CandidateScore& c : rep_.candidates)
       if (c.id != fe.id && c.on_top_of == on.before && c.status != "failed" &&
-          std::find(named.begin(), named.end(), c.id) == named.end())
+          std::find(named_.begin(), named_.end(), c.id) == named_.end())
         compare(c.id, c.bic);
     for (const std::string& rival : registry_rivals(fe.id)) {
       if (find_effect(rival) >= 0) {
-        if (score_of(rival) || std::find(named.begin(), named.end(), rival) != named.end() ||
-            std::find(ids.begin(), ids.end(), rival) == ids.end())
+        if (score_of(rival) || std::find(named_.begin(), named_.end(), rival) != named_.end() ||
+            std::find(ids_.begin(), ids_.end(), rival) == ids_.end())
           continue;
         const std::optional<Fit> f = try_candidate(rival, on.base);
-        if (f) compare(rival, f->bic(N));
+        if (f) compare(rival, f->bic(N_));
         continue;
       }
       // A nominal parameter: fitted already, or freed now beside the final model's parameters
       // (per recording for an initial-state key; assumed range +-50 % of its toml value, enough
       // for a correlation that is evaluated at the optimum).
       const ParameterSpec* spec = registry_entry(rival);
-      std::vector<Param> params = current.params;
-      std::vector<double> x(current.x.data(), current.x.data() + current.x.size());
+      std::vector<Param> params = current_.params;
+      std::vector<double> x(current_.x.data(), current_.x.data() + current_.x.size());
       std::vector<long> rival_index;
       for (size_t i = 0; i < params.size(); ++i)
         if (params[i].spec == spec) rival_index.push_back(static_cast<long>(i));
-      Fit joint = current;
+      Fit joint = current_;
       if (rival_index.empty()) {
         const bool per_recording = rival.rfind("initial.", 0) == 0;
-        for (int k = 0; k < (per_recording ? pb.size() : 1); ++k) {
-          const double v = spec->get(nominal.recordings[static_cast<size_t>(k)]);
+        for (int k = 0; k < (per_recording ? pb_.size() : 1); ++k) {
+          const double v = spec->get(nominal_.recordings[static_cast<size_t>(k)]);
           rival_index.push_back(static_cast<long>(params.size()));
-          params.push_back({"", spec->name() + (per_recording ? ":" + pb.prepared()[k].file : ""),
+          params.push_back({"", spec->name() + (per_recording ? ":" + pb_.prepared()[k].file : ""),
                             spec, 0.5 * v, 1.5 * v, std::max(0.01 * std::abs(v), 1e-12),
                             per_recording ? k : -1});
           x.push_back(v);
         }
-        joint = run_fit(pb, nominal, params, Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()),
-                        everyone, opt.max_iterations, opt);
+        joint =
+            run_fit(pb_, nominal_, params, Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()),
+                    everyone_, opt_.max_iterations, opt_);
         if (!joint.ok) continue;
       }
       double share = 0.0;
@@ -1565,62 +1610,92 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
     }
   }
 
-  // 6. Final model, remaining windows and the verdict.
-  ModelPoint final_point = nominal;
-  apply(current.params, current.x, &final_point);
-  const std::vector<Evaluation> final_ev = evaluate_all(pb, final_point, opt.threads);
-  rep.final_rmse = rmse_of(pb, final_ev, &rep.final_chi2);
-  for (auto& [ch, v] : rep.final_rmse) {
-    const double b = rep.baseline_rmse[ch];
-    rep.improvement[ch] = b > 0 ? 1.0 - v / b : 0.0;
-  }
-  for (size_t i = 0; i < current.params.size(); ++i)
-    if (current.params[i].effect.empty())
-      rep.final_parameters[current.params[i].name] = current.x[static_cast<long>(i)];
-  rep.remaining = windows_of(pb, final_ev, opt.windows);
-  rep.effects = effects;
-  set_calibrated_model(pb, recordings.front().config, current, &rep);
-  // Unexplained: a remaining window whose bias an engineer sees on the plot (above
-  // `unexplained_size` noise sigmas); smaller structured windows are listed but not decisive.
-  rep.unexplained = false;
-  // The size is counted in the noise as the smoothing sees it (coloured noise: a larger sigma,
-  // MismatchWindow::size_in_smoothed_noise), so that a stand's coloured noise alone is not a
-  // finding.
-  for (const MismatchWindow& w : rep.remaining)
-    if (w.size_in_smoothed_noise >= opt.windows.unexplained_size) rep.unexplained = true;
-
-  // Traces for the plots.
-  ModelPoint calibrated_point = nominal;
-  {
-    Eigen::VectorXd xc(static_cast<long>(nom.size()));
-    for (size_t i = 0; i < nom.size(); ++i)
-      xc[static_cast<long>(i)] = rep.calibrated_parameters[nom[i].name];
-    apply(nom, xc, &calibrated_point);
-  }
-  const std::vector<Evaluation> cal_ev = evaluate_all(pb, calibrated_point, opt.threads);
-  for (int k = 0; k < pb.size(); ++k) {
-    const Prepared& p = pb.prepared()[k];
-    for (size_t c = 0; c < p.channels.size(); ++c) {
-      ChannelTrace tr = measured_trace(p, c);
-      if (base_ev[k].ok) tr.baseline = base_ev[k].prediction[c];
-      if (cal_ev[k].ok) tr.calibrated = cal_ev[k].prediction[c];
-      if (final_ev[k].ok) tr.final_model = final_ev[k].prediction[c];
-      rep.traces.push_back(std::move(tr));
+  // 6. The final model, its remaining windows, the verdict and the plots' traces.
+  void finish() {
+    // 6. Final model, remaining windows and the verdict.
+    ModelPoint final_point = nominal_;
+    apply(current_.params, current_.x, &final_point);
+    const std::vector<Evaluation> final_ev = evaluate_all(pb_, final_point, opt_.threads);
+    rep_.final_rmse = rmse_of(pb_, final_ev, &rep_.final_chi2);
+    for (auto& [ch, v] : rep_.final_rmse) {
+      const double b = rep_.baseline_rmse[ch];
+      rep_.improvement[ch] = b > 0 ? 1.0 - v / b : 0.0;
     }
-    rep.drives.push_back(drive_trace(p, final_ev[k]));
+    for (size_t i = 0; i < current_.params.size(); ++i)
+      if (current_.params[i].effect.empty())
+        rep_.final_parameters[current_.params[i].name] = current_.x[static_cast<long>(i)];
+    rep_.remaining = windows_of(pb_, final_ev, opt_.windows);
+    rep_.effects = effects_;
+    set_calibrated_model(pb_, recordings_.front().config, current_, &rep_);
+    // Unexplained: a remaining window whose bias an engineer sees on the plot (above
+    // `unexplained_size` noise sigmas); smaller structured windows are listed but not decisive.
+    rep_.unexplained = false;
+    // The size is counted in the noise as the smoothing sees it (coloured noise: a larger sigma,
+    // MismatchWindow::size_in_smoothed_noise), so that a stand's coloured noise alone is not a
+    // finding.
+    for (const MismatchWindow& w : rep_.remaining)
+      if (w.size_in_smoothed_noise >= opt_.windows.unexplained_size) rep_.unexplained = true;
+
+    // Traces for the plots.
+    ModelPoint calibrated_point = nominal_;
+    {
+      Eigen::VectorXd xc(static_cast<long>(nom_.size()));
+      for (size_t i = 0; i < nom_.size(); ++i)
+        xc[static_cast<long>(i)] = rep_.calibrated_parameters[nom_[i].name];
+      apply(nom_, xc, &calibrated_point);
+    }
+    const std::vector<Evaluation> cal_ev = evaluate_all(pb_, calibrated_point, opt_.threads);
+    for (int k = 0; k < pb_.size(); ++k) {
+      const Prepared& p = pb_.prepared()[k];
+      for (size_t c = 0; c < p.channels.size(); ++c) {
+        ChannelTrace tr = measured_trace(p, c);
+        if (base_ev_[k].ok) tr.baseline = base_ev_[k].prediction[c];
+        if (cal_ev[k].ok) tr.calibrated = cal_ev[k].prediction[c];
+        if (final_ev[k].ok) tr.final_model = final_ev[k].prediction[c];
+        rep_.traces.push_back(std::move(tr));
+      }
+      rep_.drives.push_back(drive_trace(p, final_ev[k]));
+    }
+
+    if (!can_validate_)
+      rep_.not_validated_reason = opt_.validate ? "one recording, no held-out check was possible"
+                                                : "held-out validation was switched off";
+    rep_.verdict = build_verdict(rep_, opt_);
+    rep_.simulations = pb_.simulations();
+    rep_.seconds = clock_.seconds();
+    double accounted = 0.0;
+    for (const auto& [phase, t] : rep_.time_split) accounted += t;
+    rep_.time_split["other (windows, confounds, final model, traces)"] = rep_.seconds - accounted;
+    log(fmt::format("done in {:.1f} s, {} simulations", rep_.seconds, rep_.simulations));
   }
 
-  if (!can_validate)
-    rep.not_validated_reason = opt.validate ? "one recording, no held-out check was possible"
-                                            : "held-out validation was switched off";
-  rep.verdict = build_verdict(rep, opt);
-  rep.simulations = pb.simulations();
-  rep.seconds = clock.seconds();
-  double accounted = 0.0;
-  for (const auto& [phase, t] : rep.time_split) accounted += t;
-  rep.time_split["other (windows, confounds, final model, traces)"] = rep.seconds - accounted;
-  log(fmt::format("done in {:.1f} s, {} simulations", rep.seconds, rep.simulations));
-  return rep;
+  const std::vector<Recording>& recordings_;
+  const DiagnosisOptions& opt_;
+  const std::function<void(const std::string&)>& log_fn_;
+  const Stopwatch clock_;
+  const std::vector<std::string> ids_;
+  Problem pb_;
+  DiagnosisReport rep_;
+  const long N_;
+  const std::vector<int> everyone_;
+  const ModelPoint nominal_;
+  const bool can_validate_;
+  const double smallest_window_;
+  std::vector<Evaluation> base_ev_;
+  std::vector<Param> nom_;
+  Fit current_;                          // the model so far
+  Located current_windows_;              // its decisive windows
+  std::vector<double> current_heldout_;  // its held-out costs (empty: not computed yet)
+  std::vector<std::string> named_;
+  std::vector<FittedEffect> effects_;
+  std::map<std::string, NamedOn> named_on_;
+};
+
+}  // namespace
+
+DiagnosisReport diagnose(const std::vector<Recording>& recordings, const DiagnosisOptions& opt,
+                         const std::function<void(const std::string&)>& log_fn) {
+  return Diagnoser(recordings, opt, log_fn).run();
 }
 
 // ------------------------------------------------------------------------------------------
