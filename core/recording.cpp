@@ -73,7 +73,11 @@ const std::vector<std::string>& recording_channel_names() {
   return names;
 }
 
-void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out) {
+namespace {
+
+// The file's lines without '\r', a UTF-8 byte-order mark and the blank lines at its end; the
+// empty file and another dialect (semicolons, tabs) refused.
+std::vector<std::string_view> csv_lines(std::string_view csv_text, const std::string& source) {
   std::vector<std::string_view> lines = split(csv_text, '\n');
   for (std::string_view& l : lines) {
     if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
@@ -84,6 +88,7 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
   while (n_lines > 0 && trim(lines[n_lines - 1]).empty()) --n_lines;
   if (n_lines == 0)
     fail(fmt::format("{}:1: empty file: expected a header with columns t and z", source));
+  lines.resize(n_lines);
 
   // A file of another dialect is named as such (rather than "required column 't' missing").
   if (lines[0].find(',') == std::string_view::npos) {
@@ -97,18 +102,27 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
       }
     }
   }
-  // Header. Column roles: -1 ignored, 0 t, 1 z, 2 + k channel k of recording_channel_names().
-  const std::vector<std::string>& known = recording_channel_names();
+  return lines;
+}
+
+// The header: each column's name and role (-1 ignored, 0 t, 1 z, 2 + k channel k of
+// recording_channel_names()).
+struct CsvHeader {
   std::vector<std::string> names;
   std::vector<int> role;
-  std::vector<std::string> warnings;
+};
+
+CsvHeader parse_header(std::string_view line, const std::string& source,
+                       std::vector<std::string>* warnings) {
+  const std::vector<std::string>& known = recording_channel_names();
+  CsvHeader h;
   int t_col = -1, z_col = -1;
-  for (std::string_view raw : split(lines[0], ',')) {
+  for (std::string_view raw : split(line, ',')) {
     const std::string name(trim(raw));
-    const int col = static_cast<int>(names.size());
+    const int col = static_cast<int>(h.names.size());
     if (name.empty()) fail(fmt::format("{}:1: column {}: empty column name", source, col + 1));
     for (int j = 0; j < col; ++j) {
-      if (names[j] == name) {
+      if (h.names[j] == name) {
         fail(fmt::format("{}:1: column '{}' appears twice (columns {} and {})", source, name, j + 1,
                          col + 1));
       }
@@ -125,16 +139,67 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
         if (known[k] == name) r = 2 + static_cast<int>(k);
       }
       if (r < 0) {
-        warnings.push_back(fmt::format(
+        warnings->push_back(fmt::format(
             "{}: column '{}' is not a RECORDINGS.md channel (t z F p_C p_D T_C T_D valve): ignored",
             source, name));
       }
     }
-    names.push_back(name);
-    role.push_back(r);
+    h.names.push_back(name);
+    h.role.push_back(r);
   }
   if (t_col < 0) fail(fmt::format("{}:1: required column 't' missing", source));
   if (z_col < 0) fail(fmt::format("{}:1: required column 'z' missing", source));
+  return h;
+}
+
+// Where a cell is, for a message ("FILE:LINE"); formatted only when a rule fails.
+struct CellPlace {
+  const std::string& source;
+  size_t line;
+};
+std::string place_text(const CellPlace& p) { return fmt::format("{}:{}", p.source, p.line); }
+
+// A non-empty cell's value.
+double cell_value(std::string_view cell, const CellPlace& at, const std::string& name) {
+  const auto where = [&] { return fmt::format("{}: column '{}'", place_text(at), name); };
+  double v = 0.0;
+  switch (parse_decimal(cell, &v)) {
+    case DecimalStatus::kOk:
+      break;
+    case DecimalStatus::kNotFinite:
+      fail(fmt::format("{}: '{}' is not a finite number (nan and inf are errors)", where(), cell));
+    case DecimalStatus::kOutOfRange:
+      fail(fmt::format("{}: '{}' is out of the range of a double", where(), cell));
+    case DecimalStatus::kNotANumber:
+      fail(fmt::format("{}: '{}' is not a number (C locale decimal expected)", where(), cell));
+  }
+  return v;
+}
+
+// A channel sample's physical rules (valve 0 or 1, absolute pressures and temperatures > 0).
+void check_channel_value(const std::string& channel, double v, std::string_view cell,
+                         const CellPlace& at) {
+  if (channel == "valve" && v != 0.0 && v != 1.0) {
+    fail(fmt::format("{}: column 'valve': {}: must be 0 or 1", place_text(at), cell));
+  }
+  if (must_be_positive(channel) && !(v > 0)) {
+    fail(fmt::format("{}: column '{}': {}: must be > 0 ({})", place_text(at), channel, cell,
+                     channel[0] == 'p'
+                         ? "an absolute pressure in Pa: was a gauge pressure recorded?"
+                         : "an absolute temperature in K: was it recorded in degrees "
+                           "Celsius?"));
+  }
+}
+
+}  // namespace
+
+void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out) {
+  const std::vector<std::string_view> lines = csv_lines(csv_text, source);
+  std::vector<std::string> warnings;
+  const CsvHeader header = parse_header(lines[0], source, &warnings);
+  const std::vector<std::string>& names = header.names;
+  const std::vector<int>& role = header.role;
+  const std::vector<std::string>& known = recording_channel_names();
 
   std::vector<double> t, z;
   std::vector<Channel> channels(known.size());
@@ -142,7 +207,7 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
   for (int r : role) {
     if (r >= 2) channel_column[r - 2] = true;
   }
-  for (size_t i = 1; i < n_lines; ++i) {
+  for (size_t i = 1; i < lines.size(); ++i) {
     const size_t line_no = i + 1;
     if (trim(lines[i]).empty()) {
       fail(fmt::format("{}:{}: empty line inside the data (only allowed at the end)", source,
@@ -153,6 +218,7 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
       fail(fmt::format("{}:{}: {} cells, the header has {} columns", source, line_no, cells.size(),
                        names.size()));
     }
+    const CellPlace at{source, line_no};
     double row_t = 0.0;
     for (size_t col = 0; col < cells.size(); ++col) {
       const int r = role[col];
@@ -161,46 +227,22 @@ void parse_recording_csv(std::string_view csv_text, const std::string& source, R
       const std::string_view cell = trim(cells[col]);
       if (cell.empty()) {
         if (r <= 1) {
-          fail(fmt::format("{}:{}: column '{}': empty cell: t and z are required in every row",
-                           source, line_no, name));
+          fail(fmt::format("{}: column '{}': empty cell: t and z are required in every row",
+                           place_text(at), name));
         }
         continue;  // a missing sample
       }
-      double v = 0.0;
-      switch (parse_decimal(cell, &v)) {
-        case DecimalStatus::kOk:
-          break;
-        case DecimalStatus::kNotFinite:
-          fail(fmt::format(
-              "{}:{}: column '{}': '{}' is not a finite number (nan and inf are errors)", source,
-              line_no, name, cell));
-        case DecimalStatus::kOutOfRange:
-          fail(fmt::format("{}:{}: column '{}': '{}' is out of the range of a double", source,
-                           line_no, name, cell));
-        case DecimalStatus::kNotANumber:
-          fail(fmt::format("{}:{}: column '{}': '{}' is not a number (C locale decimal expected)",
-                           source, line_no, name, cell));
-      }
+      const double v = cell_value(cell, at, name);
       if (r == 0) {
         if (!t.empty() && !(v > t.back())) {
-          fail(fmt::format("{}:{}: column 't': time must be strictly increasing ({} <= {})", source,
-                           line_no, v, t.back()));
+          fail(fmt::format("{}: column 't': time must be strictly increasing ({} <= {})",
+                           place_text(at), v, t.back()));
         }
         row_t = v;
       } else if (r == 1) {
         z.push_back(v);
       } else {
-        const std::string& channel = known[r - 2];
-        if (channel == "valve" && v != 0.0 && v != 1.0) {
-          fail(fmt::format("{}:{}: column 'valve': {}: must be 0 or 1", source, line_no, cell));
-        }
-        if (must_be_positive(channel) && !(v > 0)) {
-          fail(fmt::format(
-              "{}:{}: column '{}': {}: must be > 0 ({})", source, line_no, channel, cell,
-              channel[0] == 'p' ? "an absolute pressure in Pa: was a gauge pressure recorded?"
-                                : "an absolute temperature in K: was it recorded in degrees "
-                                  "Celsius?"));
-        }
+        check_channel_value(known[r - 2], v, cell, at);
         channels[r - 2].value.push_back(v);
       }
     }
