@@ -2080,13 +2080,14 @@ std::vector<SyntheticTest> three_test_program() {
   return tests;
 }
 
-Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
-                               const Device& truth_device, const EffectValues& truth_effects,
-                               const ModelOptions& truth_options, const SyntheticNoise& noise,
-                               std::mt19937_64& rng) {
-  const double h = noise.row_period;
-  // The imposed motion z(t), piecewise: rise, dwell at the top, fall, dwell at the bottom.
-  std::vector<double> t, z;
+namespace {
+
+// The imposed motion z(t) of a synthetic test at rows i h (the controller's ticks): a sine, or
+// piecewise: rise, dwell at the top, fall, dwell at the bottom.
+void synthetic_motion(const SyntheticTest& test, double h, std::vector<double>* t_out,
+                      std::vector<double>* z_out) {
+  std::vector<double>& t = *t_out;
+  std::vector<double>& z = *z_out;
   const double a = test.amplitude;
   auto push = [&](double zz) {
     t.push_back(static_cast<double>(t.size()) * h);  // rows i h: the controller's ticks
@@ -2151,6 +2152,12 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
       push(zz);
     }
   }
+}
+
+// The true stand of a synthetic test: the truth device and effects driven by the true motion.
+Scenario truth_scenario(const SyntheticTest& test, const Device& truth_device,
+                        const EffectValues& truth_effects, const ModelOptions& truth_options,
+                        double h, const std::vector<double>& t, const std::vector<double>& z) {
   Scenario truth;
   truth.device = truth_device;
   truth.effects = truth_effects;
@@ -2165,15 +2172,14 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   truth.drive.table.t = t;
   truth.drive.table.z = z;  // the true motion; the recording gets it with noise
   truth.drive.table.source = test.name + " (truth)";
+  return truth;
+}
 
-  // The channels' true sampling times: the logged row times, jittered (sorted, inside the run).
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::vector<double> sampled = t;
-  if (noise.jitter > 0.0) {
-    for (size_t i = 1; i + 1 < sampled.size(); ++i)
-      sampled[i] = std::clamp(t[i] + noise.jitter * gauss(rng), t.front(), t.back());
-    std::sort(sampled.begin(), sampled.end());
-  }
+// The times the truth is sampled at: each channel's true sampling times (the logged row times,
+// jittered in `sampled`) and the same shifted by every time-shift effect.
+std::vector<double> truth_output_times(const std::vector<double>& t,
+                                       const std::vector<double>& sampled,
+                                       const EffectValues& truth_effects) {
   std::vector<double> out_times;
   std::vector<double> delays = {0.0};  // the true signal's times, then each time shift's
   for (int i = 0; i < kEffectParameterCount; ++i)
@@ -2187,6 +2193,55 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
   }
   std::sort(out_times.begin(), out_times.end());
   out_times.erase(std::unique(out_times.begin(), out_times.end()), out_times.end());
+  return out_times;
+}
+
+// One measured channel: the truth through the effects' measurement chain, AR(1) noise of the
+// channel's sd and the sensor's quantum (one draw per sample, in sample order).
+Channel noisy_channel(const std::vector<Sample>& samples, Quantity q,
+                      const std::vector<double>& times, const std::vector<double>& true_times,
+                      const EffectValues& truth_effects, const SyntheticNoise& noise,
+                      std::normal_distribution<double>& gauss, std::mt19937_64& rng) {
+  const bool temperature = q == Quantity::kTemperatureC || q == Quantity::kTemperatureD;
+  const std::vector<double> v = measure_channel(samples, q, true_times, truth_effects);
+  const double sd = q == Quantity::kForce ? noise.F : (temperature ? noise.T : noise.p);
+  const double quantum =
+      q == Quantity::kForce ? noise.quantum_F : (temperature ? noise.quantum_T : noise.quantum_p);
+  Channel ch;
+  ch.t = times;
+  // AR(1) noise of standard deviation sd: e_i = phi e_(i-1) + sqrt(1 - phi^2) sd g_i.
+  // One draw per sample, in sample order (the white proof recordings are unchanged).
+  const double phi = std::clamp(noise.colour, 0.0, 0.999);
+  double e = 0.0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const double g = sd * gauss(rng);
+    e = i == 0 ? g : phi * e + std::sqrt(1.0 - phi * phi) * g;
+    double y = v[i] + e;
+    if (quantum > 0.0) y = quantum * std::round(y / quantum);
+    ch.value.push_back(y);
+  }
+  return ch;
+}
+
+}  // namespace
+
+Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
+                               const Device& truth_device, const EffectValues& truth_effects,
+                               const ModelOptions& truth_options, const SyntheticNoise& noise,
+                               std::mt19937_64& rng) {
+  const double h = noise.row_period;
+  std::vector<double> t, z;
+  synthetic_motion(test, h, &t, &z);
+  const Scenario truth = truth_scenario(test, truth_device, truth_effects, truth_options, h, t, z);
+  // The channels' true sampling times: the logged row times, jittered (sorted, inside the run).
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> sampled = t;
+  if (noise.jitter > 0.0) {
+    for (size_t i = 1; i + 1 < sampled.size(); ++i)
+      sampled[i] = std::clamp(t[i] + noise.jitter * gauss(rng), t.front(), t.back());
+    std::sort(sampled.begin(), sampled.end());
+  }
+  const std::vector<double> out_times = truth_output_times(t, sampled, truth_effects);
   SimulationOptions so;
   so.settings.rtol = 1e-10;
   if (noise.truth_on_cvode) {
@@ -2212,24 +2267,8 @@ Recording synthesize_recording(const SyntheticTest& test, const Device& nominal,
         true_times.push_back(sampled[i]);
       }
     }
-    const std::vector<double> v = measure_channel(traj.samples, q, true_times, truth_effects);
-    const double sd = q == Quantity::kForce ? noise.F : (temperature ? noise.T : noise.p);
-    const double quantum =
-        q == Quantity::kForce ? noise.quantum_F : (temperature ? noise.quantum_T : noise.quantum_p);
-    Channel ch;
-    ch.t = times;
-    // AR(1) noise of standard deviation sd: e_i = phi e_(i-1) + sqrt(1 - phi^2) sd g_i.
-    // One draw per sample, in sample order (the white proof recordings are unchanged).
-    const double phi = std::clamp(noise.colour, 0.0, 0.999);
-    double e = 0.0;
-    for (size_t i = 0; i < v.size(); ++i) {
-      const double g = sd * gauss(rng);
-      e = i == 0 ? g : phi * e + std::sqrt(1.0 - phi * phi) * g;
-      double y = v[i] + e;
-      if (quantum > 0.0) y = quantum * std::round(y / quantum);
-      ch.value.push_back(y);
-    }
-    rec.channels[quantity_name(q)] = ch;
+    rec.channels[quantity_name(q)] =
+        noisy_channel(traj.samples, q, times, true_times, truth_effects, noise, gauss, rng);
   }
   // The command decided at row i is held until row i + 1; a trajectory sample at a tick shows
   // the command before that tick's decision, so the command of row i is sample i + 1's.
