@@ -64,6 +64,7 @@ std::string header_md(const ForceRefScan& scan, const std::string& command) {
   const std::vector<double>& speeds = scan.problem.speeds;
   std::string md;
   md += "# The optimiser's force_ref scan through the valve-opening boundary\n\n";
+  md += provenance_text(provenance_json(scan.problem.base)) + "\n\n";  // deterministic: no seed
   md += "Written by `" + command + "` (studies/force_ref_scan.cpp); do not edit by hand.\n\n";
   md += fmt::format(
       "Problem: {} (M = {} kg, speeds {} to {} m/s). Design point: the problem's initial point "

@@ -585,8 +585,8 @@ bool plot_force_stroke(const OptimizeResult& res, const std::string& dir, const 
   std::vector<Curve> curves;
   for (size_t i = 0; i < problem.speeds.size(); ++i) {
     const std::string speed = table_number(problem.speeds[i]);
-    curves.push_back({fmt::format("curves/{}_{}.csv", mode, i), "z", "F_e",
-                      ramp ? "" : speed + " m/s", 1e3, 1.0, "lines",
+    curves.push_back({fmt::format("curves/{}_{}.csv", mode, i), timeseries_column::kDisplacement,
+                      timeseries_column::kForce, ramp ? "" : speed + " m/s", 1e3, 1.0, "lines",
                       ramp ? "lc palette cb " + format_number(problem.speeds[i])
                            : std::string("lc rgb '") + kDistinctColours[i] + "'"});
   }

@@ -12,6 +12,7 @@
 #include "studies/display_units.h"
 #include "studies/io.h"
 #include "studies/plots.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -129,8 +130,12 @@ std::string local_tornado_md(const SensitivityResult& res, size_t f, const std::
 std::string local_impact_md(const SensitivityResult& res, CsvTable* csv, const std::string& dir) {
   const Scenario& base = res.base;
   std::string page = fmt::format(
-      "# Sensitivity tables\n\nStudy `{}`. Design point: the study file's device; impact M = "
+      "# Sensitivity tables\n\n{}\n\nStudy `{}`. Design point: the study file's device; impact M = "
       "{} kg, v0 = {} m/s, force_ref = {} N, hysteresis = {} N, p_init = {} kPa.\n\n",
+      // The seed of the global study's table (Morris; Sobol and the bootstrap derive theirs).
+      provenance_text(provenance_json(
+          res.spec.config,
+          res.spec.global ? std::optional<unsigned long>(res.spec.morris.seed) : std::nullopt)),
       res.spec.path, cell(base.drive.impact.mass), cell(base.drive.impact.speed),
       cell(base.controller.force_ref), cell(base.controller.hysteresis),
       cell(1e-3 * base.initial.pressure_C));

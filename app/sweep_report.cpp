@@ -17,6 +17,7 @@
 #include "studies/display_units.h"
 #include "studies/io.h"
 #include "studies/plots.h"
+#include "studies/summary.h"
 
 namespace paa {
 namespace {
@@ -78,6 +79,10 @@ std::string shown_with_unit(double si, const DisplayUnit& u) {
 // The study: design, base, swept parameters, limits, warnings.
 std::string study_md(const SweepStudy& s, size_t points) {
   std::string md = "# Design-space sweep\n\n";
+  // The seed only where the study draws random numbers (a Latin hypercube).
+  md += provenance_text(
+            provenance_json(s.base, s.lhs ? std::optional<unsigned long>(s.seed) : std::nullopt)) +
+        "\n\n";
   md += fmt::format("Study file: `{}` (FNV-1a hash {}). Design: {}", s.source, s.hash,
                     s.lhs ? fmt::format("Latin hypercube, {} samples, seed {}", s.samples, s.seed)
                           : "full-factorial grid");

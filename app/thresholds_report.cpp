@@ -10,6 +10,7 @@
 #include "optim/design_problem.h"
 #include "studies/io.h"
 #include "studies/plots.h"
+#include "studies/summary.h"
 
 namespace paa {
 namespace {
@@ -41,7 +42,8 @@ std::string thresholds_md(const ThresholdsResult& res) {
   std::string hyst;
   for (double h : s.hysteresis) hyst += (hyst.empty() ? "" : ", ") + table_number(h);
   std::string text = fmt::format(
-      "# Optimal relay thresholds\n\nStudy `{}`. For each body mass M and impact speed v0: the "
+      "# Optimal relay thresholds\n\n{}\n\nStudy `{}`. For each body mass M and impact speed v0: "
+      "the "
       "force_ref and hysteresis dF (candidates {} N) with the lowest peak deceleration among "
       "the runs that stop the body without bottoming out and with stroke_used <= {} mm. "
       "Method: the peak deceleration is a non-smooth (sawtooth-like) function of force_ref, so "
@@ -51,6 +53,7 @@ std::string thresholds_md(const ThresholdsResult& res) {
       "Ties go to the lowest force_ref: where the table shows 0 N, every force_ref below the "
       "gas preload gives the same run (the valve opens at contact and stays open). "
       "Fast integrator, rtol {}; {} simulations in all.\n\n",
+      provenance_text(provenance_json(res.spec.config)),  // deterministic: no seed
       res.spec.path, hyst, table_number(1e3 * s.stroke_limit), s.force_points,
       table_number(s.force_min), table_number(s.force_max), table_number(s.refine_tolerance),
       table_number(s.rtol), res.simulations);

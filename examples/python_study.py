@@ -54,8 +54,8 @@ def main():
     fig, (ax_f, ax_p) = plt.subplots(1, 2, figsize=(11, 4.2))
     for speed, r in runs:
         t = r["series"]
-        ax_f.plot(t["z"] * 1e3, t["F_e"], label=f"{speed:g} m/s")
-        ax_p.plot(t["t"] * 1e3, t["p_C"] * 1e-6, label=f"p_C, {speed:g} m/s")
+        ax_f.plot(t["z [m]"] * 1e3, t["F_e [N]"], label=f"{speed:g} m/s")
+        ax_p.plot(t["t [s]"] * 1e3, t["p_C [Pa]"] * 1e-6, label=f"p_C, {speed:g} m/s")
     ax_f.set_xlabel("stroke z [mm]")
     ax_f.set_ylabel("absorber force F_e [N]")
     ax_f.set_title("force-stroke curves")

@@ -14,6 +14,7 @@
 #include "studies/cli_checks.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -100,8 +101,8 @@ FdrResult run_diagnosis_fdr(const FdrSpec& spec,
 }
 
 std::string fdr_csv(const FdrResult& r) {
-  CsvTable csv({"set", "seed", "stand [Hz]", "true_effect", "named_effects", "false_names",
-                "right_found", "unexplained", "nuisances", "seconds [s]"});
+  CsvTable csv({"set", "seed", "stand [Hz]", "true_effect", "named_effects", "false_names [-]",
+                "right_found [-]", "unexplained [-]", "nuisances", "seconds [s]"});
   for (const FdrSetResult& s : r.sets)
     csv.add_row({s.name, std::to_string(s.seed), fmt::format("{:.0f}", s.row_rate),
                  s.true_effect.empty() ? "none" : s.true_effect,
@@ -129,6 +130,8 @@ std::string fdr_markdown(const FdrResult& r) {
                 s.nuisances, std::to_string(s.seed)});
   }
   std::string t = "# False discoveries of the diagnosis (issue 11 item 2)\n\n";
+  // The input: the built-in default device (MODEL.md 1) the recordings are made from.
+  t += provenance_text(provenance_json(default_config(), r.spec.seed)) + "\n\n";
   t += fmt::format(
       "Regenerate: `paa diagnosis-fdr --out results/diagnosis --sets {} --seed {}` (set k "
       "uses seed + k).\n\n",

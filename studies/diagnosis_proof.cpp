@@ -23,6 +23,7 @@
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/plots.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -237,7 +238,7 @@ void run_proof(const ProofArgs& a) {
                 "max_parameter_error [-]", "improvement_F [-]", "improvement_p_C [-]",
                 "improvement_p_D [-]", "improvement_T_C [-]", "improvement_T_D [-]",
                 "calibrated_alpha [W/(m^2 K)]", "calibrated_friction [N]", "unexplained",
-                "seconds [s]", "simulations"});
+                "seconds [s]", "simulations [-]"});
   MarkdownTable md({"set", "true effect", "named effect", "correct", "fitted vs true",
                     "improvement F / p_C / p_D / T_C / T_D", "time [s]", "seed"});
   int correct_count = 0, total = 0;
@@ -342,13 +343,15 @@ void run_proof(const ProofArgs& a) {
   progress.finish();
   write_file_atomic(out_dir + "/proof.csv", csv.str());
   std::string text = fmt::format(
-      "# Diagnosis proof on concealed effects\n\n"
+      "# Diagnosis proof on concealed effects\n\n{}\n\n"
       "Regenerate: `paa diagnosis-proof --out {} --seed {}{}` (seed of set k = seed + k).\n\n"
       "**{} of {} sets diagnosed correctly** (correct = the named effects are exactly the true "
       "ones, every true parameter within 25 %, and no unexplained mismatch left). Slowest "
       "diagnosis of a four-recording set: {:.1f} s on this machine ({} threads).\n\n",
-      a.out, a.seed, a.effects.empty() ? "" : " --effects " + a.effects, correct_count, total,
-      worst_time, a.threads);
+      // The input: the built-in default device (MODEL.md 1) the recordings are made from.
+      provenance_text(provenance_json(default_config(), a.seed)), a.out, a.seed,
+      a.effects.empty() ? "" : " --effects " + a.effects, correct_count, total, worst_time,
+      a.threads);
   text += md.str();
   text +=
       "\n## How the recordings were made\n\n"

@@ -209,14 +209,17 @@ void figure_plots(const std::string& dir, int figure, const std::vector<TestOutc
       legend = "v = " + fixed(t.speed, 2) + " m/s, f = " + fixed(t.frequency(), 3) + " Hz";
     if (figure >= 11) legend = "CTRL " + fixed(t.force_ref, 0) + " N";
     const std::string csv = t.name + ".csv";
-    time.push_back({csv, "t", "F_e", legend, 1.0, 1.0});
-    loops.push_back({csv, "z", "F_e", legend, 1e3, 1.0});
+    namespace c = timeseries_column;
+    time.push_back({csv, c::kTime, c::kForce, legend, 1.0, 1.0});
+    loops.push_back({csv, c::kDisplacement, c::kForce, legend, 1e3, 1.0});
     // One colour per test; p_C solid, p_D dashed.
     const std::string colour = "lc " + std::to_string(time.size());
     time.back().options = colour;
     loops.back().options = colour;
-    pressures.push_back({csv, "t", "p_C", "p_C, " + legend, 1.0, 1e-6, "lines", colour});
-    pressures.push_back({csv, "t", "p_D", "p_D, " + legend, 1.0, 1e-6, "lines", colour + " dt 2"});
+    pressures.push_back(
+        {csv, c::kTime, c::kPressureC, "p_C, " + legend, 1.0, 1e-6, "lines", colour});
+    pressures.push_back(
+        {csv, c::kTime, c::kPressureD, "p_D, " + legend, 1.0, 1e-6, "lines", colour + " dt 2"});
     what = figure <= 10
                ? "sine, a = 0.04 m, p_init " + fixed(t.p_init * 1e-6, 1) + " MPa, CTRL " +
                      fixed(t.force_ref, 0) + " N"

@@ -16,6 +16,7 @@
 
 #include "studies/io.h"
 #include "studies/process.h"
+#include "studies/summary.h"
 
 namespace paa {
 
@@ -208,19 +209,25 @@ bool plot_timeseries(const std::string& dir, const std::string& csv_file, const 
     std::vector<Curve> curves;
   };
   // Display units: z in mm (x 1e3), pressures in MPa absolute (x 1e-6), forces in N, t in s.
+  namespace c = timeseries_column;
   const std::vector<Spec> specs = {
-      {"displacement", "displacement", "t [s]", "z [mm]", {{csv_file, "t", "z", "", 1.0, 1e3}}},
-      {"force", "force", "t [s]", "F_e [N]", {{csv_file, "t", "F_e", "", 1.0, 1.0}}},
+      {"displacement",
+       "displacement",
+       "t [s]",
+       "z [mm]",
+       {{csv_file, c::kTime, c::kDisplacement, "", 1.0, 1e3}}},
+      {"force", "force", "t [s]", "F_e [N]", {{csv_file, c::kTime, c::kForce, "", 1.0, 1.0}}},
       {"pressures",
        "pressures",
        "t [s]",
        "p [MPa, absolute]",
-       {{csv_file, "t", "p_C", "p_C", 1.0, 1e-6}, {csv_file, "t", "p_D", "p_D", 1.0, 1e-6}}},
+       {{csv_file, c::kTime, c::kPressureC, "p_C", 1.0, 1e-6},
+        {csv_file, c::kTime, c::kPressureD, "p_D", 1.0, 1e-6}}},
       {"force_displacement",
        "force against displacement",
        "z [mm]",
        "F_e [N]",
-       {{csv_file, "z", "F_e", "", 1e3, 1.0}}},
+       {{csv_file, c::kDisplacement, c::kForce, "", 1e3, 1.0}}},
   };
   bool ok = true;
   std::string errors;
@@ -242,7 +249,8 @@ bool plot_timeseries(const std::string& dir, const std::string& csv_file, const 
 bool plot_simulation(const std::string& dir, const std::string& name, const std::string& csv_file,
                      const std::string& title, const SimulationMarks& marks, std::string* error) {
   const std::string f = gnuplot_file(csv_file);
-  const std::string t = column_expr("t", 1.0);
+  namespace c = timeseries_column;
+  const std::string t = column_expr(c::kTime, 1.0);
   std::string s = gnuplot_png_terminal(1000, 1350);
   s += "set datafile separator ','\n";
   s += "set datafile columnheaders\n";
@@ -255,14 +263,14 @@ bool plot_simulation(const std::string& dir, const std::string& name, const std:
   s += "set multiplot layout 5,1 title " + gnuplot_quote(title) + "\n";
   s += "set format x ''\n";
   s += "set ylabel 'z [mm]'\n";
-  s += "plot " + f + " using " + t + ":" + column_expr("z", 1e3) +
+  s += "plot " + f + " using " + t + ":" + column_expr(c::kDisplacement, 1e3) +
        " with lines lw 1.5 title 'z', \\\n";
   s += "     " + format_number(marks.stroke * 1e3) + " with lines dt 2 lw 1.5 lc rgb 'red' title " +
        gnuplot_quote("stroke s = " + format_number(marks.stroke * 1e3) + " mm") + "\n";
   s += "set ylabel 'force [N]'\n";
-  s += "plot " + f + " using " + t + ":(abs(" + column_expr("F_gas", 1.0) +
+  s += "plot " + f + " using " + t + ":(abs(" + column_expr(c::kGasForce, 1.0) +
        ")) with lines lw 1.5 title '|F_gas|, the relay input', \\\n";
-  s += "     " + f + " using " + t + ":" + column_expr("F_e", 1.0) +
+  s += "     " + f + " using " + t + ":" + column_expr(c::kForce, 1.0) +
        " with lines lw 1 lc rgb 'gray40' title 'F_e (reaction)'";
   if (marks.valve) {
     s += ", \\\n     " + format_number(marks.force_ref + marks.hysteresis) +
@@ -276,18 +284,19 @@ bool plot_simulation(const std::string& dir, const std::string& name, const std:
   }
   s += "\n";
   s += "set ylabel 'valve'\nset yrange [-0.15:1.15]\nset ytics ('closed' 0, 'open' 1)\n";
-  s += "plot " + f + " using " + t + ":" + column_expr("valve", 1.0) + " with steps lw 1.5 title " +
+  s += "plot " + f + " using " + t + ":" + column_expr(c::kValve, 1.0) +
+       " with steps lw 1.5 title " +
        gnuplot_quote(marks.valve ? "valve state" : "valve state (no valve)") + "\n";
   s += "set autoscale y\nset ytics autofreq\n";
   s += "set ylabel 'p [MPa, absolute]'\n";
-  s += "plot " + f + " using " + t + ":" + column_expr("p_C", 1e-6) +
+  s += "plot " + f + " using " + t + ":" + column_expr(c::kPressureC, 1e-6) +
        " with lines lw 1.5 title 'p_C', \\\n     " + f + " using " + t + ":" +
-       column_expr("p_D", 1e-6) + " with lines lw 1.5 title 'p_D'\n";
+       column_expr(c::kPressureD, 1e-6) + " with lines lw 1.5 title 'p_D'\n";
   s += "set format x '% g'\nset xlabel 't [s]'\n";
   s += "set ylabel 'T [K]'\n";
-  s += "plot " + f + " using " + t + ":" + column_expr("T_C", 1.0) +
+  s += "plot " + f + " using " + t + ":" + column_expr(c::kTemperatureC, 1.0) +
        " with lines lw 1.5 title 'T_C', \\\n     " + f + " using " + t + ":" +
-       column_expr("T_D", 1.0) + " with lines lw 1.5 title 'T_D'\n";
+       column_expr(c::kTemperatureD, 1.0) + " with lines lw 1.5 title 'T_D'\n";
   s += "unset multiplot\n";
   return run_gnuplot(dir, name, s, error);
 }

@@ -5,7 +5,7 @@
 // (run_gnuplot below), and returns false with `error` filled when gnuplot is missing
 // or fails: a plot is never fatal for the study that asks for it. Data files are named
 // relative to DIR and must be CSV files with a header row (as CsvTable writes them); columns
-// are named by their header (e.g. "t", "F_e"), or by a 1-based number given as digits.
+// are named by their header (e.g. "t [s]", "F_e [N]"), or by a 1-based number given as digits.
 // Images are 900 x 600 pixels, terminal pngcairo when this gnuplot has it, else png.
 // Units: the data are SI (timeseries_csv); a Curve's scale factors convert them for display
 // (e.g. y_scale = 1e-6 for Pa -> MPa), and the axis labels must name the displayed unit.
@@ -70,9 +70,9 @@ bool plot_lines(const std::string& dir, const std::string& name, const std::stri
                 const std::string& xlabel, const std::string& ylabel,
                 const std::vector<Curve>& curves, std::string* error, const PlotStyle& style = {});
 
-// The four plots of one simulation from a timeseries.csv (columns t, z, F_e, p_C, p_D of
-// studies/summary.h) in DIR: PREFIX_displacement.png (z [mm] vs t [s]), PREFIX_force.png
-// (F_e [N] vs t), PREFIX_pressures.png (p_C, p_D [MPa absolute] vs t) and
+// The four plots of one simulation from a timeseries.csv (columns t [s], z [m], F_e [N], p_C, p_D
+// [Pa]: studies/summary.h timeseries_column) in DIR: PREFIX_displacement.png (z [mm] vs t [s]),
+// PREFIX_force.png (F_e [N] vs t), PREFIX_pressures.png (p_C, p_D [MPa absolute] vs t) and
 // PREFIX_force_displacement.png (F_e [N] vs z [mm]). `title` heads each plot. Returns false
 // (error: every failure, one per line) when any plot failed; the others are still made.
 // An empty prefix names them displacement.png, force.png, ... `written` (optional) receives the

@@ -41,8 +41,10 @@ int run_simulate_speeds(const SimulateArgs& args, const std::vector<double>& spe
   for (const std::string& w : setup.config.warnings)
     std::cerr << "paa simulate: warning: " << w << "\n";
   OutputFolder folder(args.out_dir, "simulate");
-  CsvTable csv({"speed", "force_ref", "outcome", "stroke_used", "peak_deceleration",
-                "absorbed_fraction", "force_stroke_efficiency", "peak_pressure", "valve_switches"});
+  // SI, the unit in each column's name (issue 13 section 3); the Markdown table is for people.
+  CsvTable csv({"speed [m/s]", "force_ref [N]", "outcome", "stroke_used [m]",
+                "peak_deceleration [m/s^2]", "absorbed_fraction [-]", "force_stroke_efficiency [-]",
+                "peak_pressure [Pa]", "valve_switches [-]"});
   MarkdownTable table({"v [m/s]", "F_ref [N]", "outcome", "stroke [mm]", "a_peak [g]", "absorbed",
                        "efficiency", "p_peak [MPa]", "switches"});
   nlohmann::json rows = nlohmann::json::array();

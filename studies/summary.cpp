@@ -218,7 +218,9 @@ std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
 }
 
 std::string timeseries_csv(const Trajectory& trajectory) {
-  CsvTable t({"t", "z", "zdot", "F_e", "F_gas", "p_C", "p_D", "T_C", "T_D", "m_C", "m_D", "valve"});
+  namespace c = timeseries_column;
+  CsvTable t({c::kTime, c::kDisplacement, c::kVelocity, c::kForce, c::kGasForce, c::kPressureC,
+              c::kPressureD, c::kTemperatureC, c::kTemperatureD, c::kMassC, c::kMassD, c::kValve});
   for (const Sample& s : trajectory.samples) {
     t.add_row({format_number(s.t), format_number(s.z), format_number(s.zdot), format_number(s.F_e),
                format_number(s.F_gas), format_number(s.p_C), format_number(s.p_D),

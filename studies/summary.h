@@ -77,7 +77,26 @@ std::string json_text(const nlohmann::json& document);
 std::vector<std::pair<std::string, std::optional<double>>> figure_columns(
     const SimulationResult& result);
 
-// timeseries.csv: t, z, zdot, F_e, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units).
+// The columns of timeseries.csv, SI with the unit in the name as every CSV of the suite
+// (issue 13 section 3): t [s], z [m], zdot [m/s], F_e (reaction) and F_gas (the relay's input)
+// [N], p_C, p_D [Pa, absolute], T_C, T_D [K], m_C, m_D [kg], valve [-] (1 open). Its readers
+// (the plots of simulate, paper and optimize, the Python module) name the columns through these.
+namespace timeseries_column {
+inline constexpr const char* kTime = "t [s]";
+inline constexpr const char* kDisplacement = "z [m]";
+inline constexpr const char* kVelocity = "zdot [m/s]";
+inline constexpr const char* kForce = "F_e [N]";
+inline constexpr const char* kGasForce = "F_gas [N]";
+inline constexpr const char* kPressureC = "p_C [Pa]";
+inline constexpr const char* kPressureD = "p_D [Pa]";
+inline constexpr const char* kTemperatureC = "T_C [K]";
+inline constexpr const char* kTemperatureD = "T_D [K]";
+inline constexpr const char* kMassC = "m_C [kg]";
+inline constexpr const char* kMassD = "m_D [kg]";
+inline constexpr const char* kValve = "valve [-]";
+}  // namespace timeseries_column
+
+// timeseries.csv: one row per sample, the columns of timeseries_column in that order.
 std::string timeseries_csv(const Trajectory& trajectory);
 
 }  // namespace paa

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -175,6 +176,54 @@ inline std::vector<std::string> numeric_columns_without_unit(const std::string& 
     if (numeric[i] && !unit) missing.push_back(header[i]);
   }
   return missing;
+}
+
+// Issue 13 section 3: every column of every CSV the suite writes carries its unit ("name
+// [unit]", [-] dimensionless) unless it is, by this explicit list, an index (a row's number or
+// seed: integers, no unit) or a name (text cells: ids, outcomes, notes; yes/no flags).
+inline const std::set<std::string> kIndexColumns = {"point", "seed"};
+inline const std::set<std::string> kNameColumns = {
+    "set",           "series",  "path",       "outcome",        "status",
+    "stage",         "mode",    "axis",       "design_file",    "infeasible_reason",
+    "test",          "figure",  "parameter",  "parameter_unit", "figure_unit",
+    "method",        "smooth",  "note",       "true_effects",   "true_effect",
+    "named_effects", "correct", "parameters", "unexplained",    "nuisances"};
+
+// The header cells of a CSV text without a unit that are neither an index nor a name column
+// of the lists above, and the name columns that hold a number (they would need a unit).
+inline std::vector<std::string> columns_without_unit(const std::string& csv) {
+  std::vector<std::string> missing;
+  const std::vector<std::string> numeric = numeric_columns_without_unit(csv);
+  std::vector<std::string> header;
+  const std::vector<std::string> lines = text_lines(csv);
+  if (lines.empty() || !split_csv_line(lines[0], &header)) return {"(no header)"};
+  for (const std::string& h : header) {
+    const size_t open = h.rfind(" [");
+    if (open != std::string::npos && h.back() == ']') continue;
+    const bool numbers = std::find(numeric.begin(), numeric.end(), h) != numeric.end();
+    if (kIndexColumns.count(h) || (kNameColumns.count(h) && !numbers)) continue;
+    missing.push_back(h);
+  }
+  return missing;
+}
+
+// columns_without_unit over every *.csv under `dir` (recursively), as "file: column", file
+// relative to `dir`; the recordings (a recordings/ folder, NAME.csv of RECORDINGS.md: an input
+// format whose header is fixed, t, z, F, p_C, ... with the units in that document) left out.
+inline std::vector<std::string> csv_columns_without_unit(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file() || e.path().extension() != ".csv") continue;
+    const fs::path rel = fs::relative(e.path(), dir);
+    if (rel.parent_path().filename() == "recordings") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const std::string& c : columns_without_unit(text.str()))
+      found.push_back(rel.generic_string() + ": " + c);
+  }
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 }  // namespace paa::testing

@@ -149,9 +149,10 @@ rtol, model "energy" | "polytropic", polytropic_exponent, inlet_temperature_max,
 
 Returns a dict:
   summary    summary.json as a dict (status, figures in SI units, null -> None)
-  series     timeseries.csv as numpy arrays: t [s], z [m], zdot [m/s], F_e, F_gas [N], p_C, p_D [Pa,
-             absolute], T_C, T_D [K], m_C, m_D [kg], valve (int, 1 open); {} for a failed
-             simulation (the command writes no timeseries.csv then)
+  series     timeseries.csv as numpy arrays, each key the CSV column's name with its SI unit:
+             "t [s]", "z [m]", "zdot [m/s]", "F_e [N]", "F_gas [N]", "p_C [Pa]", "p_D [Pa]"
+             (absolute), "T_C [K]", "T_D [K]", "m_C [kg]", "m_D [kg]", "valve [-]" (int, 1
+             open); {} for a failed simulation (the command writes no timeseries.csv then)
   status     summary["status"] (completed, separated, returned, at_rest, bottomed_out,
              time_limit, integrator_failure, too_many_switches, non_physical,
              work_budget_exceeded)

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/text.h"
+#include "core/version.h"
 #include "studies/io.h"
 #include "tests/test_support.h"
 
@@ -47,6 +48,12 @@ TEST(ForceRefScanReport, WritesItsFiles) {
           << f << ": " << h;
     }
   }
+  EXPECT_EQ(testing::csv_columns_without_unit(dir), std::vector<std::string>{});
+  // Issue 13 section 3: the report opens with its provenance (the built-in problem: no input
+  // hash; the scan is deterministic: no seed).
+  EXPECT_NE(md.find("Made by paa " + version_number() + " (commit " + build_commit()),
+            std::string::npos)
+      << md.substr(0, 400);
 }
 
 }  // namespace

@@ -202,15 +202,10 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
             std::vector<std::string>{"speed"});
   EXPECT_EQ(testing::long_table_numbers(md), std::vector<std::string>{});
   EXPECT_NE(md.find("| volume_C0 | cm^3 |"), std::string::npos);  // people's units
-  // Issue 13 section 3: every CSV optimize writes names each numeric column's unit. The
-  // curves (curves/*.csv) are simulate's timeseries.csv (studies/summary.h timeseries_csv,
-  // SI without units in the names, shared with simulate and paper): left out here.
-  for (const char* f :
-       {"speeds.csv", "history_fixed.csv", "history_adaptive.csv", "evaluations.csv"}) {
-    EXPECT_EQ(testing::numeric_columns_without_unit(read_file((dir / "out" / f).string())),
-              std::vector<std::string>{})
-        << f;
-  }
+  // Issue 13 section 3: every CSV optimize writes names each column's unit, the curves
+  // (curves/*.csv: simulate's timeseries.csv, studies/summary.h timeseries_csv) included.
+  EXPECT_TRUE(fs::exists(dir / "out" / "curves" / "fixed_0.csv"));
+  EXPECT_EQ(testing::csv_columns_without_unit(dir / "out"), std::vector<std::string>{});
   // The JSON report carries its format and provenance.
   EXPECT_EQ(r["format"], "paa-optimize/1");
   EXPECT_TRUE(r["provenance"].contains("commit"));

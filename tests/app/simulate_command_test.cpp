@@ -98,7 +98,7 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
   EXPECT_NE(script.find("stroke s = 100 mm"), std::string::npos);
   EXPECT_NE(script.find("opens: F_ref + dF = 610 N"), std::string::npos);
   EXPECT_NE(script.find("closes: F_ref - dF = 590 N"), std::string::npos);
-  EXPECT_NE(script.find("column('T_D')"), std::string::npos);
+  EXPECT_NE(script.find("column('T_D [K]')"), std::string::npos);
   // The default impact stops the body inside the stroke (MODEL.md 6 figures are sensible).
   EXPECT_FALSE(s["bottomed_out"].get<bool>());
   EXPECT_GT(s["stroke_used"].get<double>(), 0.0);
@@ -106,7 +106,11 @@ TEST(SimulateCommand, DefaultConfigWritesEveryFileAndTheDirectFigures) {
 
   // The time series: the issue's columns, starting at rest on the rod at z = 0 with v0.
   const std::string csv = read_file((dir / "timeseries.csv").string());
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,z,zdot,F_e,F_gas,p_C,p_D,T_C,T_D,m_C,m_D,valve");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t [s],z [m],zdot [m/s],F_e [N],F_gas [N],p_C [Pa],p_D [Pa],T_C [K],T_D [K],m_C [kg],"
+            "m_D [kg],valve [-]");
+  // Issue 13 section 3: every CSV the command writes names each column's unit.
+  EXPECT_EQ(testing::csv_columns_without_unit(dir), std::vector<std::string>{});
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 100);
   EXPECT_NE(out.str().find("peak force"), std::string::npos);
   EXPECT_NE(out.str().find(" N\n"), std::string::npos);

@@ -47,6 +47,7 @@ TEST(SimulateSpeeds, RowsAreTheSingleRuns) {
   std::ostringstream out;
   ASSERT_EQ(run_simulate(a, out), 0) << out.str();
   const std::string csv = read_file((dir / "many" / "speeds.csv").string());
+  EXPECT_EQ(testing::csv_columns_without_unit(dir / "many"), std::vector<std::string>{});
   SimulateArgs one;
   one.out_dir = (dir / "one").string();  // the built-in default runs at 5 m/s
   std::ostringstream out1;

@@ -67,27 +67,27 @@ def test_summary_equals_the_command_lines_summary_json(tmp_path, paa_cli):
     cells = np.array([[float(c) for c in line.split(",")] for line in lines[1:]])
     for j, name in enumerate(header):
         np.testing.assert_array_equal(mine["series"][name], cells[:, j], err_msg=name)
-    assert mine["series"]["valve"].dtype == np.int64
+    assert mine["series"]["valve [-]"].dtype == np.int64
 
 
 def test_series_conserve_the_gas_mass_and_keep_it_with_the_valve_closed():
     r = paa.simulate(points=4000)
     assert r["status"] in ("separated", "returned", "at_rest") and r["exit_code"] == 0
     s = r["series"]
-    total = s["m_C"] + s["m_D"]
+    total = s["m_C [kg]"] + s["m_D [kg]"]
     # MODEL.md 2: dm_C/dt = -mdot, dm_D/dt = +mdot, so m_C + m_D stays what it was. Tolerance:
     # the two masses are integrated states whose rates cancel exactly; 1e-9 relative allows the
     # rounding of thousands of steps and nothing physical (one valve opening moves ~1e-2 of it).
     assert np.max(np.abs(total / total[0] - 1.0)) < 1e-9
     # With the valve closed (here and at both neighbouring samples, so that no opening falls
     # between two samples) neither chamber's mass changes: same tolerance, same reason.
-    valve = s["valve"]
+    valve = s["valve [-]"]
     closed = (valve[:-2] == 0) & (valve[1:-1] == 0) & (valve[2:] == 0)
     i = np.nonzero(closed)[0] + 1
     assert i.size > 100, "the default impact has long closed phases"
-    assert np.max(np.abs(s["m_C"][i + 1] - s["m_C"][i]) / s["m_C"][i]) < 1e-9
+    assert np.max(np.abs(s["m_C [kg]"][i + 1] - s["m_C [kg]"][i]) / s["m_C [kg]"][i]) < 1e-9
     # ... while the valve does move gas when open.
-    assert np.ptp(s["m_C"]) > 1e-3 * s["m_C"][0]
+    assert np.ptp(s["m_C [kg]"]) > 1e-3 * s["m_C [kg]"][0]
     assert valve.min() == 0 and valve.max() == 1
 
 
@@ -95,11 +95,11 @@ def test_energy_figures_of_the_summary_agree_with_the_series():
     r = paa.simulate(points=4000)
     f, s = r["summary"], r["series"]
     # The stroke used is the deepest z the series reaches (sampled: within a sample's travel).
-    dz = np.max(np.abs(np.diff(s["z"])))
-    assert abs(np.max(s["z"]) - f["stroke_used"]) <= dz
+    dz = np.max(np.abs(np.diff(s["z [m]"])))
+    assert abs(np.max(s["z [m]"]) - f["stroke_used"]) <= dz
     # The absorbed fraction is the dissipated share of the impact energy 1/2 M v0^2.
     mass = tomllib.loads(paa.default_config())["test"]["mass"]
-    v0 = s["zdot"][0]
+    v0 = s["zdot [m/s]"][0]
     assert f["absorbed_fraction"] == pytest.approx(f["dissipated_energy"] / (0.5 * mass * v0**2),
                                                    rel=1e-9)
 
@@ -224,7 +224,7 @@ def test_the_gil_is_released_during_a_long_call():
     end = time.monotonic()
     stop.set()
     thread.join()
-    assert r["series"]["t"].size == 5001
+    assert r["series"]["t [s]"].size == 5001
     during = [t for t in ticks if begin < t < end]
     # Held for the whole call, the GIL would let the ticker run at the two progress relays at
     # most; released, it ticks about once a millisecond throughout the call (which takes tens

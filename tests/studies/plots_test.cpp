@@ -53,7 +53,8 @@ TEST(Plots, OverlayOfTwoFilesByColumnNameAndNumber) {
 TEST(Plots, TimeseriesMakesFourPlotsAndAMissingFileIsReported) {
   const fs::path dir = fresh_dir();
   write_file_atomic((dir / "ts.csv").string(),
-                    "t,z,zdot,F_e,p_C,p_D\n0,0,0,10,5e5,5e5\n0.1,0.01,0.1,50,6e5,4e5\n");
+                    "t [s],z [m],zdot [m/s],F_e [N],p_C [Pa],p_D [Pa]\n0,0,0,10,5e5,5e5\n"
+                    "0.1,0.01,0.1,50,6e5,4e5\n");
   std::string error;
   std::vector<std::string> written;
   ASSERT_TRUE(plot_timeseries(dir.string(), "ts.csv", "run", "test", &error, &written)) << error;

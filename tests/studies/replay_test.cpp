@@ -42,6 +42,7 @@ TEST(Replay, WritesTheSummaryMarkdownAndTracesOfTheReplay) {
   EXPECT_EQ(
       testing::read_text(dir / "traces" / "p_C.csv").rfind("t [s],measured [Pa],model [Pa],", 0),
       0u);
+  EXPECT_EQ(testing::csv_columns_without_unit(dir), std::vector<std::string>{});  // issue 13
 }
 
 TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValvePanels) {
