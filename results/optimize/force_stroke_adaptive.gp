@@ -10,8 +10,8 @@ set key outside right top
 set xrange [0:94.5]
 set arrow from first 90, graph 0 to first 90, graph 1 nohead dt 2 lw 2 lc rgb 'black' front
 set label 'stroke limit 90 mm' at first 90, graph 0.96 right offset -0.8, 0 front
-plot 'curves/adaptive_0.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc rgb '#1b9e77' title '1 m/s', \
-     'curves/adaptive_1.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc rgb '#d95f02' title '1.5 m/s', \
-     'curves/adaptive_2.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc rgb '#7570b3' title '2 m/s', \
-     'curves/adaptive_3.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc rgb '#e7298a' title '2.5 m/s', \
-     'curves/adaptive_4.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc rgb '#66a61e' title '3 m/s'
+plot 'curves/adaptive_0.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc rgb '#1b9e77' title '1 m/s', \
+     'curves/adaptive_1.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc rgb '#d95f02' title '1.5 m/s', \
+     'curves/adaptive_2.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc rgb '#7570b3' title '2 m/s', \
+     'curves/adaptive_3.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc rgb '#e7298a' title '2.5 m/s', \
+     'curves/adaptive_4.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc rgb '#66a61e' title '3 m/s'

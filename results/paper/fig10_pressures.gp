@@ -8,7 +8,7 @@ set ylabel 'p [MPa, absolute]'
 set grid
 set autoscale xfix
 set key outside right top
-plot 'fig10_sine_v0.25.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 1 title 'p_C, v = 0.25 m/s, f = 0.995 Hz', \
-     'fig10_sine_v0.25.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, v = 0.25 m/s, f = 0.995 Hz', \
-     'fig10_sine_v0.50.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 2 title 'p_C, v = 0.50 m/s, f = 1.989 Hz', \
-     'fig10_sine_v0.50.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, v = 0.50 m/s, f = 1.989 Hz'
+plot 'fig10_sine_v0.25.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 1 title 'p_C, v = 0.25 m/s, f = 0.995 Hz', \
+     'fig10_sine_v0.25.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, v = 0.25 m/s, f = 0.995 Hz', \
+     'fig10_sine_v0.50.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 2 title 'p_C, v = 0.50 m/s, f = 1.989 Hz', \
+     'fig10_sine_v0.50.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, v = 0.50 m/s, f = 1.989 Hz'

@@ -8,5 +8,5 @@ set ylabel 'F_e [N]'
 set grid
 set autoscale xfix
 set key below
-plot 'fig10_sine_v0.25.csv' using (column('t')):(column('F_e')) with lines lw 1.5 lc 1 title 'v = 0.25 m/s, f = 0.995 Hz', \
-     'fig10_sine_v0.50.csv' using (column('t')):(column('F_e')) with lines lw 1.5 lc 2 title 'v = 0.50 m/s, f = 1.989 Hz'
+plot 'fig10_sine_v0.25.csv' using (column('t [s]')):(column('F_e [N]')) with lines lw 1.5 lc 1 title 'v = 0.25 m/s, f = 0.995 Hz', \
+     'fig10_sine_v0.50.csv' using (column('t [s]')):(column('F_e [N]')) with lines lw 1.5 lc 2 title 'v = 0.50 m/s, f = 1.989 Hz'

@@ -8,8 +8,8 @@ set ylabel 'F_e [N]'
 set grid
 set autoscale xfix
 set key below
-plot 'fig11_ctrl100.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 1 title 'CTRL 100 N', \
-     'fig11_ctrl200.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 2 title 'CTRL 200 N', \
-     'fig11_ctrl300.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 3 title 'CTRL 300 N', \
-     'fig11_ctrl400.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 4 title 'CTRL 400 N', \
-     'fig11_ctrl500.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 5 title 'CTRL 500 N'
+plot 'fig11_ctrl100.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 1 title 'CTRL 100 N', \
+     'fig11_ctrl200.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 2 title 'CTRL 200 N', \
+     'fig11_ctrl300.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 3 title 'CTRL 300 N', \
+     'fig11_ctrl400.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 4 title 'CTRL 400 N', \
+     'fig11_ctrl500.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 5 title 'CTRL 500 N'

@@ -8,13 +8,13 @@ set ylabel 'p [MPa, absolute]'
 set grid
 set autoscale xfix
 set key outside right top
-plot 'fig12_ctrl100.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 1 title 'p_C, CTRL 100 N', \
-     'fig12_ctrl100.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, CTRL 100 N', \
-     'fig12_ctrl200.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 2 title 'p_C, CTRL 200 N', \
-     'fig12_ctrl200.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, CTRL 200 N', \
-     'fig12_ctrl300.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 3 title 'p_C, CTRL 300 N', \
-     'fig12_ctrl300.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 3 dt 2 title 'p_D, CTRL 300 N', \
-     'fig12_ctrl400.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 4 title 'p_C, CTRL 400 N', \
-     'fig12_ctrl400.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 4 dt 2 title 'p_D, CTRL 400 N', \
-     'fig12_ctrl500.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 5 title 'p_C, CTRL 500 N', \
-     'fig12_ctrl500.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 5 dt 2 title 'p_D, CTRL 500 N'
+plot 'fig12_ctrl100.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 1 title 'p_C, CTRL 100 N', \
+     'fig12_ctrl100.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, CTRL 100 N', \
+     'fig12_ctrl200.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 2 title 'p_C, CTRL 200 N', \
+     'fig12_ctrl200.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, CTRL 200 N', \
+     'fig12_ctrl300.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 3 title 'p_C, CTRL 300 N', \
+     'fig12_ctrl300.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 3 dt 2 title 'p_D, CTRL 300 N', \
+     'fig12_ctrl400.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 4 title 'p_C, CTRL 400 N', \
+     'fig12_ctrl400.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 4 dt 2 title 'p_D, CTRL 400 N', \
+     'fig12_ctrl500.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 5 title 'p_C, CTRL 500 N', \
+     'fig12_ctrl500.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 5 dt 2 title 'p_D, CTRL 500 N'

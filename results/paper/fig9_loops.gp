@@ -8,6 +8,6 @@ set ylabel 'F_e [N]'
 set grid
 set autoscale xfix
 set key below
-plot 'fig9_energy.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 1 title 'energy', \
-     'fig9_polytropic_n1.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 2 title 'polytropic n=1', \
-     'fig9_polytropic_kappa.csv' using (column('z')*1000):(column('F_e')) with lines lw 1.5 lc 3 title 'polytropic n=1.39946'
+plot 'fig9_energy.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 1 title 'energy', \
+     'fig9_polytropic_n1.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 2 title 'polytropic n=1', \
+     'fig9_polytropic_kappa.csv' using (column('z [m]')*1000):(column('F_e [N]')) with lines lw 1.5 lc 3 title 'polytropic n=1.39946'

@@ -8,9 +8,9 @@ set ylabel 'p [MPa, absolute]'
 set grid
 set autoscale xfix
 set key outside right top
-plot 'fig9_energy.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 1 title 'p_C, energy', \
-     'fig9_energy.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, energy', \
-     'fig9_polytropic_n1.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 2 title 'p_C, polytropic n=1', \
-     'fig9_polytropic_n1.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, polytropic n=1', \
-     'fig9_polytropic_kappa.csv' using (column('t')):(column('p_C')*1e-06) with lines lw 1.5 lc 3 title 'p_C, polytropic n=1.39946', \
-     'fig9_polytropic_kappa.csv' using (column('t')):(column('p_D')*1e-06) with lines lw 1.5 lc 3 dt 2 title 'p_D, polytropic n=1.39946'
+plot 'fig9_energy.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 1 title 'p_C, energy', \
+     'fig9_energy.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 1 dt 2 title 'p_D, energy', \
+     'fig9_polytropic_n1.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 2 title 'p_C, polytropic n=1', \
+     'fig9_polytropic_n1.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 2 dt 2 title 'p_D, polytropic n=1', \
+     'fig9_polytropic_kappa.csv' using (column('t [s]')):(column('p_C [Pa]')*1e-06) with lines lw 1.5 lc 3 title 'p_C, polytropic n=1.39946', \
+     'fig9_polytropic_kappa.csv' using (column('t [s]')):(column('p_D [Pa]')*1e-06) with lines lw 1.5 lc 3 dt 2 title 'p_D, polytropic n=1.39946'
