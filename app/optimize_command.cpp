@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/evaluation_log.h"
 #include "app/optimize_report.h"
-#include "app/optimize_report_robust.h"
 #include "app/terminal_context.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
@@ -24,11 +24,8 @@
 #include "studies/output_folder.h"
 
 namespace paa {
-namespace {
 
-namespace fs = std::filesystem;
-
-OptimizeSpec spec_from(const OptimizeArgs& a) {
+OptimizeSpec optimize_spec(const OptimizeArgs& a) {
   OptimizeSpec spec = read_optimize(a.problem_path, parse_overrides(a.sets));
   spec.seed = a.seed;
   spec.evaluations = a.evaluations;
@@ -43,6 +40,8 @@ OptimizeSpec spec_from(const OptimizeArgs& a) {
   return spec;
 }
 
+namespace {
+
 void write_problem_file(const OptimizeArgs& a, const DesignProblem& problem) {
   write_file_atomic(a.write_problem,
                     "# Design problem of `paa optimize` (optim/design_problem.h), written by\n"
@@ -53,23 +52,10 @@ void write_problem_file(const OptimizeArgs& a, const DesignProblem& problem) {
   std::fprintf(stderr, "paa optimize: wrote %s\n", a.write_problem.c_str());
 }
 
-// The run's evaluations into evaluations.csv of the staging folder, flushed per line.
-class EvaluationFile : public EvaluationSink {
- public:
-  explicit EvaluationFile(const std::string& path) : log_(path) {}
-  void append(const std::string& run, long evaluation, const std::string& stage,
-              const DesignPoint& x, const DesignEvaluation& e) override {
-    log_.append(run, evaluation, stage, x, e);
-  }
-
- private:
-  EvaluationLog log_;
-};
-
 }  // namespace
 
 int optimize_command(const OptimizeArgs& a) {
-  const OptimizeSpec spec = spec_from(a);
+  const OptimizeSpec spec = optimize_spec(a);
   const DesignProblem& problem = spec.problem;
   if (!a.write_problem.empty()) {
     write_problem_file(a, problem);
@@ -92,14 +78,28 @@ int optimize_command(const OptimizeArgs& a) {
   check_optimize_work(spec, a.threads, a.force, "paa optimize");
   // Locked before any work; nothing in the folder changes until the whole report is staged.
   OutputFolder folder(a.out_dir, "optimize");
-  EvaluationFile evaluations((fs::path(folder.staging()) / "evaluations.csv").string());
+  // The evaluation log (resume: the log of an interrupted run of this problem, read whole).
+  EvaluationJournal journal(a.out_dir, optimize_log_key(spec), a.restart);
+  for (const std::string& note : journal.summary().notes)
+    std::fprintf(stderr, "paa optimize: %s\n", note.c_str());
   TerminalContext terminal(a.threads);
-  terminal.context().evaluation_sink = &evaluations;
-  const OptimizeResult result = run_optimize(spec, terminal.context());
+  journal.set_note([&terminal](const std::string& note) { terminal.context().say(note); });
+  terminal.context().evaluation_sink = &journal;
+  OptimizeResult result = run_optimize(spec, terminal.context());
   terminal.finish();
+  const ResumeSummary& resumed = journal.summary();
+  result.resume = {resumed.resumed,           resumed.log,     resumed.logged, resumed.replayed,
+                   resumed.simulations_saved, resumed.diverged};
+  if (resumed.resumed) {
+    std::fprintf(stderr,
+                 "paa optimize: resumed: %ld of %ld logged evaluations taken, %ld "
+                 "simulations saved\n",
+                 resumed.replayed, resumed.logged, resumed.simulations_saved);
+  }
   for (const std::string& e : write_optimize(result, folder.staging(), {a.plots}))
     std::fprintf(stderr, "paa optimize: plot: %s\n", e.c_str());
   folder.commit();
+  journal.finish();
   std::fprintf(stderr, "paa optimize: wrote %s (%ld simulations, %.1f s)\n", a.out_dir.c_str(),
                result.simulations, result.wall_time);
   if (!result.any_feasible()) {
@@ -115,7 +115,10 @@ void register_optimize(CLI::App& app) {
       "optimize",
       "design optimisation over an impact-speed range: fixed and adaptive force thresholds "
       "(NLopt), CVODE check, Ipopt bound; exit code 3 for an infeasible problem or no feasible "
-      "design");
+      "design. Every evaluation is logged as it goes (DIR/evaluations.partial.csv, then "
+      "evaluations.csv): an interrupted run (Ctrl-C, kill, power cut) rerun with the same "
+      "problem and options on the same --out resumes from the log, with the same result bit for "
+      "bit and without simulating the logged evaluations again (--restart: start afresh)");
   add_set_option(cmd, &args->sets, "problem file (or the built-in problem)");
   cmd->add_option("problem", args->problem_path,
                   "problem file (TOML: [problem], [design] and device tables); default: built-in");
@@ -159,6 +162,10 @@ void register_optimize(CLI::App& app) {
   cmd->add_flag("--no-ideal{false}", args->ideal,
                 "skip the ideal relay's optimum (what the ideal relay promises)");
   cmd->add_flag("--no-plots{false}", args->plots, "skip the PNG plots");
+  cmd->add_flag("--restart", args->restart,
+                "discard the evaluation log of an interrupted run in the output folder and start "
+                "afresh (without it a rerun of the same problem resumes from the log, and the log "
+                "of another problem is refused)");
   cmd->callback([args]() {
     // Exit code 3: infeasible problem, 4: no feasible design (after every file was written).
     command_exit_code() = optimize_command(*args);

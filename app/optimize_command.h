@@ -7,13 +7,19 @@
 // 0 done; 3 the problem is infeasible before optimising (a message on stderr names the limit
 // and by how much, nothing is written) or no design kept every limit (report written, no
 // design.toml). The output folder is locked before the work and written all at once at the end
-// (studies/output_folder.h); evaluations.csv is appended to as the run goes; a job estimated
+// (studies/output_folder.h) except the evaluation log (app/evaluation_log.h:
+// evaluations.partial.csv, appended to as the run goes, evaluations.csv after the commit). A
+// rerun on a folder that holds the log of an interrupted run of the same problem resumes from
+// it (the same result bit for bit, the logged evaluations not simulated again); the log of
+// another problem is refused (InputError) unless restart. A job estimated
 // above 30 min needs force (work_estimate.h). Bad problem files throw InputError naming the
 // file, the key and the rule.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "studies/optimize.h"
 
 namespace paa {
 
@@ -35,7 +41,11 @@ struct OptimizeArgs {
   long samples = 200;          // robust design: CVODE samples of each design
   int robust_rounds = 2;       // robust design: most rounds
   bool ideal = true;           // the ideal relay's promise against the controller as built
+  bool restart = false;        // discard an interrupted run's evaluation log (no resume)
 };
+
+// The job's spec of the flags (the problem file read, the flags applied).
+OptimizeSpec optimize_spec(const OptimizeArgs& args);
 
 int optimize_command(const OptimizeArgs& args);  // register_optimize: app/commands.h
 

@@ -499,9 +499,19 @@ std::string md_cost(const OptimizeResult& res, size_t plot_errors) {
       problem.max_valve_switches, 100.0 * res.capped / std::max<long>(1, res.fast_runs),
       res.threads, res.wall_time, res.robust.fixed.wall_time, res.robust.adaptive.wall_time,
       res.mean_sim_us);
+  if (res.resume.resumed) {
+    // Resume (issue 12 item 6): the figures above are those of the whole run (the logged
+    // evaluations' simulations counted as if run again).
+    md << fmt::format(
+        "Resumed from the evaluation log of an interrupted run ({}): {} of its {} evaluations "
+        "taken instead of simulated, {} simulations saved{}.\n\n",
+        res.resume.log, res.resume.replayed, res.resume.logged, res.resume.simulations_saved,
+        res.resume.diverged ? "; the run diverged from the log, the rest was simulated" : "");
+  }
   md << "Files: design.toml (fixed design, `paa simulate` runs it at the top speed), "
         "design_adaptive.toml (with its [controller.force_ref_schedule]), report.json, speeds.csv, "
-        "history_*.csv, evaluations.csv (every evaluation, its design and responses), "
+        "history_*.csv, evaluations.csv (every evaluation, its design and responses, what a "
+        "resume replays), "
         "curves/*.csv; plots "
         "force_stroke_fixed.png, force_stroke_adaptive.png, absorbed_vs_speed.png, "
         "deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png, history.png.\n";
@@ -755,6 +765,13 @@ nlohmann::json to_json(const OptimizeResult& res) {
       {"too_many_switches", res.capped},
       {"mean_fast_simulation_time", res.mean_sim_us * 1e-6},
       {"wall_time", res.wall_time},
+      {"resume", res.resume.resumed
+                     ? nlohmann::json{{"log", res.resume.log},
+                                      {"logged", res.resume.logged},
+                                      {"replayed", res.resume.replayed},
+                                      {"simulations_saved", res.resume.simulations_saved},
+                                      {"diverged", res.resume.diverged}}
+                     : nlohmann::json()},
       {"threads", res.threads},
       {"warnings", problem.base.warnings}};
 }

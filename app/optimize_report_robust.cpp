@@ -307,34 +307,6 @@ std::string active_bounds_md(const DesignProblem& p, const OptimizationResult& f
   return out;
 }
 
-EvaluationLog::EvaluationLog(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw std::runtime_error(path + ": cannot be written");
-  out_ << "run,evaluation [-],stage,objective [-],violation [-],feasible [-],mean_absorbed [-],"
-          "min_margin_stroke [-],min_margin_deceleration [-],min_margin_pressure [-],"
-          "min_margin_switches [-]";
-  for (int i = 0; i < kNumDesignVariables; ++i)
-    out_ << "," << design_variable_name(i) << " [" << design_variable_unit(i) << "]";
-  out_ << "\n" << std::flush;
-}
-
-void EvaluationLog::append(const std::string& run, long evaluation, const std::string& stage,
-                           const DesignPoint& x, const DesignEvaluation& e) {
-  std::array<double, 4> m = {1e300, 1e300, 1e300, 1e300};
-  for (const SpeedEvaluation& s : e.speeds) {
-    m[0] = std::min(m[0], s.margin_stroke);
-    m[1] = std::min(m[1], s.margin_deceleration);
-    m[2] = std::min(m[2], s.margin_pressure);
-    m[3] = std::min(m[3], s.margin_switches);
-  }
-  out_ << '"' << run << "\"," << evaluation << "," << stage << "," << format_number(e.objective)
-       << "," << format_number(e.violation) << "," << (e.feasible ? 1 : 0) << ","
-       << format_number(e.mean_absorbed);
-  for (double v : m) out_ << "," << format_number(v);
-  for (double v : x) out_ << "," << format_number(v);
-  out_ << "\n" << std::flush;
-  if (!out_) throw std::runtime_error(path_ + ": write failed");
-}
-
 std::string ideal_report_md(const DesignProblem& p, const OptimizationResult& fixed,
                             const OptimizationResult& adaptive, const IdealComparison& d) {
   if (!d.done) return "";

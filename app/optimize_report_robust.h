@@ -3,7 +3,6 @@
 // text and JSON, nothing computed here.
 #pragma once
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -35,22 +34,6 @@ struct DisplayUnit {
   double scale;
 };
 DisplayUnit design_variable_display(int index);
-
-// The evaluation log: evaluations.csv, one line per design evaluation of every optimisation
-// run, appended and flushed as it goes (run label, evaluation, stage, objective, violation,
-// feasible, mean absorbed, the smallest margin of each limit over the speeds, the six design
-// variables; SI units, each numeric column's unit in its header as "name [unit]", [-]
-// dimensionless). An output error throws std::runtime_error naming the file.
-class EvaluationLog {
- public:
-  explicit EvaluationLog(const std::string& path);
-  void append(const std::string& run, long evaluation, const std::string& stage,
-              const DesignPoint& x, const DesignEvaluation& e);
-
- private:
-  std::string path_;
-  std::ofstream out_;
-};
 
 // "## The ideal relay against the controller as built".
 std::string ideal_report_md(const DesignProblem& problem, const OptimizationResult& fixed,

@@ -211,6 +211,14 @@ class DesignEvaluator {
 
   const DesignProblem& problem() const { return problem_; }
   const EvaluationCounters& counters() const { return counters_; }
+  // Resume (optim/nlopt_driver.h OptimizerSettings::replay): the counts of an evaluation taken
+  // from a log instead of simulated, added so that the figures are those of an uninterrupted
+  // run (the time inside simulate() is not: it was not spent).
+  void count_replayed(long simulations, long too_many_switches, long failures) const {
+    counters_.simulations += simulations;
+    counters_.too_many_switches += too_many_switches;
+    counters_.failures += failures;
+  }
 
   // One impact, its envelope over the problem's working cases (the trajectory: of the first
   // case).

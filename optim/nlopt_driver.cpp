@@ -4,8 +4,10 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "core/timer.h"
@@ -29,7 +31,9 @@ class Run {
         space_(ev.problem(), nested_),
         progress_(progress),
         stop_(s.stop),
-        on_evaluation_(s.on_evaluation) {
+        on_evaluation_(s.on_evaluation),
+        replay_(s.replay),
+        replay_rejected_(s.replay_rejected) {
     budget_ = evaluation_budget(s, mode);
   }
   // The NLopt stage running now (told to stop when stop_ is set), or null.
@@ -55,20 +59,30 @@ class Run {
       if (active_) nlopt_force_stop(active_);
       return best_;
     }
+    EvaluationRecord logged;
+    if (take_from_log(x, &logged)) {
+      ev_.count_replayed(logged.simulations, logged.too_many_switches, logged.failures);
+      record(logged.point, logged.evaluation, nullptr);
+      return logged.evaluation;
+    }
+    const EvaluationCounters& c = ev_.counters();
+    const long sims0 = c.simulations, cap0 = c.too_many_switches, fail0 = c.failures;
+    EvaluationRecord made;
+    made.point = x;
     if (mode_ == ThresholdMode::kAdaptive) {
-      DesignEvaluation e = ev_.evaluate_adaptive(x);
-      record(x, e);
-      return e;
+      made.evaluation = ev_.evaluate_adaptive(x);
+    } else if (nested_) {
+      made.evaluation = ev_.best_shared_force_ref(x, &made.point);
+    } else {
+      made.evaluation = ev_.evaluate_fixed(x);
     }
-    if (nested_) {
-      DesignPoint with_threshold = x;
-      DesignEvaluation e = ev_.best_shared_force_ref(x, &with_threshold);
-      record(with_threshold, e);
-      return e;
-    }
-    DesignEvaluation e = ev_.evaluate_fixed(x);
-    record(x, e);
-    return e;
+    // Assumption (as before): one evaluation at a time on this evaluator (the driver's thread),
+    // so the counters' change is this evaluation's.
+    made.simulations = c.simulations - sims0;
+    made.too_many_switches = c.too_many_switches - cap0;
+    made.failures = c.failures - fail0;
+    record(made.point, made.evaluation, &made);
+    return made.evaluation;
   }
   bool nested() const { return nested_; }
 
@@ -130,8 +144,44 @@ class Run {
     return a.objective > b.objective;
   }
 
-  void record(const DesignPoint& x, const DesignEvaluation& e) {
+  // `e` would become the run's or the current start's best.
+  bool becomes_best(const DesignEvaluation& e) const {
+    return !have_best_ || better(e, best_) || !segment_have_ || better(e, segment_best_);
+  }
+
+  // The logged record of the next evaluation, when the log holds it and it fits the run (see
+  // OptimizerSettings::replay); a record that does not fit is rejected (the run diverged).
+  bool take_from_log(const DesignPoint& x, EvaluationRecord* out) {
+    if (!replay_ || replay_off_) return false;
+    EvaluationRecord request;
+    request.number = evaluations_ + 1;
+    request.stage = stage_;
+    request.point = x;
+    if (!replay_(request, space_.free_variables(), out)) {
+      replay_off_ = true;  // the log ends or diverges here: simulate from now on
+      return false;
+    }
+    std::string why;
+    if (out->number != request.number || out->stage != request.stage) {
+      why = "another evaluation number or stage";
+    } else {
+      for (int i : space_.free_variables()) {
+        if (std::bit_cast<uint64_t>(out->point[i]) != std::bit_cast<uint64_t>(x[i]))
+          why = "another design";
+      }
+    }
+    if (why.empty() && becomes_best(out->evaluation) && !out->best)
+      why = "a record without every field that becomes a best here";
+    if (why.empty()) return true;
+    replay_off_ = true;
+    if (replay_rejected_) replay_rejected_(request, why);
+    return false;
+  }
+
+  // `made`: the record of a simulated evaluation (passed to on_evaluation); null: from the log.
+  void record(const DesignPoint& x, const DesignEvaluation& e, EvaluationRecord* made) {
     ++evaluations_;
+    const bool best = becomes_best(e);
     if (stage_ == "global") candidates_.emplace_back(penalised(e), x);
     if (!have_best_ || better(e, best_)) {
       best_ = e;
@@ -151,7 +201,12 @@ class Run {
     h.best_objective = best_.objective;
     h.best_feasible = best_.feasible;
     history_.push_back(h);
-    if (on_evaluation_) on_evaluation_(evaluations_, stage_, x, e);
+    if (made != nullptr && on_evaluation_) {
+      made->number = evaluations_;
+      made->stage = stage_;
+      made->best = best;
+      on_evaluation_(*made);
+    }
     if (progress_) {
       ProgressInfo p{mode_, stage_, evaluations_, budget_, best_.objective, best_.feasible};
       progress_(p);
@@ -165,8 +220,10 @@ class Run {
   const ProgressCallback& progress_;
   const std::atomic<bool>* stop_;
   nlopt_opt active_ = nullptr;
-  std::function<void(long, const std::string&, const DesignPoint&, const DesignEvaluation&)>
-      on_evaluation_;
+  std::function<void(const EvaluationRecord&)> on_evaluation_;
+  std::function<bool(const EvaluationRecord&, const std::vector<int>&, EvaluationRecord*)> replay_;
+  std::function<void(const EvaluationRecord&, const std::string&)> replay_rejected_;
+  bool replay_off_ = false;
   long budget_ = 0;
   long evaluations_ = 0;
   std::string stage_ = "global";

@@ -53,6 +53,21 @@ inline const char* global_algorithm_name(GlobalAlgorithm algorithm) {
 
 constexpr double kPenaltyWeight = 10.0;  // [-] per unit of normalised violation
 
+// One design evaluation of a run as the evaluation log holds it (issue 12 item 6).
+struct EvaluationRecord {
+  long number = 0;      // 1-based over the run
+  std::string stage;    // "global", "local", "scan", "single"
+  DesignPoint point{};  // as recorded (adaptive: force_ref as given; nested fixed: the shared one)
+  DesignEvaluation evaluation;
+  // What simulating it counted (DesignEvaluator::counters() before and after).
+  long simulations = 0, too_many_switches = 0, failures = 0;
+  // It became the run's or its start's best when it was made: its every field is needed (the
+  // result holds it). Otherwise the driver reads of it only objective, violation, feasible and
+  // per speed what the local stage's constraints and SpeedEvaluation::violation() read (a log
+  // may keep only those).
+  bool best = false;
+};
+
 struct OptimizerSettings {
   GlobalAlgorithm global_algorithm = GlobalAlgorithm::kDirectL;
   long global_evaluations = 1500;  // [-] outer design evaluations of the global stage
@@ -77,11 +92,21 @@ struct OptimizerSettings {
   // the running NLopt stage is stopped (nlopt_force_stop); the result is then the best so far.
   // Null: never stopped. The flag must outlive optimize_design().
   const std::atomic<bool>* stop = nullptr;
-  // Called after every design evaluation, in order, on the optimiser's thread (issue 12: the
-  // evaluation log): the evaluation's number (1-based), its stage, the design (adaptive: the
-  // force_ref of the first speed) and its evaluation.
-  std::function<void(long, const std::string&, const DesignPoint&, const DesignEvaluation&)>
-      on_evaluation;
+  // Called after every simulated design evaluation, in order, on the optimiser's thread (issue
+  // 12: the evaluation log); an evaluation taken from `replay` is not passed again.
+  std::function<void(const EvaluationRecord&)> on_evaluation;
+  // Resume (issue 12 item 6): asked before each evaluation is simulated, with the request (its
+  // number, stage and design); true and `out` filled: the logged record is used instead of
+  // simulating (its simulation counts are added to the evaluator's counters, so the run's
+  // figures are those of an uninterrupted run). The driver takes it only when `out` has the
+  // request's number and stage and the same free design variables bit for bit (the caller
+  // checks this too) and, for a record without every field (best false), when it does not
+  // become the run's or the start's best; otherwise it calls `replay_rejected` with the reason
+  // and simulates (the run diverged from the log). Null: every evaluation is simulated.
+  std::function<bool(const EvaluationRecord& request, const std::vector<int>& free_variables,
+                     EvaluationRecord* out)>
+      replay;
+  std::function<void(const EvaluationRecord& request, const std::string& why)> replay_rejected;
 };
 
 struct ProgressInfo {

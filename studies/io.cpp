@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/text.h"
 #include "core/timer.h"
 
 namespace paa {
@@ -154,6 +155,19 @@ void Progress::advance(long count) {
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(progress_mutex);
   if (tty_) std::fprintf(stderr, "\n");
+}
+
+const std::string& program_hash() {
+  static const std::string hash = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string("unknown");
+    Fnv64 f;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0)
+      f.add(buf, static_cast<size_t>(in.gcount()));
+    return f.hex();
+  }();
+  return hash;
 }
 
 }  // namespace paa

@@ -76,4 +76,8 @@ class Progress {
   double start_;
 };
 
+// The FNV-1a hash of the running program's bytes (/proc/self/exe, read once; "unknown" where
+// it cannot be read): a resume key with it refuses the state of any other build.
+const std::string& program_hash();
+
 }  // namespace paa

@@ -16,18 +16,29 @@
 #include <functional>
 #include <string>
 #include <thread>
+#include <vector>
 
-#include "optim/design_problem.h"
+#include "optim/nlopt_driver.h"
 
 namespace paa {
 
-// Receives every design evaluation of every optimisation run as it is made (run label,
-// evaluation number, NLopt stage, the design and its evaluation).
+// Receives every design evaluation of every optimisation run as it is made (run label and the
+// record: number, NLopt stage, design, evaluation, what simulating it counted) and, to resume
+// an interrupted run (issue 12 item 6), may answer an evaluation from its log instead
+// (optim/nlopt_driver.h OptimizerSettings::replay: the record of that run's next evaluation
+// when it has that number, stage and free design variables; false: simulate it, and the sink
+// then takes the new evaluations). `rejected`: the driver refused the record replay() gave
+// (the run diverged from the log: the sink discards the rest of its log).
 class EvaluationSink {
  public:
   virtual ~EvaluationSink() = default;
-  virtual void append(const std::string& run, long evaluation, const std::string& stage,
-                      const DesignPoint& x, const DesignEvaluation& e) = 0;
+  virtual void append(const std::string& run, const EvaluationRecord& record) = 0;
+  virtual bool replay(const std::string& /*run*/, const EvaluationRecord& /*request*/,
+                      const std::vector<int>& /*free_variables*/, EvaluationRecord* /*out*/) {
+    return false;
+  }
+  virtual void rejected(const std::string& /*run*/, const EvaluationRecord& /*request*/,
+                        const std::string& /*why*/) {}
 };
 
 struct JobContext {

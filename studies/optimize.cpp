@@ -9,7 +9,9 @@
 
 #include "core/check.h"
 #include "core/config.h"
+#include "core/text.h"
 #include "core/timer.h"
+#include "studies/io.h"
 #include "studies/work_estimate.h"
 
 namespace paa {
@@ -45,23 +47,34 @@ void choose_settings(const OptimizeSpec& spec, const JobContext& context, Optimi
   out->fixed_settings.stop = out->adaptive_settings.stop = context.cancel;
 }
 
+// The settings of one optimisation run labelled `label`: every evaluation passed to the
+// context's sink, and (resume) taken from its log when it holds it.
+OptimizerSettings logged_settings(const JobContext& context, const std::string& label,
+                                  const OptimizerSettings& s) {
+  OptimizerSettings logged = s;
+  EvaluationSink* sink = context.evaluation_sink;
+  if (sink == nullptr) return logged;
+  logged.on_evaluation = [sink, label](const EvaluationRecord& r) { sink->append(label, r); };
+  logged.replay = [sink, label](const EvaluationRecord& request, const std::vector<int>& free,
+                                EvaluationRecord* out) {
+    return sink->replay(label, request, free, out);
+  };
+  logged.replay_rejected = [sink, label](const EvaluationRecord& request, const std::string& why) {
+    sink->rejected(label, request, why);
+  };
+  return logged;
+}
+
 // One optimisation run of one mode, with its progress stage and every evaluation passed to the
 // context's sink.
 ModeOptimizer mode_optimizer(const JobContext& context) {
   return [&context](const std::string& label, const DesignEvaluator& e, ThresholdMode mode,
                     const OptimizerSettings& s) {
     const std::string stage = "optimize " + label;
-    OptimizerSettings logged = s;
-    if (context.evaluation_sink != nullptr) {
-      logged.on_evaluation = [&context, label](long n, const std::string& nlopt_stage,
-                                               const DesignPoint& x, const DesignEvaluation& ev) {
-        context.evaluation_sink->append(label, n, nlopt_stage, x, ev);
-      };
-    }
-    OptimizationResult r =
-        optimize_design(e, mode, logged, [&context, stage](const ProgressInfo& p) {
-          context.report(stage, p.evaluation, p.budget);
-        });
+    OptimizationResult r = optimize_design(e, mode, logged_settings(context, label, s),
+                                           [&context, stage](const ProgressInfo& p) {
+                                             context.report(stage, p.evaluation, p.budget);
+                                           });
     context.say(fmt::format("  {}: objective {:.6g} ({}), {} evaluations, {} simulations, {:.1f} s",
                             label, r.evaluation.objective,
                             r.evaluation.feasible ? "feasible" : "infeasible", r.evaluations,
@@ -110,8 +123,10 @@ bool compare_global_algorithms(const OptimizeSpec& spec, const JobContext& conte
         continue;
       context.say(fmt::format("  comparing the global stage: fixed mode with {}, seed {}",
                               global_algorithm_name(g), other.seed));
-      out->comparison.push_back(
-          comparison_run(optimize_design(compare_ev, ThresholdMode::kFixed, other)));
+      const std::string label =
+          fmt::format("global comparison, {}, seed {}", global_algorithm_name(g), other.seed);
+      out->comparison.push_back(comparison_run(optimize_design(
+          compare_ev, ThresholdMode::kFixed, logged_settings(context, label, other))));
       if (context.cancelled()) return false;
       context.report(stage, ++compared, 6);  // six runs of the fixed mode in all
     }
@@ -324,7 +339,9 @@ OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context)
   DesignProblem nominal_problem = problem;
   nominal_problem.cases.clear();
   const DesignEvaluator compare_ev(nominal_problem, context.threads, IntegratorKind::kFast);
-  if (!compare_global_algorithms(spec, context, compare_ev, &out) || cancelled()) return out;
+  // (cancelled() first of both: it sets the status.)
+  const bool compared = compare_global_algorithms(spec, context, compare_ev, &out);
+  if (cancelled() || !compared) return out;
 
   const DesignProblem paper_problem = paper_device_problem(problem);
   const DesignEvaluator paper_ev(paper_problem, context.threads, IntegratorKind::kFast);
@@ -343,6 +360,7 @@ OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context)
   if (spec.ideal) {
     out.ideal = compare_ideal_relay(problem, fixed_r, adaptive_r, out.fixed_settings,
                                     out.adaptive_settings, context.threads, run_mode);
+    if (cancelled()) return out;
   }
   compute_bounds(spec, paper_problem, &out);
   compute_curves(&out);
@@ -350,6 +368,19 @@ OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context)
   out.status = out.any_feasible() ? OptimizeStatus::kDone : OptimizeStatus::kNoFeasibleDesign;
   out.wall_time = now_seconds() - t_start;
   return out;
+}
+
+std::string optimize_log_key(const OptimizeSpec& spec) {
+  Fnv64 f;
+  f.add(std::string("paa-optimize-log/1 version " PAA_VERSION " program ") + program_hash() + "\n");
+  f.add(design_problem_toml(spec.problem));
+  f.add(fmt::format(
+      "seed {} evaluations {} adaptive {} global {} bound {} intervals {} compare {} samples {} "
+      "rounds {} ideal {}\n",
+      spec.seed, spec.evaluations, spec.adaptive_evaluations, global_algorithm_name(spec.global),
+      spec.bound, spec.bound_intervals, spec.compare_global, spec.samples, spec.robust_rounds,
+      spec.ideal));
+  return f.hex();
 }
 
 }  // namespace paa

@@ -105,6 +105,17 @@ struct BoundRun {
   double wall_time = 0;   // [s] of the bound
 };
 
+// Resume (issue 12 item 6): what the run took from the evaluation log of an interrupted run
+// (filled by the front-end that keeps the log, app/evaluation_log.h; run_optimize leaves it).
+struct OptimizeResume {
+  bool resumed = false;
+  std::string log;             // the log's path
+  long logged = 0;             // evaluations it held
+  long replayed = 0;           // of those, taken instead of simulated
+  long simulations_saved = 0;  // their simulations
+  bool diverged = false;       // the run left the log before its end (the rest simulated)
+};
+
 struct OptimizeResult {
   OptimizeSpec spec;  // the problem as given (result.robust.problem: with the working set)
   OptimizeStatus status = OptimizeStatus::kDone;
@@ -131,6 +142,7 @@ struct OptimizeResult {
   long fast_runs = 0;      // fast-path runs of the evaluators outside the optimisation
   double mean_sim_us = 0;  // [us] mean wall time inside simulate() of a fast-path impact
   double wall_time = 0;    // [s] of the run
+  OptimizeResume resume;
 
   const DesignProblem& problem() const { return robust.problem; }
   bool any_feasible() const {
@@ -139,6 +151,14 @@ struct OptimizeResult {
 };
 
 OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context);
+
+// The resume key of the evaluation log (issue 12 item 6): the Fnv64 of the log format, the
+// program (studies/io.h program_hash: another build is another key), the problem as TOML
+// (design_problem_toml: the problem file with its --set overrides) and every spec setting that
+// decides which evaluations run (seed, budgets, global algorithm, comparison, robust rounds,
+// samples, ideal relay, bound); not the threads (results do not depend on them) nor the
+// problem file's name.
+std::string optimize_log_key(const OptimizeSpec& spec);
 
 // The size before work (studies/work_estimate.h check_work): the stages' evaluations x speeds x
 // one timed run at the middle of the bounds; throws std::invalid_argument naming `command`

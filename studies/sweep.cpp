@@ -216,24 +216,6 @@ double sweep_point_count(const SweepStudy& s) {
   return any_ranged ? n * s.samples : n;
 }
 
-namespace {
-
-// The running program's bytes (read once): any other build gives another key.
-const std::string& program_hash() {
-  static const std::string hash = [] {
-    std::ifstream in("/proc/self/exe", std::ios::binary);
-    if (!in) return std::string("unknown");
-    Fnv64 f;
-    char buf[1 << 16];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0)
-      f.add(buf, static_cast<size_t>(in.gcount()));
-    return f.hex();
-  }();
-  return hash;
-}
-
-}  // namespace
-
 std::string sweep_resume_key(const SweepStudy& s) {
   Fnv64 f;
   f.add(std::string("paa-sweep-parts/1 version " PAA_VERSION " program ") + program_hash() + "\n");
