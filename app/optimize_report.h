@@ -9,8 +9,8 @@
 // feasible), report.md, report.json, speeds.csv, history_fixed.csv, history_adaptive.csv,
 // curves/{fixed,adaptive}_<i>.csv and, with plots, force_stroke_{fixed,adaptive}.png,
 // absorbed_vs_speed.png, deceleration_vs_speed.png, stroke_vs_speed.png, schedule.png,
-// history.png. evaluations.csv is written during the run (app/optimize_report_robust.h
-// EvaluationLog, through JobContext::evaluation_sink). SI units in the files, each numeric CSV
+// history.png. evaluations.csv is written during the run (app/evaluation_log.h
+// EvaluationJournal, through JobContext::evaluation_sink). SI units in the files, each numeric CSV
 // column's unit in its name ("speed [m/s]", "[-]" dimensionless; curves/*.csv are simulate's
 // timeseries.csv, studies/summary.h); the report's tables are for people: 4 significant
 // figures (core/text.h table_number) in g, mm, MPa, cm^3, mm^2 (the unit in the header), the

@@ -5,11 +5,12 @@
 // `threads`, reports progress and log lines through the two callbacks and stops at its next
 // stage once `cancel` is set (its result then says so). Persistence during a run (the
 // optimisation's evaluation log) goes through `evaluation_sink`, an interface the front-end
-// implements (the command line: evaluations.csv, app/optimize_report_robust.h
-// EvaluationLog). Every member may be left empty: a context by default runs silently on every
-// core. Lifetimes: `cancel` and `evaluation_sink` are borrowed and must outlive the run; the
-// callbacks are called on the calling thread of run_x (assumption of every job today: their
-// progress points are outside parallel sections), must not throw (they run inside NLopt).
+// implements (the command line: evaluations.partial.csv, then evaluations.csv, and the resume
+// from it: app/evaluation_log.h EvaluationJournal). Every member may be left empty: a context by
+// default runs silently on every core. Lifetimes: `cancel` and `evaluation_sink` are borrowed and
+// must outlive the run; the callbacks are called on the calling thread of run_x (assumption of
+// every job today: their progress points are outside parallel sections), must not throw (they run
+// inside NLopt).
 #pragma once
 
 #include <atomic>
