@@ -160,7 +160,9 @@ TEST(OptimizeResume, KilledAndRerunGivesTheWholeRunsResultBitForBit) {
 
 TEST(OptimizeResume, ALogThatDivergesIsLeftThereAndTheRestSimulated) {
   const fs::path dir = testing::fresh_dir("resume_diverged");
-  const OptimizeArgs whole = small_args(dir, "whole");
+  OptimizeArgs whole = small_args(dir, "whole");
+  whole.compare_global = false;  // the runs after the divergence are not what is tested here
+  whole.ideal = false;
   const long k = 40, j = 25;  // killed after k; the design of evaluation j changed in the log
   run_killed_after(whole, k);
   const fs::path log = fs::path(whole.out_dir) / kEvaluationLogName;
