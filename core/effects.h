@@ -151,6 +151,14 @@ inline constexpr EffectSpec kEffects[] = {
      "core/model.cpp rhs: alpha -> alpha + k abs(zdot) in eq (12)", 1, false, false, 3,
      "k = 100 W/(m^2 K) per m/s (alpha 25 -> 50 at 0.25 m/s)", "device.heat_transfer_coefficient",
      "a second speed (only the convective term makes the wall heat transfer grow with speed)"},
+    {"stribeck_friction", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "the seal friction breaks away above its Coulomb level at low speed",
+     "core/model.cpp friction_level: f_f + (F_s - f_f) exp(-(zdot/v_st)^2) in the Coulomb law "
+     "(and the impact's stick, core/simulate.cpp)",
+     1, false, false, 3, "breakaway force 45 N (3 f_f) with a Stribeck speed of 0.03 m/s",
+     "device.friction viscous_friction",
+     "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
+     "same at every speed, viscous friction grows with it)"},
 };
 
 namespace effect_sizes {
@@ -302,6 +310,30 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(50.0),
      {effect_sizes::abs(20.0), effect_sizes::abs(100.0), effect_sizes::abs(400.0)},
      100.0},
+    // stribeck_friction: F_s is the friction at rest, the whole breakaway force (not the excess
+    // over f_f). The fit stays 1 N above 0, the value at which the law switches off (unset).
+    {"stribeck_friction",
+     "breakaway_force",
+     "N",
+     {0.0, 1e6},
+     {0.0, 1e4},
+     ChannelGroup::kAll,
+     effect_sizes::abs(1.0),
+     effect_sizes::abs(2000.0),
+     effect_sizes::abs(20.0),
+     {effect_sizes::abs(30.0), effect_sizes::abs(60.0), effect_sizes::abs(120.0)},
+     45.0},
+    {"stribeck_friction",
+     "stribeck_speed",
+     "m/s",
+     {0.0, 100.0},
+     {0.0, 1.0},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::abs(1.0),
+     effect_sizes::abs(0.02),
+     {effect_sizes::abs(0.01), effect_sizes::abs(0.03), effect_sizes::abs(0.1)},
+     0.03},
 };
 
 inline constexpr int kEffectCount = static_cast<int>(std::size(kEffects));

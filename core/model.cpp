@@ -16,6 +16,8 @@ constexpr int kRodLeak = effect_parameter("rod_leakage.leak_area");     // [m^2]
 constexpr int kViscous = effect_parameter("viscous_friction.damping");  // [N s/m]
 constexpr int kPistonMass = effect_parameter("piston_inertia.mass");    // [kg]
 constexpr int kConvective = effect_parameter("convective_heat_transfer.speed_coefficient");
+constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force");     // [N] F_s
+constexpr int kStribeckSpeed = effect_parameter("stribeck_friction.stribeck_speed");  // [m/s]
 
 constexpr const char* kModelParameterKeys[kNumModelParameters] = {
     "device.valve_area", "device.discharge_coefficient",
@@ -117,19 +119,37 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
   }
 }
 
-double Model::friction_force(double zdot, const Mode& mode, int direction) const {
-  // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h), plus the
-  // viscous_friction effect.
+bool Model::stribeck() const {
+  return effects_[kBreakaway] > 0.0 && effects_[kStribeckSpeed] > 0.0;
+}
+
+double Model::friction_level(double zdot) const {
+  // The stribeck_friction effect (RECORDINGS.md): f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
+  // Assumption: F_s or v_st unset (0) means the effect is off (the Coulomb level f_f at every
+  // speed); F_s = f_f gives the same law.
   const double f_f = params_[kPFriction];
+  if (!stribeck()) return f_f;
+  const double r = zdot / effects_[kStribeckSpeed];
+  return f_f + (effects_[kBreakaway] - f_f) * std::exp(-r * r);
+}
+
+double Model::static_friction() const {
+  return stribeck() ? effects_[kBreakaway] : params_[kPFriction];
+}
+
+double Model::friction_force(double zdot, const Mode& mode, int direction) const {
+  // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h) at the
+  // level of the stribeck_friction effect, plus the viscous_friction effect.
+  const double f = friction_level(zdot);
   double F_f;
   if (impact_) {
-    F_f = f_f * mode.friction_sign;
+    F_f = f * mode.friction_sign;
   } else if (options_.friction_smoothing_speed > 0.0) {
-    F_f = f_f * std::tanh(zdot / options_.friction_smoothing_speed);
+    F_f = f * std::tanh(zdot / options_.friction_smoothing_speed);
   } else if (direction != 0) {
-    F_f = f_f * direction;  // the one-sided limit at a reversal
+    F_f = f * direction;  // the one-sided limit at a reversal
   } else {
-    F_f = zdot > 0.0 ? f_f : (zdot < 0.0 ? -f_f : 0.0);
+    F_f = zdot > 0.0 ? f : (zdot < 0.0 ? -f : 0.0);
   }
   return F_f + effects_[kViscous] * zdot;
 }
@@ -155,8 +175,17 @@ double Model::gas_force_rate(double t, const double* y, const double* ydot,
   return r.dF_gas;
 }
 
-double Model::friction_rate(const double* ydot, const Mode& mode) const {
-  return impact_ ? effects_[kViscous] * ydot[kVelocity] : 0.0;
+double Model::friction_rate(const double* y, const double* ydot, const Mode& mode) const {
+  if (!impact_) return 0.0;
+  double rate = effects_[kViscous] * ydot[kVelocity];
+  if (stribeck()) {
+    // d/dt of sign (F_s - f_f) exp(-(v/v_st)^2) = sign (F_s - f_f) e (-2 v / v_st^2) vdot.
+    const double v = y[kVelocity], v_st = effects_[kStribeckSpeed];
+    const double excess =
+        (effects_[kBreakaway] - params_[kPFriction]) * std::exp(-(v / v_st) * (v / v_st));
+    rate += mode.friction_sign * excess * (-2.0 * v / (v_st * v_st)) * ydot[kVelocity];
+  }
+  return rate;
 }
 
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {

@@ -76,7 +76,7 @@ struct Observables {
   double T_C = 0, T_D = 0;            // [K]
   double m_C = 0, m_D = 0;            // [kg]
   double F_gas = 0;                   // [N] eq (1-5): p_C A1 - p_D (A1 - A2) - p_a A2
-  double F_friction = 0;              // [N] Coulomb (+ viscous)
+  double F_friction = 0;              // [N] Coulomb or Stribeck (+ viscous)
   double F_inertia = 0;               // [N] piston mass times zddot (piston_inertia effect)
   double F_e = 0;                     // [N] reaction force F_gas + F_f (+ inertia)
   double mdot_valve = 0;              // [kg/s] C -> D through valve and seal leak
@@ -160,8 +160,16 @@ class Model {
   // dF_gas/dt along the solution, from a state and its derivative (eqs 1-5 and 8, 9).
   double gas_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
   // dF_f/dt along an impact within one mode: Coulomb friction is constant there, the viscous
-  // part changes with zddot (0 for a kinematic drive, whose F_f does not act on the state).
-  double friction_rate(const double* ydot, const Mode& mode) const;
+  // and Stribeck parts change with zddot (0 for a kinematic drive, whose F_f does not act on
+  // the state).
+  double friction_rate(const double* y, const double* ydot, const Mode& mode) const;
+  // [N] the magnitude of the seal friction's law at speed zdot (before its sign and the
+  // viscous term): f_f, or the stribeck_friction law f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
+  double friction_level(double zdot) const;
+  bool stribeck() const;  // the stribeck_friction effect is on (F_s > 0 and v_st > 0)
+  // [N] the friction at rest that holds a stopped impact: F_s of the stribeck_friction effect,
+  // else f_f (assumption of simulate.h: static friction is the friction level at zero speed).
+  double static_friction() const;
 
   // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
   // inside a step), from a state and its derivative.

@@ -79,7 +79,7 @@ class HybridSystem final : public OdeSystem {
       if (model_.is_impact()) {
         gdot[kEventBottom] = ydot[kPosition];
         gdot[kEventStop] = mode.friction_sign > 0 ? -ydot[kVelocity] : -ydot[kPosition];
-        gdot[kEventSeparation] = -(F_gas_rate + model_.friction_rate(ydot, mode));
+        gdot[kEventSeparation] = -(F_gas_rate + model_.friction_rate(y, ydot, mode));
       }
     }
   }
@@ -240,7 +240,7 @@ bool EventLoop::on_root(int event) {
     impact_m_.z_max = y[kPosition];
     impact_m_.work_to_stop = y[kWorkGas] + y[kWorkFriction];
     y[kVelocity] = 0.0;
-    if (sys_.gas_force(t_, y) <= model_.parameter(kPFriction)) {
+    if (sys_.gas_force(t_, y) <= model_.static_friction()) {
       res_.impact_end = ImpactEnd::kAtRest;  // static friction holds the rod
       return true;
     }

@@ -22,8 +22,10 @@
 // transitions a dead time after a command, replayed command changes, cycle ends.
 //
 // Friction in the impact is exact Coulomb: at the stop the body stays at rest when the gas
-// force cannot overcome the seal friction (F_gas <= f_f); otherwise it moves back out with
-// F_f = -f_f. Assumption (MODEL.md leaves it open): static and kinetic friction are equal.
+// force cannot overcome the seal friction at rest (F_gas <= f_f, or the breakaway force F_s of
+// the stribeck_friction effect); otherwise it moves back out with F_f = -f_f (-f(zdot) with
+// the effect). Assumption (MODEL.md leaves it open): static friction is the friction law's
+// value at zero speed (f_f without the effect: static and kinetic friction are equal).
 // A body that stops at z <= 0 (it never entered: v0 ~ 0) has returned at once.
 #pragma once
 
