@@ -155,10 +155,20 @@ inline constexpr EffectSpec kEffects[] = {
      "the seal friction breaks away above its Coulomb level at low speed",
      "core/model.cpp friction_level: f_f + (F_s - f_f) exp(-(zdot/v_st)^2) in the Coulomb law "
      "(and the impact's stick, core/simulate.cpp)",
-     1, false, false, 3, "breakaway force 45 N (3 f_f) with a Stribeck speed of 0.03 m/s",
+     1, false, false, 4, "breakaway force 45 N (3 f_f) with a Stribeck speed of 0.03 m/s",
      "device.friction viscous_friction",
      "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
      "same at every speed, viscous friction grows with it)"},
+    {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
+     "the cylinder walls warm up with the gas",
+     "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "
+     "more states, C_w dT_w/dt = alpha A (T - T_w) - G (T_w - T_a)) instead of T_a",
+     1, false, false, 3,
+     "0.5 J/K per chamber wall (a thin inner wall layer), no conductance "
+     "to ambient",
+     "device.heat_transfer_coefficient convective_heat_transfer",
+     "a long dwell after a compression (the gas cools to a wall that is itself still warm, and the "
+     "wall only slowly to ambient: a lower alpha slows the first part, not the second)"},
 };
 
 namespace effect_sizes {
@@ -312,6 +322,10 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      100.0},
     // stribeck_friction: F_s is the friction at rest, the whole breakaway force (not the excess
     // over f_f). The fit stays 1 N above 0, the value at which the law switches off (unset).
+    // Its starts scan v_st log-spaced at a moderate F_s (2 f_f of the nominal 15 N), and one
+    // larger F_s: the cost is nearly linear in F_s but not in v_st. Known limit (proof set
+    // stribeck_friction): from these starts and from 30/60/120 N the fit still runs into a dip
+    // (F_s at its 1 N bound, v_st ~ 0.011 m/s) and the effect is not named.
     {"stribeck_friction",
      "breakaway_force",
      "N",
@@ -321,7 +335,8 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(1.0),
      effect_sizes::abs(2000.0),
      effect_sizes::abs(20.0),
-     {effect_sizes::abs(30.0), effect_sizes::abs(60.0), effect_sizes::abs(120.0)},
+     {effect_sizes::abs(30.0), effect_sizes::abs(30.0), effect_sizes::abs(30.0),
+      effect_sizes::abs(60.0)},
      45.0},
     {"stribeck_friction",
      "stribeck_speed",
@@ -332,8 +347,34 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::kZero,
      effect_sizes::abs(1.0),
      effect_sizes::abs(0.02),
-     {effect_sizes::abs(0.01), effect_sizes::abs(0.03), effect_sizes::abs(0.1)},
+     {effect_sizes::abs(0.005), effect_sizes::abs(0.02), effect_sizes::abs(0.08),
+      effect_sizes::abs(0.02)},
      0.03},
+    // wall_heating: the heat capacity of each chamber's wall that exchanges heat with the gas on
+    // the time scale of a test (a thin inner layer: a whole steel tube of ~100 J/K would not warm
+    // measurably in seconds). The fit stays above 1e-3 J/K (0 is off: walls held at T_a).
+    {"wall_heating",
+     "heat_capacity",
+     "J/K",
+     {0.0, 1e9},
+     {0.0, 1e5},
+     ChannelGroup::kAll,
+     effect_sizes::abs(1e-3),
+     effect_sizes::abs(1e3),
+     effect_sizes::abs(0.5),
+     {effect_sizes::abs(0.1), effect_sizes::abs(0.5), effect_sizes::abs(3.0)},
+     0.5},
+    {"wall_heating",
+     "conductance",
+     "W/K",
+     {0.0, 1e6},
+     {0.0, 1e3},
+     ChannelGroup::kAll,
+     effect_sizes::kZero,
+     effect_sizes::abs(10.0),
+     effect_sizes::abs(0.1),
+     {effect_sizes::abs(0.01), effect_sizes::abs(0.1), effect_sizes::abs(0.5)},
+     0.0},
 };
 
 inline constexpr int kEffectCount = static_cast<int>(std::size(kEffects));

@@ -17,6 +17,8 @@ constexpr int kViscous = effect_parameter("viscous_friction.damping");  // [N s/
 constexpr int kPistonMass = effect_parameter("piston_inertia.mass");    // [kg]
 constexpr int kConvective = effect_parameter("convective_heat_transfer.speed_coefficient");
 constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force");     // [N] F_s
+constexpr int kWallCapacity = effect_parameter("wall_heating.heat_capacity");         // [J/K] C_w
+constexpr int kWallConductance = effect_parameter("wall_heating.conductance");        // [W/K] G
 constexpr int kStribeckSpeed = effect_parameter("stribeck_friction.stribeck_speed");  // [m/s]
 
 constexpr const char* kModelParameterKeys[kNumModelParameters] = {
@@ -87,6 +89,7 @@ Model::Model(const Device& device, const EffectValues& effects, const ModelOptio
       geom_(chamber_geometry(device, effects)),
       flow_(device.gas.kappa, device.gas.R, options.linear_flow_ratio),
       impact_(drive.kind == DriveKind::kImpact),
+      walls_(effects[kWallCapacity] > 0.0 && options.gas_model == GasModel::kEnergy),
       r_over_cv_(device.gas.R / device.gas.cv) {
   params_[kPValveArea] = device.valve_area;
   params_[kPDischarge] = device.discharge_coefficient;
@@ -107,6 +110,18 @@ Model Model::with_parameter(ModelParameter p, double value) const {
 }
 
 double Model::piston_mass() const { return effects_[kPistonMass]; }
+
+void Model::wall_temperatures(const double* y, double* T_wC, double* T_wD) const {
+  const double T_a = device_.ambient.temperature;
+  *T_wC = walls_ ? y[wall_state()] : T_a;
+  *T_wD = walls_ ? y[wall_state() + 1] : T_a;
+}
+
+double Model::wall_energy(const double* y) const {
+  if (!walls_) return 0.0;
+  const double T_a = device_.ambient.temperature;
+  return effects_[kWallCapacity] * ((y[wall_state()] - T_a) + (y[wall_state() + 1] - T_a));
+}
 
 void Model::kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                        double* zddot) const {
@@ -226,8 +241,21 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
     const double L_C = V_C / geom_.A1, L_D = V_D / geom_.AD;
     const double A_C = M_PI * geom_.bore * L_C + 2.0 * geom_.A1;
     const double A_D = M_PI * geom_.bore * L_D + 2.0 * geom_.AD + M_PI * geom_.rod_diameter * L_D;
-    Q_C = alpha * A_C * (T_C - T_a);
-    Q_D = alpha * A_D * (T_D - T_a);
+    // wall_heating: the gas exchanges heat with its wall at T_w instead of T_a, and the wall
+    // with ambient through G: C_w dT_w/dt = Q - G (T_w - T_a). Without the effect T_w = T_a
+    // (the same expression, bit for bit).
+    double T_wC = T_a, T_wD = T_a;
+    if (walls_) {
+      T_wC = y[wall_state()];
+      T_wD = y[wall_state() + 1];
+    }
+    Q_C = alpha * A_C * (T_C - T_wC);
+    Q_D = alpha * A_D * (T_D - T_wD);
+    if (walls_) {
+      const double C_w = effects_[kWallCapacity], G = effects_[kWallConductance];
+      ydot[wall_state()] = (Q_C - G * (T_wC - T_a)) / C_w;
+      ydot[wall_state() + 1] = (Q_D - G * (T_wD - T_a)) / C_w;
+    }
     // Energy balances, eqs (10-18): the enthalpy is the upstream chamber's (eq 17).
     const double h = gas.cp * (mdot >= 0.0 ? T_C : T_D);
     const double h_rod = gas.cp * (mdot_rod >= 0.0 ? T_D : T_a);
@@ -375,6 +403,7 @@ bool Model::initial_state(const InitialState& initial, double t0, double* y,
     y[kPosition] = 0.0;
     y[kVelocity] = impact_speed_;
   }
+  if (walls_) y[wall_state()] = y[wall_state() + 1] = device_.ambient.temperature;  // T_w(0) = T_a
   return true;
 }
 
@@ -400,6 +429,7 @@ void Model::state_scales(const double* y0, double* scale) const {
     scale[kPosition] = device_.geometry.stroke;
     scale[kVelocity] = impact_speed_;
   }
+  if (walls_) scale[wall_state()] = scale[wall_state() + 1] = device_.ambient.temperature;
 }
 
 }  // namespace paa

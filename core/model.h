@@ -33,13 +33,17 @@ enum StateIndex : int {
   kGasD = 3,          // [J] U_D or [Pa] p_D
   kWorkGas = 4,       // [J] int F_gas zdot dt: work done on the gas force by the drive
   kWorkFriction = 5,  // [J] int F_friction zdot dt (Coulomb and viscous)
-  kHeat = 6,          // [J] int (Q_C + Q_D) dt: heat given to the walls
+  kHeat = 6,          // [J] int (Q_C + Q_D) dt: heat the gas gives to the walls
   kPosition = 7,      // [m] z, impact drive only
   kVelocity = 8,      // [m/s] zdot, impact drive only
 };
 constexpr int kKinematicStates = 7;
 constexpr int kImpactStates = 9;
-constexpr int kMaxStates = 9;
+// The wall_heating effect's wall temperatures T_w,C, T_w,D [K] follow the drive's states (at
+// Model::wall_state() and the next index), present only when the effect is on: a run without
+// it has the layout above, bit for bit.
+constexpr int kWallStates = 2;
+constexpr int kMaxStates = kImpactStates + kWallStates;
 
 // The device values the right-hand side reads (Model::parameter()); the effects' values are
 // read from the EffectValues the model holds. Each is the registry key model_parameter_key()
@@ -113,7 +117,16 @@ class Model {
   Model with_parameter(ModelParameter p, double value) const;
 
   bool is_impact() const { return impact_; }
-  int size() const { return impact_ ? kImpactStates : kKinematicStates; }
+  int size() const { return wall_state() + (walls_ ? kWallStates : 0); }
+  // The index of T_w,C (T_w,D follows) when has_walls(): after the drive's states.
+  int wall_state() const { return impact_ ? kImpactStates : kKinematicStates; }
+  // The wall_heating effect is on: C_w > 0 and the energy model (the polytropic model has no
+  // heat flow). Assumption: C_w = 0 (unset) is off, the walls held at T_a (MODEL.md eq 12).
+  bool has_walls() const { return walls_; }
+  // [K] the wall temperatures of a state (T_a for both without the effect).
+  void wall_temperatures(const double* y, double* T_wC, double* T_wD) const;
+  // [J] the heat the walls store over T_a: C_w (T_w,C - T_a + T_w,D - T_a) (0 without them).
+  double wall_energy(const double* y) const;
   const Device& device() const { return device_; }
   const EffectValues& effects() const { return effects_; }
   const ModelOptions& options() const { return options_; }
@@ -209,6 +222,7 @@ class Model {
   FlowConstants flow_;
   std::array<double, kNumModelParameters> params_{};
   bool impact_ = false;
+  bool walls_ = false;
   double impact_speed_ = 0.0;
   std::shared_ptr<const KinematicMotion> motion_;  // null for the impact drive
   double r_over_cv_ = 0.0;                         // R / c_v = kappa' - 1

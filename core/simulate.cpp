@@ -331,6 +331,7 @@ void EventLoop::finish() {
   res_.work_gas = y[kWorkGas];
   res_.work_friction = y[kWorkFriction];
   res_.heat = y[kHeat];
+  res_.wall_energy = model_.wall_energy(y);
   if (res_.ok()) {
     // Final guard: a figure that is not finite is a numerical failure, never a table entry.
     if (!(monitor_.finite() && std::isfinite(res_.energy_end) && std::isfinite(res_.mass_end))) {

@@ -70,6 +70,9 @@ struct SimulationResult {
   double mass_start = 0, mass_end = 0;               // [kg] m_C + m_D
   double energy_start = 0, energy_end = 0;           // [J] U_C + U_D
   double work_gas = 0, work_friction = 0, heat = 0;  // [J] over the run
+  // [J] the heat the walls of the wall_heating effect store at the end (Model::wall_energy):
+  // of the heat the gas gave them, the rest went to ambient through G (0 without the effect).
+  double wall_energy = 0;
   bool ok() const { return status == Status::kOk; }
 };
 

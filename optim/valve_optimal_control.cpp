@@ -33,6 +33,12 @@ ValveCollocation::ValveCollocation(const Scenario& sc, const ValveBoundSettings&
   if (sc.drive.kind != DriveKind::kImpact || sc.options.gas_model != GasModel::kEnergy) {
     throw std::invalid_argument("ValveCollocation: needs an impact drive and the energy model");
   }
+  // Assumption: the bound collocates the six gas and motion states only; the wall_heating
+  // effect's wall temperatures are not among them (a bound for that device is not computed).
+  if (model_.has_walls()) {
+    throw std::invalid_argument(
+        "ValveCollocation: the wall_heating effect's wall states are not collocated");
+  }
   // Scales: the ideal constant deceleration and its stopping time.
   a_ref_ = v0_ * v0_ / (2.0 * s.stroke_limit);
   T_ref_ = v0_ / a_ref_;
