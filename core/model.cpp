@@ -16,6 +16,10 @@ constexpr int kRodLeak = effect_parameter("rod_leakage.leak_area");     // [m^2]
 constexpr int kViscous = effect_parameter("viscous_friction.damping");  // [N s/m]
 constexpr int kPistonMass = effect_parameter("piston_inertia.mass");    // [kg]
 constexpr int kConvective = effect_parameter("convective_heat_transfer.speed_coefficient");
+constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force");     // [N] F_s
+constexpr int kWallCapacity = effect_parameter("wall_heating.heat_capacity");         // [J/K] C_w
+constexpr int kWallConductance = effect_parameter("wall_heating.conductance");        // [W/K] G
+constexpr int kStribeckSpeed = effect_parameter("stribeck_friction.stribeck_speed");  // [m/s]
 
 constexpr const char* kModelParameterKeys[kNumModelParameters] = {
     "device.valve_area", "device.discharge_coefficient",
@@ -85,6 +89,7 @@ Model::Model(const Device& device, const EffectValues& effects, const ModelOptio
       geom_(chamber_geometry(device, effects)),
       flow_(device.gas.kappa, device.gas.R, options.linear_flow_ratio),
       impact_(drive.kind == DriveKind::kImpact),
+      walls_(effects[kWallCapacity] > 0.0 && options.gas_model == GasModel::kEnergy),
       r_over_cv_(device.gas.R / device.gas.cv) {
   params_[kPValveArea] = device.valve_area;
   params_[kPDischarge] = device.discharge_coefficient;
@@ -106,6 +111,18 @@ Model Model::with_parameter(ModelParameter p, double value) const {
 
 double Model::piston_mass() const { return effects_[kPistonMass]; }
 
+void Model::wall_temperatures(const double* y, double* T_wC, double* T_wD) const {
+  const double T_a = device_.ambient.temperature;
+  *T_wC = walls_ ? y[wall_state()] : T_a;
+  *T_wD = walls_ ? y[wall_state() + 1] : T_a;
+}
+
+double Model::wall_energy(const double* y) const {
+  if (!walls_) return 0.0;
+  const double T_a = device_.ambient.temperature;
+  return effects_[kWallCapacity] * ((y[wall_state()] - T_a) + (y[wall_state() + 1] - T_a));
+}
+
 void Model::kinematics(double t, const double* y, const Mode& mode, double* z, double* zdot,
                        double* zddot) const {
   if (impact_) {
@@ -117,19 +134,37 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
   }
 }
 
-double Model::friction_force(double zdot, const Mode& mode, int direction) const {
-  // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h), plus the
-  // viscous_friction effect.
+bool Model::stribeck() const {
+  return effects_[kBreakaway] > 0.0 && effects_[kStribeckSpeed] > 0.0;
+}
+
+double Model::friction_level(double zdot) const {
+  // The stribeck_friction effect (RECORDINGS.md): f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
+  // Assumption: F_s or v_st unset (0) means the effect is off (the Coulomb level f_f at every
+  // speed); F_s = f_f gives the same law.
   const double f_f = params_[kPFriction];
+  if (!stribeck()) return f_f;
+  const double r = zdot / effects_[kStribeckSpeed];
+  return f_f + (effects_[kBreakaway] - f_f) * std::exp(-r * r);
+}
+
+double Model::static_friction() const {
+  return stribeck() ? effects_[kBreakaway] : params_[kPFriction];
+}
+
+double Model::friction_force(double zdot, const Mode& mode, int direction) const {
+  // eq (3): Coulomb seal friction (the impact's direction is a mode, see simulate.h) at the
+  // level of the stribeck_friction effect, plus the viscous_friction effect.
+  const double f = friction_level(zdot);
   double F_f;
   if (impact_) {
-    F_f = f_f * mode.friction_sign;
+    F_f = f * mode.friction_sign;
   } else if (options_.friction_smoothing_speed > 0.0) {
-    F_f = f_f * std::tanh(zdot / options_.friction_smoothing_speed);
+    F_f = f * std::tanh(zdot / options_.friction_smoothing_speed);
   } else if (direction != 0) {
-    F_f = f_f * direction;  // the one-sided limit at a reversal
+    F_f = f * direction;  // the one-sided limit at a reversal
   } else {
-    F_f = zdot > 0.0 ? f_f : (zdot < 0.0 ? -f_f : 0.0);
+    F_f = zdot > 0.0 ? f : (zdot < 0.0 ? -f : 0.0);
   }
   return F_f + effects_[kViscous] * zdot;
 }
@@ -155,8 +190,17 @@ double Model::gas_force_rate(double t, const double* y, const double* ydot,
   return r.dF_gas;
 }
 
-double Model::friction_rate(const double* ydot, const Mode& mode) const {
-  return impact_ ? effects_[kViscous] * ydot[kVelocity] : 0.0;
+double Model::friction_rate(const double* y, const double* ydot, const Mode& mode) const {
+  if (!impact_) return 0.0;
+  double rate = effects_[kViscous] * ydot[kVelocity];
+  if (stribeck()) {
+    // d/dt of sign (F_s - f_f) exp(-(v/v_st)^2) = sign (F_s - f_f) e (-2 v / v_st^2) vdot.
+    const double v = y[kVelocity], v_st = effects_[kStribeckSpeed];
+    const double excess =
+        (effects_[kBreakaway] - params_[kPFriction]) * std::exp(-(v / v_st) * (v / v_st));
+    rate += mode.friction_sign * excess * (-2.0 * v / (v_st * v_st)) * ydot[kVelocity];
+  }
+  return rate;
 }
 
 bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const {
@@ -197,8 +241,21 @@ bool Model::rhs(double t, const double* y, const Mode& mode, double* ydot) const
     const double L_C = V_C / geom_.A1, L_D = V_D / geom_.AD;
     const double A_C = M_PI * geom_.bore * L_C + 2.0 * geom_.A1;
     const double A_D = M_PI * geom_.bore * L_D + 2.0 * geom_.AD + M_PI * geom_.rod_diameter * L_D;
-    Q_C = alpha * A_C * (T_C - T_a);
-    Q_D = alpha * A_D * (T_D - T_a);
+    // wall_heating: the gas exchanges heat with its wall at T_w instead of T_a, and the wall
+    // with ambient through G: C_w dT_w/dt = Q - G (T_w - T_a). Without the effect T_w = T_a
+    // (the same expression, bit for bit).
+    double T_wC = T_a, T_wD = T_a;
+    if (walls_) {
+      T_wC = y[wall_state()];
+      T_wD = y[wall_state() + 1];
+    }
+    Q_C = alpha * A_C * (T_C - T_wC);
+    Q_D = alpha * A_D * (T_D - T_wD);
+    if (walls_) {
+      const double C_w = effects_[kWallCapacity], G = effects_[kWallConductance];
+      ydot[wall_state()] = (Q_C - G * (T_wC - T_a)) / C_w;
+      ydot[wall_state() + 1] = (Q_D - G * (T_wD - T_a)) / C_w;
+    }
     // Energy balances, eqs (10-18): the enthalpy is the upstream chamber's (eq 17).
     const double h = gas.cp * (mdot >= 0.0 ? T_C : T_D);
     const double h_rod = gas.cp * (mdot_rod >= 0.0 ? T_D : T_a);
@@ -346,6 +403,7 @@ bool Model::initial_state(const InitialState& initial, double t0, double* y,
     y[kPosition] = 0.0;
     y[kVelocity] = impact_speed_;
   }
+  if (walls_) y[wall_state()] = y[wall_state() + 1] = device_.ambient.temperature;  // T_w(0) = T_a
   return true;
 }
 
@@ -371,6 +429,7 @@ void Model::state_scales(const double* y0, double* scale) const {
     scale[kPosition] = device_.geometry.stroke;
     scale[kVelocity] = impact_speed_;
   }
+  if (walls_) scale[wall_state()] = scale[wall_state() + 1] = device_.ambient.temperature;
 }
 
 }  // namespace paa

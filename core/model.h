@@ -33,13 +33,17 @@ enum StateIndex : int {
   kGasD = 3,          // [J] U_D or [Pa] p_D
   kWorkGas = 4,       // [J] int F_gas zdot dt: work done on the gas force by the drive
   kWorkFriction = 5,  // [J] int F_friction zdot dt (Coulomb and viscous)
-  kHeat = 6,          // [J] int (Q_C + Q_D) dt: heat given to the walls
+  kHeat = 6,          // [J] int (Q_C + Q_D) dt: heat the gas gives to the walls
   kPosition = 7,      // [m] z, impact drive only
   kVelocity = 8,      // [m/s] zdot, impact drive only
 };
 constexpr int kKinematicStates = 7;
 constexpr int kImpactStates = 9;
-constexpr int kMaxStates = 9;
+// The wall_heating effect's wall temperatures T_w,C, T_w,D [K] follow the drive's states (at
+// Model::wall_state() and the next index), present only when the effect is on: a run without
+// it has the layout above, bit for bit.
+constexpr int kWallStates = 2;
+constexpr int kMaxStates = kImpactStates + kWallStates;
 
 // The device values the right-hand side reads (Model::parameter()); the effects' values are
 // read from the EffectValues the model holds. Each is the registry key model_parameter_key()
@@ -76,7 +80,7 @@ struct Observables {
   double T_C = 0, T_D = 0;            // [K]
   double m_C = 0, m_D = 0;            // [kg]
   double F_gas = 0;                   // [N] eq (1-5): p_C A1 - p_D (A1 - A2) - p_a A2
-  double F_friction = 0;              // [N] Coulomb (+ viscous)
+  double F_friction = 0;              // [N] Coulomb or Stribeck (+ viscous)
   double F_inertia = 0;               // [N] piston mass times zddot (piston_inertia effect)
   double F_e = 0;                     // [N] reaction force F_gas + F_f (+ inertia)
   double mdot_valve = 0;              // [kg/s] C -> D through valve and seal leak
@@ -113,7 +117,16 @@ class Model {
   Model with_parameter(ModelParameter p, double value) const;
 
   bool is_impact() const { return impact_; }
-  int size() const { return impact_ ? kImpactStates : kKinematicStates; }
+  int size() const { return wall_state() + (walls_ ? kWallStates : 0); }
+  // The index of T_w,C (T_w,D follows) when has_walls(): after the drive's states.
+  int wall_state() const { return impact_ ? kImpactStates : kKinematicStates; }
+  // The wall_heating effect is on: C_w > 0 and the energy model (the polytropic model has no
+  // heat flow). Assumption: C_w = 0 (unset) is off, the walls held at T_a (MODEL.md eq 12).
+  bool has_walls() const { return walls_; }
+  // [K] the wall temperatures of a state (T_a for both without the effect).
+  void wall_temperatures(const double* y, double* T_wC, double* T_wD) const;
+  // [J] the heat the walls store over T_a: C_w (T_w,C - T_a + T_w,D - T_a) (0 without them).
+  double wall_energy(const double* y) const;
   const Device& device() const { return device_; }
   const EffectValues& effects() const { return effects_; }
   const ModelOptions& options() const { return options_; }
@@ -160,8 +173,16 @@ class Model {
   // dF_gas/dt along the solution, from a state and its derivative (eqs 1-5 and 8, 9).
   double gas_force_rate(double t, const double* y, const double* ydot, const Mode& mode) const;
   // dF_f/dt along an impact within one mode: Coulomb friction is constant there, the viscous
-  // part changes with zddot (0 for a kinematic drive, whose F_f does not act on the state).
-  double friction_rate(const double* ydot, const Mode& mode) const;
+  // and Stribeck parts change with zddot (0 for a kinematic drive, whose F_f does not act on
+  // the state).
+  double friction_rate(const double* y, const double* ydot, const Mode& mode) const;
+  // [N] the magnitude of the seal friction's law at speed zdot (before its sign and the
+  // viscous term): f_f, or the stribeck_friction law f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
+  double friction_level(double zdot) const;
+  bool stribeck() const;  // the stribeck_friction effect is on (F_s > 0 and v_st > 0)
+  // [N] the friction at rest that holds a stopped impact: F_s of the stribeck_friction effect,
+  // else f_f (assumption of simulate.h: static friction is the friction level at zero speed).
+  double static_friction() const;
 
   // Time derivatives of p_C, p_D along the solution (for locating pressure and force peaks
   // inside a step), from a state and its derivative.
@@ -201,6 +222,7 @@ class Model {
   FlowConstants flow_;
   std::array<double, kNumModelParameters> params_{};
   bool impact_ = false;
+  bool walls_ = false;
   double impact_speed_ = 0.0;
   std::shared_ptr<const KinematicMotion> motion_;  // null for the impact drive
   double r_over_cv_ = 0.0;                         // R / c_v = kappa' - 1

@@ -22,8 +22,10 @@
 // transitions a dead time after a command, replayed command changes, cycle ends.
 //
 // Friction in the impact is exact Coulomb: at the stop the body stays at rest when the gas
-// force cannot overcome the seal friction (F_gas <= f_f); otherwise it moves back out with
-// F_f = -f_f. Assumption (MODEL.md leaves it open): static and kinetic friction are equal.
+// force cannot overcome the seal friction at rest (F_gas <= f_f, or the breakaway force F_s of
+// the stribeck_friction effect); otherwise it moves back out with F_f = -f_f (-f(zdot) with
+// the effect). Assumption (MODEL.md leaves it open): static friction is the friction law's
+// value at zero speed (f_f without the effect: static and kinetic friction are equal).
 // A body that stops at z <= 0 (it never entered: v0 ~ 0) has returned at once.
 #pragma once
 
@@ -68,6 +70,9 @@ struct SimulationResult {
   double mass_start = 0, mass_end = 0;               // [kg] m_C + m_D
   double energy_start = 0, energy_end = 0;           // [J] U_C + U_D
   double work_gas = 0, work_friction = 0, heat = 0;  // [J] over the run
+  // [J] the heat the walls of the wall_heating effect store at the end (Model::wall_energy):
+  // of the heat the gas gave them, the rest went to ambient through G (0 without the effect).
+  double wall_energy = 0;
   bool ok() const { return status == Status::kOk; }
 };
 
