@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   paa::register_replay(app);
   app.set_version_flag("--version", paa::version_line());
   app.footer(std::string("\n") + paa::kExitCodeRule + "\n");  // the one rule (cli_checks.h)
+  // Every command's --help ends with the same rule (a command with a footer of its own keeps it).
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_footer().empty()) sub->footer(std::string("\n") + paa::kExitCodeRule + "\n");
   // The first word that is not a flag names the command: an unknown one is said as such
   // (CLI11 alone would answer "A subcommand is required").
   if (argc > 1 && argv[1][0] != '-') {

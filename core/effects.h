@@ -92,6 +92,10 @@ struct EffectSpec {
   // test that would separate them (the report's hint when the diagnosis finds them confounded).
   const char* rivals;
   const char* separating_test;
+  // Why the diagnosis does not try it unless asked (DiagnosisOptions::candidates names it), or
+  // nullptr: it is in the default vocabulary. An effect whose proof set is not diagnosed, or that
+  // names itself falsely on the false-discovery sets, is withheld until it is.
+  const char* withheld = nullptr;
 };
 
 // Assumed physical ranges (an error outside: no absorber of this kind has the value) and
@@ -158,7 +162,11 @@ inline constexpr EffectSpec kEffects[] = {
      1, false, false, 4, "breakaway force 45 N (3 f_f) with a Stribeck speed of 0.03 m/s",
      "device.friction viscous_friction",
      "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
-     "same at every speed, viscous friction grows with it)"},
+     "same at every speed, viscous friction grows with it)",
+     "its proof set is not diagnosed (the fit ends in a friction dip at its 1 N bound instead of "
+     "the breakaway excess, and the reversals' force windows stay unexplained), and on a "
+     "false-discovery set whose truth smooths Coulomb friction differently (tanh(zdot / 0.04 "
+     "m/s)) it is named falsely"},
     {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the cylinder walls warm up with the gas",
      "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "

@@ -65,9 +65,10 @@ void register_diagnose(CLI::App& app) {
     std::stringstream ss(args->candidates);
     for (std::string id; std::getline(ss, id, ',');) {
       if (id.empty()) continue;
-      if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end()) {
+      if (std::find(all_effect_ids().begin(), all_effect_ids().end(), id) ==
+          all_effect_ids().end()) {
         std::string known;
-        for (const std::string& e : effect_ids()) known += (known.empty() ? "" : ", ") + e;
+        for (const std::string& e : all_effect_ids()) known += (known.empty() ? "" : ", ") + e;
         throw std::invalid_argument("--candidates: unknown effect id '" + id +
                                     "' (one of: " + known + ")");
       }

@@ -211,15 +211,24 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
 // The effects and the parameters of a fit
 // ------------------------------------------------------------------------------------------
 
+namespace {
+// The registry's effects (core/effects.h), stage 0 first (timing before gas physics).
+std::vector<std::string> effects_in_order(bool with_withheld) {
+  std::vector<std::string> v;
+  for (int stage : {0, 1})
+    for (const EffectSpec& e : kEffects)
+      if (e.stage == stage && (with_withheld || !e.withheld)) v.emplace_back(e.id);
+  return v;
+}
+}  // namespace
+
 const std::vector<std::string>& effect_ids() {
-  // The registry's effects (core/effects.h), stage 0 first (timing before gas physics).
-  static const std::vector<std::string> ids = [] {
-    std::vector<std::string> v;
-    for (int stage : {0, 1})
-      for (const EffectSpec& e : kEffects)
-        if (e.stage == stage) v.emplace_back(e.id);
-    return v;
-  }();
+  static const std::vector<std::string> ids = effects_in_order(false);
+  return ids;
+}
+
+const std::vector<std::string>& all_effect_ids() {
+  static const std::vector<std::string> ids = effects_in_order(true);
   return ids;
 }
 
@@ -1226,7 +1235,7 @@ class Diagnoser {
     if (opt.threads < 1) throw std::invalid_argument("diagnose: threads must be >= 1");
     std::vector<std::string> ids = opt.candidates.empty() ? effect_ids() : opt.candidates;
     for (const std::string& id : ids)
-      if (std::find(effect_ids().begin(), effect_ids().end(), id) == effect_ids().end())
+      if (std::find(all_effect_ids().begin(), all_effect_ids().end(), id) == all_effect_ids().end())
         throw std::invalid_argument("diagnose: unknown effect id '" + id +
                                     "' (RECORDINGS.md effect table)");
     return ids;

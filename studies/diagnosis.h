@@ -241,8 +241,12 @@ struct DiagnosisReport {
   bool single_acquisition = true;
 };
 
-// Every effect id of RECORDINGS.md, in the order the diagnosis tries them.
+// The effect ids the diagnosis tries by default, in the order it tries them: every registry
+// effect that is not withheld (EffectSpec::withheld).
 const std::vector<std::string>& effect_ids();
+// Every registry effect id in the same order, the withheld ones too (they may be named in
+// DiagnosisOptions::candidates).
+const std::vector<std::string>& all_effect_ids();
 
 // Runs the pipeline on a recording set (one device). Throws std::invalid_argument for an
 // empty set or an unknown candidate id; a failed simulation is a status, never a throw.

@@ -172,7 +172,7 @@ void run_command(const FdrSpec& spec, const std::string& out) {
 
 void register_diagnosis_fdr(CLI::App& app) {
   auto spec = std::make_shared<FdrSpec>();
-  auto out = std::make_shared<std::string>("results/diagnosis");
+  auto out = std::make_shared<std::string>("out/diagnosis-fdr");
   CLI::App* cmd = app.add_subcommand(
       "diagnosis-fdr", "False-discovery rate of `paa diagnose` on sets with stand nuisances");
   cmd->add_option("--out", *out, "output folder")->capture_default_str();

@@ -161,7 +161,8 @@ std::map<std::pair<std::string, std::string>, double> truth_parameters(const Pro
 
 // The sets of the proof: none (twice: alpha or the friction mis-set), each effect alone at the
 // registry's proof sizes (physically plausible, clearly above the noise; see proof.md) in the
-// diagnosis's order (effect_ids()), and one pair. The order fixes each set's seed.
+// diagnosis's order (all_effect_ids(): a withheld effect's set too, diagnosed with it among the
+// candidates), and one pair. The order fixes each set's seed.
 std::vector<ProofSet> proof_sets() {
   std::vector<ProofSet> v;
   auto add = [&](const std::string& name, std::vector<std::string> ids) {
@@ -180,7 +181,7 @@ std::vector<ProofSet> proof_sets() {
   ProofSet* friction = add("none_friction", {});
   friction->alpha = 20.0;
   friction->friction = 18.0;
-  for (const std::string& id : effect_ids()) add(id, {id});
+  for (const std::string& id : all_effect_ids()) add(id, {id});
   add("seal_leakage+valve_delay", {"seal_leakage", "valve_delay"});
   return v;
 }
@@ -262,6 +263,13 @@ void run_proof(const ProofArgs& a) {
     const std::vector<Recording> recs = load_recording_set(rec_dir);
     DiagnosisOptions opt;
     opt.threads = a.threads;
+    // A withheld effect (EffectSpec::withheld) is not in the default vocabulary: its own set is
+    // diagnosed with it among the candidates, to show where it stands.
+    for (const std::string& id : ps.truth) {
+      if (!kEffects[find_effect(id)].withheld) continue;
+      if (opt.candidates.empty()) opt.candidates = effect_ids();
+      opt.candidates.push_back(id);
+    }
     DiagnosisReport rep = diagnose(
         recs, opt, [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); });
     // Provenance names the recordings as they lie beside the report (recordings/NAME.csv), not
@@ -377,11 +385,19 @@ void run_proof(const ProofArgs& a) {
       "Effect sizes (chosen physically plausible and clearly above the noise):\n\n"
       "| effect | truth |\n|---|---|\n";
   // The concealed sizes: the registry's proof notes, in the order of the sets.
-  for (const std::string& id : effect_ids())
+  for (const std::string& id : all_effect_ids())
     text += fmt::format("| {} | {} |\n", id, kEffects[find_effect(id)].proof_note);
   text +=
       "| seal_leakage+valve_delay | 8e-8 m^2 and 3 ms together |\n\n"
-      "## What this does not prove (honest limits)\n\n"
+      "## What this does not prove (honest limits)\n\n";
+  // The withheld effects: in the registry (physics, config, tests) but not tried by default.
+  for (const EffectSpec& e : kEffects)
+    if (e.withheld)
+      text += fmt::format(
+          "- {} is withheld from the default vocabulary (`paa diagnose` tries it only when "
+          "`--candidates` names it; its set above does): {}.\n",
+          e.id, e.withheld);
+  text +=
       "- piston_inertia is fitted with m times the acceleration of a local quadratic through "
       "the 11 recorded z rows around each force sample (the drive's spline follows the z noise: "
       "its z'' is as noisy as the signal), which smooths the 20 m/s^2 blends: the mass comes "

@@ -34,6 +34,21 @@ TEST(ExitCodeRule, PaaHelpStatesItAndABadFlagIsRefused) {
   EXPECT_EQ(bad.exit_code, 1);
 }
 
+// Every command's --help ends with its exit codes and shows its default output folder, which is
+// never inside results/ (issue 13 section 3).
+TEST(ExitCodeRule, EveryCommandsHelpStatesItsExitCodesAndAnOutputFolderOutsideResults) {
+  const std::string paa = std::string(PAA_BINARY_DIR) + "/paa";
+  if (!std::filesystem::exists(paa)) GTEST_SKIP() << "no built paa at " << paa;
+  for (const char* command :
+       {"simulate", "optimize", "paper", "sweep", "thresholds", "sensitivity", "diagnose",
+        "diagnosis-proof", "diagnosis-fdr", "force-ref-scan", "tradeoffs", "replay"}) {
+    const ProcessResult help = run_process({paa, command, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_NE(help.output.find("Exit codes"), std::string::npos) << command << help.output;
+    EXPECT_EQ(help.output.find("=results/"), std::string::npos) << command << help.output;
+  }
+}
+
 // `paa --version` names the version, the commit and the build type; an unknown command is
 // named as such and refused with the rule's code.
 TEST(ExitCodeRule, VersionAndUnknownCommand) {

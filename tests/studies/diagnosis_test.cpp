@@ -501,5 +501,25 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
   }
 }
 
+// A withheld effect (EffectSpec::withheld) is in the registry but not in the default
+// vocabulary; a caller may still name it as a candidate, and an unknown id is refused.
+TEST(EffectVocabulary, AWithheldEffectIsTriedOnlyWhenNamed) {
+  int withheld = 0;
+  for (const EffectSpec& e : kEffects) {
+    const bool in_default =
+        std::find(effect_ids().begin(), effect_ids().end(), e.id) != effect_ids().end();
+    const bool in_all =
+        std::find(all_effect_ids().begin(), all_effect_ids().end(), e.id) != all_effect_ids().end();
+    EXPECT_TRUE(in_all) << e.id;
+    EXPECT_EQ(in_default, e.withheld == nullptr) << e.id;
+    withheld += e.withheld ? 1 : 0;
+  }
+  EXPECT_EQ(all_effect_ids().size(), std::size(kEffects));
+  EXPECT_EQ(effect_ids().size() + static_cast<size_t>(withheld), all_effect_ids().size());
+  DiagnosisOptions opt;
+  opt.candidates = {"no_such_effect"};
+  EXPECT_THROW(diagnose({Recording{}}, opt), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace paa
