@@ -182,19 +182,13 @@ inline std::vector<std::string> numeric_columns_without_unit(const std::string& 
 // [unit]", [-] dimensionless) unless it is, by this explicit list, an index (a row's number or
 // seed: integers, no unit) or a name (text cells: ids, outcomes, notes; yes/no flags).
 inline const std::set<std::string> kIndexColumns = {"point", "seed"};
-inline const std::set<std::string> kNameColumns = {"set",           "series",
-                                                   "path",          "outcome",
-                                                   "status",        "stage",
-                                                   "mode",          "axis",
-                                                   "design_file",   "infeasible_reason",
-                                                   "test",          "figure",
-                                                   "parameter",     "parameter_unit",
-                                                   "figure_unit",   "method",
-                                                   "smooth",        "note",
-                                                   "true_effects",  "true_effect",
-                                                   "named_effects", "correct",
-                                                   "parameters",    "unexplained",
-                                                   "nuisances",     "run"};
+inline const std::set<std::string> kNameColumns = {
+    "set",           "series",  "path",       "outcome",        "status",
+    "stage",         "mode",    "axis",       "design_file",    "infeasible_reason",
+    "test",          "figure",  "parameter",  "parameter_unit", "figure_unit",
+    "method",        "smooth",  "note",       "true_effects",   "true_effect",
+    "named_effects", "correct", "parameters", "unexplained",    "nuisances",
+    "run",           "speeds"};  // evaluations.csv: each speed's record, serialised
 
 // The header cells of a CSV text without a unit that are neither an index nor a name column
 // of the lists above, and the name columns that hold a number (they would need a unit).
