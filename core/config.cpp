@@ -367,9 +367,12 @@ Config parse_config(std::string_view toml_text, const std::string& source,
 }
 
 Config parse_config_strict(std::string_view toml_text, const std::string& source,
-                           const std::string& base_dir) {
-  return parse_tables(parse_toml(toml_text, source, TomlSyntax::kScalars), source, base_dir,
-                      /*strict=*/true, {});
+                           const std::string& base_dir, const Overrides& overrides) {
+  toml::table root = parse_toml(toml_text, source, TomlSyntax::kScalars);
+  apply_overrides(root, overrides, source);
+  Config c = parse_tables(root, source, base_dir, /*strict=*/true, {});
+  for (const Override& o : overrides) c.overrides.push_back(o.text);
+  return c;
 }
 
 Config parse_config_table(const toml::table& root, const std::string& source,

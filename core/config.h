@@ -94,9 +94,11 @@ Config parse_config(std::string_view toml_text, const std::string& source,
 
 // As parse_config, for a recording's NAME.toml (RECORDINGS.md): every table and every key it
 // marks required must be present, and [test] drive must be "kinematic"; the table drive is left
-// empty (load_recording fills it from the csv beside). Throws InputError.
+// empty (load_recording fills it from the csv beside). `overrides` (--set) replace values of the
+// parsed text first, as in parse_config, and are recorded in Config::overrides. Throws
+// InputError.
 Config parse_config_strict(std::string_view toml_text, const std::string& source,
-                           const std::string& base_dir);
+                           const std::string& base_dir, const Overrides& overrides = {});
 
 // The config tables of a parsed file (a study or problem file, parsed whole by parse_toml of
 // core/toml_reader.h): the same rules and messages as parse_config, with the lines and columns

@@ -391,7 +391,7 @@ void check_recording_consistency(const Recording& rec, std::vector<std::string>*
   (void)warnings;  // the reader's own warnings (ignored columns) are already in rec.warnings
 }
 
-Recording load_recording(const std::string& path) {
+Recording load_recording(const std::string& path, const Overrides& overrides) {
   fs::path stem(path);
   if (stem.extension() == ".csv" || stem.extension() == ".toml") stem.replace_extension();
   fs::path csv = stem, toml = stem;
@@ -414,7 +414,8 @@ Recording load_recording(const std::string& path) {
   rec.toml_hash = text_hash(toml_text);
   parse_recording_csv(csv_text, rec.csv_path, &rec);
   const fs::path dir = stem.parent_path();
-  rec.config = parse_config_strict(toml_text, rec.toml_path, dir.empty() ? "." : dir.string());
+  rec.config =
+      parse_config_strict(toml_text, rec.toml_path, dir.empty() ? "." : dir.string(), overrides);
   rec.config.drive.kind = DriveKind::kTable;
   rec.config.drive.table.t = rec.t;
   rec.config.drive.table.z = rec.z;
@@ -424,7 +425,7 @@ Recording load_recording(const std::string& path) {
   return rec;
 }
 
-std::vector<Recording> load_recording_set(const std::string& dir) {
+std::vector<Recording> load_recording_set(const std::string& dir, const Overrides& overrides) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail(fmt::format("{}: not a folder", dir));
   std::map<std::string, std::pair<bool, bool>> stems;  // name -> (csv, toml)
@@ -447,7 +448,7 @@ std::vector<Recording> load_recording_set(const std::string& dir) {
   }
   std::vector<Recording> set;
   for (const auto& [name, has] : stems)
-    set.push_back(load_recording((fs::path(dir) / name).string()));
+    set.push_back(load_recording((fs::path(dir) / name).string(), overrides));
   return set;
 }
 

@@ -47,8 +47,9 @@ const std::vector<std::string>& recording_channel_names();
 void parse_recording_csv(std::string_view csv_text, const std::string& source, Recording* out);
 
 // Reads NAME.csv and NAME.toml (path may name either, or the stem), then checks that they agree
-// (check_recording_consistency). Throws InputError or InputError.
-Recording load_recording(const std::string& path);
+// (check_recording_consistency). `overrides` (--set table.key=value) apply to the toml as to a
+// config file (parse_config_strict). Throws InputError.
+Recording load_recording(const std::string& path, const Overrides& overrides = {});
 
 // Tolerances of the consistency checks (assumed: far above a stand's noise, far below the
 // mistakes they catch).
@@ -72,8 +73,9 @@ constexpr double kTemperatureTolerance = 5.0;       // [K]
 void check_recording_consistency(const Recording& recording, std::vector<std::string>* warnings);
 
 // Every NAME.csv/NAME.toml pair of a folder, sorted by name. A csv without its toml (or the
-// reverse) is an error. Throws if the folder holds no recording.
-std::vector<Recording> load_recording_set(const std::string& dir);
+// reverse) is an error. Throws if the folder holds no recording. `overrides` apply to every
+// recording's toml (load_recording).
+std::vector<Recording> load_recording_set(const std::string& dir, const Overrides& overrides = {});
 
 // Writes a recording pair atomically (write to temporary files, then rename). Channels are
 // written at the rows of `t` where they have a sample; absent samples are empty cells.

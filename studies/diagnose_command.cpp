@@ -39,10 +39,12 @@ void register_diagnose(CLI::App& app) {
     std::string candidates;
     bool no_validation = false;
     bool force = false;
+    std::vector<std::string> sets;  // --set table.key=value on every toml (core/overrides.h)
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "diagnose", "Locate and name the physics a recording set shows and the baseline leaves out");
+  add_set_option(cmd, &args->sets, "recordings' tomls (the nominal device)");
   cmd->add_option("recordings", args->dir, "folder of NAME.csv + NAME.toml pairs (RECORDINGS.md)")
       ->required();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
@@ -74,7 +76,7 @@ void register_diagnose(CLI::App& app) {
       }
       opt.candidates.push_back(id);
     }
-    const std::vector<Recording> set = load_recording_set(args->dir);
+    const std::vector<Recording> set = load_recording_set(args->dir, parse_overrides(args->sets));
     for (const Recording& r : set) {
       for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       for (const std::string& w : r.config.warnings)

@@ -1250,6 +1250,7 @@ class Diagnoser {
   void baseline() {
     rep_.input = recording_set_name(recordings_);
     rep_.inputs = recording_inputs(recordings_);
+    rep_.overrides = recordings_.front().config.overrides;
     for (const Recording& r : recordings_) {
       rep_.warnings.insert(rep_.warnings.end(), r.warnings.begin(), r.warnings.end());
       rep_.warnings.insert(rep_.warnings.end(), r.config.warnings.begin(), r.config.warnings.end());
@@ -1712,6 +1713,14 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 // ------------------------------------------------------------------------------------------
 
 namespace {
+
+// The set's provenance with the --set overrides its tomls were read with.
+nlohmann::json diagnosis_provenance(const DiagnosisReport& r) {
+  nlohmann::json p = provenance_json(r.input, r.inputs);
+  p["overrides"] = r.overrides;
+  return p;
+}
+
 nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
   nlohmann::json a = nlohmann::json::array();
   for (const MismatchWindow& w : ws) {
@@ -1742,7 +1751,7 @@ nlohmann::json confounds_json(const std::vector<Confound>& cs) {
 std::string report_json(const DiagnosisReport& r) {
   nlohmann::json j;
   j["format"] = "paa-diagnosis/1";
-  j["provenance"] = provenance_json(r.input, r.inputs);
+  j["provenance"] = diagnosis_provenance(r);
   j["recordings"] = r.recordings;
   j["baseline"] = {{"rmse", r.baseline_rmse}};
   j["calibrated"] = {{"parameters", r.calibrated_parameters},
@@ -1849,7 +1858,7 @@ std::string per_recording_markdown(const DiagnosisReport& r) {
 
 std::string report_markdown(const DiagnosisReport& r) {
   std::string s = "# Diagnosis\n\n**Verdict.** " + r.verdict + "\n\n";
-  s += provenance_text(provenance_json(r.input, r.inputs)) + "\n\n";
+  s += provenance_text(diagnosis_provenance(r)) + "\n\n";
   s += fmt::format("Recordings: {}. Samples N = {}; {} simulations in {:.1f} s.\n\n",
                    fmt::join(r.recordings, ", "), r.samples, r.simulations, r.seconds);
   s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"
@@ -2007,6 +2016,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   ReplayResult out;
   out.model_source = model.source;
   out.model_hash = model.source_hash;
+  out.model_overrides = model.overrides;
   out.recording_files = recording_inputs({recording}).front();
   // The model's device and effects with the recording's own initial state, controller and drive
   // (the same model, options and measurement chain as the diagnosis's, Problem::evaluate).

@@ -199,6 +199,7 @@ struct DiagnosisReport {
   // Provenance (issue 13 section 3): the set's name and its files with their FNV-1a hashes.
   std::string input;
   std::vector<RecordingFiles> inputs;
+  std::vector<std::string> overrides;  // --set applied to every recording's toml, as given
   // Recording (csv file) -> the acquisition it belongs to: its toml's [test] acquisition, or
   // its own file name when it names none (issue 11 item 1).
   std::map<std::string, std::string> acquisition;
@@ -288,6 +289,7 @@ struct ReplayResult {
   // Provenance: the model's file (source and FNV-1a hash, core/config.h) and the recording's
   // csv and toml with their hashes.
   std::string model_source, model_hash;
+  std::vector<std::string> model_overrides;  // --set applied to the model file, as given
   RecordingFiles recording_files;
 };
 

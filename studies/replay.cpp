@@ -26,6 +26,7 @@ nlohmann::json replay_provenance(const ReplayResult& r, const std::string& model
   Config model;
   model.source = r.model_source.empty() ? model_path : r.model_source;
   model.source_hash = r.model_hash;
+  model.overrides = r.model_overrides;
   nlohmann::json p = provenance_json(model);
   p["recordings"] = recordings_provenance_json({r.recording_files});
   return p;
@@ -121,6 +122,7 @@ std::string write_replay(const ReplayResult& r, const std::string& model_path,
 void register_replay(CLI::App& app) {
   struct Args {
     std::string model, recording, out = "out/replay";
+    std::vector<std::string> sets;  // --set table.key=value on the model (core/overrides.h)
     bool fit_acquisition = false;
   };
   auto args = std::make_shared<Args>();
@@ -128,6 +130,7 @@ void register_replay(CLI::App& app) {
       "replay",
       "Replay a recording on a model (e.g. calibrated.toml of paa diagnose): RMSE per "
       "channel, measured against simulated");
+  add_set_option(cmd, &args->sets, "model file");
   cmd->add_option("model", args->model, "config file of the model (device tables, [effects.*])")
       ->required();
   cmd->add_option("recording", args->recording, "NAME.csv (or NAME.toml) of a recording")
@@ -137,7 +140,7 @@ void register_replay(CLI::App& app) {
                 "fit the recording's own measurement chain (channel delays, sensor lags) first: "
                 "for a recording made with another logger or sensor than the model's");
   cmd->callback([args]() {
-    const Config model = load_config(args->model);
+    const Config model = load_config(args->model, parse_overrides(args->sets));
     for (const std::string& w : model.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     const Recording rec = load_recording(args->recording);
     for (const std::string& w : rec.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

@@ -217,6 +217,33 @@ TEST(LoadRecording, ByCsvTomlOrStem) {
   }
 }
 
+// --set on a recording set (paa diagnose --set): the value replaces the toml's, meets the same
+// rules, and is recorded; a key the toml cannot have is refused naming the override.
+TEST(LoadRecording, OverridesApplyToEveryTomlOfTheSetAndAreRecorded) {
+  const fs::path dir = testing::fresh_dir();
+  for (const char* name : {"a", "b"}) {
+    testing::write_file(dir / (std::string(name) + ".csv"), kCsv);
+    testing::write_file(dir / (std::string(name) + ".toml"), kToml);
+  }
+  const std::vector<Recording> set =
+      load_recording_set(dir.string(), parse_overrides({"device.friction=18"}));
+  ASSERT_EQ(set.size(), 2u);
+  for (const Recording& r : set) {
+    EXPECT_EQ(r.config.device.friction, 18.0);
+    EXPECT_EQ(r.config.overrides, std::vector<std::string>{"device.friction=18"});
+  }
+  EXPECT_EQ(load_recording_set(dir.string()).front().config.device.friction, 15.0);
+  for (const char* bad : {"device.friction=-1", "device.no_such_key=1"}) {
+    try {
+      load_recording_set(dir.string(), parse_overrides({bad}));
+      ADD_FAILURE() << bad << ": no exception";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--set"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("a.toml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(LoadRecording, MissingHalfIsNamed) {
   const fs::path dir = testing::fresh_dir();
   testing::write_file(dir / "a.csv", kCsv);

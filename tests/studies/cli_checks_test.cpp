@@ -49,6 +49,18 @@ TEST(ExitCodeRule, EveryCommandsHelpStatesItsExitCodesAndAnOutputFolderOutsideRe
   }
 }
 
+// --set table.key=value on every command that reads a config, study, problem or recording file
+// (issue 13 section 3); paper, diagnosis-proof and diagnosis-fdr read none.
+TEST(ExitCodeRule, EveryCommandThatReadsAFileTakesSet) {
+  const std::string paa = std::string(PAA_BINARY_DIR) + "/paa";
+  if (!std::filesystem::exists(paa)) GTEST_SKIP() << "no built paa at " << paa;
+  for (const char* command : {"simulate", "optimize", "sweep", "thresholds", "sensitivity",
+                              "diagnose", "force-ref-scan", "tradeoffs", "replay"}) {
+    const ProcessResult help = run_process({paa, command, "--help"});
+    EXPECT_NE(help.output.find("--set"), std::string::npos) << command << help.output;
+  }
+}
+
 // `paa --version` names the version, the commit and the build type; an unknown command is
 // named as such and refused with the rule's code.
 TEST(ExitCodeRule, VersionAndUnknownCommand) {

@@ -501,6 +501,17 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
   }
 }
 
+// paa diagnose --set: the overrides the recordings' tomls were read with are in the report's
+// provenance (JSON and the Markdown paragraph).
+TEST(DiagnosisReportProvenance, NamesTheOverrides) {
+  DiagnosisReport rep;
+  rep.input = "bench";
+  rep.overrides = {"device.friction=18"};
+  const nlohmann::json j = nlohmann::json::parse(report_json(rep));
+  EXPECT_EQ(j["provenance"]["overrides"], nlohmann::json::array({"device.friction=18"}));
+  EXPECT_NE(report_markdown(rep).find("with --set device.friction=18"), std::string::npos);
+}
+
 // A withheld effect (EffectSpec::withheld) is in the registry but not in the default
 // vocabulary; a caller may still name it as a candidate, and an unknown id is refused.
 TEST(EffectVocabulary, AWithheldEffectIsTriedOnlyWhenNamed) {

@@ -58,7 +58,9 @@ TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValv
   const std::string stem = three_test_program().front().name;
   const std::filesystem::path model_file = dir / "model.toml";
   testing::write_file(model_file, to_toml(model));
-  model = load_config(model_file.string());
+  // paa replay --set: the override is applied to the model and recorded beside its file.
+  model = load_config(model_file.string(), parse_overrides({"device.friction=16"}));
+  EXPECT_EQ(model.device.friction, 16.0);
   const Recording rec = load_recording((dir / "rec" / (stem + ".csv")).string());
   const ReplayResult r = replay_recording(model, rec, DiagnosisOptions{});
   ASSERT_TRUE(r.ok) << r.failure;
@@ -71,6 +73,9 @@ TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValv
   EXPECT_EQ(prov["version"], version_number());
   // The model is the input, with its file's hash; the recording beside it with its own.
   EXPECT_EQ(prov["input_hash"], text_hash(testing::read_text(model_file)));
+  EXPECT_EQ(prov["overrides"], nlohmann::json::array({"device.friction=16"}));
+  EXPECT_NE(testing::read_text(out / "replay.md").find("with --set device.friction=16"),
+            std::string::npos);
   ASSERT_EQ(prov["recordings"].size(), 1u);
   const nlohmann::json& f = prov["recordings"][0];
   EXPECT_EQ(f["file"], rec.csv_path);
