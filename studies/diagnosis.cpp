@@ -1712,14 +1712,13 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 // Reports
 // ------------------------------------------------------------------------------------------
 
-namespace {
-
-// The set's provenance with the --set overrides its tomls were read with.
 nlohmann::json diagnosis_provenance(const DiagnosisReport& r) {
   nlohmann::json p = provenance_json(r.input, r.inputs);
   p["overrides"] = r.overrides;
   return p;
 }
+
+namespace {
 
 nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
   nlohmann::json a = nlohmann::json::array();

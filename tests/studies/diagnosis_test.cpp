@@ -502,14 +502,15 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
 }
 
 // paa diagnose --set: the overrides the recordings' tomls were read with are in the report's
-// provenance (JSON and the Markdown paragraph).
+// provenance (report.json's block and, through provenance_text, report.md's paragraph).
 TEST(DiagnosisReportProvenance, NamesTheOverrides) {
   DiagnosisReport rep;
   rep.input = "bench";
   rep.overrides = {"device.friction=18"};
-  const nlohmann::json j = nlohmann::json::parse(report_json(rep));
-  EXPECT_EQ(j["provenance"]["overrides"], nlohmann::json::array({"device.friction=18"}));
-  EXPECT_NE(report_markdown(rep).find("with --set device.friction=18"), std::string::npos);
+  const nlohmann::json p = diagnosis_provenance(rep);
+  EXPECT_EQ(p["overrides"], nlohmann::json::array({"device.friction=18"}));
+  EXPECT_EQ(p["input"], "bench");
+  EXPECT_NE(provenance_text(p).find("with --set device.friction=18"), std::string::npos);
 }
 
 // A withheld effect (EffectSpec::withheld) is in the registry but not in the default
