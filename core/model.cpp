@@ -90,6 +90,7 @@ Model::Model(const Device& device, const EffectValues& effects, const ModelOptio
       flow_(device.gas.kappa, device.gas.R, options.linear_flow_ratio),
       impact_(drive.kind == DriveKind::kImpact),
       walls_(effects[kWallCapacity] > 0.0 && options.gas_model == GasModel::kEnergy),
+      stribeck_(effects[kBreakaway] > 0.0 && effects[kStribeckSpeed] > 0.0),
       r_over_cv_(device.gas.R / device.gas.cv) {
   params_[kPValveArea] = device.valve_area;
   params_[kPDischarge] = device.discharge_coefficient;
@@ -132,10 +133,6 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
   } else {
     motion_->evaluate(t, z, zdot, zddot, &mode.table_hint, mode.drive_segment);
   }
-}
-
-bool Model::stribeck() const {
-  return effects_[kBreakaway] > 0.0 && effects_[kStribeckSpeed] > 0.0;
 }
 
 double Model::friction_level(double zdot) const {

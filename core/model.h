@@ -179,7 +179,8 @@ class Model {
   // [N] the magnitude of the seal friction's law at speed zdot (before its sign and the
   // viscous term): f_f, or the stribeck_friction law f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
   double friction_level(double zdot) const;
-  bool stribeck() const;  // the stribeck_friction effect is on (F_s > 0 and v_st > 0)
+  // The stribeck_friction effect is on (F_s > 0 and v_st > 0; decided at construction).
+  bool stribeck() const { return stribeck_; }
   // [N] the friction at rest that holds a stopped impact: F_s of the stribeck_friction effect,
   // else f_f (assumption of simulate.h: static friction is the friction level at zero speed).
   double static_friction() const;
@@ -223,6 +224,7 @@ class Model {
   std::array<double, kNumModelParameters> params_{};
   bool impact_ = false;
   bool walls_ = false;
+  bool stribeck_ = false;
   double impact_speed_ = 0.0;
   std::shared_ptr<const KinematicMotion> motion_;  // null for the impact drive
   double r_over_cv_ = 0.0;                         // R / c_v = kappa' - 1
