@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace paa {
 
 double true_value(const Sample& s, Quantity q) {
@@ -44,20 +46,31 @@ double channel_delay(const EffectValues& effects, Quantity q) {
   return delay;
 }
 
-std::vector<double> measurement_times(const std::vector<double>& times, double delay, double t0,
-                                      double t_end) {
-  std::vector<double> out;
-  out.reserve(delay > 0.0 ? 2 * times.size() : times.size());
-  for (double t : times) {
-    if (t > t0 && t <= t_end) out.push_back(t);
-    if (delay > 0.0) {
-      const double s = t - delay;
-      if (s > t0 && s <= t_end) out.push_back(s);
-    }
-  }
-  std::sort(out.begin(), out.end());
+std::vector<double> merge_times(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(a.size() + b.size());
+  out.erase(std::merge(a.begin(), a.end(), b.begin(), b.end(), out.begin()), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::vector<double> measurement_times(const std::vector<double>& times, double delay, double t0,
+                                      double t_end) {
+  // `times` is sorted, so both lists are: a merge, not a sort (every diagnosis evaluation
+  // calls this on each channel's rows).
+  PAA_CHECK(std::is_sorted(times.begin(), times.end()), "measurement_times: sorted times");
+  std::vector<double> rows, shifted;
+  rows.reserve(times.size());
+  for (double t : times) {
+    if (t > t0 && t <= t_end) rows.push_back(t);
+  }
+  if (delay > 0.0) {
+    shifted.reserve(times.size());
+    for (double t : times) {
+      const double s = t - delay;
+      if (s > t0 && s <= t_end) shifted.push_back(s);
+    }
+  }
+  return merge_times(rows, shifted);
 }
 
 std::vector<double> first_order_lag(const std::vector<double>& t, const std::vector<double>& x,
@@ -97,22 +110,33 @@ double interpolate_linear(const std::vector<double>& t, const std::vector<double
   return x[i] + w * (x[i + 1] - x[i]);
 }
 
-std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
-                                    const std::vector<double>& times, const EffectValues& effects) {
+SensorSignal sensor_signal(const std::vector<Sample>& samples, Quantity q,
+                           const EffectValues& effects) {
   if (samples.empty()) throw std::invalid_argument("measure_channel: empty trajectory");
-  std::vector<double> ts(samples.size()), xs(samples.size());
+  SensorSignal s;
+  s.t.resize(samples.size());
+  s.x.resize(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
-    ts[i] = samples[i].t;
-    xs[i] = true_value(samples[i], q);
+    s.t[i] = samples[i].t;
+    s.x[i] = true_value(samples[i], q);
   }
   for_each_hook(effects, EffectHook::kFirstOrderLag, q,
-                [&](double tau) { xs = first_order_lag(ts, xs, tau); });
-  const double delay = channel_delay(effects, q);
+                [&](double tau) { s.x = first_order_lag(s.t, s.x, tau); });
+  return s;
+}
+
+std::vector<double> read_delayed(const SensorSignal& signal, const std::vector<double>& times,
+                                 double delay) {
   std::vector<double> out(times.size());
   size_t hint = 0;
   for (size_t i = 0; i < times.size(); ++i)
-    out[i] = interpolate_linear(ts, xs, times[i] - delay, &hint);
+    out[i] = interpolate_linear(signal.t, signal.x, times[i] - delay, &hint);
   return out;
+}
+
+std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
+                                    const std::vector<double>& times, const EffectValues& effects) {
+  return read_delayed(sensor_signal(samples, q, effects), times, channel_delay(effects, q));
 }
 
 }  // namespace paa

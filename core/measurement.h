@@ -50,8 +50,27 @@ std::vector<double> first_order_lag(const std::vector<double>& t, const std::vec
 double interpolate_linear(const std::vector<double>& t, const std::vector<double>& x, double at,
                           size_t* hint = nullptr);
 
+// The sorted union of two sorted lists of times, without duplicates (what sorting the two
+// lists together and removing duplicates gives, in linear time).
+std::vector<double> merge_times(const std::vector<double>& a, const std::vector<double>& b);
+
+// A sensor's signal before its channel delay: the trajectory's times and the true values of q
+// after the first-order lags of `effects` (the same for every delay: a scan of delays computes
+// it once).
+struct SensorSignal {
+  std::vector<double> t;  // [s] the trajectory's sample times
+  std::vector<double> x;  // the lagged true values
+};
+SensorSignal sensor_signal(const std::vector<Sample>& samples, Quantity q,
+                           const EffectValues& effects);
+
+// The signal read at `times` (sorted) `delay` [s] late, linearly interpolated.
+std::vector<double> read_delayed(const SensorSignal& signal, const std::vector<double>& times,
+                                 double delay);
+
 // What the sensor of quantity q reads at `times` (sorted) from a trajectory sampled densely
-// enough (ideally at measurement_times()): the lag for temperatures, then the channel delay.
+// enough (ideally at measurement_times()): the lag for temperatures, then the channel delay
+// (read_delayed(sensor_signal(samples, q, effects), times, channel_delay(effects, q))).
 std::vector<double> measure_channel(const std::vector<Sample>& samples, Quantity q,
                                     const std::vector<double>& times, const EffectValues& effects);
 

@@ -397,16 +397,14 @@ class Problem {
     sc.effects = mk.effects;
     sc.effects.set(kPistonMass, 0.0);  // m z'' is added to the force below, from the recorded z
     sc.initial = mk.initial;
-    std::vector<double> times = extra_times;
+    // Every list is sorted: merged, not sorted (this runs at every evaluation).
+    PAA_CHECK(std::is_sorted(extra_times.begin(), extra_times.end()), "sorted extra times");
+    std::vector<double> times = merge_times({}, extra_times);  // without duplicates
     for (const ChannelData& c : p.channels) {
-      const std::vector<double> mt =
-          measurement_times(c.t, channel_delay(mk.effects, c.q), p.t0, p.t_end);
-      times.insert(times.end(), mt.begin(), mt.end());
+      times =
+          merge_times(times, measurement_times(c.t, channel_delay(mk.effects, c.q), p.t0, p.t_end));
     }
-    const std::vector<double> rows = measurement_times(p.rz_t, 0.0, p.t0, p.t_end);
-    times.insert(times.end(), rows.begin(), rows.end());
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end()), times.end());
+    times = merge_times(times, measurement_times(p.rz_t, 0.0, p.t0, p.t_end));
     while (!times.empty() && times.front() <= p.t0) times.erase(times.begin());
     SimulationOptions so;
     so.integrator = IntegratorKind::kFast;
@@ -840,6 +838,13 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
     for (double t = p.t0 + 5e-4; t < p.t_end; t += 5e-4) grid.push_back(t);
     pb.evaluate(k, m, grid, &dense[k]);
   });
+  // Each channel's lagged signal does not depend on the delay: made once, read at every delay.
+  std::vector<std::vector<SensorSignal>> signals(pb.size());
+  for (int k = 0; k < pb.size(); ++k) {
+    if (dense[k].empty()) continue;
+    for (const ChannelData& ch : pb.prepared()[k].channels)
+      signals[k].push_back(sensor_signal(dense[k], ch.q, m.recordings[k].effects));
+  }
   std::vector<double> out;
   for (const Param& dp : delay_params) {
     double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
@@ -853,9 +858,11 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
           if (kEffects[find_effect(kEffectParameters[i].effect)].hook == EffectHook::kTimeShift)
             e.set(i, d);
         const ChannelGroup group = kEffectParameters[dp.spec->effect_parameter].group;
-        for (const ChannelData& ch : pb.prepared()[k].channels) {
+        const std::vector<ChannelData>& channels = pb.prepared()[k].channels;
+        for (size_t c = 0; c < channels.size(); ++c) {
+          const ChannelData& ch = channels[c];
           if (!in_group(group, ch.q)) continue;
-          const std::vector<double> y = measure_channel(dense[k], ch.q, ch.t, e);
+          const std::vector<double> y = read_delayed(signals[k][c], ch.t, channel_delay(e, ch.q));
           for (size_t s = 0; s < y.size(); ++s) {
             const double r = (y[s] - ch.y[s]) / ch.noise;
             cost += r * r;
