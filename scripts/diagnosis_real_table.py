@@ -4,6 +4,7 @@
 Every figure is read from report.json / summary.json of that run; MBARI's own model's RMSE is
 the anchor its README gives (../shared/data/mbari/README.md, "The anchor")."""
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -19,6 +20,64 @@ def kpa(v):
     return f"{v / 1e3:.2f}"
 
 
+SPEED_TARGET_S = 60.0  # issue 11 item 6: three 20 000-row recordings on 2 cores
+
+
+def natural(names):
+    """Names sorted with their digits as numbers (lag5 before lag10)."""
+    return sorted(names, key=lambda n: [int(p) if p.isdigit() else p
+                                        for p in re.split(r"(\d+)", n)])
+
+
+def three_chains_section(j):
+    """The set of three recordings whose pressure channels lag by 0, 0.1 and 0.2 s more."""
+    lines = [
+        "## Three recordings, three measurement chains (issue 11 items 1 and 6)",
+        "",
+        "`three_chains/`: the recording three times, its pressure channels read 0, 5 and 10 rows "
+        "(0, 0.1, 0.2 s) later than z (`scripts/diagnosis-real.sh` makes them), as loggers of one "
+        "stand may differ in timing: one device, a pressure delay per recording. "
+        f"{len(j['recordings'])} recordings, N = {j['statistics']['samples']} samples.",
+        "",
+        f"**Verdict.** {j['verdict']}",
+        "",
+        "| effect | parameter | " + " | ".join(natural(j["acquisition"])) +
+        " | validated (held-out gain) |",
+        "|---|---|" + "---|" * len(j["acquisition"]) + "---|",
+    ]
+    recs = natural(j["acquisition"])  # the recordings' names
+    for e in j["effects"]:
+        shared = {k: v for k, v in e["parameters"].items() if ":" not in k}
+        per = {}
+        for k, v in e["parameters"].items():
+            if ":" in k:
+                name, rec = k.split(":", 1)
+                per.setdefault(name, {})[rec] = v
+        gain = e.get("heldout_gain")
+        yes_no = {True: "yes", False: "no", None: "no held-out check"}[e["validated"]]
+        val = f"{yes_no} ({gain:.4g})" if gain is not None else yes_no
+        for name, v in sorted(shared.items()):
+            lines.append(f"| {e['id']} | {name} (shared) | " +
+                         " | ".join(f"{v:.4g}" for _ in recs) + f" | {val} |")
+        for name, vals in sorted(per.items()):
+            lines.append(f"| {e['id']} | {name} (per recording) | " +
+                         " | ".join(f"{vals[r]:.4g}" if r in vals else "-" for r in recs) +
+                         f" | {val} |")
+    secs = j["statistics"]["seconds"]
+    split = ", ".join(f"{k} {v:.1f} s" for k, v in j["time_split"].items())
+    lines += [
+        "",
+        f"RMSE of the final model: p_C {kpa(j['final']['rmse']['p_C'])} kPa, "
+        f"p_D {kpa(j['final']['rmse']['p_D'])} kPa.",
+        "",
+        f"Time: {secs:.0f} s wall on 2 threads ({j['statistics']['simulations']} simulations); "
+        f"the target is {SPEED_TARGET_S:.0f} s: "
+        + ("met" if secs <= SPEED_TARGET_S else "**not met**") + f". Split: {split}.",
+        "",
+    ]
+    return lines
+
+
 def main(out):
     out = Path(out)
     whole = load(out / "whole" / "report.json")
@@ -30,7 +89,7 @@ def main(out):
     lines += [
         "Real bench data: MBARI's wave-energy buoy gas spring on its test machine "
         "(`../shared/data/mbari/`, 50 Hz, 400 s, no temperature channel). Regenerate: "
-        "`bash scripts/diagnosis-real.sh` (about 2 minutes on 2 threads).",
+        "`bash scripts/diagnosis-real.sh` (about 5 minutes on 2 threads).",
         "",
         f"**Verdict (whole recording).** {whole['verdict']}",
         "",
@@ -84,6 +143,9 @@ def main(out):
         f"({whole['statistics']['simulations']} simulations), first half "
         f"{first['statistics']['seconds']:.0f} s, on 2 threads.",
         "",
+    ]
+    lines += three_chains_section(load(out / "three_chains" / "report.json"))
+    lines += [
         "Plots: `whole/*.png` and `first_half/*.png` (baseline and final model as lines, the "
         "measured samples above them; residuals with the mismatch windows), "
         "`whole_replay/replay.png` and `second_half_replay/replay.png` (the model as a line, "

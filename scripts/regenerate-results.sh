@@ -15,7 +15,7 @@ $PAA sensitivity studies/sensitivity_default.toml --out results/studies/sensitiv
 $PAA sweep studies/sweep_default.toml --out results/studies/sweep --throughput-report results/studies/throughput.md
 $PAA diagnosis-proof --out results/diagnosis --seed 1
 $PAA diagnosis-fdr --out results/diagnosis --sets 20 --seed 1 --threads 2  # several minutes
-bash scripts/diagnosis-real.sh  # the real MBARI recording, about 2 minutes
+bash scripts/diagnosis-real.sh  # the real MBARI recording, and three chains of it: about 5 minutes
 $PAA force-ref-scan --out results/kernel
 ./build/kernel_bench --write-report results/bench.md
 ./build/robustness_report --paa ./build/paa --write results/robustness.md
