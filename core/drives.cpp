@@ -117,8 +117,13 @@ void KinematicMotion::evaluate(double t, double* z, double* zdot, double* zddot,
       size_t i = hint ? *hint : 0;
       if (i >= n - 1) i = n - 2;
       if (!(t_[i] <= t && t < t_[i + 1])) {
+        // The integrators' calls move by less than a knot interval (a step's stages ahead, its
+        // dense output and midpoint back): the neighbours first, then a binary search. Every
+        // branch finds the one i with t_[i] <= t < t_[i+1] (or the end pieces).
         if (t >= t_[i + 1] && i + 2 < n && t < t_[i + 2]) {
           ++i;
+        } else if (t < t_[i] && i > 0 && t >= t_[i - 1]) {
+          --i;
         } else {
           const auto it = std::upper_bound(t_.begin(), t_.end(), t);
           i = it == t_.begin() ? 0 : static_cast<size_t>(it - t_.begin()) - 1;
