@@ -275,7 +275,8 @@ struct ChannelData {
 // recorded z nearest to it. Assumed: the inertia force of piston_inertia is m times this
 // estimate rather than the second derivative of the drive's spline, which follows the
 // recording's noise (20 um at 1 kHz gives ~50 m/s^2 of noise there, against ~1.4 m/s^2 from
-// an 11-row fit).
+// an 11-row fit;
+// the rows span DiagnosisOptions::drive_smoothing_span, at least 3).
 std::vector<double> acceleration_at(const std::vector<double>& t, const std::vector<double>& z,
                                     const std::vector<double>& at, int points) {
   const int n = static_cast<int>(t.size());
@@ -297,6 +298,21 @@ std::vector<double> acceleration_at(const std::vector<double>& t, const std::vec
     out[k] = 2.0 * A.ldlt().solve(rhs)[2] / (span * span);
   }
   return out;
+}
+
+// The odd row count 2 round(span / 2h) + 1 of the rows `t` at their median period h: the
+// drive's smoothing (DiagnosisOptions::drive_smoothing_span), 11 rows for 10 ms at 1 kHz, 1
+// (raw z) at 50 Hz; 1 for fewer than 2 rows. Assumed: the recorded z's row period is regular
+// enough that its median stands for it (a logger's jitter of a few per cent is).
+int drive_smoothing_rows(const std::vector<double>& t, double span) {
+  if (t.size() < 2 || !(span > 0.0)) return 1;
+  std::vector<double> dt(t.size() - 1);
+  for (size_t i = 0; i + 1 < t.size(); ++i) dt[i] = t[i + 1] - t[i];
+  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
+  const double h = dt[dt.size() / 2];
+  if (!(h > 0.0)) return 1;
+  // (smooth_quadratic and acceleration_at fall back themselves on a recording shorter than it)
+  return static_cast<int>(2 * std::lround(0.5 * span / h) + 1);
 }
 
 struct Prepared {
@@ -514,8 +530,8 @@ class Problem {
     // Assumed (DiagnosisOptions): the recorded z is smoothed before it drives the model, and
     // Coulomb friction is smoothed, since the noisy z's speed has a random sign at standstill.
     p.scenario.options.friction_smoothing_speed = opt_.friction_smoothing_speed;
-    if (opt_.drive_smoothing_points > 1)
-      p.scenario.drive.table.z = smooth_quadratic(r.t, r.z, opt_.drive_smoothing_points);
+    const int drive_rows = drive_smoothing_rows(r.t, opt_.drive_smoothing_span);
+    if (drive_rows > 1) p.scenario.drive.table.z = smooth_quadratic(r.t, r.z, drive_rows);
     p.t0 = r.t.front();
     p.t_end = r.t.back();
     p.rz_t = r.t;
@@ -542,8 +558,7 @@ class Problem {
         c.y.push_back(ch.value[i]);
       }
       if (c.t.size() < 8) continue;
-      if (c.q == Quantity::kForce)
-        c.accel = acceleration_at(r.t, r.z, c.t, opt_.drive_smoothing_points);
+      if (c.q == Quantity::kForce) c.accel = acceleration_at(r.t, r.z, c.t, drive_rows);
       c.noise = estimate_noise(c.t, c.y);
       if (!(c.noise > 0.0)) {
         // A noiseless (or quantised to a constant) channel: assumed resolution 1e-6 of its

@@ -122,9 +122,13 @@ struct DiagnosisOptions {
   // Modelling choices for kinematic recordings (assumed, stated in diagnosis.cpp):
   // Coulomb friction smoothed as f tanh(zdot / v_s), since at standstill the sign of the
   // noisy recorded speed is meaningless; and the recorded z smoothed by a local quadratic
-  // (Savitzky-Golay) over this many samples before it becomes the drive (0 or 1 = raw z).
+  // (Savitzky-Golay) over the rows that span this time before it becomes the drive (and the
+  // rows piston_inertia's z'' is fitted over): 11 rows at 1 kHz, raw z (3 rows for z'') at
+  // 50 Hz (drive_smoothing_rows in diagnosis.cpp; 0 = raw z). A time, not a row count: the
+  // smoothing's bias at a reversal grows with the square of its span (11 rows at 50 Hz, 200 ms,
+  // rounded the 0.25 m/s triangle's reversals by 2 mm against 6 um at 1 kHz).
   double friction_smoothing_speed = 0.02;  // [m/s] v_s
-  int drive_smoothing_points = 11;         // [-] odd
+  double drive_smoothing_span = 0.01;      // [s]
 };
 
 // A rival explanation the data cannot tell from a named effect (issue 11 item 3).

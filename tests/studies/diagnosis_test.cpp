@@ -139,14 +139,17 @@ ModelOptions truth_options() {
   return o;
 }
 
-// A short set: two triangles and a sine, written and read back through the real reader.
+// A short set: two triangles and a sine, written and read back through the real reader; a
+// 1 kHz stand (temperatures every 10th row), or a slower one logging every channel every row.
 std::vector<Recording> short_set(const EffectValues& truth_effects, double truth_alpha,
-                                 unsigned seed, const std::string& dir) {
+                                 unsigned seed, const std::string& dir, double row_period = 1e-3) {
   const Device nominal = default_config().device;
   Device truth = nominal;
   truth.heat_transfer_coefficient = truth_alpha;
   std::mt19937_64 rng(seed);
   SyntheticNoise noise;
+  noise.row_period = row_period;
+  if (row_period != 1e-3) noise.temperature_every = 1;
   std::filesystem::remove_all(dir);
   for (const SyntheticTest& st : three_test_program())
     write_recording(
@@ -227,6 +230,26 @@ TEST_P(Identification, NamesTheConcealedEffectAndNothingElse) {
 
 INSTANTIATE_TEST_SUITE_P(EveryEffect, Identification, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return info.param.id; });
+
+// A 50 Hz stand (issue 11, fdr.md's 50 Hz sets): the drive's smoothing of the recorded z spans a
+// time, not a row count. Eleven rows are 10 ms at 1 kHz but 200 ms at 50 Hz, where they moved z
+// at the triangles' reversals by 2 mm, and the diagnosis named channel_delay and seal_leakage
+// beside the dead volume to absorb the pressures that followed.
+TEST(Diagnose, AFiftyHertzStandGetsTheConcealedEffectAndNothingElse) {
+  EffectValues e;
+  e.set(effect_parameter("dead_volume.volume_C"), 1e-5);
+  e.set(effect_parameter("dead_volume.volume_D"), 3e-6);
+  const DiagnosisReport r =
+      diagnose(short_set(e, 25.0, 7, testing::fresh_dir("fifty_hz").string(), 20e-3));
+  std::printf("50 Hz: %s\n", r.verdict.c_str());
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].id, "dead_volume");
+  EXPECT_NEAR(r.effects[0].parameters.at("volume_C") / 1e-5, 1.0, 0.25);
+  EXPECT_FALSE(r.unexplained);
+  // At the noise level: chi^2/N about 1 or below (the noise estimate of 5-row fits at 50 Hz
+  // runs high, so below).
+  EXPECT_LT(r.final_chi2 / static_cast<double>(r.samples), 1.5);
+}
 
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
   EffectValues e;
