@@ -14,8 +14,8 @@ void register_optimize(CLI::App& app);         // app/optimize_command.cpp
 void register_sweep(CLI::App& app);            // app/sweep_command.cpp
 void register_thresholds(CLI::App& app);       // app/thresholds_command.cpp
 void register_sensitivity(CLI::App& app);      // app/sensitivity_command.cpp
-void register_diagnose(CLI::App& app);         // studies/diagnose_command.cpp
-void register_diagnosis_proof(CLI::App& app);  // studies/diagnosis_proof.cpp
+void register_diagnose(CLI::App& app);         // app/diagnose_command.cpp
+void register_diagnosis_proof(CLI::App& app);  // app/diagnosis_proof_command.cpp
 void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
 void register_force_ref_scan(CLI::App& app);   // app/force_ref_scan_command.cpp
 void register_tradeoffs(CLI::App& app);        // app/tradeoffs_command.cpp

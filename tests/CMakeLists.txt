@@ -13,6 +13,10 @@ foreach(area core optim studies app)
                          PROPERTIES ENVIRONMENT "PAA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+# The diagnosis's tests (tests/studies/diagnosis*_test.cpp) also check what is written of the
+# sets they diagnose (app/diagnosis_report.h): a diagnosis is too slow to run twice, once per
+# test executable, so studies_tests links the report writers too.
+target_link_libraries(studies_tests PRIVATE paa_app)
 # studies_tests and app_tests also run the built `paa` (tests/studies/cli_checks_test.cpp:
 # `paa --help`).
 foreach(_t studies_tests app_tests)

@@ -13,13 +13,13 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/diagnosis_report.h"
 #include "core/config.h"
 #include "core/parameters.h"
 #include "core/recording.h"
 #include "core/text.h"
 #include "core/timer.h"
 #include "core/version.h"
-#include "studies/diagnosis_proof.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -274,7 +274,7 @@ TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
   EXPECT_LE(testing::max_significant_digits(md), 6) << md;
   EXPECT_EQ(testing::max_significant_digits("8.846200000000001e-05 and 259800"), 16);
   EXPECT_NE(md.find("| p_C [kPa] |"), std::string::npos);
-  // The files and plots (studies/diagnosis_proof.h write_diagnosis; one recording plotted).
+  // The files and plots (app/diagnosis_report.h write_diagnosis; one recording plotted).
   const std::filesystem::path out = testing::fresh_dir("format_out");
   write_diagnosis(r, out.string(), 1);
   const std::string stem = r.recordings.front().substr(0, r.recordings.front().rfind('.'));

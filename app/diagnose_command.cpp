@@ -12,11 +12,11 @@
 #include <memory>
 #include <sstream>
 
+#include "app/commands.h"
+#include "app/diagnosis_report.h"
 #include "core/recording.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
-#include "studies/commands.h"
-#include "studies/diagnosis_proof.h"
 #include "studies/io.h"
 #include "studies/output_folder.h"
 #include "studies/work_estimate.h"
