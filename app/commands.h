@@ -1,7 +1,7 @@
 // commands.h: the subcommands of `paa`. Each command's registration (flags -> spec, run, write,
 // exit code) lives in its own file and adds itself to the command line here; app/paa_main.cpp
-// calls every register function. The paper and diagnosis commands still live beside their jobs
-// in studies/ (ARCHITECTURE.md "Not yet").
+// calls every register function. The paper command still lives beside its job in studies/
+// (ARCHITECTURE.md "Not yet").
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,9 +16,9 @@ void register_thresholds(CLI::App& app);       // app/thresholds_command.cpp
 void register_sensitivity(CLI::App& app);      // app/sensitivity_command.cpp
 void register_diagnose(CLI::App& app);         // app/diagnose_command.cpp
 void register_diagnosis_proof(CLI::App& app);  // app/diagnosis_proof_command.cpp
-void register_diagnosis_fdr(CLI::App& app);    // studies/diagnosis_fdr.cpp
+void register_diagnosis_fdr(CLI::App& app);    // app/diagnosis_fdr_command.cpp
 void register_force_ref_scan(CLI::App& app);   // app/force_ref_scan_command.cpp
 void register_tradeoffs(CLI::App& app);        // app/tradeoffs_command.cpp
-void register_replay(CLI::App& app);           // studies/replay.cpp
+void register_replay(CLI::App& app);           // app/replay_command.cpp
 
 }  // namespace paa

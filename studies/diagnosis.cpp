@@ -23,7 +23,6 @@
 #include "core/text.h"
 #include "core/timer.h"
 #include "optim/least_squares.h"
-#include "studies/diagnosis_plots.h"
 
 namespace paa {
 
@@ -915,11 +914,15 @@ std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, c
   return out;
 }
 
+}  // namespace
+
 // A number of a Markdown table (core/text.h table_number, `significant` figures); "-" for a
 // value that is not finite (a failed candidate's cost).
-std::string finite_cell(double v, int significant = 4) {
+std::string finite_cell(double v, int significant) {
   return std::isfinite(v) ? table_number(v, significant) : std::string("-");
 }
+
+namespace {
 
 // Channel c of a recording as measured (the model columns left empty).
 ChannelTrace measured_trace(const Prepared& p, size_t c) {
@@ -992,6 +995,8 @@ const char* effect_phrase(const std::string& id) {
   return "?";
 }
 
+}  // namespace
+
 std::string unit_of(const std::string& param) {
   if (param == "leak_area") return "m^2";
   if (param == "delay" || param.rfind("delay_", 0) == 0 || param == "time_constant") return "s";
@@ -1005,6 +1010,8 @@ std::string unit_of(const std::string& param) {
   if (param.rfind("temperature_", 0) == 0) return "K";
   return "-";
 }
+
+namespace {
 
 // ---- What the data cannot tell apart (issue 11 item 3) ----
 
@@ -1709,306 +1716,9 @@ DiagnosisReport diagnose(const std::vector<Recording>& recordings, const Diagnos
 }
 
 // ------------------------------------------------------------------------------------------
-// Reports
+// The replay of a recording on a model (issue 11 item 5); the reports and the calibrated model
+// as a file: app/diagnosis_report.h
 // ------------------------------------------------------------------------------------------
-
-nlohmann::json diagnosis_provenance(const DiagnosisReport& r) {
-  nlohmann::json p = provenance_json(r.input, r.inputs);
-  p["overrides"] = r.overrides;
-  return p;
-}
-
-namespace {
-
-nlohmann::json windows_json(const std::vector<MismatchWindow>& ws) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const MismatchWindow& w : ws) {
-    a.push_back({{"recording", w.recording},
-                 {"channel", w.channel},
-                 {"t_start", w.t_start},
-                 {"t_end", w.t_end},
-                 {"phase", w.phase},
-                 {"size", w.size},
-                 {"size_in_noise", w.size_in_noise},
-                 {"size_in_smoothed_noise", w.size_in_smoothed_noise}});
-  }
-  return a;
-}
-// true / false, or null when no check ran.
-nlohmann::json optional_json(const std::optional<bool>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-nlohmann::json confounds_json(const std::vector<Confound>& cs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Confound& c : cs)
-    a.push_back(
-        {{"rival", c.rival}, {"evidence", c.evidence}, {"test", c.test}, {"settled", c.settled}});
-  return a;
-}
-}  // namespace
-
-std::string report_json(const DiagnosisReport& r) {
-  nlohmann::json j;
-  j["format"] = "paa-diagnosis/1";
-  j["provenance"] = diagnosis_provenance(r);
-  j["recordings"] = r.recordings;
-  j["baseline"] = {{"rmse", r.baseline_rmse}};
-  j["calibrated"] = {{"parameters", r.calibrated_parameters},
-                     {"uncertainty", r.calibrated_uncertainty},
-                     {"rmse", r.calibrated_rmse}};
-  j["mismatch"] = windows_json(r.mismatch);
-  j["acquisition"] = r.acquisition;
-  nlohmann::json effects = nlohmann::json::array();
-  for (const FittedEffect& e : r.effects) {
-    effects.push_back({{"id", e.id},
-                       {"parameters", e.parameters},
-                       {"uncertainty", e.uncertainty},
-                       {"per_recording", e.per_recording},
-                       {"evidence", e.evidence},
-                       {"validated", optional_json(e.validated)},
-                       {"heldout_gain", e.validated ? nlohmann::json(e.heldout_gain) : nullptr},
-                       {"confounded", confounds_json(e.confounded)}});
-  }
-  j["effects"] = effects;
-  j["final"] = {
-      {"rmse", r.final_rmse}, {"improvement", r.improvement}, {"parameters", r.final_parameters}};
-  nlohmann::json cands = nlohmann::json::array();
-  for (const CandidateScore& c : r.candidates) {
-    cands.push_back({{"id", c.id},
-                     {"score", c.bic},
-                     {"rmse", c.rmse},
-                     {"aic", c.aic},
-                     {"delta_bic", c.delta_bic},
-                     {"chi2", c.cost},
-                     {"status", c.status},
-                     {"on_top_of", c.on_top_of},
-                     {"validated", optional_json(c.validated)},
-                     {"windows_before", c.windows_before},
-                     {"windows_after", c.windows_after},
-                     {"located_mismatch_before", c.located_before},
-                     {"located_mismatch_after", c.located_after},
-                     {"heldout_gain", c.validated ? nlohmann::json(c.heldout_gain) : nullptr},
-                     {"parameters", c.parameters}});
-  }
-  j["candidates"] = cands;
-  j["unexplained"] = r.unexplained;
-  j["remaining"] = windows_json(r.remaining);
-  j["noise"] = r.noise;
-  j["verdict"] = r.verdict;
-  j["validation"] = r.not_validated_reason.empty()
-                        ? nlohmann::json({{"held_out", true}})
-                        : nlohmann::json({{"held_out", false}, {"reason", r.not_validated_reason}});
-  if (!r.warnings.empty()) j["warnings"] = r.warnings;
-  j["time_split"] = r.time_split;
-  j["statistics"] = {{"samples", r.samples},
-                     {"baseline_chi2", r.baseline_chi2},
-                     {"calibrated_chi2", r.calibrated_chi2},
-                     {"final_chi2", r.final_chi2},
-                     {"simulations", r.simulations},
-                     {"seconds", r.seconds}};
-  // A recording's name in another encoding is written with U+FFFD, not an exception.
-  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
-namespace {
-// "What the data cannot tell apart": each confounded pair with the test that separates it.
-std::string confounds_markdown(const DiagnosisReport& r) {
-  std::string s;
-  for (const FittedEffect& e : r.effects)
-    for (const Confound& c : e.confounded)
-      s += fmt::format(
-          "- **{}** vs **{}**: {}. {}: {}.\n", e.id, c.rival, c.evidence,
-          c.settled ? "Separated here by the held-out check; in general" : "To separate them",
-          c.test);
-  if (s.empty()) return s;
-  return "\n## What the data cannot tell apart\n\n" + s;
-}
-
-// Acquisition effects fitted per acquisition: one row per recording, its values side by side.
-std::string per_recording_markdown(const DiagnosisReport& r) {
-  std::string s;
-  for (const FittedEffect& e : r.effects) {
-    if (e.per_recording.empty()) continue;
-    std::vector<std::string> names;
-    for (const auto& [rec, values] : e.per_recording)
-      for (const auto& [name, v] : values)
-        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    s += fmt::format(
-        "\n**{}** per recording (each acquisition fitted on its own recordings):\n\n"
-        "| recording | acquisition |",
-        e.id);
-    for (const std::string& n : names) s += fmt::format(" {} [{}] |", n, unit_of(n));
-    s += "\n|---|---|";
-    for (size_t i = 0; i < names.size(); ++i) s += "---|";
-    s += "\n";
-    for (const std::string& rec : r.recordings) {
-      if (!e.per_recording.count(rec)) continue;
-      s += fmt::format("| {} | {} |", rec, r.acquisition.count(rec) ? r.acquisition.at(rec) : "");
-      for (const std::string& n : names) {
-        const auto& values = e.per_recording.at(rec);
-        s += values.count(n) ? " " + finite_cell(values.at(n)) + " |" : std::string(" - |");
-      }
-      s += "\n";
-    }
-  }
-  return s;
-}
-}  // namespace
-
-std::string report_markdown(const DiagnosisReport& r) {
-  std::string s = "# Diagnosis\n\n**Verdict.** " + r.verdict + "\n\n";
-  s += provenance_text(diagnosis_provenance(r)) + "\n\n";
-  s += fmt::format("Recordings: {}. Samples N = {}; {} simulations in {:.1f} s.\n\n",
-                   fmt::join(r.recordings, ", "), r.samples, r.simulations, r.seconds);
-  s += "## RMSE per channel\n\n| channel | baseline | calibrated | final | improvement |\n"
-       "|---|---|---|---|---|\n";
-  for (const auto& entry : r.baseline_rmse) {
-    // Named copies, not structured bindings: C++20 lets a lambda capture a binding, clang 14
-    // (the fuzz build) does not.
-    const std::string& ch = entry.first;
-    const double b = entry.second;
-    const double k = channel_display_scale(ch);
-    auto at = [&](const std::map<std::string, double>& m) {
-      return m.count(ch) ? finite_cell(k * m.at(ch)) : std::string("-");
-    };
-    s += fmt::format("| {} [{}] | {} | {} | {} | {:.1f} % |\n", ch, channel_display_unit(ch),
-                     finite_cell(k * b), at(r.calibrated_rmse), at(r.final_rmse),
-                     100.0 * (r.improvement.count(ch) ? r.improvement.at(ch) : 0.0));
-  }
-  s += "\nUnits: F in N, p in kPa, T in K (report.json: SI, p in Pa).\n\n";
-  if (!r.warnings.empty()) {
-    s += "## Warnings about the recordings\n\n";
-    for (const std::string& w : r.warnings) s += "- " + w + "\n";
-    s += "\n";
-  }
-  s += "## Effects named\n\n";
-  if (r.effects.empty()) s += "None.\n";
-  if (r.stopped_at_noise_level)
-    s += "(The model left no mismatch window of at least the decisive size: at the noise level "
-         "no further effect was tried.)\n";
-  for (const FittedEffect& e : r.effects) {
-    s += fmt::format("- **{}**: ", e.id);
-    for (const auto& [name, v] : e.parameters)
-      s += fmt::format("{} = {} +- {} {}; ", name, finite_cell(v),
-                       finite_cell(e.uncertainty.at(name), 2), unit_of(name));
-    s += e.evidence;
-    s += e.validated ? fmt::format("; validated on held-out recordings (gain {})\n",
-                                   finite_cell(e.heldout_gain))
-                     : "; not validated (" + r.not_validated_reason + ")\n";
-  }
-  s += per_recording_markdown(r);
-  s += "\nUncertainties are one sigma from the Gauss-Newton covariance of the noise-scaled "
-       "residuals: they hold for the noise only, not for model-form error (the proof study, "
-       "results/diagnosis/proof.md, shows the actual errors).\n";
-  s += "\n## Nominal parameters\n\n| parameter | nominal recalibrated alone | final model |\n"
-       "|---|---|---|\n";
-  for (const auto& [name, v] : r.calibrated_parameters) {
-    const std::string u = unit_of(name);
-    s += fmt::format("| {}{} | {} +- {} | {} |\n", name, u == "-" ? "" : " [" + u + "]",
-                     finite_cell(v), finite_cell(r.calibrated_uncertainty.at(name), 2),
-                     r.final_parameters.count(name) ? finite_cell(r.final_parameters.at(name))
-                                                    : std::string("-"));
-  }
-  s += "\n## Candidates (BIC = chi2 + k ln N; dBIC > 0 is better than the model it was added "
-       "to)\n\n| id | on top of | chi2 | dBIC | validated | status |\n|---|---|---|---|---|---|\n";
-  for (const CandidateScore& c : r.candidates) {
-    s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c.id,
-                     c.on_top_of.empty() ? "-" : fmt::format("{}", fmt::join(c.on_top_of, "+")),
-                     finite_cell(c.cost), finite_cell(c.delta_bic),
-                     c.validated ? (*c.validated ? "yes" : "no") : "-", c.status);
-  }
-  s += confounds_markdown(r);
-  auto table = [&](const std::vector<MismatchWindow>& ws, size_t limit) {
-    std::string t =
-        "| recording | channel | t_start [s] | t_end [s] | phase | size [N, kPa, K] | "
-        "size/noise |\n"
-        "|---|---|---|---|---|---|---|\n";
-    for (size_t i = 0; i < ws.size() && i < limit; ++i) {
-      const MismatchWindow& w = ws[i];
-      t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {} | {} | {} |\n", w.recording, w.channel,
-                       w.t_start, w.t_end, w.phase,
-                       finite_cell(w.size * channel_display_scale(w.channel)),
-                       finite_cell(w.size_in_noise, 3));
-    }
-    if (ws.size() > limit) t += fmt::format("\n({} more in report.json)\n", ws.size() - limit);
-    return t;
-  };
-  s += fmt::format("\n## Mismatch of the nominal baseline ({} windows, largest first)\n\n",
-                   r.mismatch.size());
-  s += r.mismatch.empty() ? std::string("None.\n") : table(r.mismatch, 15);
-  s += fmt::format("\n## Mismatch left by the final model ({} windows)\n\n", r.remaining.size());
-  s += r.remaining.empty() ? std::string("None.\n") : table(r.remaining, 15);
-  s += "\n## Time split (wall time, s)\n\n| phase | s |\n|---|---|\n";
-  for (const auto& [phase, t] : r.time_split) s += fmt::format("| {} | {:.2f} |\n", phase, t);
-  s += "\n## Noise estimated from the data (1 sigma)\n\n";
-  for (const auto& [rec, chans] : r.noise) {
-    s += "- " + rec + ":";
-    for (const auto& [ch, v] : chans)
-      s += fmt::format(" {} {} {};", ch, finite_cell(v * channel_display_scale(ch), 3),
-                       channel_display_unit(ch));
-    s += "\n";
-  }
-  return s;
-}
-
-// ------------------------------------------------------------------------------------------
-// The calibrated model as a file, and the replay of a recording on it (issue 11 item 5)
-// ------------------------------------------------------------------------------------------
-
-std::string calibrated_toml(const DiagnosisReport& r) {
-  std::string s = fmt::format(
-      "# Calibrated model written by `paa diagnose` (studies/diagnosis.h calibrated_toml): the "
-      "nominal\n# device of {} with the values fitted on {}.\n# Verdict: {}\n#\n"
-      "# Loadable as a config (`paa simulate FILE`: no [test] table, so the default impact "
-      "drive;\n# add a [test] table for your test), as the device tables of a `paa optimize` "
-      "problem\n# file or a `paa sweep` study, and by `paa replay FILE R.csv`, which drives it "
-      "with a\n# recording's z(t) and valve column and reports the residual per channel.\n#\n",
-      r.calibrated_from, fmt::join(r.recordings, ", "), r.verdict);
-  // The measurement chain is not the device (RECORDINGS.md): its values belong to a recording.
-  bool any_acquisition = false;
-  for (const FittedEffect& e : r.effects) {
-    const int id = find_effect(e.id);
-    if (id < 0 || kEffects[id].domain != EffectDomain::kAcquisition) continue;
-    any_acquisition = true;
-    if (r.single_acquisition) {
-      s += fmt::format(
-          "# [effects.{}] describes the measurement chain, not the device: it is the acquisition "
-          "of\n# {} (one acquisition). A recording made with another logger or sensor needs its "
-          "own:\n# `paa replay FILE R.csv --fit-acquisition` fits it on that recording.\n",
-          e.id, fmt::join(r.recordings, ", "));
-      continue;
-    }
-    s += fmt::format(
-        "# {} (measurement chain, not the device) differs per acquisition and is left out of "
-        "the\n# tables; replay one of these recordings with `--fit-acquisition` (or add the "
-        "table):\n",
-        e.id);
-    for (const auto& [rec, values] : e.per_recording) {
-      s += "#   " + rec + ":";
-      for (const auto& [name, v] : values) s += fmt::format(" {} = {:.6g}", name, v);
-      s += "\n";
-    }
-  }
-  if (!any_acquisition) s += "# No acquisition effect (channel delay, sensor lag) was named.\n";
-  std::string fitted_initial;
-  for (const auto& [name, v] : r.final_parameters)
-    if (name.rfind("temperature_", 0) == 0)
-      fitted_initial += fmt::format(" {} = {:.6g} K;", name, v);
-  s += fmt::format(
-      "# [initial] is the state at the first sample of {} (its toml){}.\n"
-      "# Modelling choices of the diagnosis that are not config keys: Coulomb friction smoothed "
-      "as\n# f tanh(zdot / v_s) and the recorded z smoothed before it drives the model "
-      "(DiagnosisOptions).\n\n",
-      r.calibrated_from,
-      fitted_initial.empty()
-          ? std::string()
-          : "; the initial temperatures the diagnosis fitted per recording\n# (no temperature "
-            "channel) were:" +
-                fitted_initial);
-  // Everything but [test]: the drive is the user's (a recording's table drive would need its csv).
-  const std::string tables = to_toml(r.calibrated_model);
-  return s + tables.substr(0, tables.find("\n[test]\n")) + "\n";
-}
 
 ReplayResult replay_recording(const Config& model, const Recording& recording,
                               const DiagnosisOptions& opt, bool fit_acquisition) {

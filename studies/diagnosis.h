@@ -258,23 +258,15 @@ inline DiagnosisReport diagnose(const std::vector<Recording>& recordings) {
   return diagnose(recordings, DiagnosisOptions{});
 }
 
-// RECORDINGS.md "paa-diagnosis/1" JSON, and the Markdown report (verdict first).
-std::string report_json(const DiagnosisReport& report);
-// The provenance of report.json and of report.md's paragraph: the recording set's
-// (provenance_json of studies/summary.h) with the --set overrides its tomls were read with.
-nlohmann::json diagnosis_provenance(const DiagnosisReport& report);
-std::string report_markdown(const DiagnosisReport& report);
-
-// ------------------------------------------------------------------------------------------
-// The calibrated model as a file (issue 11 item 5)
-// ------------------------------------------------------------------------------------------
-
-// calibrated.toml: the report's calibrated_model as config tables (core/config.h to_toml,
-// without [test]: the drive is the user's), headed by comments that name the recordings it was
-// fitted on, the verdict, which recordings' acquisition an acquisition effect's table holds (or,
-// with several acquisitions, their per-recording values, left out of the tables), and the
-// fitted initial temperatures. parse_config reads it back to the same values.
-std::string calibrated_toml(const DiagnosisReport& report);
+// The report's JSON and Markdown (report_json, report_markdown) and the calibrated model as a
+// file (calibrated_toml): app/diagnosis_report.h. The verdict, the evidence and those reports
+// write their numbers with these two:
+// A number of a Markdown table (core/text.h table_number, `significant` figures); "-" for a
+// value that is not finite (a failed candidate's cost).
+std::string finite_cell(double v, int significant = 4);
+// The unit of a diagnosis parameter (an effect's or a nominal one, RECORDINGS.md names): "m^2",
+// "s", ...; "-" when it has none or is not known.
+std::string unit_of(const std::string& param);
 
 // A recording replayed on a model (`paa replay`).
 struct ReplayResult {

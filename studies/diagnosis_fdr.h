@@ -10,18 +10,18 @@
 // right name found (single-effect sets) and the seed, and the totals.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "studies/diagnosis.h"
+#include "studies/job_context.h"
 
 namespace paa {
 
 struct FdrSpec {
   int sets = 20;  // per kind (no-effect, single-effect)
   unsigned long seed = 1;
-  int threads = 2;
+  int threads = 2;  // parallel simulations of each diagnosis
 };
 
 struct FdrSetResult {
@@ -42,13 +42,9 @@ struct FdrResult {
   std::vector<FdrSetResult> sets;
 };
 
-// Makes and diagnoses the sets (no files; `progress` gets one line per set).
-FdrResult run_diagnosis_fdr(const FdrSpec& spec,
-                            const std::function<void(const std::string&)>& progress = {});
-// The Markdown report and the CSV table.
-std::string fdr_markdown(const FdrResult& result);
-std::string fdr_csv(const FdrResult& result);
-
-void register_diagnosis_fdr(CLI::App& app);  // studies/diagnosis_fdr.cpp
+// Makes and diagnoses the sets (no file, no stderr: one log line per set through the context;
+// the diagnoses' threads are spec.threads).
+// What is written of it: app/diagnosis_fdr_report.h; the command: app/diagnosis_fdr_command.cpp.
+FdrResult run_diagnosis_fdr(const FdrSpec& spec, const JobContext& context = {});
 
 }  // namespace paa

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/diagnosis_report.h"
 #include "app/optimize_report.h"
 #include "app/python/runner.h"
 #include "app/simulate_command.h"
@@ -170,9 +171,9 @@ OptimizeOutcome optimize_job(const OptimizeRequest& r, JobContext& context) {
   return out;
 }
 
-// paa diagnose: load_recording_set (core/recording.h), diagnose() and report_json /
-// report_markdown (studies/diagnosis.h); nothing written. Progress: diagnose's log lines.
-// Assumption (read in diagnosis.cpp): `log` is called on the calling thread, outside any
+// paa diagnose: load_recording_set (core/recording.h), diagnose() (studies/diagnosis.h) and
+// report_json / report_markdown (app/diagnosis_report.h); nothing written. Progress: diagnose's log
+// lines. Assumption (read in diagnosis.cpp): `log` is called on the calling thread, outside any
 // parallel_for or try block, so Cancelled thrown from it leaves diagnose() at that line.
 DiagnoseOutcome diagnose_job(const DiagnoseRequest& r, JobContext& context) {
   const std::vector<Recording> set = load_recording_set(r.recordings_dir);

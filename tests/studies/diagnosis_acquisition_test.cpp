@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/diagnosis_report.h"
 #include "core/recording.h"
 #include "studies/diagnosis.h"
 #include "tests/test_support.h"

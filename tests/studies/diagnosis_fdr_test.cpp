@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/diagnosis_fdr_report.h"
 #include "core/effects.h"
 
 namespace paa {

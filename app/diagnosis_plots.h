@@ -1,5 +1,5 @@
-// diagnosis_plots.h: the pieces the plots of `paa diagnose` (studies/diagnosis_proof.h
-// write_diagnosis) and `paa replay` (studies/replay.h) share (issue 13 section 2).
+// diagnosis_plots.h: the pieces the plots of `paa diagnose` (app/diagnosis_report.h
+// write_diagnosis) and `paa replay` (app/replay_report.h) share (issue 13 section 2).
 //
 // Every panel of one image has the same time axis (the recording's rows; its label "t [s]" on
 // the last row), fixed left and right margins (the panels line up) and its key above it,

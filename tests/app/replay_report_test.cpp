@@ -1,5 +1,5 @@
-// Tests of studies/replay.h: what `paa replay` writes for a recording replayed on its own truth.
-#include "studies/replay.h"
+// Tests of app/replay_report.h: what `paa replay` writes for a recording replayed on its own truth.
+#include "app/replay_report.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The shared pieces of the diagnosis and replay plots: studies/diagnosis_plots.h.
-#include "studies/diagnosis_plots.h"
+// The shared pieces of the diagnosis and replay plots: app/diagnosis_plots.h.
+#include "app/diagnosis_plots.h"
 
 #include <fmt/format.h>
 
