@@ -8,7 +8,5 @@ add_library(paa_app STATIC ${PAA_APP_SOURCES})
 target_link_libraries(paa_app PUBLIC paa_studies paa_optim paa_core CLI11::CLI11
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 add_executable(paa paa_main.cpp)
-# The command registered from studies/ (paper) is in paa_studies; paa_main calls it through
-# app/commands.h.
 target_link_libraries(paa PRIVATE paa_app)
 set_target_properties(paa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,7 +1,6 @@
 // commands.h: the subcommands of `paa`. Each command's registration (flags -> spec, run, write,
 // exit code) lives in its own file and adds itself to the command line here; app/paa_main.cpp
-// calls every register function. The paper command still lives beside its job in studies/
-// (ARCHITECTURE.md "Not yet").
+// calls every register function.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,7 +8,7 @@
 namespace paa {
 
 void register_simulate(CLI::App& app);         // app/simulate_command.cpp
-void register_paper(CLI::App& app);            // studies/paper.cpp
+void register_paper(CLI::App& app);            // app/paper_command.cpp
 void register_optimize(CLI::App& app);         // app/optimize_command.cpp
 void register_sweep(CLI::App& app);            // app/sweep_command.cpp
 void register_thresholds(CLI::App& app);       // app/thresholds_command.cpp

@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/simulate_speeds_report.h"
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/relay_controller.h"
+#include "core/text.h"
 #include "core/timer.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
@@ -21,16 +23,6 @@
 #include "studies/summary.h"
 
 namespace paa {
-
-namespace {
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-}  // namespace
 
 std::string simulate_human_summary(const SimulateSetup& setup, const SimulateRun& run) {
   const SimulationResult& r = run.result;
@@ -45,7 +37,7 @@ std::string simulate_human_summary(const SimulateSetup& setup, const SimulateRun
   o << "\n";
   // An undefined figure (core/figures.h) reads "undefined", never a number.
   auto figure = [](const std::optional<double>& v, double scale, int digits, const char* unit) {
-    return v ? fixed(*v * scale, digits) + unit : std::string("undefined");
+    return v ? fixed_decimals(*v * scale, digits) + unit : std::string("undefined");
   };
   if (r.impact) {
     const ImpactFigures& f = r.impact_figures;
@@ -69,19 +61,45 @@ std::string simulate_human_summary(const SimulateSetup& setup, const SimulateRun
     o << "  energy per cycle         ";
     if (k.energy_per_cycle.empty()) o << "undefined";
     for (size_t i = 0; i < k.energy_per_cycle.size(); ++i)
-      o << (i ? ", " : "") << fixed(k.energy_per_cycle[i], 4);
+      o << (i ? ", " : "") << fixed_decimals(k.energy_per_cycle[i], 4);
     o << (k.energy_per_cycle.empty() ? "\n" : " J\n");
   }
   o << "  valve switches           " << r.valve_switches << "\n";
   o << "  steps / rejected / rhs   " << r.stats.steps << " / " << r.stats.rejected_steps << " / "
     << r.stats.rhs_evaluations << "\n";
-  o << "  run time (1 simulation)  " << fixed(run_time * 1e3, 3) << " ms\n";
+  o << "  run time (1 simulation)  " << fixed_decimals(run_time * 1e3, 3) << " ms\n";
   return o.str();
 }
 
+namespace {
+
+// issue 12: --speeds START:STOP:COUNT, the design at many speeds (studies/simulate_speeds.h):
+// the setup checked before anything is written, the folder locked, the runs, speeds.csv and
+// summary.json (app/simulate_speeds_report.h) written all at once, the table on `out`.
+int simulate_speeds_command(const SimulateArgs& args, const std::vector<double>& speeds,
+                            std::ostream& out) {
+  const SimulateSetup setup = simulate_setup(args);  // throws before anything is written
+  check_speeds_setup(setup);
+  for (const std::string& w : setup.config.warnings)
+    std::cerr << "paa simulate: warning: " << w << "\n";
+  OutputFolder folder(args.out_dir, "simulate");
+  // Quiet (a context by default): each impact takes milliseconds; the table follows at once.
+  const SimulateSpeedsResult result = run_simulate_speeds(setup, speeds);
+  write_simulate_speeds(setup, result, folder.staging());
+  folder.commit();
+  out << "paa simulate " << setup.config.source << " at " << speeds.size() << " speeds ("
+      << integrator_name(setup.options.integrator) << ", rtol " << setup.options.settings.rtol
+      << ")\n\n"
+      << speeds_markdown(result) << "\n  wrote " << args.out_dir << "/speeds.csv, " << args.out_dir
+      << "/summary.json\n";
+  return simulate_speeds_exit_code(result);
+}
+
+}  // namespace
+
 int run_simulate(const SimulateArgs& args, std::ostream& out) {
-  // issue 12: --speeds START:STOP:COUNT runs the design at many speeds (simulate_speeds.h).
-  if (!args.speeds.empty()) return run_simulate_speeds(args, parse_speed_range(args.speeds), out);
+  if (!args.speeds.empty())
+    return simulate_speeds_command(args, parse_speed_range(args.speeds), out);
   const SimulateSetup setup = simulate_setup(args);  // throws before anything is written
   for (const std::string& w : setup.config.warnings)
     std::cerr << "paa simulate: warning: " << w << "\n";

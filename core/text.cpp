@@ -29,6 +29,22 @@ std::string format_number(double value) {
   return buf;
 }
 
+std::string fixed_decimals(double value, int digits) {
+  const int n = std::snprintf(nullptr, 0, "%.*f", digits, value);
+  std::string out(static_cast<size_t>(std::max(n, 0)) + 1, '\0');
+  std::snprintf(out.data(), out.size(), "%.*f", digits, value);
+  out.pop_back();
+  return out;
+}
+
+std::string scientific_number(double value, int digits) {
+  const int n = std::snprintf(nullptr, 0, "%.*e", digits, value);
+  std::string out(static_cast<size_t>(std::max(n, 0)) + 1, '\0');
+  std::snprintf(out.data(), out.size(), "%.*e", digits, value);
+  out.pop_back();
+  return out;
+}
+
 std::string table_number(double value, int significant) {
   PAA_CHECK(std::isfinite(value),
             "table_number: non-finite value: a writer did not check a figure "

@@ -26,6 +26,11 @@ std::string format_number(double value);
 // ("0.9994", "259800", "20"), scientific notation outside ("8.846e-05"). Not for machines: CSV
 // and JSON keep format_number(). A non-finite value is a programmer's error, as above.
 std::string table_number(double value, int significant = 4);
+// printf's "%.*f" and "%.*e" (C locale): `digits` decimals, fixed or scientific; any value (a
+// non-finite one prints as printf prints it). For people's tables where the column fixes the
+// decimals (the paper's figures.md, the simulate summary).
+std::string fixed_decimals(double value, int digits);
+std::string scientific_number(double value, int digits);
 
 enum class DecimalStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
 DecimalStatus parse_decimal(std::string_view text, double* value);

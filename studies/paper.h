@@ -15,9 +15,9 @@
 // Each test runs on the fast path at rtol 1e-9 (the reported figures) and again on CVODE at
 // rtol 1e-9 (a cross-check: the largest relative difference of the figures is reported).
 //
-// Writes in DIR: NAME.csv per test (timeseries_csv, `points` samples), figN_time.png,
-// figN_loops.png, figN_pressures.png per figure, figures.md (table + how MODEL.md 7 was
-// read) and figures.json (the same numbers, machine-readable). SI units in the files.
+// Written (app/paper_report.h) in DIR: NAME.csv per test (timeseries_csv, `points` samples),
+// figN_time.png, figN_loops.png, figN_pressures.png per figure, figures.md (table + how MODEL.md
+// 7 was read) and figures.json (the same numbers, machine-readable). SI units in the files.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,8 +25,11 @@
 #include <vector>
 
 #include "core/simulate.h"
+#include "studies/job_context.h"
 
 namespace paa {
+
+constexpr int kPaperCycles = 2;  // [-] cycles per test (the paper shows a few; 2 suffice)
 
 struct PaperTest {
   std::string name;                    // file stem, e.g. "fig11_ctrl300"
@@ -73,16 +76,37 @@ struct PaperStatement {
 };
 std::vector<PaperStatement> paper_statements();
 
-struct PaperArgs {
-  std::string out_dir = "out/paper";
+// The job (issue 10): run_paper(spec, context) -> PaperResult (no file, no stderr; progress
+// per test as stage "paa paper"); what is written of it is app/paper_report.h, the command
+// `paa paper` app/paper_command.cpp.
+struct PaperSpec {
   double rtol = 1e-9;       // [-] both paths
   long points = 2000;       // trajectory samples per test CSV
   bool cross_check = true;  // re-run each test on CVODE
-  bool plots = true;
+};
+// Throws std::invalid_argument naming --rtol or --points and the rule.
+void check_paper_spec(const PaperSpec& spec);
+
+struct PaperOutcome {
+  PaperTest test;
+  SimulationResult fast, cvode;          // cvode: only with the cross-check
+  Trajectory trajectory;                 // of the fast run, spec.points samples
+  double fast_time = 0, cvode_time = 0;  // [s] wall time
+  double max_rel = 0;                    // [-] fast vs CVODE (max_relative_difference)
+  std::string worst_figure;
 };
 
-// Runs every test and writes DIR; returns the exit code (0, or 2 when a simulation failed:
-// its row then carries the status). Progress on stderr, a summary on stdout.
-int run_paper(const PaperArgs& args);
+struct PaperResult {
+  PaperSpec spec;
+  std::vector<PaperOutcome> outcomes;  // paper_tests() order
+  // The largest max_rel over the tests (+infinity when a run failed) and where ("-": none).
+  double worst = 0.0;
+  std::string worst_where = "-";
+};
+
+// Runs every test (checks the spec first: check_paper_spec).
+PaperResult run_paper(const PaperSpec& spec, const JobContext& context = {});
+// 0, or 2 when a simulation failed (its row then carries the status).
+int paper_exit_code(const PaperResult& result);
 
 }  // namespace paa

@@ -147,5 +147,27 @@ TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
   EXPECT_EQ(compared, 3);
 }
 
+// The job gives every test as values (no file): the fast runs with their trajectory, the
+// cross-check only when asked, the exit code from the statuses; a bad spec is refused.
+TEST(PaperJob, RunsEveryTestAsValuesWithoutTheCrossCheckWhenNotAsked) {
+  PaperSpec spec;
+  spec.cross_check = false;
+  spec.points = 50;
+  const PaperResult r = run_paper(spec);
+  ASSERT_EQ(r.outcomes.size(), paper_tests().size());
+  for (const PaperOutcome& o : r.outcomes) {
+    EXPECT_TRUE(o.fast.ok()) << o.test.name;
+    EXPECT_GE(o.trajectory.samples.size(), 50u) << o.test.name;
+    EXPECT_EQ(o.cvode.stats.steps, 0) << o.test.name;  // not run
+  }
+  EXPECT_EQ(r.worst_where, "-");
+  EXPECT_EQ(paper_exit_code(r), 0);
+  spec.rtol = 1.0;
+  EXPECT_THROW(run_paper(spec), std::invalid_argument);
+  spec.rtol = 1e-9;
+  spec.points = 0;
+  EXPECT_THROW(check_paper_spec(spec), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace paa
