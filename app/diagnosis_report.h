@@ -26,7 +26,7 @@ std::string report_markdown(const DiagnosisReport& report);
 // values.
 std::string calibrated_toml(const DiagnosisReport& report);
 
-// Writes report.json, report.md, calibrated.toml (studies/diagnosis.h calibrated_toml), per
+// Writes report.json, report.md, calibrated.toml (calibrated_toml above), per
 // recording channel DIR/traces/REC_CH.csv (headers with their SI unit), DIR/traces/REC_drive.csv
 // and REC_valve.csv, and one plot per recording (DIR/REC.png, app/diagnosis_plots.h: each
 // channel's baseline and final model lines under the measured points, the residuals with the
