@@ -5,25 +5,15 @@
 #include <string>
 
 #include "app/commands.h"
+#include "core/distributed.h"
 #include "core/version.h"
 #include "studies/cli_checks.h"
 #include "studies/output_folder.h"
 
-#ifdef PAA_WITH_MPI
-#include <mpi.h>
-// MPI runs (paa sweep under mpirun): initialised for the whole process, finalised on exit.
-// PMPI_ names (the standard profiling entry points): Debian's sequential MUMPS, linked through
-// Ipopt, exports fake MPI_Init / MPI_Comm_rank / MPI_Finalize that would shadow OpenMPI's.
-struct MpiSession {
-  MpiSession(int* argc, char*** argv) { PMPI_Init(argc, argv); }
-  ~MpiSession() { PMPI_Finalize(); }
-};
-#endif
-
 int main(int argc, char** argv) {
-#ifdef PAA_WITH_MPI
-  MpiSession mpi_session(&argc, &argv);
-#endif
+  // MPI runs (paa sweep and paa optimize under mpirun): initialised for the whole process,
+  // finalised on exit; nothing without MPI (core/distributed.h).
+  paa::ProcessSession session(&argc, &argv);
   // Who holds an output folder's lock (studies/output_folder.h): this command line.
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);

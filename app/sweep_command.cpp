@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/sweep_report.h"
+#include "core/distributed.h"
 #include "core/parallel.h"
 #include "studies/cli_checks.h"
 #include "studies/io.h"
@@ -66,7 +67,7 @@ void sweep_command(const SweepArgs& a) {
   std::mutex progress_mutex;
   std::unique_ptr<Progress> progress;
   long shown = 0;
-  if (sweep_mpi_rank() == 0) {
+  if (process_rank() == 0) {
     o.on_progress = [&](long done, long total) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       if (!progress) progress = std::make_unique<Progress>("paa sweep", total);
@@ -88,7 +89,7 @@ void sweep_command(const SweepArgs& a) {
       "paa sweep: %ld points (%s%s), %ld simulated now in %.2f s on %d MPI rank(s), %ld/%ld "
       "chunks reused; %s/sweep.csv, %s/summary.md\n",
       r.points, s.lhs ? "lhs, seed " : "grid", s.lhs ? std::to_string(s.seed).c_str() : "",
-      r.computed, r.seconds, sweep_mpi_size(), r.chunks_skipped, r.chunks, a.out.c_str(),
+      r.computed, r.seconds, process_count(), r.chunks_skipped, r.chunks, a.out.c_str(),
       a.out.c_str());
 }
 

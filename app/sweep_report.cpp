@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/distributed.h"
 #include "core/parallel.h"
 #include "core/parameters.h"
 #include "core/text.h"
@@ -399,7 +400,7 @@ std::string run_md(const SweepRunReport& report, int threads) {
       "This run: {} points simulated in {:.2f} s on {} thread(s){} ({:.0f} simulations/s); {} of "
       "{} chunks were already on disk{}.\n",
       report.computed, report.seconds, threads,
-      sweep_mpi_size() > 1 ? fmt::format(" x {} MPI ranks", sweep_mpi_size()) : "",
+      process_count() > 1 ? fmt::format(" x {} MPI ranks", process_count()) : "",
       report.computed / std::max(report.seconds, 1e-9), report.chunks_skipped, report.chunks,
       report.chunks_rejected > 0
           ? fmt::format(" ({} invalid parts were computed again)", report.chunks_rejected)

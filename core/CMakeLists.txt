@@ -18,3 +18,13 @@ target_link_libraries(paa_core PUBLIC
   SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
   SUNDIALS::sunlinsoldense_shared
   tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
+# Optional MPI (the processes of core/distributed.h: paa sweep and paa optimize under mpirun):
+# -DPAA_MPI=ON. Only distributed.cpp sees MPI (its define and headers); the rest of the suite
+# compiles as without it and links the MPI library through paa_core.
+if(PAA_MPI)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/distributed.cpp PROPERTIES
+                              COMPILE_DEFINITIONS PAA_WITH_MPI
+                              INCLUDE_DIRECTORIES "${MPI_CXX_INCLUDE_DIRS}"
+                              COMPILE_OPTIONS "${MPI_CXX_COMPILE_OPTIONS}")
+  target_link_libraries(paa_core PUBLIC ${MPI_CXX_LIBRARIES})
+endif()

@@ -6,8 +6,4 @@ add_library(paa_studies STATIC ${PAA_STUDIES_SOURCES})
 # The program version keys a sweep's resume (studies/sweep.h sweep_resume_key).
 target_compile_definitions(paa_studies PRIVATE PAA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(paa_studies PUBLIC paa_optim paa_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
-# Optional MPI study runner (paa sweep under mpirun): -DPAA_MPI=ON.
-if(PAA_MPI)
-  target_compile_definitions(paa_studies PUBLIC PAA_WITH_MPI)
-  target_link_libraries(paa_studies PUBLIC MPI::MPI_CXX)
-endif()
+# MPI (-DPAA_MPI=ON): through paa_core (core/distributed.h).

@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/distributed.h"
 #include "core/parallel.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
@@ -29,12 +30,6 @@
 #include "studies/summary.h"
 #include "studies/sweep_parts.h"
 #include "studies/work_estimate.h"
-
-#ifdef PAA_WITH_MPI
-// Every call uses its PMPI_ name: Debian's sequential MUMPS (linked through Ipopt) exports fake
-// MPI_Init / MPI_Comm_rank / MPI_Finalize that would otherwise shadow OpenMPI's.
-#include <mpi.h>
-#endif
 
 namespace paa {
 
@@ -362,76 +357,42 @@ ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<do
 
 }  // namespace
 
-int sweep_mpi_rank() {
-#ifdef PAA_WITH_MPI
-  int init = 0;
-  PMPI_Initialized(&init);
-  if (init) {
-    int r = 0;
-    PMPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
-#endif
-  return 0;
-}
-
-int sweep_mpi_size() {
-#ifdef PAA_WITH_MPI
-  int init = 0;
-  PMPI_Initialized(&init);
-  if (init) {
-    int n = 1;
-    PMPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-  }
-#endif
-  return 1;
-}
-
 namespace {
 
-#ifdef PAA_WITH_MPI
-// Gather: every rank sends its (chunk, text) pairs to rank 0, which gives them to the store;
-// rank 0's `computed` becomes the sum over the ranks.
+// Gather (core/distributed.h): every rank's (chunk, text) pairs go to rank 0, which gives them
+// to the store (its own first, then rank 1's, ...); rank 0's `computed` becomes the sum over
+// the ranks. A chunk's record: its number, a newline, its text.
 void gather_parts(SweepChunkStore& store, const std::vector<long>& todo,
                   const std::vector<std::string>& texts, std::vector<std::string>* chunk_text,
                   long* computed) {
-  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
-  long total = 0;
-  if (rank != 0) {
-    long n = static_cast<long>(todo.size());
-    PMPI_Send(&n, 1, MPI_LONG, 0, 1, MPI_COMM_WORLD);
-    for (size_t k = 0; k < todo.size(); ++k) {
-      long meta[2] = {todo[k], static_cast<long>(texts[k].size())};
-      PMPI_Send(meta, 2, MPI_LONG, 0, 2, MPI_COMM_WORLD);
-      PMPI_Send(texts[k].data(), static_cast<int>(texts[k].size()), MPI_CHAR, 0, 3, MPI_COMM_WORLD);
-    }
-    PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-    return;
+  std::string mine;
+  for (size_t k = 0; k < todo.size(); ++k) {
+    const std::string record = std::to_string(todo[k]) + "\n" + texts[k];
+    mine += std::to_string(record.size()) + ":" + record;
   }
+  const std::vector<std::string> all = gather_texts_to_root(mine);
+  sum_over_processes(computed, 1);
+  if (process_rank() != 0) return;
   for (long c : todo) store.save(c, (*chunk_text)[c]);
-  for (int r = 1; r < size; ++r) {
-    long n = 0;
-    PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    for (long k = 0; k < n; ++k) {
-      long meta[2];
-      PMPI_Recv(meta, 2, MPI_LONG, r, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      std::string text(meta[1], '\0');
-      PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
-                MPI_STATUS_IGNORE);
-      store.save(meta[0], text);
-      (*chunk_text)[meta[0]] = std::move(text);
+  for (size_t r = 1; r < all.size(); ++r) {
+    const std::string& text = all[r];
+    for (size_t at = 0; at < text.size();) {
+      const size_t colon = text.find(':', at);
+      const size_t length = std::stoul(text.substr(at, colon - at));
+      const size_t newline = text.find('\n', colon + 1);
+      const long c = std::stol(text.substr(colon + 1, newline - colon - 1));
+      std::string part = text.substr(newline + 1, colon + 1 + length - newline - 1);
+      at = colon + 1 + length;
+      store.save(c, part);
+      (*chunk_text)[c] = std::move(part);
     }
   }
-  PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-  *computed = total;
 }
-#endif
 
 }  // namespace
 
 SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkStore& store) {
-  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
+  const int rank = process_rank(), size = process_count();
   SweepResult result;
   SweepRunReport& rep = result.report;
   rep.root = rank == 0;
@@ -470,18 +431,12 @@ SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkS
       rep.chunks_rejected = store.rejected();
     }
   }
-#ifdef PAA_WITH_MPI
-  if (size > 1) {
-    int refused = refusal.empty() ? 0 : 1;
-    PMPI_Bcast(&refused, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (refused && rank != 0) refusal = "refused by rank 0";
-  }
-#endif
+  // Every rank takes rank 0's refusal (its message) and its list of missing chunks.
+  broadcast_text(&refusal);
   if (!refusal.empty()) throw InputError(refusal);
-#ifdef PAA_WITH_MPI
-  if (size > 1)
-    PMPI_Bcast(missing.data(), static_cast<int>(rep.chunks), MPI_CHAR, 0, MPI_COMM_WORLD);
-#endif
+  std::string missing_text(missing.begin(), missing.end());
+  broadcast_text(&missing_text);
+  missing.assign(missing_text.begin(), missing_text.end());
 
   // The chunks this rank computes: those the store does not hold (rank 0 decided for all).
   std::vector<long> todo;
@@ -511,9 +466,7 @@ SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkS
   if (rank == 0) {
     for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
   }
-#ifdef PAA_WITH_MPI
   if (size > 1) gather_parts(store, todo, texts, &chunk_text, &rep.computed);
-#endif
   rep.seconds = now_seconds() - t0;
   if (rank != 0) return result;
 

@@ -41,8 +41,8 @@
 // computed again. Before it starts, a sweep estimated above 30 min (work_estimate.h) needs
 // --force. Rows are formatted by format_number (shortest
 // round trip), so a serial, threaded or MPI run gives byte-identical files.
-// MPI (built with PAA_WITH_MPI, run under mpirun): chunk c is computed by rank c mod size; rank
-// 0 receives every part, writes the files and the merged csv.
+// MPI (built with PAA_WITH_MPI, run under mpirun; core/distributed.h): chunk c is computed by
+// rank c mod size; rank 0 receives every part, writes the files and the merged csv.
 #pragma once
 
 #include <cstdint>
@@ -186,10 +186,5 @@ struct SweepResult {
 // study, and what on_progress throws.
 SweepResult run_sweep(const SweepStudy& study, const SweepRunOptions& options,
                       SweepChunkStore& store);
-
-// The MPI ranks of this run (1 without MPI or outside mpirun), and this process's rank (0
-// without MPI).
-int sweep_mpi_size();
-int sweep_mpi_rank();
 
 }  // namespace paa
