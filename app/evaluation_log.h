@@ -36,6 +36,7 @@
 #include <string_view>
 #include <vector>
 
+#include "optim/evaluation_text.h"
 #include "studies/job_context.h"
 
 namespace paa {
@@ -43,9 +44,8 @@ namespace paa {
 constexpr const char* kEvaluationLogName = "evaluations.partial.csv";
 constexpr const char* kEvaluationKeyName = "evaluations.partial.key";
 constexpr const char* kEvaluationLogFinalName = "evaluations.csv";
-// Fields of a speed in the `speeds` column.
-constexpr int kSpeedFieldsFull = 32;
-constexpr int kSpeedFieldsDecision = 13;
+// Fields of a speed in the `speeds` column: kSpeedFieldsFull, kSpeedFieldsDecision
+// (optim/evaluation_text.h, the one text of a SpeedEvaluation).
 
 std::string evaluation_log_header();  // with its newline
 std::string evaluation_log_line(const std::string& run, const EvaluationRecord& record);
