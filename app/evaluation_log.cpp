@@ -11,6 +11,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/check.h"
+#include "core/distributed.h"
 #include "core/input_error.h"
 #include "core/text.h"
 #include "studies/io.h"
@@ -276,6 +278,37 @@ void EvaluationJournal::finish() {
   }
   std::error_code ec;
   fs::remove(key_path_, ec);
+}
+
+void RankJournal::append(const std::string& run, const EvaluationRecord& record) {
+  if (journal_) journal_->append(run, record);
+}
+
+bool RankJournal::replay(const std::string& run, const EvaluationRecord& request,
+                         const std::vector<int>& free_variables, EvaluationRecord* out) {
+  if (!replaying_) return false;
+  // Rank 0's answer: "0" (simulate it) or "1" and the record's log line.
+  std::string answer = "0";
+  if (journal_ && journal_->replay(run, request, free_variables, out))
+    answer = "1" + evaluation_log_line(run, *out);
+  broadcast_text(&answer);
+  if (answer[0] == '0') {
+    replaying_ = false;
+    return false;
+  }
+  if (journal_) return true;
+  std::string logged_run, why;
+  std::string_view line(answer);
+  line.remove_prefix(1);
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  PAA_CHECK(read_evaluation_log_line(line, &logged_run, out, &why),
+            "rank 0's replayed evaluation does not read: " + why);
+  return true;
+}
+
+void RankJournal::rejected(const std::string& run, const EvaluationRecord& request,
+                           const std::string& why) {
+  if (journal_) journal_->rejected(run, request, why);
 }
 
 }  // namespace paa

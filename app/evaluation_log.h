@@ -107,4 +107,25 @@ class EvaluationJournal : public EvaluationSink {
   std::function<void(const std::string&)> note_;
 };
 
+// The log on MPI (core/distributed.h, more than one rank): rank 0 holds the journal (null on the
+// other ranks, which write nothing); every rank asks replay() for the same evaluations in the same
+// order (every rank runs the same job), and rank 0's answer goes to every rank (the record as
+// the log writes it, read back bit for bit), so that every rank takes the same evaluations from
+// the log and simulates the same others. Once rank 0 answers no, the journal takes no more
+// (evaluation_log.h: the first evaluation not taken ends the replay), so no rank asks again (a
+// fresh run: one question). append() and rejected() act on rank 0 only.
+class RankJournal : public EvaluationSink {
+ public:
+  explicit RankJournal(EvaluationJournal* journal) : journal_(journal) {}
+  void append(const std::string& run, const EvaluationRecord& record) override;
+  bool replay(const std::string& run, const EvaluationRecord& request,
+              const std::vector<int>& free_variables, EvaluationRecord* out) override;
+  void rejected(const std::string& run, const EvaluationRecord& request,
+                const std::string& why) override;
+
+ private:
+  EvaluationJournal* journal_;
+  bool replaying_ = true;  // rank 0 has not yet answered no
+};
+
 }  // namespace paa

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "app/evaluation_log.h"
 #include "app/optimize_report.h"
 #include "app/terminal_context.h"
+#include "core/distributed.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "studies/cli_checks.h"
@@ -57,37 +59,60 @@ void write_problem_file(const OptimizeArgs& a, const DesignProblem& problem) {
 int optimize_command(const OptimizeArgs& a) {
   const OptimizeSpec spec = optimize_spec(a);
   const DesignProblem& problem = spec.problem;
+  // MPI (core/distributed.h): every rank runs the same job, each its share of every parallel
+  // loop of the evaluation; rank 0 alone prints, logs and writes (`say` is silent elsewhere).
+  const bool root = process_rank() == 0;
+  const auto say = [root](const std::string& line) {
+    if (root) std::fprintf(stderr, "paa optimize: %s\n", line.c_str());
+  };
   if (!a.write_problem.empty()) {
-    write_problem_file(a, problem);
+    on_root([&] { write_problem_file(a, problem); });
     return exit_code(ExitCode::kDone);
   }
-  std::fprintf(stderr, "paa optimize: %s, seed %lu, global %s, %ld evaluations\n",
-               problem.source.c_str(), a.seed, a.global.c_str(), a.evaluations);
+  say(fmt::format("{}, seed {}, global {}, {} evaluations", problem.source, a.seed, a.global,
+                  a.evaluations));
   // 1. What no design can do: refused before the folder is touched.
   const std::vector<std::string> reasons = infeasibility_reasons(problem);
   if (!reasons.empty()) {
-    for (const std::string& r : reasons) {
-      std::fprintf(stderr, "paa optimize: infeasible problem %s: %s\n", problem.source.c_str(),
-                   r.c_str());
-    }
-    std::fprintf(stderr, "paa optimize: nothing written\n");
+    for (const std::string& r : reasons)
+      say(fmt::format("infeasible problem {}: {}", problem.source, r));
+    say("nothing written");
     return exit_code(ExitCode::kNegative);
   }
-  for (const std::string& w : problem.base.warnings)
-    std::fprintf(stderr, "paa optimize: warning: %s\n", w.c_str());
-  check_optimize_work(spec, a.threads, a.force, "paa optimize");
+  for (const std::string& w : problem.base.warnings) say("warning: " + w);
+  // Rank 0 decides (a time estimate could differ between ranks) and every rank follows.
+  on_root([&] { check_optimize_work(spec, a.threads, a.force, "paa optimize"); });
   // Locked before any work; nothing in the folder changes until the whole report is staged.
-  OutputFolder folder(a.out_dir, "optimize");
   // The evaluation log (resume: the log of an interrupted run of this problem, read whole).
-  EvaluationJournal journal(a.out_dir, optimize_log_key(spec), a.restart);
-  for (const std::string& note : journal.summary().notes)
-    std::fprintf(stderr, "paa optimize: %s\n", note.c_str());
-  TerminalContext terminal(a.threads);
-  journal.set_note([&terminal](const std::string& note) { terminal.context().say(note); });
-  terminal.context().evaluation_sink = &journal;
-  OptimizeResult result = run_optimize(spec, terminal.context());
-  terminal.finish();
-  const ResumeSummary& resumed = journal.summary();
+  // Rank 0's only; a refusal there (a locked folder, the log of another problem) stops every
+  // rank.
+  std::unique_ptr<OutputFolder> folder;
+  std::unique_ptr<EvaluationJournal> journal;
+  on_root([&] {
+    folder = std::make_unique<OutputFolder>(a.out_dir, "optimize");
+    journal = std::make_unique<EvaluationJournal>(a.out_dir, optimize_log_key(spec), a.restart);
+  });
+  RankJournal rank_journal(journal.get());
+  std::unique_ptr<TerminalContext> terminal;
+  JobContext silent;  // ranks other than 0: no progress, no log lines
+  silent.threads = a.threads;
+  silent.evaluation_sink = &rank_journal;
+  if (root) {
+    for (const std::string& note : journal->summary().notes) say(note);
+    terminal = std::make_unique<TerminalContext>(a.threads);
+    TerminalContext* t = terminal.get();
+    journal->set_note([t](const std::string& note) { t->context().say(note); });
+    // One process: the journal itself (as before MPI); more: every rank asks rank 0.
+    terminal->context().evaluation_sink =
+        process_count() > 1 ? static_cast<EvaluationSink*>(&rank_journal) : journal.get();
+    if (process_count() > 1)
+      say(fmt::format("on {} MPI rank(s) x {} thread(s)", process_count(),
+                      terminal->context().resolved_threads()));
+  }
+  OptimizeResult result = run_optimize(spec, root ? terminal->context() : silent);
+  if (!root) return exit_code(result.any_feasible() ? ExitCode::kDone : ExitCode::kNegative);
+  terminal->finish();
+  const ResumeSummary& resumed = journal->summary();
   result.resume = {resumed.resumed,           resumed.log,     resumed.logged, resumed.replayed,
                    resumed.simulations_saved, resumed.diverged};
   if (resumed.resumed) {
@@ -96,12 +121,13 @@ int optimize_command(const OptimizeArgs& a) {
                  "simulations saved\n",
                  resumed.replayed, resumed.logged, resumed.simulations_saved);
   }
-  for (const std::string& e : write_optimize(result, folder.staging(), {a.plots}))
+  for (const std::string& e : write_optimize(result, folder->staging(), {a.plots}))
     std::fprintf(stderr, "paa optimize: plot: %s\n", e.c_str());
-  folder.commit();
-  journal.finish();
-  std::fprintf(stderr, "paa optimize: wrote %s (%ld simulations, %.1f s)\n", a.out_dir.c_str(),
-               result.simulations, result.wall_time);
+  folder->commit();
+  journal->finish();
+  std::fprintf(stderr, "paa optimize: wrote %s (%ld simulations, %.1f s%s)\n", a.out_dir.c_str(),
+               result.simulations, result.wall_time,
+               process_count() > 1 ? fmt::format(" on {} MPI ranks", process_count()).c_str() : "");
   if (!result.any_feasible()) {
     std::fprintf(stderr, "paa optimize: no design kept every limit: no design.toml written\n");
     return exit_code(ExitCode::kNegative);

@@ -14,12 +14,14 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/check.h"
 #include "core/input_file.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/text.h"
 #include "core/timer.h"
 #include "core/toml_reader.h"
+#include "optim/evaluation_text.h"
 #include "optim/line_search.h"
 
 namespace paa {
@@ -836,11 +838,43 @@ void DesignEvaluator::aggregate(DesignEvaluation* ev) const {
   }
 }
 
+void DesignEvaluator::distributed_loop(
+    long n, const LocalFor& local_for, const std::function<void(long)>& body,
+    const std::function<std::string(long)>& encode,
+    const std::function<void(long, std::string_view)>& decode) const {
+  const LocalFor on_pool = [this](long m, const std::function<void(long)>& f) {
+    pool_->parallel_for(m, f);
+  };
+  const LocalFor& run = local_for ? local_for : on_pool;
+  if (process_count() == 1) return run(n, body);
+  // What this rank's share added to the counters, summed over the ranks in the loop's message.
+  EvaluationCounters& c = counters_;
+  const long before[4] = {c.simulations, c.too_many_switches, c.failures, c.microseconds};
+  const std::vector<long> added = distributed_for(n, run, body, encode, decode, [&] {
+    return std::vector<long>{c.simulations - before[0], c.too_many_switches - before[1],
+                             c.failures - before[2], c.microseconds - before[3]};
+  });
+  c.simulations = before[0] + added.at(0);
+  c.too_many_switches = before[1] + added.at(1);
+  c.failures = before[2] + added.at(2);
+  c.microseconds = before[3] + added.at(3);  // summed over the processes' threads
+}
+
+void DesignEvaluator::for_each_speed(std::vector<SpeedEvaluation>* out,
+                                     const std::function<void(long)>& body) const {
+  distributed_loop(
+      static_cast<long>(out->size()), nullptr, body,
+      [out](long i) { return speed_evaluation_text((*out)[i], true); },
+      [out](long i, std::string_view text) {
+        PAA_CHECK(read_speed_evaluation(text, true, &(*out)[i]),
+                  "a speed's evaluation from another MPI rank does not read");
+      });
+}
+
 DesignEvaluation DesignEvaluator::evaluate_fixed(const DesignPoint& x) const {
   DesignEvaluation ev;
   ev.speeds.resize(problem_.speeds.size());
-  pool_->parallel_for(static_cast<int>(ev.speeds.size()),
-                      [&](int i) { ev.speeds[i] = evaluate_speed(x, problem_.speeds[i]); });
+  for_each_speed(&ev.speeds, [&](long i) { ev.speeds[i] = evaluate_speed(x, problem_.speeds[i]); });
   aggregate(&ev);
   return ev;
 }
@@ -849,7 +883,7 @@ DesignEvaluation DesignEvaluator::evaluate_schedule(const DesignPoint& x,
                                                     const std::vector<double>& force_refs) const {
   DesignEvaluation ev;
   ev.speeds.resize(problem_.speeds.size());
-  pool_->parallel_for(static_cast<int>(ev.speeds.size()), [&](int i) {
+  for_each_speed(&ev.speeds, [&](long i) {
     DesignPoint xi = x;
     xi[kVarForceRef] = force_refs.at(i);
     ev.speeds[i] = evaluate_speed(xi, problem_.speeds[i]);
@@ -861,8 +895,7 @@ DesignEvaluation DesignEvaluator::evaluate_schedule(const DesignPoint& x,
 DesignEvaluation DesignEvaluator::evaluate_adaptive(const DesignPoint& x) const {
   DesignEvaluation ev;
   ev.speeds.resize(problem_.speeds.size());
-  pool_->parallel_for(static_cast<int>(ev.speeds.size()),
-                      [&](int i) { ev.speeds[i] = best_force_ref(x, problem_.speeds[i]); });
+  for_each_speed(&ev.speeds, [&](long i) { ev.speeds[i] = best_force_ref(x, problem_.speeds[i]); });
   aggregate(&ev);
   return ev;
 }

@@ -11,7 +11,11 @@
 //   [table] key and the rule.
 // - DesignEvaluator runs simulate() (IntegratorKind::kFast unless told otherwise) for every
 //   sampled speed, on a small pool of worker threads (each simulate() call owns its state, so
-//   the only shared data is the const problem). A failed simulation (status != kOk, including
+//   the only shared data is the const problem), and on MPI (core/distributed.h) on every rank:
+//   every rank runs the same evaluations (the optimiser's chain of requests is the same on
+//   every rank given the same results), each computes its share of the speeds and one
+//   collective gives every rank every speed's result bit for bit (distributed_loop). A failed
+//   simulation (status != kOk, including
 //   kTooManySwitches when the relay chatters past the problem's switch_cap()) is an infeasible
 //   impact: its margins are set to -1, never NaN, and it is counted. The valve switches per
 //   impact are a limit (max_valve_switches) with a margin like the others.
@@ -33,6 +37,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/distributed.h"
 #include "core/names.h"
 #include "core/parallel.h"
 #include "core/simulate.h"
@@ -259,10 +264,23 @@ class DesignEvaluator {
   // 0 on the CVODE path (the check of a returned design against the true limits).
   double required_margin() const { return required_margin_; }
 
+  // The one distributed loop of the robust evaluation (core/distributed.h distributed_for):
+  // body(i) for this process's share of [0, n) on `local_for`'s threads (null: the evaluator's
+  // pool), every result on every process through encode/decode, and what the share's
+  // simulations added to the counters summed over the processes (the counters are then those
+  // of a run in one process). One process: local_for(n, body) only.
+  void distributed_loop(long n, const LocalFor& local_for, const std::function<void(long)>& body,
+                        const std::function<std::string(long)>& encode,
+                        const std::function<void(long, std::string_view)>& decode) const;
+
   int scan_points = 24;   // [-] per half of the inner scan
   int golden_steps = 10;  // [-] golden-section iterations of the inner search
 
  private:
+  // body(i) for every speed i, each into (*out)[i], by distributed_loop on the pool.
+  void for_each_speed(std::vector<SpeedEvaluation>* out,
+                      const std::function<void(long)>& body) const;
+
   DesignProblem problem_;
   IntegratorKind integrator_;
   double required_margin_ = 0.0;

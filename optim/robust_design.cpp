@@ -8,6 +8,8 @@
 
 #include "core/check.h"
 #include "core/parallel.h"
+#include "core/text.h"
+#include "optim/evaluation_text.h"
 
 namespace paa {
 
@@ -41,6 +43,41 @@ namespace {
 DesignPoint with_force_ref(DesignPoint x, double force_ref) {
   x[kVarForceRef] = force_ref;
   return x;
+}
+
+// The caller's threads for DesignEvaluator::distributed_loop.
+LocalFor on_threads(int threads) {
+  return
+      [threads](long n, const std::function<void(long)>& body) { parallel_for(n, threads, body); };
+}
+
+// A SpeedEvaluation from another MPI rank (evaluation_text.h, every field).
+void read_speed_or_fail(std::string_view text, SpeedEvaluation* e) {
+  PAA_CHECK(read_speed_evaluation(text, true, e),
+            "a speed's evaluation from another MPI rank does not read");
+}
+
+// One worst case as text for the other MPI ranks, '|' between its fields (the case's values
+// ',' between them; the run by evaluation_text.h), and back, bit for bit.
+std::string worst_case_text(const WorstCase& w) {
+  std::string values;
+  for (double v : w.c.values) values += (values.empty() ? "" : ",") + format_number(v);
+  return values + "|" + speed_evaluation_text(w.e, true) + "|" + format_number(w.value) + "|" +
+         (w.interior ? "1" : "0");
+}
+void read_worst_case(const std::vector<std::string_view>& f, size_t at, WorstCase* w) {
+  w->c.values.clear();
+  if (!f.at(at).empty()) {
+    for (std::string_view v : split_fields(f[at], ',')) {
+      double d = 0;
+      PAA_CHECK(read_double_field(v, &d), "a case value from another MPI rank does not read");
+      w->c.values.push_back(d);
+    }
+  }
+  read_speed_or_fail(f.at(at + 1), &w->e);
+  PAA_CHECK(
+      read_double_field(f.at(at + 2), &w->value) && read_flag_field(f.at(at + 3), &w->interior),
+      "a worst case from another MPI rank does not read");
 }
 
 // The worst-case search at one speed (robust_design.h).
@@ -147,10 +184,31 @@ WorstCaseSearch find_worst_cases(const DesignEvaluator& ev, const DesignPoint& x
   s.speeds.resize(p.speeds.size());
   s.corners = 1 << p.uncertainty.size();
   std::vector<long> runs(p.speeds.size(), 0);
-  parallel_for(static_cast<long>(p.speeds.size()), threads, [&](long i) {
-    s.speeds[i] = search_speed(ev, with_force_ref(x, force_refs[i]), p.speeds[i],
-                               std::max(1, line_points), &runs[i]);
-  });
+  // Each speed's search on one rank (MPI), its result and run count to every rank: its runs,
+  // speed and force_ref, then each kind's worst case ('|' between the fields).
+  ev.distributed_loop(
+      static_cast<long>(p.speeds.size()), on_threads(threads),
+      [&](long i) {
+        s.speeds[i] = search_speed(ev, with_force_ref(x, force_refs[i]), p.speeds[i],
+                                   std::max(1, line_points), &runs[i]);
+      },
+      [&](long i) {
+        const SpeedWorstCases& sp = s.speeds[i];
+        std::string text = std::to_string(runs[i]) + "|" + format_number(sp.speed) + "|" +
+                           format_number(sp.force_ref);
+        for (const WorstCase& w : sp.worst) text += "|" + worst_case_text(w);
+        return text;
+      },
+      [&](long i, std::string_view text) {
+        const std::vector<std::string_view> f = split_fields(text, '|');
+        PAA_CHECK(f.size() == 3 + 4 * kNumWorstKinds, "a worst-case search from another rank");
+        SpeedWorstCases& sp = s.speeds[i];
+        PAA_CHECK(read_long_field(f[0], 0, std::numeric_limits<long>::max(), &runs[i]) &&
+                      read_double_field(f[1], &sp.speed) && read_double_field(f[2], &sp.force_ref),
+                  "a worst-case search from another MPI rank does not read");
+        for (int kind = 0; kind < kNumWorstKinds; ++kind)
+          read_worst_case(f, 3 + 4 * kind, &sp.worst[kind]);
+      });
   for (long r : runs) s.runs += r;
   return s;
 }
@@ -198,12 +256,23 @@ WorstCaseSearch rerun_worst_cases(const DesignEvaluator& ev, const DesignPoint& 
   WorstCaseSearch out = search;
   out.runs = 0;
   const long n = static_cast<long>(search.speeds.size()) * kNumWorstKinds;
-  parallel_for(n, threads, [&](long k) {
-    SpeedWorstCases& sp = out.speeds[k / kNumWorstKinds];
-    WorstCase& w = sp.worst[k % kNumWorstKinds];
-    w.e = ev.evaluate_case(with_force_ref(x, sp.force_ref), sp.speed, &w.c);
-    w.value = worst_value(w.e, static_cast<int>(k % kNumWorstKinds));
-  });
+  auto worst = [&out](long k) -> WorstCase& {
+    return out.speeds[k / kNumWorstKinds].worst[k % kNumWorstKinds];
+  };
+  ev.distributed_loop(
+      n, on_threads(threads),
+      [&](long k) {
+        const SpeedWorstCases& sp = out.speeds[k / kNumWorstKinds];
+        WorstCase& w = worst(k);
+        w.e = ev.evaluate_case(with_force_ref(x, sp.force_ref), sp.speed, &w.c);
+        w.value = worst_value(w.e, static_cast<int>(k % kNumWorstKinds));
+      },
+      [&](long k) { return speed_evaluation_text(worst(k).e, true); },
+      [&](long k, std::string_view text) {
+        WorstCase& w = worst(k);
+        read_speed_or_fail(text, &w.e);
+        w.value = worst_value(w.e, static_cast<int>(k % kNumWorstKinds));
+      });
   out.runs = n;
   return out;
 }
@@ -254,10 +323,15 @@ SampleCheck sample_design(const DesignEvaluator& ev, const DesignPoint& x,
   }
   const size_t n_speeds = p.speeds.size();
   std::vector<SpeedEvaluation> runs(static_cast<size_t>(samples) * n_speeds);
-  parallel_for(static_cast<long>(runs.size()), threads, [&](long k) {
-    const size_t i = static_cast<size_t>(k) % n_speeds;
-    runs[k] = ev.evaluate_case(with_force_ref(x, force_refs[i]), p.speeds[i], &cases[k / n_speeds]);
-  });
+  ev.distributed_loop(
+      static_cast<long>(runs.size()), on_threads(threads),
+      [&](long k) {
+        const size_t i = static_cast<size_t>(k) % n_speeds;
+        runs[k] =
+            ev.evaluate_case(with_force_ref(x, force_refs[i]), p.speeds[i], &cases[k / n_speeds]);
+      },
+      [&](long k) { return speed_evaluation_text(runs[k], true); },
+      [&](long k, std::string_view text) { read_speed_or_fail(text, &runs[k]); });
   SampleCheck out;
   out.samples = samples;
   out.seed = seed;

@@ -18,7 +18,9 @@
 //   limit when any speed breaks it (bottoming out breaks the stroke limit; a failed run is
 //   counted apart and breaks "any"). The probability of breaking each limit is given with its
 //   one-sided 95 % Clopper-Pearson upper bound (exact binomial).
-// - Every function runs the speeds x cases on `threads` threads; results do not depend on it.
+// - Every function runs the speeds x cases on `threads` threads, and on MPI its share on each
+//   rank (DesignEvaluator::distributed_loop: every rank gets every result bit for bit); results
+//   depend on neither.
 #pragma once
 
 #include <array>
