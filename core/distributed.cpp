@@ -68,26 +68,6 @@ std::vector<std::string> gather_to_all(const std::string& mine) {
   return out;
 }
 
-// Every rank's text on rank 0 (its length, then Gatherv).
-std::vector<std::string> gather_to_root(const std::string& mine) {
-  const int size = process_count(), rank = process_rank();
-  const int length = as_count(mine.size());
-  std::vector<int> lengths(size, 0);
-  PMPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<int> offsets(size, 0);
-  size_t total = 0;
-  for (int r = 0; r < size; ++r) {
-    offsets[r] = as_count(total);
-    total += static_cast<size_t>(lengths[r]);
-  }
-  std::string all(total, '\0');
-  PMPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
-               0, MPI_COMM_WORLD);
-  if (rank != 0) return {};
-  std::vector<std::string> out(size);
-  for (int r = 0; r < size; ++r) out[r] = all.substr(offsets[r], lengths[r]);
-  return out;
-}
 #endif
 
 // Length-prefixed records: "<length>:<text>" one after the other.
@@ -148,13 +128,6 @@ std::vector<std::string> gather_texts_to_all(const std::string& mine) {
   return {mine};
 }
 
-std::vector<std::string> gather_texts_to_root(const std::string& mine) {
-#ifdef PAA_WITH_MPI
-  if (process_count() > 1) return gather_to_root(mine);
-#endif
-  return {mine};
-}
-
 void broadcast_text(std::string* text) {
 #ifdef PAA_WITH_MPI
   if (process_count() > 1) {
@@ -165,16 +138,6 @@ void broadcast_text(std::string* text) {
   }
 #else
   (void)text;
-#endif
-}
-
-void sum_over_processes(long* values, int n) {
-#ifdef PAA_WITH_MPI
-  if (process_count() > 1)
-    PMPI_Allreduce(MPI_IN_PLACE, values, n, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-#else
-  (void)values;
-  (void)n;
 #endif
 }
 

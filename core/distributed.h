@@ -10,7 +10,8 @@
 // - process_rank() / process_count(): this process's rank (0 without MPI) and the ranks of the
 //   run (1 without MPI).
 // - The collectives (every rank must call them, in the same order): the texts of every rank
-//   on every rank or on rank 0, rank 0's text on every rank, a sum over the ranks.
+//   on every rank, rank 0's text on every rank (a sum over the ranks: distributed_for's
+//   local_sums, in the loop's own message).
 // - on_root(f): f() on rank 0 only; an exception it throws is thrown on every rank (on the
 //   others as std::runtime_error with its message), so that a refusal on rank 0 (a locked
 //   folder, a job too large) stops every rank instead of leaving them waiting.
@@ -46,12 +47,8 @@ int process_count();
 
 // Every rank's text in rank order, on every rank.
 std::vector<std::string> gather_texts_to_all(const std::string& mine);
-// Every rank's text in rank order on rank 0; empty on the others.
-std::vector<std::string> gather_texts_to_root(const std::string& mine);
 // Rank 0's *text on every rank.
 void broadcast_text(std::string* text);
-// values[0..n) summed over the ranks, on every rank.
-void sum_over_processes(long* values, int n);
 
 void on_root(const std::function<void()>& f);
 

@@ -357,40 +357,6 @@ ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<do
 
 }  // namespace
 
-namespace {
-
-// Gather (core/distributed.h): every rank's (chunk, text) pairs go to rank 0, which gives them
-// to the store (its own first, then rank 1's, ...); rank 0's `computed` becomes the sum over
-// the ranks. A chunk's record: its number, a newline, its text.
-void gather_parts(SweepChunkStore& store, const std::vector<long>& todo,
-                  const std::vector<std::string>& texts, std::vector<std::string>* chunk_text,
-                  long* computed) {
-  std::string mine;
-  for (size_t k = 0; k < todo.size(); ++k) {
-    const std::string record = std::to_string(todo[k]) + "\n" + texts[k];
-    mine += std::to_string(record.size()) + ":" + record;
-  }
-  const std::vector<std::string> all = gather_texts_to_root(mine);
-  sum_over_processes(computed, 1);
-  if (process_rank() != 0) return;
-  for (long c : todo) store.save(c, (*chunk_text)[c]);
-  for (size_t r = 1; r < all.size(); ++r) {
-    const std::string& text = all[r];
-    for (size_t at = 0; at < text.size();) {
-      const size_t colon = text.find(':', at);
-      const size_t length = std::stoul(text.substr(at, colon - at));
-      const size_t newline = text.find('\n', colon + 1);
-      const long c = std::stol(text.substr(colon + 1, newline - colon - 1));
-      std::string part = text.substr(newline + 1, colon + 1 + length - newline - 1);
-      at = colon + 1 + length;
-      store.save(c, part);
-      (*chunk_text)[c] = std::move(part);
-    }
-  }
-}
-
-}  // namespace
-
 SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkStore& store) {
   const int rank = process_rank(), size = process_count();
   SweepResult result;
@@ -439,34 +405,42 @@ SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkS
   missing.assign(missing_text.begin(), missing_text.end());
 
   // The chunks this rank computes: those the store does not hold (rank 0 decided for all).
-  std::vector<long> todo;
-  long n_missing = 0;
+  std::vector<long> todo;  // the chunks the store does not hold (rank 0 decided for all)
   for (long c = 0; c < rep.chunks; ++c) {
-    if (!missing[c]) continue;
-    if (n_missing++ % size == rank) todo.push_back(c);
+    if (missing[c]) todo.push_back(c);
   }
-  rep.chunks_skipped = rep.chunks - n_missing;
+  rep.chunks_skipped = rep.chunks - static_cast<long>(todo.size());
 
   const double t0 = now_seconds();
   std::vector<std::string> texts(todo.size());
   const auto chunk_points = [&](long c) {
     return std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
   };
+  // The points this rank computes (MPI: todo[k] for k mod size == rank; core/distributed.h).
   long todo_points = 0;
-  for (long c : todo) todo_points += chunk_points(c);
+  for (size_t k = rank; k < todo.size(); k += size) todo_points += chunk_points(todo[k]);
   std::atomic<long> done_points{0};
-  parallel_for(static_cast<long>(todo.size()), threads, [&](long k) {
-    texts[k] = compute_chunk(s, points, todo[k]);
-    // Kept as soon as it is done: an interrupted run keeps every finished chunk (on MPI rank 0
-    // keeps them as they arrive).
-    if (size == 1) store.save(todo[k], texts[k]);
-    if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
-  });
-  rep.computed = todo_points;
+  // Every rank gets every chunk's text in the loop's message (rank 0 keeps them; an exception
+  // of a chunk on any rank is thrown on every rank, none waits), and the points summed.
+  const std::vector<long> computed = distributed_for(
+      static_cast<long>(todo.size()),
+      [threads](long n, const std::function<void(long)>& body) { parallel_for(n, threads, body); },
+      [&](long k) {
+        texts[k] = compute_chunk(s, points, todo[k]);
+        // Kept as soon as it is done: an interrupted run keeps every finished chunk (on MPI rank
+        // 0 keeps them all once the loop is done).
+        if (size == 1) store.save(todo[k], texts[k]);
+        if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
+      },
+      [&](long k) { return texts[k]; }, [&](long k, std::string_view text) { texts[k] = text; },
+      [&] { return std::vector<long>{todo_points}; });
+  rep.computed = computed.at(0);
   if (rank == 0) {
-    for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
+    for (size_t k = 0; k < todo.size(); ++k) {
+      if (size > 1) store.save(todo[k], texts[k]);
+      chunk_text[todo[k]] = std::move(texts[k]);
+    }
   }
-  if (size > 1) gather_parts(store, todo, texts, &chunk_text, &rep.computed);
   rep.seconds = now_seconds() - t0;
   if (rank != 0) return result;
 

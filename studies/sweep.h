@@ -41,8 +41,9 @@
 // computed again. Before it starts, a sweep estimated above 30 min (work_estimate.h) needs
 // --force. Rows are formatted by format_number (shortest
 // round trip), so a serial, threaded or MPI run gives byte-identical files.
-// MPI (built with PAA_WITH_MPI, run under mpirun; core/distributed.h): chunk c is computed by
-// rank c mod size; rank 0 receives every part, writes the files and the merged csv.
+// MPI (built with PAA_WITH_MPI, run under mpirun; core/distributed.h distributed_for): the k-th
+// chunk to compute goes to rank k mod size; rank 0 receives every part, writes the files and
+// the merged csv.
 #pragma once
 
 #include <cstdint>

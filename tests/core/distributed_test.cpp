@@ -20,14 +20,17 @@ TEST(Distributed, OneProcessIsRankZeroOfOne) {
   EXPECT_EQ(process_rank(), 0);
   EXPECT_EQ(process_count(), 1);
   EXPECT_EQ(gather_texts_to_all("a:b"), std::vector<std::string>{"a:b"});
-  EXPECT_EQ(gather_texts_to_root(""), std::vector<std::string>{""});
   std::string text = "rank 0's";
   broadcast_text(&text);
   EXPECT_EQ(text, "rank 0's");
-  long values[2] = {3, -4};
-  sum_over_processes(values, 2);
-  EXPECT_EQ(values[0], 3);
-  EXPECT_EQ(values[1], -4);
+  // The local sums are the totals.
+  const std::vector<long> sums = distributed_for(
+      0, [](long, const std::function<void(long)>&) {}, [](long) {},
+      [](long) { return std::string(); }, [](long, std::string_view) {},
+      [] {
+        return std::vector<long>{3, -4};
+      });
+  EXPECT_EQ(sums, (std::vector<long>{3, -4}));
 }
 
 TEST(Distributed, OneProcessRunsEveryIndexOnTheCallersThreadsWithoutEncoding) {
