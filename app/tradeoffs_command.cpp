@@ -5,11 +5,13 @@
 
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "app/commands.h"
 #include "app/study_command.h"
 #include "app/tradeoffs_report.h"
+#include "core/distributed.h"
 #include "core/input_error.h"
 #include "core/text.h"
 #include "studies/cli_checks.h"
@@ -86,6 +88,14 @@ void register_tradeoffs(CLI::App& app) {
     command += " --deceleration-limits " + a->deceleration + " --stroke-limits " + a->stroke +
                " --seed " + std::to_string(a->seed) + " --out " + a->out;
     spec.warnings = spec.problem.base.warnings;
+    // Its evaluator's loops are split by MPI rank (optim/design_problem.h), but this command is
+    // not rank-aware (every rank would lock and write the folder, and a rank refused the lock
+    // would leave the others waiting): one process only, refused alike on every rank.
+    if (process_count() > 1)
+      throw std::runtime_error(fmt::format(
+          "paa tradeoffs runs in one process, not on {} MPI ranks (under mpirun: paa sweep and "
+          "paa optimize); run it without mpirun",
+          process_count()));
     std::fprintf(stderr, "paa tradeoffs: %s, seed %lu, %zu points\n", spec.problem.source.c_str(),
                  a->seed, spec.deceleration_limits.size() + spec.stroke_limits.size());
     const TradeoffResult r = run_study_command(
