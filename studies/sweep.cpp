@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/distributed.h"
 #include "core/parallel.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
@@ -29,12 +30,6 @@
 #include "studies/summary.h"
 #include "studies/sweep_parts.h"
 #include "studies/work_estimate.h"
-
-#ifdef PAA_WITH_MPI
-// Every call uses its PMPI_ name: Debian's sequential MUMPS (linked through Ipopt) exports fake
-// MPI_Init / MPI_Comm_rank / MPI_Finalize that would otherwise shadow OpenMPI's.
-#include <mpi.h>
-#endif
 
 namespace paa {
 
@@ -362,76 +357,8 @@ ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<do
 
 }  // namespace
 
-int sweep_mpi_rank() {
-#ifdef PAA_WITH_MPI
-  int init = 0;
-  PMPI_Initialized(&init);
-  if (init) {
-    int r = 0;
-    PMPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
-#endif
-  return 0;
-}
-
-int sweep_mpi_size() {
-#ifdef PAA_WITH_MPI
-  int init = 0;
-  PMPI_Initialized(&init);
-  if (init) {
-    int n = 1;
-    PMPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-  }
-#endif
-  return 1;
-}
-
-namespace {
-
-#ifdef PAA_WITH_MPI
-// Gather: every rank sends its (chunk, text) pairs to rank 0, which gives them to the store;
-// rank 0's `computed` becomes the sum over the ranks.
-void gather_parts(SweepChunkStore& store, const std::vector<long>& todo,
-                  const std::vector<std::string>& texts, std::vector<std::string>* chunk_text,
-                  long* computed) {
-  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
-  long total = 0;
-  if (rank != 0) {
-    long n = static_cast<long>(todo.size());
-    PMPI_Send(&n, 1, MPI_LONG, 0, 1, MPI_COMM_WORLD);
-    for (size_t k = 0; k < todo.size(); ++k) {
-      long meta[2] = {todo[k], static_cast<long>(texts[k].size())};
-      PMPI_Send(meta, 2, MPI_LONG, 0, 2, MPI_COMM_WORLD);
-      PMPI_Send(texts[k].data(), static_cast<int>(texts[k].size()), MPI_CHAR, 0, 3, MPI_COMM_WORLD);
-    }
-    PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-    return;
-  }
-  for (long c : todo) store.save(c, (*chunk_text)[c]);
-  for (int r = 1; r < size; ++r) {
-    long n = 0;
-    PMPI_Recv(&n, 1, MPI_LONG, r, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    for (long k = 0; k < n; ++k) {
-      long meta[2];
-      PMPI_Recv(meta, 2, MPI_LONG, r, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      std::string text(meta[1], '\0');
-      PMPI_Recv(text.data(), static_cast<int>(meta[1]), MPI_CHAR, r, 3, MPI_COMM_WORLD,
-                MPI_STATUS_IGNORE);
-      store.save(meta[0], text);
-      (*chunk_text)[meta[0]] = std::move(text);
-    }
-  }
-  PMPI_Reduce(computed, &total, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
-  *computed = total;
-}
-#endif
-
-}  // namespace
-
 SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkStore& store) {
-  const int rank = sweep_mpi_rank(), size = sweep_mpi_size();
+  const int rank = process_rank(), size = process_count();
   SweepResult result;
   SweepRunReport& rep = result.report;
   rep.root = rank == 0;
@@ -470,50 +397,50 @@ SweepResult run_sweep(const SweepStudy& s, const SweepRunOptions& o, SweepChunkS
       rep.chunks_rejected = store.rejected();
     }
   }
-#ifdef PAA_WITH_MPI
-  if (size > 1) {
-    int refused = refusal.empty() ? 0 : 1;
-    PMPI_Bcast(&refused, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (refused && rank != 0) refusal = "refused by rank 0";
-  }
-#endif
+  // Every rank takes rank 0's refusal (its message) and its list of missing chunks.
+  broadcast_text(&refusal);
   if (!refusal.empty()) throw InputError(refusal);
-#ifdef PAA_WITH_MPI
-  if (size > 1)
-    PMPI_Bcast(missing.data(), static_cast<int>(rep.chunks), MPI_CHAR, 0, MPI_COMM_WORLD);
-#endif
+  std::string missing_text(missing.begin(), missing.end());
+  broadcast_text(&missing_text);
+  missing.assign(missing_text.begin(), missing_text.end());
 
   // The chunks this rank computes: those the store does not hold (rank 0 decided for all).
-  std::vector<long> todo;
-  long n_missing = 0;
+  std::vector<long> todo;  // the chunks the store does not hold (rank 0 decided for all)
   for (long c = 0; c < rep.chunks; ++c) {
-    if (!missing[c]) continue;
-    if (n_missing++ % size == rank) todo.push_back(c);
+    if (missing[c]) todo.push_back(c);
   }
-  rep.chunks_skipped = rep.chunks - n_missing;
+  rep.chunks_skipped = rep.chunks - static_cast<long>(todo.size());
 
   const double t0 = now_seconds();
   std::vector<std::string> texts(todo.size());
   const auto chunk_points = [&](long c) {
     return std::min<long>(s.chunk_size, rep.points - c * s.chunk_size);
   };
+  // The points this rank computes (MPI: todo[k] for k mod size == rank; core/distributed.h).
   long todo_points = 0;
-  for (long c : todo) todo_points += chunk_points(c);
+  for (size_t k = rank; k < todo.size(); k += size) todo_points += chunk_points(todo[k]);
   std::atomic<long> done_points{0};
-  parallel_for(static_cast<long>(todo.size()), threads, [&](long k) {
-    texts[k] = compute_chunk(s, points, todo[k]);
-    // Kept as soon as it is done: an interrupted run keeps every finished chunk (on MPI rank 0
-    // keeps them as they arrive).
-    if (size == 1) store.save(todo[k], texts[k]);
-    if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
-  });
-  rep.computed = todo_points;
+  // Every rank gets every chunk's text in the loop's message (rank 0 keeps them; an exception
+  // of a chunk on any rank is thrown on every rank, none waits), and the points summed.
+  const std::vector<long> computed = distributed_for(
+      static_cast<long>(todo.size()),
+      [threads](long n, const std::function<void(long)>& body) { parallel_for(n, threads, body); },
+      [&](long k) {
+        texts[k] = compute_chunk(s, points, todo[k]);
+        // Kept as soon as it is done: an interrupted run keeps every finished chunk (on MPI rank
+        // 0 keeps them all once the loop is done).
+        if (size == 1) store.save(todo[k], texts[k]);
+        if (o.on_progress) o.on_progress(done_points += chunk_points(todo[k]), todo_points);
+      },
+      [&](long k) { return texts[k]; }, [&](long k, std::string_view text) { texts[k] = text; },
+      [&] { return std::vector<long>{todo_points}; });
+  rep.computed = computed.at(0);
   if (rank == 0) {
-    for (size_t k = 0; k < todo.size(); ++k) chunk_text[todo[k]] = std::move(texts[k]);
+    for (size_t k = 0; k < todo.size(); ++k) {
+      if (size > 1) store.save(todo[k], texts[k]);
+      chunk_text[todo[k]] = std::move(texts[k]);
+    }
   }
-#ifdef PAA_WITH_MPI
-  if (size > 1) gather_parts(store, todo, texts, &chunk_text, &rep.computed);
-#endif
   rep.seconds = now_seconds() - t0;
   if (rank != 0) return result;
 
