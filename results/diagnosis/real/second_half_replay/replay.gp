@@ -10,7 +10,7 @@ unset xlabel
 set xrange [200:400]
 set multiplot layout 4,1 title 'FrictionIDMovesWithBiasCurr_second.csv replayed on results/diagnosis/real/first_half/calibrated.toml'
 set ylabel 'p_C [kPa]'
-plot 'traces/p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 4.487 kPa)', 'traces/p_C.csv' using 1:($2*0.001) every 17 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
+plot 'traces/p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 4.486 kPa)', 'traces/p_C.csv' using 1:($2*0.001) every 17 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set ylabel 'p_D [kPa]'
 plot 'traces/p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 4.551 kPa)', 'traces/p_D.csv' using 1:($2*0.001) every 17 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 unset xlabel
