@@ -141,6 +141,21 @@ void broadcast_text(std::string* text) {
 #endif
 }
 
+namespace {
+
+// The message a failed rank sends in place of its results: "1" and what the exception says.
+std::string failure_message(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return std::string("1") + e.what();
+  } catch (...) {
+    return "1an exception that is not a std::exception";
+  }
+}
+
+}  // namespace
+
 void on_root(const std::function<void()>& f) {
   if (process_count() == 1) return f();
   std::exception_ptr error;
@@ -148,12 +163,9 @@ void on_root(const std::function<void()>& f) {
   if (process_rank() == 0) {
     try {
       f();
-    } catch (const std::exception& e) {
-      error = std::current_exception();
-      message = std::string("1") + e.what();
     } catch (...) {
       error = std::current_exception();
-      message = "1an exception that is not a std::exception";
+      message = failure_message(error);
     }
   }
   broadcast_text(&message);
@@ -186,12 +198,9 @@ std::vector<long> distributed_for(long n, const LocalFor& local_for,
     }
     message += ";";
     for (long k = 0; k < mine; ++k) append_record(&message, encode(rank + k * size));
-  } catch (const std::exception& e) {
-    error = std::current_exception();
-    message = std::string("1") + e.what();
   } catch (...) {
     error = std::current_exception();
-    message = "1an exception that is not a std::exception";
+    message = failure_message(error);
   }
   const std::vector<std::string> all = gather_texts_to_all(message);
   // A failure anywhere stops every rank (on the others: the first failed rank's message).

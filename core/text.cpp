@@ -29,20 +29,25 @@ std::string format_number(double value) {
   return buf;
 }
 
-std::string fixed_decimals(double value, int digits) {
-  const int n = std::snprintf(nullptr, 0, "%.*f", digits, value);
+namespace {
+
+// `value` printed with a "%.*f" or "%.*e" format of `digits` digits, whatever its length.
+std::string printf_number(const char* format, int digits, double value) {
+  const int n = std::snprintf(nullptr, 0, format, digits, value);
   std::string out(static_cast<size_t>(std::max(n, 0)) + 1, '\0');
-  std::snprintf(out.data(), out.size(), "%.*f", digits, value);
+  std::snprintf(out.data(), out.size(), format, digits, value);
   out.pop_back();
   return out;
 }
 
+}  // namespace
+
+std::string fixed_decimals(double value, int digits) {
+  return printf_number("%.*f", digits, value);
+}
+
 std::string scientific_number(double value, int digits) {
-  const int n = std::snprintf(nullptr, 0, "%.*e", digits, value);
-  std::string out(static_cast<size_t>(std::max(n, 0)) + 1, '\0');
-  std::snprintf(out.data(), out.size(), "%.*e", digits, value);
-  out.pop_back();
-  return out;
+  return printf_number("%.*e", digits, value);
 }
 
 std::string table_number(double value, int significant) {
