@@ -1532,7 +1532,12 @@ class Diagnoser {
   void eliminate_backward() {
     // 5c. Backward elimination: an effect named early (channel_delay above all, which is tried
     // first) may only have stood in for one named later; refit without each named effect and
-    // drop it when the BIC without it is not worse by more than `significance`.
+    // drop it when the BIC without it is not worse by more than `significance`, or when the
+    // model without it leaves no more located mismatch than the model with it, short of the
+    // smallest decisive window (issue 11): the practical margin an effect had to pass when it
+    // was named, now against the final model. An early effect may have removed a shave of a
+    // large window that the later one then explained: what is left of its BIC gain is fitting
+    // what no window shows (coloured noise, a sub-sample timing error), not located mismatch.
     for (size_t e = 0; e < named_.size() && named_.size() > 1;) {
       const std::string id = named_[e];
       std::vector<Param> params;
@@ -1547,7 +1552,18 @@ class Diagnoser {
                   everyone_, opt_.max_iterations, opt_);
       const double worse = without.ok ? without.bic(N_) - current_.bic(N_) : 1e300;
       log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
-      if (without.ok && worse < opt_.significance) {
+      std::optional<Located> left;  // the located mismatch without it (when the BIC keeps it)
+      if (without.ok && worse >= opt_.significance) {
+        left = decisive_windows(without);
+        log(
+            fmt::format("backward: without {} the located mismatch is {:.4g} ({} windows), with "
+                        "it {:.4g} ({} windows)",
+                        id, left->mismatch, left->windows, current_windows_.mismatch,
+                        current_windows_.windows));
+      }
+      const bool practical = left && left->mismatch - current_windows_.mismatch >= smallest_window_;
+      if (without.ok && (worse < opt_.significance || !practical)) {
+        current_windows_ = left ? *left : decisive_windows(without);
         current_ = without;
         effects_.erase(effects_.begin() + static_cast<long>(e));
         named_.erase(named_.begin() + static_cast<long>(e));

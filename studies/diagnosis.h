@@ -29,7 +29,9 @@
 //     A model that leaves no decisive window is at the noise level: nothing more is tried. Greedy
 //     forward selection then tries a second (and further, up to max_effects) effect on top.
 //     Backward elimination then drops a named effect whose removal costs less than
-//     `significance` in BIC (an early channel_delay that only stood in for a later effect).
+//     `significance` in BIC, or whose removal from the final model brings back less located
+//     mismatch than the smallest decisive window's (the practical margin again: an early
+//     channel_delay that only stood in for a later effect).
 //  6. Verdict: the named effects; or none when the recalibrated model leaves no mismatch
 //     window above `unexplained_size` noise sigmas; or "unexplained" when such windows remain
 //     on the final model (with them listed).

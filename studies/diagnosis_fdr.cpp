@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "core/check.h"
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/text.h"
@@ -73,17 +74,21 @@ FdrSetResult run_set(const std::string& name, int effect, bool fast_stand, unsig
 
 }  // namespace
 
+FdrSetResult run_fdr_set(const FdrSpec& spec, int k) {
+  PAA_CHECK(k >= 0 && k < 2 * spec.sets, "a set of the study");
+  const std::vector<std::string>& ids = effect_ids();
+  const bool single = k >= spec.sets;
+  const int j = single ? k - spec.sets : k;
+  const int effect = single ? find_effect(ids[static_cast<size_t>(j) % ids.size()]) : -1;
+  const std::string name = fmt::format("{}_{:02d}", single ? kEffects[effect].id : "none", j + 1);
+  return run_set(name, effect, j % 2 == 0, spec.seed + static_cast<unsigned long>(k), spec.threads);
+}
+
 FdrResult run_diagnosis_fdr(const FdrSpec& spec, const JobContext& context) {
   FdrResult r;
   r.spec = spec;
-  const std::vector<std::string>& ids = effect_ids();
   for (int k = 0; k < 2 * spec.sets; ++k) {
-    const bool single = k >= spec.sets;
-    const int j = single ? k - spec.sets : k;
-    const int effect = single ? find_effect(ids[static_cast<size_t>(j) % ids.size()]) : -1;
-    const std::string name = fmt::format("{}_{:02d}", single ? kEffects[effect].id : "none", j + 1);
-    r.sets.push_back(
-        run_set(name, effect, j % 2 == 0, spec.seed + static_cast<unsigned long>(k), spec.threads));
+    r.sets.push_back(run_fdr_set(spec, k));
     const FdrSetResult& s = r.sets.back();
     context.say(fmt::format("{}: named [{}], {} false, {:.1f} s", s.name, fmt::join(s.named, ","),
                             s.false_names, s.seconds));

@@ -42,6 +42,10 @@ struct FdrResult {
   std::vector<FdrSetResult> sets;
 };
 
+// Makes and diagnoses set k of the study (0 <= k < 2 spec.sets: the no-effect sets first, then
+// the single-effect ones), as run_diagnosis_fdr does.
+FdrSetResult run_fdr_set(const FdrSpec& spec, int k);
+
 // Makes and diagnoses the sets (no file, no stderr: one log line per set through the context;
 // the diagnoses' threads are spec.threads).
 // What is written of it: app/diagnosis_fdr_report.h; the command: app/diagnosis_fdr_command.cpp.

@@ -1,7 +1,9 @@
 // Tests of studies/diagnosis_fdr.h: the false-discovery study in its smallest size (one set of
-// each kind); the full study (20 + 20 sets) is `paa diagnosis-fdr` (results/diagnosis/fdr.md).
+// each kind), and two sets of the full study (20 + 20 sets, `paa diagnosis-fdr`,
+// results/diagnosis/fdr.md) that once got a false name.
 #include "studies/diagnosis_fdr.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "app/diagnosis_fdr_report.h"
@@ -32,6 +34,24 @@ TEST(DiagnosisFdr, TwoSetsWithStandNuisancesGetNoFalseName) {
   const std::string md = fdr_markdown(r), csv = fdr_csv(r);
   EXPECT_NE(md.find("No-effect sets: **0 false names in 1 sets**"), std::string::npos) << md;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;  // header + 2 rows
+}
+
+// Sets of the study (seed 1, 20 + 20 sets) where channel_delay was named beside the true
+// effect: the 1 kHz viscous_friction_15, for a BIC gain of 116 on the recalibrated model that
+// shaved 0.08 % off its located mismatch; and the 50 Hz dead_volume_16, which got it (0.2 ms
+// delays at 20 ms rows) with the noise estimated on the model's residual (branch
+// issue11-noise-residual). In the final model neither delay removes located mismatch:
+// backward elimination drops it by the practical margin (studies/diagnosis.cpp,
+// eliminate_backward).
+TEST(DiagnosisFdr, AnEarlyDelayThatTheTrueEffectMadeUselessIsDropped) {
+  FdrSpec spec;
+  spec.sets = 20;
+  spec.seed = 1;
+  for (int k : {34, 35}) {
+    const FdrSetResult s = run_fdr_set(spec, k);
+    EXPECT_EQ(s.false_names, 0) << s.name << ": " << fmt::format("{}", fmt::join(s.named, ", "));
+    EXPECT_TRUE(s.right_found) << s.name;
+  }
 }
 
 }  // namespace
