@@ -177,6 +177,21 @@ void read_effects(const TomlTable& effects, Config* c) {
       if (auto v = s.optional_number(kEffectParameters[i].name))
         c->effects.set(i, s.ranged(kEffectParameters[i].name, *v));
     }
+    // A table that sets values of an effect whose needed parameter is 0 describes no term.
+    if (c->effects.active(e)) continue;
+    for (int i = span.first; i < span.first + span.count; ++i) {
+      if (c->effects[i] == 0.0) continue;
+      std::string needed;
+      for (int j = span.first; j < span.first + span.count; ++j) {
+        if (kEffectParameters[j].needed && c->effects[j] == 0.0)
+          needed += (needed.empty() ? "" : ", ") + std::string(kEffectParameters[j].name);
+      }
+      c->warnings.push_back(
+          fmt::format("{}: {} is 0 or not given, so the effect is off and its "
+                      "other values are ignored",
+                      effects.at(key.str()), needed));
+      break;
+    }
   }
 }
 
@@ -452,7 +467,7 @@ std::string to_toml(const Config& config, const std::string& recording_path) {
   }
 
   for (int e = 0; e < kEffectCount; ++e) {
-    if (!config.effects.active(e)) continue;
+    if (!config.effects.given(e)) continue;  // an effect that is off but given round-trips too
     out += fmt::format("\n[effects.{}]\n", kEffects[e].id);
     const ParameterSpan span = effect_parameters(e);
     for (int i = span.first; i < span.first + span.count; ++i)

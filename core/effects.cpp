@@ -46,6 +46,16 @@ void EffectValues::set(int index, double value) {
 
 bool EffectValues::active(int e) const {
   const ParameterSpan span = effect_parameters(e);
+  bool any = false;
+  for (int i = span.first; i < span.first + span.count; ++i) {
+    if (kEffectParameters[i].needed && values_[i] == 0.0) return false;
+    any = any || values_[i] != 0.0;
+  }
+  return any;
+}
+
+bool EffectValues::given(int e) const {
+  const ParameterSpan span = effect_parameters(e);
   for (int i = span.first; i < span.first + span.count; ++i)
     if (values_[i] != 0.0) return true;
   return false;

@@ -72,6 +72,9 @@ struct EffectParameterSpec {
   FitSize lower, upper, scale;  // the diagnosis's bounds and typical size
   std::array<FitSize, kMaxEffectStarts> starts;  // its starting sizes (EffectSpec::starts)
   double proof;  // the value the proof conceals (0: this parameter stays off there)
+  // The effect's term is off while this parameter is 0, whatever its others are (the Model's
+  // switch: stribeck_friction needs both F_s and v_st, wall_heating its heat capacity).
+  bool needed = false;
 };
 
 struct EffectSpec {
@@ -345,7 +348,8 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(20.0),
      {effect_sizes::abs(30.0), effect_sizes::abs(30.0), effect_sizes::abs(30.0),
       effect_sizes::abs(60.0)},
-     45.0},
+     45.0,
+     true},
     {"stribeck_friction",
      "stribeck_speed",
      "m/s",
@@ -357,7 +361,8 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(0.02),
      {effect_sizes::abs(0.005), effect_sizes::abs(0.02), effect_sizes::abs(0.08),
       effect_sizes::abs(0.02)},
-     0.03},
+     0.03,
+     true},
     // wall_heating: the heat capacity of each chamber's wall that exchanges heat with the gas on
     // the time scale of a test (a thin inner layer: a whole steel tube of ~100 J/K would not warm
     // measurably in seconds). The fit stays above 1e-3 J/K (0 is off: walls held at T_a).
@@ -371,7 +376,8 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(1e3),
      effect_sizes::abs(0.5),
      {effect_sizes::abs(0.1), effect_sizes::abs(0.5), effect_sizes::abs(3.0)},
-     0.5},
+     0.5,
+     true},
     {"wall_heating",
      "conductance",
      "W/K",
@@ -428,8 +434,11 @@ class EffectValues {
  public:
   double operator[](int index) const { return values_[index]; }
   void set(int index, double value);  // a valid index (PAA_CHECK)
-  // Effect `e` is on: one of its parameters is not 0.
+  // Effect `e` is on: one of its parameters is not 0 and none of its needed ones is
+  // (EffectParameterSpec::needed), the rule the Model switches its terms by.
   bool active(int e) const;
+  // One of effect `e`'s parameters is not 0 (what a config file gave, on or not).
+  bool given(int e) const;
   bool any() const;
   friend bool operator==(const EffectValues&, const EffectValues&) = default;
 

@@ -20,6 +20,8 @@ constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force")
 constexpr int kWallCapacity = effect_parameter("wall_heating.heat_capacity");         // [J/K] C_w
 constexpr int kWallConductance = effect_parameter("wall_heating.conductance");        // [W/K] G
 constexpr int kStribeckSpeed = effect_parameter("stribeck_friction.stribeck_speed");  // [m/s]
+constexpr int kStribeckEffect = find_effect("stribeck_friction");
+constexpr int kWallEffect = find_effect("wall_heating");
 
 constexpr const char* kModelParameterKeys[kNumModelParameters] = {
     "device.valve_area", "device.discharge_coefficient",
@@ -89,8 +91,8 @@ Model::Model(const Device& device, const EffectValues& effects, const ModelOptio
       geom_(chamber_geometry(device, effects)),
       flow_(device.gas.kappa, device.gas.R, options.linear_flow_ratio),
       impact_(drive.kind == DriveKind::kImpact),
-      walls_(effects[kWallCapacity] > 0.0 && options.gas_model == GasModel::kEnergy),
-      stribeck_(effects[kBreakaway] > 0.0 && effects[kStribeckSpeed] > 0.0),
+      walls_(effects.active(kWallEffect) && options.gas_model == GasModel::kEnergy),
+      stribeck_(effects.active(kStribeckEffect)),
       r_over_cv_(device.gas.R / device.gas.cv) {
   params_[kPValveArea] = device.valve_area;
   params_[kPDischarge] = device.discharge_coefficient;

@@ -101,6 +101,26 @@ TEST(StribeckFriction, ConfigTableIsReadAndRoundTrips) {
   EXPECT_EQ(parse_config(to_toml(c), "back.toml").effects, c.effects);
 }
 
+TEST(StribeckFriction, AHalfGivenTableIsOffAndSaysSo) {
+  // v_st without F_s describes no term: the effect is off (as the Model switches it), the
+  // config warns naming the table and the missing parameter, and the value still round-trips.
+  const Config c = parse_config("[effects.stribeck_friction]\nstribeck_speed = 0.02\n", "h.toml");
+  const int e = find_effect("stribeck_friction");
+  EXPECT_FALSE(c.effects.active(e));
+  EXPECT_TRUE(c.effects.given(e));
+  EXPECT_FALSE(model_of(make_scenario(c)).stribeck());
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("h.toml"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[0].find("stribeck_friction"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[0].find("breakaway_force is 0"), std::string::npos) << c.warnings[0];
+  EXPECT_EQ(parse_config(to_toml(c), "back.toml").effects, c.effects);
+  // Both given: on, no warning.
+  const Config on = parse_config(
+      "[effects.stribeck_friction]\nbreakaway_force = 40\nstribeck_speed = 0.02\n", "s.toml");
+  EXPECT_TRUE(on.effects.active(e));
+  EXPECT_TRUE(on.warnings.empty());
+}
+
 class StribeckImpact : public ::testing::TestWithParam<IntegratorKind> {};
 
 // As SimulateTest.ImpactEnergyBookkeeping: at rtol 1e-11 the work integrals close to 1e-8 of

@@ -88,6 +88,21 @@ TEST(WallHeating, ConfigTableIsReadAndRoundTrips) {
   EXPECT_EQ(parse_config(to_toml(c), "back.toml").effects, c.effects);
 }
 
+TEST(WallHeating, AConductanceWithoutCapacityIsOffAndSaysSo) {
+  // A conductance alone describes no wall state: off, as the Model switches it; the config warns
+  // naming the table and heat_capacity; the value round-trips; an impact is the baseline's.
+  const Config c = parse_config("[effects.wall_heating]\nconductance = 0.05\n", "g.toml");
+  EXPECT_FALSE(c.effects.active(find_effect("wall_heating")));
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("g.toml"), std::string::npos) << c.warnings[0];
+  EXPECT_NE(c.warnings[0].find("heat_capacity is 0"), std::string::npos) << c.warnings[0];
+  EXPECT_EQ(parse_config(to_toml(c), "back.toml").effects, c.effects);
+  const SimulationResult off = simulate(make_scenario(c));
+  const SimulationResult base = simulate(make_scenario(default_config()));
+  ASSERT_TRUE(off.ok() && base.ok());
+  EXPECT_EQ(off.work_gas, base.work_gas);
+}
+
 class WallHeatingRun : public ::testing::TestWithParam<IntegratorKind> {
  protected:
   IntegratorKind kind() const { return GetParam(); }
