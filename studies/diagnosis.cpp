@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -474,14 +476,50 @@ class Problem {
   }
 
   // Batch residuals over a subset of recordings, in parallel over (point, recording).
+  //
+  // A recording's residual depends only on the values of the parameters that act on it
+  // (Param::acts_on) at the batch's one base model: a (point, recording) whose values of those
+  // equal those of a pair evaluated before (in this call or in one of the batch's recent calls)
+  // takes that residual instead of simulating again. The simulation is deterministic, so the
+  // residual is the same to the bit; what it saves is every column of a finite-difference
+  // Jacobian of a parameter that acts on other recordings only (a per-acquisition delay, the
+  // initial temperatures of a recording), for which the recording's residual is the base
+  // point's, evaluated just before. Assumed: the batch is called by one thread at a time (the
+  // least-squares solver's; the simulations inside run in parallel).
   ResidualBatch batch(const std::vector<Param>& params, const ModelPoint& base,
                       const std::vector<int>& subset) const {
-    return [this, params, base, subset](const std::vector<Eigen::VectorXd>& pts,
-                                        std::vector<Eigen::VectorXd>* res, std::vector<bool>* ok) {
+    auto memory = std::make_shared<BatchMemory>();
+    memory->per_recording.resize(subset.size());
+    return [this, params, base, subset, memory](const std::vector<Eigen::VectorXd>& pts,
+                                                std::vector<Eigen::VectorXd>* res,
+                                                std::vector<bool>* ok) {
       const int np = static_cast<int>(pts.size()), nr = static_cast<int>(subset.size());
       std::vector<Eigen::VectorXd> parts(np * nr);
       std::vector<char> good(np * nr, 0);
-      parallel_for(np * nr, opt_.threads, [&](int job) {
+      // The key of each (point, recording); where it is known already, or a job of this call
+      // with the same key (-1: none), else it is simulated.
+      std::vector<std::vector<double>> keys(np * nr);
+      std::vector<const BatchMemory::Entry*> known(np * nr, nullptr);
+      std::vector<int> same_as(np * nr, -1);
+      std::vector<int> todo;
+      for (int ip = 0; ip < np; ++ip) {
+        for (int ir = 0; ir < nr; ++ir) {
+          const int job = ip * nr + ir;
+          for (size_t i = 0; i < params.size(); ++i)
+            if (params[i].acts_on(subset[ir])) keys[job].push_back(pts[ip][static_cast<long>(i)]);
+          for (const BatchMemory::Entry& e : memory->per_recording[ir])
+            if (e.key == keys[job]) known[job] = &e;
+          if (known[job]) continue;
+          for (int jp = 0; jp < ip && same_as[job] < 0; ++jp) {
+            const int other = jp * nr + ir;
+            if (!known[other] && same_as[other] < 0 && keys[other] == keys[job])
+              same_as[job] = other;
+          }
+          if (same_as[job] < 0) todo.push_back(job);
+        }
+      }
+      parallel_for(static_cast<long>(todo.size()), opt_.threads, [&](long t) {
+        const int job = todo[static_cast<size_t>(t)];
         const int ip = job / nr, ir = job % nr;
         ModelPoint m = base;
         apply(params, pts[ip], &m);
@@ -490,6 +528,20 @@ class Problem {
         scaled_residual(subset[ir], ev, &parts[job]);
         good[job] = 1;
       });
+      for (int job = 0; job < np * nr; ++job) {
+        if (known[job]) {
+          parts[job] = known[job]->residual;
+          good[job] = known[job]->ok;
+        } else if (same_as[job] >= 0) {
+          parts[job] = parts[same_as[job]];
+          good[job] = good[same_as[job]];
+        }
+      }
+      for (int job : todo) {
+        std::deque<BatchMemory::Entry>& list = memory->per_recording[job % nr];
+        list.push_front({keys[job], parts[job], good[job] != 0});
+        if (list.size() > BatchMemory::kCapacity) list.pop_back();
+      }
       res->assign(np, Eigen::VectorXd());
       ok->assign(np, true);
       for (int ip = 0; ip < np; ++ip) {
@@ -511,6 +563,19 @@ class Problem {
   }
 
  private:
+  // The residuals a batch evaluated last, per recording of its subset, newest first (batch()).
+  struct BatchMemory {
+    // Enough for the accepted point and a rejected trial after it (the solver evaluates its
+    // point, then its Jacobian there).
+    static constexpr size_t kCapacity = 2;
+    struct Entry {
+      std::vector<double> key;  // the values of the parameters that act on the recording
+      Eigen::VectorXd residual;
+      bool ok = false;
+    };
+    std::vector<std::deque<Entry>> per_recording;
+  };
+
   void prepare(const Recording& r) {
     Prepared p;
     p.file = r.name + ".csv";
@@ -927,9 +992,11 @@ std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, c
       apply(shared, ft.x, &m);
     }
     if (!own.empty()) {
+      // The fit on j alone ends with its cost at the point it returns: that is j's held-out
+      // cost (the same simulation, not run again).
       const Fit fo = run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt);
-      if (!fo.ok) continue;
-      apply(own, fo.x, &m);
+      if (fo.ok) out[j] = fo.cost;
+      continue;
     }
     out[j] = costs(pb, m, {}, {Eigen::VectorXd()}, {j})[0];
   }
