@@ -140,7 +140,7 @@ LeastSquaresResult solve_least_squares(const ResidualBatch& residuals, Eigen::Ve
       }
     }
   }
-  if (need_jacobian) jacobian(x, r);
+  if (need_jacobian && opt.covariance) jacobian(x, r);
 
   // Gauss-Newton covariance over the free variables (not on a bound).
   res.at_bound.assign(n, false);
@@ -148,7 +148,7 @@ LeastSquaresResult solve_least_squares(const ResidualBatch& residuals, Eigen::Ve
   for (int i = 0; i < n; ++i) {
     const bool bound = x[i] <= lower[i] || x[i] >= upper[i];
     res.at_bound[i] = bound;
-    if (!bound && J.col(i).squaredNorm() > 0.0) free.push_back(i);
+    if (opt.covariance && !bound && J.col(i).squaredNorm() > 0.0) free.push_back(i);
   }
   res.covariance = Eigen::MatrixXd::Zero(n, n);
   res.sigma = Eigen::VectorXd::Zero(n);

@@ -42,6 +42,9 @@ struct LeastSquaresOptions {
   double cost_tolerance = 1e-7;  // stop when an accepted step lowers the cost by less (rel.)
   double step_tolerance = 1e-6;  // stop when |delta u|_inf is below this
   double initial_lambda = 1e-3;  // [-] Marquardt damping at the start
+  // false: no uncertainty (sigma and covariance zero), which saves the finite-difference
+  // Jacobian at the last accepted point; for a fit of which only the point and cost are used
+  bool covariance = true;
 };
 
 enum class LeastSquaresStatus {

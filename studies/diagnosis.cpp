@@ -754,6 +754,7 @@ struct Fit {
   double cost = std::numeric_limits<double>::infinity();
   std::string status = "failed";
   bool ok = false;
+  bool has_covariance = false;  // sigma and covariance computed (run_fit, with_covariance)
   double bic(long N) const {
     return cost + static_cast<double>(params.size()) * std::log(static_cast<double>(N));
   }
@@ -772,14 +773,19 @@ Eigen::VectorXd vec(const std::vector<Param>& ps, double Param::*field) {
   return v;
 }
 
+// The fit of `params` from x0 over a subset; with its uncertainty unless `covariance` is false
+// (a fit of which only the point and the cost are used: a candidate until it is named
+// (with_covariance), a held-out fit), which saves the Jacobian at its last point.
 Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>& params,
             const Eigen::VectorXd& x0, const std::vector<int>& subset, int iterations,
-            const DiagnosisOptions& opt) {
+            const DiagnosisOptions& opt, bool covariance = true) {
   Fit f;
   f.params = params;
+  f.has_covariance = covariance;
   LeastSquaresOptions lo;
   lo.max_iterations = iterations;
   lo.relative_step = opt.relative_step;
+  lo.covariance = covariance;
   const LeastSquaresResult r =
       solve_least_squares(pb.batch(params, base, subset), x0, vec(params, &Param::lower),
                           vec(params, &Param::upper), vec(params, &Param::scale), lo);
@@ -791,6 +797,19 @@ Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>&
   f.covariance = r.covariance;
   f.cost = r.cost;
   return f;
+}
+
+// A fit of all recordings made without its uncertainty, given it: the Jacobian at its point (the
+// same finite differences from the same residual as the fit's own last one would have been, so
+// the same covariance to the bit).
+void with_covariance(const Problem& pb, const ModelPoint& base, const DiagnosisOptions& opt,
+                     Fit* f) {
+  if (f->has_covariance || !f->ok) return;
+  const Fit c = run_fit(pb, base, f->params, f->x, all_recordings(pb), 0, opt);
+  PAA_CHECK(c.ok && c.cost == f->cost, "diagnosis: the covariance of a fit at a different point");
+  f->sigma = c.sigma;
+  f->covariance = c.covariance;
+  f->has_covariance = true;
 }
 
 // Cost (chi^2) of each point over a subset, in one parallel batch (infinity when failed).
@@ -986,15 +1005,16 @@ std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, c
     };
     ModelPoint m = full;
     if (!shared.empty()) {
-      const Fit ft =
-          run_fit(pb, full, shared, as_vector(x_shared), train, opt.validation_iterations, opt);
+      const Fit ft = run_fit(pb, full, shared, as_vector(x_shared), train,
+                             opt.validation_iterations, opt, false);
       if (!ft.ok) continue;
       apply(shared, ft.x, &m);
     }
     if (!own.empty()) {
       // The fit on j alone ends with its cost at the point it returns: that is j's held-out
       // cost (the same simulation, not run again).
-      const Fit fo = run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt);
+      const Fit fo =
+          run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt, false);
       if (fo.ok) out[j] = fo.cost;
       continue;
     }
@@ -1436,7 +1456,8 @@ class Diagnoser {
       const std::vector<double> c = costs(pb_, nominal_, params, starts, everyone_);
       best = static_cast<size_t>(std::min_element(c.begin(), c.end()) - c.begin());
     }
-    Fit f = run_fit(pb_, nominal_, params, starts[best], everyone_, opt_.max_iterations, opt_);
+    Fit f =
+        run_fit(pb_, nominal_, params, starts[best], everyone_, opt_.max_iterations, opt_, false);
     if (!f.ok) return std::nullopt;
     return f;
   }
@@ -1549,7 +1570,9 @@ class Diagnoser {
     fe.validated = cs.validated;
     fe.heldout_gain = cs.heldout_gain;
     named_on_[id] = {current_, named_};
-    fill_values(pb_, f, &fe);
+    Fit named = f;
+    with_covariance(pb_, nominal_, opt_, &named);
+    fill_values(pb_, named, &fe);
     fe.evidence = fmt::format(
         "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}", finite_cell(cs.delta_bic),
         finite_cell(current_.cost), finite_cell(f.cost), N_,
@@ -1558,7 +1581,7 @@ class Diagnoser {
                       : std::string("; no held-out validation (one recording)"));
     effects_.push_back(fe);
     named_.push_back(id);
-    current_ = f;
+    current_ = named;
     current_windows_ = after;
     return true;
   }

@@ -84,6 +84,53 @@ TEST(LeastSquares, CovarianceOfALinearProblemIsExact) {
   EXPECT_NEAR(res.covariance(1, 1), cov(1, 1), 1e-6 * cov(1, 1));
 }
 
+TEST(LeastSquares, WithoutCovarianceTheSamePointForOneJacobianLess) {
+  // covariance = false skips only the Jacobian at the last accepted point: the same path, point
+  // and cost to the bit, n evaluations fewer where the fit ends on an accepted step, no
+  // uncertainty; a zero-iteration solve from that point gives the full solve's covariance again
+  // (how the diagnosis adds it to a candidate it names).
+  const ExpData d;
+  auto exp_fit =
+      batch_of([&](const Eigen::VectorXd& x, Eigen::VectorXd* r) { return d.residual(x, r); });
+  Eigen::MatrixXd A(4, 2);
+  A << 1, 0, 1, 1, 1, 2, 1, 3;
+  const Eigen::Vector4d b(1.0, 2.9, 5.2, 6.8);
+  auto line_fit = batch_of([&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+    *r = A * x - b;
+    return true;
+  });
+  struct Case {
+    ResidualBatch f;
+    Eigen::VectorXd x0, lo, hi;
+  };
+  const std::vector<Case> cases{{exp_fit, Eigen::Vector3d(1.0, 0.5, 0.0),
+                                 Eigen::Vector3d(0.0, 0.0, -5.0), Eigen::Vector3d(10.0, 10.0, 5.0)},
+                                {line_fit, Eigen::Vector2d(0.0, 0.0),
+                                 Eigen::Vector2d(-100.0, -100.0), Eigen::Vector2d(100.0, 100.0)}};
+  long saved = 0;
+  for (const Case& c : cases) {
+    const Eigen::VectorXd scale = Eigen::VectorXd::Ones(c.x0.size());
+    const LeastSquaresResult full = solve_least_squares(c.f, c.x0, c.lo, c.hi, scale);
+    LeastSquaresOptions opt;
+    opt.covariance = false;
+    const LeastSquaresResult bare = solve_least_squares(c.f, c.x0, c.lo, c.hi, scale, opt);
+    ASSERT_EQ(full.status, LeastSquaresStatus::kConverged);
+    EXPECT_EQ(bare.status, full.status);
+    EXPECT_EQ(bare.x, full.x);
+    EXPECT_EQ(bare.cost, full.cost);
+    EXPECT_TRUE(bare.evaluations == full.evaluations ||
+                bare.evaluations == full.evaluations - c.x0.size());
+    saved += full.evaluations - bare.evaluations;
+    EXPECT_EQ(bare.sigma.squaredNorm(), 0.0);
+    LeastSquaresOptions none;
+    none.max_iterations = 0;
+    const LeastSquaresResult later = solve_least_squares(c.f, bare.x, c.lo, c.hi, scale, none);
+    EXPECT_EQ(later.cost, full.cost);
+    EXPECT_EQ(later.covariance, full.covariance);
+  }
+  EXPECT_GT(saved, 0);  // at least one of the two ends on an accepted step
+}
+
 TEST(LeastSquares, StopsOnAnActiveBound) {
   // Minimum at x = (3, -1) outside the box x1 >= 0: the solution is (3, 0), flagged at bound.
   auto f = batch_of([](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
