@@ -945,8 +945,13 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
   }
   std::vector<double> out;
   for (const Param& dp : delay_params) {
-    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
-    for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) {
+    // The grid as the scan steps it (d += 0.5 ms, the same doubles), each delay's cost
+    // computed on its own (in parallel, each sum in its fixed order), the first smallest kept.
+    std::vector<double> grid;
+    for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) grid.push_back(d);
+    std::vector<double> grid_cost(grid.size(), 0.0);
+    parallel_for(static_cast<long>(grid.size()), threads, [&](long g) {
+      const double d = grid[static_cast<size_t>(g)];
       double cost = 0.0;
       for (int k = 0; k < pb.size(); ++k) {
         if (dense[k].empty() || !dp.acts_on(k)) continue;
@@ -967,9 +972,13 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
           }
         }
       }
-      if (cost < best_cost) {
-        best_cost = cost;
-        best = d;
+      grid_cost[static_cast<size_t>(g)] = cost;
+    });
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (size_t g = 0; g < grid.size(); ++g) {
+      if (grid_cost[g] < best_cost) {
+        best_cost = grid_cost[g];
+        best = grid[g];
       }
     }
     out.push_back(best);
@@ -1632,12 +1641,14 @@ class Diagnoser {
         params.push_back(current_.params[i]);
         xs.push_back(current_.x[static_cast<long>(i)]);
       }
-      const Fit without =
+      // (its uncertainty is added only when it replaces the current model)
+      Fit without =
           run_fit(pb_, nominal_, params, Eigen::Map<const Eigen::VectorXd>(xs.data(), xs.size()),
-                  everyone_, opt_.max_iterations, opt_);
+                  everyone_, opt_.max_iterations, opt_, false);
       const double worse = without.ok ? without.bic(N_) - current_.bic(N_) : 1e300;
       log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
       if (without.ok && worse < opt_.significance) {
+        with_covariance(pb_, nominal_, opt_, &without);
         current_ = without;
         effects_.erase(effects_.begin() + static_cast<long>(e));
         named_.erase(named_.begin() + static_cast<long>(e));
