@@ -19,6 +19,9 @@ TrajectoryRecorder::TrajectoryRecorder(Trajectory* trajectory, const Model& mode
   if (trajectory_) {
     trajectory_->samples.clear();
     trajectory_->switch_times.clear();
+    // One sample per listed time and the start's: reserved, so that a long list (a recording's
+    // rows) is not copied as the vector grows.
+    if (!grid_) trajectory_->samples.reserve(list_.size() + 1);
   }
 }
 
