@@ -103,7 +103,21 @@ double interpolate_linear(const std::vector<double>& t, const std::vector<double
   if (i >= t.size() - 1 || t[i] > at) {
     i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin()) - 1;
   } else {
-    while (i + 1 < t.size() - 1 && t[i + 1] <= at) ++i;
+    // Forward from the hint to the last i <= size - 2 with t[i] <= at: galloping (1, 2, 4, ...
+    // rows) to a bracket, then a binary search in it; the same i as a row-by-row walk, in
+    // O(log) steps when the table is much denser than the times read (a dense trajectory read at
+    // a recording's rows).
+    const size_t last = t.size() - 1;
+    size_t hi = i + 1, step = 1;
+    while (hi < last && t[hi] <= at) {
+      i = hi;
+      hi = std::min(last, hi + step);
+      step *= 2;
+    }
+    i = static_cast<size_t>(std::upper_bound(t.begin() + static_cast<long>(i),
+                                             t.begin() + static_cast<long>(hi), at) -
+                            t.begin()) -
+        1;
   }
   if (hint) *hint = i;
   const double w = (at - t[i]) / (t[i + 1] - t[i]);

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/config.h"
 #include "core/model.h"
@@ -15,6 +17,42 @@
 
 namespace paa {
 namespace {
+
+// interpolate_linear with a hint finds the interval a row-by-row walk from the hint finds (its
+// forward search gallops): checked on a dense uneven table with repeated times, read at sparse,
+// dense and repeated times, against the walk written out here.
+TEST(InterpolateLinear, HintedSearchFindsTheIntervalOfARowByRowWalk) {
+  std::vector<double> t, x;
+  double tk = 0.0;
+  for (int i = 0; i < 5000; ++i) {
+    t.push_back(tk);
+    x.push_back(std::sin(0.01 * i) + 1e-3 * i);
+    if (i % 97 != 0) tk += 1e-3 * (1.0 + 0.5 * std::sin(0.37 * i));  // every 97th: a repeat
+  }
+  auto walked = [&](double at, size_t* hint) {
+    if (at <= t.front()) return x.front();
+    if (at >= t.back()) return x.back();
+    size_t i = *hint;
+    if (i >= t.size() - 1 || t[i] > at) {
+      i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin()) - 1;
+    } else {
+      while (i + 1 < t.size() - 1 && t[i + 1] <= at) ++i;
+    }
+    *hint = i;
+    const double w = (at - t[i]) / (t[i + 1] - t[i]);
+    return x[i] + w * (x[i + 1] - x[i]);
+  };
+  for (double spacing : {7.3e-5, 1e-3, 0.0213, 0.5}) {
+    size_t hint = 0, hint_walked = 0;
+    for (double at = -0.01; at < t.back() + 0.02; at += spacing) {
+      for (int repeat = 0; repeat < 2; ++repeat) {
+        const double v = interpolate_linear(t, x, at, &hint);
+        EXPECT_EQ(v, walked(at, &hint_walked)) << at;
+        EXPECT_EQ(hint, hint_walked) << at;
+      }
+    }
+  }
+}
 
 TEST(FirstOrderLag, IsExactForARamp) {
   const double tau = 0.05;
