@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -474,14 +476,50 @@ class Problem {
   }
 
   // Batch residuals over a subset of recordings, in parallel over (point, recording).
+  //
+  // A recording's residual depends only on the values of the parameters that act on it
+  // (Param::acts_on) at the batch's one base model: a (point, recording) whose values of those
+  // equal those of a pair evaluated before (in this call or in one of the batch's recent calls)
+  // takes that residual instead of simulating again. The simulation is deterministic, so the
+  // residual is the same to the bit; what it saves is every column of a finite-difference
+  // Jacobian of a parameter that acts on other recordings only (a per-acquisition delay, the
+  // initial temperatures of a recording), for which the recording's residual is the base
+  // point's, evaluated just before. Assumed: the batch is called by one thread at a time (the
+  // least-squares solver's; the simulations inside run in parallel).
   ResidualBatch batch(const std::vector<Param>& params, const ModelPoint& base,
                       const std::vector<int>& subset) const {
-    return [this, params, base, subset](const std::vector<Eigen::VectorXd>& pts,
-                                        std::vector<Eigen::VectorXd>* res, std::vector<bool>* ok) {
+    auto memory = std::make_shared<BatchMemory>();
+    memory->per_recording.resize(subset.size());
+    return [this, params, base, subset, memory](const std::vector<Eigen::VectorXd>& pts,
+                                                std::vector<Eigen::VectorXd>* res,
+                                                std::vector<bool>* ok) {
       const int np = static_cast<int>(pts.size()), nr = static_cast<int>(subset.size());
       std::vector<Eigen::VectorXd> parts(np * nr);
       std::vector<char> good(np * nr, 0);
-      parallel_for(np * nr, opt_.threads, [&](int job) {
+      // The key of each (point, recording); where it is known already, or a job of this call
+      // with the same key (-1: none), else it is simulated.
+      std::vector<std::vector<double>> keys(np * nr);
+      std::vector<const BatchMemory::Entry*> known(np * nr, nullptr);
+      std::vector<int> same_as(np * nr, -1);
+      std::vector<int> todo;
+      for (int ip = 0; ip < np; ++ip) {
+        for (int ir = 0; ir < nr; ++ir) {
+          const int job = ip * nr + ir;
+          for (size_t i = 0; i < params.size(); ++i)
+            if (params[i].acts_on(subset[ir])) keys[job].push_back(pts[ip][static_cast<long>(i)]);
+          for (const BatchMemory::Entry& e : memory->per_recording[ir])
+            if (e.key == keys[job]) known[job] = &e;
+          if (known[job]) continue;
+          for (int jp = 0; jp < ip && same_as[job] < 0; ++jp) {
+            const int other = jp * nr + ir;
+            if (!known[other] && same_as[other] < 0 && keys[other] == keys[job])
+              same_as[job] = other;
+          }
+          if (same_as[job] < 0) todo.push_back(job);
+        }
+      }
+      parallel_for(static_cast<long>(todo.size()), opt_.threads, [&](long t) {
+        const int job = todo[static_cast<size_t>(t)];
         const int ip = job / nr, ir = job % nr;
         ModelPoint m = base;
         apply(params, pts[ip], &m);
@@ -490,6 +528,20 @@ class Problem {
         scaled_residual(subset[ir], ev, &parts[job]);
         good[job] = 1;
       });
+      for (int job = 0; job < np * nr; ++job) {
+        if (known[job]) {
+          parts[job] = known[job]->residual;
+          good[job] = known[job]->ok;
+        } else if (same_as[job] >= 0) {
+          parts[job] = parts[same_as[job]];
+          good[job] = good[same_as[job]];
+        }
+      }
+      for (int job : todo) {
+        std::deque<BatchMemory::Entry>& list = memory->per_recording[job % nr];
+        list.push_front({keys[job], parts[job], good[job] != 0});
+        if (list.size() > BatchMemory::kCapacity) list.pop_back();
+      }
       res->assign(np, Eigen::VectorXd());
       ok->assign(np, true);
       for (int ip = 0; ip < np; ++ip) {
@@ -511,6 +563,19 @@ class Problem {
   }
 
  private:
+  // The residuals a batch evaluated last, per recording of its subset, newest first (batch()).
+  struct BatchMemory {
+    // Enough for the accepted point and a rejected trial after it (the solver evaluates its
+    // point, then its Jacobian there).
+    static constexpr size_t kCapacity = 2;
+    struct Entry {
+      std::vector<double> key;  // the values of the parameters that act on the recording
+      Eigen::VectorXd residual;
+      bool ok = false;
+    };
+    std::vector<std::deque<Entry>> per_recording;
+  };
+
   void prepare(const Recording& r) {
     Prepared p;
     p.file = r.name + ".csv";
@@ -689,6 +754,7 @@ struct Fit {
   double cost = std::numeric_limits<double>::infinity();
   std::string status = "failed";
   bool ok = false;
+  bool has_covariance = false;  // sigma and covariance computed (run_fit, with_covariance)
   double bic(long N) const {
     return cost + static_cast<double>(params.size()) * std::log(static_cast<double>(N));
   }
@@ -707,14 +773,19 @@ Eigen::VectorXd vec(const std::vector<Param>& ps, double Param::*field) {
   return v;
 }
 
+// The fit of `params` from x0 over a subset; with its uncertainty unless `covariance` is false
+// (a fit of which only the point and the cost are used: a candidate until it is named
+// (with_covariance), a held-out fit), which saves the Jacobian at its last point.
 Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>& params,
             const Eigen::VectorXd& x0, const std::vector<int>& subset, int iterations,
-            const DiagnosisOptions& opt) {
+            const DiagnosisOptions& opt, bool covariance = true) {
   Fit f;
   f.params = params;
+  f.has_covariance = covariance;
   LeastSquaresOptions lo;
   lo.max_iterations = iterations;
   lo.relative_step = opt.relative_step;
+  lo.covariance = covariance;
   const LeastSquaresResult r =
       solve_least_squares(pb.batch(params, base, subset), x0, vec(params, &Param::lower),
                           vec(params, &Param::upper), vec(params, &Param::scale), lo);
@@ -726,6 +797,19 @@ Fit run_fit(const Problem& pb, const ModelPoint& base, const std::vector<Param>&
   f.covariance = r.covariance;
   f.cost = r.cost;
   return f;
+}
+
+// A fit of all recordings made without its uncertainty, given it: the Jacobian at its point (the
+// same finite differences from the same residual as the fit's own last one would have been, so
+// the same covariance to the bit).
+void with_covariance(const Problem& pb, const ModelPoint& base, const DiagnosisOptions& opt,
+                     Fit* f) {
+  if (f->has_covariance || !f->ok) return;
+  const Fit c = run_fit(pb, base, f->params, f->x, all_recordings(pb), 0, opt);
+  PAA_CHECK(c.ok && c.cost == f->cost, "diagnosis: the covariance of a fit at a different point");
+  f->sigma = c.sigma;
+  f->covariance = c.covariance;
+  f->has_covariance = true;
 }
 
 // Cost (chi^2) of each point over a subset, in one parallel batch (infinity when failed).
@@ -861,8 +945,13 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
   }
   std::vector<double> out;
   for (const Param& dp : delay_params) {
-    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
-    for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) {
+    // The grid as the scan steps it (d += 0.5 ms, the same doubles), each delay's cost
+    // computed on its own (in parallel, each sum in its fixed order), the first smallest kept.
+    std::vector<double> grid;
+    for (double d = 0.0; d <= dp.upper + 1e-12; d += 5e-4) grid.push_back(d);
+    std::vector<double> grid_cost(grid.size(), 0.0);
+    parallel_for(static_cast<long>(grid.size()), threads, [&](long g) {
+      const double d = grid[static_cast<size_t>(g)];
       double cost = 0.0;
       for (int k = 0; k < pb.size(); ++k) {
         if (dense[k].empty() || !dp.acts_on(k)) continue;
@@ -883,9 +972,13 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
           }
         }
       }
-      if (cost < best_cost) {
-        best_cost = cost;
-        best = d;
+      grid_cost[static_cast<size_t>(g)] = cost;
+    });
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (size_t g = 0; g < grid.size(); ++g) {
+      if (grid_cost[g] < best_cost) {
+        best_cost = grid_cost[g];
+        best = grid[g];
       }
     }
     out.push_back(best);
@@ -921,15 +1014,18 @@ std::vector<double> heldout_cost(const Problem& pb, const ModelPoint& nominal, c
     };
     ModelPoint m = full;
     if (!shared.empty()) {
-      const Fit ft =
-          run_fit(pb, full, shared, as_vector(x_shared), train, opt.validation_iterations, opt);
+      const Fit ft = run_fit(pb, full, shared, as_vector(x_shared), train,
+                             opt.validation_iterations, opt, false);
       if (!ft.ok) continue;
       apply(shared, ft.x, &m);
     }
     if (!own.empty()) {
-      const Fit fo = run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt);
-      if (!fo.ok) continue;
-      apply(own, fo.x, &m);
+      // The fit on j alone ends with its cost at the point it returns: that is j's held-out
+      // cost (the same simulation, not run again).
+      const Fit fo =
+          run_fit(pb, m, own, as_vector(x_own), {j}, opt.validation_iterations, opt, false);
+      if (fo.ok) out[j] = fo.cost;
+      continue;
     }
     out[j] = costs(pb, m, {}, {Eigen::VectorXd()}, {j})[0];
   }
@@ -1369,7 +1465,8 @@ class Diagnoser {
       const std::vector<double> c = costs(pb_, nominal_, params, starts, everyone_);
       best = static_cast<size_t>(std::min_element(c.begin(), c.end()) - c.begin());
     }
-    Fit f = run_fit(pb_, nominal_, params, starts[best], everyone_, opt_.max_iterations, opt_);
+    Fit f =
+        run_fit(pb_, nominal_, params, starts[best], everyone_, opt_.max_iterations, opt_, false);
     if (!f.ok) return std::nullopt;
     return f;
   }
@@ -1482,7 +1579,9 @@ class Diagnoser {
     fe.validated = cs.validated;
     fe.heldout_gain = cs.heldout_gain;
     named_on_[id] = {current_, named_};
-    fill_values(pb_, f, &fe);
+    Fit named = f;
+    with_covariance(pb_, nominal_, opt_, &named);
+    fill_values(pb_, named, &fe);
     fe.evidence = fmt::format(
         "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}", finite_cell(cs.delta_bic),
         finite_cell(current_.cost), finite_cell(f.cost), N_,
@@ -1491,7 +1590,7 @@ class Diagnoser {
                       : std::string("; no held-out validation (one recording)"));
     effects_.push_back(fe);
     named_.push_back(id);
-    current_ = f;
+    current_ = named;
     current_windows_ = after;
     return true;
   }
@@ -1547,9 +1646,10 @@ class Diagnoser {
         params.push_back(current_.params[i]);
         xs.push_back(current_.x[static_cast<long>(i)]);
       }
-      const Fit without =
+      // (its uncertainty is added only when it replaces the current model)
+      Fit without =
           run_fit(pb_, nominal_, params, Eigen::Map<const Eigen::VectorXd>(xs.data(), xs.size()),
-                  everyone_, opt_.max_iterations, opt_);
+                  everyone_, opt_.max_iterations, opt_, false);
       const double worse = without.ok ? without.bic(N_) - current_.bic(N_) : 1e300;
       log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
       std::optional<Located> left;  // the located mismatch without it (when the BIC keeps it)
@@ -1564,6 +1664,7 @@ class Diagnoser {
       const bool practical = left && left->mismatch - current_windows_.mismatch >= smallest_window_;
       if (without.ok && (worse < opt_.significance || !practical)) {
         current_windows_ = left ? *left : decisive_windows(without);
+        with_covariance(pb_, nominal_, opt_, &without);
         current_ = without;
         effects_.erase(effects_.begin() + static_cast<long>(e));
         named_.erase(named_.begin() + static_cast<long>(e));
