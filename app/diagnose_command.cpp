@@ -4,7 +4,7 @@
 // The flags and the candidate ids are checked before the recordings are read; the recordings
 // (core/recording.h: strict reading and the toml-against-csv consistency checks) before any fit;
 // a diagnosis estimated above 30 min needs --force (work_estimate.h); the output folder is
-// locked before the work and written all at once at the end (studies/output_folder.h), so a
+// locked before the work and written all at once at the end (app/output_folder.h), so a
 // smaller set diagnosed into the folder of a larger one leaves no plots of the old recordings.
 #include <algorithm>
 #include <chrono>
@@ -12,13 +12,12 @@
 #include <memory>
 #include <sstream>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/diagnosis_report.h"
+#include "app/output_folder.h"
 #include "core/recording.h"
 #include "core/timer.h"
-#include "studies/cli_checks.h"
-#include "studies/io.h"
-#include "studies/output_folder.h"
 #include "studies/work_estimate.h"
 
 namespace paa {

@@ -5,11 +5,11 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/diagnosis_fdr_report.h"
+#include "app/output_folder.h"
 #include "app/terminal_context.h"
-#include "studies/cli_checks.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "core/config.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 
 namespace paa {

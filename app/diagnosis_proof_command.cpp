@@ -2,18 +2,18 @@
 // [--threads N]` (studies/diagnosis_proof.h): the set names checked, the output folder locked
 // before any work, the recordings handed over through the set folders (written and read back
 // by core/recording.h), the proof run with progress on the terminal, its files
-// (app/diagnosis_proof_report.h) staged and moved in together (studies/output_folder.h): a
+// (app/diagnosis_proof_report.h) staged and moved in together (app/output_folder.h): a
 // proof that fails half-way leaves the old one whole.
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/diagnosis_proof_report.h"
+#include "app/output_folder.h"
 #include "app/terminal_context.h"
 #include "core/recording.h"
-#include "studies/cli_checks.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 namespace {

@@ -6,10 +6,11 @@
 #include <cmath>
 
 #include "app/diagnosis_report.h"
+#include "app/io.h"
 #include "core/config.h"
 #include "core/effects.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 
 namespace paa {

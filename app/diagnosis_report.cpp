@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "app/diagnosis_plots.h"
+#include "app/io.h"
+#include "app/plots.h"
 #include "core/effects.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {
@@ -337,7 +338,8 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
       if (tr.recording == rec) traces.push_back(&tr);
     if (traces.empty()) continue;
     // Output names come from the recording's name, which came from someone's stand: made plain
-    // (io.h safe_file_stem) so that no name reaches gnuplot or the file system as anything else.
+    // (core/text.h safe_file_stem) so that no name reaches gnuplot or the file system as anything
+    // else.
     std::string stem = safe_file_stem(stem_of(rec));
     for (int k = 2; !stems.insert(stem).second; ++k)
       stem = safe_file_stem(stem_of(rec)) + "_" + std::to_string(k);

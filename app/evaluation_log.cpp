@@ -11,11 +11,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "app/io.h"
 #include "core/check.h"
 #include "core/distributed.h"
 #include "core/input_error.h"
 #include "core/text.h"
-#include "studies/io.h"
 
 namespace paa {
 namespace {

@@ -5,7 +5,7 @@
 // Contract:
 // - While a run goes, the log is DIR/evaluations.partial.csv beside its key
 //   DIR/evaluations.partial.key (studies/optimize.h optimize_log_key). They are the only files
-//   of the output folder that change before its commit (studies/output_folder.h: the folder's
+//   of the output folder that change before its commit (app/output_folder.h: the folder's
 //   lock guards them; a run that is killed or fails leaves them). finish(), after the commit,
 //   renames the log to DIR/evaluations.csv and removes the key.
 // - One CSV line per evaluation, in the order they were made (one optimisation run at a time):

@@ -5,12 +5,12 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/force_ref_scan_report.h"
+#include "app/output_folder.h"
 #include "app/terminal_context.h"
-#include "studies/cli_checks.h"
 #include "studies/force_ref_scan.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 namespace {

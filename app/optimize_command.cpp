@@ -13,17 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/evaluation_log.h"
+#include "app/io.h"
 #include "app/optimize_report.h"
+#include "app/output_folder.h"
 #include "app/terminal_context.h"
 #include "core/distributed.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
-#include "studies/cli_checks.h"
-#include "studies/io.h"
 #include "studies/optimize.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 

@@ -3,11 +3,11 @@
 // (app/optimize_report.h) and the exit code, as a function so that tests run it
 // in-process.
 //
-// Contract: optimize_command() returns the process exit code (studies/cli_checks.h ExitCode):
+// Contract: optimize_command() returns the process exit code (studies/exit_code.h ExitCode):
 // 0 done; 3 the problem is infeasible before optimising (a message on stderr names the limit
 // and by how much, nothing is written) or no design kept every limit (report written, no
 // design.toml). The output folder is locked before the work and written all at once at the end
-// (studies/output_folder.h) except the evaluation log (app/evaluation_log.h:
+// (app/output_folder.h) except the evaluation log (app/evaluation_log.h:
 // evaluations.partial.csv, appended to as the run goes, evaluations.csv after the commit). A
 // rerun on a folder that holds the log of an interrupted run of the same problem resumes from
 // it (the same result bit for bit, the logged evaluations not simulated again); the log of

@@ -7,12 +7,13 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/io.h"
 #include "app/optimize_report_robust.h"
+#include "app/plots.h"
 #include "core/check.h"
 #include "core/config.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

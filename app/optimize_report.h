@@ -47,7 +47,7 @@ struct OptimizeWriteOptions {
   bool plots = true;
 };
 // Writes the files above into `dir` (an existing folder; the command line's staging copy,
-// studies/output_folder.h); returns the messages of the plots not made (gnuplot).
+// app/output_folder.h); returns the messages of the plots not made (gnuplot).
 std::vector<std::string> write_optimize(const OptimizeResult& result, const std::string& dir,
                                         const OptimizeWriteOptions& options);
 

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "core/parameters.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 
 namespace paa {

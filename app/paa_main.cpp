@@ -4,17 +4,17 @@
 #include <new>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "core/distributed.h"
 #include "core/version.h"
-#include "studies/cli_checks.h"
-#include "studies/output_folder.h"
 
 int main(int argc, char** argv) {
   // MPI runs (paa sweep and paa optimize under mpirun): initialised for the whole process,
   // finalised on exit; nothing without MPI (core/distributed.h).
   paa::ProcessSession session(&argc, &argv);
-  // Who holds an output folder's lock (studies/output_folder.h): this command line.
+  // Who holds an output folder's lock (app/output_folder.h): this command line.
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   paa::set_run_description(command_line);

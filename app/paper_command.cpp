@@ -1,16 +1,16 @@
 // paper_command.cpp: `paa paper [--out DIR] [--rtol X] [--points N] [--no-cross-check]
 // [--no-plots]` (studies/paper.h): the flags checked, the output folder locked before any work,
 // the tests run with progress on the terminal, the files (app/paper_report.h) written all at
-// once (studies/output_folder.h), the summary on stdout, exit code 2 when a simulation failed.
+// once (app/output_folder.h), the summary on stdout, exit code 2 when a simulation failed.
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/paper_report.h"
 #include "app/terminal_context.h"
-#include "studies/cli_checks.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 namespace {
@@ -23,7 +23,7 @@ struct PaperArgs {
 
 int paper_command(const PaperArgs& a) {
   check_paper_spec(a.spec);
-  // Locked before any work, written all at once at the end (studies/output_folder.h).
+  // Locked before any work, written all at once at the end (app/output_folder.h).
   OutputFolder folder(a.out_dir, "paper");
   TerminalContext terminal(1);
   const PaperResult result = run_paper(a.spec, terminal.context());

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/io.h"
+#include "app/plots.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

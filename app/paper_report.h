@@ -1,6 +1,6 @@
 // paper_report.h: what is written of the paper's experiments (studies/paper.h PaperResult):
 // in DIR, NAME.csv per test (timeseries_csv, the fast run's trajectory), figN_time.png,
-// figN_loops.png, figN_pressures.png per figure (studies/plots.h), figures.md (the table, the
+// figN_loops.png, figN_pressures.png per figure (app/plots.h), figures.md (the table, the
 // cross-check, what the paper states beside what we ran, how MODEL.md 7 was read) and
 // figures.json ("paa-paper/1", the same numbers). SI units in the files. Every number comes
 // from the PaperResult.

@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/diagnosis_plots.h"
+#include "app/output_folder.h"
 #include "app/replay_report.h"
 #include "core/config.h"
 #include "core/recording.h"
 #include "core/text.h"
-#include "studies/cli_checks.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 

@@ -6,10 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/diagnosis_plots.h"
+#include "app/io.h"
+#include "app/plots.h"
 #include "core/config.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

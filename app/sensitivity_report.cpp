@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/io.h"
+#include "app/plots.h"
 #include "core/parameters.h"
+#include "core/tables.h"
 #include "core/text.h"
 #include "studies/display_units.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

@@ -8,17 +8,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
+#include "app/plots.h"
 #include "app/simulate_speeds_report.h"
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/relay_controller.h"
 #include "core/text.h"
 #include "core/timer.h"
-#include "studies/cli_checks.h"
-#include "studies/io.h"
-#include "studies/output_folder.h"
-#include "studies/plots.h"
 #include "studies/simulate_speeds.h"
 #include "studies/summary.h"
 
@@ -104,7 +103,7 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   for (const std::string& w : setup.config.warnings)
     std::cerr << "paa simulate: warning: " << w << "\n";
   // The output folder is locked (or refused) before any work; nothing in it changes until the
-  // whole run is staged (studies/output_folder.h).
+  // whole run is staged (app/output_folder.h).
   OutputFolder folder(args.out_dir, "simulate");
 
   const SimulateRun run = run_simulate_job(setup, args.points);

@@ -23,7 +23,7 @@
 // Errors: a bad CONFIG (or an inconsistent flag) throws InputError naming the file / flag and
 // the rule, before anything is written (paa prints "paa: error: ..." and exits 1); a folder in
 // use by another run is refused (OutputFolderError) before any work. Nothing in DIR changes
-// until the whole run is staged (studies/output_folder.h): a run that fails half-way (a full
+// until the whole run is staged (app/output_folder.h): a run that fails half-way (a full
 // disk: an error naming the file) leaves the folder as it was. A failed simulation (status
 // integrator_failure, too_many_switches, non_physical, work_budget_exceeded) writes
 // summary.json with its status and message only (the series and plots of an earlier run in

@@ -3,9 +3,10 @@
 
 #include <fmt/format.h>
 
+#include "app/io.h"
 #include "core/simulate.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 
 namespace paa {

@@ -1,14 +1,14 @@
 // study_command.h: the steps every study command takes once its spec is read (app/*_command.cpp):
 // the spec's warnings on stderr, the size check before work, the output folder locked
-// (studies/output_folder.h), the job run with progress on the terminal (app/terminal_context.h),
+// (app/output_folder.h), the job run with progress on the terminal (app/terminal_context.h),
 // its files written into the staging folder and moved in together.
 #pragma once
 
 #include <cstdio>
 #include <string>
 
+#include "app/output_folder.h"
 #include "app/terminal_context.h"
-#include "studies/output_folder.h"
 
 namespace paa {
 

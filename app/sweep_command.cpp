@@ -10,15 +10,15 @@
 #include <mutex>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
+#include "app/io.h"
+#include "app/sweep_parts.h"
 #include "app/sweep_report.h"
 #include "core/distributed.h"
 #include "core/parallel.h"
-#include "studies/cli_checks.h"
-#include "studies/io.h"
 #include "studies/study_file.h"
 #include "studies/sweep.h"
-#include "studies/sweep_parts.h"
 #include "studies/work_estimate.h"
 
 namespace paa {

@@ -10,14 +10,15 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/io.h"
+#include "app/plots.h"
 #include "core/distributed.h"
 #include "core/parallel.h"
 #include "core/parameters.h"
+#include "core/tables.h"
 #include "core/text.h"
 #include "core/timer.h"
 #include "studies/display_units.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {
@@ -38,7 +39,7 @@ std::vector<std::string> cells_of(const std::string& line) {
   return cells;
 }
 
-// A figure or parameter cell of a validated row (sweep_parts.h: empty or a finite number).
+// A figure or parameter cell of a validated row (studies/sweep_part.h: empty or a finite number).
 double cell_value(const std::string& cell) {
   const std::optional<double> v = parse_finite_number(cell);
   if (!v) throw std::logic_error("sweep: a cell that validation should have refused");

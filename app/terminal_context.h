@@ -1,5 +1,5 @@
 // terminal_context.h: the command line's side of a job's JobContext (studies/job_context.h):
-// progress as one terminal progress line per stage (studies/io.h Progress) and log lines on
+// progress as one terminal progress line per stage (app/io.h Progress) and log lines on
 // stderr.
 //
 // Contract: a stage's line starts at its first report and ends (Progress::finish) when another
@@ -12,7 +12,7 @@
 #include <mutex>
 #include <string>
 
-#include "studies/io.h"
+#include "app/io.h"
 #include "studies/job_context.h"
 
 namespace paa {

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/study_command.h"
 #include "app/thresholds_report.h"
-#include "studies/cli_checks.h"
 #include "studies/thresholds.h"
 
 namespace paa {

@@ -6,10 +6,11 @@
 
 #include <algorithm>
 
+#include "app/io.h"
+#include "app/plots.h"
+#include "core/tables.h"
 #include "core/text.h"
 #include "optim/design_problem.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

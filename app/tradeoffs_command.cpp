@@ -8,13 +8,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/study_command.h"
 #include "app/tradeoffs_report.h"
 #include "core/distributed.h"
 #include "core/input_error.h"
 #include "core/text.h"
-#include "studies/cli_checks.h"
 #include "studies/optimize.h"
 
 namespace paa {

@@ -5,10 +5,11 @@
 
 #include <filesystem>
 
+#include "app/io.h"
+#include "app/plots.h"
 #include "app/tradeoffs_report.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {

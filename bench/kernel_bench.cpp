@@ -36,10 +36,11 @@
 #include <thread>
 #include <vector>
 
+#include "app/io.h"
 #include "core/model.h"
 #include "core/simulate.h"
+#include "core/tables.h"
 #include "core/timer.h"
-#include "studies/io.h"
 #include "tests/reference_problems.h"
 
 namespace {

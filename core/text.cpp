@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -213,6 +214,17 @@ std::vector<double> parse_start_stop_count(const std::string& text, const std::s
   for (long i = 0; i < count; ++i)
     values.push_back(count == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / (count - 1));
   return values;
+}
+
+std::string safe_file_stem(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
+    out += keep ? c : '_';
+  }
+  if (out.empty() || out[0] == '.' || out[0] == '-') out.insert(out.begin(), '_');
+  return out;
 }
 
 }  // namespace paa

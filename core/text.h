@@ -64,4 +64,9 @@ std::string text_hash(std::string_view text);
 // 1). Throws InputError "<flag> <text>: <rule>" (e.g. "--speeds 5:1:3: STOP must be >= START").
 std::vector<double> parse_start_stop_count(const std::string& text, const std::string& flag);
 
+// A file name made from a name that came from data (a recording's stem): every character but
+// letters, digits and "._+-" becomes '_', a leading '.' or '-' too, so that output files named
+// after it are plain names. Empty input gives "_".
+std::string safe_file_stem(const std::string& name);
+
 }  // namespace paa

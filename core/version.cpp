@@ -1,5 +1,9 @@
 #include "core/version.h"
 
+#include <fstream>
+
+#include "core/text.h"
+
 namespace paa {
 
 std::string version_number() { return PAA_VERSION; }
@@ -11,6 +15,19 @@ std::string build_type() {
 
 std::string version_line() {
   return "paa " + version_number() + " (commit " + build_commit() + ", " + build_type() + " build)";
+}
+
+const std::string& program_hash() {
+  static const std::string hash = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string("unknown");
+    Fnv64 f;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0)
+      f.add(buf, static_cast<size_t>(in.gcount()));
+    return f.hex();
+  }();
+  return hash;
 }
 
 }  // namespace paa

@@ -15,4 +15,8 @@ std::string version_number();  // "0.1.0"
 std::string build_type();      // "Release", "RelWithDebInfo", ... ("unspecified" when none)
 std::string version_line();
 
+// The FNV-1a hash of the running program's bytes (/proc/self/exe, read once; "unknown" where
+// it cannot be read): a resume key with it refuses the state of any other build.
+const std::string& program_hash();
+
 }  // namespace paa

@@ -1,5 +1,5 @@
 // chunk_fuzz.cpp: libFuzzer target for the reader of a sweep's part files
-// (studies/sweep_parts.h check_part, split_csv_line). Any input must get a verdict, never a
+// (studies/sweep_part.h check_part, split_csv_line). Any input must get a verdict, never a
 // crash; an accepted part has exactly the expected rows, each as wide as the header, with the
 // chunk's own point numbers and inputs.
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "studies/sweep_parts.h"
+#include "studies/sweep_part.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -11,7 +11,7 @@
 #include "core/config.h"
 #include "core/text.h"
 #include "core/timer.h"
-#include "studies/io.h"
+#include "core/version.h"
 #include "studies/work_estimate.h"
 
 namespace paa {

@@ -153,7 +153,7 @@ struct OptimizeResult {
 OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context);
 
 // The resume key of the evaluation log (issue 12 item 6): the Fnv64 of the log format, the
-// program (studies/io.h program_hash: another build is another key), the problem as TOML
+// program (core/version.h program_hash: another build is another key), the problem as TOML
 // (design_problem_toml: the problem file with its --set overrides) and every spec setting that
 // decides which evaluations run (seed, budgets, global algorithm, comparison, robust rounds,
 // samples, ideal relay, bound); not the threads (results do not depend on them) nor the

@@ -7,7 +7,7 @@
 
 #include "core/text.h"
 #include "core/timer.h"
-#include "studies/cli_checks.h"
+#include "studies/exit_code.h"
 #include "studies/summary.h"
 
 namespace paa {

@@ -9,7 +9,7 @@
 #include "core/input_error.h"
 #include "core/overrides.h"
 #include "core/timer.h"
-#include "studies/cli_checks.h"
+#include "studies/exit_code.h"
 #include "studies/summary.h"
 
 namespace paa {

@@ -68,7 +68,7 @@ SimulateRun run_simulate_job(const SimulateSetup& setup, long points);
 // inlet_temperature_max, run_time_s and the config's warnings.
 nlohmann::json simulate_summary_json(const SimulateSetup& setup, const SimulateRun& run);
 
-// The command's exit code for a run (ExitCode, studies/cli_checks.h): 2 a failed simulation, 3 an
+// The command's exit code for a run (ExitCode, studies/exit_code.h): 2 a failed simulation, 3 an
 // impact that did not stop the body (bottomed out, time limit), 0 otherwise.
 int simulate_exit_code(const SimulationResult& result);
 

@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "core/effects.h"
+#include "core/tables.h"
 #include "core/text.h"
 #include "core/version.h"
-#include "studies/io.h"
 
 namespace paa {
 

@@ -1,14 +1,11 @@
 #include "studies/sweep.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,20 +17,17 @@
 #include "core/parameters.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
+#include "core/tables.h"
+#include "core/text.h"
 #include "core/timer.h"
+#include "core/version.h"
 #include "optim/global_sensitivity.h"
-#include "studies/cli_checks.h"
 #include "studies/display_units.h"
-#include "studies/io.h"
-#include "studies/output_folder.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
-#include "studies/sweep_parts.h"
+#include "studies/sweep_part.h"
 #include "studies/work_estimate.h"
 
 namespace paa {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -340,7 +334,7 @@ std::string compute_chunk(const SweepStudy& s, const std::vector<std::vector<dou
   return t.str();
 }
 
-// What chunk c's part must hold (sweep_parts.h).
+// What chunk c's part must hold (sweep_part.h).
 ExpectedPart expected_part(const SweepStudy& s, const std::vector<std::vector<double>>& points,
                            const std::string& header_line, long c) {
   ExpectedPart e;

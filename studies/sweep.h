@@ -30,14 +30,15 @@
 // A point is feasible when its status is "ok".
 //
 // The job (run_sweep) computes the chunks a SweepChunkStore does not hold and returns the merged
-// CSV; the command line's store is the output folder's parts (sweep_parts.h run_sweep_in_folder):
+// CSV; the command line's store is the output folder's parts (app/sweep_parts.h
+// run_sweep_in_folder):
 // DIR (default out/sweep) gets parts/chunk_NNNNNN.csv (each a whole CSV written atomically as
 // soon as it is computed: the resume state), parts/study.hash (the resume key,
 // sweep_resume_key: a rerun with another study, drive CSV or program is refused unless
 // --restart, which swaps in a fresh parts folder whole), sweep.csv, summary.md, heatmap_*.png
-// (staged and moved in together at the end: studies/output_folder.h; the folder is locked while
+// (staged and moved in together at the end: app/output_folder.h; the folder is locked while
 // the sweep runs). A rerun computes only the chunks without a valid part: every part is checked
-// as strictly as user input (sweep_parts.h), and a short, cut or foreign one is reported and
+// as strictly as user input (studies/sweep_part.h), and a short, cut or foreign one is reported and
 // computed again. Before it starts, a sweep estimated above 30 min (work_estimate.h) needs
 // --force. Rows are formatted by format_number (shortest
 // round trip), so a serial, threaded or MPI run gives byte-identical files.
@@ -142,12 +143,12 @@ struct SweepRunOptions {
   std::function<void(long done, long total)> on_progress;
 };
 
-// What one chunk's part must hold (sweep_parts.h), for a store to check a chunk it kept.
+// What one chunk's part must hold (studies/sweep_part.h), for a store to check a chunk it kept.
 struct ExpectedPart;
 
 // Where a sweep keeps its chunks (the resume state): run_sweep takes every chunk the store
 // holds and gives it every chunk it computes. On MPI only rank 0 calls it. The command line
-// keeps them in the parts folder (SweepPartsFolder, sweep_parts.h); an in-process caller may
+// keeps them in the parts folder (SweepPartsFolder, app/sweep_parts.h); an in-process caller may
 // keep nothing (SweepNoStore).
 class SweepChunkStore {
  public:

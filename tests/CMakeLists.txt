@@ -39,7 +39,7 @@ add_dependencies(robustness_tests paa)
 gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "PAA_BINARY_DIR=${PROJECT_BINARY_DIR}")
 add_executable(robustness_report ${CMAKE_CURRENT_SOURCE_DIR}/robustness/robustness_report.cpp)
-target_link_libraries(robustness_report PRIVATE robustness_catalogue)
+target_link_libraries(robustness_report PRIVATE robustness_catalogue paa_app)
 add_dependencies(robustness_report paa)
 set_target_properties(robustness_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/diagnosis_report.h"
+#include "app/io.h"
 #include "app/optimize_report.h"
 #include "app/python/runner.h"
 #include "app/simulate_command.h"
@@ -19,7 +20,6 @@
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "studies/diagnosis.h"
-#include "studies/io.h"
 #include "studies/optimize.h"
 #include "studies/study_file.h"
 #include "studies/summary.h"

@@ -9,9 +9,8 @@
 // infeasible problem) is a status in the outcome, never an exception; progress goes to
 // JobContext::progress and a cancel request (JobContext::cancelled) makes the job throw
 // Cancelled (runner.h) at its next progress point. A job split into run_x + to_json (issue 10:
-// optimize, simulate) is called as a function and its result converted, nothing written; the
-// sweep is still run with an output folder in a fresh temporary directory (removed afterwards)
-// and its CSV read back (its resume parts are files: studies/sweep_parts.h).
+// optimize, simulate, sweep) is called as a function and its result converted, nothing written
+// (the sweep keeps no resume parts: SweepNoStore, studies/sweep.h).
 #pragma once
 
 #include <map>

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "app/process.h"
 #include "core/text.h"
 #include "core/version.h"
-#include "studies/process.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -16,13 +16,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/io.h"
 #include "app/optimize_command.h"
+#include "app/output_folder.h"
 #include "core/input_error.h"
 #include "core/text.h"
 #include "optim/design_problem.h"
-#include "studies/io.h"
 #include "studies/optimize.h"
-#include "studies/output_folder.h"
 #include "tests/test_support.h"
 
 namespace paa {

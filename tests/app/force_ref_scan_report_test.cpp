@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
+#include "app/io.h"
 #include "core/text.h"
 #include "core/version.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/io.h"
 #include "app/simulate_command.h"
 #include "core/config.h"
 #include "core/text.h"
 #include "optim/design_problem.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -210,7 +210,7 @@ TEST(OptimizeCommand, SmallProblemEndToEnd) {
   EXPECT_EQ(r["format"], "paa-optimize/1");
   EXPECT_TRUE(r["provenance"].contains("commit"));
   // The plots draw the limits: the stroke limit on the stroke and both force-stroke plots, the
-  // deceleration limit on its plot (the scripts kept beside the PNGs, studies/plots.h).
+  // deceleration limit on its plot (the scripts kept beside the PNGs, app/plots.h).
   const std::string stroke = "stroke limit " + table_number(p.stroke_limit * 1e3) + " mm";
   const std::string decel =
       "deceleration limit " + table_number(p.deceleration_limit / kStandardGravity) + " g";

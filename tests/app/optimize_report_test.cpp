@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/io.h"
 #include "core/config.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -13,10 +13,10 @@
 #include <map>
 #include <set>
 
+#include "app/io.h"
 #include "app/sensitivity_report.h"
 #include "core/parameters.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

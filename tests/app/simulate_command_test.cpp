@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "app/io.h"
 #include "core/config.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 #include "tests/test_support.h"
 

@@ -6,12 +6,12 @@
 
 #include <sstream>
 
+#include "app/io.h"
 #include "app/simulate_command.h"
 #include "core/config.h"
 #include "core/input_error.h"
 #include "core/simulate.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <regex>
 
+#include "core/tables.h"
 #include "core/text.h"
 #include "optim/design_problem.h"
 #include "studies/display_units.h"
-#include "studies/io.h"
 #include "studies/summary.h"
 #include "tests/test_support.h"
 

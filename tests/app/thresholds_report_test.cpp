@@ -6,8 +6,8 @@
 
 #include <cmath>
 
+#include "app/io.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "app/io.h"
 #include "app/tradeoffs_report.h"
 #include "core/input_error.h"
 #include "optim/robust_design.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "studies/io.h"
+#include "app/io.h"
 #include "tests/robustness/catalogue.h"
 
 using namespace paa::robustness;

@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <set>
 
+#include "app/io.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

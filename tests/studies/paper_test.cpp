@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/io.h"
 #include "core/text.h"
-#include "studies/io.h"
 #include "tests/reference_problems.h"
 
 namespace paa {

@@ -10,13 +10,13 @@
 #include <mutex>
 #include <optional>
 
+#include "app/io.h"
+#include "app/sweep_parts.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/text.h"
 #include "studies/display_units.h"
-#include "studies/io.h"
 #include "studies/summary.h"
-#include "studies/sweep_parts.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "studies/exit_code.h"
+
 namespace paa {
 
 // Relative tolerance: a finite number in [1e-14, 1e-2]. Below 1e-14 no double-precision
@@ -34,19 +36,8 @@ CLI::Validator count_check(long long min, long long max);
 // A finite number >= 0 (e.g. --significance).
 CLI::Validator non_negative_check();
 
-// The one exit-code rule of `paa` (README "Exit codes", `paa --help`), for every command:
-enum class ExitCode : int {
-  kDone = 0,       // the command did what was asked
-  kRefused = 1,    // bad input (a flag, a file, an output folder) or an error, named on stderr
-  kRunFailed = 2,  // a simulation failed: its status is written (simulate, paper)
-  kNegative = 3,   // done, but the answer is no: an impact bottomed out or hit its time limit
-                   // (simulate), an infeasible problem or no feasible design (optimize)
-};
-constexpr int exit_code(ExitCode c) { return static_cast<int>(c); }
-// The rule as `paa --help` and README state it.
-extern const char* const kExitCodeRule;
-
-// The exit code `paa` returns: the callbacks of the subcommands set it (0 unless set).
+// The exit code `paa` returns (ExitCode, studies/exit_code.h): the callbacks of the subcommands set
+// it (0 unless set).
 int& command_exit_code();
 
 }  // namespace paa

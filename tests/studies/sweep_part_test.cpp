@@ -1,9 +1,11 @@
-// sweep_parts_test.cpp: a sweep's part files read back strictly (studies/sweep_parts.h).
-#include "studies/sweep_parts.h"
+// sweep_part_test.cpp: a sweep's part files read back strictly (studies/sweep_part.h).
+#include "studies/sweep_part.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
+
+#include "core/text.h"
 
 namespace paa {
 namespace {

@@ -1,6 +1,6 @@
 // output_folder_test.cpp: the lock, the staging and the commit of an output folder
-// (studies/output_folder.h).
-#include "studies/output_folder.h"
+// (app/output_folder.h).
+#include "app/output_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "studies/io.h"
+#include "app/io.h"
 #include "tests/test_support.h"
 
 namespace paa {

@@ -1,5 +1,5 @@
 // output_folder.cpp: lock, staging and commit of a run's output folder (output_folder.h).
-#include "studies/output_folder.h"
+#include "app/output_folder.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/io.h"
+#include "app/io.h"
 
 namespace paa {
 

@@ -1,5 +1,5 @@
-// process_test.cpp: programs started without a shell (studies/process.h).
-#include "studies/process.h"
+// process_test.cpp: programs started without a shell (app/process.h).
+#include "app/process.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // process.cpp: posix_spawn with an argument vector (process.h states the contract).
-#include "studies/process.h"
+#include "app/process.h"
 
 #include <fcntl.h>
 #include <signal.h>

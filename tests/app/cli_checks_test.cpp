@@ -1,12 +1,12 @@
-// Tests of studies/cli_checks.h: the one exit-code rule of `paa`.
-#include "studies/cli_checks.h"
+// Tests of app/cli_checks.h: the one exit-code rule of `paa`.
+#include "app/cli_checks.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "studies/process.h"
+#include "app/process.h"
 
 namespace paa {
 namespace {

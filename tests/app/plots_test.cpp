@@ -1,13 +1,13 @@
-// plots_test.cpp: the gnuplot helpers of studies/plots.h make PNG files from CSV columns named
+// plots_test.cpp: the gnuplot helpers of app/plots.h make PNG files from CSV columns named
 // by their header, keep their scripts, and report a bad plot instead of throwing.
-#include "studies/plots.h"
+#include "app/plots.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "studies/io.h"
+#include "app/io.h"
 
 namespace paa {
 namespace {

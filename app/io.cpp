@@ -1,4 +1,4 @@
-#include "studies/io.h"
+#include "app/io.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -77,48 +77,6 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-void CsvTable::add_row(std::vector<std::string> cells) {
-  PAA_CHECK(cells.size() == header_.size(), "CsvTable: row has " + std::to_string(cells.size()) +
-                                                " cells, header " + std::to_string(header_.size()));
-  rows_.push_back(std::move(cells));
-}
-
-std::string CsvTable::str() const {
-  std::string out = csv_line(header_);
-  for (const auto& r : rows_) out += csv_line(r);
-  return out;
-}
-
-void MarkdownTable::add_row(std::vector<std::string> cells) {
-  PAA_CHECK(cells.size() == header_.size(), "MarkdownTable: wrong row width");
-  rows_.push_back(std::move(cells));
-}
-
-std::string MarkdownTable::str() const {
-  std::string out = "|";
-  for (const auto& h : header_) out += " " + h + " |";
-  out += "\n|";
-  for (size_t i = 0; i < header_.size(); ++i) out += "---|";
-  out += "\n";
-  for (const auto& r : rows_) {
-    out += "|";
-    for (const auto& c : r) out += " " + c + " |";
-    out += "\n";
-  }
-  return out;
-}
-
-std::string safe_file_stem(const std::string& name) {
-  std::string out;
-  for (char c : name) {
-    const bool keep =
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
-    out += keep ? c : '_';
-  }
-  if (out.empty() || out[0] == '.' || out[0] == '-') out.insert(out.begin(), '_');
-  return out;
-}
-
 namespace {
 std::mutex progress_mutex;
 std::string fmt_seconds(double value, const char* unit) {
@@ -155,19 +113,6 @@ void Progress::advance(long count) {
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(progress_mutex);
   if (tty_) std::fprintf(stderr, "\n");
-}
-
-const std::string& program_hash() {
-  static const std::string hash = [] {
-    std::ifstream in("/proc/self/exe", std::ios::binary);
-    if (!in) return std::string("unknown");
-    Fnv64 f;
-    char buf[1 << 16];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0)
-      f.add(buf, static_cast<size_t>(in.gcount()));
-    return f.hex();
-  }();
-  return hash;
 }
 
 }  // namespace paa

@@ -1,12 +1,13 @@
 // cli_checks.cpp: the shared flag rules (cli_checks.h).
-#include "studies/cli_checks.h"
+#include "app/cli_checks.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
-#include "studies/io.h"
+#include "core/text.h"
 
 namespace paa {
 
@@ -81,12 +82,6 @@ CLI::Validator non_negative_check() {
       },
       ">= 0");
 }
-
-const char* const kExitCodeRule =
-    "Exit codes (every command): 0 done; 1 bad input (a flag, a file, an output folder) or an "
-    "error, named on stderr; 2 a simulation failed (its status is written: simulate, paper); "
-    "3 done, but the answer is no (simulate: the impact bottomed out or hit its time limit; "
-    "optimize: an infeasible problem or no feasible design).";
 
 int& command_exit_code() {
   static int code = 0;

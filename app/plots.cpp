@@ -1,4 +1,4 @@
-#include "studies/plots.h"
+#include "app/plots.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -14,8 +14,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "studies/io.h"
-#include "studies/process.h"
+#include "app/io.h"
+#include "app/process.h"
 #include "studies/summary.h"
 
 namespace paa {
