@@ -62,6 +62,42 @@ struct SweepTable {
   }
 };
 
+}  // namespace
+
+nlohmann::json sweep_provenance_json(const SweepStudy& s) {
+  // The seed only where the study draws random numbers (a Latin hypercube).
+  return provenance_json(s.base, s.lhs ? std::optional<unsigned long>(s.seed) : std::nullopt);
+}
+
+nlohmann::json to_json(const SweepStudy& s, const SweepRunReport& report, int threads) {
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const SweepParameter& p : s.parameters) {
+    parameters.push_back({{"name", p.name}, {"values", p.values}, {"ranged", p.ranged}});
+    if (p.ranged) parameters.back().update({{"min", p.min}, {"max", p.max}});
+  }
+  nlohmann::json limits = nlohmann::json::object();
+  for (const FigureLimit& l : s.limits) {
+    // An open side of a limit is null (JSON has no infinity).
+    limits[l.figure] = {{"min", std::isfinite(l.min) ? nlohmann::json(l.min) : nullptr},
+                        {"max", std::isfinite(l.max) ? nlohmann::json(l.max) : nullptr}};
+  }
+  nlohmann::json j;
+  j["provenance"] = sweep_provenance_json(s);
+  j["study"] = {{"source", s.source},       {"design", s.lhs ? "lhs" : "grid"},
+                {"samples", s.samples},     {"seed", s.seed},
+                {"rtol", s.rtol},           {"integrator", integrator_name(s.integrator)},
+                {"parameters", parameters}, {"limits", limits}};
+  j["run"] = {{"points", report.points},
+              {"computed", report.computed},
+              {"chunks", report.chunks},
+              {"seconds", report.seconds},
+              {"threads", threads}};
+  j["warnings"] = s.warnings;
+  return j;
+}
+
+namespace {
+
 SweepTable parse_table(const SweepStudy& s, const std::string& merged) {
   SweepTable t;
   const std::vector<std::string> lines = text_lines(merged);
@@ -82,9 +118,7 @@ std::string shown_with_unit(double si, const DisplayUnit& u) {
 std::string study_md(const SweepStudy& s, size_t points) {
   std::string md = "# Design-space sweep\n\n";
   // The seed only where the study draws random numbers (a Latin hypercube).
-  md += provenance_text(
-            provenance_json(s.base, s.lhs ? std::optional<unsigned long>(s.seed) : std::nullopt)) +
-        "\n\n";
+  md += provenance_text(sweep_provenance_json(s)) + "\n\n";
   md += fmt::format("Study file: `{}` (FNV-1a hash {}). Design: {}", s.source, s.hash,
                     s.lhs ? fmt::format("Latin hypercube, {} samples, seed {}", s.samples, s.seed)
                           : "full-factorial grid");

@@ -7,12 +7,25 @@
 // the file; a gnuplot failure is a line in the report and a warning on stderr.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "studies/sweep.h"
 
 namespace paa {
+
+// The provenance of a sweep (studies/summary.h provenance_json of its base config, with the seed
+// where the design draws random numbers: a Latin hypercube); summary.md shows it as text.
+nlohmann::json sweep_provenance_json(const SweepStudy& study);
+
+// The sweep as JSON, one definition of its fields (the Python module's paa.sweep returns "study"
+// and "run"): {"provenance" (sweep_provenance_json), "study": {"source", "design" ("grid" |
+// "lhs"), "samples", "seed", "rtol", "integrator", "parameters": [{"name", "values" (SI),
+// "ranged", and "min", "max" when ranged}], "limits": {figure: {"min", "max"} (null: open)}},
+// "run": {"points", "computed", "chunks", "seconds", "threads" (the worker threads used)},
+// "warnings": [...]}. The rows are sweep.csv's (SweepResult::csv), not repeated here.
+nlohmann::json to_json(const SweepStudy& study, const SweepRunReport& report, int threads);
 
 void write_sweep_reports(const SweepStudy& study, const std::string& dir, const std::string& merged,
                          const SweepRunReport& report, int threads);

@@ -11,6 +11,7 @@
 #include "app/optimize_report.h"
 #include "app/python/runner.h"
 #include "app/simulate_command.h"
+#include "app/sweep_report.h"
 #include "core/config.h"
 #include "core/input_error.h"
 #include "core/parallel.h"
@@ -103,26 +104,10 @@ SweepOutcome sweep_job(const SweepRequest& r, JobContext& context) {
   const SweepRunReport& report = result.report;
   SweepOutcome out;
   out.table = table_from_csv(result.csv, "sweep");
-  out.run = {{"points", report.points},
-             {"computed", report.computed},
-             {"chunks", report.chunks},
-             {"seconds", report.seconds},
-             {"threads", thread_count(context.threads())}};
-  nlohmann::json parameters = nlohmann::json::array();
-  for (const SweepParameter& p : study.parameters) {
-    parameters.push_back({{"name", p.name}, {"values", p.values}, {"ranged", p.ranged}});
-    if (p.ranged) parameters.back().update({{"min", p.min}, {"max", p.max}});
-  }
-  nlohmann::json limits = nlohmann::json::object();
-  for (const FigureLimit& l : study.limits) {
-    // An open side of a limit is null (JSON has no infinity).
-    limits[l.figure] = {{"min", std::isfinite(l.min) ? nlohmann::json(l.min) : nullptr},
-                        {"max", std::isfinite(l.max) ? nlohmann::json(l.max) : nullptr}};
-  }
-  out.study = {{"source", study.source},   {"design", study.lhs ? "lhs" : "grid"},
-               {"samples", study.samples}, {"seed", study.seed},
-               {"rtol", study.rtol},       {"integrator", integrator_name(study.integrator)},
-               {"parameters", parameters}, {"limits", limits}};
+  // The fields of the sweep's JSON (app/sweep_report.h to_json), one definition for both.
+  const nlohmann::json j = to_json(study, report, thread_count(context.threads()));
+  out.run = j["run"];
+  out.study = j["study"];
   out.warnings = study.warnings;
   return out;
 }

@@ -159,6 +159,41 @@ TEST(SweepReport, SummarySaysWhenNoPointIsFeasible) {
   EXPECT_NE(md.find("0 of 9 points feasible (no boundary: none feasible)"), std::string::npos);
 }
 
+// The sweep's JSON (to_json, what paa.sweep returns as "study" and "run"): the design, the
+// swept parameters (a ranged one with its interval), a limit's open side null, the run's counts
+// and the provenance with the seed of a Latin hypercube.
+TEST(SweepReport, ToJsonHoldsTheStudyTheRunAndTheProvenance) {
+  std::string text = kGrid;
+  text.replace(text.find("[sweep]\n"), 8, "[sweep]\ndesign = \"lhs\"\nsamples = 6\nseed = 3\n");
+  text.replace(text.find("points = 3\n"), 11, "");
+  text.replace(text.find("points = 3\n"), 11, "");
+  text += "\n[sweep.limits]\nstroke_used = { max = 0.06 }\n";
+  const SweepStudy s = study(text);
+  SweepRunReport report;
+  report.points = 12;
+  report.computed = 7;
+  report.chunks = 1;
+  const nlohmann::json j = to_json(s, report, 3);
+  EXPECT_EQ(j["study"]["design"], "lhs");
+  EXPECT_EQ(j["study"]["samples"], 6);
+  EXPECT_EQ(j["study"]["seed"], 3);
+  EXPECT_EQ(j["study"]["source"], "made.toml");
+  ASSERT_EQ(j["study"]["parameters"].size(), 3u);
+  EXPECT_EQ(j["study"]["parameters"][0]["name"], "test.speed");
+  EXPECT_EQ(j["study"]["parameters"][0]["values"], nlohmann::json::array({3.0, 5.0}));
+  EXPECT_FALSE(j["study"]["parameters"][0].contains("min"));
+  EXPECT_EQ(j["study"]["parameters"][1]["ranged"], true);
+  EXPECT_EQ(j["study"]["parameters"][1]["min"], 2e5);
+  EXPECT_EQ(j["study"]["parameters"][1]["max"], 6e5);
+  EXPECT_TRUE(j["study"]["limits"]["stroke_used"]["min"].is_null());
+  EXPECT_EQ(j["study"]["limits"]["stroke_used"]["max"], 0.06);
+  EXPECT_EQ(j["run"]["points"], 12);
+  EXPECT_EQ(j["run"]["computed"], 7);
+  EXPECT_EQ(j["run"]["threads"], 3);
+  EXPECT_EQ(j["provenance"]["seed"], 3);
+  EXPECT_EQ(j["provenance"], sweep_provenance_json(s));
+}
+
 TEST(SweepReport, LatinHypercubeGetsScatterPlots) {
   std::string text = kGrid;
   text.replace(text.find("[sweep]\n"), 8, "[sweep]\ndesign = \"lhs\"\nsamples = 6\nseed = 3\n");
