@@ -259,7 +259,7 @@ std::string report_markdown(const DiagnosisReport& r) {
 
 std::string calibrated_toml(const DiagnosisReport& r) {
   std::string s = fmt::format(
-      "# Calibrated model written by `paa diagnose` (studies/diagnosis.h calibrated_toml): the "
+      "# Calibrated model written by `paa diagnose` (app/diagnosis_report.h calibrated_toml): the "
       "nominal\n# device of {} with the values fitted on {}.\n# Verdict: {}\n#\n"
       "# Loadable as a config (`paa simulate FILE`: no [test] table, so the default impact "
       "drive;\n# add a [test] table for your test), as the device tables of a `paa optimize` "

@@ -66,7 +66,7 @@ std::string header_md(const ForceRefScan& scan, const std::string& command) {
   std::string md;
   md += "# The optimiser's force_ref scan through the valve-opening boundary\n\n";
   md += provenance_text(provenance_json(scan.problem.base)) + "\n\n";  // deterministic: no seed
-  md += "Written by `" + command + "` (studies/force_ref_scan.cpp); do not edit by hand.\n\n";
+  md += "Written by `" + command + "` (app/force_ref_scan_report.cpp); do not edit by hand.\n\n";
   md += fmt::format(
       "Problem: {} (M = {} kg, speeds {} to {} m/s). Design point: the problem's initial point "
       "(the middle of the bounds): V_C0 = {} cm^3, V_D0 = {} cm^3, p_init = {} kPa, "
