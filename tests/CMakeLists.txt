@@ -13,17 +13,12 @@ foreach(area core optim studies app)
                          PROPERTIES ENVIRONMENT "PAA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
-# The diagnosis's tests (tests/studies/diagnosis*_test.cpp) also check what is written of the
-# sets they diagnose (app/diagnosis_report.h): a diagnosis is too slow to run twice, once per
-# test executable, so studies_tests links the report writers too.
-target_link_libraries(studies_tests PRIVATE paa_app)
-# studies_tests and app_tests also run the built `paa` (tests/studies/cli_checks_test.cpp:
-# `paa --help`).
-foreach(_t studies_tests app_tests)
-  if(TARGET paa AND TARGET ${_t})
-    add_dependencies(${_t} paa)
-  endif()
-endforeach()
+# studies_tests links the jobs only (paa_studies): what is written of a job is tested in
+# tests/app/ (app_tests, paa_app).
+# app_tests also runs the built `paa` (tests/app/cli_checks_test.cpp: `paa --help`).
+if(TARGET paa AND TARGET app_tests)
+  add_dependencies(app_tests paa)
+endif()
 
 # The bad-input suite (issue 8): a catalogue of bad inputs run on the built `paa` binary, one
 # test per class (robustness_tests), and the writer of results/robustness.md (robustness_report,

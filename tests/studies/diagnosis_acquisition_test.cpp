@@ -7,11 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "app/diagnosis_report.h"
 #include "core/recording.h"
 #include "studies/diagnosis.h"
 #include "tests/test_support.h"
@@ -99,10 +97,9 @@ TEST(AcquisitionPerRecording, PerRecordingDelaysAreFoundAndValidatedWhereAShared
   EXPECT_NEAR(b - a, 0.06, 0.02);
   EXPECT_LT(c, 0.04);
   EXPECT_GT(a, c + 0.1);
-  const nlohmann::json j = nlohmann::json::parse(report_json(own));
-  EXPECT_NEAR(j["effects"][0]["per_recording"]["b_later.csv"]["delay_p"].get<double>(), b, 1e-12);
-  EXPECT_EQ(j["acquisition"]["b_later.csv"], "b_later.csv");
-  EXPECT_NE(report_markdown(own).find("| b_later.csv | b_later.csv |"), std::string::npos);
+  // Each recording its own acquisition (what report.json and report.md name:
+  // tests/app/diagnosis_report_test.cpp).
+  EXPECT_EQ(own.acquisition.at("b_later.csv"), "b_later.csv");
 
   // The same segments declared as made together: one shared delay, which the recording whose
   // delay differs refuses on the held-out check.

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "app/diagnosis_fdr_report.h"
 #include "core/effects.h"
 
 namespace paa {
@@ -29,9 +28,6 @@ TEST(DiagnosisFdr, TwoSetsWithStandNuisancesGetNoFalseName) {
     EXPECT_EQ(named_false, s.false_names) << s.name;
   }
   EXPECT_TRUE(r.sets[1].right_found) << r.sets[1].name;
-  const std::string md = fdr_markdown(r), csv = fdr_csv(r);
-  EXPECT_NE(md.find("No-effect sets: **0 false names in 1 sets**"), std::string::npos) << md;
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;  // header + 2 rows
 }
 
 }  // namespace

@@ -13,13 +13,13 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "app/diagnosis_report.h"
 #include "core/config.h"
 #include "core/parameters.h"
 #include "core/recording.h"
 #include "core/text.h"
 #include "core/timer.h"
 #include "core/version.h"
+#include "tests/diagnosis_test_sets.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -133,29 +133,8 @@ TEST(FindWindows, FindsAPlantedBumpAndNothingInPureNoise) {
   EXPECT_NEAR(w[0].size, 1.5 * sigma, 0.5 * sigma);
 }
 
-ModelOptions truth_options() {
-  ModelOptions o;
-  o.friction_smoothing_speed = DiagnosisOptions().friction_smoothing_speed;
-  return o;
-}
-
-// A short set: two triangles and a sine, written and read back through the real reader; a
-// 1 kHz stand (temperatures every 10th row), or a slower one logging every channel every row.
-std::vector<Recording> short_set(const EffectValues& truth_effects, double truth_alpha,
-                                 unsigned seed, const std::string& dir, double row_period = 1e-3) {
-  const Device nominal = default_config().device;
-  Device truth = nominal;
-  truth.heat_transfer_coefficient = truth_alpha;
-  std::mt19937_64 rng(seed);
-  SyntheticNoise noise;
-  noise.row_period = row_period;
-  if (row_period != 1e-3) noise.temperature_every = 1;
-  std::filesystem::remove_all(dir);
-  for (const SyntheticTest& st : three_test_program())
-    write_recording(
-        synthesize_recording(st, nominal, truth, truth_effects, truth_options(), noise, rng), dir);
-  return load_recording_set(dir);
-}
+using testing::one_recording;
+using testing::short_set;
 
 struct IdentificationCase {
   std::string id;  // effect id, "none" for no effect
@@ -268,89 +247,29 @@ TEST(Diagnose, FindsTwoEffectsAtOnce) {
   EXPECT_NEAR(by_id["valve_delay"].parameters.at("delay") / 3e-3, 1.0, 0.25);
 }
 
-TEST(Diagnose, ReportFollowsTheRecordingsFormat) {
+TEST(Diagnose, NamesTheLeakValidatesItAndRanksTheMismatchWindows) {
   EffectValues e;
   e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
   DiagnosisOptions opt;
   opt.candidates = {"seal_leakage", "rod_leakage"};
-  const std::string set_dir = testing::fresh_dir("format").string();
-  const DiagnosisReport r = diagnose(short_set(e, 25.0, 9, set_dir), opt);
-  const nlohmann::json j = nlohmann::json::parse(report_json(r));
-  EXPECT_EQ(j["format"], "paa-diagnosis/1");
-  // Provenance (issue 13 section 3): the program, and the set's files with their own hashes.
-  const nlohmann::json& prov = j["provenance"];
-  EXPECT_EQ(prov["version"], version_number());
-  EXPECT_EQ(prov["commit"], build_commit());
-  EXPECT_EQ(prov["input"], set_dir);
-  ASSERT_EQ(prov["recordings"].size(), 3u);  // the csv and toml of each recording
-  for (const nlohmann::json& f : prov["recordings"]) {
-    const std::string csv = f["file"], toml = f["toml"];
-    EXPECT_EQ(f["hash"], text_hash(testing::read_text(csv))) << csv;
-    EXPECT_EQ(f["toml_hash"], text_hash(testing::read_text(toml))) << toml;
-  }
-  EXPECT_TRUE(prov["input_hash"].is_string());
-  EXPECT_TRUE(prov["seed"].is_null());
-  // The Markdown report: 4 significant figures, no float artefact nor 17-digit number.
-  const std::string md = report_markdown(r);
-  // At most 6: the sample count N (about 2e4 here) is the longest number an honest table of
-  // this set holds; an artefact has 16 or 17.
-  EXPECT_LE(testing::max_significant_digits(md), 6) << md;
-  EXPECT_EQ(testing::max_significant_digits("8.846200000000001e-05 and 259800"), 16);
-  EXPECT_NE(md.find("| p_C [kPa] |"), std::string::npos);
-  // The files and plots (app/diagnosis_report.h write_diagnosis; one recording plotted).
-  const std::filesystem::path out = testing::fresh_dir("format_out");
-  write_diagnosis(r, out.string(), 1);
-  const std::string stem = r.recordings.front().substr(0, r.recordings.front().rfind('.'));
-  EXPECT_EQ(
-      testing::read_text(out / "traces" / (stem + "_p_C.csv")).rfind("t [s],measured [Pa],", 0),
-      0u);
-  EXPECT_EQ(testing::read_text(out / "traces" / (stem + "_drive.csv"))
-                .rfind("t [s],z [m],valve_model [-]\n", 0),
-            0u);
-  const std::string gp = testing::read_text(out / (stem + ".gp"));
-  // Every channel's plot draws the model lines first and the measured points last.
-  size_t channel_plots = 0;
-  for (const std::string& line : text_lines(gp)) {
-    if (line.rfind("plot ", 0) != 0 || line.find("'measured'") == std::string::npos) continue;
-    ++channel_plots;
-    EXPECT_LT(line.find("'final model'"), line.find("'measured'")) << line;
-    EXPECT_LT(line.find("'baseline (nominal)'"), line.find("'measured'")) << line;
-  }
-  EXPECT_EQ(channel_plots, r.baseline_rmse.size());
-  // The displacement and valve panels, the key outside the data, units on the axes.
-  EXPECT_NE(gp.find("set ylabel 'z [mm]'"), std::string::npos);
-  EXPECT_NE(gp.find("set ylabel 'valve [-]'"), std::string::npos);
-  EXPECT_NE(gp.find("'recorded valve command'"), std::string::npos);
-  EXPECT_NE(gp.find("'model valve state'"), std::string::npos);
-  EXPECT_NE(gp.find("set key outside"), std::string::npos);
-  EXPECT_NE(gp.find("set ylabel 'p_C [kPa]'"), std::string::npos);
-  EXPECT_EQ(j["recordings"].size(), 3u);
-  for (const char* key :
-       {"baseline", "calibrated", "mismatch", "effects", "final", "candidates", "unexplained"})
-    EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_TRUE(j["baseline"]["rmse"].contains("p_C"));
-  EXPECT_TRUE(j["calibrated"]["parameters"].contains("heat_transfer_coefficient"));
-  ASSERT_EQ(j["effects"].size(), 1u);
-  EXPECT_EQ(j["effects"][0]["id"], "seal_leakage");
+  const DiagnosisReport r =
+      diagnose(short_set(e, 25.0, 9, testing::fresh_dir("format").string()), opt);
+  EXPECT_EQ(r.recordings.size(), 3u);
+  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
+  EXPECT_EQ(r.effects[0].id, "seal_leakage");
   // Three recordings: the effect was checked on each one held out, and says so.
-  EXPECT_EQ(j["effects"][0]["validated"], true);
-  EXPECT_GT(j["effects"][0]["heldout_gain"].get<double>(), opt.significance);
-  EXPECT_EQ(j["validation"]["held_out"], true);
+  ASSERT_TRUE(r.effects[0].validated.has_value());
+  EXPECT_TRUE(*r.effects[0].validated);
   EXPECT_NE(r.verdict.find("predicts held-out recordings better"), std::string::npos) << r.verdict;
   EXPECT_EQ(r.verdict.find("nothing was validated"), std::string::npos) << r.verdict;
-  EXPECT_TRUE(j["effects"][0]["uncertainty"].contains("leak_area"));
-  // improvement = 1 - final / baseline per channel.
-  const double imp = j["final"]["improvement"]["p_C"];
-  EXPECT_NEAR(imp, 1.0 - r.final_rmse.at("p_C") / r.baseline_rmse.at("p_C"), 1e-12);
+  EXPECT_EQ(r.verdict.rfind("Missing from the model: seal_leakage", 0), 0u) << r.verdict;
+  EXPECT_EQ(r.baseline_rmse.count("p_C"), 1u);
+  EXPECT_EQ(r.calibrated_parameters.count("heat_transfer_coefficient"), 1u);
   // Mismatch windows of the baseline are labelled and ranked by size.
   ASSERT_FALSE(r.mismatch.empty());
   for (size_t i = 1; i < r.mismatch.size(); ++i)
     EXPECT_GE(r.mismatch[i - 1].size_in_noise, r.mismatch[i].size_in_noise);
   EXPECT_FALSE(r.mismatch[0].phase.empty());
-  EXPECT_EQ(report_markdown(r).rfind("# Diagnosis\n\n**Verdict.** Missing from the model: "
-                                     "seal_leakage",
-                                     0),
-            0u);
   EXPECT_THROW(diagnose({}, opt), std::invalid_argument);
   opt.candidates = {"warp_drive"};
   EXPECT_THROW(diagnose(short_set(e, 25.0, 9, testing::fresh_dir("format").string()), opt),
@@ -380,92 +299,6 @@ TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   EXPECT_NEAR(r.effects[0].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
 }
 
-// The set's RMSE per channel from the replays of its recordings (sqrt of the sample-weighted
-// mean square).
-std::map<std::string, double> replayed_rmse(const Config& model, const std::vector<Recording>& set,
-                                            bool fit_acquisition = false) {
-  std::map<std::string, double> sum;
-  std::map<std::string, long> count;
-  for (const Recording& r : set) {
-    const ReplayResult rr = replay_recording(model, r, DiagnosisOptions{}, fit_acquisition);
-    EXPECT_TRUE(rr.ok) << rr.failure;
-    for (const auto& [ch, v] : rr.rmse) {
-      sum[ch] += v * v * static_cast<double>(rr.samples.at(ch));
-      count[ch] += rr.samples.at(ch);
-    }
-  }
-  std::map<std::string, double> out;
-  for (const auto& [ch, s] : sum) out[ch] = std::sqrt(s / static_cast<double>(count.at(ch)));
-  return out;
-}
-
-TEST(CalibratedModel, RoundTripsThroughItsFileAndReplaysToTheFinalResidual) {
-  // A device effect and an acquisition effect of one acquisition (the synthetic stand): both in
-  // the file's tables; the nominal values as fitted.
-  EffectValues e;
-  e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
-  e.set(effect_parameter("channel_delay.delay_p"), 0.01);
-  const std::string dir = testing::fresh_dir("set").string();
-  const std::vector<Recording> set = short_set(e, 25.0, 9, dir);
-  DiagnosisOptions opt;
-  opt.candidates = {"channel_delay", "seal_leakage"};
-  const DiagnosisReport r = diagnose(set, opt);
-  ASSERT_EQ(r.effects.size(), 2u) << r.verdict;
-  const std::string text = calibrated_toml(r);
-  EXPECT_NE(text.find("is the acquisition of"), std::string::npos) << text;
-  const Config back = parse_config(text, "calibrated.toml");
-  EXPECT_EQ(back.effects, r.calibrated_model.effects);
-  EXPECT_EQ(back.device.heat_transfer_coefficient,
-            r.final_parameters.at("heat_transfer_coefficient"));
-  EXPECT_EQ(back.device.friction, r.final_parameters.at("friction"));
-  EXPECT_EQ(back.effects[effect_parameter("seal_leakage.leak_area")],
-            r.effects[1].parameters.at("leak_area"));
-  EXPECT_TRUE(back.warnings.empty());
-  // The same model, options and measurement chain: the replay is the diagnosis's final model
-  // simulated again, so the RMSE agrees to rounding (1e-9 relative: the shortest round-trip
-  // floats of the file are exact, the sums run in another order).
-  const std::map<std::string, double> replayed = replayed_rmse(back, set);
-  ASSERT_EQ(replayed.size(), r.final_rmse.size());
-  for (const auto& [ch, v] : r.final_rmse) EXPECT_NEAR(replayed.at(ch) / v, 1.0, 1e-9) << ch;
-}
-
-TEST(CalibratedModel, SeveralAcquisitionsAreLeftOutOfTheTablesAndFittedOnReplay) {
-  // The same set with each recording its own acquisition: the delays are per recording, so the
-  // file lists them in comments only, and a replay fits the recording's own.
-  EffectValues e;
-  e.set(effect_parameter("channel_delay.delay_p"), 0.01);
-  std::vector<Recording> set = short_set(e, 25.0, 13, testing::fresh_dir("set").string());
-  for (Recording& rec : set) rec.config.acquisition.clear();
-  DiagnosisOptions opt;
-  opt.candidates = {"channel_delay"};
-  const DiagnosisReport r = diagnose(set, opt);
-  ASSERT_EQ(r.effects.size(), 1u) << r.verdict;
-  EXPECT_EQ(r.effects[0].per_recording.size(), set.size());
-  const Config back = parse_config(calibrated_toml(r), "calibrated.toml");
-  EXPECT_FALSE(back.effects.any());
-  EXPECT_NE(
-      calibrated_toml(r).find(fmt::format(
-          " delay_p = {:.6g}\n", r.effects[0].per_recording.at("tri_300N.csv").at("delay_p"))),
-      std::string::npos);
-  // Fitted on each recording alone with the device held, its delay and the residual are the
-  // diagnosis's (LM from the file's 0 to the same optimum: 1e-4 relative, far below the 5 %
-  // a wrong delay of a tenth of a millisecond would cost here).
-  const std::map<std::string, double> replayed = replayed_rmse(back, set, true);
-  for (const auto& [ch, v] : r.final_rmse) EXPECT_NEAR(replayed.at(ch) / v, 1.0, 1e-4) << ch;
-  const std::map<std::string, double> unfitted = replayed_rmse(back, set, false);
-  EXPECT_GT(unfitted.at("p_C"), 2.0 * r.final_rmse.at("p_C"));
-}
-
-// One recording of the short set (the 300 N triangle at one speed), as a user with one test would
-// have.
-std::vector<Recording> one_recording(const EffectValues& truth, unsigned seed,
-                                     const std::string& name) {
-  for (Recording& r : short_set(truth, 25.0, seed, testing::fresh_dir(name).string()))
-    if (r.name == "tri_300N") return {r};
-  ADD_FAILURE() << "no tri_300N in the short set";
-  return {};
-}
-
 TEST(Diagnose, OneRecordingValidatesNothingAndSaysSo) {
   EffectValues e;
   e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
@@ -479,11 +312,7 @@ TEST(Diagnose, OneRecordingValidatesNothingAndSaysSo) {
             std::string::npos)
       << r.verdict;
   EXPECT_EQ(r.verdict.find("held-out recordings better"), std::string::npos) << r.verdict;
-  const nlohmann::json j = nlohmann::json::parse(report_json(r));
-  EXPECT_TRUE(j["effects"][0]["validated"].is_null());
-  EXPECT_TRUE(j["effects"][0]["heldout_gain"].is_null());
-  EXPECT_EQ(j["validation"]["held_out"], false);
-  for (const auto& c : j["candidates"]) EXPECT_TRUE(c["validated"].is_null()) << c.dump();
+  for (const CandidateScore& c : r.candidates) EXPECT_FALSE(c.validated.has_value()) << c.id;
 }
 
 TEST(Diagnose, ConfoundedFrictionPairAtOneSpeedIsReportedWithTheSeparatingTest) {
@@ -502,9 +331,6 @@ TEST(Diagnose, ConfoundedFrictionPairAtOneSpeedIsReportedWithTheSeparatingTest) 
   EXPECT_NE(r.effects[0].confounded[0].test.find("a second speed"), std::string::npos);
   EXPECT_NE(r.verdict.find("cannot tell viscous_friction from device.friction"), std::string::npos)
       << r.verdict;
-  EXPECT_NE(report_markdown(r).find("## What the data cannot tell apart"), std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(report_json(r));
-  EXPECT_EQ(j["effects"][0]["confounded"][0]["rival"], "device.friction");
 }
 
 TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparatingTest) {
@@ -522,18 +348,6 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
       }
     }
   }
-}
-
-// paa diagnose --set: the overrides the recordings' tomls were read with are in the report's
-// provenance (report.json's block and, through provenance_text, report.md's paragraph).
-TEST(DiagnosisReportProvenance, NamesTheOverrides) {
-  DiagnosisReport rep;
-  rep.input = "bench";
-  rep.overrides = {"device.friction=18"};
-  const nlohmann::json p = diagnosis_provenance(rep);
-  EXPECT_EQ(p["overrides"], nlohmann::json::array({"device.friction=18"}));
-  EXPECT_EQ(p["input"], "bench");
-  EXPECT_NE(provenance_text(p).find("with --set device.friction=18"), std::string::npos);
 }
 
 // A withheld effect (EffectSpec::withheld) is in the registry but not in the default

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <set>
 
-#include "app/io.h"
 #include "core/text.h"
 #include "tests/test_support.h"
 
@@ -105,7 +104,7 @@ TEST(ForceRefScan, CommittedBoundariesAreReproduced) {
   DesignPoint closed = initial_point(p);
   closed[kVarForceRef] = 1e12;  // [N] the relay never opens
   const std::vector<std::string> lines =
-      text_lines(read_file(testing::source_path("results/kernel/force_ref_scan.csv").string()));
+      text_lines(testing::read_text(testing::source_path("results/kernel/force_ref_scan.csv")));
   ASSERT_FALSE(lines.empty());
   std::vector<std::string> header;
   ASSERT_TRUE(split_csv_line(lines[0], &header));

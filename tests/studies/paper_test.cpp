@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "app/io.h"
 #include "core/text.h"
 #include "tests/reference_problems.h"
+#include "tests/test_support.h"
 
 namespace paa {
 namespace {
@@ -105,7 +105,7 @@ TEST(PaperTests, StatementsSetWhatThePaperStatesBesideWhatWeRanAndClaimNoCurveVa
 TEST(PaperRegression, KeyFiguresMatchTheCommittedResults) {
   const std::string path = testing::source_dir() + "/results/paper/figures.json";
   ASSERT_TRUE(std::filesystem::exists(path)) << path << ": run `paa paper --out results/paper`";
-  const nlohmann::json committed = nlohmann::json::parse(read_file(path));
+  const nlohmann::json committed = nlohmann::json::parse(testing::read_text(path));
   const double rtol = committed.at("rtol").get<double>();
   EXPECT_EQ(rtol, 1e-9);
   EXPECT_LE(committed.at("max_relative_difference_fast_vs_cvode").get<double>(), 1e-5);

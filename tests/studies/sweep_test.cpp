@@ -4,19 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
 
-#include "app/io.h"
-#include "app/sweep_parts.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/text.h"
 #include "studies/display_units.h"
 #include "studies/summary.h"
+#include "studies/sweep_part.h"
+#include "tests/sweep_test_study.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -24,38 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kStudy = R"(
-[controller]
-force_ref = 400.0
-hysteresis = 10.0
-
-[test]
-drive = "impact"
-mass = 3.0
-speed = 5.0
-
-[sweep]
-chunk_size = 4
-
-[[sweep.parameter]]
-name = "test.speed"
-values = [3.0, 5.0]
-
-[[sweep.parameter]]
-name = "initial.pressure"
-min = 2e5
-max = 6e5
-points = 3
-
-[[sweep.parameter]]
-name = "device.valve_area"
-min = 1e-6
-max = 5e-6
-points = 3
-
-[sweep.limits]
-stroke_used = { max = 0.06 }
-)";
+const char* kStudy = testing::kSweepStudy;
 
 TEST(Sweep, PointEqualsDirectSimulation) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
@@ -88,49 +58,6 @@ TEST(Sweep, PointEqualsDirectSimulation) {
                                                   : "ok");
 }
 
-TEST(Sweep, ResumedEqualsUninterrupted) {
-  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
-  SweepRunOptions o;
-  o.threads = 2;
-  SweepFolderOptions f;
-  f.out_dir = testing::fresh_dir("full").string();
-  const SweepRunReport full = run_sweep_in_folder(s, o, f);
-  EXPECT_EQ(full.points, 18);
-  EXPECT_EQ(full.chunks, 5);
-  EXPECT_EQ(full.computed, 18);
-  const std::string reference = read_file(f.out_dir + "/sweep.csv");
-  // 18 rows + header, every status present in the allowed set.
-  EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 19);
-
-  // "Interrupted": two chunks and the merged file lost.
-  SweepRunOptions one = o;
-  one.threads = 1;
-  SweepFolderOptions r = f;
-  r.out_dir = testing::fresh_dir("resumed").string();
-  run_sweep_in_folder(s, one, r);
-  fs::remove(r.out_dir + "/parts/chunk_000001.csv");
-  fs::remove(r.out_dir + "/parts/chunk_000004.csv");
-  fs::remove(r.out_dir + "/sweep.csv");
-  const SweepRunReport resumed = run_sweep_in_folder(s, one, r);
-  EXPECT_EQ(resumed.chunks_skipped, 3);
-  EXPECT_EQ(resumed.computed, 4 + 2);  // chunk 1 (4 points) and chunk 4 (the last 2)
-  EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
-  // Nothing left to do: a third run computes nothing and writes the same file.
-  const SweepRunReport again = run_sweep_in_folder(s, one, r);
-  EXPECT_EQ(again.computed, 0);
-  EXPECT_EQ(read_file(r.out_dir + "/sweep.csv"), reference);
-  // A changed study file is refused (its parts would mix) unless restarted.
-  std::string changed = kStudy;
-  changed.replace(changed.find("force_ref = 400.0"), 17, "force_ref = 500.0");
-  const SweepStudy s2 = read_sweep_study(parse_study(changed, "test2.toml", {"sweep"}));
-  EXPECT_THROW(run_sweep_in_folder(s2, one, r), InputError);
-  SweepFolderOptions rr = r;
-  rr.restart = true;
-  EXPECT_EQ(run_sweep_in_folder(s2, one, rr).computed, 18);
-  fs::remove_all(f.out_dir);
-  fs::remove_all(r.out_dir);
-}
-
 // A chunk store in memory: what it holds is taken in and not computed again.
 class MemoryStore : public SweepChunkStore {
  public:
@@ -151,89 +78,56 @@ class MemoryStore : public SweepChunkStore {
   std::mutex mutex_;
 };
 
-// The job computes apart from its files: without a store (the Python module) it returns the
-// CSV the command line writes, byte for byte; a store's chunks are reused, a chunk it lost is
-// computed again, and the result is the same.
-TEST(Sweep, TheJobWithoutFilesGivesTheCommandsCsv) {
+// The job computes apart from its files: without a store (the Python module) and with a store
+// in memory it gives the same CSV; a store's chunks are reused, a chunk it lost is computed
+// again, and the result is the same. (The same CSV as the parts folder's sweep.csv:
+// tests/app/sweep_parts_test.cpp.)
+TEST(Sweep, TheJobWithoutFilesReusesAStoresChunks) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
   o.threads = 2;
-  SweepFolderOptions f;
-  f.out_dir = testing::fresh_dir("job_vs_folder").string();
-  run_sweep_in_folder(s, o, f);
-  const std::string written = read_file(f.out_dir + "/sweep.csv");
   SweepNoStore none;
   const SweepResult job = run_sweep(s, o, none);
-  EXPECT_EQ(job.csv, written);
   EXPECT_EQ(job.report.computed, 18);
+  EXPECT_EQ(std::count(job.csv.begin(), job.csv.end(), '\n'), 19);  // header + 18 rows
 
   MemoryStore memory;
-  EXPECT_EQ(run_sweep(s, o, memory).csv, written);
+  EXPECT_EQ(run_sweep(s, o, memory).csv, job.csv);
   EXPECT_EQ(memory.key_, sweep_resume_key(s));
   ASSERT_EQ(memory.chunks_.size(), 5u);
   memory.chunks_.erase(2);
   const SweepResult again = run_sweep(s, o, memory);
   EXPECT_EQ(again.report.computed, 4);
   EXPECT_EQ(again.report.chunks_skipped, 4);
-  EXPECT_EQ(again.csv, written);
-  fs::remove_all(f.out_dir);
-}
-
-// The resume key is of the parsed study: a comment, a blank line or another spelling of the
-// same value changes nothing and the parts are taken in; a --set override is part of the study
-// (core/overrides.h): one that changes a value is refused like an edited file, one that writes
-// the file's own value resumes.
-TEST(Sweep, AStudyWhoseCommentChangesStillResumes) {
-  const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
-  SweepRunOptions o;
-  o.threads = 1;
-  SweepFolderOptions f;
-  f.out_dir = testing::fresh_dir("comment").string();
-  EXPECT_EQ(run_sweep_in_folder(s, o, f).computed, 18);
-  std::string commented = std::string("# a note added after the run\n") + kStudy;
-  commented.replace(commented.find("force_ref = 400.0"), 17, "force_ref = 4.0e2  # [N]\n");
-  const SweepStudy same = read_sweep_study(parse_study(commented, "edited.toml", {"sweep"}));
-  EXPECT_EQ(run_sweep_in_folder(same, o, f).computed, 0);
-  const SweepStudy set_same = read_sweep_study(
-      parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=400"})));
-  EXPECT_EQ(run_sweep_in_folder(set_same, o, f).computed, 0);
-  const SweepStudy set_other = read_sweep_study(
-      parse_study(kStudy, "test.toml", {"sweep"}, parse_overrides({"controller.force_ref=450"})));
-  EXPECT_EQ(set_other.base.controller.force_ref, 450.0);
-  EXPECT_THROW(run_sweep_in_folder(set_other, o, f), InputError);
-  fs::remove_all(f.out_dir);
+  EXPECT_EQ(again.csv, job.csv);
 }
 
 TEST(Sweep, ProgressHookCountsPointsAndItsExceptionStopsTheSweep) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
   SweepRunOptions o;
   o.threads = 1;
-  SweepFolderOptions f;
-  f.out_dir = testing::fresh_dir("progress").string();
   std::vector<std::pair<long, long>> reports;
   o.on_progress = [&](long done, long total) { reports.emplace_back(done, total); };
-  run_sweep_in_folder(s, o, f);
+  SweepNoStore none;
+  run_sweep(s, o, none);
   // One report per chunk of 4 (the last of 2), counting points: 4, 8, 12, 16, 18 of 18.
   const std::vector<std::pair<long, long>> expected = {
       {4, 18}, {8, 18}, {12, 18}, {16, 18}, {18, 18}};
   EXPECT_EQ(reports, expected);
 
   // A hook that throws at the second chunk: no further chunk starts (one thread), run_sweep
-  // rethrows, the two finished parts stay and no sweep.csv is written.
+  // rethrows, and the store keeps the two finished chunks (each given to it before its report).
   SweepRunOptions stop = o;
-  SweepFolderOptions stopped = f;
-  stopped.out_dir = testing::fresh_dir("stopped").string();
   long calls = 0;
   stop.on_progress = [&](long, long) {
     if (++calls == 2) throw std::runtime_error("stop");
   };
-  EXPECT_THROW(run_sweep_in_folder(s, stop, stopped), std::runtime_error);
+  MemoryStore memory;
+  EXPECT_THROW(run_sweep(s, stop, memory), std::runtime_error);
   EXPECT_EQ(calls, 2);
-  EXPECT_TRUE(fs::exists(stopped.out_dir + "/parts/chunk_000001.csv"));
-  EXPECT_FALSE(fs::exists(stopped.out_dir + "/parts/chunk_000002.csv"));
-  EXPECT_FALSE(fs::exists(stopped.out_dir + "/sweep.csv"));
-  fs::remove_all(f.out_dir);
-  fs::remove_all(stopped.out_dir);
+  ASSERT_EQ(memory.chunks_.size(), 2u);
+  EXPECT_EQ(memory.chunks_.count(0), 1u);
+  EXPECT_EQ(memory.chunks_.count(1), 1u);
 }
 
 TEST(Sweep, LatinHypercubeSeededAndStratified) {
@@ -327,7 +221,7 @@ TEST(Sweep, CommittedSweepRowsAreReproduced) {
       read_study(testing::source_path("studies/sweep_default.toml").string(), {"sweep"}));
   const auto points = sweep_points(s);
   const std::vector<std::string> lines =
-      text_lines(read_file(testing::source_path("results/studies/sweep/sweep.csv").string()));
+      text_lines(testing::read_text(testing::source_path("results/studies/sweep/sweep.csv")));
   ASSERT_EQ(lines.size(), points.size() + 1);
   // [-] relative: the same simulation at the same rtol; only the summation order of a figure
   // may differ between builds (1e-12 relative), far inside this.
