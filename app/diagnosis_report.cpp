@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "app/diagnosis_plots.h"
+#include "app/io.h"
+#include "app/plots.h"
 #include "core/effects.h"
+#include "core/tables.h"
 #include "core/text.h"
-#include "studies/io.h"
-#include "studies/plots.h"
 #include "studies/summary.h"
 
 namespace paa {
@@ -258,7 +259,7 @@ std::string report_markdown(const DiagnosisReport& r) {
 
 std::string calibrated_toml(const DiagnosisReport& r) {
   std::string s = fmt::format(
-      "# Calibrated model written by `paa diagnose` (studies/diagnosis.h calibrated_toml): the "
+      "# Calibrated model written by `paa diagnose` (app/diagnosis_report.h calibrated_toml): the "
       "nominal\n# device of {} with the values fitted on {}.\n# Verdict: {}\n#\n"
       "# Loadable as a config (`paa simulate FILE`: no [test] table, so the default impact "
       "drive;\n# add a [test] table for your test), as the device tables of a `paa optimize` "
@@ -337,7 +338,8 @@ std::string write_diagnosis(const DiagnosisReport& rep, const std::string& dir, 
       if (tr.recording == rec) traces.push_back(&tr);
     if (traces.empty()) continue;
     // Output names come from the recording's name, which came from someone's stand: made plain
-    // (io.h safe_file_stem) so that no name reaches gnuplot or the file system as anything else.
+    // (core/text.h safe_file_stem) so that no name reaches gnuplot or the file system as anything
+    // else.
     std::string stem = safe_file_stem(stem_of(rec));
     for (int k = 2; !stems.insert(stem).second; ++k)
       stem = safe_file_stem(stem_of(rec)) + "_" + std::to_string(k);
