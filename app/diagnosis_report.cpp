@@ -143,7 +143,7 @@ std::string per_recording_markdown(const DiagnosisReport& r) {
         "\n**{}** per recording (each acquisition fitted on its own recordings):\n\n"
         "| recording | acquisition |",
         e.id);
-    for (const std::string& n : names) s += fmt::format(" {} [{}] |", n, unit_of(n));
+    for (const std::string& n : names) s += fmt::format(" {} [{}] |", n, unit_of(e.id, n));
     s += "\n|---|---|";
     for (size_t i = 0; i < names.size(); ++i) s += "---|";
     s += "\n";
@@ -196,7 +196,7 @@ std::string report_markdown(const DiagnosisReport& r) {
     s += fmt::format("- **{}**: ", e.id);
     for (const auto& [name, v] : e.parameters)
       s += fmt::format("{} = {} +- {} {}; ", name, finite_cell(v),
-                       finite_cell(e.uncertainty.at(name), 2), unit_of(name));
+                       finite_cell(e.uncertainty.at(name), 2), unit_of(e.id, name));
     s += e.evidence;
     s += e.validated ? fmt::format("; validated on held-out recordings (gain {})\n",
                                    finite_cell(e.heldout_gain))
@@ -209,7 +209,7 @@ std::string report_markdown(const DiagnosisReport& r) {
   s += "\n## Nominal parameters\n\n| parameter | nominal recalibrated alone | final model |\n"
        "|---|---|---|\n";
   for (const auto& [name, v] : r.calibrated_parameters) {
-    const std::string u = unit_of(name);
+    const std::string u = unit_of("", name);
     s += fmt::format("| {}{} | {} +- {} | {} |\n", name, u == "-" ? "" : " [" + u + "]",
                      finite_cell(v), finite_cell(r.calibrated_uncertainty.at(name), 2),
                      r.final_parameters.count(name) ? finite_cell(r.final_parameters.at(name))

@@ -663,24 +663,23 @@ class Problem {
 std::vector<Param> nominal_params(const Problem& pb) {
   const Device& d = pb.prepared().front().scenario.device;
   std::vector<Param> ps;
-  auto nominal = [&](const char* key, double lower, double upper, double scale) {
-    const ParameterSpec* spec = registry_entry(key);
-    ps.push_back({"", spec->name(), spec, lower, upper, scale, -1});
+  // name: kDiagnosisNominals; recording: -1 for a device parameter, else it is "name:<file>".
+  auto nominal = [&](const std::string& name, double lower, double upper, double scale,
+                     int recording = -1) {
+    const ParameterSpec* spec = &diagnosis_parameter("", name);
+    const std::string shown = recording < 0 ? name : name + ":" + pb.prepared()[recording].file;
+    ps.push_back({"", shown, spec, lower, upper, scale, recording});
   };
   // Bounds: physically plausible ranges around any device (assumed): alpha 0..500,
   // C_d 0.05..1, friction 0..20 times nominal + 200 N.
-  nominal("device.heat_transfer_coefficient", 0.0, 500.0,
-          std::max(5.0, d.heat_transfer_coefficient));
-  if (pb.has_valve()) nominal("device.discharge_coefficient", 0.05, 1.0, 0.1);
-  nominal("device.friction", 0.0, 20.0 * d.friction + 200.0, std::max(2.0, 0.5 * d.friction));
+  nominal("heat_transfer_coefficient", 0.0, 500.0, std::max(5.0, d.heat_transfer_coefficient));
+  if (pb.has_valve()) nominal("discharge_coefficient", 0.05, 1.0, 0.1);
+  nominal("friction", 0.0, 20.0 * d.friction + 200.0, std::max(2.0, 0.5 * d.friction));
   for (int k = 0; k < pb.size(); ++k) {
     if (!pb.prepared()[k].fit_temperature) continue;
     const double Ta = d.ambient.temperature;
-    const std::string& file = pb.prepared()[k].file;
-    ps.push_back({"", "temperature_C0:" + file, registry_entry("initial.temperature_C"), Ta - 60.0,
-                  Ta + 120.0, 5.0, k});
-    ps.push_back({"", "temperature_D0:" + file, registry_entry("initial.temperature_D"), Ta - 60.0,
-                  Ta + 120.0, 5.0, k});
+    nominal("temperature_C0", Ta - 60.0, Ta + 120.0, 5.0, k);
+    nominal("temperature_D0", Ta - 60.0, Ta + 120.0, 5.0, k);
   }
   return ps;
 }
@@ -1115,18 +1114,17 @@ const char* effect_phrase(const std::string& id) {
 
 }  // namespace
 
-std::string unit_of(const std::string& param) {
-  if (param == "leak_area") return "m^2";
-  if (param == "delay" || param.rfind("delay_", 0) == 0 || param == "time_constant") return "s";
-  if (param == "damping") return "N s/m";
-  if (param.rfind("volume_", 0) == 0) return "m^3";
-  if (param == "mass") return "kg";
-  if (param == "speed_coefficient") return "W/(m^2 K) per m/s";
-  if (param == "heat_transfer_coefficient") return "W/(m^2 K)";
-  if (param == "friction" || param == "breakaway_force") return "N";
-  if (param == "stribeck_speed") return "m/s";
-  if (param.rfind("temperature_", 0) == 0) return "K";
-  return "-";
+const ParameterSpec& diagnosis_parameter(const std::string& effect, const std::string& name) {
+  const std::string base = name.substr(0, name.find(':'));
+  if (!effect.empty()) return *registry_entry(fmt::format("effects.{}.{}", effect, base));
+  for (const NominalParameterName& n : kDiagnosisNominals)
+    if (base == n.name) return *registry_entry(n.key);
+  PAA_CHECK(false, "diagnosis: a nominal parameter without a registry key: " + name);
+  return parameter_registry().front();  // not reached
+}
+
+std::string unit_of(const std::string& effect, const std::string& name) {
+  return diagnosis_parameter(effect, name).unit;
 }
 
 namespace {
@@ -1228,7 +1226,7 @@ std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& op
     for (const auto& [name, v] : rep.calibrated_parameters) {
       if (name.rfind("temperature_", 0) == 0) continue;
       if (!cal.empty()) cal += ", ";
-      const std::string u = unit_of(name);
+      const std::string u = unit_of("", name);
       cal += fmt::format("{} = {:.3g}{}", name, v, u == "-" ? "" : " " + u);
     }
     // (Windows below unexplained_size may remain; they are listed in the report.)
@@ -1247,7 +1245,7 @@ std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& op
     bool first = true;
     for (const auto& [name, v] : e.parameters) {
       what += fmt::format("{} {} = {:.3g} +- {:.2g} {}", first ? "" : ",", name, v,
-                          e.uncertainty.at(name), unit_of(name));
+                          e.uncertainty.at(name), unit_of(e.id, name));
       first = false;
     }
     if (e.validated) {

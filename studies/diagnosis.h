@@ -270,9 +270,30 @@ inline DiagnosisReport diagnose(const std::vector<Recording>& recordings) {
 // A number of a Markdown table (core/text.h table_number, `significant` figures); "-" for a
 // value that is not finite (a failed candidate's cost).
 std::string finite_cell(double v, int significant = 4);
-// The unit of a diagnosis parameter (an effect's or a nominal one, RECORDINGS.md names): "m^2",
-// "s", ...; "-" when it has none or is not known.
-std::string unit_of(const std::string& param);
+// The nominal parameters the diagnosis may recalibrate: the name it reports and the registry key
+// (core/parameters.h) it sets. An initial temperature is fitted per recording and reported as
+// "temperature_C0:<csv file>". The diagnosis's fit and its reports both go through this table.
+struct ParameterSpec;  // core/parameters.h
+
+struct NominalParameterName {
+  const char* name;  // the report's name (without a ":<recording>" suffix)
+  const char* key;   // the registry key
+};
+inline constexpr NominalParameterName kDiagnosisNominals[] = {
+    {"heat_transfer_coefficient", "device.heat_transfer_coefficient"},
+    {"discharge_coefficient", "device.discharge_coefficient"},
+    {"friction", "device.friction"},
+    {"temperature_C0", "initial.temperature_C"},
+    {"temperature_D0", "initial.temperature_D"},
+};
+
+// The registry entry of a parameter the diagnosis reports: effect `effect`'s parameter `name`
+// ("effects.<effect>.<name>"), or for effect "" the nominal parameter `name`
+// (kDiagnosisNominals); a ":<acquisition>" or ":<recording>" suffix of `name` is ignored.
+// PAA_CHECK that it exists (the diagnosis reports no other names).
+const ParameterSpec& diagnosis_parameter(const std::string& effect, const std::string& name);
+// Its SI unit from the registry: "m^2", "s", ...; "-" for a pure number (discharge_coefficient).
+std::string unit_of(const std::string& effect, const std::string& name);
 
 // A recording replayed on a model (`paa replay`).
 struct ReplayResult {

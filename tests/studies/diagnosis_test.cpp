@@ -297,6 +297,50 @@ TEST(Diagnose, HandlesRecordingsWithoutTemperaturesOrValveCommand) {
   ASSERT_FALSE(r.effects.empty()) << r.verdict;
   EXPECT_EQ(r.effects[0].id, "seal_leakage");
   EXPECT_NEAR(r.effects[0].parameters.at("leak_area") / 8e-8, 1.0, 0.25);
+  // Every name it reports (the per-recording temperatures among them) has the unit of the
+  // registry key it set.
+  for (const auto& entry : r.calibrated_parameters) {
+    const std::string& name = entry.first;
+    const std::string key = name.rfind("temperature_C0:", 0) == 0   ? "initial.temperature_C"
+                            : name.rfind("temperature_D0:", 0) == 0 ? "initial.temperature_D"
+                                                                    : "device." + name;
+    ASSERT_NE(find_parameter(key), nullptr) << name;
+    EXPECT_EQ(unit_of("", name), find_parameter(key)->unit) << name;
+  }
+  for (const FittedEffect& f : r.effects) {
+    for (const auto& entry : f.parameters) {
+      EXPECT_EQ(unit_of(f.id, entry.first),
+                find_parameter("effects." + f.id + "." + entry.first)->unit)
+          << entry.first;
+    }
+  }
+}
+
+TEST(DiagnosisUnits, EveryNameTheDiagnosisReportsHasItsRegistryUnit) {
+  // Effect parameters, also as "<name>:<acquisition>" (an acquisition effect fitted per
+  // acquisition): the unit of kEffectParameters, never "-" (none of them is a pure number).
+  for (const EffectParameterSpec& ps : kEffectParameters) {
+    const std::string key = fmt::format("effects.{}.{}", ps.effect, ps.name);
+    EXPECT_EQ(unit_of(ps.effect, ps.name), ps.unit) << key;
+    EXPECT_EQ(unit_of(ps.effect, std::string(ps.name) + ":acq_2"), ps.unit) << key;
+    EXPECT_EQ(&diagnosis_parameter(ps.effect, ps.name), find_parameter(key)) << key;
+    EXPECT_NE(std::string(ps.unit), "-") << key;
+  }
+  // wall_heating's parameters had "-" from the former hand-written list.
+  EXPECT_EQ(unit_of("wall_heating", "heat_capacity"), "J/K");
+  EXPECT_EQ(unit_of("wall_heating", "conductance"), "W/K");
+  // The nominal parameters: the unit of the registry key each sets; "-" only for a key whose
+  // registry unit is "-" (a pure number: the discharge coefficient).
+  for (const NominalParameterName& n : kDiagnosisNominals) {
+    const ParameterSpec* spec = find_parameter(n.key);
+    ASSERT_NE(spec, nullptr) << n.key;
+    EXPECT_EQ(&diagnosis_parameter("", n.name), spec) << n.name;
+    EXPECT_EQ(unit_of("", std::string(n.name) + ":tri_300N.csv"), spec->unit) << n.name;
+  }
+  EXPECT_EQ(unit_of("", "heat_transfer_coefficient"), "W/(m^2 K)");
+  EXPECT_EQ(unit_of("", "friction"), "N");
+  EXPECT_EQ(unit_of("", "temperature_D0:x.csv"), "K");
+  EXPECT_EQ(unit_of("", "discharge_coefficient"), "-");
 }
 
 TEST(Diagnose, OneRecordingValidatesNothingAndSaysSo) {
