@@ -23,18 +23,9 @@ constexpr int kStribeckSpeed = effect_parameter("stribeck_friction.stribeck_spee
 constexpr int kStribeckEffect = find_effect("stribeck_friction");
 constexpr int kWallEffect = find_effect("wall_heating");
 
-constexpr const char* kModelParameterKeys[kNumModelParameters] = {
-    "device.valve_area", "device.discharge_coefficient",
-    "device.friction",   "device.heat_transfer_coefficient",
-    "device.volume_C0",  "device.volume_D0",
-    "test.mass"};
-
 }  // namespace
 
-const char* model_parameter_key(ModelParameter p) {
-  PAA_CHECK(p >= 0 && p < kNumModelParameters, "a model parameter in range");
-  return kModelParameterKeys[p];
-}
+const char* model_parameter_key(ModelParameter p) { return kModelParameterKeys.name(p); }
 
 // The gas of both chambers at a state: eqs (8, 9) for the volumes and the ideal gas law,
 // p = m R T / V = (R / c_v) U / V (energy model) or the state's own pressures (polytropic).

@@ -20,6 +20,7 @@
 #include "core/device.h"
 #include "core/drives.h"
 #include "core/effects.h"
+#include "core/names.h"
 #include "core/valve_flow.h"
 
 namespace paa {
@@ -58,6 +59,17 @@ enum ModelParameter : int {
   kPBodyMass,       // [kg] impact: body mass M     test.mass
   kNumModelParameters
 };
+// The registry key of each model parameter, the one table used both ways
+// (kModelParameterKeys.find("device.friction") -> kPFriction).
+constexpr NameTable<ModelParameter, kNumModelParameters> kModelParameterKeys{{{
+    {kPValveArea, "device.valve_area"},
+    {kPDischarge, "device.discharge_coefficient"},
+    {kPFriction, "device.friction"},
+    {kPHeatTransfer, "device.heat_transfer_coefficient"},
+    {kPVolumeC0, "device.volume_C0"},
+    {kPVolumeD0, "device.volume_D0"},
+    {kPBodyMass, "test.mass"},
+}}};
 // The registry key of a model parameter ("device.valve_area", ..., "test.mass").
 const char* model_parameter_key(ModelParameter p);
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "core/check.h"
@@ -37,23 +38,32 @@ std::string num(double x) { return fmt::format("{}", x); }
 // positive except force_ref (>= 0, a valve that opens at once).
 }  // namespace
 
+namespace {
+// The registry entry of design variable `index` (resolved once: the registry does not change).
+const ParameterSpec& design_variable_spec(int index) {
+  PAA_CHECK(index >= 0 && index < kNumDesignVariables, "a design variable in range");
+  static const std::array<const ParameterSpec*, kNumDesignVariables> specs = [] {
+    std::array<const ParameterSpec*, kNumDesignVariables> out{};
+    for (int i = 0; i < kNumDesignVariables; ++i) {
+      out[static_cast<size_t>(i)] = find_parameter(design_variable_key(i));
+      PAA_CHECK(out[static_cast<size_t>(i)] != nullptr, "a design variable's registry key");
+    }
+    return out;
+  }();
+  return *specs[static_cast<size_t>(index)];
+}
+}  // namespace
+
 const char* design_variable_name(int index) {
-  static const char* const names[kNumDesignVariables] = {
-      "volume_C0", "volume_D0", "initial_pressure", "valve_area", "force_ref", "hysteresis"};
-  return names[index];
+  return kDesignVariableNames.name(static_cast<DesignVariable>(index));
 }
 
 const char* design_variable_key(int index) {
-  static const char* const keys[kNumDesignVariables] = {
-      "device.volume_C0",  "device.volume_D0",     "initial.pressure",
-      "device.valve_area", "controller.force_ref", "controller.hysteresis"};
-  return keys[index];
+  PAA_CHECK(index >= 0 && index < kNumDesignVariables, "a design variable in range");
+  return kDesignVariables[static_cast<size_t>(index)].key;
 }
 
-const char* design_variable_unit(int index) {
-  static const char* const units[kNumDesignVariables] = {"m^3", "m^3", "Pa", "m^2", "N", "N"};
-  return units[index];
-}
+const char* design_variable_unit(int index) { return design_variable_spec(index).unit.c_str(); }
 
 const char* objective_name(Objective objective) { return kObjectiveNames.name(objective); }
 
@@ -206,22 +216,16 @@ std::vector<double> read_speeds(const TomlTable& pt) {
 // tables' value.
 void read_design(const TomlTable& dt, DesignProblem* p) {
   const Config& c = p->base;
-  const DesignPoint device_values = {c.device.geometry.volume_C0, c.device.geometry.volume_D0,
-                                     c.initial.pressure_C,        c.device.valve_area,
-                                     c.controller.force_ref,      c.controller.hysteresis};
-  for (int i = 0; i < kNumDesignVariables; ++i) p->bounds[i] = {device_values[i], device_values[i]};
+  for (int i = 0; i < kNumDesignVariables; ++i) {
+    const double v = design_variable_spec(i).get(c);
+    p->bounds[i] = {v, v};
+  }
   if (!dt.present()) return;
   for (auto&& [key, node] : *dt.table()) {
-    int index = -1;
-    for (int i = 0; i < kNumDesignVariables; ++i) {
-      if (key.str() == design_variable_name(i)) index = i;
-    }
+    const std::optional<DesignVariable> variable = kDesignVariableNames.find(key.str());
     const std::string w = dt.at(key.str());
-    if (index < 0) {
-      dt.fail(key.str(),
-              "unknown key (allowed: volume_C0, volume_D0, initial_pressure, valve_area, "
-              "force_ref, hysteresis)");
-    }
+    if (!variable) dt.fail(key.str(), "unknown key (allowed: " + kDesignVariableNames.list() + ")");
+    const int index = *variable;
     VariableBounds b;
     if (const toml::array* a = node.as_array()) {
       if (a->size() != 2) {
@@ -242,8 +246,7 @@ void read_design(const TomlTable& dt, DesignProblem* p) {
     // the same as for a device table's value (an absent variable takes that value, so a
     // written problem must read back: valve_area = 0, a sealed gas spring, is valid).
     for (const auto& [end, v] : {std::pair<const char*, double>{"min", b.min}, {"max", b.max}}) {
-      const ParameterSpec* spec = find_parameter(design_variable_key(index));
-      if (std::string rule = physical_rule(*spec, v); !rule.empty()) {
+      if (std::string rule = physical_rule(design_variable_spec(index), v); !rule.empty()) {
         fail(fmt::format("{}: {} = {}: {}", w, b.free() ? end : "value", num(v), rule));
       }
     }
@@ -628,12 +631,8 @@ std::vector<std::string> infeasibility_reasons(const DesignProblem& p) {
 
 Config design_config(const DesignProblem& p, const DesignPoint& x, double speed) {
   Config c = p.base;
-  c.device.geometry.volume_C0 = x[kVarVolumeC0];
-  c.device.geometry.volume_D0 = x[kVarVolumeD0];
-  c.initial.pressure_C = c.initial.pressure_D = x[kVarInitialPressure];
-  c.device.valve_area = x[kVarValveArea];
-  c.controller.force_ref = x[kVarForceRef];
-  c.controller.hysteresis = x[kVarHysteresis];
+  for (int i = 0; i < kNumDesignVariables; ++i)
+    design_variable_spec(i).set(&c, x[static_cast<size_t>(i)]);
   c.drive = DriveSpec{};
   c.drive.kind = DriveKind::kImpact;
   c.drive.impact.mass = p.mass;

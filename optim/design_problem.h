@@ -55,8 +55,32 @@ enum DesignVariable : int {
   kVarHysteresis = 5,       // [N] hysteresis
 };
 constexpr int kNumDesignVariables = 6;
+
+// Each design variable is a registry key (core/parameters.h): the value it sets on the device
+// tables, its unit, the physical range its bounds must keep and its value when [design] leaves
+// it out are the registry entry's. Adding one is naming its key here (and in the enum above).
+struct DesignVariableSpec {
+  const char* name;  // the [design] key (the key's name, but initial_pressure for both chambers)
+  const char* key;   // the registry key
+};
+inline constexpr std::array<DesignVariableSpec, kNumDesignVariables> kDesignVariables{{
+    {"volume_C0", "device.volume_C0"},
+    {"volume_D0", "device.volume_D0"},
+    {"initial_pressure", "initial.pressure"},
+    {"valve_area", "device.valve_area"},
+    {"force_ref", "controller.force_ref"},
+    {"hysteresis", "controller.hysteresis"},
+}};
+// The [design] keys, the one table the reader parses and the reports print.
+inline constexpr NameTable<DesignVariable, kNumDesignVariables> kDesignVariableNames = [] {
+  std::array<NameEntry<DesignVariable>, kNumDesignVariables> entries{};
+  for (int i = 0; i < kNumDesignVariables; ++i)
+    entries[static_cast<size_t>(i)] = {static_cast<DesignVariable>(i),
+                                       kDesignVariables[static_cast<size_t>(i)].name};
+  return NameTable<DesignVariable, kNumDesignVariables>(entries);
+}();
 const char* design_variable_name(int index);  // the [design] key
-const char* design_variable_unit(int index);  // "m^3", "Pa", ...
+const char* design_variable_unit(int index);  // the registry's unit: "m^3", "Pa", ...
 // The config key of the parameter registry (core/parameters.h) a variable sets, whose physical
 // range its bounds must keep: "device.volume_C0", "initial.pressure", ...
 const char* design_variable_key(int index);

@@ -7,93 +7,27 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/model.h"
+#include "core/scenario.h"
 
 namespace paa {
 
 const char* sensitivity_parameter_name(SensitivityParameter p) {
-  switch (p) {
-    case SensitivityParameter::kVolumeC0:
-      return "device.volume_C0";
-    case SensitivityParameter::kVolumeD0:
-      return "device.volume_D0";
-    case SensitivityParameter::kInitialPressure:
-      return "initial.pressure";
-    case SensitivityParameter::kValveArea:
-      return "device.valve_area";
-    case SensitivityParameter::kDischarge:
-      return "device.discharge_coefficient";
-    case SensitivityParameter::kFriction:
-      return "device.friction";
-    case SensitivityParameter::kHeatTransfer:
-      return "device.heat_transfer_coefficient";
-    case SensitivityParameter::kForceRef:
-      return "controller.force_ref";
-    case SensitivityParameter::kHysteresis:
-      return "controller.hysteresis";
-  }
-  return "?";
+  return kSensitivityParameterKeys.name(p);
 }
 
 Scenario with_parameter(const Scenario& s, SensitivityParameter p, double v) {
-  Scenario r = s;
-  switch (p) {
-    case SensitivityParameter::kVolumeC0:
-      r.device.geometry.volume_C0 = v;
-      break;
-    case SensitivityParameter::kVolumeD0:
-      r.device.geometry.volume_D0 = v;
-      break;
-    case SensitivityParameter::kInitialPressure:
-      r.initial.pressure_C = r.initial.pressure_D = v;
-      break;
-    case SensitivityParameter::kValveArea:
-      r.device.valve_area = v;
-      break;
-    case SensitivityParameter::kDischarge:
-      r.device.discharge_coefficient = v;
-      break;
-    case SensitivityParameter::kFriction:
-      r.device.friction = v;
-      break;
-    case SensitivityParameter::kHeatTransfer:
-      r.device.heat_transfer_coefficient = v;
-      break;
-    case SensitivityParameter::kForceRef:
-      r.controller.force_ref = v;
-      break;
-    case SensitivityParameter::kHysteresis:
-      r.controller.hysteresis = v;
-      break;
-  }
-  return r;
+  return with_parameter(s, std::string_view(sensitivity_parameter_name(p)), v);
 }
 
 double parameter_value(const Scenario& s, SensitivityParameter p) {
-  switch (p) {
-    case SensitivityParameter::kVolumeC0:
-      return s.device.geometry.volume_C0;
-    case SensitivityParameter::kVolumeD0:
-      return s.device.geometry.volume_D0;
-    case SensitivityParameter::kInitialPressure:
-      return s.initial.pressure_C;
-    case SensitivityParameter::kValveArea:
-      return s.device.valve_area;
-    case SensitivityParameter::kDischarge:
-      return s.device.discharge_coefficient;
-    case SensitivityParameter::kFriction:
-      return s.device.friction;
-    case SensitivityParameter::kHeatTransfer:
-      return s.device.heat_transfer_coefficient;
-    case SensitivityParameter::kForceRef:
-      return s.controller.force_ref;
-    case SensitivityParameter::kHysteresis:
-      return s.controller.hysteresis;
-  }
-  return 0;
+  return parameter_value(s, std::string_view(sensitivity_parameter_name(p)));
 }
 
 namespace {
@@ -102,8 +36,17 @@ namespace {
 // Assumption: no dead volume effect, so the model's V_C0 = the device's volume_C0
 // (chamber_geometry adds the dead_volume effect's volume_C; its derivative is the same either
 // way).
-constexpr int kRhsIndex[kNumSmoothParameters] = {
-    kPVolumeC0, kPVolumeD0, -1, kPValveArea, kPDischarge, kPFriction, kPHeatTransfer};
+// The model parameter of the same registry key (the two tables used the other way).
+int rhs_index(int j) {
+  const std::optional<ModelParameter> k =
+      kModelParameterKeys.find(sensitivity_parameter_name(static_cast<SensitivityParameter>(j)));
+  return k ? static_cast<int>(*k) : -1;
+}
+const std::array<int, kNumSmoothParameters> kRhsIndex = [] {
+  std::array<int, kNumSmoothParameters> out{};
+  for (int j = 0; j < kNumSmoothParameters; ++j) out[static_cast<size_t>(j)] = rhs_index(j);
+  return out;
+}();
 
 // Step of the centred difference in rhs parameter k: relative 1e-6 of its value.
 double parameter_step(const Model& model, int k) {

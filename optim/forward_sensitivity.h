@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/names.h"
 #include "core/simulate.h"
 
 namespace paa {
@@ -40,7 +41,21 @@ enum class SensitivityParameter {
   kForceRef,         // [N] controller.force_ref (relay only: finite differences)
   kHysteresis,       // [N] controller.hysteresis (relay only: finite differences)
 };
-const char* sensitivity_parameter_name(SensitivityParameter p);  // the config key
+// Each is a registry key (core/parameters.h): its value, unit and physical range are the
+// registry entry's (with_parameter and parameter_value go through its accessor). The one table
+// used both ways (kSensitivityParameterKeys.find("device.friction") -> kFriction).
+constexpr NameTable<SensitivityParameter, 9> kSensitivityParameterKeys{{{
+    {SensitivityParameter::kVolumeC0, "device.volume_C0"},
+    {SensitivityParameter::kVolumeD0, "device.volume_D0"},
+    {SensitivityParameter::kInitialPressure, "initial.pressure"},
+    {SensitivityParameter::kValveArea, "device.valve_area"},
+    {SensitivityParameter::kDischarge, "device.discharge_coefficient"},
+    {SensitivityParameter::kFriction, "device.friction"},
+    {SensitivityParameter::kHeatTransfer, "device.heat_transfer_coefficient"},
+    {SensitivityParameter::kForceRef, "controller.force_ref"},
+    {SensitivityParameter::kHysteresis, "controller.hysteresis"},
+}}};
+const char* sensitivity_parameter_name(SensitivityParameter p);  // the registry key
 constexpr int kNumSmoothParameters = 7;
 
 struct KinematicSensitivity {
@@ -57,7 +72,8 @@ struct KinematicSensitivity {
 KinematicSensitivity kinematic_sensitivity(const Scenario& scenario, bool valve_open,
                                            double rtol = 1e-10);
 
-// The scenario with parameter p set to `value` (for finite differences).
+// The scenario with parameter p set to `value` (for finite differences), and its value: the
+// registry's accessor of its key (core/scenario.h).
 Scenario with_parameter(const Scenario& scenario, SensitivityParameter p, double value);
 double parameter_value(const Scenario& scenario, SensitivityParameter p);
 

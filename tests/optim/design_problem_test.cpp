@@ -350,7 +350,29 @@ TEST(DesignVariables, EachNamesARegistryKeyWithItsUnit) {
     const ParameterSpec* spec = find_parameter(design_variable_key(i));
     ASSERT_NE(spec, nullptr) << design_variable_key(i);
     EXPECT_EQ(spec->unit, design_variable_unit(i)) << design_variable_key(i);
+    // One name table, both ways.
+    EXPECT_EQ(kDesignVariableNames.find(design_variable_name(i)), static_cast<DesignVariable>(i));
   }
+  // A design point sets each variable's registry key on the device tables, and an absent
+  // [design] variable is fixed at that key's value there.
+  const DesignProblem p = parse_design_problem(kSmallProblem, "small.toml");
+  DesignPoint x{};
+  for (int i = 0; i < kNumDesignVariables; ++i) {
+    const ParameterSpec* spec = find_parameter(design_variable_key(i));
+    x[static_cast<size_t>(i)] = 1.5 * spec->get(p.base) + 1e-3;
+    if (!p.bounds[i].free()) EXPECT_EQ(p.bounds[i].min, spec->get(p.base)) << spec->key;
+  }
+  const Config c = design_config(p, x, 2.0);
+  for (int i = 0; i < kNumDesignVariables; ++i)
+    EXPECT_EQ(find_parameter(design_variable_key(i))->get(c), x[static_cast<size_t>(i)])
+        << design_variable_key(i);
+  EXPECT_EQ(c.initial.pressure_D, x[kVarInitialPressure]);  // both chambers
+  // The unknown-key message lists the table.
+  EXPECT_NE(error_of(std::string(kSmallProblem) + "volume_X = 1\n")
+                .find("unknown key (allowed: volume_C0, volume_D0, initial_pressure, valve_area, "
+                      "force_ref, hysteresis)"),
+            std::string::npos)
+      << error_of(std::string(kSmallProblem) + "volume_X = 1\n");
 }
 
 }  // namespace paa

@@ -8,6 +8,7 @@
 
 #include "core/model.h"
 #include "core/parameters.h"
+#include "core/scenario.h"
 #include "tests/reference_problems.h"
 
 namespace paa {
@@ -91,7 +92,27 @@ TEST(SensitivityParameters, EachNamesARegistryKey) {
   for (int p = 0; p < kNumModelParameters; ++p) {
     const char* key = model_parameter_key(static_cast<ModelParameter>(p));
     EXPECT_NE(find_parameter(key), nullptr) << key;
+    EXPECT_EQ(kModelParameterKeys.find(key), static_cast<ModelParameter>(p)) << key;
   }
+}
+
+// A sensitivity parameter's value is its registry key's, on the scenario and set on it; its
+// name table works both ways.
+TEST(SensitivityParameters, ValuesGoThroughTheRegistryKey) {
+  const Scenario s = make_scenario(default_config());
+  for (int j = 0; j <= static_cast<int>(SensitivityParameter::kHysteresis); ++j) {
+    const auto p = static_cast<SensitivityParameter>(j);
+    const char* key = sensitivity_parameter_name(p);
+    EXPECT_EQ(kSensitivityParameterKeys.find(key), p) << key;
+    EXPECT_EQ(parameter_value(s, p), parameter_value(s, std::string_view(key))) << key;
+    const double v = 1.25 * parameter_value(s, p) + 1e-3;
+    const Scenario r = with_parameter(s, p, v);
+    EXPECT_EQ(parameter_value(r, p), v) << key;
+    EXPECT_EQ(parameter_value(r, std::string_view(key)), v) << key;
+  }
+  const Scenario r = with_parameter(s, SensitivityParameter::kInitialPressure, 4e5);
+  EXPECT_EQ(r.initial.pressure_C, 4e5);
+  EXPECT_EQ(r.initial.pressure_D, 4e5);
 }
 
 }  // namespace paa
