@@ -40,6 +40,9 @@ TEST(DiagnosisReport, FollowsTheRecordingsFormat) {
   EXPECT_EQ(j["format"], "paa-diagnosis/1");
   // Provenance (issue 13 section 3): the program, and the set's files with their own hashes.
   const nlohmann::json& prov = j["provenance"];
+  // The block simulate and optimize carry (provenance_json), the recordings beside it.
+  const nlohmann::json block = provenance_json(Config{});
+  for (const auto& item : block.items()) EXPECT_TRUE(prov.contains(item.key())) << item.key();
   EXPECT_EQ(prov["version"], version_number());
   EXPECT_EQ(prov["commit"], build_commit());
   EXPECT_EQ(prov["input"], set_dir);

@@ -11,6 +11,7 @@
 #include "core/recording.h"
 #include "core/text.h"
 #include "core/version.h"
+#include "studies/summary.h"
 #include "tests/test_support.h"
 
 namespace paa {
@@ -69,6 +70,10 @@ TEST(Replay, SummaryCarriesProvenanceWithTheFilesHashesAndThePlotHasDriveAndValv
   const nlohmann::json j = nlohmann::json::parse(testing::read_text(out / "summary.json"));
   EXPECT_EQ(j["format"], "paa-replay/1");
   const nlohmann::json& prov = j["provenance"];
+  // The block simulate and optimize carry (provenance_json), the recording beside it.
+  const nlohmann::json block = provenance_json(Config{});
+  for (const auto& item : block.items()) EXPECT_TRUE(prov.contains(item.key())) << item.key();
+  EXPECT_EQ(prov["commit"], build_commit());
   EXPECT_EQ(prov["input"], model_file.string());
   EXPECT_EQ(prov["version"], version_number());
   // The model is the input, with its file's hash; the recording beside it with its own.
