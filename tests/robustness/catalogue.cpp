@@ -22,6 +22,7 @@
 #include <set>
 
 #include "core/config.h"
+#include "core/effects.h"
 #include "core/parameters.h"
 #include "core/recording.h"
 #include "optim/design_problem.h"
@@ -1104,9 +1105,7 @@ void output_folders() {
 
 void extreme_values() {
   for (const ParameterSpec& p : parameter_registry()) {
-    // Assumed for now: the [effects.<id>] keys are not in this class yet (their tables are
-    // checked by tests/core/config_test.cpp); adding them adds classes to robustness.md.
-    if (p.alias || !p.settable() || p.effect_parameter >= 0) continue;
+    if (p.alias || !p.settable()) continue;
     // One class per table (so that the suite's tests share the cores).
     const std::string cls = "extreme values: [" + p.table() + "]";
     DriveKind kind = DriveKind::kImpact;
@@ -1114,6 +1113,15 @@ void extreme_values() {
     Config base = default_config();
     base.drive.kind = kind;
     base.controller.force_ref = 300.0;
+    if (p.effect_parameter >= 0) {
+      // An [effects.<id>] key: its effect switched on at the sizes the proof conceals
+      // (core/effects.h EffectParameterSpec::proof; to_toml writes the table of an effect that
+      // is given), so that the extreme value acts beside its effect's other parameters.
+      const ParameterSpan span =
+          effect_parameters(find_effect(kEffectParameters[p.effect_parameter].effect));
+      for (int i = span.first; i < span.first + span.count; ++i)
+        base.effects.set(i, kEffectParameters[i].proof);
+    }
     const std::string text = to_toml(base);
     const double d = p.get(base) == 0.0 ? 1.0 : p.get(base);
     const double values[] = {0.0,
