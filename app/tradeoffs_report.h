@@ -1,6 +1,7 @@
 // tradeoffs_report.h: the report of `paa tradeoffs` (studies/tradeoffs.h says what it holds).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "studies/tradeoffs.h"
@@ -11,6 +12,12 @@ namespace paa {
 // tradeoffs.json, tradeoffs.md, tradeoffs_deceleration.csv / tradeoffs_stroke.csv (the plots'
 // data), the PNG plots (when `plots`) and designs/*.toml. `command` is the command line the report
 // names.
+// tradeoffs.json: {"format": "paa-tradeoffs/1", "provenance" (studies/summary.h), "units",
+// "problem", "seed", "wall_time_s", "points": [{"axis", "limit", "infeasible", "fixed",
+// "adaptive" (each mode's feasible, holds, objective, own_objective, design, force_refs, ...),
+// "wall_time_s"}]}.
+nlohmann::json to_json(const TradeoffResult& result);
+
 void write_tradeoffs(const TradeoffResult& result, const std::string& dir, bool plots,
                      const std::string& command);
 

@@ -6,15 +6,12 @@
 #include "core/text.h"
 #include "core/timer.h"
 #include "optim/robust_design.h"
-#include "studies/summary.h"
 
 namespace paa {
 
 namespace {
 
-const char* axis_name(TradeoffAxis axis) {
-  return axis == TradeoffAxis::kDeceleration ? "deceleration_limit" : "stroke_limit";
-}
+const char* axis_name(TradeoffAxis axis) { return kTradeoffAxisNames.name(axis); }
 
 TradeoffMode mode_of(const OptimizationResult& r, bool robust, bool worst_cases_hold) {
   TradeoffMode m;
@@ -95,30 +92,6 @@ std::string mode_line(const TradeoffMode& m) {
   return fmt::format("{:.4f}{}", m.objective, m.holds ? "" : " (worst case breaks a limit)");
 }
 
-nlohmann::json mode_json(const TradeoffMode& m) {
-  nlohmann::json j;
-  j["feasible"] = m.feasible;
-  j["holds"] = m.holds;
-  if (!m.feasible) {
-    j["objective"] = nullptr;
-    return j;
-  }
-  j["objective"] = m.objective;
-  j["own_objective"] = m.own_objective;
-  if (m.checked_from > 0.0) {
-    j["tighter_design_checked"] = {{"limit", m.checked_from},
-                                   {"feasible", m.checked_feasible},
-                                   {"objective", m.checked_objective}};
-  }
-  j["carried_from_limit"] =
-      m.carried_from > 0.0 ? nlohmann::json(m.carried_from) : nlohmann::json();
-  nlohmann::json x;
-  for (int i = 0; i < kNumDesignVariables; ++i) x[design_variable_name(i)] = m.point[i];
-  j["design"] = x;
-  j["force_refs"] = m.force_refs;
-  return j;
-}
-
 }  // namespace
 
 std::vector<double> parse_limit_range(const std::string& text, const std::string& flag,
@@ -168,29 +141,6 @@ TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context
   if (!result.cancelled) carry_tighter_designs(&result, context.resolved_threads());
   result.wall_time = now_seconds() - t0;
   return result;
-}
-
-nlohmann::json to_json(const TradeoffResult& r) {
-  nlohmann::json j;
-  j["format"] = "paa-tradeoffs/1";
-  j["provenance"] = provenance_json(r.input, r.seed);
-  j["units"] = "SI: m, m/s^2, Pa, m^3, m^2, N";
-  j["problem"] = r.source;
-  j["seed"] = r.seed;
-  j["wall_time_s"] = r.wall_time;
-  nlohmann::json points = nlohmann::json::array();
-  for (const TradeoffPoint& pt : r.points) {
-    nlohmann::json p;
-    p["axis"] = axis_name(pt.axis);
-    p["limit"] = pt.limit;
-    p["infeasible"] = pt.infeasible;
-    p["fixed"] = mode_json(pt.fixed);
-    p["adaptive"] = mode_json(pt.adaptive);
-    p["wall_time_s"] = pt.wall_time;
-    points.push_back(p);
-  }
-  j["points"] = points;
-  return j;
 }
 
 }  // namespace paa

@@ -17,10 +17,10 @@
 // config `paa simulate` runs, the adaptive one with its [controller.force_ref_schedule]).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/names.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "studies/job_context.h"
@@ -28,6 +28,11 @@
 namespace paa {
 
 enum class TradeoffAxis { kDeceleration, kStroke };
+// The limit each axis varies, by its [problem] key (the log lines and tradeoffs.json).
+constexpr NameTable<TradeoffAxis, 2> kTradeoffAxisNames{{{
+    {TradeoffAxis::kDeceleration, "deceleration_limit"},
+    {TradeoffAxis::kStroke, "stroke_limit"},
+}}};
 
 struct TradeoffSpec {
   DesignProblem problem;
@@ -80,7 +85,7 @@ struct TradeoffResult {
 
 TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context = {});
 
-nlohmann::json to_json(const TradeoffResult& result);
+// Its JSON (tradeoffs.json): app/tradeoffs_report.h to_json.
 
 // "10:25:6" -> 6 values from 10 to 25 (COUNT >= 1; COUNT = 1 needs START = STOP), each times
 // `scale` (g -> m/s^2, mm -> m). Throws InputError naming `flag`.
