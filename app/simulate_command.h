@@ -35,6 +35,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 
 #include "studies/simulate_job.h"
 
@@ -43,6 +44,11 @@ namespace paa {
 // Runs the command; returns the process exit code (0, 2 or 3, see above). Human summary
 // on `out`. Throws InputError (nothing written) or std::runtime_error (an output failed).
 int run_simulate(const SimulateArgs& args, std::ostream& out);
+
+// summary.json (paa-simulate/1): summary_json() (studies/summary.h) with the format tag, the
+// provenance, the config source, integrator, rtol, gas model, effects, polytropic exponent,
+// inlet_temperature_max, run_time_s and the config's warnings.
+nlohmann::json simulate_summary_json(const SimulateSetup& setup, const SimulateRun& run);
 
 // The key figures of a run with units, for a human (what run_simulate prints before the
 // "wrote" line).

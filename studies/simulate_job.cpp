@@ -10,7 +10,6 @@
 #include "core/overrides.h"
 #include "core/timer.h"
 #include "studies/exit_code.h"
-#include "studies/summary.h"
 
 namespace paa {
 
@@ -72,25 +71,6 @@ SimulateRun run_simulate_job(const SimulateSetup& setup, long points) {
     options.output_interval = (probe.t_end - probe.t_start) / static_cast<double>(points);
   run.result = simulate(setup.scenario, options, &run.trajectory);
   return run;
-}
-
-nlohmann::json simulate_summary_json(const SimulateSetup& setup, const SimulateRun& run) {
-  nlohmann::json summary = summary_json(run.result);
-  summary["format"] = "paa-simulate/1";
-  summary["provenance"] = provenance_json(setup.config);
-  summary["config_source"] = setup.config.source;
-  summary["integrator"] = integrator_name(setup.options.integrator);
-  summary["rtol"] = setup.options.settings.rtol;
-  summary["gas_model"] = kGasModelNames.name(setup.scenario.options.gas_model);
-  // The effects switched on ([effects.<id>] tables, core/effects.h), by id and parameter; the
-  // key is absent for the baseline model (no effect on), as before issue 10.
-  if (setup.scenario.effects.any()) summary["effects"] = effects_json(setup.scenario.effects);
-  if (setup.scenario.options.gas_model == GasModel::kPolytropic)
-    summary["polytropic_exponent"] = setup.scenario.options.polytropic_exponent;
-  summary["inlet_temperature_max"] = setup.scenario.options.inlet_temperature_max;
-  summary["run_time_s"] = run.run_time;  // wall time of one simulation without trajectory output
-  summary["warnings"] = setup.config.warnings;
-  return summary;
 }
 
 int simulate_exit_code(const SimulationResult& result) {

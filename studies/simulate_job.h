@@ -1,10 +1,10 @@
 // simulate_job.h: the job of `paa simulate` (app/simulate_command.h is its command and writer):
 // the arguments read into a scenario (simulate_setup), one run with its trajectory
-// (run_simulate_job), and summary.json's content (simulate_summary_json). Nothing here writes a
-// file or prints; the Python module (app/python/jobs.cpp) calls these directly.
+// (run_simulate_job); summary.json's content is the writer's (app/simulate_command.h
+// simulate_summary_json). Nothing here writes a file or prints; the Python module
+// (app/python/jobs.cpp) calls these directly.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,10 +63,7 @@ struct SimulateRun {
 };
 SimulateRun run_simulate_job(const SimulateSetup& setup, long points);
 
-// summary.json (paa-simulate/1): summary_json() (studies/summary.h) with the format tag, the
-// provenance, the config source, integrator, rtol, gas model, effects, polytropic exponent,
-// inlet_temperature_max, run_time_s and the config's warnings.
-nlohmann::json simulate_summary_json(const SimulateSetup& setup, const SimulateRun& run);
+// summary.json's content: app/simulate_command.h simulate_summary_json.
 
 // The command's exit code for a run (ExitCode, studies/exit_code.h): 2 a failed simulation, 3 an
 // impact that did not stop the body (bottomed out, time limit), 0 otherwise.
