@@ -7,7 +7,6 @@
 
 #include "app/io.h"
 #include "app/plots.h"
-#include "app/tradeoffs_report.h"
 #include "core/tables.h"
 #include "core/text.h"
 #include "studies/summary.h"

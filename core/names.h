@@ -9,7 +9,8 @@
 //     "a.toml: [problem] objective = "x": must be one of "min_absorbed", ..."
 //   kObjectiveNames.list()                                 -> "min_absorbed, mean_absorbed, ..."
 // A value missing from its table is a programmer's error (PAA_CHECK), and so is a table that
-// names one value twice (names_test.cpp checks every table of the suite both ways).
+// names one value twice (tests/{core,optim,studies}/names_test.cpp check every table of the
+// suite both ways).
 #pragma once
 
 #include <array>

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.h"
+#include "core/names.h"
 #include "core/text.h"
 
 namespace paa::testing {
@@ -225,6 +227,32 @@ inline std::vector<std::string> csv_columns_without_unit(const fs::path& dir) {
   }
   std::sort(found.begin(), found.end());
   return found;
+}
+
+// A name table used both ways (core/names.h): its names and its values each appear once, every
+// value's name finds that value, and an unknown name is an InputError that lists every name.
+template <class E, size_t N>
+void expect_table_both_ways(const NameTable<E, N>& table, const char* what) {
+  std::set<std::string> names;
+  for (const NameEntry<E>& e : table.entries()) {
+    EXPECT_TRUE(names.insert(e.name).second) << what << ": the name " << e.name << " twice";
+    int same_value = 0;
+    for (const NameEntry<E>& f : table.entries()) same_value += f.value == e.value ? 1 : 0;
+    EXPECT_EQ(same_value, 1) << what << ": " << e.name << "'s value has more than one name";
+    EXPECT_EQ(std::string(table.name(e.value)), e.name) << what;
+    ASSERT_TRUE(table.find(e.name).has_value()) << what << ": " << e.name;
+    EXPECT_TRUE(*table.find(e.name) == e.value) << what << ": " << e.name;
+  }
+  EXPECT_EQ(names.size(), N) << what;
+  try {
+    table.parse("no such name", "t.toml: [x] key");
+    ADD_FAILURE() << what << ": an unknown name was taken";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("t.toml: [x] key = \"no such name\""), std::string::npos) << message;
+    for (const std::string& n : names)
+      EXPECT_NE(message.find("\"" + n + "\""), std::string::npos) << what << ": " << message;
+  }
 }
 
 }  // namespace paa::testing

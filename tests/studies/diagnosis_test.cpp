@@ -383,8 +383,9 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
     std::string w;
     for (const char* c = e.rivals;; ++c) {
       if (*c == ' ' || *c == 0) {
-        if (!w.empty())
+        if (!w.empty()) {
           EXPECT_TRUE(find_effect(w) >= 0 || find_parameter(w) != nullptr) << e.id << ": " << w;
+        }
         w.clear();
         if (*c == 0) break;
       } else {
