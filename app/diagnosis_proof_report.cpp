@@ -51,10 +51,60 @@ std::string parameters_text(const ProofSetResult& s) {
   return params;
 }
 
-// How the recordings were made, the effect sizes and what the proof does not show.
-std::string proof_notes() {
+// "<what> comes out N % low (and the Coulomb friction M % low)" from set `set` of this run.
+std::string parameter_bias(const ProofResult& r, const char* set, const char* effect,
+                           const char* name, const char* what) {
+  for (const ProofSetResult& s : r.sets) {
+    if (s.name != set) continue;
+    for (const ProofParameter& p : s.parameters) {
+      if (p.effect != effect || p.name != name) continue;
+      if (!p.named) return fmt::format("{} is not named in this run", what);
+      const double e = 100.0 * (p.fitted / p.truth - 1.0);
+      std::string text = fmt::format("{} comes out {} % {} in this run", what,
+                                     table_number(std::abs(e), 2), e < 0.0 ? "low" : "high");
+      const double f = final_parameter(s, "friction");
+      if (std::string(effect) == "viscous_friction" && std::isfinite(f)) {
+        const double ef = 100.0 * (f / s.true_friction - 1.0);
+        text += fmt::format(" (and the Coulomb friction {} % {})", table_number(std::abs(ef), 2),
+                            ef < 0.0 ? "low" : "high");
+      }
+      return text;
+    }
+  }
+  return fmt::format("({} was not among this run's sets)", what);
+}
+
+// The range of estimated / true noise sigma over the sets' recordings, for F and p together
+// and for T: "F, p 0.93 to 1.2 times, T 1.1 to 1.7 times".
+std::string noise_ratios(const ProofResult& r, const SyntheticNoise& noise) {
+  double lo_fp = INFINITY, hi_fp = -INFINITY, lo_t = INFINITY, hi_t = -INFINITY;
+  for (const ProofSetResult& s : r.sets) {
+    for (const auto& [recording, channels] : s.report.noise) {
+      for (const auto& [channel, sigma] : channels) {
+        const bool T = channel.rfind("T_", 0) == 0, p = channel.rfind("p_", 0) == 0;
+        const double truth = T ? noise.T : p ? noise.p : channel == "F" ? noise.F : 0.0;
+        if (!(truth > 0.0)) continue;
+        double& lo = T ? lo_t : lo_fp;
+        double& hi = T ? hi_t : hi_fp;
+        lo = std::min(lo, sigma / truth);
+        hi = std::max(hi, sigma / truth);
+      }
+    }
+  }
+  auto range = [](double lo, double hi) {
+    return std::isfinite(lo)
+               ? fmt::format("{} to {} times", table_number(lo, 2), table_number(hi, 2))
+               : std::string("not estimated");
+  };
+  return fmt::format("F, p {}, T {}", range(lo_fp, hi_fp), range(lo_t, hi_t));
+}
+
+// How the recordings were made, the effect sizes and what the proof does not show (the
+// figures of this run's sets where it names one).
+std::string proof_notes(const ProofResult& r) {
+  const SyntheticNoise noise;  // the proof's recordings' noise (run_proof)
   std::string text =
-      "\n## How the recordings were made\n\n"
+      std::string("\n## How the recordings were made\n\n") +
       "- The project's own simulator (fast path, rtol 1e-10) with the effect switched on in the "
       "truth (the effect registry, core/effects.h; acquisition effects by core/measurement.h); the "
       "toml of "
@@ -67,10 +117,13 @@ std::string proof_notes() {
       "300 N / 0.5 MPa, 500 N / 0.5 MPa and 300 N / 0.3 MPa; a sine z = 40 mm (1 - cos 2 pi t) "
       "for one cycle at CTRL 300 N / 0.5 MPa, then a 0.15 s dwell.\n"
       "- The relay (hysteresis 10 N) is sampled every 1 ms, as a stand's microcontroller runs it; "
-      "its command is recorded in the `valve` column and replayed by the diagnosis.\n"
-      "- White Gaussian noise: z 20 um, F 3 N, p 2 kPa, T 0.3 K; T_C and T_D every 10th row "
-      "(empty cells between). Written by core/recording.h write_recording and read back by "
-      "load_recording_set.\n"
+      "its command is recorded in the `valve` column and replayed by the diagnosis.\n" +
+      fmt::format(
+          "- White Gaussian noise: z {} um, F {} N, p {} kPa, T {} K; T_C and T_D "
+          "every {}th row (empty cells between). Written by core/recording.h "
+          "write_recording and read back by load_recording_set.\n",
+          table_number(noise.z * 1e6), table_number(noise.F), table_number(noise.p / 1e3),
+          table_number(noise.T), noise.temperature_every) +
       "- Assumed in both truth and diagnosis: Coulomb friction smoothed as f tanh(zdot / 0.02 "
       "m/s) (the sign of a noisy recorded speed at standstill is meaningless); the diagnosis "
       "smooths the recorded z by an 11-sample local quadratic before it drives the model.\n\n"
@@ -89,18 +142,23 @@ std::string proof_notes() {
           "- {} is withheld from the default vocabulary (`paa diagnose` tries it only when "
           "`--candidates` names it; its set above does): {}.\n",
           e.id, e.withheld);
-  text +=
+  text += fmt::format(
       "- piston_inertia is fitted with m times the acceleration of a local quadratic through "
       "the 11 recorded z rows around each force sample (the drive's spline follows the z noise: "
-      "its z'' is as noisy as the signal), which smooths the 20 m/s^2 blends: the mass comes "
-      "out about 9 % low. Its leave-one-out check accepts a held-out test that gets at most "
-      "5 % (or the significance) worse, as the sine test does there.\n"
-      "- The uncertainties are formal (Gauss-Newton, noise only). Model-form bias is larger: "
-      "viscous_friction comes out about 7 % high (and the Coulomb friction low), because "
-      "the smoothed Coulomb law and the viscous term share the low-speed force.\n"
-      "- Noise is estimated from the data alone; the 100 Hz temperatures come out 10-70 % "
-      "above the true 0.3 K and F, p up to 25 % above (their real fast content: relay "
-      "switching), which makes the test of significance conservative.\n"
+      "its z'' is as noisy as the signal), which smooths the 20 m/s^2 blends: {}. Its "
+      "leave-one-out check accepts a held-out test that gets at most 5 % (or the significance) "
+      "worse, as the sine test does there.\n"
+      "- The uncertainties are formal (Gauss-Newton, noise only). Model-form bias is larger: {}, "
+      "because the smoothed Coulomb law and the viscous term share the low-speed force.\n"
+      "- Noise is estimated from the data alone; against the true sigmas of the recordings "
+      "(F {} N, p {} kPa, T {} K) the estimates of this run are {} (their real fast content: "
+      "relay switching, and the 100 Hz temperatures), which makes the test of significance "
+      "conservative.\n",
+      parameter_bias(r, "piston_inertia", "piston_inertia", "mass", "the mass"),
+      parameter_bias(r, "viscous_friction", "viscous_friction", "damping", "viscous_friction"),
+      table_number(noise.F), table_number(noise.p / 1e3), table_number(noise.T),
+      noise_ratios(r, noise));
+  text +=
       "- Truth and diagnosis share the kernel, so the only model-form differences here are the "
       "noise, the smoothing of z and the 1 ms sampling; real stand data will carry more, and "
       "`paa diagnose --significance` may then need to be raised.\n\n"
@@ -158,7 +216,7 @@ std::string proof_markdown(const ProofResult& r, const std::string& out) {
       r.spec.effects.empty() ? "" : " --effects " + r.spec.effects, r.correct, r.sets.size(),
       r.worst_seconds, r.threads);
   text += md.str();
-  return text + proof_notes();
+  return text + proof_notes(r);
 }
 
 std::string write_proof(const ProofResult& r, const std::string& dir, const std::string& out) {
