@@ -51,11 +51,12 @@ std::string parameters_text(const ProofSetResult& s) {
   return params;
 }
 
-// "<what> comes out N % low (and the Coulomb friction M % low)" from set `set` of this run.
-std::string parameter_bias(const ProofResult& r, const char* set, const char* effect,
-                           const char* name, const char* what) {
+// "<what> comes out N % low (and the Coulomb friction M % low)" from the run's set of `effect`
+// (a proof set is named by its effect id).
+std::string parameter_bias(const ProofResult& r, const char* effect, const char* name,
+                           const char* what, bool with_coulomb) {
   for (const ProofSetResult& s : r.sets) {
-    if (s.name != set) continue;
+    if (s.name != effect) continue;
     for (const ProofParameter& p : s.parameters) {
       if (p.effect != effect || p.name != name) continue;
       if (!p.named) return fmt::format("{} is not named in this run", what);
@@ -63,7 +64,7 @@ std::string parameter_bias(const ProofResult& r, const char* set, const char* ef
       std::string text = fmt::format("{} comes out {} % {} in this run", what,
                                      table_number(std::abs(e), 2), e < 0.0 ? "low" : "high");
       const double f = final_parameter(s, "friction");
-      if (std::string(effect) == "viscous_friction" && std::isfinite(f)) {
+      if (with_coulomb && std::isfinite(f)) {
         const double ef = 100.0 * (f / s.true_friction - 1.0);
         text += fmt::format(" (and the Coulomb friction {} % {})", table_number(std::abs(ef), 2),
                             ef < 0.0 ? "low" : "high");
@@ -154,8 +155,8 @@ std::string proof_notes(const ProofResult& r) {
       "(F {} N, p {} kPa, T {} K) the estimates of this run are {} (their real fast content: "
       "relay switching, and the 100 Hz temperatures), which makes the test of significance "
       "conservative.\n",
-      parameter_bias(r, "piston_inertia", "piston_inertia", "mass", "the mass"),
-      parameter_bias(r, "viscous_friction", "viscous_friction", "damping", "viscous_friction"),
+      parameter_bias(r, "piston_inertia", "mass", "the mass", false),
+      parameter_bias(r, "viscous_friction", "damping", "viscous_friction", true),
       table_number(noise.F), table_number(noise.p / 1e3), table_number(noise.T),
       noise_ratios(r, noise));
   text +=

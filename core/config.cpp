@@ -178,20 +178,15 @@ void read_effects(const TomlTable& effects, Config* c) {
         c->effects.set(i, s.ranged(kEffectParameters[i].name, *v));
     }
     // A table that sets values of an effect whose needed parameter is 0 describes no term.
-    if (c->effects.active(e)) continue;
+    if (c->effects.active(e) || !c->effects.given(e)) continue;
+    std::string needed;
     for (int i = span.first; i < span.first + span.count; ++i) {
-      if (c->effects[i] == 0.0) continue;
-      std::string needed;
-      for (int j = span.first; j < span.first + span.count; ++j) {
-        if (kEffectParameters[j].needed && c->effects[j] == 0.0)
-          needed += (needed.empty() ? "" : ", ") + std::string(kEffectParameters[j].name);
-      }
-      c->warnings.push_back(
-          fmt::format("{}: {} is 0 or not given, so the effect is off and its "
-                      "other values are ignored",
-                      effects.at(key.str()), needed));
-      break;
+      if (kEffectParameters[i].needed && c->effects[i] == 0.0)
+        needed += (needed.empty() ? "" : ", ") + std::string(kEffectParameters[i].name);
     }
+    c->warnings.push_back(fmt::format(
+        "{}: {} is 0 or not given, so the effect is off and its other values are ignored",
+        effects.at(key.str()), needed));
   }
 }
 
