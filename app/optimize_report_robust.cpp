@@ -33,14 +33,6 @@ std::string distribution_text(const UncertainParameter& u) {
                      u.relative ? " of the nominal" : "");
 }
 
-json case_json(const DesignProblem& p, const UncertainCase& c) {
-  json j = json::object();
-  for (size_t i = 0; i < p.uncertainty.size() && i < c.values.size(); ++i) {
-    j[p.uncertainty[i].key] = c.values[i];
-  }
-  return j;
-}
-
 // The worst margin per limit over the speeds, as "margin (v = .., case)".
 std::string worst_cell(const DesignProblem& p, const WorstCaseSearch& s, int kind) {
   const SpeedWorstCases* at = nullptr;
@@ -94,6 +86,30 @@ long max_switches(const DesignEvaluation& e) {
 }
 
 }  // namespace
+
+json uncertainty_json(const DesignProblem& p) {
+  json params = json::array();
+  for (const UncertainParameter& u : p.uncertainty) {
+    params.push_back(
+        {{"key", u.key},
+         {"relative", u.relative},
+         {"distribution", u.distribution == Distribution::kUniform ? "uniform" : "normal"},
+         {"min", u.min},
+         {"max", u.max},
+         {"mean", u.mean},
+         {"sigma", u.sigma},
+         {"truncation", u.truncation}});
+  }
+  return params;
+}
+
+json case_json(const DesignProblem& p, const UncertainCase& c) {
+  json j = json::object();
+  for (size_t i = 0; i < p.uncertainty.size() && i < c.values.size(); ++i) {
+    j[p.uncertainty[i].key] = c.values[i];
+  }
+  return j;
+}
 
 DisplayUnit design_variable_display(int index) {
   const std::string unit = design_variable_unit(index);
@@ -217,18 +233,7 @@ std::string robust_report_md(const DesignProblem& p, const RobustOptimization& r
 json robust_report_json(const DesignProblem& p, const RobustOptimization& r, const DesignCheck& fc,
                         const DesignCheck& ac) {
   if (!r.robust) return nullptr;
-  json params = json::array();
-  for (const UncertainParameter& u : p.uncertainty) {
-    params.push_back(
-        {{"key", u.key},
-         {"relative", u.relative},
-         {"distribution", u.distribution == Distribution::kUniform ? "uniform" : "normal"},
-         {"min", u.min},
-         {"max", u.max},
-         {"mean", u.mean},
-         {"sigma", u.sigma},
-         {"truncation", u.truncation}});
-  }
+  const json params = uncertainty_json(p);
   json cases = json::array();
   for (const UncertainCase& c : p.cases) cases.push_back(case_json(p, c));
   auto search_json = [&](const WorstCaseSearch& s) {

@@ -20,6 +20,12 @@ nlohmann::json robust_report_json(const DesignProblem& problem, const RobustOpti
                                   const DesignCheck& fixed_check,
                                   const DesignCheck& adaptive_check);
 
+// The uncertain parameters of `problem` as JSON ([{"key", "relative", "distribution", "min",
+// "max", "mean", "sigma", "truncation"}]), and one case as {key: value} in their order (values
+// absolute or relative offsets as each parameter says).
+nlohmann::json uncertainty_json(const DesignProblem& problem);
+nlohmann::json case_json(const DesignProblem& problem, const UncertainCase& c);
+
 // The free design variables within 0.1 % of the range from a bound in either design, flagged
 // with a sentence (COBYLA gives no multiplier: what widening buys is to be measured by a
 // re-run with the bound widened); "" when none is.

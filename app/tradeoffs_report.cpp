@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/io.h"
+#include "app/optimize_report_robust.h"
 #include "app/plots.h"
 #include "core/tables.h"
 #include "core/text.h"
@@ -15,7 +16,7 @@ namespace paa {
 
 namespace {
 
-nlohmann::json mode_json(const TradeoffMode& m) {
+nlohmann::json mode_json(const TradeoffMode& m, bool adaptive) {
   nlohmann::json j;
   j["feasible"] = m.feasible;
   j["holds"] = m.holds;
@@ -36,7 +37,47 @@ nlohmann::json mode_json(const TradeoffMode& m) {
   for (int i = 0; i < kNumDesignVariables; ++i) x[design_variable_name(i)] = m.point[i];
   j["design"] = x;
   j["force_refs"] = m.force_refs;
+  // How `evaluation` was made (studies/tradeoffs.h TradeoffMode::evaluation): one force_ref,
+  // or each speed's force_ref given to the relay without a schedule.
+  j["threshold"] = adaptive ? "per_speed" : "fixed";
+  j["violation"] = m.evaluation.violation;
+  j["mean_absorbed"] = m.evaluation.mean_absorbed;
+  nlohmann::json speeds = nlohmann::json::array();
+  for (const SpeedEvaluation& e : m.evaluation.speeds) {
+    speeds.push_back({{"speed", e.speed},
+                      {"force_ref", e.force_ref},
+                      {"feasible", e.feasible},
+                      {"absorbed_fraction", figure_json(e.figures.absorbed_fraction)},
+                      {"margin_stroke", e.margin_stroke},
+                      {"margin_deceleration", e.margin_deceleration},
+                      {"margin_pressure", e.margin_pressure},
+                      {"margin_switches", e.margin_switches}});
+  }
+  j["speeds"] = speeds;
   return j;
+}
+
+// What re-evaluating a point's designs needs beside their design files (whose device tables
+// hold the controller's sample_period, delay and dwell): the impacts, the limits and
+// tolerances of the point's problem, its uncertain parameters and its working set of cases.
+nlohmann::json working_set_json(const DesignProblem& p) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const UncertainCase& c : p.cases) cases.push_back(case_json(p, c));
+  return {{"mass", p.mass},
+          {"speeds", p.speeds},
+          {"stroke_limit", p.stroke_limit},
+          {"deceleration_limit", p.deceleration_limit},
+          {"pressure_limit", p.pressure_limit},
+          {"objective", objective_name(p.objective)},
+          {"max_valve_switches", p.max_valve_switches},
+          {"rtol", p.rtol},
+          {"safety_margin", p.safety_margin},
+          {"controller",
+           {{"sample_period", p.base.controller.sample_period},
+            {"delay", p.base.controller.delay},
+            {"min_dwell", p.base.controller.min_dwell}}},
+          {"uncertainty", uncertainty_json(p)},
+          {"cases", cases}};
 }
 
 }  // namespace
@@ -55,8 +96,9 @@ nlohmann::json to_json(const TradeoffResult& r) {
     p["axis"] = kTradeoffAxisNames.name(pt.axis);
     p["limit"] = pt.limit;
     p["infeasible"] = pt.infeasible;
-    p["fixed"] = mode_json(pt.fixed);
-    p["adaptive"] = mode_json(pt.adaptive);
+    p["fixed"] = mode_json(pt.fixed, false);
+    p["adaptive"] = mode_json(pt.adaptive, true);
+    if (pt.infeasible.empty()) p["working_set"] = working_set_json(pt.problem);
     p["wall_time_s"] = pt.wall_time;
     points.push_back(p);
   }

@@ -14,8 +14,12 @@ namespace paa {
 // names.
 // tradeoffs.json: {"format": "paa-tradeoffs/1", "provenance" (studies/summary.h), "units",
 // "problem", "seed", "wall_time_s", "points": [{"axis", "limit", "infeasible", "fixed",
-// "adaptive" (each mode's feasible, holds, objective, own_objective, design, force_refs, ...),
-// "wall_time_s"}]}.
+// "adaptive" (each mode's feasible, holds, objective, own_objective, design, force_refs, ...,
+// and for a feasible one "threshold" (fixed | per_speed), "violation", "mean_absorbed" and
+// "speeds": each speed's force_ref, feasible, absorbed_fraction and four margins, its evaluation
+// on the working set), "working_set" (an optimised point: mass, speeds, limits, objective,
+// max_valve_switches, rtol, safety_margin, controller {sample_period, delay, min_dwell},
+// uncertainty, cases: what re-evaluating its designs needs beside their files), "wall_time_s"}]}.
 nlohmann::json to_json(const TradeoffResult& result);
 
 void write_tradeoffs(const TradeoffResult& result, const std::string& dir, bool plots,

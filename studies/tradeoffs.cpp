@@ -23,6 +23,7 @@ TradeoffMode mode_of(const OptimizationResult& r, bool robust, bool worst_cases_
   m.objective = m.own_objective = r.evaluation.objective;
   m.point = r.point;
   m.force_refs = r.force_refs;
+  m.evaluation = r.evaluation;
   return m;
 }
 
@@ -81,6 +82,7 @@ void carry_tighter_designs(TradeoffResult* r, unsigned threads) {
         to.objective = e.objective;
         to.point = from.point;
         to.force_refs = from.force_refs;
+        to.evaluation = e;
         to.carried_from = j.limit;
       }
     }

@@ -50,6 +50,11 @@ struct TradeoffMode {
   double objective = 0.0;  // [-] worst-case smallest absorbed fraction
   DesignPoint point{};
   std::vector<double> force_refs;  // [N] per speed (fixed: all equal)
+  // The design's evaluation on the point's working set (TradeoffPoint::problem, its cases):
+  // the optimiser's best, or the carried design's there. Fixed: evaluate_fixed(point);
+  // adaptive: evaluate_schedule(point, force_refs), each speed's force_ref given to the relay
+  // (no [controller.force_ref_schedule], so controller.speed_error does not act).
+  DesignEvaluation evaluation;
   // A looser limit admits every design a tighter one does (the same worst cases, a larger
   // margin): when the design of a tighter limit of the same axis, evaluated on this point's
   // problem, beats this point's own optimum, it is this point's design. carried_from is that
@@ -71,7 +76,9 @@ struct TradeoffPoint {
   std::vector<std::string> infeasible;  // infeasibility_reasons (then no optimisation)
   TradeoffMode fixed, adaptive;
   double wall_time = 0.0;  // [s]
-  DesignProblem problem;   // the problem of this point (the limit replaced)
+  // The problem of this point (the limit replaced), with the working set (problem.cases) its
+  // designs were optimised and evaluated on (optimize_robust's last round).
+  DesignProblem problem;
 };
 
 struct TradeoffResult {
