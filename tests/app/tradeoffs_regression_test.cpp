@@ -176,6 +176,14 @@ void expect_reported_figures(const std::filesystem::path& dir, int* designs, int
   }
 }
 
+TEST(TradeoffsRegression, CommittedDesignsGiveTheCommittedFiguresOnTheirWorkingSets) {
+  int designs = 0, checked = 0;
+  expect_reported_figures(testing::source_path("results/tradeoffs"), &designs, &checked);
+  // The committed study has feasible designs and a tighter design checked (tradeoffs.md).
+  EXPECT_GT(designs, 0);
+  EXPECT_GT(checked, 0);
+}
+
 // The report records all that re-evaluation needs: a fresh robust run (the built-in problem
 // with its uncertainty, two speeds, small budgets), written and re-read, gives its figures (the
 // same binary: the same bits, well inside kSameRunTolerance).
