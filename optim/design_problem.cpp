@@ -910,38 +910,21 @@ double outer_score(const DesignEvaluation& e) {
 }
 
 // The 1-D search over force_ref shared by both inner searches (design_problem.h,
-// best_force_ref): `score(f)` evaluates a threshold and keeps its own best; the scan is over
-// [b.min, b.max] and over the window [lo, hi].
+// best_force_ref; optim/line_search.h scan_golden_max): `score(f)` evaluates a threshold and
+// keeps its own best; the grids are over [b.min, b.max] and over the window [lo, hi], then two
+// local rounds and the golden section on the best +- 2 spacings.
 void search_force_ref(const VariableBounds& b, double lo, double hi, int scan_points,
                       int golden_steps, const std::function<double(double)>& score) {
-  const int n = std::max(3, scan_points);
-  double best_f = b.min, best_s = -std::numeric_limits<double>::infinity();
-  auto run = [&](double f) {
-    const double s = score(f);
-    if (s > best_s || (s == best_s && f < best_f)) {
-      best_s = s;
-      best_f = f;
-    }
-    return s;
-  };
-  double spacing = (b.max - b.min) / (n - 1);
-  for (int k = 0; k < n; ++k) run(b.min + (b.max - b.min) * k / (n - 1));
-  if (hi > lo) {
-    for (int k = 0; k < n; ++k) run(lo + (hi - lo) * k / (n - 1));
-    spacing = std::min(spacing, (hi - lo) / (n - 1));
-  }
-  // Two rounds of 8 points within +- spacing around the best so far.
-  for (int round = 0; round < 2; ++round) {
-    const double centre = best_f;
-    for (int k = 0; k < 8; ++k) {
-      const double f = centre - spacing + 2.0 * spacing * (k + 0.5) / 8.0;
-      if (f >= b.min && f <= b.max) run(f);
-    }
-    spacing /= 4.0;
-  }
-  // Golden section on [best - 2 spacing, best + 2 spacing] (the best seen overall is kept).
-  golden_section_max(std::max(b.min, best_f - 2 * spacing), std::min(b.max, best_f + 2 * spacing),
-                     run, golden_steps);
+  ScanGoldenSearch s;
+  s.min = b.min;
+  s.max = b.max;
+  s.window_lo = lo;
+  s.window_hi = hi;
+  s.points = std::max(3, scan_points);
+  s.local_rounds = 2;
+  s.bracket = 2.0;
+  s.golden_steps = golden_steps;
+  scan_golden_max(s, score);
 }
 }  // namespace
 

@@ -69,36 +69,29 @@ ThresholdCell find_threshold(const Config& base_in, double mass, double speed,
     }
   };
   for (double h : s.hysteresis) {
-    // Dense scan.
-    const int n = s.force_points;
-    std::vector<double> obj(n);
-    const double df = (s.force_max - s.force_min) / (n - 1);
-    int arg = -1;
-    for (int i = 0; i < n; ++i) {
-      const double f = s.force_min + df * i;
+    // A dense scan, then the golden section on the bracket of the best scan point's neighbours
+    // (optim/line_search.h scan_golden_max; minimising: the score is minus the peak
+    // deceleration, -infinity for an infeasible trial, and no refinement when every scan point
+    // is). Capped: each step shrinks the bracket by 0.618, so kMaxRefineSteps (100) reach a
+    // factor 1e-21, far below any tolerance the study file may set; a tolerance below the
+    // floating point spacing of the forces can then not make the loop endless.
+    ScanGoldenSearch search;
+    search.min = s.force_min;
+    search.max = s.force_max;
+    search.points = s.force_points;
+    search.bracket = 1.0;
+    search.golden_steps = kMaxRefineSteps;
+    search.tolerance = s.refine_tolerance;
+    const ScanGoldenResult r = scan_golden_max(search, [&](double f) {
       Trial t = run(base, f, h, s);
-      obj[i] = t.objective;
-      if (arg < 0 || obj[i] < obj[arg]) arg = i;
+      const double v = t.objective;
       consider(f, h, std::move(t));
-    }
-    if (!std::isfinite(obj[arg])) continue;
-    // Golden-section refinement on the bracket of the best scan point's neighbours
-    // (optim/line_search.h; minimising: the score is minus the peak deceleration). Capped: each
-    // step shrinks the bracket by 0.618, so kMaxRefineSteps (100) reach a factor 1e-21, far
-    // below any tolerance the study file may set; a tolerance below the floating point spacing
-    // of the forces can then not make the loop endless.
-    golden_section_max(
-        s.force_min + df * std::max(arg - 1, 0), s.force_min + df * std::min(arg + 1, n - 1),
-        [&](double f) {
-          Trial t = run(base, f, h, s);
-          const double v = t.objective;
-          consider(f, h, std::move(t));
-          return -v;
-        },
-        kMaxRefineSteps, s.refine_tolerance);
-    if (h == s.hysteresis.front() || obj[arg] < cell.scan_best_deceleration) {
-      cell.scan_best_force = s.force_min + df * arg;
-      cell.scan_best_deceleration = obj[arg];
+      return -v;
+    });
+    if (!std::isfinite(r.scan_score)) continue;
+    if (h == s.hysteresis.front() || -r.scan_score < cell.scan_best_deceleration) {
+      cell.scan_best_force = r.scan_x;
+      cell.scan_best_deceleration = -r.scan_score;
     }
   }
   if (std::isfinite(best)) {

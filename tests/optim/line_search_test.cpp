@@ -1,6 +1,8 @@
 // line_search_test.cpp: optim/line_search.h golden_section_max: on a unimodal function it
 // brackets the maximum with the golden ratio per step (linear convergence, ratio 0.618), it
 // stops at the tolerance or the step cap, and minimising by negation gives the same points.
+// scan_golden_max: its grids end exactly at their bounds, its local rounds and golden section
+// find a peak narrower than the grid, and nothing is refined when every score is -infinity.
 #include "optim/line_search.h"
 
 #include <gtest/gtest.h>
@@ -78,6 +80,64 @@ TEST(LineSearch, MinimisingByNegationVisitsTheSamePoints) {
     }
   }
   EXPECT_EQ(a, b);  // bit for bit
+}
+
+TEST(LineSearch, TheScanGridEndsAtItsBounds) {
+  for (int n : {2, 3, 7, 126}) {
+    EXPECT_EQ(scan_point(20.0, 1500.0, n, 0), 20.0);
+    EXPECT_EQ(scan_point(20.0, 1500.0, n, n - 1), 1500.0) << n;
+  }
+  EXPECT_EQ(scan_point(0.0, 1.0, 5, 2), 0.5);
+}
+
+TEST(LineSearch, ScanThenGoldenFindsAPeakNarrowerThanTheGrid) {
+  // A peak at 0.4321 of half-width 0.02 on [0, 1]: the 11-point grid (spacing 0.1) sees it at
+  // 0.4 only; the golden section on 0.4 +- 1 spacing finds it.
+  const double peak = 0.4321;
+  std::vector<double> xs;
+  const auto score = [&](double x) {
+    xs.push_back(x);
+    return std::abs(x - peak) < 0.1 ? -std::abs(x - peak) : -1.0;
+  };
+  ScanGoldenSearch s;
+  s.min = 0.0;
+  s.max = 1.0;
+  s.points = 11;
+  s.golden_steps = 40;
+  const ScanGoldenResult r = scan_golden_max(s, score);
+  EXPECT_EQ(r.scan_x, 0.4);
+  EXPECT_EQ(r.scan_score, -std::abs(0.4 - peak));
+  EXPECT_NEAR(r.x, peak, 1e-6);
+  EXPECT_EQ(r.evaluations, static_cast<int>(xs.size()));
+  EXPECT_EQ(r.evaluations, 11 + 40 + 2);
+  // Two local rounds of 8 points each before the golden section, on a window grid as well.
+  xs.clear();
+  s.window_lo = 0.3;
+  s.window_hi = 0.5;
+  s.local_rounds = 2;
+  s.bracket = 2.0;
+  const ScanGoldenResult w = scan_golden_max(s, score);
+  EXPECT_EQ(w.evaluations, 11 + 11 + 16 + 40 + 2);
+  EXPECT_NEAR(w.x, peak, 1e-6);
+  // Every point inside the bounds.
+  for (double x : xs) EXPECT_TRUE(x >= 0.0 && x <= 1.0) << x;
+}
+
+TEST(LineSearch, NothingIsRefinedWhenEveryScoreIsMinusInfinity) {
+  int calls = 0;
+  ScanGoldenSearch s;
+  s.min = 1.0;
+  s.max = 2.0;
+  s.points = 5;
+  s.golden_steps = 10;
+  const ScanGoldenResult r = scan_golden_max(s, [&](double) {
+    ++calls;
+    return -std::numeric_limits<double>::infinity();
+  });
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(r.evaluations, 5);
+  EXPECT_EQ(r.x, 1.0);  // the smaller x on a tie
+  EXPECT_FALSE(std::isfinite(r.scan_score));
 }
 
 }  // namespace
