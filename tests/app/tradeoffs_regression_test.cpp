@@ -115,10 +115,11 @@ void expect_committed(const DesignEvaluation& e, const json& mode, const std::st
     EXPECT_EQ(s.force_ref, c["force_ref"].get<double>()) << at;
     EXPECT_EQ(s.feasible, c["feasible"].get<bool>()) << at;
     ASSERT_TRUE(s.figures.absorbed_fraction.has_value() == !c["absorbed_fraction"].is_null()) << at;
-    if (s.figures.absorbed_fraction)
+    if (s.figures.absorbed_fraction) {
       EXPECT_NEAR(*s.figures.absorbed_fraction, c["absorbed_fraction"].get<double>(),
                   kSameRunTolerance)
           << at;
+    }
     EXPECT_NEAR(s.margin_stroke, c["margin_stroke"].get<double>(), kSameRunTolerance) << at;
     EXPECT_NEAR(s.margin_deceleration, c["margin_deceleration"].get<double>(), kSameRunTolerance)
         << at;
