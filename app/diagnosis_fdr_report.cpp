@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
+#include "app/report_json.h"
 #include "core/config.h"
 #include "core/tables.h"
 #include "core/text.h"
-#include "studies/summary.h"
 
 namespace paa {
 

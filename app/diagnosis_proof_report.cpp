@@ -7,11 +7,11 @@
 
 #include "app/diagnosis_report.h"
 #include "app/io.h"
+#include "app/report_json.h"
 #include "core/config.h"
 #include "core/effects.h"
 #include "core/tables.h"
 #include "core/text.h"
-#include "studies/summary.h"
 
 namespace paa {
 

@@ -14,7 +14,7 @@ namespace paa {
 // RECORDINGS.md "paa-diagnosis/1" JSON, and the Markdown report (verdict first).
 std::string report_json(const DiagnosisReport& report);
 // The provenance of report.json and of report.md's paragraph: the recording set's
-// (provenance_json of studies/summary.h) with the --set overrides its tomls were read with.
+// (provenance_json of app/report_json.h) with the --set overrides its tomls were read with.
 nlohmann::json diagnosis_provenance(const DiagnosisReport& report);
 std::string report_markdown(const DiagnosisReport& report);
 

@@ -10,6 +10,7 @@
 #include "app/io.h"
 #include "app/optimize_report_robust.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/check.h"
 #include "core/config.h"
 #include "core/tables.h"

@@ -6,6 +6,7 @@
 
 #include "app/io.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/tables.h"
 #include "core/text.h"
 #include "studies/summary.h"

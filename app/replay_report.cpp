@@ -8,10 +8,10 @@
 #include "app/diagnosis_plots.h"
 #include "app/io.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/config.h"
 #include "core/tables.h"
 #include "core/text.h"
-#include "studies/summary.h"
 
 namespace paa {
 

@@ -9,11 +9,11 @@
 
 #include "app/io.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/parameters.h"
 #include "core/tables.h"
 #include "core/text.h"
 #include "studies/display_units.h"
-#include "studies/summary.h"
 
 namespace paa {
 

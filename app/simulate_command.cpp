@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/output_folder.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "app/simulate_speeds_report.h"
 #include "core/config.h"
 #include "core/effects.h"

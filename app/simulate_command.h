@@ -12,7 +12,7 @@
 // Writes, in DIR (default out/simulate):
 //   timeseries.csv   t, z, zdot, F_e, F_gas, p_C, p_D, T_C, T_D, m_C, m_D, valve (SI units),
 //                    --points N intervals over the run (default 2000)
-//   summary.json     summary_json() (studies/summary.h) plus config_source, integrator,
+//   summary.json     summary_json() (app/report_json.h) plus config_source, integrator,
 //                    rtol, gas_model, polytropic_exponent (polytropic only),
 //                    inlet_temperature_max, run_time_s (one run without trajectory output);
 //                    SI units, stated in the file; peak temperatures of both chambers
@@ -45,7 +45,7 @@ namespace paa {
 // on `out`. Throws InputError (nothing written) or std::runtime_error (an output failed).
 int run_simulate(const SimulateArgs& args, std::ostream& out);
 
-// summary.json (paa-simulate/1): summary_json() (studies/summary.h) with the format tag, the
+// summary.json (paa-simulate/1): summary_json() (app/report_json.h) with the format tag, the
 // provenance, the config source, integrator, rtol, gas model, effects, polytropic exponent,
 // inlet_temperature_max, run_time_s and the config's warnings.
 nlohmann::json simulate_summary_json(const SimulateSetup& setup, const SimulateRun& run);

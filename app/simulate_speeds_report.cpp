@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "app/io.h"
+#include "app/report_json.h"
 #include "core/simulate.h"
 #include "core/tables.h"
 #include "core/text.h"

@@ -12,6 +12,7 @@
 
 #include "app/io.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/distributed.h"
 #include "core/parallel.h"
 #include "core/parameters.h"
@@ -19,7 +20,6 @@
 #include "core/text.h"
 #include "core/timer.h"
 #include "studies/display_units.h"
-#include "studies/summary.h"
 
 namespace paa {
 namespace {

@@ -15,7 +15,7 @@
 
 namespace paa {
 
-// The provenance of a sweep (studies/summary.h provenance_json of its base config, with the seed
+// The provenance of a sweep (app/report_json.h provenance_json of its base config, with the seed
 // where the design draws random numbers: a Latin hypercube); summary.md shows it as text.
 nlohmann::json sweep_provenance_json(const SweepStudy& study);
 

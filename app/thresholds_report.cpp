@@ -8,10 +8,10 @@
 
 #include "app/io.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/tables.h"
 #include "core/text.h"
 #include "optim/design_problem.h"
-#include "studies/summary.h"
 
 namespace paa {
 namespace {

@@ -8,9 +8,9 @@
 #include "app/io.h"
 #include "app/optimize_report_robust.h"
 #include "app/plots.h"
+#include "app/report_json.h"
 #include "core/tables.h"
 #include "core/text.h"
-#include "studies/summary.h"
 
 namespace paa {
 

@@ -12,7 +12,7 @@ namespace paa {
 // tradeoffs.json, tradeoffs.md, tradeoffs_deceleration.csv / tradeoffs_stroke.csv (the plots'
 // data), the PNG plots (when `plots`) and designs/*.toml. `command` is the command line the report
 // names.
-// tradeoffs.json: {"format": "paa-tradeoffs/1", "provenance" (studies/summary.h), "units",
+// tradeoffs.json: {"format": "paa-tradeoffs/1", "provenance" (app/report_json.h), "units",
 // "problem", "seed", "wall_time_s", "points": [{"axis", "limit", "infeasible", "fixed",
 // "adaptive" (each mode's feasible, holds, objective, own_objective, design, force_refs, ...,
 // and for a feasible one "threshold" (fixed | per_speed), "violation", "mean_absorbed" and

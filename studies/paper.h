@@ -20,7 +20,6 @@
 // 7 was read) and figures.json (the same numbers, machine-readable). SI units in the files.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -13,13 +13,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/report_json.h"
 #include "core/config.h"
 #include "core/parameters.h"
 #include "core/recording.h"
 #include "core/text.h"
 #include "core/version.h"
 #include "studies/diagnosis.h"
-#include "studies/summary.h"
 #include "tests/diagnosis_test_sets.h"
 #include "tests/test_support.h"
 

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/report_json.h"
 #include "core/config.h"
 #include "core/recording.h"
 #include "core/text.h"
 #include "core/version.h"
-#include "studies/summary.h"
 #include "tests/test_support.h"
 
 namespace paa {

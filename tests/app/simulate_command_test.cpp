@@ -14,8 +14,8 @@
 #include <string>
 
 #include "app/io.h"
+#include "app/report_json.h"
 #include "core/config.h"
-#include "studies/summary.h"
 #include "tests/test_support.h"
 
 namespace paa {

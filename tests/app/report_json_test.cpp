@@ -1,6 +1,6 @@
-// summary_test.cpp: the provenance every report carries (studies/summary.h), as JSON for
+// report_json_test.cpp: the provenance every report carries (app/report_json.h), as JSON for
 // machines and as one paragraph for people, holding the same facts.
-#include "studies/summary.h"
+#include "app/report_json.h"
 
 #include <gtest/gtest.h>
 
