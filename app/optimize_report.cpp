@@ -215,18 +215,11 @@ json problem_json(const DesignProblem& problem) {
   for (int i = 0; i < kNumDesignVariables; ++i) {
     bounds[design_variable_name(i)] = {problem.bounds[i].min, problem.bounds[i].max};
   }
-  return {{"source", problem.source},
-          {"mass", problem.mass},
-          {"speeds", problem.speeds},
-          {"stroke_limit", problem.stroke_limit},
-          {"deceleration_limit", problem.deceleration_limit},
-          {"pressure_limit", problem.pressure_limit},
-          {"objective", objective_name(problem.objective)},
-          {"max_valve_switches", problem.max_valve_switches},
-          {"rtol", problem.rtol},
-          {"safety_margin", problem.safety_margin},
-          {"bounds", bounds},
-          {"effects", effects_json(problem.base.effects)}};
+  json j = problem_limits_json(problem);
+  j["source"] = problem.source;
+  j["bounds"] = bounds;
+  j["effects"] = effects_json(problem.base.effects);
+  return j;
 }
 
 // What "feasible" means for the objective (max_speed: only the lowest speed must be kept).

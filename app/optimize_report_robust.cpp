@@ -103,6 +103,18 @@ json uncertainty_json(const DesignProblem& p) {
   return params;
 }
 
+json problem_limits_json(const DesignProblem& p) {
+  return {{"mass", p.mass},
+          {"speeds", p.speeds},
+          {"stroke_limit", p.stroke_limit},
+          {"deceleration_limit", p.deceleration_limit},
+          {"pressure_limit", p.pressure_limit},
+          {"objective", objective_name(p.objective)},
+          {"max_valve_switches", p.max_valve_switches},
+          {"rtol", p.rtol},
+          {"safety_margin", p.safety_margin}};
+}
+
 json case_json(const DesignProblem& p, const UncertainCase& c) {
   json j = json::object();
   for (size_t i = 0; i < p.uncertainty.size() && i < c.values.size(); ++i) {

@@ -24,6 +24,11 @@ nlohmann::json robust_report_json(const DesignProblem& problem, const RobustOpti
 // "max", "mean", "sigma", "truncation"}]), and one case as {key: value} in their order (values
 // absolute or relative offsets as each parameter says).
 nlohmann::json uncertainty_json(const DesignProblem& problem);
+// The impacts, limits and tolerances of `problem`: {"mass", "speeds", "stroke_limit",
+// "deceleration_limit", "pressure_limit", "objective", "max_valve_switches", "rtol",
+// "safety_margin"} (SI; optimize's report.json "problem" adds its source, bounds and effects,
+// tradeoffs.json's "working_set" its controller, uncertainty and cases).
+nlohmann::json problem_limits_json(const DesignProblem& problem);
 nlohmann::json case_json(const DesignProblem& problem, const UncertainCase& c);
 
 // The free design variables within 0.1 % of the range from a bound in either design, flagged

@@ -63,21 +63,13 @@ nlohmann::json mode_json(const TradeoffMode& m, bool adaptive) {
 nlohmann::json working_set_json(const DesignProblem& p) {
   nlohmann::json cases = nlohmann::json::array();
   for (const UncertainCase& c : p.cases) cases.push_back(case_json(p, c));
-  return {{"mass", p.mass},
-          {"speeds", p.speeds},
-          {"stroke_limit", p.stroke_limit},
-          {"deceleration_limit", p.deceleration_limit},
-          {"pressure_limit", p.pressure_limit},
-          {"objective", objective_name(p.objective)},
-          {"max_valve_switches", p.max_valve_switches},
-          {"rtol", p.rtol},
-          {"safety_margin", p.safety_margin},
-          {"controller",
-           {{"sample_period", p.base.controller.sample_period},
-            {"delay", p.base.controller.delay},
-            {"min_dwell", p.base.controller.min_dwell}}},
-          {"uncertainty", uncertainty_json(p)},
-          {"cases", cases}};
+  nlohmann::json j = problem_limits_json(p);
+  j["controller"] = {{"sample_period", p.base.controller.sample_period},
+                     {"delay", p.base.controller.delay},
+                     {"min_dwell", p.base.controller.min_dwell}};
+  j["uncertainty"] = uncertainty_json(p);
+  j["cases"] = cases;
+  return j;
 }
 
 }  // namespace
