@@ -465,6 +465,37 @@ class Problem {
     return ev;
   }
 
+  // Step 2, refined (issue 11): each channel's noise re-estimated by the same estimator
+  // (estimate_noise) on the residual of a model of the recordings, `evs` (model - measured), and
+  // the smaller of the two estimates kept. The residual's local quadratic is the same linear
+  // filter of the same noise samples as the raw channel's, so on a signal the model follows, and
+  // on a smooth one, the two estimates are the same number (no bias on white noise); they differ
+  // only by the fast content each leaves: the raw channel's real fast content (relay switching,
+  // a 50 Hz stand's few samples per valve transient: 8-14x the true sigma on p_C) is what the
+  // model reproduces (the recorded valve command replayed), and the model's smooth mismatch is
+  // what the local quadratic removes. Where the model itself is wrong fast (a valve delay, a
+  // channel delay), its residual may hold more fast content than the channel: hence the smaller.
+  // Assumed: a failed evaluation leaves the recording's raw estimates.
+  // Returns whether any channel's noise changed.
+  bool refine_noise(const std::vector<Evaluation>& evs) {
+    PAA_CHECK(evs.size() == prep_.size(), "one evaluation per recording");
+    bool changed = false;
+    for (size_t k = 0; k < prep_.size(); ++k) {
+      if (!evs[k].ok) continue;
+      for (size_t c = 0; c < prep_[k].channels.size(); ++c) {
+        ChannelData& ch = prep_[k].channels[c];
+        std::vector<double> r(ch.y.size());
+        for (size_t s = 0; s < r.size(); ++s) r[s] = evs[k].prediction[c][s] - ch.y[s];
+        const double from_residual = estimate_noise(ch.t, r);
+        if (from_residual > 0.0 && from_residual < ch.noise) {
+          ch.noise = from_residual;
+          changed = true;
+        }
+      }
+    }
+    return changed;
+  }
+
   // Noise-scaled residuals of recording k (model - measured) / noise.
   void scaled_residual(int k, const Evaluation& ev, Eigen::VectorXd* r) const {
     const Prepared& p = prep_[k];
@@ -1324,6 +1355,7 @@ class Diagnoser {
   DiagnosisReport run() {
     baseline();
     recalibrate();
+    report_baseline();
     current_windows_ = decisive_windows(current_);
     select_effects();
     eliminate_backward();
@@ -1383,11 +1415,6 @@ class Diagnoser {
     rep_.samples = pb_.samples();
     for (const Problem::Acquisition& a : pb_.acquisitions())
       for (int k : a.members) rep_.acquisition[pb_.prepared()[k].file] = a.label;
-    for (const Prepared& p : pb_.prepared()) {
-      rep_.recordings.push_back(p.file);
-      for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
-    }
-
     // 2. Baseline: the nominal device of the toml.
     base_ev_ = evaluate_all(pb_, nominal_, opt_.threads);
     for (size_t k = 0; k < base_ev_.size(); ++k) {
@@ -1397,6 +1424,17 @@ class Diagnoser {
             "{}",
             pb_.prepared()[k].file, base_ev_[k].failure));
       }
+    }
+    // The noise from the baseline's residual (Problem::refine_noise), before any fit weighs a
+    // channel by it: the relay structure the replayed valve command reproduces is not noise.
+    pb_.refine_noise(base_ev_);
+  }
+
+  // The baseline's figures, on the noise of the recalibrated model (after recalibrate()).
+  void report_baseline() {
+    for (const Prepared& p : pb_.prepared()) {
+      rep_.recordings.push_back(p.file);
+      for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
     }
     rep_.baseline_rmse = rmse_of(pb_, base_ev_, &rep_.baseline_chi2);
     // 3. Mismatch windows of the baseline.
@@ -1417,13 +1455,23 @@ class Diagnoser {
     rep_.time_split["baseline"] = clock_.seconds();
     const Stopwatch recalibration;
     current_ = run_fit(pb_, nominal_, nom_, x0, everyone_, opt_.max_iterations, opt_);
-    rep_.time_split["recalibration"] = recalibration.seconds();
     if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not start");
     {
       ModelPoint m = nominal_;
       apply(current_.params, current_.x, &m);
-      rep_.calibrated_rmse =
-          rmse_of(pb_, evaluate_all(pb_, m, opt_.threads), &rep_.calibrated_chi2);
+      std::vector<Evaluation> evs = evaluate_all(pb_, m, opt_.threads);
+      // The noise once more from the recalibrated model's residual: a mis-set nominal parameter
+      // changes the valve transients of a relay stand (alpha 25 against 20 left 1.5-2.5 x the
+      // sigma in the baseline's residual of ten 50 Hz cycles). The weights changed, so the fit is
+      // run again from where it stopped; every figure from here on is on this noise.
+      if (pb_.refine_noise(evs)) {
+        current_ = run_fit(pb_, nominal_, nom_, current_.x, everyone_, opt_.max_iterations, opt_);
+        if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not restart");
+        apply(current_.params, current_.x, &m);
+        evs = evaluate_all(pb_, m, opt_.threads);
+      }
+      rep_.time_split["recalibration"] = recalibration.seconds();
+      rep_.calibrated_rmse = rmse_of(pb_, evs, &rep_.calibrated_chi2);
       for (size_t i = 0; i < nom_.size(); ++i) {
         rep_.calibrated_parameters[nom_[i].name] = current_.x[static_cast<long>(i)];
         rep_.calibrated_uncertainty[nom_[i].name] = current_.sigma[static_cast<long>(i)];

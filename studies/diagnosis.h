@@ -10,7 +10,12 @@
 //     path at rtol 1e-9 by default: the integration error (~1e-9 relative, < 1 Pa) stays far
 //     below the noise and the cost is smooth in the parameters (RECORDINGS.md, last section).
 //  2. Noise per channel from the data alone: the residual of a local quadratic fit over 5
-//     neighbouring samples, scaled by sqrt(1 - h_ii), robustly by 1.4826 MAD (estimate_noise).
+//     neighbouring samples, scaled by sqrt(1 - h_ii), robustly by 1.4826 MAD (estimate_noise),
+//     of the channel itself, then of the residual (model - measured) of the baseline and of
+//     the recalibrated model (step 4, which is fitted again on the new weights), the smallest
+//     kept (issue 11): the model reproduces the fast content a raw channel has (relay
+//     switching: 8-14x the sigma on a 50 Hz stand), the local quadratic removes the model's
+//     smooth mismatch, and on white noise all three are the same filter of the same samples.
 //  3. Mismatch windows: residual smoothed over `smoothing_points` samples, kept where it exceeds
 //     `threshold` times its own white-noise standard deviation sigma/sqrt(w) for at least w
 //     samples; labelled with the phase of the cycle and ranked by size (find_windows).
@@ -64,7 +69,8 @@ namespace paa {
 // samples at the middle one, divided by sqrt(1 - h) (h its leverage), then 1.4826 median
 // |residual|. A smooth signal contributes its third-derivative bias only; real fast content
 // (relay switching, kinks) inflates it: on the proof recordings F and p come out 0-25 % and
-// the 100 Hz temperatures 10-70 % above the true noise. Needs >= 5 samples (else 0).
+// the 100 Hz temperatures 10-70 % above the true noise, on a 50 Hz relay stand 8-14x (which is
+// why diagnose() takes it on a model's residual too, step 2 above). Needs >= 5 samples (else 0).
 double estimate_noise(const std::vector<double>& t, const std::vector<double>& x);
 
 // Local least-squares quadratic smoothing (Savitzky-Golay on uneven times) over `points`

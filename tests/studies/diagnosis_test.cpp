@@ -225,9 +225,57 @@ TEST(Diagnose, AFiftyHertzStandGetsTheConcealedEffectAndNothingElse) {
   EXPECT_EQ(r.effects[0].id, "dead_volume");
   EXPECT_NEAR(r.effects[0].parameters.at("volume_C") / 1e-5, 1.0, 0.25);
   EXPECT_FALSE(r.unexplained);
-  // At the noise level: chi^2/N about 1 or below (the noise estimate of 5-row fits at 50 Hz
-  // runs high, so below).
+  // At the noise level: chi^2/N about 1 (the noise is estimated on the model's residual; on the
+  // raw channels it ran 8-14x high at 50 Hz, so chi^2/N far below).
   EXPECT_LT(r.final_chi2 / static_cast<double>(r.samples), 1.5);
+}
+
+// The noise of a 50 Hz relay stand (issue 11): a valve transient there spans a few rows, which
+// a 5-row local quadratic of the raw channel reads as noise (p_C 8-14x its sigma in fdr.md's
+// 50 Hz sets). The diagnosis estimates the noise on the residual of the baseline, which replays
+// the recorded valve command, so the relay structure is not noise: every channel within 30 % of
+// its white noise's sigma (SyntheticNoise: F 3 N, p 2 kPa, T 0.3 K). The recorded z is exact
+// here: its noise (20 um, raw at 50 Hz) drives the model and is noise of the residual as well
+// (p_D moves by kappa p (A - A_r) / V_D, some 1 kPa per 20 um), which the fit sees but the
+// sensor's sigma does not count.
+TEST(Diagnose, TheNoiseOfAFiftyHertzRelayStandIsNotItsSwitching) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = 25.0;  // mis-set: a smooth mismatch of the baseline
+  SyntheticNoise noise;
+  noise.row_period = 20e-3;
+  noise.temperature_every = 1;
+  noise.z = 0.0;
+  std::mt19937_64 rng(21);
+  const std::string dir = testing::fresh_dir("fifty_hz_noise").string();
+  for (SyntheticTest st : three_test_program()) {
+    // Ten cycles, some 500 rows a channel: the MAD of 50 rows alone scatters by about 20 %.
+    st.cycles = 10;
+    write_recording(synthesize_recording(st, nominal, truth, EffectValues{},
+                                         testing::truth_options(), noise, rng),
+                    dir);
+  }
+  const std::vector<Recording> set = load_recording_set(dir);
+  DiagnosisOptions opt;  // the noise is estimated before any fit: one cheap candidate, no loop
+  opt.candidates = {"seal_leakage"};
+  opt.validate = false;
+  opt.max_iterations = 2;
+  opt.max_effects = 0;
+  const DiagnosisReport r = diagnose(set, opt);
+  const std::map<std::string, double> sigma = {
+      {"F", noise.F}, {"p_C", noise.p}, {"p_D", noise.p}, {"T_C", noise.T}, {"T_D", noise.T}};
+  double raw_worst = 0.0;
+  for (const Recording& rec : set) {
+    for (const auto& [ch, sd] : sigma) {
+      const double est = r.noise.at(rec.name + ".csv").at(ch);
+      EXPECT_NEAR(est / sd, 1.0, 0.30) << rec.name << " " << ch;
+      const Channel& c = rec.channels.at(ch);
+      raw_worst = std::max(raw_worst, estimate_noise(c.t, c.value) / sd);
+    }
+  }
+  // The raw channels' estimate is what the diagnosis used to take: far off on this set.
+  std::printf("50 Hz relay stand: raw-channel noise estimate up to %.1f x sigma\n", raw_worst);
+  EXPECT_GT(raw_worst, 1.3);
 }
 
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
