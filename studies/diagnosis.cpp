@@ -8,6 +8,8 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -32,7 +34,20 @@ namespace paa {
 // Noise and windows
 // ------------------------------------------------------------------------------------------
 
-double estimate_noise(const std::vector<double>& t, const std::vector<double>& x) {
+namespace {
+
+// The residual at each sample of a least-squares quadratic through the 5 consecutive samples
+// centred on it, divided by sqrt(1 - h) (h its leverage): white noise of sigma gives residuals
+// of sigma. NaN where there is no such stencil (the first and last 2 samples) or the leverage
+// is 1. Needs >= 5 samples (else all NaN).
+// When `var_in` is given (one variance per sample), `var_out` receives the variance each
+// residual would have if the samples carried independent errors of those variances:
+// sum_j a_ij^2 var_in_j, a_ij the residual's weights (sum_j a_ij^2 = 1: equal variances pass
+// unchanged); NaN where the residual is.
+std::vector<double> local_quadratic_residuals(const std::vector<double>& t,
+                                              const std::vector<double>& x,
+                                              const std::vector<double>* var_in = nullptr,
+                                              std::vector<double>* var_out = nullptr) {
   // 5 consecutive samples, local quadratic: measured on the proof recordings against 3-point
   // linear, 7-point quadratic, 9-point cubic and 7-point quartic stencils, the narrowest
   // quadratic is least inflated by the real fast content of F and p (relay switching) and of
@@ -40,9 +55,11 @@ double estimate_noise(const std::vector<double>& t, const std::vector<double>& x
   constexpr int kHalf = 2;
   constexpr int kDegree = 2;
   const int n = static_cast<int>(x.size());
-  if (n < 2 * kHalf + 1 || t.size() != x.size()) return 0.0;
-  std::vector<double> scaled;
-  scaled.reserve(n);
+  std::vector<double> out(x.size(), std::numeric_limits<double>::quiet_NaN());
+  PAA_CHECK(var_in == nullptr || (var_out != nullptr && var_in->size() == x.size()),
+            "local_quadratic_residuals: one input variance per sample, and an output");
+  if (var_out) var_out->assign(x.size(), std::numeric_limits<double>::quiet_NaN());
+  if (n < 2 * kHalf + 1 || t.size() != x.size()) return out;
   using Mat = Eigen::Matrix<double, kDegree + 1, kDegree + 1>;
   using Vec = Eigen::Matrix<double, kDegree + 1, 1>;
   for (int i = kHalf; i < n - kHalf; ++i) {
@@ -62,10 +79,48 @@ double estimate_noise(const std::vector<double>& t, const std::vector<double>& x
     const Vec coef = Ainv * b;
     const double leverage = Ainv(0, 0);  // phi(t_i) = (1, 0, ...): h_ii = (A^-1)_00
     if (!(leverage < 1.0)) continue;
-    scaled.push_back((x[i] - coef[0]) / std::sqrt(1.0 - leverage));
+    out[static_cast<size_t>(i)] = (x[i] - coef[0]) / std::sqrt(1.0 - leverage);
+    if (var_in) {
+      // a_ij = (delta_ij - H_ij) / sqrt(1 - h), H_ij = phi(t_i)^T A^-1 phi(t_j) = (A^-1 phi_j)_0.
+      double v = 0.0;
+      for (int j = i - kHalf; j <= i + kHalf; ++j) {
+        const double s = (t[j] - t[i]) / span;
+        double hij = 0.0, p = 1.0;
+        for (int d = 0; d <= kDegree; ++d, p *= s) hij += Ainv(0, d) * p;
+        const double a = ((j == i ? 1.0 : 0.0) - hij) / std::sqrt(1.0 - leverage);
+        v += a * a * (*var_in)[static_cast<size_t>(j)];
+      }
+      (*var_out)[static_cast<size_t>(i)] = v;
+    }
   }
+  return out;
+}
+
+// The root x > 0 of f, a function that falls as x grows (f(x) > 0 below it), from a guess
+// x0 > 0: bracketed by factors of 4, then bisected in log x to 1e-10 relative. Where f stays
+// positive (negative) over 4^200 from x0, the last bracket end is returned.
+double falling_root(const std::function<double(double)>& f, double x0) {
+  PAA_CHECK(x0 > 0.0, "falling_root: a positive guess");
+  double lo = x0, hi = x0;
+  if (f(x0) > 0.0) {
+    for (int i = 0; i < 200 && f(hi) > 0.0; ++i) lo = hi, hi *= 4.0;
+  } else {
+    for (int i = 0; i < 200 && f(lo) <= 0.0; ++i) hi = lo, lo /= 4.0;
+  }
+  for (int it = 0; it < 200 && hi > lo * (1.0 + 1e-10); ++it) {
+    const double mid = std::sqrt(lo * hi);
+    (f(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+}  // namespace
+
+double estimate_noise(const std::vector<double>& t, const std::vector<double>& x) {
+  std::vector<double> scaled;
+  for (double v : local_quadratic_residuals(t, x))
+    if (!std::isnan(v)) scaled.push_back(std::abs(v));
   if (scaled.empty()) return 0.0;
-  for (double& v : scaled) v = std::abs(v);
   std::nth_element(scaled.begin(), scaled.begin() + scaled.size() / 2, scaled.end());
   return 1.4826 * scaled[scaled.size() / 2];  // MAD of a normal variable -> sigma
 }
@@ -267,6 +322,11 @@ struct ChannelData {
   std::string name;
   std::vector<double> t, y;
   double noise = 1.0;
+  // [same unit as y] the standard deviation of each sample's error, sqrt(noise^2 + (sigma_t
+  // slope)^2) with the recording's timing noise sigma_t (Problem::refine_timing); empty: `noise`
+  // for every sample.
+  std::vector<double> sigma;
+  double sd(size_t s) const { return sigma.empty() ? noise : sigma[s]; }
   // Force channel: the recorded z's acceleration at the samples [m/s^2] (local quadratic fit,
   // see acceleration_at), for the piston_inertia effect's m z''.
   std::vector<double> accel;
@@ -327,6 +387,7 @@ struct Prepared {
   double zdot_max = 0.0;           // max |zdot| (computed once: phase_label runs per window)
   Channel valve;                   // recorded command (may be empty)
   long samples = 0;
+  double timing_noise = 0.0;  // [s] sigma_t of the sample times (Problem::refine_timing)
 };
 
 // The model a parameter vector describes: per recording, a Config of which only the device,
@@ -421,6 +482,20 @@ class Problem {
       times =
           merge_times(times, measurement_times(c.t, channel_delay(mk.effects, c.q), p.t0, p.t_end));
     }
+    // Timing noise (refine_timing): each channel also at its rows shifted by -+ sqrt(3) sigma_t.
+    const double shift = std::sqrt(3.0) * p.timing_noise;
+    const auto shifted_rows = [&](const ChannelData& c, double by) {
+      std::vector<double> out(c.t.size());
+      for (size_t s = 0; s < c.t.size(); ++s) out[s] = std::clamp(c.t[s] + by, p.t0, p.t_end);
+      return out;
+    };
+    if (shift > 0.0) {
+      for (const ChannelData& c : p.channels)
+        for (const double by : {-shift, shift})
+          times =
+              merge_times(times, measurement_times(shifted_rows(c, by),
+                                                   channel_delay(mk.effects, c.q), p.t0, p.t_end));
+    }
     times = merge_times(times, measurement_times(p.rz_t, 0.0, p.t0, p.t_end));
     while (!times.empty() && times.front() <= p.t0) times.erase(times.begin());
     SimulationOptions so;
@@ -443,6 +518,19 @@ class Problem {
     for (size_t c = 0; c < p.channels.size(); ++c) {
       ev.prediction[c] =
           measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, mk.effects);
+      if (shift > 0.0) {
+        // What a sensor read at a time jittered by N(0, sigma_t^2) shows on average: 3-point
+        // Gauss-Hermite, weights 2/3, 1/6, 1/6 at 0, -+ sqrt(3) sigma_t (exact for a signal
+        // quadratic in time, E = y + sigma_t^2 y''/2; at a kink of slopes a -> b, as a relay stand
+        // has at the ticks where the valve switches, 0.29 sigma_t (b - a) against the exact
+        // 0.40 sigma_t (b - a): the mean shift a small channel_delay otherwise fits).
+        const std::vector<double> early = measure_channel(
+            traj.samples, p.channels[c].q, shifted_rows(p.channels[c], -shift), mk.effects);
+        const std::vector<double> late = measure_channel(
+            traj.samples, p.channels[c].q, shifted_rows(p.channels[c], shift), mk.effects);
+        for (size_t s = 0; s < early.size(); ++s)
+          ev.prediction[c][s] = (4.0 * ev.prediction[c][s] + early[s] + late[s]) / 6.0;
+      }
       if (p.channels[c].q == Quantity::kForce && mk.effects[kPistonMass] != 0.0)
         for (size_t s = 0; s < ev.prediction[c].size(); ++s)
           ev.prediction[c][s] += mk.effects[kPistonMass] * p.channels[c].accel[s];
@@ -496,14 +584,110 @@ class Problem {
     return changed;
   }
 
-  // Noise-scaled residuals of recording k (model - measured) / noise.
+  // Step 2, timing (issue 11): errors in the time variable. A logger's sample times are off by
+  // a random few per cent of a row (RECORDINGS.md: channels lag the displacement; the timing
+  // belongs to the acquisition), so a sample of slope y' carries an error sigma_t y' besides the
+  // sensor's noise: large where the signal is steep (valve transients on a 50 Hz stand), nil on
+  // a plateau. Unmodelled, it is structure a small channel_delay fits (BIC gains of some 400 on
+  // 50 Hz no-effect sets). One sigma_t per recording (one clock for its channels), estimated on
+  // the residual of `evs` (model - measured) pooled over the channels: each residual's local
+  // quadratic e_i (estimate_noise's filter: the model's smooth mismatch removed) has variance
+  // noise^2 + sigma_t^2 U_i^2, U_i^2 = sum_j a_ij^2 y'_j^2 (the filter's weights a), and sigma_t
+  // solves the clipped-chi^2 M-equation sum_i (w_i / v_i) (min(e_i^2 / (noise^2 v_i), k) - c) = 0
+  // with v_i = 1 + sigma_t^2 U_i^2 / noise^2, w_i = U_i^2 / noise^2 (the likelihood's score,
+  // e^2 / v clipped at k = 9, three sigmas, so that a model's few large misses do not read as
+  // timing; c = E min(chi^2_1, k) keeps it unbiased). y'_j is the model's slope at sample j,
+  // the larger one-sided difference (a sample beside a kink sees the steeper side); sigma_t is
+  // fitted against this same proxy, so its underestimate of a transient's peak slope is taken
+  // up by sigma_t. Assumed: the timing error is independent from sample to sample (a constant
+  // offset is channel_delay, an effect the diagnosis names) and shared by the channels.
+  // Each sample's sigma becomes sqrt(noise^2 + (sigma_t y'_j)^2), and evaluate() compares it
+  // with the model's mean over the jittered time (its mean shift at a kink is what the variance
+  // alone leaves to a channel_delay: dBIC 22.7 on none_08 of the study with the weights alone,
+  // -9.7 with the mean too). Returns whether any changed.
+  bool refine_timing(const std::vector<Evaluation>& evs) {
+    PAA_CHECK(evs.size() == prep_.size(), "one evaluation per recording");
+    constexpr double kClip = 9.0;
+    const double tail = std::erfc(3.0 / std::sqrt(2.0));  // P(|Z| > 3)
+    const double phi3 = std::exp(-4.5) / std::sqrt(2.0 * 3.14159265358979323846);
+    const double c = (1.0 - tail) - 2.0 * 3.0 * phi3 + kClip * tail;  // E min(Z^2, 9)
+    bool changed = false;
+    for (size_t k = 0; k < prep_.size(); ++k) {
+      if (!evs[k].ok) continue;
+      // Per channel: e_i^2 and U_i^2 where the filter has a residual; the slopes y'_j.
+      const size_t nc = prep_[k].channels.size();
+      std::vector<std::vector<double>> e2(nc), u2(nc), slopes(nc);
+      for (size_t ci = 0; ci < nc; ++ci) {
+        const ChannelData& ch = prep_[k].channels[ci];
+        const std::vector<double>& m = evs[k].prediction[ci];
+        const size_t n = ch.y.size();
+        std::vector<double>& slope = slopes[ci];
+        slope.assign(n, 0.0);
+        for (size_t s = 0; s < n; ++s) {
+          if (s > 0 && ch.t[s] > ch.t[s - 1])
+            slope[s] = std::abs(m[s] - m[s - 1]) / (ch.t[s] - ch.t[s - 1]);
+          if (s + 1 < n && ch.t[s + 1] > ch.t[s])
+            slope[s] = std::max(slope[s], std::abs(m[s + 1] - m[s]) / (ch.t[s + 1] - ch.t[s]));
+        }
+        std::vector<double> r(n), s2(n), filtered_s2;
+        for (size_t s = 0; s < n; ++s) {
+          r[s] = m[s] - ch.y[s];
+          s2[s] = slope[s] * slope[s];
+        }
+        const std::vector<double> e = local_quadratic_residuals(ch.t, r, &s2, &filtered_s2);
+        for (size_t s = 0; s < n; ++s) {
+          if (std::isnan(e[s]) || !std::isfinite(filtered_s2[s])) continue;
+          e2[ci].push_back(e[s] * e[s]);
+          u2[ci].push_back(filtered_s2[s]);
+        }
+      }
+      // tau = sigma_t^2 on the channels' (robust) noise: the equation's left side falls as tau
+      // grows; tau = 0 where it is <= 0 at 0. Assumed: the noise is kept as estimated (a joint
+      // estimate of both from this equation, whose clipped mean square is less robust than
+      // the MAD, named a false wall_heating on a no-effect 50 Hz set of the study).
+      std::vector<double> var(nc);
+      for (size_t ci = 0; ci < nc; ++ci)
+        var[ci] = prep_[k].channels[ci].noise * prep_[k].channels[ci].noise;
+      const auto tau_score = [&](double t2) {
+        double f = 0.0;
+        for (size_t ci = 0; ci < nc; ++ci)
+          for (size_t i = 0; i < e2[ci].size(); ++i) {
+            const double v = var[ci] + t2 * u2[ci][i];
+            f += (u2[ci][i] / v) * (std::min(e2[ci][i] / v, kClip) - c);
+          }
+        return f;
+      };
+      double umax = 0.0;
+      for (size_t ci = 0; ci < nc; ++ci)
+        for (size_t i = 0; i < u2[ci].size(); ++i) umax = std::max(umax, u2[ci][i] / var[ci]);
+      const double tau =
+          umax > 0.0 && tau_score(0.0) > 0.0 ? falling_root(tau_score, 1.0 / umax) : 0.0;
+      prep_[k].timing_noise = std::sqrt(tau);
+      for (size_t ci = 0; ci < nc; ++ci) {
+        ChannelData& ch = prep_[k].channels[ci];
+        if (tau <= 0.0) {
+          // No timing noise: the channel keeps its (robust) noise alone.
+          changed = changed || !ch.sigma.empty();
+          ch.sigma.clear();
+          continue;
+        }
+        ch.sigma.resize(ch.y.size());
+        for (size_t s = 0; s < ch.y.size(); ++s)
+          ch.sigma[s] = std::sqrt(var[ci] + tau * slopes[ci][s] * slopes[ci][s]);
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  // Noise-scaled residuals of recording k (model - measured) / each sample's sigma.
   void scaled_residual(int k, const Evaluation& ev, Eigen::VectorXd* r) const {
     const Prepared& p = prep_[k];
     r->resize(p.samples);
     long i = 0;
     for (size_t c = 0; c < p.channels.size(); ++c)
       for (size_t s = 0; s < p.channels[c].t.size(); ++s)
-        (*r)[i++] = (ev.prediction[c][s] - p.channels[c].y[s]) / p.channels[c].noise;
+        (*r)[i++] = (ev.prediction[c][s] - p.channels[c].y[s]) / p.channels[c].sd(s);
   }
 
   // Batch residuals over a subset of recordings, in parallel over (point, recording).
@@ -871,7 +1055,7 @@ std::map<std::string, double> rmse_of(const Problem& pb, const std::vector<Evalu
         const double e = evs[k].prediction[c][s] - ch.y[s];
         sum[ch.name] += e * e;
         count[ch.name] += 1;
-        c2 += (e / ch.noise) * (e / ch.noise);
+        c2 += (e / ch.sd(s)) * (e / ch.sd(s));
       }
     }
   }
@@ -998,7 +1182,7 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
           if (!in_group(group, ch.q)) continue;
           const std::vector<double> y = read_delayed(signals[k][c], ch.t, channel_delay(e, ch.q));
           for (size_t s = 0; s < y.size(); ++s) {
-            const double r = (y[s] - ch.y[s]) / ch.noise;
+            const double r = (y[s] - ch.y[s]) / ch.sd(s);
             cost += r * r;
           }
         }
@@ -1435,6 +1619,7 @@ class Diagnoser {
     for (const Prepared& p : pb_.prepared()) {
       rep_.recordings.push_back(p.file);
       for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
+      rep_.timing_noise[p.file] = p.timing_noise;
     }
     rep_.baseline_rmse = rmse_of(pb_, base_ev_, &rep_.baseline_chi2);
     // 3. Mismatch windows of the baseline.
@@ -1464,7 +1649,10 @@ class Diagnoser {
       // changes the valve transients of a relay stand (alpha 25 against 20 left 1.5-2.5 x the
       // sigma in the baseline's residual of ten 50 Hz cycles). The weights changed, so the fit is
       // run again from where it stopped; every figure from here on is on this noise.
-      if (pb_.refine_noise(evs)) {
+      // Then the timing noise on the same residual (Problem::refine_timing), on that noise.
+      const bool noise_changed = pb_.refine_noise(evs);
+      const bool timing_changed = pb_.refine_timing(evs);
+      if (noise_changed || timing_changed) {
         current_ = run_fit(pb_, nominal_, nom_, current_.x, everyone_, opt_.max_iterations, opt_);
         if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not restart");
         apply(current_.params, current_.x, &m);

@@ -16,6 +16,10 @@
 //     kept (issue 11): the model reproduces the fast content a raw channel has (relay
 //     switching: 8-14x the sigma on a 50 Hz stand), the local quadratic removes the model's
 //     smooth mismatch, and on white noise all three are the same filter of the same samples.
+//     With it, on the recalibrated model's residual, a timing noise sigma_t per recording
+//     (errors in the time variable: a sample of slope y' carries sigma_t y' more), and every
+//     fit, chi^2 and BIC from there weighs a sample by sqrt(noise^2 + (sigma_t y')^2) and
+//     compares it with the model's mean over the jittered time (3-point Gauss-Hermite).
 //  3. Mismatch windows: residual smoothed over `smoothing_points` samples, kept where it exceeds
 //     `threshold` times its own white-noise standard deviation sigma/sqrt(w) for at least w
 //     samples; labelled with the phase of the cycle and ranked by size (find_windows).
@@ -223,6 +227,8 @@ struct DiagnosisReport {
   std::map<std::string, double> calibrated_uncertainty;
   std::map<std::string, double> final_parameters;  // the nominal ones in the final model
   std::map<std::string, std::map<std::string, double>> noise;  // recording -> channel -> sigma
+  // [s] recording -> sigma_t of its sample times (step 2: errors in the time variable)
+  std::map<std::string, double> timing_noise;
   std::vector<MismatchWindow> mismatch;   // on the nominal baseline, ranked by size
   std::vector<MismatchWindow> remaining;  // on the final model, ranked by size
   std::vector<FittedEffect> effects;

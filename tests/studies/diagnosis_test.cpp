@@ -278,6 +278,55 @@ TEST(Diagnose, TheNoiseOfAFiftyHertzRelayStandIsNotItsSwitching) {
   EXPECT_GT(raw_worst, 1.3);
 }
 
+// Issue 11, errors in the time variable: the same 50 Hz relay stand (truth with alpha mis-set,
+// no effect) sampled at times jittered by 2 % of a row (SyntheticNoise::jitter) and by none.
+// The diagnosis reads each recording's timing noise sigma_t off the recalibrated model's
+// residual: within a factor 2 of the truth with jitter (its slope proxy, the larger one-sided
+// difference, is what sigma_t is fitted against, so the figure is not exactly the clock's), and
+// a small fraction of it without; and with it the calibrated model's chi^2 per sample is that
+// of the noise (a model right up to noise leaves chi^2/N about 1, the jitter unweighted leaves
+// more), the sign that the weights account for the error.
+TEST(Diagnose, ReadsTheSampleTimeJitterOfAFiftyHertzStand) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = 25.0;
+  DiagnosisOptions opt;  // the noise and timing before any effect: one cheap candidate, no loop
+  opt.candidates = {"seal_leakage"};
+  opt.validate = false;
+  opt.max_iterations = 4;
+  opt.max_effects = 0;
+  for (const double jitter : {0.02, 0.0}) {
+    SyntheticNoise noise;
+    noise.row_period = 20e-3;
+    noise.temperature_every = 1;
+    noise.z = 0.0;
+    noise.jitter = jitter * noise.row_period;
+    std::mt19937_64 rng(23);
+    const std::string dir = testing::fresh_dir(fmt::format("jitter_{}", jitter)).string();
+    for (SyntheticTest st : three_test_program()) {
+      st.cycles = 10;
+      write_recording(synthesize_recording(st, nominal, truth, EffectValues{},
+                                           testing::truth_options(), noise, rng),
+                      dir);
+    }
+    const std::vector<Recording> set = load_recording_set(dir);
+    const DiagnosisReport r = diagnose(set, opt);
+    const double chi2_per_sample = r.calibrated_chi2 / static_cast<double>(r.samples);
+    for (const Recording& rec : set) {
+      const double est = r.timing_noise.at(rec.name + ".csv");
+      std::printf("jitter %.3g s: %s sigma_t %.3g s, calibrated chi2/N %.3f\n", noise.jitter,
+                  rec.name.c_str(), est, chi2_per_sample);
+      if (jitter > 0.0) {
+        EXPECT_GT(est, 0.5 * noise.jitter) << rec.name;
+        EXPECT_LT(est, 2.0 * noise.jitter) << rec.name;
+      } else {
+        EXPECT_LT(est, 0.2 * 0.02 * noise.row_period) << rec.name;
+      }
+    }
+    EXPECT_LT(chi2_per_sample, 1.3) << "jitter " << jitter;
+  }
+}
+
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
   EffectValues e;
   e.set(effect_parameter("seal_leakage.leak_area"), 8e-8);
