@@ -225,9 +225,106 @@ TEST(Diagnose, AFiftyHertzStandGetsTheConcealedEffectAndNothingElse) {
   EXPECT_EQ(r.effects[0].id, "dead_volume");
   EXPECT_NEAR(r.effects[0].parameters.at("volume_C") / 1e-5, 1.0, 0.25);
   EXPECT_FALSE(r.unexplained);
-  // At the noise level: chi^2/N about 1 or below (the noise estimate of 5-row fits at 50 Hz
-  // runs high, so below).
+  // At the noise level: chi^2/N about 1 (the noise is estimated on the model's residual; on the
+  // raw channels it ran 8-14x high at 50 Hz, so chi^2/N far below).
   EXPECT_LT(r.final_chi2 / static_cast<double>(r.samples), 1.5);
+}
+
+// The noise of a 50 Hz relay stand (issue 11): a valve transient there spans a few rows, which
+// a 5-row local quadratic of the raw channel reads as noise (p_C 8-14x its sigma in fdr.md's
+// 50 Hz sets). The diagnosis estimates the noise on the residual of the baseline, which replays
+// the recorded valve command, so the relay structure is not noise: every channel within 30 % of
+// its white noise's sigma (SyntheticNoise: F 3 N, p 2 kPa, T 0.3 K). The recorded z is exact
+// here: its noise (20 um, raw at 50 Hz) drives the model and is noise of the residual as well
+// (p_D moves by kappa p (A - A_r) / V_D, some 1 kPa per 20 um), which the fit sees but the
+// sensor's sigma does not count.
+TEST(Diagnose, TheNoiseOfAFiftyHertzRelayStandIsNotItsSwitching) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = 25.0;  // mis-set: a smooth mismatch of the baseline
+  SyntheticNoise noise;
+  noise.row_period = 20e-3;
+  noise.temperature_every = 1;
+  noise.z = 0.0;
+  std::mt19937_64 rng(21);
+  const std::string dir = testing::fresh_dir("fifty_hz_noise").string();
+  for (SyntheticTest st : three_test_program()) {
+    // Ten cycles, some 500 rows a channel: the MAD of 50 rows alone scatters by about 20 %.
+    st.cycles = 10;
+    write_recording(synthesize_recording(st, nominal, truth, EffectValues{},
+                                         testing::truth_options(), noise, rng),
+                    dir);
+  }
+  const std::vector<Recording> set = load_recording_set(dir);
+  DiagnosisOptions opt;  // the noise is estimated before any fit: one cheap candidate, no loop
+  opt.candidates = {"seal_leakage"};
+  opt.validate = false;
+  opt.max_iterations = 2;
+  opt.max_effects = 0;
+  const DiagnosisReport r = diagnose(set, opt);
+  const std::map<std::string, double> sigma = {
+      {"F", noise.F}, {"p_C", noise.p}, {"p_D", noise.p}, {"T_C", noise.T}, {"T_D", noise.T}};
+  double raw_worst = 0.0;
+  for (const Recording& rec : set) {
+    for (const auto& [ch, sd] : sigma) {
+      const double est = r.noise.at(rec.name + ".csv").at(ch);
+      EXPECT_NEAR(est / sd, 1.0, 0.30) << rec.name << " " << ch;
+      const Channel& c = rec.channels.at(ch);
+      raw_worst = std::max(raw_worst, estimate_noise(c.t, c.value) / sd);
+    }
+  }
+  // The raw channels' estimate is what the diagnosis used to take: far off on this set.
+  std::printf("50 Hz relay stand: raw-channel noise estimate up to %.1f x sigma\n", raw_worst);
+  EXPECT_GT(raw_worst, 1.3);
+}
+
+// Issue 11, errors in the time variable: the same 50 Hz relay stand (truth with alpha mis-set,
+// no effect) sampled at times jittered by 2 % of a row (SyntheticNoise::jitter) and by none.
+// The diagnosis reads each recording's timing noise sigma_t off the recalibrated model's
+// residual: within a factor 2 of the truth with jitter (its slope proxy, the larger one-sided
+// difference, is what sigma_t is fitted against, so the figure is not exactly the clock's), and
+// a small fraction of it without; and with it the calibrated model's chi^2 per sample is that
+// of the noise (a model right up to noise leaves chi^2/N about 1, the jitter unweighted leaves
+// more), the sign that the weights account for the error.
+TEST(Diagnose, ReadsTheSampleTimeJitterOfAFiftyHertzStand) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = 25.0;
+  DiagnosisOptions opt;  // the noise and timing before any effect: one cheap candidate, no loop
+  opt.candidates = {"seal_leakage"};
+  opt.validate = false;
+  opt.max_iterations = 4;
+  opt.max_effects = 0;
+  for (const double jitter : {0.02, 0.0}) {
+    SyntheticNoise noise;
+    noise.row_period = 20e-3;
+    noise.temperature_every = 1;
+    noise.z = 0.0;
+    noise.jitter = jitter * noise.row_period;
+    std::mt19937_64 rng(23);
+    const std::string dir = testing::fresh_dir(fmt::format("jitter_{}", jitter)).string();
+    for (SyntheticTest st : three_test_program()) {
+      st.cycles = 10;
+      write_recording(synthesize_recording(st, nominal, truth, EffectValues{},
+                                           testing::truth_options(), noise, rng),
+                      dir);
+    }
+    const std::vector<Recording> set = load_recording_set(dir);
+    const DiagnosisReport r = diagnose(set, opt);
+    const double chi2_per_sample = r.calibrated_chi2 / static_cast<double>(r.samples);
+    for (const Recording& rec : set) {
+      const double est = r.timing_noise.at(rec.name + ".csv");
+      std::printf("jitter %.3g s: %s sigma_t %.3g s, calibrated chi2/N %.3f\n", noise.jitter,
+                  rec.name.c_str(), est, chi2_per_sample);
+      if (jitter > 0.0) {
+        EXPECT_GT(est, 0.5 * noise.jitter) << rec.name;
+        EXPECT_LT(est, 2.0 * noise.jitter) << rec.name;
+      } else {
+        EXPECT_LT(est, 0.2 * 0.02 * noise.row_period) << rec.name;
+      }
+    }
+    EXPECT_LT(chi2_per_sample, 1.3) << "jitter " << jitter;
+  }
 }
 
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
