@@ -100,6 +100,7 @@ std::string report_json(const DiagnosisReport& r) {
   j["unexplained"] = r.unexplained;
   j["remaining"] = windows_json(r.remaining);
   j["noise"] = r.noise;
+  j["timing_noise"] = r.timing_noise;
   j["verdict"] = r.verdict;
   j["validation"] = r.not_validated_reason.empty()
                         ? nlohmann::json({{"held_out", true}})
@@ -252,6 +253,10 @@ std::string report_markdown(const DiagnosisReport& r) {
     for (const auto& [ch, v] : chans)
       s += fmt::format(" {} {} {};", ch, finite_cell(v * channel_display_scale(ch), 3),
                        channel_display_unit(ch));
+    const auto timing = r.timing_noise.find(rec);
+    if (timing != r.timing_noise.end())
+      s += fmt::format(" sample times {} ms (timing noise sigma_t, on the final model);",
+                       finite_cell(timing->second * 1e3, 3));
     s += "\n";
   }
   return s;

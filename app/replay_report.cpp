@@ -39,6 +39,7 @@ std::string replay_json(const ReplayResult& r, const std::string& model_path) {
   j["rmse"] = r.rmse;
   j["samples"] = r.samples;
   j["noise"] = r.noise;
+  j["timing_noise"] = r.timing_noise;
   j["chi2"] = r.chi2;
   j["fitted"] = r.fitted;
   j["fit_status"] = r.fit_status;
@@ -55,6 +56,8 @@ std::string replay_markdown(const ReplayResult& r, const std::string& model_path
                      table_number(v * channel_display_scale(ch)), channel_display_unit(ch),
                      table_number(r.noise.at(ch) * channel_display_scale(ch)),
                      channel_display_unit(ch), r.samples.at(ch));
+  s += fmt::format("\nTiming noise of the sample times (sigma_t, from the data): {} ms.\n",
+                   table_number(r.timing_noise * 1e3));
   s += "\nThe model's device and effects drive the recording's z(t) and valve column from its own "
        "initial state and controller.";
   if (r.fitted.empty()) {

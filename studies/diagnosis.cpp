@@ -8,7 +8,6 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -34,20 +33,7 @@ namespace paa {
 // Noise and windows
 // ------------------------------------------------------------------------------------------
 
-namespace {
-
-// The residual at each sample of a least-squares quadratic through the 5 consecutive samples
-// centred on it, divided by sqrt(1 - h) (h its leverage): white noise of sigma gives residuals
-// of sigma. NaN where there is no such stencil (the first and last 2 samples) or the leverage
-// is 1. Needs >= 5 samples (else all NaN).
-// When `var_in` is given (one variance per sample), `var_out` receives the variance each
-// residual would have if the samples carried independent errors of those variances:
-// sum_j a_ij^2 var_in_j, a_ij the residual's weights (sum_j a_ij^2 = 1: equal variances pass
-// unchanged); NaN where the residual is.
-std::vector<double> local_quadratic_residuals(const std::vector<double>& t,
-                                              const std::vector<double>& x,
-                                              const std::vector<double>* var_in = nullptr,
-                                              std::vector<double>* var_out = nullptr) {
+double estimate_noise(const std::vector<double>& t, const std::vector<double>& x) {
   // 5 consecutive samples, local quadratic: measured on the proof recordings against 3-point
   // linear, 7-point quadratic, 9-point cubic and 7-point quartic stencils, the narrowest
   // quadratic is least inflated by the real fast content of F and p (relay switching) and of
@@ -55,11 +41,9 @@ std::vector<double> local_quadratic_residuals(const std::vector<double>& t,
   constexpr int kHalf = 2;
   constexpr int kDegree = 2;
   const int n = static_cast<int>(x.size());
-  std::vector<double> out(x.size(), std::numeric_limits<double>::quiet_NaN());
-  PAA_CHECK(var_in == nullptr || (var_out != nullptr && var_in->size() == x.size()),
-            "local_quadratic_residuals: one input variance per sample, and an output");
-  if (var_out) var_out->assign(x.size(), std::numeric_limits<double>::quiet_NaN());
-  if (n < 2 * kHalf + 1 || t.size() != x.size()) return out;
+  if (n < 2 * kHalf + 1 || t.size() != x.size()) return 0.0;
+  std::vector<double> scaled;
+  scaled.reserve(n);
   using Mat = Eigen::Matrix<double, kDegree + 1, kDegree + 1>;
   using Vec = Eigen::Matrix<double, kDegree + 1, 1>;
   for (int i = kHalf; i < n - kHalf; ++i) {
@@ -79,48 +63,10 @@ std::vector<double> local_quadratic_residuals(const std::vector<double>& t,
     const Vec coef = Ainv * b;
     const double leverage = Ainv(0, 0);  // phi(t_i) = (1, 0, ...): h_ii = (A^-1)_00
     if (!(leverage < 1.0)) continue;
-    out[static_cast<size_t>(i)] = (x[i] - coef[0]) / std::sqrt(1.0 - leverage);
-    if (var_in) {
-      // a_ij = (delta_ij - H_ij) / sqrt(1 - h), H_ij = phi(t_i)^T A^-1 phi(t_j) = (A^-1 phi_j)_0.
-      double v = 0.0;
-      for (int j = i - kHalf; j <= i + kHalf; ++j) {
-        const double s = (t[j] - t[i]) / span;
-        double hij = 0.0, p = 1.0;
-        for (int d = 0; d <= kDegree; ++d, p *= s) hij += Ainv(0, d) * p;
-        const double a = ((j == i ? 1.0 : 0.0) - hij) / std::sqrt(1.0 - leverage);
-        v += a * a * (*var_in)[static_cast<size_t>(j)];
-      }
-      (*var_out)[static_cast<size_t>(i)] = v;
-    }
+    scaled.push_back((x[i] - coef[0]) / std::sqrt(1.0 - leverage));
   }
-  return out;
-}
-
-// The root x > 0 of f, a function that falls as x grows (f(x) > 0 below it), from a guess
-// x0 > 0: bracketed by factors of 4, then bisected in log x to 1e-10 relative. Where f stays
-// positive (negative) over 4^200 from x0, the last bracket end is returned.
-double falling_root(const std::function<double(double)>& f, double x0) {
-  PAA_CHECK(x0 > 0.0, "falling_root: a positive guess");
-  double lo = x0, hi = x0;
-  if (f(x0) > 0.0) {
-    for (int i = 0; i < 200 && f(hi) > 0.0; ++i) lo = hi, hi *= 4.0;
-  } else {
-    for (int i = 0; i < 200 && f(lo) <= 0.0; ++i) hi = lo, lo /= 4.0;
-  }
-  for (int it = 0; it < 200 && hi > lo * (1.0 + 1e-10); ++it) {
-    const double mid = std::sqrt(lo * hi);
-    (f(mid) > 0.0 ? lo : hi) = mid;
-  }
-  return std::sqrt(lo * hi);
-}
-
-}  // namespace
-
-double estimate_noise(const std::vector<double>& t, const std::vector<double>& x) {
-  std::vector<double> scaled;
-  for (double v : local_quadratic_residuals(t, x))
-    if (!std::isnan(v)) scaled.push_back(std::abs(v));
   if (scaled.empty()) return 0.0;
+  for (double& v : scaled) v = std::abs(v);
   std::nth_element(scaled.begin(), scaled.begin() + scaled.size() / 2, scaled.end());
   return 1.4826 * scaled[scaled.size() / 2];  // MAD of a normal variable -> sigma
 }
@@ -412,6 +358,95 @@ struct Evaluation {
   std::vector<int> valve;                       // simulated valve at the rows (phases)
 };
 
+// refine_timing's estimate: tau = sigma_t^2 [s^2] of recording `p` from the residual of `ev`
+// (an evaluation without timing noise), and each channel's slope proxy y'_i in `slopes`.
+// The variance model of the lag products, E q_i = a_c + tau y'_i^2, is fitted jointly for the
+// channels' independent variances a_c and tau >= 0 by iteratively reweighted least squares
+// (weights 1 / v_i^2, v_i = a_c + tau y'_i^2, q_i / v_i clipped to [-20, 20]; from a_c the
+// median of the channel's q, tau = 0, to 1e-12 relative or 100 iterations): the estimate
+// depends on the model and the recording only, not on the noise estimated before it, so that a
+// replay of the final model (replay_recording) finds the diagnosis's final sigma_t again.
+double timing_variance(const Prepared& p, const Evaluation& ev,
+                       std::vector<std::vector<double>>* slopes) {
+  constexpr double kClip = 20.0;
+  const size_t nc = p.channels.size();
+  std::vector<std::vector<double>> q(nc), u2(nc);
+  slopes->assign(nc, {});
+  for (size_t ci = 0; ci < nc; ++ci) {
+    const ChannelData& ch = p.channels[ci];
+    const std::vector<double>& m = ev.prediction[ci];
+    const size_t n = ch.y.size();
+    std::vector<double>& slope = (*slopes)[ci];
+    slope.assign(n, 0.0);
+    for (size_t s = 0; s < n; ++s) {
+      if (s > 0 && ch.t[s] > ch.t[s - 1])
+        slope[s] = std::abs(m[s] - m[s - 1]) / (ch.t[s] - ch.t[s - 1]);
+      if (s + 1 < n && ch.t[s + 1] > ch.t[s])
+        slope[s] = std::max(slope[s], std::abs(m[s + 1] - m[s]) / (ch.t[s + 1] - ch.t[s]));
+    }
+    for (size_t s = 1; s + 1 < n; ++s) {
+      const double before = (m[s] - ch.y[s]) - (m[s - 1] - ch.y[s - 1]);
+      const double after = (m[s + 1] - ch.y[s + 1]) - (m[s] - ch.y[s]);
+      if (!std::isfinite(before * after)) continue;
+      q[ci].push_back(-before * after);
+      u2[ci].push_back(slope[s] * slope[s]);
+    }
+  }
+  // Start: a_c the median of q (its mean where tau = 0 and q has no mismatch), tau = 0. a_c is
+  // kept above 1e-6 of the channel's mean |q| (v_i > 0 on a plateau; a channel without any
+  // difference, q = 0 throughout, is left out).
+  std::vector<double> a(nc, 0.0), floor(nc, 0.0);
+  for (size_t ci = 0; ci < nc; ++ci) {
+    double scale = 0.0;
+    for (double v : q[ci]) scale += std::abs(v);
+    if (q[ci].empty() || !(scale > 0.0)) {
+      q[ci].clear();
+      u2[ci].clear();
+      continue;
+    }
+    floor[ci] = 1e-6 * scale / static_cast<double>(q[ci].size());
+    std::vector<double> sorted = q[ci];
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    a[ci] = std::max(sorted[sorted.size() / 2], floor[ci]);
+  }
+  double tau = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    // Normal equations of min sum w_i (qc_i - a_c - tau u_i)^2: per channel the sums S, Su,
+    // Suu, Sq, Suq; a_c eliminated channel by channel, then tau >= 0.
+    double num = 0.0, den = 0.0;
+    std::vector<double> sw(nc, 0.0), swu(nc, 0.0), swq(nc, 0.0);
+    std::vector<std::vector<double>> qc(nc);
+    for (size_t ci = 0; ci < nc; ++ci) {
+      double suu = 0.0, suq = 0.0;
+      qc[ci].resize(q[ci].size());
+      for (size_t i = 0; i < q[ci].size(); ++i) {
+        const double v = a[ci] + tau * u2[ci][i];
+        const double w = 1.0 / (v * v);
+        qc[ci][i] = v * std::clamp(q[ci][i] / v, -kClip, kClip);
+        sw[ci] += w;
+        swu[ci] += w * u2[ci][i];
+        swq[ci] += w * qc[ci][i];
+        suu += w * u2[ci][i] * u2[ci][i];
+        suq += w * u2[ci][i] * qc[ci][i];
+      }
+      if (sw[ci] <= 0.0) continue;
+      num += suq - swu[ci] * swq[ci] / sw[ci];
+      den += suu - swu[ci] * swu[ci] / sw[ci];
+    }
+    const double next_tau = den > 0.0 ? std::max(num / den, 0.0) : 0.0;
+    bool settled = std::abs(next_tau - tau) <= 1e-12 * std::max(next_tau, 1e-300);
+    for (size_t ci = 0; ci < nc; ++ci) {
+      if (sw[ci] <= 0.0) continue;
+      const double next_a = std::max((swq[ci] - next_tau * swu[ci]) / sw[ci], floor[ci]);
+      settled = settled && std::abs(next_a - a[ci]) <= 1e-12 * std::max(next_a, 1e-300);
+      a[ci] = next_a;
+    }
+    tau = next_tau;
+    if (settled) break;
+  }
+  return tau;
+}
+
 class Problem {
  public:
   Problem(const std::vector<Recording>& recs, const DiagnosisOptions& opt) : opt_(opt) {
@@ -590,80 +625,37 @@ class Problem {
   // sensor's noise: large where the signal is steep (valve transients on a 50 Hz stand), nil on
   // a plateau. Unmodelled, it is structure a small channel_delay fits (BIC gains of some 400 on
   // 50 Hz no-effect sets). One sigma_t per recording (one clock for its channels), estimated on
-  // the residual of `evs` (model - measured) pooled over the channels: each residual's local
-  // quadratic e_i (estimate_noise's filter: the model's smooth mismatch removed) has variance
-  // noise^2 + sigma_t^2 U_i^2, U_i^2 = sum_j a_ij^2 y'_j^2 (the filter's weights a), and sigma_t
-  // solves the clipped-chi^2 M-equation sum_i (w_i / v_i) (min(e_i^2 / (noise^2 v_i), k) - c) = 0
-  // with v_i = 1 + sigma_t^2 U_i^2 / noise^2, w_i = U_i^2 / noise^2 (the likelihood's score,
-  // e^2 / v clipped at k = 9, three sigmas, so that a model's few large misses do not read as
-  // timing; c = E min(chi^2_1, k) keeps it unbiased). y'_j is the model's slope at sample j,
-  // the larger one-sided difference (a sample beside a kink sees the steeper side); sigma_t is
-  // fitted against this same proxy, so its underestimate of a transient's peak slope is taken
-  // up by sigma_t. Assumed: the timing error is independent from sample to sample (a constant
-  // offset is channel_delay, an effect the diagnosis names) and shared by the channels.
-  // Each sample's sigma becomes sqrt(noise^2 + (sigma_t y'_j)^2), and evaluate() compares it
-  // with the model's mean over the jittered time (its mean shift at a kink is what the variance
-  // alone leaves to a channel_delay: dBIC 22.7 on none_08 of the study with the weights alone,
-  // -9.7 with the mean too). Returns whether any changed.
+  // the residual r of `evs` (model - measured) pooled over the channels.
+  //
+  // Only error that is independent from sample to sample is counted (the model's mismatch is
+  // not, and must not read as timing): the lag product q_i = -(r_{i+1} - r_i)(r_i - r_{i-1}) has
+  // the mean v_i = a_c + sigma_t^2 y'_i^2 where r is independent error u_i of variance v_i
+  // (E[(u_{i+1} - u_i)(u_i - u_{i-1})] = -E[u_i^2]), whatever the spacing of the rows; a
+  // mismatch m adds -(m_{i+1} - m_i)(m_i - m_{i-1}), which is <= 0 wherever m is monotone over
+  // the three samples (a delay, a leak, a mis-set parameter: each sample's neighbours lie on
+  // either side of it), so that mismatch lowers the estimate instead of raising it; only a
+  // mismatch that turns within one row (a spike) raises it. a_c (the channel's independent
+  // variance) and tau = sigma_t^2 >= 0 are fitted together by timing_variance (weights of the
+  // variance of q_i, about 5 v_i^2 for Gaussian u; q_i / v_i clipped to [-20, 20], 9 standard
+  // deviations of q / v, so that one sample the model misses does not dominate). y'_i is the
+  // model's slope at sample i, the larger one-sided difference (a sample beside a kink sees the
+  // steeper side). `evs` must be evaluations without timing noise (clear_timing): sigma_t is
+  // then a function of the model and the recordings alone. Assumed: the timing error is
+  // independent from sample to sample (a constant offset is channel_delay, an effect the
+  // diagnosis names) and shared by the channels of a recording.
+  // Each sample's sigma becomes sqrt(noise^2 + (sigma_t y'_i)^2) (noise: the channel's robust
+  // estimate of step 2), and evaluate() compares it with the model's mean over the jittered
+  // time (its mean shift at a kink is what the variance alone leaves to a channel_delay).
+  // Returns whether any changed.
   bool refine_timing(const std::vector<Evaluation>& evs) {
     PAA_CHECK(evs.size() == prep_.size(), "one evaluation per recording");
-    constexpr double kClip = 9.0;
-    const double tail = std::erfc(3.0 / std::sqrt(2.0));  // P(|Z| > 3)
-    const double phi3 = std::exp(-4.5) / std::sqrt(2.0 * 3.14159265358979323846);
-    const double c = (1.0 - tail) - 2.0 * 3.0 * phi3 + kClip * tail;  // E min(Z^2, 9)
     bool changed = false;
     for (size_t k = 0; k < prep_.size(); ++k) {
       if (!evs[k].ok) continue;
-      // Per channel: e_i^2 and U_i^2 where the filter has a residual; the slopes y'_j.
-      const size_t nc = prep_[k].channels.size();
-      std::vector<std::vector<double>> e2(nc), u2(nc), slopes(nc);
-      for (size_t ci = 0; ci < nc; ++ci) {
-        const ChannelData& ch = prep_[k].channels[ci];
-        const std::vector<double>& m = evs[k].prediction[ci];
-        const size_t n = ch.y.size();
-        std::vector<double>& slope = slopes[ci];
-        slope.assign(n, 0.0);
-        for (size_t s = 0; s < n; ++s) {
-          if (s > 0 && ch.t[s] > ch.t[s - 1])
-            slope[s] = std::abs(m[s] - m[s - 1]) / (ch.t[s] - ch.t[s - 1]);
-          if (s + 1 < n && ch.t[s + 1] > ch.t[s])
-            slope[s] = std::max(slope[s], std::abs(m[s + 1] - m[s]) / (ch.t[s + 1] - ch.t[s]));
-        }
-        std::vector<double> r(n), s2(n), filtered_s2;
-        for (size_t s = 0; s < n; ++s) {
-          r[s] = m[s] - ch.y[s];
-          s2[s] = slope[s] * slope[s];
-        }
-        const std::vector<double> e = local_quadratic_residuals(ch.t, r, &s2, &filtered_s2);
-        for (size_t s = 0; s < n; ++s) {
-          if (std::isnan(e[s]) || !std::isfinite(filtered_s2[s])) continue;
-          e2[ci].push_back(e[s] * e[s]);
-          u2[ci].push_back(filtered_s2[s]);
-        }
-      }
-      // tau = sigma_t^2 on the channels' (robust) noise: the equation's left side falls as tau
-      // grows; tau = 0 where it is <= 0 at 0. Assumed: the noise is kept as estimated (a joint
-      // estimate of both from this equation, whose clipped mean square is less robust than
-      // the MAD, named a false wall_heating on a no-effect 50 Hz set of the study).
-      std::vector<double> var(nc);
-      for (size_t ci = 0; ci < nc; ++ci)
-        var[ci] = prep_[k].channels[ci].noise * prep_[k].channels[ci].noise;
-      const auto tau_score = [&](double t2) {
-        double f = 0.0;
-        for (size_t ci = 0; ci < nc; ++ci)
-          for (size_t i = 0; i < e2[ci].size(); ++i) {
-            const double v = var[ci] + t2 * u2[ci][i];
-            f += (u2[ci][i] / v) * (std::min(e2[ci][i] / v, kClip) - c);
-          }
-        return f;
-      };
-      double umax = 0.0;
-      for (size_t ci = 0; ci < nc; ++ci)
-        for (size_t i = 0; i < u2[ci].size(); ++i) umax = std::max(umax, u2[ci][i] / var[ci]);
-      const double tau =
-          umax > 0.0 && tau_score(0.0) > 0.0 ? falling_root(tau_score, 1.0 / umax) : 0.0;
+      std::vector<std::vector<double>> slopes;
+      const double tau = timing_variance(prep_[k], evs[k], &slopes);
       prep_[k].timing_noise = std::sqrt(tau);
-      for (size_t ci = 0; ci < nc; ++ci) {
+      for (size_t ci = 0; ci < prep_[k].channels.size(); ++ci) {
         ChannelData& ch = prep_[k].channels[ci];
         if (tau <= 0.0) {
           // No timing noise: the channel keeps its (robust) noise alone.
@@ -673,11 +665,20 @@ class Problem {
         }
         ch.sigma.resize(ch.y.size());
         for (size_t s = 0; s < ch.y.size(); ++s)
-          ch.sigma[s] = std::sqrt(var[ci] + tau * slopes[ci][s] * slopes[ci][s]);
+          ch.sigma[s] = std::sqrt(ch.noise * ch.noise + tau * slopes[ci][s] * slopes[ci][s]);
         changed = true;
       }
     }
     return changed;
+  }
+
+  // No timing noise on any recording (the model predicted at the row times, every sample weighed
+  // by its channel's noise): what refine_timing estimates from.
+  void clear_timing() {
+    for (Prepared& p : prep_) {
+      p.timing_noise = 0.0;
+      for (ChannelData& ch : p.channels) ch.sigma.clear();
+    }
   }
 
   // Noise-scaled residuals of recording k (model - measured) / each sample's sigma.
@@ -2005,6 +2006,11 @@ class Diagnoser {
     // 6. Final model, remaining windows and the verdict.
     ModelPoint final_point = nominal_;
     apply(current_.params, current_.x, &final_point);
+    // The timing noise once more, on the final model's residual without it (the estimate
+    // depends on the model and the recordings only: a replay of the final model finds it again).
+    pb_.clear_timing();
+    pb_.refine_timing(evaluate_all(pb_, final_point, opt_.threads));
+    for (const Prepared& p : pb_.prepared()) rep_.timing_noise[p.file] = p.timing_noise;
     const std::vector<Evaluation> final_ev = evaluate_all(pb_, final_point, opt_.threads);
     rep_.final_rmse = rmse_of(pb_, final_ev, &rep_.final_chi2);
     for (auto& [ch, v] : rep_.final_rmse) {
@@ -2106,7 +2112,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   r.config.device = model.device;
   r.config.effects = model.effects;
   r.config.acquisition.clear();
-  const Problem pb({r}, opt);
+  Problem pb({r}, opt);
   const ModelPoint nominal = pb.nominal();
   // What the model cannot know about a recording is fitted on it, as the held-out validation
   // does: its initial temperatures without a temperature channel (RECORDINGS.md) and, when
@@ -2133,8 +2139,16 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     }
   }
   out.recording = pb.prepared().front().file;
-  for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   ModelPoint m = nominal;
+  {
+    // The noise as the diagnosis estimates it: on the channel and on the model's residual
+    // (Problem::refine_noise), with the timing noise of the model as given (refine_timing);
+    // the fit below weighs the samples by them.
+    const std::vector<Evaluation> given = evaluate_all(pb, m, 1);
+    pb.refine_noise(given);
+    pb.refine_timing(given);
+  }
+  for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   if (!params.empty()) {
     Eigen::VectorXd x0(static_cast<long>(params.size()));
     for (size_t i = 0; i < params.size(); ++i)
@@ -2148,6 +2162,10 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     apply(params, f.x, &m);
     out.fitted = named_values(params, f.x);
   }
+  // The timing noise on this model's residual, as the diagnosis's final model has it.
+  pb.clear_timing();
+  pb.refine_timing(evaluate_all(pb, m, 1));
+  out.timing_noise = pb.prepared().front().timing_noise;
   const std::vector<Evaluation> evs = evaluate_all(pb, m, 1);
   if (!evs[0].ok) {
     out.failure = "the replay's simulation failed: " + evs[0].failure;

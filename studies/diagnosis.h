@@ -17,9 +17,12 @@
 //     switching: 8-14x the sigma on a 50 Hz stand), the local quadratic removes the model's
 //     smooth mismatch, and on white noise all three are the same filter of the same samples.
 //     With it, on the recalibrated model's residual, a timing noise sigma_t per recording
-//     (errors in the time variable: a sample of slope y' carries sigma_t y' more), and every
-//     fit, chi^2 and BIC from there weighs a sample by sqrt(noise^2 + (sigma_t y')^2) and
-//     compares it with the model's mean over the jittered time (3-point Gauss-Hermite).
+//     (errors in the time variable: a sample of slope y' carries sigma_t y' more), from the lag
+//     products of the residual, which count only error independent from sample to sample (a
+//     model's mismatch lowers them); every fit, chi^2 and BIC from there weighs a sample by
+//     sqrt(noise^2 + (sigma_t y')^2) and compares it with the model's mean over the jittered
+//     time (3-point Gauss-Hermite). sigma_t is estimated again on the final model for the final
+//     figures, as replay_recording estimates it on the model it replays.
 //  3. Mismatch windows: residual smoothed over `smoothing_points` samples, kept where it exceeds
 //     `threshold` times its own white-noise standard deviation sigma/sqrt(w) for at least w
 //     samples; labelled with the phase of the cycle and ranked by size (find_windows).
@@ -315,6 +318,7 @@ struct ReplayResult {
   std::map<std::string, double> rmse;    // per channel [channel unit]
   std::map<std::string, long> samples;   // per channel
   std::map<std::string, double> noise;   // per channel, estimated from the data (1 sigma)
+  double timing_noise = 0.0;             // [s] sigma_t of the sample times, on the replay's model
   double chi2 = 0.0;                     // [-] noise-scaled, as the diagnosis's
   std::map<std::string, double> fitted;  // what was fitted on the recording itself
   std::string fit_status;                // its LM status ("" when nothing was fitted)
@@ -329,7 +333,9 @@ struct ReplayResult {
 
 // Drives `model` (its device and effects; e.g. a calibrated.toml) with the recording's z(t) and
 // valve column, from the recording's own initial state and controller, with the diagnosis's
-// model and measurement chain (`opt`: rtol, smoothing). Fitted on the recording first, as the
+// model and measurement chain (`opt`: rtol, smoothing; the noise per channel and the timing
+// noise estimated as the diagnosis does, on the recording and the model's residual, the timing
+// noise again on the replayed model). Fitted on the recording first, as the
 // held-out validation does: its initial chamber temperatures when it has no temperature channel
 // and, with fit_acquisition, its acquisition effects (channel delays, sensor lags) from the
 // model's values. On a recording of the diagnosed set (single acquisition) its RMSE is the
