@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -266,6 +267,11 @@ struct ChannelData {
   std::string name;
   std::vector<double> t, y;
   double noise = 1.0;
+  // [same unit as y] the standard deviation of each sample's error, sqrt(noise^2 + (sigma_t
+  // slope)^2) with the recording's timing noise sigma_t (Problem::refine_timing); empty: `noise`
+  // for every sample.
+  std::vector<double> sigma;
+  double sd(size_t s) const { return sigma.empty() ? noise : sigma[s]; }
   // Force channel: the recorded z's acceleration at the samples [m/s^2] (local quadratic fit,
   // see acceleration_at), for the piston_inertia effect's m z''.
   std::vector<double> accel;
@@ -326,6 +332,7 @@ struct Prepared {
   double zdot_max = 0.0;           // max |zdot| (computed once: phase_label runs per window)
   Channel valve;                   // recorded command (may be empty)
   long samples = 0;
+  double timing_noise = 0.0;  // [s] sigma_t of the sample times (Problem::refine_timing)
 };
 
 // The model a parameter vector describes: per recording, a Config of which only the device,
@@ -349,6 +356,95 @@ struct Evaluation {
   std::vector<std::vector<double>> prediction;  // per channel, at its sample times
   std::vector<int> valve;                       // simulated valve at the rows (phases)
 };
+
+// refine_timing's estimate: tau = sigma_t^2 [s^2] of recording `p` from the residual of `ev`
+// (an evaluation without timing noise), and each channel's slope proxy y'_i in `slopes`.
+// The variance model of the lag products, E q_i = a_c + tau y'_i^2, is fitted jointly for the
+// channels' independent variances a_c and tau >= 0 by iteratively reweighted least squares
+// (weights 1 / v_i^2, v_i = a_c + tau y'_i^2, q_i / v_i clipped to [-20, 20]; from a_c the
+// median of the channel's q, tau = 0, to 1e-12 relative or 100 iterations): the estimate
+// depends on the model and the recording only, not on the noise estimated before it, so that a
+// replay of the final model (replay_recording) finds the diagnosis's final sigma_t again.
+double timing_variance(const Prepared& p, const Evaluation& ev,
+                       std::vector<std::vector<double>>* slopes) {
+  constexpr double kClip = 20.0;
+  const size_t nc = p.channels.size();
+  std::vector<std::vector<double>> q(nc), u2(nc);
+  slopes->assign(nc, {});
+  for (size_t ci = 0; ci < nc; ++ci) {
+    const ChannelData& ch = p.channels[ci];
+    const std::vector<double>& m = ev.prediction[ci];
+    const size_t n = ch.y.size();
+    std::vector<double>& slope = (*slopes)[ci];
+    slope.assign(n, 0.0);
+    for (size_t s = 0; s < n; ++s) {
+      if (s > 0 && ch.t[s] > ch.t[s - 1])
+        slope[s] = std::abs(m[s] - m[s - 1]) / (ch.t[s] - ch.t[s - 1]);
+      if (s + 1 < n && ch.t[s + 1] > ch.t[s])
+        slope[s] = std::max(slope[s], std::abs(m[s + 1] - m[s]) / (ch.t[s + 1] - ch.t[s]));
+    }
+    for (size_t s = 1; s + 1 < n; ++s) {
+      const double before = (m[s] - ch.y[s]) - (m[s - 1] - ch.y[s - 1]);
+      const double after = (m[s + 1] - ch.y[s + 1]) - (m[s] - ch.y[s]);
+      if (!std::isfinite(before * after)) continue;
+      q[ci].push_back(-before * after);
+      u2[ci].push_back(slope[s] * slope[s]);
+    }
+  }
+  // Start: a_c the median of q (its mean where tau = 0 and q has no mismatch), tau = 0. a_c is
+  // kept above 1e-6 of the channel's mean |q| (v_i > 0 on a plateau; a channel without any
+  // difference, q = 0 throughout, is left out).
+  std::vector<double> a(nc, 0.0), floor(nc, 0.0);
+  for (size_t ci = 0; ci < nc; ++ci) {
+    double scale = 0.0;
+    for (double v : q[ci]) scale += std::abs(v);
+    if (q[ci].empty() || !(scale > 0.0)) {
+      q[ci].clear();
+      u2[ci].clear();
+      continue;
+    }
+    floor[ci] = 1e-6 * scale / static_cast<double>(q[ci].size());
+    std::vector<double> sorted = q[ci];
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    a[ci] = std::max(sorted[sorted.size() / 2], floor[ci]);
+  }
+  double tau = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    // Normal equations of min sum w_i (qc_i - a_c - tau u_i)^2: per channel the sums S, Su,
+    // Suu, Sq, Suq; a_c eliminated channel by channel, then tau >= 0.
+    double num = 0.0, den = 0.0;
+    std::vector<double> sw(nc, 0.0), swu(nc, 0.0), swq(nc, 0.0);
+    std::vector<std::vector<double>> qc(nc);
+    for (size_t ci = 0; ci < nc; ++ci) {
+      double suu = 0.0, suq = 0.0;
+      qc[ci].resize(q[ci].size());
+      for (size_t i = 0; i < q[ci].size(); ++i) {
+        const double v = a[ci] + tau * u2[ci][i];
+        const double w = 1.0 / (v * v);
+        qc[ci][i] = v * std::clamp(q[ci][i] / v, -kClip, kClip);
+        sw[ci] += w;
+        swu[ci] += w * u2[ci][i];
+        swq[ci] += w * qc[ci][i];
+        suu += w * u2[ci][i] * u2[ci][i];
+        suq += w * u2[ci][i] * qc[ci][i];
+      }
+      if (sw[ci] <= 0.0) continue;
+      num += suq - swu[ci] * swq[ci] / sw[ci];
+      den += suu - swu[ci] * swu[ci] / sw[ci];
+    }
+    const double next_tau = den > 0.0 ? std::max(num / den, 0.0) : 0.0;
+    bool settled = std::abs(next_tau - tau) <= 1e-12 * std::max(next_tau, 1e-300);
+    for (size_t ci = 0; ci < nc; ++ci) {
+      if (sw[ci] <= 0.0) continue;
+      const double next_a = std::max((swq[ci] - next_tau * swu[ci]) / sw[ci], floor[ci]);
+      settled = settled && std::abs(next_a - a[ci]) <= 1e-12 * std::max(next_a, 1e-300);
+      a[ci] = next_a;
+    }
+    tau = next_tau;
+    if (settled) break;
+  }
+  return tau;
+}
 
 class Problem {
  public:
@@ -420,6 +516,20 @@ class Problem {
       times =
           merge_times(times, measurement_times(c.t, channel_delay(mk.effects, c.q), p.t0, p.t_end));
     }
+    // Timing noise (refine_timing): each channel also at its rows shifted by -+ sqrt(3) sigma_t.
+    const double shift = std::sqrt(3.0) * p.timing_noise;
+    const auto shifted_rows = [&](const ChannelData& c, double by) {
+      std::vector<double> out(c.t.size());
+      for (size_t s = 0; s < c.t.size(); ++s) out[s] = std::clamp(c.t[s] + by, p.t0, p.t_end);
+      return out;
+    };
+    if (shift > 0.0) {
+      for (const ChannelData& c : p.channels)
+        for (const double by : {-shift, shift})
+          times =
+              merge_times(times, measurement_times(shifted_rows(c, by),
+                                                   channel_delay(mk.effects, c.q), p.t0, p.t_end));
+    }
     times = merge_times(times, measurement_times(p.rz_t, 0.0, p.t0, p.t_end));
     while (!times.empty() && times.front() <= p.t0) times.erase(times.begin());
     SimulationOptions so;
@@ -442,6 +552,19 @@ class Problem {
     for (size_t c = 0; c < p.channels.size(); ++c) {
       ev.prediction[c] =
           measure_channel(traj.samples, p.channels[c].q, p.channels[c].t, mk.effects);
+      if (shift > 0.0) {
+        // What a sensor read at a time jittered by N(0, sigma_t^2) shows on average: 3-point
+        // Gauss-Hermite, weights 2/3, 1/6, 1/6 at 0, -+ sqrt(3) sigma_t (exact for a signal
+        // quadratic in time, E = y + sigma_t^2 y''/2; at a kink of slopes a -> b, as a relay stand
+        // has at the ticks where the valve switches, 0.29 sigma_t (b - a) against the exact
+        // 0.40 sigma_t (b - a): the mean shift a small channel_delay otherwise fits).
+        const std::vector<double> early = measure_channel(
+            traj.samples, p.channels[c].q, shifted_rows(p.channels[c], -shift), mk.effects);
+        const std::vector<double> late = measure_channel(
+            traj.samples, p.channels[c].q, shifted_rows(p.channels[c], shift), mk.effects);
+        for (size_t s = 0; s < early.size(); ++s)
+          ev.prediction[c][s] = (4.0 * ev.prediction[c][s] + early[s] + late[s]) / 6.0;
+      }
       if (p.channels[c].q == Quantity::kForce && mk.effects[kPistonMass] != 0.0)
         for (size_t s = 0; s < ev.prediction[c].size(); ++s)
           ev.prediction[c][s] += mk.effects[kPistonMass] * p.channels[c].accel[s];
@@ -464,14 +587,107 @@ class Problem {
     return ev;
   }
 
-  // Noise-scaled residuals of recording k (model - measured) / noise.
+  // Step 2, refined (issue 11): each channel's noise re-estimated by the same estimator
+  // (estimate_noise) on the residual of a model of the recordings, `evs` (model - measured), and
+  // the smaller of the two estimates kept. The residual's local quadratic is the same linear
+  // filter of the same noise samples as the raw channel's, so on a signal the model follows, and
+  // on a smooth one, the two estimates are the same number (no bias on white noise); they differ
+  // only by the fast content each leaves: the raw channel's real fast content (relay switching,
+  // a 50 Hz stand's few samples per valve transient: 8-14x the true sigma on p_C) is what the
+  // model reproduces (the recorded valve command replayed), and the model's smooth mismatch is
+  // what the local quadratic removes. Where the model itself is wrong fast (a valve delay, a
+  // channel delay), its residual may hold more fast content than the channel: hence the smaller.
+  // Assumed: a failed evaluation leaves the recording's raw estimates.
+  // Returns whether any channel's noise changed.
+  bool refine_noise(const std::vector<Evaluation>& evs) {
+    PAA_CHECK(evs.size() == prep_.size(), "one evaluation per recording");
+    bool changed = false;
+    for (size_t k = 0; k < prep_.size(); ++k) {
+      if (!evs[k].ok) continue;
+      for (size_t c = 0; c < prep_[k].channels.size(); ++c) {
+        ChannelData& ch = prep_[k].channels[c];
+        std::vector<double> r(ch.y.size());
+        for (size_t s = 0; s < r.size(); ++s) r[s] = evs[k].prediction[c][s] - ch.y[s];
+        const double from_residual = estimate_noise(ch.t, r);
+        if (from_residual > 0.0 && from_residual < ch.noise) {
+          ch.noise = from_residual;
+          changed = true;
+        }
+      }
+    }
+    return changed;
+  }
+
+  // Step 2, timing (issue 11): errors in the time variable. A logger's sample times are off by
+  // a random few per cent of a row (RECORDINGS.md: channels lag the displacement; the timing
+  // belongs to the acquisition), so a sample of slope y' carries an error sigma_t y' besides the
+  // sensor's noise: large where the signal is steep (valve transients on a 50 Hz stand), nil on
+  // a plateau. Unmodelled, it is structure a small channel_delay fits (BIC gains of some 400 on
+  // 50 Hz no-effect sets). One sigma_t per recording (one clock for its channels), estimated on
+  // the residual r of `evs` (model - measured) pooled over the channels.
+  //
+  // Only error that is independent from sample to sample is counted (the model's mismatch is
+  // not, and must not read as timing): the lag product q_i = -(r_{i+1} - r_i)(r_i - r_{i-1}) has
+  // the mean v_i = a_c + sigma_t^2 y'_i^2 where r is independent error u_i of variance v_i
+  // (E[(u_{i+1} - u_i)(u_i - u_{i-1})] = -E[u_i^2]), whatever the spacing of the rows; a
+  // mismatch m adds -(m_{i+1} - m_i)(m_i - m_{i-1}), which is <= 0 wherever m is monotone over
+  // the three samples (a delay, a leak, a mis-set parameter: each sample's neighbours lie on
+  // either side of it), so that mismatch lowers the estimate instead of raising it; only a
+  // mismatch that turns within one row (a spike) raises it. a_c (the channel's independent
+  // variance) and tau = sigma_t^2 >= 0 are fitted together by timing_variance (weights of the
+  // variance of q_i, about 5 v_i^2 for Gaussian u; q_i / v_i clipped to [-20, 20], 9 standard
+  // deviations of q / v, so that one sample the model misses does not dominate). y'_i is the
+  // model's slope at sample i, the larger one-sided difference (a sample beside a kink sees the
+  // steeper side). `evs` must be evaluations without timing noise (clear_timing): sigma_t is
+  // then a function of the model and the recordings alone. Assumed: the timing error is
+  // independent from sample to sample (a constant offset is channel_delay, an effect the
+  // diagnosis names) and shared by the channels of a recording.
+  // Each sample's sigma becomes sqrt(noise^2 + (sigma_t y'_i)^2) (noise: the channel's robust
+  // estimate of step 2), and evaluate() compares it with the model's mean over the jittered
+  // time (its mean shift at a kink is what the variance alone leaves to a channel_delay).
+  // Returns whether any changed.
+  bool refine_timing(const std::vector<Evaluation>& evs) {
+    PAA_CHECK(evs.size() == prep_.size(), "one evaluation per recording");
+    bool changed = false;
+    for (size_t k = 0; k < prep_.size(); ++k) {
+      if (!evs[k].ok) continue;
+      std::vector<std::vector<double>> slopes;
+      const double tau = timing_variance(prep_[k], evs[k], &slopes);
+      prep_[k].timing_noise = std::sqrt(tau);
+      for (size_t ci = 0; ci < prep_[k].channels.size(); ++ci) {
+        ChannelData& ch = prep_[k].channels[ci];
+        if (tau <= 0.0) {
+          // No timing noise: the channel keeps its (robust) noise alone.
+          changed = changed || !ch.sigma.empty();
+          ch.sigma.clear();
+          continue;
+        }
+        ch.sigma.resize(ch.y.size());
+        for (size_t s = 0; s < ch.y.size(); ++s)
+          ch.sigma[s] = std::sqrt(ch.noise * ch.noise + tau * slopes[ci][s] * slopes[ci][s]);
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  // No timing noise on any recording (the model predicted at the row times, every sample weighed
+  // by its channel's noise): what refine_timing estimates from.
+  void clear_timing() {
+    for (Prepared& p : prep_) {
+      p.timing_noise = 0.0;
+      for (ChannelData& ch : p.channels) ch.sigma.clear();
+    }
+  }
+
+  // Noise-scaled residuals of recording k (model - measured) / each sample's sigma.
   void scaled_residual(int k, const Evaluation& ev, Eigen::VectorXd* r) const {
     const Prepared& p = prep_[k];
     r->resize(p.samples);
     long i = 0;
     for (size_t c = 0; c < p.channels.size(); ++c)
       for (size_t s = 0; s < p.channels[c].t.size(); ++s)
-        (*r)[i++] = (ev.prediction[c][s] - p.channels[c].y[s]) / p.channels[c].noise;
+        (*r)[i++] = (ev.prediction[c][s] - p.channels[c].y[s]) / p.channels[c].sd(s);
   }
 
   // Batch residuals over a subset of recordings, in parallel over (point, recording).
@@ -838,7 +1054,7 @@ std::map<std::string, double> rmse_of(const Problem& pb, const std::vector<Evalu
         const double e = evs[k].prediction[c][s] - ch.y[s];
         sum[ch.name] += e * e;
         count[ch.name] += 1;
-        c2 += (e / ch.noise) * (e / ch.noise);
+        c2 += (e / ch.sd(s)) * (e / ch.sd(s));
       }
     }
   }
@@ -965,7 +1181,7 @@ std::vector<double> scan_delays(const Problem& pb, const ModelPoint& m,
           if (!in_group(group, ch.q)) continue;
           const std::vector<double> y = read_delayed(signals[k][c], ch.t, channel_delay(e, ch.q));
           for (size_t s = 0; s < y.size(); ++s) {
-            const double r = (y[s] - ch.y[s]) / ch.noise;
+            const double r = (y[s] - ch.y[s]) / ch.sd(s);
             cost += r * r;
           }
         }
@@ -1321,6 +1537,7 @@ class Diagnoser {
   DiagnosisReport run() {
     baseline();
     recalibrate();
+    report_baseline();
     current_windows_ = decisive_windows(current_);
     select_effects();
     eliminate_backward();
@@ -1380,11 +1597,6 @@ class Diagnoser {
     rep_.samples = pb_.samples();
     for (const Problem::Acquisition& a : pb_.acquisitions())
       for (int k : a.members) rep_.acquisition[pb_.prepared()[k].file] = a.label;
-    for (const Prepared& p : pb_.prepared()) {
-      rep_.recordings.push_back(p.file);
-      for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
-    }
-
     // 2. Baseline: the nominal device of the toml.
     base_ev_ = evaluate_all(pb_, nominal_, opt_.threads);
     for (size_t k = 0; k < base_ev_.size(); ++k) {
@@ -1394,6 +1606,18 @@ class Diagnoser {
             "{}",
             pb_.prepared()[k].file, base_ev_[k].failure));
       }
+    }
+    // The noise from the baseline's residual (Problem::refine_noise), before any fit weighs a
+    // channel by it: the relay structure the replayed valve command reproduces is not noise.
+    pb_.refine_noise(base_ev_);
+  }
+
+  // The baseline's figures, on the noise of the recalibrated model (after recalibrate()).
+  void report_baseline() {
+    for (const Prepared& p : pb_.prepared()) {
+      rep_.recordings.push_back(p.file);
+      for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
+      rep_.timing_noise[p.file] = p.timing_noise;
     }
     rep_.baseline_rmse = rmse_of(pb_, base_ev_, &rep_.baseline_chi2);
     // 3. Mismatch windows of the baseline.
@@ -1414,13 +1638,26 @@ class Diagnoser {
     rep_.time_split["baseline"] = clock_.seconds();
     const Stopwatch recalibration;
     current_ = run_fit(pb_, nominal_, nom_, x0, everyone_, opt_.max_iterations, opt_);
-    rep_.time_split["recalibration"] = recalibration.seconds();
     if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not start");
     {
       ModelPoint m = nominal_;
       apply(current_.params, current_.x, &m);
-      rep_.calibrated_rmse =
-          rmse_of(pb_, evaluate_all(pb_, m, opt_.threads), &rep_.calibrated_chi2);
+      std::vector<Evaluation> evs = evaluate_all(pb_, m, opt_.threads);
+      // The noise once more from the recalibrated model's residual: a mis-set nominal parameter
+      // changes the valve transients of a relay stand (alpha 25 against 20 left 1.5-2.5 x the
+      // sigma in the baseline's residual of ten 50 Hz cycles). The weights changed, so the fit is
+      // run again from where it stopped; every figure from here on is on this noise.
+      // Then the timing noise on the same residual (Problem::refine_timing), on that noise.
+      const bool noise_changed = pb_.refine_noise(evs);
+      const bool timing_changed = pb_.refine_timing(evs);
+      if (noise_changed || timing_changed) {
+        current_ = run_fit(pb_, nominal_, nom_, current_.x, everyone_, opt_.max_iterations, opt_);
+        if (!current_.ok) throw std::runtime_error("diagnose: the recalibration could not restart");
+        apply(current_.params, current_.x, &m);
+        evs = evaluate_all(pb_, m, opt_.threads);
+      }
+      rep_.time_split["recalibration"] = recalibration.seconds();
+      rep_.calibrated_rmse = rmse_of(pb_, evs, &rep_.calibrated_chi2);
       for (size_t i = 0; i < nom_.size(); ++i) {
         rep_.calibrated_parameters[nom_[i].name] = current_.x[static_cast<long>(i)];
         rep_.calibrated_uncertainty[nom_[i].name] = current_.sigma[static_cast<long>(i)];
@@ -1768,6 +2005,11 @@ class Diagnoser {
     // 6. Final model, remaining windows and the verdict.
     ModelPoint final_point = nominal_;
     apply(current_.params, current_.x, &final_point);
+    // The timing noise once more, on the final model's residual without it (the estimate
+    // depends on the model and the recordings only: a replay of the final model finds it again).
+    pb_.clear_timing();
+    pb_.refine_timing(evaluate_all(pb_, final_point, opt_.threads));
+    for (const Prepared& p : pb_.prepared()) rep_.timing_noise[p.file] = p.timing_noise;
     const std::vector<Evaluation> final_ev = evaluate_all(pb_, final_point, opt_.threads);
     rep_.final_rmse = rmse_of(pb_, final_ev, &rep_.final_chi2);
     for (auto& [ch, v] : rep_.final_rmse) {
@@ -1869,7 +2111,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   r.config.device = model.device;
   r.config.effects = model.effects;
   r.config.acquisition.clear();
-  const Problem pb({r}, opt);
+  Problem pb({r}, opt);
   const ModelPoint nominal = pb.nominal();
   // What the model cannot know about a recording is fitted on it, as the held-out validation
   // does: its initial temperatures without a temperature channel (RECORDINGS.md) and, when
@@ -1896,8 +2138,16 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     }
   }
   out.recording = pb.prepared().front().file;
-  for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   ModelPoint m = nominal;
+  {
+    // The noise as the diagnosis estimates it: on the channel and on the model's residual
+    // (Problem::refine_noise), with the timing noise of the model as given (refine_timing);
+    // the fit below weighs the samples by them.
+    const std::vector<Evaluation> given = evaluate_all(pb, m, 1);
+    pb.refine_noise(given);
+    pb.refine_timing(given);
+  }
+  for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   if (!params.empty()) {
     Eigen::VectorXd x0(static_cast<long>(params.size()));
     for (size_t i = 0; i < params.size(); ++i)
@@ -1911,6 +2161,10 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     apply(params, f.x, &m);
     out.fitted = named_values(params, f.x);
   }
+  // The timing noise on this model's residual, as the diagnosis's final model has it.
+  pb.clear_timing();
+  pb.refine_timing(evaluate_all(pb, m, 1));
+  out.timing_noise = pb.prepared().front().timing_noise;
   const std::vector<Evaluation> evs = evaluate_all(pb, m, 1);
   if (!evs[0].ok) {
     out.failure = "the replay's simulation failed: " + evs[0].failure;

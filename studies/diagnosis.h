@@ -10,7 +10,19 @@
 //     path at rtol 1e-9 by default: the integration error (~1e-9 relative, < 1 Pa) stays far
 //     below the noise and the cost is smooth in the parameters (RECORDINGS.md, last section).
 //  2. Noise per channel from the data alone: the residual of a local quadratic fit over 5
-//     neighbouring samples, scaled by sqrt(1 - h_ii), robustly by 1.4826 MAD (estimate_noise).
+//     neighbouring samples, scaled by sqrt(1 - h_ii), robustly by 1.4826 MAD (estimate_noise),
+//     of the channel itself, then of the residual (model - measured) of the baseline and of
+//     the recalibrated model (step 4, which is fitted again on the new weights), the smallest
+//     kept (issue 11): the model reproduces the fast content a raw channel has (relay
+//     switching: 8-14x the sigma on a 50 Hz stand), the local quadratic removes the model's
+//     smooth mismatch, and on white noise all three are the same filter of the same samples.
+//     With it, on the recalibrated model's residual, a timing noise sigma_t per recording
+//     (errors in the time variable: a sample of slope y' carries sigma_t y' more), from the lag
+//     products of the residual, which count only error independent from sample to sample (a
+//     model's mismatch lowers them); every fit, chi^2 and BIC from there weighs a sample by
+//     sqrt(noise^2 + (sigma_t y')^2) and compares it with the model's mean over the jittered
+//     time (3-point Gauss-Hermite). sigma_t is estimated again on the final model for the final
+//     figures, as replay_recording estimates it on the model it replays.
 //  3. Mismatch windows: residual smoothed over `smoothing_points` samples, kept where it exceeds
 //     `threshold` times its own white-noise standard deviation sigma/sqrt(w) for at least w
 //     samples; labelled with the phase of the cycle and ranked by size (find_windows).
@@ -64,7 +76,8 @@ namespace paa {
 // samples at the middle one, divided by sqrt(1 - h) (h its leverage), then 1.4826 median
 // |residual|. A smooth signal contributes its third-derivative bias only; real fast content
 // (relay switching, kinks) inflates it: on the proof recordings F and p come out 0-25 % and
-// the 100 Hz temperatures 10-70 % above the true noise. Needs >= 5 samples (else 0).
+// the 100 Hz temperatures 10-70 % above the true noise, on a 50 Hz relay stand 8-14x (which is
+// why diagnose() takes it on a model's residual too, step 2 above). Needs >= 5 samples (else 0).
 double estimate_noise(const std::vector<double>& t, const std::vector<double>& x);
 
 // Local least-squares quadratic smoothing (Savitzky-Golay on uneven times) over `points`
@@ -217,6 +230,8 @@ struct DiagnosisReport {
   std::map<std::string, double> calibrated_uncertainty;
   std::map<std::string, double> final_parameters;  // the nominal ones in the final model
   std::map<std::string, std::map<std::string, double>> noise;  // recording -> channel -> sigma
+  // [s] recording -> sigma_t of its sample times (step 2: errors in the time variable)
+  std::map<std::string, double> timing_noise;
   std::vector<MismatchWindow> mismatch;   // on the nominal baseline, ranked by size
   std::vector<MismatchWindow> remaining;  // on the final model, ranked by size
   std::vector<FittedEffect> effects;
@@ -303,6 +318,7 @@ struct ReplayResult {
   std::map<std::string, double> rmse;    // per channel [channel unit]
   std::map<std::string, long> samples;   // per channel
   std::map<std::string, double> noise;   // per channel, estimated from the data (1 sigma)
+  double timing_noise = 0.0;             // [s] sigma_t of the sample times, on the replay's model
   double chi2 = 0.0;                     // [-] noise-scaled, as the diagnosis's
   std::map<std::string, double> fitted;  // what was fitted on the recording itself
   std::string fit_status;                // its LM status ("" when nothing was fitted)
@@ -317,7 +333,9 @@ struct ReplayResult {
 
 // Drives `model` (its device and effects; e.g. a calibrated.toml) with the recording's z(t) and
 // valve column, from the recording's own initial state and controller, with the diagnosis's
-// model and measurement chain (`opt`: rtol, smoothing). Fitted on the recording first, as the
+// model and measurement chain (`opt`: rtol, smoothing; the noise per channel and the timing
+// noise estimated as the diagnosis does, on the recording and the model's residual, the timing
+// noise again on the replayed model). Fitted on the recording first, as the
 // held-out validation does: its initial chamber temperatures when it has no temperature channel
 // and, with fit_acquisition, its acquisition effects (channel delays, sensor lags) from the
 // model's values. On a recording of the diagnosed set (single acquisition) its RMSE is the
