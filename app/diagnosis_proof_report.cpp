@@ -51,28 +51,33 @@ std::string parameters_text(const ProofSetResult& s) {
   return params;
 }
 
-// "<what> comes out N % low (and the Coulomb friction M % low)" from the run's set of `effect`
-// (a proof set is named by its effect id).
-std::string parameter_bias(const ProofResult& r, const char* effect, const char* name,
-                           const char* what, bool with_coulomb) {
+// "<effect>.<name> comes out N % low in this run, ... (and the Coulomb friction M % low)" for
+// every parameter of `e` fitted on the run's set of that effect (a proof set is named by its
+// effect id); the Coulomb friction's too when the registry says the two share a force.
+std::string parameter_bias(const ProofResult& r, const EffectSpec& e) {
   for (const ProofSetResult& s : r.sets) {
-    if (s.name != effect) continue;
+    if (s.name != e.id) continue;
+    std::string text;
     for (const ProofParameter& p : s.parameters) {
-      if (p.effect != effect || p.name != name) continue;
-      if (!p.named) return fmt::format("{} is not named in this run", what);
-      const double e = 100.0 * (p.fitted / p.truth - 1.0);
-      std::string text = fmt::format("{} comes out {} % {} in this run", what,
-                                     table_number(std::abs(e), 2), e < 0.0 ? "low" : "high");
-      const double f = final_parameter(s, "friction");
-      if (with_coulomb && std::isfinite(f)) {
-        const double ef = 100.0 * (f / s.true_friction - 1.0);
-        text += fmt::format(" (and the Coulomb friction {} % {})", table_number(std::abs(ef), 2),
-                            ef < 0.0 ? "low" : "high");
+      if (p.effect != e.id) continue;
+      if (!text.empty()) text += ", ";
+      if (!p.named) {
+        text += fmt::format("{}.{} is not named in this run", e.id, p.name);
+        continue;
       }
-      return text;
+      const double err = 100.0 * (p.fitted / p.truth - 1.0);
+      text += fmt::format("{}.{} comes out {} % {} in this run", e.id, p.name,
+                          table_number(std::abs(err), 2), err < 0.0 ? "low" : "high");
     }
+    const double f = final_parameter(s, "friction");
+    if (e.proof_limit_friction && std::isfinite(f)) {
+      const double ef = 100.0 * (f / s.true_friction - 1.0);
+      text += fmt::format(" (and the Coulomb friction {} % {})", table_number(std::abs(ef), 2),
+                          ef < 0.0 ? "low" : "high");
+    }
+    return text;
   }
-  return fmt::format("({} was not among this run's sets)", what);
+  return fmt::format("({} was not among this run's sets)", e.id);
 }
 
 // The range of estimated / true noise sigma over the sets' recordings, for F and p together
@@ -143,20 +148,17 @@ std::string proof_notes(const ProofResult& r) {
           "- {} is withheld from the default vocabulary (`paa diagnose` tries it only when "
           "`--candidates` names it; its set above does): {}.\n",
           e.id, e.withheld);
+  // The effects' known identification limits, each with this run's figure (the registry).
+  for (const EffectSpec& e : kEffects)
+    if (e.proof_limit)
+      text += std::string("- ") + e.id + ": " +
+              fmt::format(fmt::runtime(e.proof_limit), parameter_bias(r, e)) + ".\n";
   text += fmt::format(
-      "- piston_inertia is fitted with m times the acceleration of a local quadratic through "
-      "the 11 recorded z rows around each force sample (the drive's spline follows the z noise: "
-      "its z'' is as noisy as the signal), which smooths the 20 m/s^2 blends: {}. Its "
-      "leave-one-out check accepts a held-out test that gets at most 5 % (or the significance) "
-      "worse, as the sine test does there.\n"
-      "- The uncertainties are formal (Gauss-Newton, noise only). Model-form bias is larger: {}, "
-      "because the smoothed Coulomb law and the viscous term share the low-speed force.\n"
+      "- The uncertainties are formal (Gauss-Newton, noise only).\n"
       "- Noise is estimated from the data alone; against the true sigmas of the recordings "
       "(F {} N, p {} kPa, T {} K) the estimates of this run are {} (their real fast content: "
       "relay switching, and the 100 Hz temperatures), which makes the test of significance "
       "conservative.\n",
-      parameter_bias(r, "piston_inertia", "mass", "the mass", false),
-      parameter_bias(r, "viscous_friction", "damping", "viscous_friction", true),
       table_number(noise.F), table_number(noise.p / 1e3), table_number(noise.T),
       noise_ratios(r, noise));
   text +=

@@ -99,6 +99,12 @@ struct EffectSpec {
   // nullptr: it is in the default vocabulary. An effect whose proof set is not diagnosed, or that
   // names itself falsely on the false-discovery sets, is withheld until it is.
   const char* withheld = nullptr;
+  // A known limit of its identification that the proof states with the run's figure, or
+  // nullptr: a sentence for results/diagnosis/proof.md with one {} where the proof's set of this
+  // effect puts the relative error of each fitted parameter ("comes out 8.9 % low in this run"),
+  // followed by the Coulomb friction's when `proof_limit_friction` (the two share a force).
+  const char* proof_limit = nullptr;
+  bool proof_limit_friction = false;
 };
 
 // Assumed physical ranges (an error outside: no absorber of this kind has the value) and
@@ -127,7 +133,11 @@ inline constexpr EffectSpec kEffects[] = {
      "core/model.cpp friction_force: c zdot beside the Coulomb law", 1, false, false, 3,
      "200 N s/m (50 N at 0.25 m/s)", "device.friction",
      "a second speed (Coulomb friction is the same at every speed, viscous friction grows with "
-     "it)"},
+     "it)",
+     nullptr,
+     "its model-form bias is larger than its formal uncertainty: {}, because the smoothed "
+     "Coulomb law and the viscous term share the low-speed force",
+     true},
     {"dead_volume", EffectDomain::kDevice, EffectHook::kGeometry,
      "the chambers hold unswept dead volume",
      "core/device.cpp chamber_geometry: added to V_C0 and V_D0 (the wetted areas follow)", 1, false,
@@ -146,7 +156,13 @@ inline constexpr EffectSpec kEffects[] = {
      "core/model.cpp: (M + m) zddot in an impact, F_e + m zddot in the reaction force", 1, false,
      false, 3, "1.5 kg moving mass (30 N at the 20 m/s^2 blends)", "viscous_friction",
      "a second acceleration at the same speed (the inertia force follows z'', friction follows "
-     "z')"},
+     "z')",
+     nullptr,
+     "it is fitted with m times the acceleration of a local quadratic through the 11 recorded z "
+     "rows around each force sample (the drive's spline follows the z noise: its z'' is as noisy "
+     "as the signal), which smooths the 20 m/s^2 blends: {}. Its leave-one-out check accepts a "
+     "held-out test that gets at most 5 % (or the significance) worse, as the sine test does "
+     "there"},
     {"channel_delay", EffectDomain::kAcquisition, EffectHook::kTimeShift,
      "recorded channels lag the displacement",
      "core/measurement.cpp: a channel at t reads the signal at t - delay", 0, false, true, 0,

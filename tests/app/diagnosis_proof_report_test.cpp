@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/effects.h"
 #include "core/text.h"
 
 namespace paa {
@@ -75,6 +76,39 @@ TEST(DiagnosisProofReport, TheTablesShowFittedAgainstTrueAndTheMissedParameter) 
   EXPECT_NE(md.find("1.5 s on this machine (2 threads)"), std::string::npos);
   EXPECT_NE(md.find("| valve_delay | none (unexplained left) | NO |"), std::string::npos) << md;
   EXPECT_NE(md.find("## What this does not prove (honest limits)"), std::string::npos);
+}
+
+// The limits section states each registry proof_limit with the run's figure: the error of the
+// effect's fitted parameters on its own set (and the Coulomb friction's where the registry says
+// they share a force), or that the set was not in the run.
+TEST(DiagnosisProofReport, TheKnownLimitsCarryTheRunsFigures) {
+  ProofResult r = two_sets();
+  ProofSetResult viscous;
+  viscous.name = "viscous_friction";
+  viscous.truth = {"viscous_friction"};
+  viscous.named = {"viscous_friction"};
+  viscous.parameters.push_back({"viscous_friction", "damping", 200.0, true, 210.0, 1.0});
+  viscous.true_friction = 15.0;
+  viscous.report.final_parameters = {{"friction", 12.0}};
+  r.sets.push_back(viscous);
+  const std::string md = proof_markdown(r, "out/proof");
+  EXPECT_NE(md.find("- viscous_friction: its model-form bias is larger than its formal "
+                    "uncertainty: viscous_friction.damping comes out 5 % high in this run (and the "
+                    "Coulomb friction 20 % low), because"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- piston_inertia: it is fitted with m times"), std::string::npos) << md;
+  EXPECT_NE(md.find("blends: (piston_inertia was not among this run's sets). Its"),
+            std::string::npos)
+      << md;
+  // Every effect with a limit is there, and no hand-written figure: a limit has one {}.
+  for (const EffectSpec& e : kEffects) {
+    if (!e.proof_limit) continue;
+    EXPECT_NE(md.find(std::string("- ") + e.id + ": "), std::string::npos) << e.id;
+    const std::string limit = e.proof_limit;
+    EXPECT_EQ(limit.find("{}"), limit.rfind("{}")) << e.id;
+    EXPECT_NE(limit.find("{}"), std::string::npos) << e.id;
+  }
 }
 
 }  // namespace
