@@ -82,6 +82,9 @@ double fit_size(const FitSize& size, const SizeReferences& r) {
     case SizeReference::kDuration:
       reference = r.duration;
       break;
+    case SizeReference::kFriction:
+      reference = r.friction;
+      break;
   }
   return std::min(size.cap, size.factor * reference);
 }

@@ -53,6 +53,7 @@ enum class SizeReference {
   kVolumeC0,   // [m^3] V_C0 of the nominal device
   kVolumeD0,   // [m^3] V_D0 of the nominal device
   kDuration,   // [s] the shortest recording
+  kFriction,   // [N] f_f of the nominal device
 };
 struct FitSize {
   double factor = 0.0;
@@ -75,6 +76,11 @@ struct EffectParameterSpec {
   // The effect's term is off while this parameter is 0, whatever its others are (the Model's
   // switch: stribeck_friction needs both F_s and v_st, wall_heating its heat capacity).
   bool needed = false;
+  // The registry key (core/parameters.h) of a nominal parameter whose value the diagnosis fits
+  // this one above, or nullptr: its fit variable is then the excess (value - that key's value
+  // at the same model point, >= lower), and lower, upper, scale and starts are sizes of the
+  // excess; the config, the model and every report keep the parameter itself.
+  const char* fitted_over = nullptr;
 };
 
 struct EffectSpec {
@@ -166,10 +172,10 @@ inline constexpr EffectSpec kEffects[] = {
      "device.friction viscous_friction",
      "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
      "same at every speed, viscous friction grows with it)",
-     "its proof set is not diagnosed (the fit ends in a friction dip at its 1 N bound instead of "
-     "the breakaway excess, and the reversals' force windows stay unexplained), and on a "
-     "false-discovery set whose truth smooths Coulomb friction differently (tanh(zdot / 0.04 "
-     "m/s)) it is named falsely"},
+     "its proof set is not diagnosed (the fit of the excess over the Coulomb level ends at 0 "
+     "instead of the breakaway excess, and the reversals' force windows stay unexplained), and on "
+     "a false-discovery set whose truth smooths Coulomb friction differently (tanh(zdot / 0.04 "
+     "m/s)) it was named falsely (as a dip, before its fit was held at or above f_f)"},
     {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the cylinder walls warm up with the gas",
      "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "
@@ -331,25 +337,31 @@ inline constexpr EffectParameterSpec kEffectParameters[] = {
      effect_sizes::abs(50.0),
      {effect_sizes::abs(20.0), effect_sizes::abs(100.0), effect_sizes::abs(400.0)},
      100.0},
-    // stribeck_friction: F_s is the friction at rest, the whole breakaway force (not the excess
-    // over f_f). The fit stays 1 N above 0, the value at which the law switches off (unset).
-    // Its starts scan v_st log-spaced at a moderate F_s (2 f_f of the nominal 15 N), and one
-    // larger F_s: the cost is nearly linear in F_s but not in v_st. Known limit (proof set
-    // stribeck_friction): from these starts and from 30/60/120 N the fit still runs into a dip
-    // (F_s at its 1 N bound, v_st ~ 0.011 m/s) and the effect is not named.
+    // stribeck_friction: F_s is the friction at rest, the whole breakaway force (RECORDINGS.md).
+    // The effect is breakaway friction ABOVE the Coulomb level, F_s >= f_f: the diagnosis fits
+    // the excess F_s - f_f >= 0 over the friction of the same model point (fitted jointly), so
+    // that a dip below f_f at low speed (what smoothed Coulomb friction looks like) is outside
+    // the effect. Its starts scan v_st log-spaced at an excess of one f_f of the nominal device
+    // (F_s = 2 f_f) and one of three f_f (F_s = 4 f_f): relative to the device's friction, of
+    // which a breakaway excess is a multiple on any stand (the excess starts the absolute
+    // 30/60 N F_s starts stood for at the nominal 15 N). The cost is nearly linear in the
+    // excess but not in v_st.
     {"stribeck_friction",
      "breakaway_force",
      "N",
      {0.0, 1e6},
      {0.0, 1e4},
      ChannelGroup::kAll,
-     effect_sizes::abs(1.0),
+     effect_sizes::kZero,
      effect_sizes::abs(2000.0),
      effect_sizes::abs(20.0),
-     {effect_sizes::abs(30.0), effect_sizes::abs(30.0), effect_sizes::abs(30.0),
-      effect_sizes::abs(60.0)},
+     {effect_sizes::of(1.0, SizeReference::kFriction),
+      effect_sizes::of(1.0, SizeReference::kFriction),
+      effect_sizes::of(1.0, SizeReference::kFriction),
+      effect_sizes::of(3.0, SizeReference::kFriction)},
      45.0,
-     true},
+     true,
+     "device.friction"},
     {"stribeck_friction",
      "stribeck_speed",
      "m/s",
@@ -448,7 +460,7 @@ class EffectValues {
 
 // The value of a fit size on a set of the given references.
 struct SizeReferences {
-  double valve_area = 0, volume_C0 = 0, volume_D0 = 0, duration = 0;
+  double valve_area = 0, volume_C0 = 0, volume_D0 = 0, duration = 0, friction = 0;
 };
 double fit_size(const FitSize& size, const SizeReferences& references);
 

@@ -131,7 +131,8 @@ void Model::kinematics(double t, const double* y, const Mode& mode, double* z, d
 double Model::friction_level(double zdot) const {
   // The stribeck_friction effect (RECORDINGS.md): f_f + (F_s - f_f) exp(-(zdot/v_st)^2).
   // Assumption: F_s or v_st unset (0) means the effect is off (the Coulomb level f_f at every
-  // speed); F_s = f_f gives the same law.
+  // speed); F_s = f_f gives the same law. F_s < f_f is computed as given, a dip below f_f at low
+  // speed that is not this effect (the config warns: check_cross_rules, core/parameters.cpp).
   const double f_f = params_[kPFriction];
   if (!stribeck()) return f_f;
   const double r = zdot / effects_[kStribeckSpeed];

@@ -484,6 +484,17 @@ void check_cross_rules(const Config& c, PhysicsCheck* out) {
     warn("device.piston_area", g.piston_area,
          fmt::format("differs by more than 10 % from pi bore^2 / 4 = {} m^2", num(area_from_bore)));
   }
+  // stribeck_friction is breakaway friction above the Coulomb level (RECORDINGS.md): with
+  // F_s < f_f its law dips below f_f at low speed instead. Simulated as given (a warning, as
+  // for an implausible value), since the law is defined there too.
+  constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force");
+  if (c.effects.active(find_effect("stribeck_friction")) &&
+      c.effects[kBreakaway] < c.device.friction) {
+    warn("effects.stribeck_friction.breakaway_force", c.effects[kBreakaway],
+         fmt::format("below [device] friction = {} N: the law then dips below the Coulomb level "
+                     "at low speed, which is not breakaway friction (RECORDINGS.md: F_s >= f_f)",
+                     num(c.device.friction)));
+  }
 }
 
 PhysicsCheck check_physics(const Config& config) {

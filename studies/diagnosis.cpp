@@ -250,6 +250,10 @@ struct Param {
   // An acquisition-domain parameter (core/effects.h EffectDomain::kAcquisition) of one
   // acquisition: the recordings it is set on (empty: see `recording`).
   std::vector<int> group = {};
+  // The nominal parameter it is fitted over (EffectParameterSpec::fitted_over), or nullptr: the
+  // fit variable is then the excess over that parameter's value at the same model point, and
+  // the model gets that value plus it (set_value).
+  const ParameterSpec* over = nullptr;
   bool acts_on(int k) const {
     if (!group.empty()) return std::find(group.begin(), group.end(), k) != group.end();
     return recording < 0 || recording == k;
@@ -335,13 +339,54 @@ struct ModelPoint {
   std::vector<Config> recordings;
 };
 
+// Sets parameter p at fit value v on config c: v itself, or for a parameter fitted over another
+// (Param::over) that one's value in c plus v (the breakaway force f_f + excess).
+void set_value(const Param& p, double v, Config* c) {
+  p.spec->set(c, p.over ? p.over->get(*c) + v : v);
+}
+
+// The fit point x on the model: every parameter without an `over` first, so that one fitted
+// over a parameter of the same fit (friction, recalibrated jointly) is set over its new value.
 void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoint* m) {
-  for (size_t i = 0; i < params.size(); ++i) {
-    const double v = x[static_cast<long>(i)];
-    const Param& p = params[i];
-    for (size_t k = 0; k < m->recordings.size(); ++k)
-      if (p.acts_on(static_cast<int>(k))) p.spec->set(&m->recordings[k], v);
+  for (const bool second : {false, true}) {
+    for (size_t i = 0; i < params.size(); ++i) {
+      const Param& p = params[i];
+      if ((p.over != nullptr) != second) continue;
+      for (size_t k = 0; k < m->recordings.size(); ++k)
+        if (p.acts_on(static_cast<int>(k)))
+          set_value(p, x[static_cast<long>(i)], &m->recordings[k]);
+    }
   }
+}
+
+// The model's value of parameter i at fit point x (its fit variable, or for one fitted over
+// another the sum, Param::over) and its one-sigma uncertainty from the fit's covariance
+// (var a + var b + 2 cov(a, b) with the parameter it is fitted over when that is fitted too,
+// else its own sigma). `sigma`, `covariance` may be empty (no uncertainty: 0).
+struct ModelValue {
+  double value = 0.0, sigma = 0.0;
+};
+ModelValue model_value(const std::vector<Param>& ps, const Eigen::VectorXd& x,
+                       const Eigen::VectorXd& sigma, const Eigen::MatrixXd& covariance,
+                       const ModelPoint& base, size_t i) {
+  const long li = static_cast<long>(i);
+  ModelValue out{x[li], sigma.size() > li ? sigma[li] : 0.0};
+  const Param& p = ps[i];
+  if (!p.over) return out;
+  ModelPoint m = base;
+  apply(ps, x, &m);
+  int k = 0;
+  while (k < static_cast<int>(m.recordings.size()) && !p.acts_on(k)) ++k;
+  PAA_CHECK(k < static_cast<int>(m.recordings.size()), "a fitted parameter acts on a recording");
+  out.value = p.spec->get(m.recordings[static_cast<size_t>(k)]);
+  for (size_t j = 0; j < ps.size(); ++j) {
+    const long lj = static_cast<long>(j);
+    if (ps[j].spec != p.over || !ps[j].acts_on(k) || covariance.rows() <= std::max(li, lj))
+      continue;
+    const double var = covariance(li, li) + covariance(lj, lj) + 2.0 * covariance(li, lj);
+    out.sigma = std::sqrt(std::max(var, 0.0));
+  }
+  return out;
 }
 
 struct Evaluation {
@@ -708,6 +753,7 @@ bool candidate_effect(const std::string& id, const Problem& pb, CandidateEffect*
   refs.valve_area = std::max(d.valve_area, 1e-6);
   refs.volume_C0 = d.geometry.volume_C0;
   refs.volume_D0 = d.geometry.volume_D0;
+  refs.friction = d.friction;
   const ParameterSpan span = effect_parameters(e);
   // A device effect has one value for the set; an acquisition effect one per acquisition
   // (named "<parameter>:<acquisition>" when the set has more than one).
@@ -724,7 +770,8 @@ bool candidate_effect(const std::string& id, const Problem& pb, CandidateEffect*
                   fit_size(ps.upper, refs),
                   fit_size(ps.scale, refs),
                   -1,
-                  {}};
+                  {},
+                  ps.fitted_over ? registry_entry(ps.fitted_over) : nullptr};
     if (!per_acquisition) {
       used.push_back(i);
       out->params.push_back(p);
@@ -1065,18 +1112,19 @@ DriveTrace drive_trace(const Prepared& p, const Evaluation& ev) {
 }
 
 // The values of effect fe->id in fit f, and per recording for a per-acquisition parameter.
-void fill_values(const Problem& pb, const Fit& f, FittedEffect* fe) {
+// The model's values (model_value: the breakaway force itself, not its fitted excess).
+void fill_values(const Problem& pb, const ModelPoint& nominal, const Fit& f, FittedEffect* fe) {
   fe->parameters.clear();
   fe->uncertainty.clear();
   fe->per_recording.clear();
   for (size_t i = 0; i < f.params.size(); ++i) {
     const Param& p = f.params[i];
     if (p.effect != fe->id) continue;
-    fe->parameters[p.name] = f.x[static_cast<long>(i)];
-    fe->uncertainty[p.name] = f.sigma[static_cast<long>(i)];
+    const ModelValue v = model_value(f.params, f.x, f.sigma, f.covariance, nominal, i);
+    fe->parameters[p.name] = v.value;
+    fe->uncertainty[p.name] = v.sigma;
     const std::string base = p.name.substr(0, p.name.find(':'));
-    for (int k : p.group)
-      fe->per_recording[pb.prepared()[k].file][base] = f.x[static_cast<long>(i)];
+    for (int k : p.group) fe->per_recording[pb.prepared()[k].file][base] = v.value;
   }
 }
 
@@ -1092,17 +1140,25 @@ void set_calibrated_model(const Problem& pb, const Config& nominal, const Fit& f
   c.acquisition.clear();
   c.note.clear();
   c.warnings.clear();
-  for (size_t i = 0; i < f.params.size(); ++i)
-    if (f.params[i].recording < 0 && f.params[i].group.empty())
-      f.params[i].spec->set(&c, f.x[static_cast<long>(i)]);
+  // (a parameter fitted over another after the others, as apply does)
+  for (const bool second : {false, true}) {
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Param& p = f.params[i];
+      if (p.recording < 0 && p.group.empty() && (p.over != nullptr) == second)
+        set_value(p, f.x[static_cast<long>(i)], &c);
+    }
+  }
   rep->calibrated_model = c;
   rep->calibrated_from = pb.prepared().front().file;
   rep->single_acquisition = pb.acquisitions().size() == 1;
 }
 
-std::map<std::string, double> named_values(const std::vector<Param>& ps, const Eigen::VectorXd& x) {
+// The model's values of a fit point by the report's names (model_value).
+std::map<std::string, double> named_values(const std::vector<Param>& ps, const Eigen::VectorXd& x,
+                                           const ModelPoint& nominal) {
   std::map<std::string, double> out;
-  for (size_t i = 0; i < ps.size(); ++i) out[ps[i].name] = x[static_cast<long>(i)];
+  for (size_t i = 0; i < ps.size(); ++i)
+    out[ps[i].name] = model_value(ps, x, {}, {}, nominal, i).value;
   return out;
 }
 
@@ -1326,7 +1382,7 @@ class Diagnoser {
     select_effects();
     eliminate_backward();
     // The named effects' sizes and uncertainties from the final joint fit.
-    for (FittedEffect& fe : effects_) fill_values(pb_, current_, &fe);
+    for (FittedEffect& fe : effects_) fill_values(pb_, nominal_, current_, &fe);
     for (FittedEffect& fe : effects_) find_confounds(fe);
     finish();
     return std::move(rep_);
@@ -1487,7 +1543,7 @@ class Diagnoser {
       cs.bic = f->bic(N_);
       cs.aic = f->aic();
       cs.delta_bic = on.bic(N_) - cs.bic;
-      cs.parameters = named_values(f->params, f->x);
+      cs.parameters = named_values(f->params, f->x, nominal_);
       ModelPoint m = nominal_;
       apply(f->params, f->x, &m);
       cs.rmse = rmse_of(pb_, evaluate_all(pb_, m, opt_.threads), nullptr);
@@ -1579,7 +1635,7 @@ class Diagnoser {
     named_on_[id] = {current_, named_};
     Fit named = f;
     with_covariance(pb_, nominal_, opt_, &named);
-    fill_values(pb_, named, &fe);
+    fill_values(pb_, nominal_, named, &fe);
     fe.evidence = fmt::format(
         "BIC lower by {} than without it (chi2 {} -> {} over N = {}){}", finite_cell(cs.delta_bic),
         finite_cell(current_.cost), finite_cell(f.cost), N_,
@@ -1910,7 +1966,7 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
       return out;
     }
     apply(params, f.x, &m);
-    out.fitted = named_values(params, f.x);
+    out.fitted = named_values(params, f.x, nominal);
   }
   const std::vector<Evaluation> evs = evaluate_all(pb, m, 1);
   if (!evs[0].ok) {

@@ -9,6 +9,7 @@
 
 #include "core/config.h"
 #include "core/model.h"
+#include "core/parameters.h"
 #include "core/simulate.h"
 #include "tests/reference_problems.h"
 
@@ -119,6 +120,39 @@ TEST(StribeckFriction, AHalfGivenTableIsOffAndSaysSo) {
       "[effects.stribeck_friction]\nbreakaway_force = 40\nstribeck_speed = 0.02\n", "s.toml");
   EXPECT_TRUE(on.effects.active(e));
   EXPECT_TRUE(on.warnings.empty());
+}
+
+// F_s < f_f is a dip below the Coulomb level at low speed, not breakaway friction
+// (RECORDINGS.md): the config warns where the value is (as for an implausible value), the
+// model computes the law as given, and check_physics (a study's value) warns the same.
+TEST(StribeckFriction, ABreakawayForceBelowTheCoulombLevelIsWarnedOf) {
+  const Config dip = parse_config(
+      "[effects.stribeck_friction]\nbreakaway_force = 5\n"
+      "stribeck_speed = 0.02\n",
+      "dip.toml");
+  ASSERT_EQ(dip.device.friction, 15.0);  // the default device's (MODEL.md table)
+  ASSERT_EQ(dip.warnings.size(), 1u);
+  EXPECT_NE(dip.warnings[0].find("dip.toml:2:"), std::string::npos) << dip.warnings[0];
+  EXPECT_NE(dip.warnings[0].find("breakaway_force"), std::string::npos) << dip.warnings[0];
+  EXPECT_NE(dip.warnings[0].find("below [device] friction = 15"), std::string::npos)
+      << dip.warnings[0];
+  const Model m = model_of(make_scenario(dip));
+  ASSERT_TRUE(m.stribeck());
+  EXPECT_DOUBLE_EQ(m.friction_level(0.0), 5.0);
+  const PhysicsCheck check = check_physics(dip);
+  EXPECT_TRUE(check.ok());
+  ASSERT_EQ(check.warnings.size(), 1u);
+  EXPECT_EQ(check.warnings[0].key, "effects.stribeck_friction.breakaway_force");
+  // At the Coulomb level and above: no warning; nor for a table that is off.
+  for (const char* text : {"[effects.stribeck_friction]\nbreakaway_force = 15\n"
+                           "stribeck_speed = 0.02\n",
+                           "[effects.stribeck_friction]\nbreakaway_force = 45\n"
+                           "stribeck_speed = 0.02\n",
+                           "[effects.stribeck_friction]\nbreakaway_force = 5\n"}) {
+    const Config c = parse_config(text, "ok.toml");
+    for (const std::string& w : c.warnings)
+      EXPECT_EQ(w.find("below [device] friction"), std::string::npos) << w;
+  }
 }
 
 class StribeckImpact : public ::testing::TestWithParam<IntegratorKind> {};

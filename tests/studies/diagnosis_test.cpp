@@ -395,6 +395,38 @@ TEST(EffectRegistry, RivalsAreEffectsOrParameterKeysAndEveryEffectHasASeparating
   }
 }
 
+// stribeck_friction is breakaway friction above the Coulomb level (RECORDINGS.md): the fit is of
+// the excess F_s - f_f >= 0 over the jointly fitted friction (EffectParameterSpec::fitted_over),
+// so that a truth whose friction dips below f_f at low speed (F_s = 1 N against f_f = 15 N over
+// 0.1 m/s, which the recalibrated Coulomb model leaves as windows at every reversal) cannot be
+// fitted by it with F_s < f_f, and the report, like the calibrated model, carries F_s itself.
+TEST(Diagnose, TheStribeckFitStaysAtOrAboveTheCoulombLevel) {
+  EffectValues dip;
+  dip.set(effect_parameter("stribeck_friction.breakaway_force"), 1.0);
+  dip.set(effect_parameter("stribeck_friction.stribeck_speed"), 0.1);
+  DiagnosisOptions opt;
+  opt.candidates = {"stribeck_friction"};
+  const DiagnosisReport r =
+      diagnose(short_set(dip, 25.0, 31, testing::fresh_dir("stribeck_dip").string()), opt);
+  std::printf("dip: %s\n", r.verdict.c_str());
+  ASSERT_FALSE(r.stopped_at_noise_level) << "the dip left no window: the test shows nothing";
+  ASSERT_FALSE(r.candidates.empty());
+  for (const CandidateScore& c : r.candidates) {
+    if (c.status == "failed") continue;
+    const double F_s = c.parameters.at("breakaway_force"), f_f = c.parameters.at("friction");
+    std::printf("candidate %s: F_s = %.4g N, f_f = %.4g N, v_st = %.4g m/s\n", c.id.c_str(), F_s,
+                f_f, c.parameters.at("stribeck_speed"));
+    EXPECT_GE(F_s, f_f * (1.0 - 1e-12)) << c.id;
+  }
+  constexpr int kBreakaway = effect_parameter("stribeck_friction.breakaway_force");
+  for (const FittedEffect& e : r.effects) {
+    if (e.id != "stribeck_friction") continue;
+    EXPECT_GE(e.parameters.at("breakaway_force"), r.final_parameters.at("friction") * (1 - 1e-12));
+    EXPECT_DOUBLE_EQ(r.calibrated_model.effects[kBreakaway], e.parameters.at("breakaway_force"));
+    EXPECT_DOUBLE_EQ(r.calibrated_model.device.friction, r.final_parameters.at("friction"));
+  }
+}
+
 // A withheld effect (EffectSpec::withheld) is in the registry but not in the default
 // vocabulary; a caller may still name it as a candidate, and an unknown id is refused.
 TEST(EffectVocabulary, AWithheldEffectIsTriedOnlyWhenNamed) {
