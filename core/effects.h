@@ -188,10 +188,13 @@ inline constexpr EffectSpec kEffects[] = {
      "device.friction viscous_friction",
      "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
      "same at every speed, viscous friction grows with it)",
-     "its proof set is not diagnosed (the fit of the excess over the Coulomb level ends at 0 "
-     "instead of the breakaway excess, and the reversals' force windows stay unexplained), and on "
-     "a false-discovery set whose truth smooths Coulomb friction differently (tanh(zdot / 0.04 "
-     "m/s)) it was named falsely (as a dip, before its fit was held at or above f_f)"},
+     "its proof set is not diagnosed: the fit of its excess over the Coulomb level (held at or "
+     "above 0, F_s >= f_f) ends at 0, because the drive's speed (a spline through the recorded "
+     "z) is noise at standstill, which the breakaway law turns into force the recordings do not "
+     "show (on that set the truth itself fits the recorded z worse than Coulomb friction alone), "
+     "and the reversals' force windows stay unexplained; a smoothing spline of z at its noise "
+     "level (tried: discrepancy principle) lowers that error but rounds the tests' accelerating "
+     "starts and blends, and the proof then diagnoses 2 of its 14 sets (13 without it)"},
     {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the cylinder walls warm up with the gas",
      "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "
