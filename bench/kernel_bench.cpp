@@ -9,6 +9,10 @@
 //   BM_RhsChained_Impact / _Triangle      the same, each call's input depending on the last
 //                                         call's output as a Runge-Kutta step's stages do
 //                                         (latency: what the integrator pays per evaluation)
+//   BM_Impact_Floor / BM_Triangle_Floor   the event loop's floor: the fast path's integrator
+//                                         alone on the same right-hand side, scenario and
+//                                         rtol, replaying the timed run's restarts (no relay,
+//                                         figure monitor, root location or recorder)
 //
 // Each path runs at the loosest rtol of the grid 1e-3, 3e-4, ..., 1e-11 at which it, and
 // every tighter rtol of the grid, puts the issue's figures within kFigureTol = 1e-6 relative
@@ -20,6 +24,11 @@
 // Usage:
 //   kernel_bench [google benchmark flags]
 //   kernel_bench --write-report results/bench.md [google benchmark flags]
+//   kernel_bench --profile-runs N [--profile-case Impact|Triangle]
+//     no timing: runs the fast run of each case (or of the one named) and its floor N times,
+//     in profile_simulate() and profile_floor(), for instruction counts on a busy machine:
+//     valgrind --tool=callgrind --toggle-collect='*profile_simulate*' kernel_bench
+//     --profile-runs 100 --profile-case Impact (the counts over N are one run's).
 // The report mode adds --benchmark_repetitions=15 and --benchmark_report_aggregates_only
 // unless given, and takes the medians.
 #include <benchmark/benchmark.h>
@@ -28,6 +37,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -37,10 +47,12 @@
 #include <vector>
 
 #include "app/io.h"
+#include "core/fast_integrator.h"
 #include "core/model.h"
 #include "core/simulate.h"
 #include "core/tables.h"
 #include "core/timer.h"
+#include "core/trajectory_recorder.h"
 #include "tests/reference_problems.h"
 
 namespace {
@@ -113,6 +125,80 @@ struct PathChoice {
   SimulationResult result;                      // the run at `rtol`
 };
 
+// The event loop's floor (issue 9, item 4): the same Dormand-Prince integrator stepping the
+// same right-hand side over the same scenario at the same rtol, with no relay, no figure
+// monitor, no root location and no recorder. The valve is neither held closed nor left as the
+// run ends: the floor replays the timed run's restarts (their times and discrete states: valve,
+// drive segment, friction sign, from Trajectory::restarts) and restarts the integrator there,
+// as the run does. Assumption (why): a closed valve would be another problem (the report's
+// sealed triangle needs a small fraction of the run's rhs evaluations: most of the run's work
+// is in the short valve phases and the restarts of its switches), so its ratio would say
+// nothing about this run's. What the floor keeps of the event loop is what any integration of this
+// piecewise-smooth problem needs: the stop at each discontinuity, the restart there (one rhs),
+// and the step-size proposal each valve state last used (EventLoop::follow_valve).
+// What it leaves out: locating the switches (their times are given) and the state change of
+// an impact's stop (its velocity is ~0 there anyway); the Model is built once, outside the
+// timing (its construction is part of simulate()'s setup, not of the integrator).
+struct FloorSchedule {
+  std::vector<paa::Restart> restarts;  // the first at the run's start
+  double t0 = 0.0, t_end = 0.0;        // [s] the timed run's span
+};
+
+// The model's right-hand side in a mode set from outside; no event functions.
+class FloorSystem final : public paa::OdeSystem {
+ public:
+  FloorSystem(const paa::Model& model, const double* y0) : model_(model) {
+    model_.state_scales(y0, scale_);
+  }
+  int size() const override { return model_.size(); }
+  int num_events() const override { return 0; }
+  bool rhs(double t, const double* y, double* ydot) const override {
+    return model_.rhs(t, y, mode, ydot);
+  }
+  void events(double, const double*, double*) const override {}
+  void event_rates(double, const double*, const double*, double*) const override {}
+  void scales(double* scale) const override { std::copy(scale_, scale_ + model_.size(), scale); }
+
+  paa::Mode mode;
+
+ private:
+  const paa::Model& model_;
+  double scale_[16];
+};
+
+// One floor run from y0; false when the integrator fails (message in *why).
+bool run_floor(const paa::Model& model, const FloorSchedule& s, const double* y0,
+               const paa::IntegratorSettings& settings, paa::IntegratorStats* stats,
+               std::string* why) {
+  FloorSystem sys(model, y0);
+  sys.mode = s.restarts.front().mode;
+  paa::FastIntegrator integ(sys, settings);
+  integ.reset(s.t0, y0);
+  double hint[2] = {0.0, 0.0};  // the step proposal each valve state last used
+  double y[16];
+  for (size_t k = 1; k <= s.restarts.size(); ++k) {
+    const double t_next = k < s.restarts.size() ? s.restarts[k].t : s.t_end;
+    while (integ.t() < t_next) {
+      if (integ.step(t_next) == paa::StepResult::kFailure) {
+        *why = integ.failure_reason();
+        return false;
+      }
+    }
+    if (k == s.restarts.size()) break;
+    const paa::Mode& next = s.restarts[k].mode;
+    if (next.valve_open != sys.mode.valve_open) {
+      hint[sys.mode.valve_open ? 1 : 0] = integ.step_proposal();
+      if (hint[next.valve_open ? 1 : 0] > 0.0)
+        integ.set_step_proposal(hint[next.valve_open ? 1 : 0]);
+    }
+    sys.mode = next;
+    std::copy(integ.y(), integ.y() + model.size(), y);
+    integ.reset(t_next, y);
+  }
+  *stats = integ.stats();
+  return true;
+}
+
 // The loosest grid rtol at which this and every tighter grid rtol meet kFigureTol.
 PathChoice choose_rtol(const Case& c, IntegratorKind kind) {
   const std::vector<double> grid = {1e-11, 3e-11, 1e-10, 3e-10, 1e-9, 3e-9, 1e-8, 3e-8, 1e-7,
@@ -130,7 +216,8 @@ PathChoice choose_rtol(const Case& c, IntegratorKind kind) {
 }
 
 std::vector<Case> g_cases;
-std::map<std::string, PathChoice> g_choice;  // "Impact/fast" -> choice
+std::map<std::string, PathChoice> g_choice;    // "Impact/fast" -> choice
+std::map<std::string, FloorSchedule> g_floor;  // "Impact" -> the fast run's restarts
 
 void bench_simulate(benchmark::State& state, const Scenario* sc, SimulationOptions o) {
   SimulationResult r;
@@ -143,6 +230,32 @@ void bench_simulate(benchmark::State& state, const Scenario* sc, SimulationOptio
   state.counters["steps"] = static_cast<double>(r.stats.steps);
   state.counters["rejected_steps"] = static_cast<double>(r.stats.rejected_steps);
   state.counters["valve_switches"] = static_cast<double>(r.valve_switches);
+  state.counters["event_evaluations"] = static_cast<double>(r.stats.event_evaluations);
+  state.counters["restarts"] = static_cast<double>(r.stats.restarts);
+  state.counters["rtol"] = o.settings.rtol;
+}
+
+// The floor of bench_simulate's run (FloorSchedule): the integrator alone.
+void bench_floor(benchmark::State& state, const Scenario* sc, const FloorSchedule* s,
+                 SimulationOptions o) {
+  const paa::Model model(sc->device, sc->effects, sc->options, sc->drive);
+  double y0[16] = {};
+  std::string why;
+  if (s->restarts.empty() || !model.initial_state(sc->initial, s->t0, y0, &why)) {
+    state.SkipWithError(("no floor: " + why).c_str());
+    return;
+  }
+  paa::IntegratorStats stats;
+  bool ok = true;
+  for (auto _ : state) {
+    ok = run_floor(model, *s, y0, o.settings, &stats, &why);
+    benchmark::DoNotOptimize(stats.steps);
+  }
+  if (!ok) state.SkipWithError(why.c_str());
+  state.counters["rhs_evaluations"] = static_cast<double>(stats.rhs_evaluations);
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["rejected_steps"] = static_cast<double>(stats.rejected_steps);
+  state.counters["restarts"] = static_cast<double>(stats.restarts);
   state.counters["rtol"] = o.settings.rtol;
 }
 
@@ -180,6 +293,39 @@ void bench_rhs_chained(benchmark::State& state, const Scenario* sc) {
   }
 }
 
+// --profile-runs: N runs of one case, out of line so that callgrind can collect them alone.
+[[gnu::noinline]] void profile_simulate(const Scenario& sc, const SimulationOptions& o, int n) {
+  for (int i = 0; i < n; ++i) benchmark::DoNotOptimize(paa::simulate(sc, o).valve_switches);
+}
+
+[[gnu::noinline]] void profile_floor(const paa::Model& model, const FloorSchedule& s,
+                                     const double* y0, const paa::IntegratorSettings& settings,
+                                     int n) {
+  paa::IntegratorStats stats;
+  std::string why;
+  for (int i = 0; i < n; ++i) {
+    benchmark::DoNotOptimize(run_floor(model, s, y0, settings, &stats, &why));
+  }
+}
+
+void profile_runs(int n, const std::string& only) {
+  for (const Case& c : g_cases) {
+    if (!only.empty() && c.name != only) continue;
+    const PathChoice& p = g_choice.at(c.name + "/fast");
+    const SimulationOptions o =
+        options(IntegratorKind::kFast, p.rtol > 0 ? p.rtol : kReferenceRtol);
+    profile_simulate(c.scenario, o, n);
+    const FloorSchedule& s = g_floor.at(c.name);
+    const paa::Model model(c.scenario.device, c.scenario.effects, c.scenario.options,
+                           c.scenario.drive);
+    double y0[16] = {};
+    if (s.restarts.empty() || !model.initial_state(c.scenario.initial, s.t0, y0)) continue;
+    profile_floor(model, s, y0, o.settings, n);
+    fmt::print(stderr, "kernel_bench: profiled {} x {} (fast, rtol {:.0e}) and its floor\n", n,
+               c.name, o.settings.rtol);
+  }
+}
+
 void register_benchmarks() {
   for (const Case& c : g_cases) {
     for (IntegratorKind kind : {IntegratorKind::kFast, IntegratorKind::kCvode}) {
@@ -189,6 +335,10 @@ void register_benchmarks() {
       benchmark::RegisterBenchmark(("BM_" + c.name + "_" + path).c_str(), bench_simulate,
                                    &c.scenario, options(kind, rtol))
           ->Unit(benchmark::kMicrosecond);
+      if (kind == IntegratorKind::kFast)
+        benchmark::RegisterBenchmark(("BM_" + c.name + "_Floor").c_str(), bench_floor, &c.scenario,
+                                     &g_floor.at(c.name), options(kind, rtol))
+            ->Unit(benchmark::kMicrosecond);
     }
     benchmark::RegisterBenchmark(("BM_Rhs_" + c.name).c_str(), bench_rhs, &c.scenario)
         ->Unit(benchmark::kNanosecond);
@@ -343,15 +493,64 @@ std::string event_loop_section(const CaptureReporter& rep, const double* rhs_ns,
                fmt::format("{:.0f}", r->counters.find("rhs_evaluations")->second.value),
                std::to_string(at_1e8.stats.rhs_evaluations), fmt::format("{:.0f}", kScipyRhs[i])});
   }
-  md << w.str() << "\n"
-     << "What limits the ratio: one right-hand side of this 9-state model costs 14 to 65 ns, so "
-        "the fixed work around each Dormand-Prince attempt (six stage combinations, the error "
-        "norm, one log and one exp of the step controller; no FMA in this portable build) and "
-        "at each accepted step's end (the event functions with their rates, the peak monitor) "
-        "weighs as much as one to three right-hand sides; the impact has only about 26 "
-        "attempts, so the per-run setup (the model, the integrator, its first step size) counts "
-        "too. The triangle's 398 valve switches each cost a root location (about 4.5 event "
-        "evaluations on the dense output) and a restart (one rhs).\n\n"
+  md << w.str() << "\n";
+
+  // The floor: the integrator alone on the same run (FloorSchedule).
+  md << "The floor: the same Dormand-Prince integrator stepping the same right-hand side over "
+        "the same scenario at the same rtol, alone: no relay, no figure monitor, no root "
+        "location, no recorder. It replays the timed run's restarts (their times and discrete "
+        "states: the valve, the drive segment, the friction sign) and restarts there, keeping "
+        "the step size each valve state last used, as the run does; the valve is neither held "
+        "closed nor left as the run ends, since a closed valve is another problem (see the "
+        "sealed triangle below). The Model is built once outside the timing. Its ratio is what "
+        "the method's own arithmetic (stage combinations, error norm, step control, restarts) "
+        "costs per rhs; the difference to the run is what the event loop adds. (BM_Rhs times one "
+        "state, valve open at mid-stroke: a ratio below 1 says the run's right-hand sides cost "
+        "less on average.)\n\n";
+  paa::MarkdownTable f({"run", "time [us]", "rhs evaluations", "steps", "rejected", "restarts",
+                        "ratio (BM_Rhs)", "ratio (BM_RhsChained)"});
+  std::ostringstream limits;
+  for (size_t i = 0; i < g_cases.size(); ++i) {
+    const auto* r = rep.find("BM_" + g_cases[i].name + "_Fast");
+    const auto* fl = rep.find("BM_" + g_cases[i].name + "_Floor");
+    if (!r || !fl || !(rhs_ns[i] > 0) || !(chained_ns[i] > 0)) continue;
+    auto counter = [](const CaptureReporter::Run* run, const char* k) {
+      const auto it = run->counters.find(k);
+      return it == run->counters.end() ? 0.0 : it->second.value;
+    };
+    for (const CaptureReporter::Run* run : {r, fl}) {
+      const double us = run->GetAdjustedCPUTime(), rhs_count = counter(run, "rhs_evaluations");
+      f.add_row({g_cases[i].name + (run == fl ? " floor" : " run"), fmt::format("{:.2f}", us),
+                 fmt::format("{:.0f}", rhs_count), fmt::format("{:.0f}", counter(run, "steps")),
+                 fmt::format("{:.0f}", counter(run, "rejected_steps")),
+                 fmt::format("{:.0f}", counter(run, "restarts")),
+                 fmt::format("{:.2f}", us * 1e3 / (rhs_count * rhs_ns[i])),
+                 fmt::format("{:.2f}", us * 1e3 / (rhs_count * chained_ns[i]))});
+    }
+    const double run_us = r->GetAdjustedCPUTime(), floor_us = fl->GetAdjustedCPUTime();
+    const double floor_rhs = counter(fl, "rhs_evaluations");
+    const double attempts = counter(fl, "steps") + counter(fl, "rejected_steps");
+    const double steps = counter(r, "steps"), restarts = counter(r, "restarts");
+    const double events = counter(r, "event_evaluations");
+    // The floor's time beyond its rhs (at the independent-call cost), per attempted step.
+    const double method_ns = (floor_us * 1e3 - floor_rhs * rhs_ns[i]) / attempts;
+    limits << fmt::format(
+        "- {}: the integrator alone takes {:.2f} us for {:.0f} rhs evaluations (ratio {:.2f} / "
+        "{:.2f}); beyond its rhs, {:.0f} ns per attempted step ({:.1f} rhs at {:.1f} ns): six "
+        "stage combinations, the error norm, the step controller's log and exp. The event loop "
+        "adds {:.2f} us ({:.0f} % of the run, {:.0f} ns per accepted step, {:.1f} rhs): the "
+        "event functions and their rates at each step's end and each restart and the root "
+        "searches ({:.0f} event evaluations over {:.0f} steps and {:.0f} restarts), the figure "
+        "monitor's peaks at each step's end, the relay and the setup of simulate() (the "
+        "Model).\n",
+        g_cases[i].name, floor_us, floor_rhs, floor_us * 1e3 / (floor_rhs * rhs_ns[i]),
+        floor_us * 1e3 / (floor_rhs * chained_ns[i]), method_ns, method_ns / rhs_ns[i], rhs_ns[i],
+        run_us - floor_us, 100.0 * (run_us - floor_us) / run_us, (run_us - floor_us) * 1e3 / steps,
+        (run_us - floor_us) * 1e3 / steps / rhs_ns[i], events, steps, restarts);
+  }
+  md << f.str() << "\n"
+     << "What limits the ratio (ratios on BM_Rhs / BM_RhsChained):\n\n"
+     << limits.str() << "\n"
      << "The SciPy counts are the issue's (RK45 of scipy.integrate.solve_ivp on the same model "
         "at rtol 1e-8), not measured here. The fast path's own accuracy at its rtol is in the "
         "tables above (every figure within 1e-6 of CVODE at rtol 1e-10).\n\n";
@@ -522,6 +721,8 @@ std::string write_report(const CaptureReporter& rep, const std::string& command,
 
 int main(int argc, char** argv) {
   std::string report_path;
+  int profile_n = 0;
+  std::string profile_case;
   std::vector<char*> args;
   std::string command = "kernel_bench";
   bool has_reps = false, has_aggr = false;
@@ -531,6 +732,14 @@ int main(int argc, char** argv) {
     if (a == "--write-report" && i + 1 < argc) {
       report_path = argv[++i];
       command += std::string(" ") + argv[i];
+      continue;
+    }
+    if (a == "--profile-runs" && i + 1 < argc) {
+      profile_n = std::max(1, std::atoi(argv[++i]));
+      continue;
+    }
+    if (a == "--profile-case" && i + 1 < argc) {
+      profile_case = argv[++i];
       continue;
     }
     if (a.rfind("--benchmark_repetitions", 0) == 0) has_reps = true;
@@ -561,6 +770,17 @@ int main(int argc, char** argv) {
                  c.name, paa::integrator_name(kind), p.rtol, kFigureTol);
       g_choice[c.name + "/" + paa::integrator_name(kind)] = std::move(p);
     }
+    // The floor's schedule: the restarts of the fast run at its chosen rtol.
+    const PathChoice& fast = g_choice.at(c.name + "/fast");
+    paa::Trajectory traj;
+    const SimulationResult r = paa::simulate(
+        c.scenario, options(IntegratorKind::kFast, fast.rtol > 0 ? fast.rtol : kReferenceRtol),
+        &traj);
+    g_floor[c.name] = {traj.restarts, r.t_start, r.t_end};
+  }
+  if (profile_n > 0) {
+    profile_runs(profile_n, profile_case);
+    return 0;
   }
   register_benchmarks();
 

@@ -153,6 +153,8 @@ class EventLoop {
   Integrator* make_integrator();
   void start();
   bool follow_valve(double t);
+  // Restarts the integrator at (t_, y_) in the current mode (and records it).
+  void restart();
   // A root at t_: the event's change of the discrete state; true when the run ends there.
   bool on_root(int event);
   // kStop at t_ (the step began at t_before): the time events due; false when the run ends.
@@ -206,12 +208,17 @@ bool EventLoop::follow_valve(double t) {
   return true;
 }
 
+void EventLoop::restart() {
+  recorder_.restart(t_, sys_.mode);
+  integ_->reset(t_, y_);
+}
+
 void EventLoop::start() {
   relay_.start(t0_, sys_.gas_force(t0_, y_));  // the relay may open at t0: the run starts so
   for (; switches_seen_ < relay_.switches(); ++switches_seen_) recorder_.valve_switch(t0_);
   sys_.mode.valve_open = relay_.valve_open();
   sys_.mode.drive_segment = drive_.segment();
-  integ_->reset(t0_, y_);
+  restart();  // t_ is t0_
   recorder_.start(t0_, y_, sys_.mode, relay_.command());
   monitor_.start(
       t0_, y_, sys_.mode,
@@ -282,7 +289,7 @@ bool EventLoop::on_time_events(double t_before) {
     if (impact_) res_.impact_end = ImpactEnd::kTimeLimit;
     return false;
   }
-  if (passed.restart || valve_moved || command_moved) integ_->reset(t_, y_);
+  if (passed.restart || valve_moved || command_moved) restart();
   return true;
 }
 
@@ -312,7 +319,7 @@ void EventLoop::run() {
     if (r == StepResult::kRoot) {
       if (on_root(integ_->root_index())) return;
       // Every root changes an event function or the right-hand side: restart there.
-      integ_->reset(t_, y_);
+      restart();
       continue;
     }
     if (!on_time_events(t_before)) return;

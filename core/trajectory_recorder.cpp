@@ -19,6 +19,7 @@ TrajectoryRecorder::TrajectoryRecorder(Trajectory* trajectory, const Model& mode
   if (trajectory_) {
     trajectory_->samples.clear();
     trajectory_->switch_times.clear();
+    trajectory_->restarts.clear();
     // One sample per listed time and the start's: reserved, so that a long list (a recording's
     // rows) is not copied as the vector grows.
     if (!grid_) trajectory_->samples.reserve(list_.size() + 1);
@@ -63,6 +64,10 @@ void TrajectoryRecorder::step(const Integrator& integ, const Mode& mode, bool co
 
 void TrajectoryRecorder::valve_switch(double t) {
   if (trajectory_) trajectory_->switch_times.push_back(t);
+}
+
+void TrajectoryRecorder::restart(double t, const Mode& mode) {
+  if (trajectory_) trajectory_->restarts.push_back({t, mode});
 }
 
 void TrajectoryRecorder::finish(double t, const double* y, const Mode& mode, bool command) {

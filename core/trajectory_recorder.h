@@ -1,7 +1,8 @@
 // trajectory_recorder.h: the optional trajectory of one simulation: samples of the state on
 // the caller's output times or on a uniform grid generated as the run goes (an impact's end is
 // not known in advance, so nothing is allocated for the whole time limit), interpolated on the
-// integrator's steps (output times never change the steps), and the valve's switch times.
+// integrator's steps (output times never change the steps), the valve's switch times, and
+// every restart of the integrator with the discrete state it restarted in.
 //
 // Contract: inactive (every call returns at once) when the trajectory pointer is null. The
 // run's first instant is always sampled, and a kinematic run's last one (finish()).
@@ -23,9 +24,18 @@ struct Sample {
   double work_gas, work_friction, heat, internal_energy;  // [J]
 };
 
+// A restart of the integrator (the run's start, and after each discontinuity: a valve switch,
+// a drive knot, a relay command, the impact's stop): its time and the discrete state from
+// there on. kernel_bench replays them to time the integrator alone (the event loop's floor).
+struct Restart {
+  double t;  // [s]
+  Mode mode;
+};
+
 struct Trajectory {
   std::vector<Sample> samples;
   std::vector<double> switch_times;  // [s] every actual valve transition
+  std::vector<Restart> restarts;     // in time order, the first at the run's start
 };
 
 class TrajectoryRecorder {
@@ -40,6 +50,8 @@ class TrajectoryRecorder {
   // The samples due in the integrator's last step (up to its t()).
   void step(const Integrator& integrator, const Mode& mode, bool command);
   void valve_switch(double t);
+  // The integrator restarts at t in `mode`.
+  void restart(double t, const Mode& mode);
   // The run ended at (t, y): a grid run is sampled at its last instant.
   void finish(double t, const double* y, const Mode& mode, bool command);
 

@@ -206,6 +206,20 @@ TEST_P(SimulateTest, RelaySwitchesAtItsThresholds) {
   EXPECT_LE(r.valve_switches, 420);
   ASSERT_EQ(traj.switch_times.size(), static_cast<size_t>(r.valve_switches));
   ASSERT_TRUE(std::is_sorted(traj.switch_times.begin(), traj.switch_times.end()));
+  // Every restart recorded, the first at the start; each switch restarts in the new valve
+  // state, so the restarts' valve states follow the switch times.
+  ASSERT_EQ(traj.restarts.size(), static_cast<size_t>(r.stats.restarts));
+  ASSERT_FALSE(traj.restarts.empty());
+  EXPECT_EQ(traj.restarts.front().t, r.t_start);
+  EXPECT_FALSE(traj.restarts.front().mode.valve_open);
+  for (size_t i = 1; i < traj.restarts.size(); ++i) {
+    const Restart& x = traj.restarts[i];
+    ASSERT_GE(x.t, traj.restarts[i - 1].t) << "restart " << i;
+    const auto switched =
+        std::upper_bound(traj.switch_times.begin(), traj.switch_times.end(), x.t) -
+        traj.switch_times.begin();
+    EXPECT_EQ(x.mode.valve_open, switched % 2 == 1) << "restart " << i << " at t = " << x.t;
+  }
   const Trajectory at = resample(sc, o, traj.switch_times);
   ASSERT_EQ(at.samples.size(), traj.switch_times.size() + 1);  // plus t = 0
   const double open_at = sc.controller.force_ref + sc.controller.hysteresis;
