@@ -23,10 +23,10 @@ void FigureMonitor::start(double t, const double* y, const Mode& mode, int direc
 ForceState FigureMonitor::add(double t, const double* y, const Mode& mode, int direction,
                               const double* ydot, ForceRates* rates,
                               TemperatureState* temperatures) {
-  const ForceState f = model_.forces(t, y, ydot, mode, direction, rates);
+  TemperatureState T;
+  const ForceState f = model_.forces(t, y, ydot, mode, direction, rates, &T);
   p_C_.add(f.p_C);
   p_D_.add(f.p_D);
-  const TemperatureState T = model_.temperatures(t, y, ydot, mode);
   if (temperatures) *temperatures = T;
   T_C_.add(T.T_C);
   T_D_.add(T.T_D);
@@ -43,14 +43,13 @@ ForceState FigureMonitor::add(double t, const double* y, const Mode& mode, int d
 void FigureMonitor::rates(double t, const double* y, const double* ydot, const Mode& mode,
                           Point* p) const {
   ForceRates r;
-  const ForceState f = model_.forces(t, y, ydot, mode, 0, &r);
+  const ForceState f = model_.forces(t, y, ydot, mode, 0, &r, &p->T);
   p->p_C = f.p_C;
   p->p_D = f.p_D;
   p->F_gas = f.F_gas;
   p->dp_C = r.dp_C;
   p->dp_D = r.dp_D;
   p->dF_gas = r.dF_gas;
-  p->T = model_.temperatures(t, y, ydot, mode);
 }
 
 void FigureMonitor::step(const Integrator& integ, const Mode& mode) {

@@ -308,13 +308,31 @@ ForceState Model::forces(double t, const double* y, const Mode& mode, int direct
 
 ForceState Model::forces(double t, const double* y, const double* ydot, const Mode& mode,
                          int direction, ForceRates* rates) const {
+  return forces_of<true>(t, y, ydot, mode, direction, rates, nullptr);
+}
+
+ForceState Model::forces(double t, const double* y, const double* ydot, const Mode& mode,
+                         int direction, ForceRates* rates, TemperatureState* temperatures) const {
+  return forces_of<true>(t, y, ydot, mode, direction, rates, temperatures);
+}
+
+ForceState Model::gas_forces(double t, const double* y, const double* ydot, const Mode& mode,
+                             ForceRates* rates) const {
+  return forces_of<false>(t, y, ydot, mode, 0, rates, nullptr);
+}
+
+template <bool kFriction>
+ForceState Model::forces_of(double t, const double* y, const double* ydot, const Mode& mode,
+                            int direction, ForceRates* rates,
+                            TemperatureState* temperatures) const {
   ForceState f;
   kinematics(t, y, mode, &f.z, &f.zdot, &f.zddot);
-  const Chambers c = chambers<false, false>(y, f.z);
+  // The temperatures' variant computes the same pressures (kDivide false) and volumes.
+  const Chambers c = temperatures ? chambers<false, true>(y, f.z) : chambers<false, false>(y, f.z);
   f.p_C = c.p_C;
   f.p_D = c.p_D;
   f.F_gas = f.p_C * geom_.A1 - f.p_D * geom_.AD - device_.ambient.pressure * geom_.A2;
-  f.F_friction = friction_force(f.zdot, mode, direction);
+  if constexpr (kFriction) f.F_friction = friction_force(f.zdot, mode, direction);
   if (rates) {
     if (options_.gas_model == GasModel::kEnergy) {
       // p = (R/c_v) U / V  =>  dp/dt = (R/c_v) (dU/dt - U dV/dt / V) / V.
@@ -326,6 +344,7 @@ ForceState Model::forces(double t, const double* y, const double* ydot, const Mo
     }
     rates->dF_gas = geom_.A1 * rates->dp_C - geom_.AD * rates->dp_D;  // p_a A2 is constant
   }
+  if (temperatures) *temperatures = temperatures_of(c, y, ydot, f.zdot);
   return f;
 }
 
@@ -341,7 +360,11 @@ TemperatureState Model::temperatures(double t, const double* y, const double* yd
                                      const Mode& mode) const {
   double z = 0.0, zdot = 0.0, zddot = 0.0;
   kinematics(t, y, mode, &z, &zdot, &zddot);
-  const Chambers c = chambers<true, true>(y, z);
+  return temperatures_of(chambers<true, true>(y, z), y, ydot, zdot);
+}
+
+TemperatureState Model::temperatures_of(const Chambers& c, const double* y, const double* ydot,
+                                        double zdot) const {
   TemperatureState s;
   s.T_C = c.T_C;
   s.T_D = c.T_D;

@@ -173,6 +173,15 @@ class Model {
   // (rates may be null): one evaluation for the events with their rates and the monitors.
   ForceState forces(double t, const double* y, const double* ydot, const Mode& mode, int direction,
                     ForceRates* rates) const;
+  // The same and the gas temperatures (with their rates when ydot is given) into
+  // *temperatures, on one evaluation of the drive and the chambers: what the figure monitor
+  // needs at each point (the values are those of forces() and temperatures(), bit for bit).
+  ForceState forces(double t, const double* y, const double* ydot, const Mode& mode, int direction,
+                    ForceRates* rates, TemperatureState* temperatures) const;
+  // forces() without the friction (F_friction = 0; the other fields and the rates as
+  // forces()): what a kinematic run's event function (the relay's, on F_gas) needs.
+  ForceState gas_forces(double t, const double* y, const double* ydot, const Mode& mode,
+                        ForceRates* rates) const;
   // F_e [N] of a ForceState, as Observables::F_e.
   double reaction_force(const ForceState& f) const {
     return reaction_force(f.F_gas, f.F_friction, f.zddot);
@@ -227,6 +236,15 @@ class Model {
   struct Chambers;
   template <bool kDivide, bool kTemperatures>
   Chambers chambers(const double* y, double z) const;
+  // forces() and its variants: the friction when kFriction, the temperatures when
+  // `temperatures` is not null.
+  template <bool kFriction>
+  ForceState forces_of(double t, const double* y, const double* ydot, const Mode& mode,
+                       int direction, ForceRates* rates, TemperatureState* temperatures) const;
+  // The temperatures of chambers `c` (kTemperatures) at drive speed zdot, and their rates
+  // from ydot (may be null).
+  TemperatureState temperatures_of(const Chambers& c, const double* y, const double* ydot,
+                                   double zdot) const;
 
   Device device_;
   EffectValues effects_;

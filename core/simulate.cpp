@@ -55,7 +55,9 @@ class HybridSystem final : public OdeSystem {
     fill(t, y, ydot, g, gdot);
   }
 
-  double gas_force(double t, const double* y) const { return model_.forces(t, y, mode).F_gas; }
+  double gas_force(double t, const double* y) const {
+    return model_.gas_forces(t, y, nullptr, mode, nullptr).F_gas;
+  }
 
   Mode mode;
 
@@ -64,7 +66,10 @@ class HybridSystem final : public OdeSystem {
   // evaluation of the forces.
   void fill(double t, const double* y, const double* ydot, double* g, double* gdot) const {
     ForceRates rates;
-    const ForceState f = model_.forces(t, y, ydot, mode, 0, gdot ? &rates : nullptr);
+    // A kinematic run's one event (the relay's) reads F_gas only: no friction.
+    ForceRates* const r = gdot ? &rates : nullptr;
+    const ForceState f = model_.is_impact() ? model_.forces(t, y, ydot, mode, 0, r)
+                                            : model_.gas_forces(t, y, ydot, mode, r);
     if (g) {
       g[kEventRelay] = ideal_relay_ ? relay_.event_function(f.F_gas) : -1.0;
       if (model_.is_impact()) {
