@@ -88,17 +88,18 @@ int first_rising_crossing(const OdeSystem& system, Interp&& interp, double ta, d
     } else if (search == CrossingSearch::kGrazingOnly) {
       continue;
     }
-    const auto value_of = [&](double t) {
-      interp(t, y, nullptr);
-      system.events(t, y, g);
+    // Each point with its rate: Newton steps (two or three points a crossing).
+    const auto value_rate_of = [&](double t, double* slope) {
+      interp(t, y, ydot);
+      system.events_and_rates(t, y, ydot, g, rate);
       ++*evaluations;
+      *slope = rate[i];
       return g[i];
     };
     const double span = hi - ta;
-    double slope;  // [1/s] of the cubic at the guess
-    const double x = hermite_zero(ends.g_a[i], g_hi, span * ends.rate_a[i], span * rate_hi, &slope);
-    const double t = locate_zero(value_of, ta, hi, ends.g_a[i], g_hi, crossing_tol, 100,
-                                 ta + span * x, slope / span);
+    const double x = hermite_zero(ends.g_a[i], g_hi, span * ends.rate_a[i], span * rate_hi);
+    const double t = locate_zero_newton(value_rate_of, ta, hi, ends.g_a[i], g_hi, crossing_tol, 100,
+                                        ta + span * x);
     if (found < 0 || t < t_found) {
       found = i;
       t_found = t;

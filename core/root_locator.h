@@ -57,6 +57,48 @@ inline double hermite_maximum(double f0, double f1, double d0, double d1) {
   return x > 0.0 && x < 1.0 ? x : std::numeric_limits<double>::quiet_NaN();
 }
 
+// The same bracket contract, with f' known at each point: fd(t, &slope) returns f(t) and sets
+// slope to f'(t). Newton steps from `guess` (when inside the bracket), each kept inside the
+// bracket (else the Illinois point); ends as soon as a point on the hi side is predicted
+// within tol of the zero, and a point on the lo side predicted within tol / 2 of it is followed
+// by the point tol / 2 past the zero. From a good guess (hermite_zero()) a crossing takes two
+// or three evaluations (locate_zero() without the slopes: four or five).
+template <class FD>
+double locate_zero_newton(FD&& fd, double lo, double hi, double f_lo, double f_hi, double tol,
+                          int max_iterations = 100,
+                          double guess = std::numeric_limits<double>::quiet_NaN()) {
+  if (f_hi == 0.0) return hi;
+  const bool hi_positive = f_hi > 0.0;
+  const double towards_hi = 1.0;  // Assumption (the callers'): lo < hi
+  int side = 0;                   // which end moved last: 1 = hi, -1 = lo
+  double next = guess;
+  for (int it = 0; it < max_iterations && hi - lo > tol; ++it) {
+    double tm = next;
+    if (!(tm > lo && tm < hi)) tm = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);  // rounding (or NaN): bisect
+    double slope = std::numeric_limits<double>::quiet_NaN();
+    const double fm = fd(tm, &slope);
+    if (fm == 0.0) return tm;
+    const bool on_hi = (fm > 0.0) == hi_positive;
+    if (on_hi) {
+      hi = tm;
+      f_hi = fm;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = tm;
+      f_lo = fm;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
+    const double distance = -fm / slope;  // NaN without a usable slope: the Illinois point
+    if (on_hi && std::abs(distance) <= tol) return hi;
+    next = tm + distance;
+    if (!on_hi && std::abs(distance) <= 0.5 * tol) next += 0.5 * tol * towards_hi;
+  }
+  return hi;
+}
+
 template <class F>
 double locate_zero(F&& f, double lo, double hi, double f_lo, double f_hi, double tol,
                    int max_iterations = 100,
