@@ -2,7 +2,8 @@
 // integrator step, found on the step's interpolant. Shared by both integration paths.
 //
 // A crossing of event i is found in one of two ways:
-//  - a sign change between the ends, g_i(ta) < 0 <= g_i(tb): located by locate_zero();
+//  - a sign change between the ends, g_i(ta) < 0 <= g_i(tb): located by locate_zero_newton()
+//    on g_i and its rate;
 //  - a grazing crossing: g_i < 0 at both ends but g_i rises and falls back inside the step
 //    (dg_i/dt > 0 at ta and < 0 at tb). Its interior maximum is located as the zero of dg_i/dt
 //    on the interpolant; when g_i >= 0 there, the crossing is located between ta and it.

@@ -1,10 +1,13 @@
-// root_locator.h: the one scalar root finder of the kernel, the Illinois method (modified
-// regula falsi: a secant step inside a bracket, halving the stale end's value when the same
-// end moves twice, so that convergence stays superlinear).
+// root_locator.h: the scalar root finder of the kernel, the Illinois method (modified regula
+// falsi: a secant step inside a bracket, halving the stale end's value when the same end moves
+// twice, so that convergence stays superlinear), in two forms: locate_zero() from values only,
+// locate_zero_newton() when each point's slope comes with its value (Newton steps kept inside
+// the same bracket, the Illinois point where a Newton point is not usable).
 //
-// Used on an integrator's interpolant by the fast path (event crossings), by both paths
-// (grazing crossings, event_search.h) and by the figure monitor (interior extrema: zeros of a
-// rate, figure_monitor.h).
+// Used on an integrator's interpolant: locate_zero_newton() for event crossings (both paths,
+// event_search.h: the events with their rates), locate_zero() for the maximum of a grazing
+// event function (event_search.h) and by the figure monitor (interior extrema: zeros of a rate,
+// figure_monitor.h).
 //
 // Contract: f(lo) = f_lo and f(hi) = f_hi have opposite signs, or f_hi == 0. The bracket is
 // narrowed to `tol` (or max_iterations); the result is the end of the final bracket on the
