@@ -28,7 +28,8 @@
 //     no timing: runs the fast run of each case (or of the one named) and its floor N times,
 //     in profile_simulate() and profile_floor(), for instruction counts on a busy machine:
 //     valgrind --tool=callgrind --toggle-collect='*profile_simulate*' kernel_bench
-//     --profile-runs 100 --profile-case Impact (the counts over N are one run's).
+//     --profile-runs 100 --profile-case Impact (the counts over N are one run's;
+//     scripts/callgrind_split.py OUT N splits them by part).
 // The report mode adds --benchmark_repetitions=15 and --benchmark_report_aggregates_only
 // unless given, and takes the medians.
 #include <benchmark/benchmark.h>
