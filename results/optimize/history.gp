@@ -9,7 +9,7 @@ set lmargin 12
 set rmargin at screen 0.72
 set logscale x
 set offsets 0, 0, graph 0.05, 0
-set xrange [1:4040]
+set xrange [1:3947]
 set xlabel 'evaluation [-] (log)'
 set ylabel 'objective [-]'
 set title 'feasible evaluations (points) and the best feasible design so far (line)'

@@ -16,7 +16,7 @@ set xlabel 'initial.pressure [kPa]'
 set ylabel 'device.valve_area [mm^2]'
 set cblabel 'peak_deceleration [g]'
 # One colour scale for every slice of the sweep (the speeds compared).
-set cbrange [14.07951310724345:53.77845099941945]
+set cbrange [14.07951310724345:53.778450999419455]
 set key outside bottom center horizontal
 # viridis (perceptually uniform, readable in grey): the black lines stay visible.
 set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')

@@ -51,20 +51,20 @@ set object 36 rect from 3.7, graph 0 to 4.2, graph 1 fc rgb '#ffd0d0' fs solid 0
 set object 37 rect from 5.3, graph 0 to 5.82, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 38 rect from 383.82, graph 0 to 396.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 39 rect from 342.24, graph 0 to 344.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 40 rect from 327.94, graph 0 to 331.22, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 40 rect from 327.94, graph 0 to 331.24, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 41 rect from 313.04, graph 0 to 316.64, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 42 rect from 356.5, graph 0 to 358.54, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 43 rect from 297.06, graph 0 to 300.92, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 43 rect from 297.04, graph 0 to 300.92, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 44 rect from 370.54, graph 0 to 372.56, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 45 rect from 279.76, graph 0 to 283.5, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 46 rect from 260.56, graph 0 to 263.96, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 47 rect from 138.94, graph 0 to 183.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 48 rect from 286.56, graph 0 to 295.08, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 49 rect from 303.34, graph 0 to 311.4, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 50 rect from 267.9, graph 0 to 276.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 48 rect from 286.56, graph 0 to 295.1, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 49 rect from 303.34, graph 0 to 311.42, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 50 rect from 267.92, graph 0 to 276.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 51 rect from 318.78, graph 0 to 326.34, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 52 rect from 196.98, graph 0 to 209.96, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 53 rect from 0.42, graph 0 to 59.78, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 53 rect from 0.42, graph 0 to 59.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 54 rect from 246.56, graph 0 to 256.16, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 55 rect from 333.2, graph 0 to 340.44, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 56 rect from 346.96, graph 0 to 354.2, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -86,12 +86,12 @@ set object 71 rect from 241.18, graph 0 to 246.48, graph 1 fc rgb '#c0d0ff' fs s
 set object 72 rect from 264, graph 0 to 267.84, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 73 rect from 396.76, graph 0 to 400, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 74 rect from 210, graph 0 to 211.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 75 rect from 119.32, graph 0 to 138.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 75 rect from 119.32, graph 0 to 138.78, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 76 rect from 283.54, graph 0 to 286.5, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 77 rect from 359.34, graph 0 to 360.9, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 78 rect from 256.22, graph 0 to 260.54, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 79 rect from 373.32, graph 0 to 374.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 80 rect from 368.12, graph 0 to 370.5, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 80 rect from 368.14, graph 0 to 370.5, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 81 rect from 331.28, graph 0 to 333.14, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 82 rect from 316.68, graph 0 to 318.72, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 83 rect from 345.26, graph 0 to 346.9, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -101,8 +101,8 @@ set object 86 rect from 276.88, graph 0 to 279.72, graph 1 fc rgb '#c0d0ff' fs s
 set object 87 rect from 381.64, graph 0 to 383.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 88 rect from 295.16, graph 0 to 297.02, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 89 rect from 84.94, graph 0 to 85.28, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 90 rect from 340.48, graph 0 to 341.4, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 91 rect from 341.46, graph 0 to 341.96, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 90 rect from 341.46, graph 0 to 341.96, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 91 rect from 340.5, graph 0 to 341.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 92 rect from 311.48, graph 0 to 313, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 93 rect from 326.44, graph 0 to 327.28, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 94 rect from 211.98, graph 0 to 212.48, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -146,11 +146,11 @@ set object 31 rect from 43.78, graph 0 to 44.68, graph 1 fc rgb '#ffd0d0' fs sol
 set object 32 rect from 42.88, graph 0 to 43.46, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 33 rect from 40.14, graph 0 to 40.52, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 34 rect from 27.72, graph 0 to 28.02, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 35 rect from 287.22, graph 0 to 289.44, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 35 rect from 287.24, graph 0 to 289.44, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 36 rect from 304.04, graph 0 to 306.08, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 37 rect from 363.14, graph 0 to 375.16, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 38 rect from 0.48, graph 0 to 66.12, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 39 rect from 268.52, graph 0 to 271.06, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 39 rect from 268.52, graph 0 to 271.08, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 40 rect from 349.22, graph 0 to 351.64, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 41 rect from 319.36, graph 0 to 321.3, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 42 rect from 351.78, graph 0 to 361.34, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -158,7 +158,7 @@ set object 43 rect from 333.72, graph 0 to 335.5, graph 1 fc rgb '#c0d0ff' fs so
 set object 44 rect from 246.92, graph 0 to 249.98, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 45 rect from 347.42, graph 0 to 349.18, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 46 rect from 377.02, graph 0 to 378.88, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 47 rect from 339.86, graph 0 to 347.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 47 rect from 339.84, graph 0 to 347.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 48 rect from 375.18, graph 0 to 377, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 49 rect from 325.88, graph 0 to 333.68, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 50 rect from 361.4, graph 0 to 363.1, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -168,7 +168,7 @@ set object 53 rect from 189.82, graph 0 to 219.06, graph 1 fc rgb '#c0d0ff' fs s
 set object 54 rect from 277.02, graph 0 to 287.16, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 55 rect from 311.08, graph 0 to 319.32, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 56 rect from 379.22, graph 0 to 385.38, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 57 rect from 98.82, graph 0 to 130.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 57 rect from 98.82, graph 0 to 130.76, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 58 rect from 256.64, graph 0 to 268.48, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 59 rect from 294.88, graph 0 to 304, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 60 rect from 219.16, graph 0 to 224.36, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -178,12 +178,12 @@ set object 63 rect from 385.5, graph 0 to 400, graph 1 fc rgb '#c0d0ff' fs solid
 set object 64 rect from 289.46, graph 0 to 290.62, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 65 rect from 250.02, graph 0 to 251.24, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 66 rect from 291.04, graph 0 to 292.64, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 67 rect from 251.44, graph 0 to 254.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 67 rect from 251.44, graph 0 to 254.76, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 68 rect from 271.12, graph 0 to 272.14, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 69 rect from 307.9, graph 0 to 309.24, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 70 rect from 272.48, graph 0 to 274.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 71 rect from 323.3, graph 0 to 324.44, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 72 rect from 66.16, graph 0 to 73.32, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 72 rect from 66.16, graph 0 to 73.34, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 73 rect from 178.28, graph 0 to 189.78, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 74 rect from 307.44, graph 0 to 307.88, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 75 rect from 322.82, graph 0 to 323.28, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -196,11 +196,11 @@ set object 81 rect from 80.28, graph 0 to 86.76, graph 1 fc rgb '#c0d0ff' fs sol
 set object 82 rect from 147.68, graph 0 to 166.84, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 83 rect from 272.16, graph 0 to 272.44, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 84 rect from 378.9, graph 0 to 379.18, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 85 rect from 309.3, graph 0 to 310.98, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 86 rect from 292.72, graph 0 to 294.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 87 rect from 87.42, graph 0 to 97.04, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 85 rect from 309.3, graph 0 to 310.96, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 86 rect from 87.42, graph 0 to 97.04, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 87 rect from 292.72, graph 0 to 294.8, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 88 rect from 274.82, graph 0 to 276.82, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 89 rect from 74.2, graph 0 to 79.82, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 89 rect from 74.2, graph 0 to 79.86, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 90 rect from 324.5, graph 0 to 325.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 91 rect from 255.04, graph 0 to 256.58, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 92 rect from 130.84, graph 0 to 131.34, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
@@ -208,7 +208,7 @@ set object 93 rect from 131.38, graph 0 to 131.66, graph 1 fc rgb '#c0d0ff' fs s
 set object 94 rect from 339, graph 0 to 339.72, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 95 rect from 142.56, graph 0 to 144.74, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set object 96 rect from 145.36, graph 0 to 147.06, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 97 rect from 141.48, graph 0 to 142.1, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 97 rect from 141.48, graph 0 to 142.12, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/FrictionIDMovesWithBiasCurr_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

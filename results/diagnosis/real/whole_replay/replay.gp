@@ -10,9 +10,9 @@ unset xlabel
 set xrange [0:400]
 set multiplot layout 4,1 title 'FrictionIDMovesWithBiasCurr.csv replayed on results/diagnosis/real/whole/calibrated.toml'
 set ylabel 'p_C [kPa]'
-plot 'traces/p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 3.676 kPa)', 'traces/p_C.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
+plot 'traces/p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 3.677 kPa)', 'traces/p_C.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set ylabel 'p_D [kPa]'
-plot 'traces/p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 2.261 kPa)', 'traces/p_D.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
+plot 'traces/p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'model (RMSE 2.26 kPa)', 'traces/p_D.csv' using 1:($2*0.001) every 34 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 unset xlabel
 set ylabel 'z [mm]'
 plot 'traces/replay_drive.csv' using 1:($2*1e3) with lines lw 1.2 lc rgb '#333333' title 'z of the drive (recorded)'

@@ -12,8 +12,8 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.62, graph 0 to 0.886, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.989, graph 0 to 1.0050000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.62, graph 0 to 0.888, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.987, graph 0 to 1.0050000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 3 rect from 1.086, graph 0 to 1.105, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 4 rect from 0.989, graph 0 to 1.0050000000000001, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual F [N]'
@@ -36,13 +36,13 @@ plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d
 unset object
 set ylabel 'T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.19, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.15, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.32, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.31, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 0, graph 0 to 0.28, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'

@@ -12,11 +12,10 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.562, graph 0 to 0.935, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.115, graph 0 to 0.339, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 3 rect from 1.09, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 4 rect from 1.056, graph 0 to 1.071, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 5 rect from 0.972, graph 0 to 1.018, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.561, graph 0 to 0.9440000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.114, graph 0 to 0.34800000000000003, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 1.056, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.972, graph 0 to 1.037, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
@@ -29,13 +28,13 @@ unset object
 set ylabel 'p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.278, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.075, graph 0 to 0.252, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.075, graph 0 to 0.254, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.09, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.08, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

@@ -13,7 +13,7 @@ unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.577, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.019, graph 0 to 0.5720000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.019, graph 0 to 0.5730000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
@@ -28,7 +28,7 @@ unset object
 set ylabel 'p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.252, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.017, graph 0 to 0.242, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.015, graph 0 to 0.242, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

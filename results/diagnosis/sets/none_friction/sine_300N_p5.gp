@@ -12,12 +12,10 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.505, graph 0 to 0.774, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0, graph 0 to 0.163, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 3 rect from 0.864, graph 0 to 1.004, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 4 rect from 0.352, graph 0 to 0.492, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 5 rect from 0.189, graph 0 to 0.325, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 6 rect from 0.805, graph 0 to 0.846, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.505, graph 0 to 0.784, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0, graph 0 to 0.327, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.803, graph 0 to 1.004, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.35000000000000003, graph 0 to 0.493, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

@@ -12,12 +12,13 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.649, graph 0 to 0.9530000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 1.077, graph 0 to 1.094, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 3 rect from 0.496, graph 0 to 0.511, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 4 rect from 0.445, graph 0 to 0.47900000000000004, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 5 rect from 0.554, graph 0 to 0.5730000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 6 rect from 0, graph 0 to 0.028, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.644, graph 0 to 0.9540000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 1.077, graph 0 to 1.111, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.445, graph 0 to 0.511, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.553, graph 0 to 0.5730000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 5 rect from 0, graph 0 to 0.029, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 6 rect from 0.315, graph 0 to 0.362, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 7 rect from 0.05, graph 0 to 0.076, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
@@ -25,26 +26,26 @@ set ylabel 'p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_C.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.7000000000000001, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set object 2 rect from 0.352, graph 0 to 0.684, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 3 rect from 0.272, graph 0 to 0.335, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.272, graph 0 to 0.336, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.369, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.368, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.19, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.16, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.32, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0, graph 0 to 0.27, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.31, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0, graph 0 to 0.28, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

@@ -12,33 +12,34 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.548, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.547, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_C.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.378, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.324, graph 0 to 0.34700000000000003, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.233, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.029, graph 0 to 0.137, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.23, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.024, graph 0 to 0.138, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_C.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_C.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.19, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.12, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_C [K]'
 plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_C.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.33, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0.13, graph 0 to 0.27, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.31, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.1, graph 0 to 0.28, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object

@@ -12,28 +12,30 @@ set multiplot layout 6,2 title 'sine_300N_p5.csv: model lines under the measured
 unset object
 set ylabel 'F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_F.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_F.csv' using 1:($2*1) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.966, graph 0 to 1.002, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0, graph 0 to 0.033, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 3 rect from 0.47000000000000003, graph 0 to 0.498, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 4 rect from 0.502, graph 0 to 0.531, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 5 rect from 0.615, graph 0 to 0.877, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 6 rect from 1.115, graph 0 to 1.129, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 7 rect from 0.968, graph 0 to 1.002, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 8 rect from 0, graph 0 to 0.034, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 9 rect from 0.47000000000000003, graph 0 to 0.498, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
-set object 10 rect from 0.502, graph 0 to 0.532, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 1 rect from 0.965, graph 0 to 1.002, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0, graph 0 to 0.034, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 3 rect from 0.47000000000000003, graph 0 to 0.499, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 4 rect from 0.502, graph 0 to 0.532, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 5 rect from 0.611, graph 0 to 0.879, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 6 rect from 1.115, graph 0 to 1.1300000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 7 rect from 0.167, graph 0 to 0.182, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 8 rect from 0.966, graph 0 to 1.002, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 9 rect from 0, graph 0 to 0.034, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 10 rect from 0.47000000000000003, graph 0 to 0.499, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
+set object 11 rect from 0.501, graph 0 to 0.532, graph 1 fc rgb '#c0d0ff' fs solid 0.6 noborder behind
 set ylabel 'residual F [N]'
 plot 'traces/sine_300N_p5_F.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_F.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_C.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_C.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
 set object 1 rect from 0.306, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0.258, graph 0 to 0.28, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_C [kPa]'
 plot 'traces/sine_300N_p5_p_C.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_C.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
 set ylabel 'p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($3*0.001) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_p_D.csv' using 1:($5*0.001) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_p_D.csv' using 1:($2*0.001) every 2 with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.352, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.34800000000000003, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual p_D [kPa]'
 plot 'traces/sine_300N_p5_p_D.csv' using 1:($6*0.001) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_p_D.csv' using 1:($7*0.001) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
@@ -45,8 +47,8 @@ plot 'traces/sine_300N_p5_T_C.csv' using 1:($6*1) with lines lw 1 lc rgb '#d6272
 unset object
 set ylabel 'T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($3*1) with lines lw 1.5 lc rgb '#d62728' title 'baseline (nominal)', 'traces/sine_300N_p5_T_D.csv' using 1:($5*1) with lines lw 1.5 lc rgb '#1f77b4' title 'final model', 'traces/sine_300N_p5_T_D.csv' using 1:($2*1) with points pt 7 ps 0.2 lc rgb '#000000' title 'measured'
-set object 1 rect from 0.32, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
-set object 2 rect from 0, graph 0 to 0.27, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 1 rect from 0.31, graph 0 to 1.1500000000000001, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
+set object 2 rect from 0, graph 0 to 0.28, graph 1 fc rgb '#ffd0d0' fs solid 0.5 noborder behind
 set ylabel 'residual T_D [K]'
 plot 'traces/sine_300N_p5_T_D.csv' using 1:($6*1) with lines lw 1 lc rgb '#d62728' title 'baseline (windows: red)', 'traces/sine_300N_p5_T_D.csv' using 1:($7*1) with lines lw 1 lc rgb '#1f77b4' title 'final (windows left: blue)'
 unset object
