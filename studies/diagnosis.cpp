@@ -351,18 +351,23 @@ void set_value(const Param& p, double v, Config* c) {
   p.spec->set(c, p.over ? p.over->get(*c) + v : v);
 }
 
-// The fit point x on the model: every parameter without an `over` first, so that one fitted
-// over a parameter of the same fit (friction, recalibrated jointly) is set over its new value.
+// Calls f(i) for the parameters in the order they are set on a model: every parameter without
+// an `over` first, so that one fitted over a parameter of the same fit (friction, recalibrated
+// jointly) is set over its new value.
+template <class F>
+void in_setting_order(const std::vector<Param>& params, F&& f) {
+  for (const bool second : {false, true})
+    for (size_t i = 0; i < params.size(); ++i)
+      if ((params[i].over != nullptr) == second) f(i);
+}
+
+// The fit point x on the model (in_setting_order).
 void apply(const std::vector<Param>& params, const Eigen::VectorXd& x, ModelPoint* m) {
-  for (const bool second : {false, true}) {
-    for (size_t i = 0; i < params.size(); ++i) {
-      const Param& p = params[i];
-      if ((p.over != nullptr) != second) continue;
-      for (size_t k = 0; k < m->recordings.size(); ++k)
-        if (p.acts_on(static_cast<int>(k)))
-          set_value(p, x[static_cast<long>(i)], &m->recordings[k]);
-    }
-  }
+  in_setting_order(params, [&](size_t i) {
+    for (size_t k = 0; k < m->recordings.size(); ++k)
+      if (params[i].acts_on(static_cast<int>(k)))
+        set_value(params[i], x[static_cast<long>(i)], &m->recordings[k]);
+  });
 }
 
 // The model's value of parameter i at fit point x (its fit variable, or for one fitted over
@@ -1355,14 +1360,10 @@ void set_calibrated_model(const Problem& pb, const Config& nominal, const Fit& f
   c.acquisition.clear();
   c.note.clear();
   c.warnings.clear();
-  // (a parameter fitted over another after the others, as apply does)
-  for (const bool second : {false, true}) {
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Param& p = f.params[i];
-      if (p.recording < 0 && p.group.empty() && (p.over != nullptr) == second)
-        set_value(p, f.x[static_cast<long>(i)], &c);
-    }
-  }
+  in_setting_order(f.params, [&](size_t i) {
+    const Param& p = f.params[i];
+    if (p.recording < 0 && p.group.empty()) set_value(p, f.x[static_cast<long>(i)], &c);
+  });
   rep->calibrated_model = c;
   rep->calibrated_from = pb.prepared().front().file;
   rep->single_acquisition = pb.acquisitions().size() == 1;
@@ -1673,7 +1674,6 @@ class Diagnoser {
     for (const Prepared& p : pb_.prepared()) {
       rep_.recordings.push_back(p.file);
       for (const ChannelData& c : p.channels) rep_.noise[p.file][c.name] = c.noise;
-      rep_.timing_noise[p.file] = p.timing_noise;
     }
     rep_.baseline_rmse = rmse_of(pb_, base_ev_, &rep_.baseline_chi2);
     // 3. Mismatch windows of the baseline.
@@ -2195,14 +2195,12 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
   }
   out.recording = pb.prepared().front().file;
   ModelPoint m = nominal;
-  {
-    // The noise as the diagnosis estimates it: on the channel and on the model's residual
-    // (Problem::refine_noise), with the timing noise of the model as given (refine_timing);
-    // the fit below weighs the samples by them.
-    const std::vector<Evaluation> given = evaluate_all(pb, m, 1);
-    pb.refine_noise(given);
-    pb.refine_timing(given);
-  }
+  // The noise as the diagnosis estimates it: on the channel and on the model's residual
+  // (Problem::refine_noise), with the timing noise of the model as given (refine_timing);
+  // the fit below weighs the samples by them.
+  std::vector<Evaluation> plain = evaluate_all(pb, m, 1);  // without timing noise
+  pb.refine_noise(plain);
+  pb.refine_timing(plain);
   for (const ChannelData& c : pb.prepared().front().channels) out.noise[c.name] = c.noise;
   if (!params.empty()) {
     Eigen::VectorXd x0(static_cast<long>(params.size()));
@@ -2216,12 +2214,15 @@ ReplayResult replay_recording(const Config& model, const Recording& recording,
     }
     apply(params, f.x, &m);
     out.fitted = named_values(params, f.x, nominal);
+    // The timing noise on the fitted model's residual, as the diagnosis's final model has it
+    // (without a fit, the model as given: the estimate above).
+    pb.clear_timing();
+    plain = evaluate_all(pb, m, 1);
+    pb.refine_timing(plain);
   }
-  // The timing noise on this model's residual, as the diagnosis's final model has it.
-  pb.clear_timing();
-  pb.refine_timing(evaluate_all(pb, m, 1));
   out.timing_noise = pb.prepared().front().timing_noise;
-  const std::vector<Evaluation> evs = evaluate_all(pb, m, 1);
+  const std::vector<Evaluation> evs =
+      out.timing_noise > 0.0 ? evaluate_all(pb, m, 1) : std::move(plain);
   if (!evs[0].ok) {
     out.failure = "the replay's simulation failed: " + evs[0].failure;
     return out;
