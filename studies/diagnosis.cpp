@@ -1503,10 +1503,10 @@ std::string build_verdict(const DiagnosisReport& rep, const DiagnosisOptions& op
     }
     // (Windows below unexplained_size may remain; they are listed in the report.)
     return fmt::format(
-        "No missing effect: the baseline with its nominal parameters recalibrated ({}) explains "
-        "the recordings within their noise (chi2/N = {:.3f}, no structured mismatch above {} "
-        "noise sigmas left){}.",
-        cal, rep.final_chi2 / N, opt.windows.unexplained_size, unvalidated);
+        "No missing effect: the baseline with its nominal parameters recalibrated ({}) leaves "
+        "no structured mismatch above {} noise sigmas in the recordings (chi2/N = {:.3f} at the "
+        "noise estimated from them){}.",
+        cal, opt.windows.unexplained_size, rep.final_chi2 / N, unvalidated);
   }
   std::string what, confounds;
   int checked = 0;
