@@ -77,7 +77,11 @@ namespace paa {
 // |residual|. A smooth signal contributes its third-derivative bias only; real fast content
 // (relay switching, kinks) inflates it: on the proof recordings F and p come out 0-25 % and
 // the 100 Hz temperatures 10-70 % above the true noise, on a 50 Hz relay stand 8-14x (which is
-// why diagnose() takes it on a model's residual too, step 2 above). Needs >= 5 samples (else 0).
+// why diagnose() takes it on a model's residual too, step 2 above). On coloured noise it reads
+// the fast part only: sigma sqrt(g(rho)) for AR(1) noise of lag-1 coefficient rho (0.76 sigma at
+// rho 0.3, 0.39 at 0.76), so a model at the noise level has chi^2/N = 1 / g(rho), not 1 (most of
+// the 2-4 of fdr.md's no-effect sets; test EstimateNoise.ReadsTheFastPartOfColouredNoise). Needs >=
+// 5 samples (else 0).
 double estimate_noise(const std::vector<double>& t, const std::vector<double>& x);
 
 // Local least-squares quadratic smoothing (Savitzky-Golay on uneven times) over `points`

@@ -77,6 +77,28 @@ TEST(SmoothedNoiseSd, RecoversTheSpreadOfTheMeanOfColouredNoiseBesideASlowMismat
   }
 }
 
+// estimate_noise on AR(1) noise (issue 11, the 50 Hz no-effect sets' chi^2/N of 2-4): the
+// 5-point local quadratic's residual r = (3, -12, 18, -12, 3) / 35 is a high-pass filter, so on
+// noise of lag-1 coefficient rho it reads sigma sqrt(g(rho)), g = r' R(rho) r / (1 - h) =
+// 1 - 1.6 rho + 0.8 rho^2 - (8/35) rho^3 + (1/35) rho^4 (h = 17/35): the fast part of the noise,
+// not its marginal sigma. A model at the noise level then has chi^2/N = 1 / g(rho) instead of 1
+// (1.7 at rho 0.3, 6.4 at 0.76, the range of results/diagnosis/fdr.md), whatever the row rate.
+// Measured on the false-discovery sets with the truth device replayed (scratch, issue 11 C):
+// AR(1) off, the sets' final chi^2/N fell from 0.9-2.8 to 0.6-0.9; the marginal sigma could
+// not be told from ~52 rows a channel at 50 Hz (a lag-difference estimate scatters by 30-60 %
+// there). 3 % on 20000 samples: the MAD's sampling error is about 1 %.
+TEST(EstimateNoise, ReadsTheFastPartOfColouredNoise) {
+  std::mt19937_64 rng(29);
+  for (double rho : {0.0, 0.3, 0.76}) {
+    std::vector<double> t(20000);
+    for (size_t i = 0; i < t.size(); ++i) t[i] = 20e-3 * static_cast<double>(i);
+    const std::vector<double> e = ar1_noise(rng, 20000, rho, 2.0);
+    const double g = 1.0 - 1.6 * rho + 0.8 * rho * rho - 8.0 / 35.0 * rho * rho * rho +
+                     1.0 / 35.0 * rho * rho * rho * rho;
+    EXPECT_NEAR(estimate_noise(t, e) / (2.0 * std::sqrt(g)), 1.0, 0.03) << "rho " << rho;
+  }
+}
+
 TEST(FindWindows, ColouredNoiseAloneIsNotDecisiveOnceItsColourIsCountedAndABiasStillIs) {
   std::mt19937_64 rng(13);
   const double sigma = 2.0;
@@ -325,6 +347,54 @@ TEST(Diagnose, ReadsTheSampleTimeJitterOfAFiftyHertzStand) {
     }
     EXPECT_LT(chi2_per_sample, 1.3) << "jitter " << jitter;
   }
+}
+
+// Issue 11: at 50 Hz the model is not what keeps the no-effect sets above chi^2/N 1. The truth
+// device (alpha and friction mis-set against the toml, Coulomb smoothed at 40 mm/s, the truth
+// by CVODE at 1e-12) replayed with the diagnosis's model and measurement chain (fast path at
+// 1e-9, the recorded z through its natural spline, the recorded valve command) on noiseless
+// 50 Hz recordings of the three tests reproduces every channel within a hundredth of the
+// false-discovery study's sigmas (F 3 N, p 2 kPa, T 0.3 K); measured 2.4e-5 N, 0.026 Pa,
+// 5e-6 K at most. The 11-row drive smoothing the diagnosis had at 50 Hz (0.2 s, rounding the
+// reversals by 2 mm) leaves 36-44 N and 15-47 kPa on the triangles: the test tells a drive
+// reconstruction that rounds the motion.
+TEST(Replay, TheTruthReplayedOnAFiftyHertzDriveIsTheTruth) {
+  const Device nominal = default_config().device;
+  Device truth = nominal;
+  truth.heat_transfer_coefficient = 24.0;
+  truth.friction = 1.3 * nominal.friction;
+  ModelOptions truth_options;
+  truth_options.friction_smoothing_speed = 0.04;
+  SyntheticNoise noise;
+  noise.row_period = 20e-3;
+  noise.temperature_every = 1;
+  noise.z = noise.F = noise.p = noise.T = 0.0;
+  noise.truth_on_cvode = true;
+  std::mt19937_64 rng(3);
+  DiagnosisOptions opt;
+  opt.friction_smoothing_speed = truth_options.friction_smoothing_speed;
+  DiagnosisOptions rounded = opt;
+  rounded.drive_smoothing_span = 0.2;
+  const std::map<std::string, double> sigma = {
+      {"F", 3.0}, {"p_C", 2e3}, {"p_D", 2e3}, {"T_C", 0.3}, {"T_D", 0.3}};
+  double worst_rounded = 0.0;
+  for (const SyntheticTest& st : three_test_program()) {
+    const Recording rec =
+        synthesize_recording(st, nominal, truth, EffectValues{}, truth_options, noise, rng);
+    Config model = rec.config;
+    model.device = truth;
+    const ReplayResult r = replay_recording(model, rec, opt);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const ReplayResult rr = replay_recording(model, rec, rounded);
+    ASSERT_TRUE(rr.ok) << rr.failure;
+    for (const auto& [ch, sd] : sigma) {
+      std::printf("50 Hz truth replayed, %s %s: RMSE %.3g (drive smoothed over 0.2 s: %.3g)\n",
+                  st.name.c_str(), ch.c_str(), r.rmse.at(ch), rr.rmse.at(ch));
+      EXPECT_LT(r.rmse.at(ch), 0.01 * sd) << st.name << " " << ch;
+      worst_rounded = std::max(worst_rounded, rr.rmse.at(ch) / sd);
+    }
+  }
+  EXPECT_GT(worst_rounded, 0.5);
 }
 
 TEST(Diagnose, FindsTwoEffectsAtOnce) {
