@@ -188,13 +188,17 @@ inline constexpr EffectSpec kEffects[] = {
      "device.friction viscous_friction",
      "a slow and a fast stroke (the Stribeck excess acts only below v_st, Coulomb friction is the "
      "same at every speed, viscous friction grows with it)",
-     "its proof set is not diagnosed: the fit of its excess over the Coulomb level (held at or "
-     "above 0, F_s >= f_f) ends at 0, because the drive's speed (a spline through the recorded "
-     "z) is noise at standstill, which the breakaway law turns into force the recordings do not "
-     "show (on that set the truth itself fits the recorded z worse than Coulomb friction alone), "
-     "and the reversals' force windows stay unexplained; a smoothing spline of z at its noise "
-     "level (tried: discrepancy principle) lowers that error but rounds the tests' accelerating "
-     "starts and blends, and the proof then diagnoses 2 of its 14 sets (13 without it)"},
+     "its proof set is not diagnosed: the drive's speed (a spline through the recorded z) is "
+     "noise at standstill, which the breakaway law turns into force the recordings do not show "
+     "(on that set the truth itself fits the recorded z worse than Coulomb friction alone). Two "
+     "remedies were tried and not kept (figures in the notes of the stops that tried them): a "
+     "friction speed with that noise shrunk by its significance (the local slope, two standard "
+     "errors) makes the effect's fit significant in the BIC, all of it on the sine test, but the "
+     "held-out check rejects it (a held-out triangle gets worse: on the dwells the remaining "
+     "speed noise still becomes breakaway force), and it adds false names to the "
+     "false-discovery study (viscous_friction where the stand's friction is smoother than the "
+     "model's); a smoothing spline of the whole drive rounds the tests' starts and blends and "
+     "breaks most of the other proof sets"},
     {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the cylinder walls warm up with the gas",
      "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "
