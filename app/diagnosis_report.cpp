@@ -270,7 +270,8 @@ std::string calibrated_toml(const DiagnosisReport& r) {
       "drive;\n# add a [test] table for your test), as the device tables of a `paa optimize` "
       "problem\n# file or a `paa sweep` study, and by `paa replay FILE R.csv`, which drives it "
       "with a\n# recording's z(t) and valve column and reports the residual per channel.\n#\n",
-      r.calibrated_from, fmt::join(r.recordings, ", "), r.verdict);
+      one_line(r.calibrated_from), one_line(fmt::format("{}", fmt::join(r.recordings, ", "))),
+      one_line(r.verdict));
   // The measurement chain is not the device (RECORDINGS.md): its values belong to a recording.
   bool any_acquisition = false;
   for (const FittedEffect& e : r.effects) {
@@ -282,7 +283,7 @@ std::string calibrated_toml(const DiagnosisReport& r) {
           "# [effects.{}] describes the measurement chain, not the device: it is the acquisition "
           "of\n# {} (one acquisition). A recording made with another logger or sensor needs its "
           "own:\n# `paa replay FILE R.csv --fit-acquisition` fits it on that recording.\n",
-          e.id, fmt::join(r.recordings, ", "));
+          e.id, one_line(fmt::format("{}", fmt::join(r.recordings, ", "))));
       continue;
     }
     s += fmt::format(
@@ -291,7 +292,7 @@ std::string calibrated_toml(const DiagnosisReport& r) {
         "table):\n",
         e.id);
     for (const auto& [rec, values] : e.per_recording) {
-      s += "#   " + rec + ":";
+      s += "#   " + one_line(rec) + ":";
       for (const auto& [name, v] : values) s += fmt::format(" {} = {:.6g}", name, v);
       s += "\n";
     }
@@ -306,7 +307,7 @@ std::string calibrated_toml(const DiagnosisReport& r) {
       "# Modelling choices of the diagnosis that are not config keys: Coulomb friction smoothed "
       "as\n# f tanh(zdot / v_s) and the recorded z smoothed before it drives the model "
       "(DiagnosisOptions).\n\n",
-      r.calibrated_from,
+      one_line(r.calibrated_from),
       fitted_initial.empty()
           ? std::string()
           : "; the initial temperatures the diagnosis fitted per recording\n# (no temperature "

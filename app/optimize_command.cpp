@@ -21,6 +21,7 @@
 #include "app/output_folder.h"
 #include "app/terminal_context.h"
 #include "core/distributed.h"
+#include "core/text.h"
 #include "optim/design_problem.h"
 #include "optim/nlopt_driver.h"
 #include "studies/optimize.h"
@@ -48,9 +49,9 @@ void write_problem_file(const OptimizeArgs& a, const DesignProblem& problem) {
   write_file_atomic(a.write_problem,
                     "# Design problem of `paa optimize` (optim/design_problem.h), written by\n"
                     "# `paa optimize" +
-                        (a.problem_path.empty() ? std::string() : " " + a.problem_path) +
-                        " --write-problem " + a.write_problem + "`. SI units.\n" +
-                        design_problem_toml(problem));
+                        one_line((a.problem_path.empty() ? std::string() : " " + a.problem_path) +
+                                 " --write-problem " + a.write_problem) +
+                        "`. SI units.\n" + design_problem_toml(problem));
   std::fprintf(stderr, "paa optimize: wrote %s\n", a.write_problem.c_str());
 }
 

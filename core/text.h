@@ -69,4 +69,11 @@ std::vector<double> parse_start_stop_count(const std::string& text, const std::s
 // after it are plain names. Empty input gives "_".
 std::string safe_file_stem(const std::string& name);
 
+// A name that came from data (a file or folder name, a recording's stem) made safe to stand in
+// one line of a comment: every control character (bytes below 0x20 and 0x7f) is written as a
+// C-style escape (a newline becomes backslash-n, a tab backslash-t, ESC backslash-x1b), so that
+// a newline in a name cannot end a TOML comment and start a key. Other bytes (UTF-8 included)
+// are kept.
+std::string one_line(std::string_view name);
+
 }  // namespace paa

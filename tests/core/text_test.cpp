@@ -52,5 +52,15 @@ TEST(TableNumber, ANonFiniteValueIsAProgrammersError) {
   EXPECT_THROW(table_number(std::numeric_limits<double>::infinity()), ProgrammerError);
 }
 
+// A name with control characters stays on one line (a TOML comment it is written into cannot
+// be ended by it); every other byte is kept.
+TEST(OneLine, ControlCharactersBecomeEscapesAndTheRestIsKept) {
+  EXPECT_EQ(one_line("a';touch X;'b $(y) `z` & | \" \xc3\xa9"),
+            "a';touch X;'b $(y) `z` & | \" \xc3\xa9");
+  EXPECT_EQ(one_line("a\nb\rc\td\x1b\x7f"), "a\\nb\\rc\\td\\x1b\\x7f");
+  EXPECT_EQ(one_line("line\n[device]\nbore = 1").find('\n'), std::string::npos);
+  EXPECT_EQ(one_line(""), "");
+}
+
 }  // namespace
 }  // namespace paa

@@ -36,9 +36,11 @@ namespace {
 // Inputs
 // ---------------------------------------------------------------------------------------------
 
-// Names that a shell would act on: quotes, $(), backquotes, ; & |, spaces and a newline.
+// Names that a shell would act on: quotes, $(), backquotes, ; & |, spaces and a newline, each
+// in the output folder's name and in the names of the files read (configs, studies, problems,
+// recording folders and recordings).
 const std::string kHostile = "o'; touch INJECTED; echo '$(touch X)`touch Y` & | \" \nz";
-const std::string kHostileStem = "a';touch PWNED;'b $(touch Q)";
+const std::string kHostileStem = "a';touch PWNED;'b $(touch Q)`touch R` & | \" \nc";
 const std::string kPipeStem = "|touch PIPE";
 
 std::string impact_toml() { return to_toml(default_config()); }
@@ -721,7 +723,7 @@ void long_jobs() {
 // ---- odd names: every plotting command, names a shell would act on, nothing outside `out`.
 
 std::string no_injection(const Sandbox& s, const RunResult&) {
-  for (const char* f : {"INJECTED", "X", "Y", "PWNED", "Q", "PIPE"}) {
+  for (const char* f : {"INJECTED", "X", "Y", "PWNED", "Q", "R", "PIPE"}) {
     for (const auto& e : fs::recursive_directory_iterator(s.root)) {
       if (e.path().filename() == f) return std::string("a command ran: ") + e.path().string();
     }
@@ -736,10 +738,21 @@ std::string has_png(const Sandbox& s, const std::string& out) {
   return "no plot was made in " + out;
 }
 
+// "" when the TOML file `relative` (written by a run under a hostile name) reads back as a
+// config: a name with a newline in one of its comments must not break the file.
+std::string loads_as_config(const Sandbox& s, const std::string& relative) {
+  try {
+    load_config((s.root / relative).string());
+  } catch (const std::exception& e) {
+    return relative + " does not load: " + e.what();
+  }
+  return "";
+}
+
 void odd_names() {
   const char* cls = "odd names";
   auto odd = [&](const std::string& name, std::vector<std::string> args,
-                 std::function<void(const Sandbox&)> setup) {
+                 std::function<void(const Sandbox&)> setup) -> Case& {
     args.insert(args.end(), {"--out", kHostile});
     Case& c = add(cls, name, args, {}, std::move(setup));
     writes(c, kHostile, {0, 3});  // optimize: 3 when no design is feasible
@@ -747,6 +760,7 @@ void odd_names() {
       std::string e = no_injection(s, r);
       return e.empty() ? has_png(s, kHostile) : e;
     };
+    return c;
   };
   odd("simulate: config and folder named like shell commands", {"simulate", kHostileStem + ".toml"},
       file(kHostileStem + ".toml", impact_toml()));
@@ -768,15 +782,51 @@ void odd_names() {
       file(kHostileStem + ".toml", thresholds_study()));
   odd("sensitivity", {"sensitivity", kHostileStem + ".toml", "--threads", "2"},
       file(kHostileStem + ".toml", sensitivity_study()));
-  odd("diagnose: recordings named like shell commands and pipes",
-      {"diagnose", kHostileStem, "--candidates", "seal_leakage", "--no-validation"},
-      [](const Sandbox& s) {
-        for (const std::string& stem : {kHostileStem, kPipeStem}) {
-          s.write(kHostileStem + "/" + stem + ".csv", recording_text().csv);
-          s.write(kHostileStem + "/" + stem + ".toml", recording_text().toml);
-        }
-      });
+  Case& diagnose =
+      odd("diagnose: recordings named like shell commands and pipes",
+          {"diagnose", kHostileStem, "--candidates", "seal_leakage", "--no-validation"},
+          [](const Sandbox& s) {
+            for (const std::string& stem : {kHostileStem, kPipeStem}) {
+              s.write(kHostileStem + "/" + stem + ".csv", recording_text().csv);
+              s.write(kHostileStem + "/" + stem + ".toml", recording_text().toml);
+            }
+          });
+  // calibrated.toml names the recordings in its comments: it must still load.
+  diagnose.check = [](const Sandbox& s, const RunResult& r) {
+    std::string e = no_injection(s, r);
+    if (e.empty()) e = has_png(s, kHostile);
+    return e.empty() ? loads_as_config(s, kHostile + "/calibrated.toml") : e;
+  };
   odd("diagnosis-proof", {"diagnosis-proof", "--effects", "none"}, {});
+  odd("replay: a model and a recording named like shell commands",
+      {"replay", kHostileStem + ".toml", kHostileStem + "/" + kHostileStem + ".csv"},
+      [](const Sandbox& s) {
+        s.write(kHostileStem + ".toml", impact_toml());
+        s.write(kHostileStem + "/" + kHostileStem + ".csv", recording_text().csv);
+        s.write(kHostileStem + "/" + kHostileStem + ".toml", recording_text().toml);
+      });
+  odd("force-ref-scan: a problem named like shell commands",
+      {"force-ref-scan", kHostileStem + ".toml"}, file(kHostileStem + ".toml", problem_toml()));
+  // Not a plotting command, but it writes the names it was given into a comment of a TOML file.
+  Case& problem = add(cls, "optimize --write-problem: a problem file named like shell commands",
+                      {"optimize", kHostileStem + ".toml", "--write-problem",
+                       kHostile + "/" + kHostileStem + ".toml"},
+                      {}, [](const Sandbox& s) {
+                        s.write(kHostileStem + ".toml", problem_toml());
+                        fs::create_directories(s.root / kHostile);
+                      });
+  writes(problem, kHostile);
+  problem.check = [](const Sandbox& s, const RunResult& r) -> std::string {
+    std::string e = no_injection(s, r);
+    if (!e.empty()) return e;
+    const fs::path written = s.root / kHostile / (kHostileStem + ".toml");
+    try {
+      parse_design_problem(read_text(written), written.string(), s.root.string());
+    } catch (const std::exception& x) {
+      return "the written problem does not load: " + std::string(x.what());
+    }
+    return "";
+  };
 }
 
 // ---- the suite's own files, killed and concurrent runs, full disk
