@@ -31,6 +31,7 @@ void register_tradeoffs(CLI::App& app) {
     unsigned threads = 0;
     int robust_rounds = 2;
     bool plots = true;
+    bool force = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -64,6 +65,7 @@ void register_tradeoffs(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")
       ->check(threads_check());
   cmd->add_flag("--no-plots{false}", a->plots, "skip the PNG plots");
+  cmd->add_flag("--force", a->force, "start a study estimated to run longer than 30 min");
   cmd->callback([a]() {
     TradeoffSpec spec;
     spec.problem =
@@ -99,7 +101,8 @@ void register_tradeoffs(CLI::App& app) {
     std::fprintf(stderr, "paa tradeoffs: %s, seed %lu, %zu points\n", spec.problem.source.c_str(),
                  a->seed, spec.deceleration_limits.size() + spec.stroke_limits.size());
     const TradeoffResult r = run_study_command(
-        "tradeoffs", spec, a->out, static_cast<int>(a->threads), [](const TradeoffSpec&) {},
+        "tradeoffs", spec, a->out, static_cast<int>(a->threads),
+        [&](const TradeoffSpec& s) { check_tradeoffs_work(s, a->threads, a->force); },
         run_tradeoffs,
         [&](const TradeoffResult& result, const std::string& dir) {
           write_tradeoffs(result, dir, a->plots, command);

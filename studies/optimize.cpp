@@ -287,31 +287,39 @@ OptimizeSpec read_optimize_text(std::string_view toml_text, const std::string& s
   return spec;
 }
 
-void check_optimize_work(const OptimizeSpec& spec, unsigned threads, bool force,
-                         const std::string& command) {
-  const DesignProblem& problem = spec.problem;
-  const StageSettings stages =
-      optimizer_stage_settings(spec.global, spec.seed, spec.evaluations, spec.adaptive_evaluations);
-  const OptimizerSettings &f = stages.fixed, &d = stages.adaptive;
+OptimizeWork optimize_work(const DesignProblem& problem, const OptimizerSettings& fixed,
+                           const OptimizerSettings& adaptive, bool compare_global) {
+  const OptimizerSettings &f = fixed, &d = adaptive;
   const double speeds = static_cast<double>(problem.speeds.size());
   // Robust (issue 12): the nominal round, the ideal relay's and about 6 working cases in one
   // robust round (assumption), 7 optimisations in all; else 1 (+1 for the ideal relay). The
   // adaptive mode's inner search: ~70 runs per speed.
   const double rounds = problem.uncertainty.empty() ? 2.0 : 8.0;
-  const double runs =
+  OptimizeWork w;
+  w.simulations =
       speeds *
       (static_cast<double>(evaluation_budget(f, ThresholdMode::kFixed)) *
-           (rounds + (spec.compare_global ? 6 : 0)) +  // the comparison: 6 fixed runs
+           (rounds + (compare_global ? 6 : 0)) +  // the comparison: 6 fixed runs
        70.0 * rounds * static_cast<double>(evaluation_budget(d, ThresholdMode::kAdaptive)));
   DesignPoint middle;
   for (int i = 0; i < kNumDesignVariables; ++i)
     middle[i] = 0.5 * (problem.bounds[i].min + problem.bounds[i].max);
   SimulationOptions probe;
   probe.settings.rtol = problem.rtol;
+  w.seconds_per_run =
+      time_one_simulation(design_config(problem, middle, problem.speeds.back()), probe);
+  return w;
+}
+
+void check_optimize_work(const OptimizeSpec& spec, unsigned threads, bool force,
+                         const std::string& command) {
+  const StageSettings stages =
+      optimizer_stage_settings(spec.global, spec.seed, spec.evaluations, spec.adaptive_evaluations);
+  const OptimizeWork w =
+      optimize_work(spec.problem, stages.fixed, stages.adaptive, spec.compare_global);
   const unsigned n_threads = threads == 0 ? std::thread::hardware_concurrency() : threads;
-  check_work(command, runs,
-             time_one_simulation(design_config(problem, middle, problem.speeds.back()), probe),
-             static_cast<int>(std::max(1u, n_threads)), force);
+  check_work(command, w.simulations, w.seconds_per_run, static_cast<int>(std::max(1u, n_threads)),
+             force);
 }
 
 OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context) {

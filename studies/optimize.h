@@ -160,6 +160,16 @@ OptimizeResult run_optimize(const OptimizeSpec& spec, const JobContext& context)
 // problem file's name.
 std::string optimize_log_key(const OptimizeSpec& spec);
 
+// The work of one optimisation of `problem` (both modes, the robust rounds when it has an
+// [uncertainty], the comparison of the global algorithms when asked): the simulations it is
+// expected to run and one timed run at the middle of the bounds (work_estimate.h).
+struct OptimizeWork {
+  double simulations = 0.0;
+  double seconds_per_run = 0.0;  // [s]
+};
+OptimizeWork optimize_work(const DesignProblem& problem, const OptimizerSettings& fixed,
+                           const OptimizerSettings& adaptive, bool compare_global);
+
 // The size before work (studies/work_estimate.h check_work): the stages' evaluations x speeds x
 // one timed run at the middle of the bounds; throws std::invalid_argument naming `command`
 // when the estimate is above 30 min on `threads` (0: every core) and !force.

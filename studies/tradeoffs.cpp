@@ -2,10 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <thread>
+
 #include "core/input_error.h"
 #include "core/text.h"
 #include "core/timer.h"
 #include "optim/robust_design.h"
+#include "studies/optimize.h"
+#include "studies/work_estimate.h"
 
 namespace paa {
 
@@ -104,6 +109,15 @@ std::vector<double> parse_limit_range(const std::string& text, const std::string
     v *= scale;
   }
   return values;
+}
+
+void check_tradeoffs_work(const TradeoffSpec& spec, unsigned threads, bool force) {
+  const OptimizeWork w = optimize_work(spec.problem, spec.fixed, spec.adaptive, false);
+  const double points =
+      static_cast<double>(spec.deceleration_limits.size() + spec.stroke_limits.size());
+  const unsigned n_threads = threads == 0 ? std::thread::hardware_concurrency() : threads;
+  check_work("paa tradeoffs", points * w.simulations, w.seconds_per_run,
+             static_cast<int>(std::max(1u, n_threads)), force);
 }
 
 TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context) {

@@ -92,6 +92,14 @@ struct TradeoffResult {
 
 TradeoffResult run_tradeoffs(const TradeoffSpec& spec, const JobContext& context = {});
 
+// The size before work (studies/work_estimate.h check_work): one optimisation per point
+// (studies/optimize.h optimize_work, without the comparison of the global algorithms, which
+// run_tradeoffs does not run) x the points; throws std::invalid_argument naming "paa tradeoffs"
+// when the estimate is above 30 min on `threads` (0: every core) and !force. Assumed: every
+// point costs what one optimisation of the problem does (an infeasible point costs nothing: an
+// over-estimate when many are).
+void check_tradeoffs_work(const TradeoffSpec& spec, unsigned threads, bool force);
+
 // Its JSON (tradeoffs.json): app/tradeoffs_report.h to_json.
 
 // "10:25:6" -> 6 values from 10 to 25 (COUNT >= 1; COUNT = 1 needs START = STOP), each times

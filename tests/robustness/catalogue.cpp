@@ -493,6 +493,10 @@ void huge_inputs() {
                         "\"initial.pressure\"\nmin = 3e5\nmax = 5e5\npoints = 1000\n";
         return s;
       }()));
+  add(cls, "tradeoffs over 2 x 10000 limits (needs --force)",
+      {"tradeoffs", "--deceleration-limits", "10:25:10000", "--stroke-limits", "60:90:10000",
+       "--out", "o"},
+      {"paa tradeoffs:", "simulations, about", "rerun with --force"});
   add(cls, "sobol_samples = 1e8", {"sensitivity", "h.toml", "--out", "o"},
       {"[sensitivity.global] sobol_samples", "at most 1e8"}, file("h.toml", [] {
         std::string s = sensitivity_study();
