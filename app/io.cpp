@@ -86,15 +86,20 @@ std::string fmt_seconds(double value, const char* unit) {
 }
 }  // namespace
 
-Progress::Progress(std::string label, long total)
-    : label_(std::move(label)), total_(total), tty_(::isatty(2)), start_(now_seconds()) {}
+Progress::Progress(std::string label, long total, double start)
+    : label_(std::move(label)),
+      total_(total),
+      tty_(::isatty(2)),
+      start_(start >= 0.0 ? start : now_seconds()),
+      print_first_(start >= 0.0) {}
 
 void Progress::advance(long count) {
   std::lock_guard<std::mutex> lock(progress_mutex);
   done_ += count;
   const int percent = total_ > 0 ? static_cast<int>(100 * done_ / total_) : 100;
   const int step = tty_ ? 1 : 10;
-  if (percent / step == last_percent_ / step && done_ != total_) return;
+  const bool first = print_first_ && last_percent_ < 0;
+  if (!first && percent / step == last_percent_ / step && done_ != total_) return;
   last_percent_ = percent;
   const double elapsed = now_seconds() - start_;
   std::string left;

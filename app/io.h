@@ -33,7 +33,9 @@ std::string read_file(const std::string& path);
 // items cost what the done ones did on average). Thread-safe.
 class Progress {
  public:
-  Progress(std::string label, long total);
+  // `start`: the time the work began (now_seconds(); negative: now), for a bar made only once
+  // the work has run a while; such a late bar prints its first advance at once.
+  Progress(std::string label, long total, double start = -1.0);
   void advance(long count = 1);
   void finish();
 
@@ -44,6 +46,7 @@ class Progress {
   int last_percent_ = -1;
   bool tty_;
   double start_;
+  bool print_first_ = false;  // a late bar (a start given): its first advance is printed
 };
 
 }  // namespace paa

@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/cli_checks.h"
 #include "app/commands.h"
+#include "app/io.h"
 #include "app/output_folder.h"
 #include "app/plots.h"
 #include "app/report_json.h"
@@ -126,7 +128,23 @@ int run_simulate(const SimulateArgs& args, std::ostream& out) {
   // whole run is staged (app/output_folder.h).
   OutputFolder folder(args.out_dir, "simulate");
 
-  const SimulateRun run = run_simulate_job(setup, args.points);
+  // The progress of a long run (issue 8: every command that can take over 10 s): silent for
+  // the first kSilentSeconds (most runs take milliseconds), then a line per 10 % of the job
+  // (app/io.h Progress: elapsed and time left, the latter assumed in proportion to the simulated
+  // time; the work budget may end the run sooner).
+  constexpr double kSilentSeconds = 2.0;
+  const double start = now_seconds();
+  std::unique_ptr<Progress> bar;
+  long shown = 0;
+  const SimulateRun run = run_simulate_job(setup, args.points, [&](double fraction) {
+    if (!bar) {
+      if (now_seconds() - start < kSilentSeconds) return;
+      bar = std::make_unique<Progress>("paa simulate (per mille of the run)", 1000, start);
+    }
+    const long done = static_cast<long>(1000.0 * fraction);
+    if (done > shown) bar->advance(done - shown), shown = done;
+  });
+  if (bar) bar->finish();
   const SimulationResult& result = run.result;
   const nlohmann::json summary = simulate_summary_json(setup, run);
 

@@ -191,6 +191,7 @@ class EventLoop {
   double step_hint_[2] = {0.0, 0.0};
   long switches_seen_ = 0;
   int stalls_ = 0;
+  long steps_since_progress_ = 0;  // SimulationOptions::on_progress
   double t_;
 };
 
@@ -317,6 +318,17 @@ void EventLoop::run() {
     }
     const double t_before = t_;
     t_ = integ_->t();
+    if (opt_.on_progress && ++steps_since_progress_ >= kProgressSteps) {
+      steps_since_progress_ = 0;
+      // The run ends at its time span's end or at its work budget, whichever comes first.
+      const IntegratorStats st = integ_->stats();
+      const double budget =
+          std::max(static_cast<double>(st.steps + st.rejected_steps) /
+                       static_cast<double>(std::max(1L, opt_.settings.max_steps)),
+                   static_cast<double>(st.rhs_evaluations) /
+                       static_cast<double>(std::max(1L, opt_.settings.max_rhs_evaluations)));
+      opt_.on_progress(std::clamp(std::max((t_ - t0_) / (t_end_ - t0_), budget), 0.0, 1.0));
+    }
     monitor_.step(*integ_, sys_.mode);
     recorder_.step(*integ_, sys_.mode, relay_.command());
     if (r == StepResult::kStep) continue;

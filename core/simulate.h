@@ -29,6 +29,7 @@
 // A body that stops at z <= 0 (it never entered: v0 ~ 0) has returned at once.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,7 +54,15 @@ struct SimulationOptions {
   // or 2000 points over the run when both are empty/zero. The run's start is always sampled.
   std::vector<double> output_times;
   double output_interval = 0.0;  // [s]
+  // Called every kProgressSteps calls of the integrator's step (one step or more each) with the
+  // fraction of the run done, in [0, 1]: the larger of the time span reached, (t - t_start) /
+  // (t_end - t_start) (t_end: the drive's end, or an impact's max_time, which an impact that
+  // stops earlier never reaches), and the work budget used (settings.max_steps,
+  // max_rhs_evaluations), since the run ends at the first of them: the progress of a long run
+  // (issue 8). Empty: never. Called on the simulating thread; must not throw.
+  std::function<void(double fraction)> on_progress;
 };
+constexpr long kProgressSteps = 4096;
 
 struct SimulationResult {
   Status status = Status::kOk;

@@ -87,11 +87,18 @@ FdrSetResult run_fdr_set(const FdrSpec& spec, int k) {
 FdrResult run_diagnosis_fdr(const FdrSpec& spec, const JobContext& context) {
   FdrResult r;
   r.spec = spec;
-  for (int k = 0; k < 2 * spec.sets; ++k) {
+  const int total = 2 * spec.sets;
+  double elapsed = 0.0;
+  for (int k = 0; k < total; ++k) {
     r.sets.push_back(run_fdr_set(spec, k));
     const FdrSetResult& s = r.sets.back();
-    context.say(fmt::format("{}: named [{}], {} false, {:.1f} s", s.name, fmt::join(s.named, ","),
-                            s.false_names, s.seconds));
+    // Progress (issue 8): the time left assumes the remaining sets cost what the done ones did
+    // on average.
+    elapsed += s.seconds;
+    const double left = elapsed / (k + 1) * (total - k - 1);
+    context.say(fmt::format("[{}/{}] {}: named [{}], {} false, {:.1f} s; about {:.0f} s left",
+                            k + 1, total, s.name, fmt::join(s.named, ","), s.false_names, s.seconds,
+                            left));
   }
   return r;
 }

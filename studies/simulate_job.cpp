@@ -57,8 +57,14 @@ SimulateSetup simulate_setup(const SimulateArgs& args) {
   return s;
 }
 
-SimulateRun run_simulate_job(const SimulateSetup& setup, long points) {
+SimulateRun run_simulate_job(const SimulateSetup& setup, long points,
+                             const std::function<void(double fraction)>& progress) {
   SimulationOptions options = setup.options;
+  // Half the job per simulation, each in proportion to the simulated time it has reached.
+  double offset = 0.0;
+  if (progress) {
+    options.on_progress = [&progress, &offset](double f) { progress(offset + 0.5 * f); };
+  }
   SimulateRun run;
   const Stopwatch clock;
   const SimulationResult probe = simulate(setup.scenario, options);
@@ -69,6 +75,7 @@ SimulateRun run_simulate_job(const SimulateSetup& setup, long points) {
   }
   if (points > 0 && probe.t_end > probe.t_start)
     options.output_interval = (probe.t_end - probe.t_start) / static_cast<double>(points);
+  offset = 0.5;
   run.result = simulate(setup.scenario, options, &run.trajectory);
   return run;
 }

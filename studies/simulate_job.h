@@ -5,6 +5,7 @@
 // (app/python/jobs.cpp) calls these directly.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,12 +57,17 @@ SimulateSetup simulate_setup(const SimulateArgs& args);
 // `points` > 0, the same simulation with `points` intervals of trajectory output over that
 // length (the trajectory only interpolates the same steps: the same figures). A failed first
 // run is the result, with no trajectory.
+//
+// `progress` (optional) is told the fraction of the whole job done, in [0, 1], every few
+// thousand steps: the first simulation counts for the first half, the second for the rest
+// (assumed: the two cost the same; a failed first run ends the job at one half).
 struct SimulateRun {
   SimulationResult result;
   Trajectory trajectory;  // empty for a failed run
   double run_time = 0.0;  // [s] wall time of the first simulation
 };
-SimulateRun run_simulate_job(const SimulateSetup& setup, long points);
+SimulateRun run_simulate_job(const SimulateSetup& setup, long points,
+                             const std::function<void(double fraction)>& progress = {});
 
 // summary.json's content: app/simulate_command.h simulate_summary_json.
 

@@ -726,6 +726,37 @@ TEST_P(SimulateTest, TheWorkBudgetEndsTheRun) {
   EXPECT_TRUE(q.kinematic_figures.energy_per_cycle.empty());
 }
 
+// The progress of a long run (issue 8): reported every kProgressSteps calls of the integrator's
+// step (each makes one step or more), never falling, in [0, 1], and counting the share of the
+// work budget used (a budget-ended run ends there, not at the drive's end).
+TEST_P(SimulateTest, ProgressIsReportedAndCountsTheWorkBudget) {
+  SimulationOptions o = options_for(kind(), 1e-8);
+  std::vector<double> seen;
+  o.on_progress = [&seen](double f) { seen.push_back(f); };
+  Scenario sc = testing::reference_triangle();
+  sc.drive.triangle.cycles = 200;  // long enough for several reports
+  const SimulationResult full = simulate(sc, o);
+  ASSERT_TRUE(full.ok()) << full.message;
+  const long steps = full.stats.steps + full.stats.rejected_steps;
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_LE(static_cast<long>(seen.size()), steps / kProgressSteps) << steps;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i], 0.0);
+    EXPECT_LE(seen[i], 1.0);
+    if (i > 0) EXPECT_GE(seen[i], seen[i - 1]);
+  }
+  // A budget of 3 reports' worth of steps: each report counts at least the steps of the calls
+  // before it, against the budget (the drive's time alone would say far less).
+  seen.clear();
+  o.settings.max_steps = 3 * kProgressSteps + 10;
+  const SimulationResult cut = simulate(sc, o);
+  ASSERT_EQ(cut.outcome, Outcome::kWorkBudgetExceeded) << cut.message;
+  ASSERT_FALSE(seen.empty());
+  EXPECT_GE(seen.back(), static_cast<double>(seen.size() * kProgressSteps) /
+                                 static_cast<double>(o.settings.max_steps) -
+                             1e-12);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothPaths, SimulateTest,
                          ::testing::Values(IntegratorKind::kFast, IntegratorKind::kCvode),
                          [](const ::testing::TestParamInfo<IntegratorKind>& info) {
