@@ -954,6 +954,40 @@ void suite_files() {
       *failure = "after --restart, sweep.csv differs from a clean run of b";
     return refused;
   };
+  // A --restart killed half-way: its parts carry the new study's key from the start, so the
+  // first study is refused (not mixed with them) and keeps its sweep.csv, and the restarted
+  // study resumes to a clean run's sweep.csv.
+  Case& half = add(cls, "sweep: a --restart of another study killed half-way (all or nothing)", {},
+                   {"holds the parts of another sweep"});
+  writes(half, "o", {1});
+  half.custom = [](const Sandbox& s, std::string* failure) {
+    s.write("a.toml", sweep_study());
+    s.write("b.toml", slow_sweep_study());
+    const RunResult a = s.run({"sweep", "a.toml", "--out", "o", "--threads", "1"});
+    const std::string a_csv = read_text(s.root / "o/sweep.csv");
+    Child c = spawn_paa(s.paa, {"sweep", "b.toml", "--out", "o", "--threads", "1", "--restart"},
+                        s.root, s.capture);
+    const fs::path part = s.root / "o/parts/chunk_000003.csv";
+    while (!fs::exists(part) && now_seconds() - c.start < 30) usleep(2000);
+    const RunResult killed = kill9(c);
+    const RunResult again = s.run({"sweep", "a.toml", "--out", "o", "--threads", "1"});
+    const std::string after = read_text(s.root / "o/sweep.csv");
+    const RunResult resumed = s.run({"sweep", "b.toml", "--out", "o", "--threads", "1"});
+    const std::string reference = reference_sweep(s, slow_sweep_study());
+    if (a.exit_code != 0)
+      *failure = "the first study failed: " + a.err;
+    else if (killed.signal != SIGKILL)
+      *failure = "the restart ended before it was killed";
+    else if (again.exit_code != 1)
+      *failure = "the first study ran on the parts a killed restart of another left";
+    else if (after != a_csv)
+      *failure = "the killed restart changed the first study's sweep.csv";
+    else if (resumed.exit_code != 0)
+      *failure = "the restarted study did not resume: " + resumed.err;
+    else if (read_text(s.root / "o/sweep.csv") != reference)
+      *failure = "the resumed sweep.csv differs from a clean run's";
+    return again;
+  };
   add(cls, "simulate a design.toml cut short", {"simulate", "design.toml", "--out", "o"},
       {"design.toml: [device] volume_D0: missing"}, [](const Sandbox& s) {
         const std::string t = impact_toml();
