@@ -1098,12 +1098,36 @@ void full_disk() {
           400,
           "o/parts/chunk_",
       },
+      // The study commands and the diagnosis write through the same staging folder: a write
+      // error there is an error exit naming the file too (issue 8: "anywhere").
+      {
+          "thresholds: a file does not fit",
+          {"thresholds", "t.toml", "--out", "o"},
+          300,
+          "cannot write: File too large",
+      },
+      {
+          "sensitivity: a plot does not fit",
+          {"sensitivity", "g.toml", "--out", "o"},
+          10000,  // above its progress lines on stderr (a file here, under the same limit)
+          ".png: cannot write",
+      },
+      {
+          "diagnose: a trace does not fit",
+          {"diagnose", "rec", "--out", "o", "--candidates", "seal_leakage", "--no-validation"},
+          2000,
+          "cannot write: File too large",
+      },
   };
   for (const Disk& d : runs) {
     Case& c = add(cls, std::string(d.name) + " (a good run in the folder stays)", {}, {d.words});
     writes(c, "o", {1});
     c.custom = [args = d.args, limit = d.limit](const Sandbox& s, std::string* failure) {
       s.write("s.toml", sweep_study());
+      s.write("t.toml", thresholds_study());
+      s.write("g.toml", sensitivity_study());
+      s.write("rec/tri.csv", recording_text().csv);
+      s.write("rec/tri.toml", recording_text().toml);
       std::vector<std::string> good = args;
       if (args[0] == "paper") good.insert(good.end(), {"--points", "50"});
       if (args[0] == "sweep") {
