@@ -36,9 +36,11 @@ namespace {
 // Inputs
 // ---------------------------------------------------------------------------------------------
 
-// Names that a shell would act on: quotes, $(), backquotes, ; & |, spaces and a newline.
+// Names that a shell would act on: quotes, $(), backquotes, ; & |, spaces and a newline, each
+// in the output folder's name and in the names of the files read (configs, studies, problems,
+// recording folders and recordings).
 const std::string kHostile = "o'; touch INJECTED; echo '$(touch X)`touch Y` & | \" \nz";
-const std::string kHostileStem = "a';touch PWNED;'b $(touch Q)";
+const std::string kHostileStem = "a';touch PWNED;'b $(touch Q)`touch R` & | \" \nc";
 const std::string kPipeStem = "|touch PIPE";
 
 std::string impact_toml() { return to_toml(default_config()); }
@@ -491,6 +493,10 @@ void huge_inputs() {
                         "\"initial.pressure\"\nmin = 3e5\nmax = 5e5\npoints = 1000\n";
         return s;
       }()));
+  add(cls, "tradeoffs over 2 x 10000 limits (needs --force)",
+      {"tradeoffs", "--deceleration-limits", "10:25:10000", "--stroke-limits", "60:90:10000",
+       "--out", "o"},
+      {"paa tradeoffs:", "simulations, about", "rerun with --force"});
   add(cls, "sobol_samples = 1e8", {"sensitivity", "h.toml", "--out", "o"},
       {"[sensitivity.global] sobol_samples", "at most 1e8"}, file("h.toml", [] {
         std::string s = sensitivity_study();
@@ -721,7 +727,7 @@ void long_jobs() {
 // ---- odd names: every plotting command, names a shell would act on, nothing outside `out`.
 
 std::string no_injection(const Sandbox& s, const RunResult&) {
-  for (const char* f : {"INJECTED", "X", "Y", "PWNED", "Q", "PIPE"}) {
+  for (const char* f : {"INJECTED", "X", "Y", "PWNED", "Q", "R", "PIPE"}) {
     for (const auto& e : fs::recursive_directory_iterator(s.root)) {
       if (e.path().filename() == f) return std::string("a command ran: ") + e.path().string();
     }
@@ -736,10 +742,21 @@ std::string has_png(const Sandbox& s, const std::string& out) {
   return "no plot was made in " + out;
 }
 
+// "" when the TOML file `relative` (written by a run under a hostile name) reads back as a
+// config: a name with a newline in one of its comments must not break the file.
+std::string loads_as_config(const Sandbox& s, const std::string& relative) {
+  try {
+    load_config((s.root / relative).string());
+  } catch (const std::exception& e) {
+    return relative + " does not load: " + e.what();
+  }
+  return "";
+}
+
 void odd_names() {
   const char* cls = "odd names";
   auto odd = [&](const std::string& name, std::vector<std::string> args,
-                 std::function<void(const Sandbox&)> setup) {
+                 std::function<void(const Sandbox&)> setup) -> Case& {
     args.insert(args.end(), {"--out", kHostile});
     Case& c = add(cls, name, args, {}, std::move(setup));
     writes(c, kHostile, {0, 3});  // optimize: 3 when no design is feasible
@@ -747,6 +764,7 @@ void odd_names() {
       std::string e = no_injection(s, r);
       return e.empty() ? has_png(s, kHostile) : e;
     };
+    return c;
   };
   odd("simulate: config and folder named like shell commands", {"simulate", kHostileStem + ".toml"},
       file(kHostileStem + ".toml", impact_toml()));
@@ -768,15 +786,51 @@ void odd_names() {
       file(kHostileStem + ".toml", thresholds_study()));
   odd("sensitivity", {"sensitivity", kHostileStem + ".toml", "--threads", "2"},
       file(kHostileStem + ".toml", sensitivity_study()));
-  odd("diagnose: recordings named like shell commands and pipes",
-      {"diagnose", kHostileStem, "--candidates", "seal_leakage", "--no-validation"},
-      [](const Sandbox& s) {
-        for (const std::string& stem : {kHostileStem, kPipeStem}) {
-          s.write(kHostileStem + "/" + stem + ".csv", recording_text().csv);
-          s.write(kHostileStem + "/" + stem + ".toml", recording_text().toml);
-        }
-      });
+  Case& diagnose =
+      odd("diagnose: recordings named like shell commands and pipes",
+          {"diagnose", kHostileStem, "--candidates", "seal_leakage", "--no-validation"},
+          [](const Sandbox& s) {
+            for (const std::string& stem : {kHostileStem, kPipeStem}) {
+              s.write(kHostileStem + "/" + stem + ".csv", recording_text().csv);
+              s.write(kHostileStem + "/" + stem + ".toml", recording_text().toml);
+            }
+          });
+  // calibrated.toml names the recordings in its comments: it must still load.
+  diagnose.check = [](const Sandbox& s, const RunResult& r) {
+    std::string e = no_injection(s, r);
+    if (e.empty()) e = has_png(s, kHostile);
+    return e.empty() ? loads_as_config(s, kHostile + "/calibrated.toml") : e;
+  };
   odd("diagnosis-proof", {"diagnosis-proof", "--effects", "none"}, {});
+  odd("replay: a model and a recording named like shell commands",
+      {"replay", kHostileStem + ".toml", kHostileStem + "/" + kHostileStem + ".csv"},
+      [](const Sandbox& s) {
+        s.write(kHostileStem + ".toml", impact_toml());
+        s.write(kHostileStem + "/" + kHostileStem + ".csv", recording_text().csv);
+        s.write(kHostileStem + "/" + kHostileStem + ".toml", recording_text().toml);
+      });
+  odd("force-ref-scan: a problem named like shell commands",
+      {"force-ref-scan", kHostileStem + ".toml"}, file(kHostileStem + ".toml", problem_toml()));
+  // Not a plotting command, but it writes the names it was given into a comment of a TOML file.
+  Case& problem = add(cls, "optimize --write-problem: a problem file named like shell commands",
+                      {"optimize", kHostileStem + ".toml", "--write-problem",
+                       kHostile + "/" + kHostileStem + ".toml"},
+                      {}, [](const Sandbox& s) {
+                        s.write(kHostileStem + ".toml", problem_toml());
+                        fs::create_directories(s.root / kHostile);
+                      });
+  writes(problem, kHostile);
+  problem.check = [](const Sandbox& s, const RunResult& r) -> std::string {
+    std::string e = no_injection(s, r);
+    if (!e.empty()) return e;
+    const fs::path written = s.root / kHostile / (kHostileStem + ".toml");
+    try {
+      parse_design_problem(read_text(written), written.string(), s.root.string());
+    } catch (const std::exception& x) {
+      return "the written problem does not load: " + std::string(x.what());
+    }
+    return "";
+  };
 }
 
 // ---- the suite's own files, killed and concurrent runs, full disk
@@ -900,6 +954,40 @@ void suite_files() {
       *failure = "after --restart, sweep.csv differs from a clean run of b";
     return refused;
   };
+  // A --restart killed half-way: its parts carry the new study's key from the start, so the
+  // first study is refused (not mixed with them) and keeps its sweep.csv, and the restarted
+  // study resumes to a clean run's sweep.csv.
+  Case& half = add(cls, "sweep: a --restart of another study killed half-way (all or nothing)", {},
+                   {"holds the parts of another sweep"});
+  writes(half, "o", {1});
+  half.custom = [](const Sandbox& s, std::string* failure) {
+    s.write("a.toml", sweep_study());
+    s.write("b.toml", slow_sweep_study());
+    const RunResult a = s.run({"sweep", "a.toml", "--out", "o", "--threads", "1"});
+    const std::string a_csv = read_text(s.root / "o/sweep.csv");
+    Child c = spawn_paa(s.paa, {"sweep", "b.toml", "--out", "o", "--threads", "1", "--restart"},
+                        s.root, s.capture);
+    const fs::path part = s.root / "o/parts/chunk_000003.csv";
+    while (!fs::exists(part) && now_seconds() - c.start < 30) usleep(2000);
+    const RunResult killed = kill9(c);
+    const RunResult again = s.run({"sweep", "a.toml", "--out", "o", "--threads", "1"});
+    const std::string after = read_text(s.root / "o/sweep.csv");
+    const RunResult resumed = s.run({"sweep", "b.toml", "--out", "o", "--threads", "1"});
+    const std::string reference = reference_sweep(s, slow_sweep_study());
+    if (a.exit_code != 0)
+      *failure = "the first study failed: " + a.err;
+    else if (killed.signal != SIGKILL)
+      *failure = "the restart ended before it was killed";
+    else if (again.exit_code != 1)
+      *failure = "the first study ran on the parts a killed restart of another left";
+    else if (after != a_csv)
+      *failure = "the killed restart changed the first study's sweep.csv";
+    else if (resumed.exit_code != 0)
+      *failure = "the restarted study did not resume: " + resumed.err;
+    else if (read_text(s.root / "o/sweep.csv") != reference)
+      *failure = "the resumed sweep.csv differs from a clean run's";
+    return again;
+  };
   add(cls, "simulate a design.toml cut short", {"simulate", "design.toml", "--out", "o"},
       {"design.toml: [device] volume_D0: missing"}, [](const Sandbox& s) {
         const std::string t = impact_toml();
@@ -1010,12 +1098,36 @@ void full_disk() {
           400,
           "o/parts/chunk_",
       },
+      // The study commands and the diagnosis write through the same staging folder: a write
+      // error there is an error exit naming the file too (issue 8: "anywhere").
+      {
+          "thresholds: a file does not fit",
+          {"thresholds", "t.toml", "--out", "o"},
+          300,
+          "cannot write: File too large",
+      },
+      {
+          "sensitivity: a plot does not fit",
+          {"sensitivity", "g.toml", "--out", "o"},
+          10000,  // above its progress lines on stderr (a file here, under the same limit)
+          ".png: cannot write",
+      },
+      {
+          "diagnose: a trace does not fit",
+          {"diagnose", "rec", "--out", "o", "--candidates", "seal_leakage", "--no-validation"},
+          2000,
+          "cannot write: File too large",
+      },
   };
   for (const Disk& d : runs) {
     Case& c = add(cls, std::string(d.name) + " (a good run in the folder stays)", {}, {d.words});
     writes(c, "o", {1});
     c.custom = [args = d.args, limit = d.limit](const Sandbox& s, std::string* failure) {
       s.write("s.toml", sweep_study());
+      s.write("t.toml", thresholds_study());
+      s.write("g.toml", sensitivity_study());
+      s.write("rec/tri.csv", recording_text().csv);
+      s.write("rec/tri.toml", recording_text().toml);
       std::vector<std::string> good = args;
       if (args[0] == "paper") good.insert(good.end(), {"--points", "50"});
       if (args[0] == "sweep") {
