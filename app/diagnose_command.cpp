@@ -6,15 +6,20 @@
 // a diagnosis estimated above 30 min needs --force (work_estimate.h); the output folder is
 // locked before the work and written all at once at the end (app/output_folder.h), so a
 // smaller set diagnosed into the folder of a larger one leaves no plots of the old recordings.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <string>
 
 #include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/diagnosis_report.h"
+#include "app/io.h"
 #include "app/output_folder.h"
 #include "core/recording.h"
 #include "core/timer.h"
@@ -27,6 +32,8 @@ namespace {
 // Assumed from the proof (results/diagnosis/proof.csv: 1300 to 6000 simulations of a
 // four-recording set): each recording is simulated about this many times by a diagnosis.
 constexpr double kRunsPerRecording = 1500.0;
+// [s] the longest a diagnosis goes without a line on the terminal.
+constexpr double kHeartbeat = 15.0;
 
 }  // namespace
 
@@ -38,6 +45,7 @@ void register_diagnose(CLI::App& app) {
     std::string candidates;
     bool no_validation = false;
     bool force = false;
+    long max_steps = 0;
     std::vector<std::string> sets;  // --set table.key=value on every toml (core/overrides.h)
   };
   auto args = std::make_shared<Args>();
@@ -58,10 +66,15 @@ void register_diagnose(CLI::App& app) {
                   "comma-separated effect ids to try (default: all of RECORDINGS.md)");
   cmd->add_flag("--no-validation", args->no_validation, "skip the leave-one-out validation");
   cmd->add_flag("--force", args->force, "start a diagnosis estimated to run longer than 30 min");
+  cmd->add_option("--max-steps", args->max_steps,
+                  "work budget of every simulation: steps allowed, rejected ones included "
+                  "(default: the kernel's)")
+      ->check(count_check(1, 1000000000));
   cmd->callback([args]() {
     DiagnosisOptions opt;
     opt.threads = args->threads;
     opt.significance = args->significance;
+    opt.max_steps = args->max_steps;
     opt.validate = !args->no_validation;
     std::stringstream ss(args->candidates);
     for (std::string id; std::getline(ss, id, ',');) {
@@ -99,11 +112,31 @@ void register_diagnose(CLI::App& app) {
                per_pass / static_cast<double>(set.size()), opt.threads, args->force);
     OutputFolder folder(args->out, "diagnose");
     const Stopwatch clock;
-    const DiagnosisReport rep = diagnose(set, opt, [&](const std::string& s) {
+    std::mutex out_mutex;
+    std::string stage = "baseline";  // the last stage logged, for the heartbeat
+    const auto print = [&](const std::string& s) {
       const double elapsed = clock.seconds();
       std::fprintf(stderr, "[%s of about %s] %s\n", human_duration(elapsed).c_str(),
                    human_duration(std::max(estimate, elapsed)).c_str(), s.c_str());
-    });
+    };
+    DiagnosisReport rep;
+    {
+      // A stage on a long recording can take minutes without a log line: every kHeartbeat s the
+      // run says that it works, the time left by the estimate above, and where it is.
+      const Heartbeat heartbeat(kHeartbeat, [&] {
+        std::lock_guard<std::mutex> lock(out_mutex);
+        const double left = estimate - clock.seconds();
+        print(fmt::format(
+            "working ({}) after: {}",
+            left > 0.0 ? "about " + human_duration(left) + " left" : "longer than estimated",
+            stage));
+      });
+      rep = diagnose(set, opt, [&](const std::string& s) {
+        std::lock_guard<std::mutex> lock(out_mutex);
+        stage = s;
+        print(s);
+      });
+    }
     const std::string plot_errors = write_diagnosis(rep, folder.staging());
     folder.commit();
     if (!plot_errors.empty()) std::fprintf(stderr, "plots: %s\n", plot_errors.c_str());

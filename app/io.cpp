@@ -120,4 +120,26 @@ void Progress::finish() {
   if (tty_) std::fprintf(stderr, "\n");
 }
 
+Heartbeat::Heartbeat(double interval, std::function<void()> beat) {
+  PAA_CHECK(interval > 0.0 && beat, "Heartbeat: needs an interval > 0 and a beat");
+  thread_ = std::thread([this, interval, beat = std::move(beat)] {
+    const auto period = std::chrono::duration<double>(interval);
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, period, [this] { return stop_; })) {
+      lock.unlock();
+      beat();
+      lock.lock();
+    }
+  });
+}
+
+Heartbeat::~Heartbeat() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
 }  // namespace paa

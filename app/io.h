@@ -6,10 +6,14 @@
 // The tables: core/tables.h; the plots: app/plots.h (run_gnuplot).
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "core/text.h"
@@ -47,6 +51,24 @@ class Progress {
   bool tty_;
   double start_;
   bool print_first_ = false;  // a late bar (a start given): its first advance is printed
+};
+
+// Calls `beat` every `interval` seconds on a thread of its own while it lives: the progress of
+// a long stage that has no count of its own (a diagnosis's fit on a long recording), so that a
+// run never goes silent for longer than the interval. The destructor stops it at once (it does
+// not wait out an interval) and joins; `beat` must be thread-safe against the owner's output.
+class Heartbeat {
+ public:
+  Heartbeat(double interval, std::function<void()> beat);
+  ~Heartbeat();
+  Heartbeat(const Heartbeat&) = delete;
+  Heartbeat& operator=(const Heartbeat&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  std::thread thread_;
 };
 
 }  // namespace paa

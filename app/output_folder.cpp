@@ -95,6 +95,11 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& command)
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) {
     throw OutputFolderError(dir_ + ": the output folder exists and is not a folder");
   }
+  for (fs::path p = fs::absolute(dir_, ec); !ec && !p.empty() && !fs::exists(p, ec);
+       p = p.parent_path()) {
+    created_.push_back(p.string());
+    if (p == p.parent_path()) break;
+  }
   fs::create_directories(dir_, ec);
   if (ec) throw OutputFolderError(dir_ + ": cannot create the output folder: " + ec.message());
   const std::string lock_path = (fs::path(dir_) / kLockFile).string();
@@ -146,6 +151,15 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& command)
 OutputFolder::~OutputFolder() {
   std::error_code ec;
   if (!staging_.empty()) fs::remove_all(staging_, ec);
+  if (!committed_ && !created_.empty() && lock_fd_ >= 0) {
+    // A folder this run created and filled with nothing but its lock: removed, lock first while
+    // it is still held. Assumption: a second run that opened the lock file in between finds the
+    // folder gone when it stages, and fails naming it (nothing of either run is lost).
+    fs::remove(fs::path(dir_) / kLockFile, ec);
+    for (const std::string& d : created_) {
+      if (!fs::remove(d, ec)) break;  // not empty (or not removable): kept, with its parents
+    }
+  }
   if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
 }
 

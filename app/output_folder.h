@@ -25,6 +25,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace paa {
 
@@ -47,7 +48,9 @@ class OutputFolder {
   // `command` names the outputs (e.g. "simulate"); `dir` the folder (created when absent).
   // Throws OutputFolderError naming the folder and the reason, or the run that holds it.
   OutputFolder(const std::string& dir, const std::string& command);
-  ~OutputFolder();  // not committed: the staging folder is removed, DIR is as it was
+  // Not committed: the staging folder is removed, DIR is as it was (a DIR this run created is
+  // removed again, with the parents it created, when nothing else was put into them).
+  ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
@@ -71,6 +74,7 @@ class OutputFolder {
   std::string dir_, command_, staging_;
   int lock_fd_ = -1;
   bool committed_ = false;
+  std::vector<std::string> created_;  // the folders the constructor created, DIR first
   std::set<std::string> written_;
 };
 

@@ -585,6 +585,7 @@ class Problem {
     SimulationOptions so;
     so.integrator = IntegratorKind::kFast;
     so.settings.rtol = opt_.rtol;
+    if (opt_.max_steps > 0) so.settings.max_steps = opt_.max_steps;
     so.output_times = times;
     Trajectory traj;
     Evaluation ev;

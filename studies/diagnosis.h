@@ -128,8 +128,9 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
                                          const WindowOptions& options = {});
 
 struct DiagnosisOptions {
-  double rtol = 1e-9;              // [-] fast path tolerance of every simulation
-  int threads = 2;                 // simulations run in parallel
+  double rtol = 1e-9;  // [-] fast path tolerance of every simulation
+  long max_steps = 0;  // work budget of every simulation: steps, rejected included (0: kernel's)
+  int threads = 2;     // simulations run in parallel
   double relative_step = 1e-3;     // [-] finite-difference step / parameter scale
   int max_iterations = 25;         // LM iterations of a full fit
   int validation_iterations = 10;  // LM iterations of a held-out (warm-started) fit

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace paa {
 namespace {
@@ -54,6 +57,27 @@ TEST(WriteFileAtomic, AnUncreatableFileIsNamedWithItsReason) {
     EXPECT_EQ(std::string(e.what()), path + ": cannot write: No such file or directory");
   }
   fs::remove_all(d);
+}
+
+// A heartbeat beats while it lives, and not after: the destructor stops it without waiting
+// out an interval (a 10 s interval ends at once here).
+TEST(Heartbeat, BeatsWhileItLivesAndStopsAtOnce) {
+  std::atomic<int> beats{0};
+  {
+    const Heartbeat h(0.01, [&] { ++beats; });
+    for (int i = 0; i < 500 && beats < 3; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const int at_end = beats;
+  EXPECT_GE(at_end, 3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(beats, at_end);
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    const Heartbeat slow(10.0, [&] { ++beats; });
+  }
+  EXPECT_EQ(beats, at_end);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 }  // namespace

@@ -51,6 +51,32 @@ TEST(OutputFolder, NothingChangesBeforeTheCommitAndAnAbandonedRunLeavesNoTrace) 
     EXPECT_EQ(e.path().filename().string().rfind(".paa-staging", 0), std::string::npos);
 }
 
+// A run that fails into a folder it created (with parents) leaves no folder and no lock file;
+// a folder that existed, or one a file was put into meanwhile, stays.
+TEST(OutputFolder, AnAbandonedRunRemovesTheFoldersItCreated) {
+  const fs::path base = fresh_dir();
+  const fs::path dir = base / "a" / "b";
+  {
+    OutputFolder f(dir.string(), "test");
+    f.write("x.csv", "x\n");
+    EXPECT_TRUE(fs::exists(dir / ".paa-lock"));
+  }
+  EXPECT_FALSE(fs::exists(base));
+  fs::create_directories(base);
+  {
+    OutputFolder f(dir.string(), "test");
+    std::ofstream(base / "someone_elses.txt") << "kept\n";
+  }
+  EXPECT_FALSE(fs::exists(base / "a"));
+  EXPECT_TRUE(fs::exists(base / "someone_elses.txt"));
+  {
+    OutputFolder f(dir.string(), "test");
+    f.write("x.csv", "x\n");
+    f.commit();
+  }
+  EXPECT_TRUE(fs::exists(dir / "x.csv"));
+}
+
 TEST(OutputFolder, CommitRemovesOnlyThisCommandsStaleFiles) {
   const fs::path dir = fresh_dir();
   {

@@ -638,6 +638,12 @@ void contradicting_recordings() {
       {"--significance", "must be a finite number >= 0"}, recording(r.csv, r.toml));
   add(cls, "--significance -1", {"diagnose", "rec", "--significance", "-1", "--out", "o"},
       {"--significance", "must be a finite number >= 0"}, recording(r.csv, r.toml));
+  // The baseline itself fails (a work budget no run of the recording can keep): the error names
+  // the recording and the reason, and nothing is written.
+  add(cls, "a baseline simulation that fails",
+      {"diagnose", "rec", "--max-steps", "5", "--out", "o"},
+      {"baseline simulation of recording tri.csv", "work budget exceeded"},
+      recording(r.csv, r.toml));
 }
 
 void bad_flags() {
@@ -753,6 +759,18 @@ std::string loads_as_config(const Sandbox& s, const std::string& relative) {
   return "";
 }
 
+// Issue 8 section 2: a command that can run long shows its progress with the time left (the
+// runs here are small, but they print the same lines): `word` must be on stderr.
+void with_progress(Case& c, const std::string& word) {
+  auto inner = c.check;
+  c.check = [inner, word](const Sandbox& s, const RunResult& r) {
+    std::string e = inner(s, r);
+    if (e.empty() && r.err.find(word) == std::string::npos)
+      e = "no progress line with '" + word + "' on stderr";
+    return e;
+  };
+}
+
 void odd_names() {
   const char* cls = "odd names";
   auto odd = [&](const std::string& name, std::vector<std::string> args,
@@ -768,24 +786,29 @@ void odd_names() {
   };
   odd("simulate: config and folder named like shell commands", {"simulate", kHostileStem + ".toml"},
       file(kHostileStem + ".toml", impact_toml()));
-  odd("paper", {"paper", "--no-cross-check", "--points", "100"}, {});
-  odd("optimize",
-      {"optimize", "--evaluations", "5", "--adaptive-evaluations", "2", "--no-bound",
-       "--no-compare-global", "--threads", "2"},
-      {});
-  odd("tradeoffs",
-      {"tradeoffs", "--deceleration-limits", "15:20:2", "--stroke-limits", "90:90:1",
-       "--evaluations", "5", "--adaptive-evaluations", "2", "--robust-rounds", "1", "--threads",
-       "2"},
-      {});
-  odd("sweep (with a heat map)", {"sweep", kHostileStem + ".toml", "--threads", "2"},
-      file(kHostileStem + ".toml",
-           sweep_study("heatmap = { figure = \"peak_force\", x = \"test.speed\", y = "
-                       "\"initial.pressure\" }\n")));
-  odd("thresholds", {"thresholds", kHostileStem + ".toml", "--threads", "2"},
-      file(kHostileStem + ".toml", thresholds_study()));
-  odd("sensitivity", {"sensitivity", kHostileStem + ".toml", "--threads", "2"},
-      file(kHostileStem + ".toml", sensitivity_study()));
+  with_progress(odd("paper", {"paper", "--no-cross-check", "--points", "100"}, {}), " left");
+  with_progress(odd("optimize",
+                    {"optimize", "--evaluations", "5", "--adaptive-evaluations", "2", "--no-bound",
+                     "--no-compare-global", "--threads", "2"},
+                    {}),
+                " left");
+  with_progress(odd("tradeoffs",
+                    {"tradeoffs", "--deceleration-limits", "15:20:2", "--stroke-limits", "90:90:1",
+                     "--evaluations", "5", "--adaptive-evaluations", "2", "--robust-rounds", "1",
+                     "--threads", "2"},
+                    {}),
+                " left");
+  with_progress(odd("sweep (with a heat map)", {"sweep", kHostileStem + ".toml", "--threads", "2"},
+                    file(kHostileStem + ".toml",
+                         sweep_study("heatmap = { figure = \"peak_force\", x = \"test.speed\", y = "
+                                     "\"initial.pressure\" }\n"))),
+                " left");
+  with_progress(odd("thresholds", {"thresholds", kHostileStem + ".toml", "--threads", "2"},
+                    file(kHostileStem + ".toml", thresholds_study())),
+                "paa thresholds: 1/1");  // one cell: done at once, so no time left is stated
+  with_progress(odd("sensitivity", {"sensitivity", kHostileStem + ".toml", "--threads", "2"},
+                    file(kHostileStem + ".toml", sensitivity_study())),
+                " left");
   Case& diagnose =
       odd("diagnose: recordings named like shell commands and pipes",
           {"diagnose", kHostileStem, "--candidates", "seal_leakage", "--no-validation"},
@@ -801,6 +824,7 @@ void odd_names() {
     if (e.empty()) e = has_png(s, kHostile);
     return e.empty() ? loads_as_config(s, kHostile + "/calibrated.toml") : e;
   };
+  with_progress(diagnose, "estimated about");  // and a line every 15 s (Heartbeat) on long runs
   odd("diagnosis-proof", {"diagnosis-proof", "--effects", "none"}, {});
   odd("replay: a model and a recording named like shell commands",
       {"replay", kHostileStem + ".toml", kHostileStem + "/" + kHostileStem + ".csv"},
