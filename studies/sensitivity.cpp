@@ -306,14 +306,17 @@ void global_indices(const SensitivitySpec& spec, const JobContext& context,
 }  // namespace
 
 SensitivitySpec read_sensitivity(const std::string& path, const Overrides& overrides) {
-  const StudyFile file = read_study(path, {"sensitivity"}, overrides);
+  return read_sensitivity_study(read_study(path, {"sensitivity"}, overrides));
+}
+
+SensitivitySpec read_sensitivity_study(const StudyFile& file) {
   const toml::table* st = file.study["sensitivity"].as_table();
   if (!st) throw InputError(file.path + ": [sensitivity]: missing table");
   if (file.config.drive.kind != DriveKind::kImpact) {
     throw InputError(file.path + ": [test] drive: must be \"impact\" (the design point)");
   }
   SensitivitySpec spec;
-  spec.path = path;
+  spec.path = file.path;
   spec.config = file.config;
   spec.warnings = file.config.warnings;
   TomlTable t(file.path, "sensitivity", st);

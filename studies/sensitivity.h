@@ -62,6 +62,7 @@
 #include "optim/forward_sensitivity.h"
 #include "optim/global_sensitivity.h"
 #include "studies/job_context.h"
+#include "studies/study_file.h"
 
 namespace paa {
 
@@ -85,6 +86,8 @@ struct SensitivitySpec {
   std::vector<std::string> warnings;  // implausible values (the config's and the study's)
 };
 SensitivitySpec read_sensitivity(const std::string& path, const Overrides& overrides = {});
+// The same on a study file already parsed (studies/study_file.h parse_study; the fuzzer's way in).
+SensitivitySpec read_sensitivity_study(const StudyFile& file);
 
 // One normalised central difference d ln y / d ln p.
 struct LocalEntry {

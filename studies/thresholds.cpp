@@ -166,7 +166,10 @@ void read_search(const StudyFile& file, const TomlTable& t, ThresholdsSpec* spec
 }  // namespace
 
 ThresholdsSpec read_thresholds(const std::string& path, const Overrides& overrides) {
-  const StudyFile file = read_study(path, {"thresholds"}, overrides);
+  return read_thresholds_study(read_study(path, {"thresholds"}, overrides));
+}
+
+ThresholdsSpec read_thresholds_study(const StudyFile& file) {
   const toml::table* tt = file.study["thresholds"].as_table();
   if (!tt) throw InputError(file.path + ": [thresholds]: missing table");
   TomlTable t(file.path, "thresholds", tt);
@@ -176,7 +179,7 @@ ThresholdsSpec read_thresholds(const std::string& path, const Overrides& overrid
     throw InputError(file.path + ": [test] drive: must be \"impact\" for paa thresholds");
   }
   ThresholdsSpec spec;
-  spec.path = path;
+  spec.path = file.path;
   spec.config = file.config;
   spec.warnings = file.config.warnings;
   spec.masses = t.numbers("masses");

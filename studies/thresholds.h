@@ -35,6 +35,7 @@
 
 #include "core/config.h"
 #include "studies/job_context.h"
+#include "studies/study_file.h"
 
 namespace paa {
 
@@ -78,6 +79,8 @@ struct ThresholdsSpec {
 };
 // Throws InputError naming the file, the key and the rule for a bad study file.
 ThresholdsSpec read_thresholds(const std::string& path, const Overrides& overrides = {});
+// The same on a study file already parsed (studies/study_file.h parse_study; the fuzzer's way in).
+ThresholdsSpec read_thresholds_study(const StudyFile& file);
 
 struct ThresholdsResult {
   ThresholdsSpec spec;
