@@ -2064,10 +2064,16 @@ class Diagnoser {
     apply(current_.params, current_.x, &final_point);
     // The timing noise once more, on the final model's residual without it (the estimate
     // depends on the model and the recordings only: a replay of the final model finds it again).
+    // Without any timing noise the final evaluation is that same run (as in replay_recording).
     pb_.clear_timing();
-    pb_.refine_timing(evaluate_all(pb_, final_point, opt_.threads));
-    for (const Prepared& p : pb_.prepared()) rep_.timing_noise[p.file] = p.timing_noise;
-    const std::vector<Evaluation> final_ev = evaluate_all(pb_, final_point, opt_.threads);
+    std::vector<Evaluation> final_ev = evaluate_all(pb_, final_point, opt_.threads);
+    pb_.refine_timing(final_ev);
+    bool jittered = false;
+    for (const Prepared& p : pb_.prepared()) {
+      rep_.timing_noise[p.file] = p.timing_noise;
+      jittered = jittered || p.timing_noise > 0.0;
+    }
+    if (jittered) final_ev = evaluate_all(pb_, final_point, opt_.threads);
     rep_.final_rmse = rmse_of(pb_, final_ev, &rep_.final_chi2);
     for (auto& [ch, v] : rep_.final_rmse) {
       const double b = rep_.baseline_rmse[ch];
