@@ -93,6 +93,10 @@ std::string report_json(const DiagnosisReport& r) {
                      {"windows_after", c.windows_after},
                      {"located_mismatch_before", c.located_before},
                      {"located_mismatch_after", c.located_after},
+                     {"short_event_samples", c.short_samples},
+                     {"short_mismatch_before", c.short_before},
+                     {"short_mismatch_after", c.short_after},
+                     {"short_noise_level", c.short_level},
                      {"heldout_gain", c.validated ? nlohmann::json(c.heldout_gain) : nullptr},
                      {"parameters", c.parameters}});
   }

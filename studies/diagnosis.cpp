@@ -208,6 +208,121 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
   return out;
 }
 
+double chi_squared_tail(double dof, double x) {
+  PAA_CHECK(dof > 0.0 && x >= 0.0, "chi_squared_tail: dof > 0 and x >= 0");
+  const double a = 0.5 * dof, y = 0.5 * x;
+  if (y == 0.0) return 1.0;
+  const double log_front = a * std::log(y) - y - std::lgamma(a);
+  constexpr double kEps = 1e-15;
+  if (y < a + 1.0) {
+    // P(a, y) = e^-y y^a / Gamma(a) sum y^n / (a (a+1) ... (a+n)).
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 1000 && std::abs(term) > kEps * std::abs(sum); ++n) {
+      term *= y / (a + n);
+      sum += term;
+    }
+    return std::clamp(1.0 - sum * std::exp(log_front), 0.0, 1.0);
+  }
+  // Q(a, y) by its continued fraction (modified Lentz).
+  constexpr double kTiny = 1e-300;
+  double b = y + 1.0 - a, c = 1.0 / kTiny, d = 1.0 / b, h = d;
+  for (int n = 1; n < 1000; ++n) {
+    const double an = -n * (n - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = b + an / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::abs(delta - 1.0) < kEps) break;
+  }
+  return std::clamp(std::exp(log_front) * h, 0.0, 1.0);
+}
+
+double chi_squared_quantile(double dof, double p) {
+  PAA_CHECK(dof > 0.0 && p > 0.0 && p < 1.0, "chi_squared_quantile: dof > 0, 0 < p < 1");
+  double lo = 0.0, hi = std::max(1.0, dof);
+  while (chi_squared_tail(dof, hi) > p) hi *= 2.0;
+  while (hi - lo > 1e-10 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (chi_squared_tail(dof, mid) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+ShortEvents short_events(const std::vector<ShortEventSeries>& series, int smoothing_points,
+                         double alpha) {
+  // The signature: per series, the runs of |after - before| > 1 shorter than the smoothing.
+  std::vector<std::vector<char>> on(series.size());
+  ShortEvents out;
+  for (size_t k = 0; k < series.size(); ++k) {
+    const ShortEventSeries& s = series[k];
+    PAA_CHECK(s.after.size() == s.before.size(), "short_events: before and after of one length");
+    const size_t n = s.before.size();
+    on[k].assign(n, 0);
+    for (size_t i = 0; i < n;) {
+      if (!(std::abs(s.after[i] - s.before[i]) > 1.0)) {
+        ++i;
+        continue;
+      }
+      size_t e = i;
+      while (e < n && std::abs(s.after[e] - s.before[e]) > 1.0) ++e;
+      if (static_cast<long>(e - i) < smoothing_points) {
+        std::fill(on[k].begin() + static_cast<long>(i), on[k].begin() + static_cast<long>(e), 1);
+        ++out.runs;
+      }
+      i = e;
+    }
+  }
+  // Each group's marginal noise from the candidate's residual off the signature.
+  std::map<std::string, std::pair<double, long>> off;
+  for (size_t k = 0; k < series.size(); ++k)
+    for (size_t i = 0; i < on[k].size(); ++i)
+      if (!on[k][i]) {
+        off[series[k].group].first += series[k].after[i] * series[k].after[i];
+        off[series[k].group].second += 1;
+      }
+  for (size_t k = 0; k < series.size(); ++k) {
+    const auto it = off.find(series[k].group);
+    const double marginal =
+        it == off.end() || it->second.second == 0
+            ? 1.0
+            : std::max(1.0, it->second.first / static_cast<double>(it->second.second));
+    for (size_t i = 0; i < on[k].size(); ++i) {
+      if (!on[k][i]) continue;
+      ++out.samples;
+      out.before += series[k].before[i] * series[k].before[i] / marginal;
+      out.after += series[k].after[i] * series[k].after[i] / marginal;
+    }
+  }
+  if (out.samples > 0) out.level = chi_squared_quantile(static_cast<double>(out.samples), alpha);
+  return out;
+}
+
+long short_mismatch_samples(const std::vector<ShortEventSeries>& series, double alpha) {
+  std::map<std::string, std::vector<double>> magnitudes;
+  long n = 0;
+  for (const ShortEventSeries& s : series) {
+    for (double r : s.before) magnitudes[s.group].push_back(std::abs(r));
+    n += static_cast<long>(s.before.size());
+  }
+  if (n == 0) return 0;
+  std::map<std::string, double> marginal;
+  for (auto& [group, v] : magnitudes) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    marginal[group] = std::max(1.0, 1.4826 * v[v.size() / 2]);
+  }
+  // Two-sided: |r| / marginal beyond z with P(|Z| > z) = alpha / N, i.e. z^2 the chi^2(1)
+  // quantile.
+  const double z = std::sqrt(chi_squared_quantile(1.0, alpha / static_cast<double>(n)));
+  long count = 0;
+  for (const ShortEventSeries& s : series)
+    for (double r : s.before) count += std::abs(r) / marginal[s.group] > z;
+  return count;
+}
+
 // ------------------------------------------------------------------------------------------
 // The effects and the parameters of a fit
 // ------------------------------------------------------------------------------------------
@@ -1590,7 +1705,12 @@ class Diagnoser {
         nominal_(pb_.nominal()),
         can_validate_(opt.validate && pb_.size() >= 2),
         smallest_window_(opt.windows.unexplained_size * opt.windows.unexplained_size *
-                         static_cast<double>(std::max(1, opt.windows.smoothing_points))) {}
+                         static_cast<double>(std::max(1, opt.windows.smoothing_points))),
+        family_alpha_(std::min(0.5, std::exp(-0.5 * opt.significance))),
+        candidate_alpha_(family_alpha_ /
+                         static_cast<double>(
+                             ids_.size() * static_cast<size_t>(std::max(0, opt.max_effects) + 1))) {
+  }
 
   DiagnosisReport run() {
     baseline();
@@ -1791,24 +1911,23 @@ class Diagnoser {
     return rep_.candidates.size() - 1;
   }
 
-  // Accepts a fit as a named effect when the held-out recordings confirm it.
   // Located mismatch (issue 11 item 2): the windows of a model that an engineer sees on the
   // plot, i.e. at least `unexplained_size` noise sigmas, the same rule that makes a final verdict
-  // "unexplained". A model that leaves none is at the noise level: nothing more is added (an
-  // effect could then only fit noise, its colour, quantisation or the error of the noise
-  // estimate, which the BIC's white-noise chi^2 counts as information). An effect is named only
-  // when it removes at least one such window (the practical margin) besides lowering the BIC
-  // by `significance` (the statistical one) and the held-out cost (the prediction).
-  // The practical margin: an effect must
-  // remove at least as much of it as the smallest decisive window holds (unexplained_size^2
-  // over smoothing_points samples), so that a window splitting into parts does not count as
-  // progress and a shave off the noise does not count as a finding.
-  Located decisive_windows(const Fit& f) {
-    ModelPoint m = nominal_;
-    apply(f.params, f.x, &m);
+  // "unexplained"; and the short events a window cannot hold (short_events: shorter than the
+  // smoothing, located on a candidate's own signature). A model that leaves neither is at the
+  // noise level: nothing more is added (an effect could then only fit noise, its colour,
+  // quantisation or the error of the noise estimate, which the BIC's white-noise chi^2 counts as
+  // information). An effect is named only when it removes located mismatch (the practical
+  // margin) besides lowering the BIC by `significance` (the statistical one) and the held-out
+  // cost (the prediction). The practical margin: an effect must remove at least as much of it as
+  // the smallest decisive window holds (unexplained_size^2 over smoothing_points samples), so
+  // that a window splitting into parts does not count as progress and a shave off the noise does
+  // not count as a finding; in windows, or in short events (there in the marginal noise, whose
+  // chi^2 units are the larger ones on coloured noise: the stricter count).
+  Located decisive_windows(const Fit& f) { return decisive_windows(evaluations_of(f)); }
+  Located decisive_windows(const std::vector<Evaluation>& evs) {
     Located l;
-    for (const MismatchWindow& w :
-         windows_of(pb_, evaluate_all(pb_, m, opt_.threads), opt_.windows)) {
+    for (const MismatchWindow& w : windows_of(pb_, evs, opt_.windows)) {
       if (w.size_in_noise < opt_.windows.unexplained_size) continue;
       ++l.windows;
       l.mismatch += w.mismatch;
@@ -1816,8 +1935,59 @@ class Diagnoser {
     return l;
   }
 
+  std::vector<Evaluation> evaluations_of(const Fit& f) const {
+    ModelPoint m = nominal_;
+    apply(f.params, f.x, &m);
+    return evaluate_all(pb_, m, opt_.threads);
+  }
+
+  // The noise-scaled residuals of two models per recorded channel (ShortEventSeries), the
+  // recordings where both ran; `after` empty (short_mismatch_samples) when `with` is.
+  std::vector<ShortEventSeries> series_of(const std::vector<Evaluation>& before,
+                                          const std::vector<Evaluation>* with) const {
+    std::vector<ShortEventSeries> out;
+    for (int k = 0; k < pb_.size(); ++k) {
+      if (!before[k].ok || (with && !(*with)[k].ok)) continue;
+      const Prepared& p = pb_.prepared()[k];
+      for (size_t c = 0; c < p.channels.size(); ++c) {
+        const ChannelData& ch = p.channels[c];
+        ShortEventSeries s;
+        s.group = ch.name;
+        for (size_t i = 0; i < ch.y.size(); ++i) {
+          s.before.push_back((before[k].prediction[c][i] - ch.y[i]) / ch.sd(i));
+          if (with) s.after.push_back(((*with)[k].prediction[c][i] - ch.y[i]) / ch.sd(i));
+        }
+        out.push_back(std::move(s));
+      }
+    }
+    return out;
+  }
+
+  // Short located mismatch (short_events) that `with` removes from `without`, logged.
+  ShortEvents short_removed(const std::string& what, const std::vector<Evaluation>& without,
+                            const std::vector<Evaluation>& with) {
+    const ShortEvents se =
+        short_events(series_of(without, &with), opt_.windows.smoothing_points, candidate_alpha_);
+    log(
+        fmt::format("  {}: short events: {} samples in {} runs, chi2 {:.4g} -> {:.4g} (noise level "
+                    "{:.4g}){}",
+                    what, se.samples, se.runs, se.before, se.after, se.level,
+                    se.located(smallest_window_) ? ", located" : ""));
+    return se;
+  }
+
+  // At the noise level (issue 11 item 2): no decisive window and no sample beyond the noise
+  // at the set's multiplicity-safe level (short_mismatch_samples), the short mismatch a window
+  // cannot hold (an effect of one or two samples at each event).
   bool at_noise_level() {
     if (current_windows_.windows > 0) return false;
+    const long outlying =
+        short_mismatch_samples(series_of(evaluations_of(current_), nullptr), family_alpha_);
+    if (outlying > 0) {
+      log(fmt::format("no decisive window, but {} samples beyond the noise: candidates are tried",
+                      outlying));
+      return false;
+    }
     rep_.stopped_at_noise_level = true;
     log("the current model leaves no mismatch window above the noise: nothing more is tried");
     return true;
@@ -1828,17 +1998,27 @@ class Diagnoser {
   bool validate_and_accept(const std::string& id, const Fit& f, size_t cand_index) {
     CandidateScore& cs = rep_.candidates[cand_index];
     if (cs.delta_bic <= opt_.significance) return false;
-    const Located after = decisive_windows(f);
+    const std::vector<Evaluation> with = evaluations_of(f);
+    const Located after = decisive_windows(with);
     cs.windows_before = current_windows_.windows;
     cs.windows_after = after.windows;
     cs.located_before = current_windows_.mismatch;
     cs.located_after = after.mismatch;
+    // Located in windows, or in short events on its own signature (short_events).
     if (current_windows_.mismatch - after.mismatch < smallest_window_) {
-      log(fmt::format(
-          "  {}: removes too little located mismatch ({:.4g} -> {:.4g}, {} -> {} "
-          "windows)",
-          id, current_windows_.mismatch, after.mismatch, current_windows_.windows, after.windows));
-      return false;
+      const ShortEvents se = short_removed(id, evaluations_of(current_), with);
+      cs.short_samples = se.samples;
+      cs.short_before = se.before;
+      cs.short_after = se.after;
+      cs.short_level = se.level;
+      if (!se.located(smallest_window_)) {
+        log(
+            fmt::format("  {}: removes too little located mismatch ({:.4g} -> {:.4g}, {} -> {} "
+                        "windows; no short events located)",
+                        id, current_windows_.mismatch, after.mismatch, current_windows_.windows,
+                        after.windows));
+        return false;
+      }
     }
     if (can_validate_) {
       if (current_heldout_.empty()) current_heldout_ = heldout_costs(current_);
@@ -1944,15 +2124,20 @@ class Diagnoser {
       const double worse = without.ok ? without.bic(N_) - current_.bic(N_) : 1e300;
       log(fmt::format("backward: without {} the BIC changes by {:.4g}", id, worse));
       std::optional<Located> left;  // the located mismatch without it (when the BIC keeps it)
+      bool practical = false;
       if (without.ok && worse >= opt_.significance) {
-        left = decisive_windows(without);
+        const std::vector<Evaluation> without_ev = evaluations_of(without);
+        left = decisive_windows(without_ev);
         log(
             fmt::format("backward: without {} the located mismatch is {:.4g} ({} windows), with "
                         "it {:.4g} ({} windows)",
                         id, left->mismatch, left->windows, current_windows_.mismatch,
                         current_windows_.windows));
+        // The practical margin in windows, or in short events on its signature.
+        practical = left->mismatch - current_windows_.mismatch >= smallest_window_ ||
+                    short_removed("backward: " + id, without_ev, evaluations_of(current_))
+                        .located(smallest_window_);
       }
-      const bool practical = left && left->mismatch - current_windows_.mismatch >= smallest_window_;
       if (without.ok && (worse < opt_.significance || !practical)) {
         current_windows_ = left ? *left : decisive_windows(without);
         with_covariance(pb_, nominal_, opt_, &without);
@@ -2139,6 +2324,16 @@ class Diagnoser {
   const ModelPoint nominal_;
   const bool can_validate_;
   const double smallest_window_;
+  // Family-wise false-alarm probability of the short-event tests (issue 11 item 2). Assumed: the
+  // evidence the BIC margin asks for, a likelihood ratio of exp(significance / 2) (Kass and
+  // Raftery 1995: 2 ln B > 10 is "very strong"), read as a tail probability of 1 / B (1 / 148 at
+  // significance 10), at most 0.5; and per candidate test, that probability split over the tests
+  // the selection can make (Bonferroni: every candidate id in each of 1 + max_effects stages; the
+  // backward checks, at most max_effects + 1 more, reuse it). Sensitivity (fdr.md's 40 sets, seed
+  // 1, the tests logged at 6.7e-3): the same names from 0.05 to 1e-3; at 1e-4 the delay named
+  // first in seal_leakage_02 would be kept beside the leak.
+  const double family_alpha_;
+  const double candidate_alpha_;
   std::vector<Evaluation> base_ev_;
   std::vector<Param> nom_;
   Fit current_;                          // the model so far

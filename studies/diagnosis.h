@@ -36,14 +36,18 @@
 //     samples, k fitted parameters). An effect is named only when it lowers the BIC of the
 //     model it is added to by more than `significance`, removes located mismatch (the summed
 //     squared smoothed residual of the decisive windows, >= unexplained_size noise sigmas, that
-//     model left) by at least the smallest decisive window's, AND it lowers the summed cost
-//     of the recordings held out of the fit (leave-one-out) by more than `significance` too.
-//     A model that leaves no decisive window is at the noise level: nothing more is tried. Greedy
+//     model left) by at least the smallest decisive window's, or removes short located
+//     mismatch by that much (short_events: on the samples where it changes the prediction by
+//     more than the noise, in runs too short for a window, the model before it is beyond the
+//     noise at a multiplicity-safe level and the model with it is not), AND it lowers the summed
+//     cost of the recordings held out of the fit (leave-one-out) by more than `significance` too.
+//     A model that leaves no decisive window and no sample beyond the noise at that level
+//     (short_mismatch_samples) is at the noise level: nothing more is tried. Greedy
 //     forward selection then tries a second (and further, up to max_effects) effect on top.
 //     Backward elimination then drops a named effect whose removal costs less than
 //     `significance` in BIC, or whose removal from the final model brings back less located
-//     mismatch than the smallest decisive window's (the practical margin again: an early
-//     channel_delay that only stood in for a later effect).
+//     mismatch, in windows or in short events, than the smallest decisive window's (the
+//     practical margin again: an early channel_delay that only stood in for a later effect).
 //  6. Verdict: the named effects; or none when the recalibrated model leaves no mismatch
 //     window above `unexplained_size` noise sigmas; or "unexplained" when such windows remain
 //     on the final model (with them listed).
@@ -127,6 +131,59 @@ std::vector<MismatchWindow> find_windows(const std::vector<double>& t,
                                          const std::vector<double>& residual, double noise,
                                          const WindowOptions& options = {});
 
+// Upper tail probability of a chi^2 variable of `dof` degrees of freedom (dof > 0) at x >= 0:
+// the regularised incomplete gamma Q(dof/2, x/2) (series below a + 1, continued fraction above,
+// Numerical Recipes 6.2), and its inverse: the x that noise exceeds with probability p (0 < p < 1,
+// bisection to 1e-10 relative).
+double chi_squared_tail(double dof, double x);
+double chi_squared_quantile(double dof, double p);
+
+// Short located mismatch (issue 11 item 2, mismatch shorter than the smoothing): a window needs
+// WindowOptions::smoothing_points consecutive samples (0.3 s at 50 Hz), an effect acting in one
+// or two samples at each event (piston_inertia's m z'' in a 50 Hz stand's 12.5 ms blends) is
+// never a window. It is located instead on the candidate's own signature.
+//
+// One recorded channel of one recording: its residuals (model - measured) divided by each
+// sample's sigma (the diagnosis's noise with its timing-noise term: jitter at a fast change is
+// counted there), of the model before the candidate and of the model with it.
+struct ShortEventSeries {
+  std::string group;           // the channel's name: one marginal noise per group (one sensor)
+  std::vector<double> before;  // [-]
+  std::vector<double> after;   // [-] same length
+};
+
+struct ShortEvents {
+  long samples = 0;     // signature samples counted: runs shorter than smoothing_points
+  int runs = 0;         // their runs (events)
+  double before = 0.0;  // [-] chi^2 of the model before on them, in the marginal noise
+  double after = 0.0;   // [-] the same with the candidate
+  double level = 0.0;   // [-] the chi^2 of `samples` degrees that noise exceeds with prob. alpha
+  // The candidate locates and removes short mismatch: beyond noise before (before > level),
+  // consistent with noise after (after <= level: it removed most of it), and what it removed
+  // (before - after) at least `margin` (the practical margin, the smallest decisive window's).
+  bool located(double margin) const {
+    return samples > 0 && before > level && after <= level && before - after >= margin;
+  }
+};
+
+// The candidate's signature: the samples where it changes the model's prediction by more than
+// the noise (|after - before| > 1), in runs of consecutive samples of a series shorter than
+// `smoothing_points` (longer runs are the windows' to find, find_windows). Their chi^2 counts
+// each sample in its group's marginal noise: the mean square of the `after` residuals off the
+// signature over the group's series, at least 1 (the diagnosis's noise is the fast part of
+// coloured noise, estimate_noise; any mismatch the candidate leaves counts as noise there too).
+// Assumed: the noise is independent between the samples of a run (a run of 1-2 samples; AR(1)
+// correlation widens the chi^2's tail, which the multiplicity-safe `alpha` covers).
+ShortEvents short_events(const std::vector<ShortEventSeries>& series, int smoothing_points,
+                         double alpha);
+
+// The samples of a model's noise-scaled residuals (ShortEventSeries::before; `after` unused)
+// beyond the level that a sample of Gaussian noise exceeds with probability alpha / N, N the
+// samples of all series (Bonferroni over the set), in its group's marginal noise: 1.4826 x the
+// median |residual| over the group (at least 1; robust, so that the outliers looked for do not
+// raise it). A model that leaves none, and no decisive window, is at the noise level.
+long short_mismatch_samples(const std::vector<ShortEventSeries>& series, double alpha);
+
 struct DiagnosisOptions {
   double rtol = 1e-9;  // [-] fast path tolerance of every simulation
   long max_steps = 0;  // work budget of every simulation: steps, rejected included (0: kernel's)
@@ -192,8 +249,11 @@ struct CandidateScore {
   // and of the model with it (-1: not counted, only the stage's best passing the BIC test).
   int windows_before = -1, windows_after = -1;
   double located_before = 0.0, located_after = 0.0;  // [-] their summed mismatch (see below)
-  std::map<std::string, double> parameters;          // effect and nominal parameters
-  std::map<std::string, double> rmse;                // per channel over the set
+  // Its short located mismatch (short_events; samples -1: not counted, as the windows).
+  long short_samples = -1;
+  double short_before = 0.0, short_after = 0.0, short_level = 0.0;
+  std::map<std::string, double> parameters;  // effect and nominal parameters
+  std::map<std::string, double> rmse;        // per channel over the set
 };
 
 // A channel of a recording with the measured and modelled values (for plots).

@@ -50,5 +50,22 @@ TEST(DiagnosisFdr, AnEarlyDelayThatTheTrueEffectMadeUselessIsDropped) {
   }
 }
 
+// The 50 Hz piston_inertia_08 (k = 27, seed 28): 1.5 kg, 30 N in the drive's 12.5 ms blends, one
+// or two samples at each, never a window (15 rows, 0.3 s); the calibrated model leaves no
+// decisive window. It is named on its short events (short_events: 26 samples in 13 runs, chi^2
+// 183 -> 25 against a noise level of 59) and nothing else beside it. The 50 Hz seal_leakage_02
+// (k = 21) names channel_delay first; on the final model the delay's short events stay beyond
+// the noise (141 -> 51 against 40): they are not located and backward elimination drops it.
+TEST(DiagnosisFdr, APistonInertiaOfOneOrTwoSamplesAnEventIsNamedOnItsShortEvents) {
+  FdrSpec spec;
+  spec.sets = 20;
+  spec.seed = 1;
+  for (int k : {27, 21}) {
+    const FdrSetResult s = run_fdr_set(spec, k);
+    EXPECT_EQ(s.false_names, 0) << s.name << ": " << fmt::format("{}", fmt::join(s.named, ", "));
+    EXPECT_TRUE(s.right_found) << s.name;
+  }
+}
+
 }  // namespace
 }  // namespace paa

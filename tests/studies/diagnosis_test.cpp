@@ -155,6 +155,141 @@ TEST(FindWindows, FindsAPlantedBumpAndNothingInPureNoise) {
   EXPECT_NEAR(w[0].size, 1.5 * sigma, 0.5 * sigma);
 }
 
+TEST(ChiSquared, TailAndQuantileMatchTabulatedValues) {
+  // Tables (e.g. Abramowitz and Stegun 26.4): the 95 % points of 1 and 10 degrees, the 99.9 %
+  // point of 20; two degrees are exponential, Q = exp(-x / 2).
+  EXPECT_NEAR(chi_squared_tail(1.0, 3.841459), 0.05, 1e-6);
+  EXPECT_NEAR(chi_squared_tail(10.0, 18.307038), 0.05, 1e-6);
+  EXPECT_NEAR(chi_squared_tail(20.0, 45.314747), 0.001, 1e-8);
+  for (double x : {0.1, 2.0, 30.0})
+    EXPECT_NEAR(chi_squared_tail(2.0, x), std::exp(-0.5 * x), 1e-12);
+  for (double dof : {1.0, 7.0, 60.0})
+    for (double p : {0.3, 1e-3, 1e-7})
+      EXPECT_NEAR(chi_squared_tail(dof, chi_squared_quantile(dof, p)) / p, 1.0, 1e-6)
+          << dof << " " << p;
+}
+
+// Short events (issue 11 item 2): three channels of 600 samples of white noise (the residual
+// in its sigma), events every 40 samples on one of them. The level is the diagnosis's at the
+// default significance with 10 candidates in 3 stages, the margin its smallest decisive window.
+constexpr double kShortAlpha = 6.7e-3 / 30.0;
+constexpr double kShortMargin = 2.0 * 2.0 * 15.0;
+
+std::vector<ShortEventSeries> noise_series(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<ShortEventSeries> out;
+  for (const char* name : {"F", "p_C", "p_D"}) {
+    ShortEventSeries s;
+    s.group = name;
+    for (int i = 0; i < 600; ++i) s.before.push_back(g(rng));
+    s.after = s.before;
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(ShortEvents, ASpikeTrainAtKnownEventsIsLocatedAndNoiseIsNot) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<ShortEventSeries> s = noise_series(rng);
+    const ShortEvents nothing = short_events(s, 15, kShortAlpha);
+    EXPECT_EQ(nothing.samples, 0);
+    EXPECT_FALSE(nothing.located(kShortMargin));
+    EXPECT_EQ(short_mismatch_samples(s, 6.7e-3), 0) << "trial " << trial;
+    // Two samples of 5 sigma at each of 15 events, which the candidate's model predicts (its
+    // residual is the noise alone): 750 chi^2 units in 30 samples.
+    for (int e = 0; e < 15; ++e)
+      for (int i : {40 * e + 20, 40 * e + 21}) s[0].before[static_cast<size_t>(i)] += 5.0;
+    EXPECT_GT(short_mismatch_samples(s, 6.7e-3), 0) << "trial " << trial;
+    const ShortEvents train = short_events(s, 15, kShortAlpha);
+    EXPECT_TRUE(train.located(kShortMargin)) << "trial " << trial;
+    EXPECT_EQ(train.samples, 30);
+    EXPECT_EQ(train.runs, 15);
+    // A candidate that removes a fifth of each spike leaves it far beyond the noise: it does not
+    // explain them.
+    for (int e = 0; e < 15; ++e)
+      for (int i : {40 * e + 20, 40 * e + 21})
+        s[0].after[static_cast<size_t>(i)] = s[0].before[static_cast<size_t>(i)] - 1.5;
+    EXPECT_FALSE(short_events(s, 15, kShortAlpha).located(kShortMargin)) << "trial " << trial;
+  }
+}
+
+TEST(ShortEvents, JitterSpikesAreNotLocatedByACandidateThatCannotFollowTheirSigns) {
+  // Sample-time jitter at a fast change (a relay stand's valve transient): a sample of slope y'
+  // carries sigma_t y' more, of random sign; here 8 noise sigmas at 15 fast samples a channel,
+  // counted in the sensor's noise alone (the worst case: the timing noise not estimated,
+  // Problem::refine_timing). A candidate acts at those samples with one fitted size (a valve or
+  // channel delay shifts every transient the same way): least squares on the residual, c = its
+  // mean there. It removes next to nothing of spikes of random sign, and what they leave stays
+  // far beyond the noise; the same candidate on spikes of one sign (an effect it models)
+  // locates them.
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const auto fitted = [](std::vector<ShortEventSeries> s, const std::vector<size_t>& at) {
+    double sum = 0.0;
+    for (const ShortEventSeries& c : s)
+      for (size_t i : at) sum += c.before[i];
+    const double c = sum / static_cast<double>(s.size() * at.size());
+    for (ShortEventSeries& ch : s)
+      for (size_t i : at) ch.after[i] = ch.before[i] - c;
+    return short_events(s, 15, kShortAlpha);
+  };
+  std::vector<size_t> fast;
+  for (int e = 0; e < 15; ++e) fast.push_back(static_cast<size_t>(40 * e + 7));
+  int jitter_located = 0, train_located = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<ShortEventSeries> jitter = noise_series(rng), train = jitter;
+    for (size_t c = 0; c < jitter.size(); ++c) {
+      for (size_t i : fast) {
+        jitter[c].before[i] += 8.0 * g(rng);
+        train[c].before[i] += 8.0;
+      }
+    }
+    const ShortEvents j = fitted(jitter, fast);
+    if (j.samples > 0) {
+      EXPECT_GT(j.after, j.level) << "trial " << trial;
+    }
+    jitter_located += j.located(kShortMargin);
+    train_located += fitted(train, fast).located(kShortMargin);
+  }
+  EXPECT_EQ(jitter_located, 0);
+  EXPECT_EQ(train_located, 20);
+}
+
+TEST(ShortEvents, ColouredNoiseCountsInItsMarginalSigmaAndLongRunsAreTheWindows) {
+  // AR(1) noise at rho 0.76 in the diagnosis's sigma, the fast part (estimate_noise reads 0.39
+  // of the marginal sigma): a candidate that fitted 20 isolated samples away (each farther than
+  // that sigma) would remove 6.6 chi^2 units a sample counted in it, 130 in all, a located
+  // short mismatch; in the marginal noise it is noise.
+  std::mt19937_64 rng(31);
+  int located = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    ShortEventSeries s;
+    s.group = "p_C";
+    for (double e : ar1_noise(rng, 1000, 0.76, 1.0 / 0.39)) s.before.push_back(e);
+    s.after = s.before;
+    int moved = 0;
+    for (int e = 0; e < 20; ++e) {
+      const size_t i = static_cast<size_t>(50 * e + 25);
+      if (std::abs(s.before[i]) > 1.0) ++moved;
+      s.after[i] = 0.0;
+    }
+    const ShortEvents se = short_events({s}, 15, kShortAlpha);
+    EXPECT_EQ(se.samples, moved);
+    located += se.located(kShortMargin);
+  }
+  EXPECT_EQ(located, 0);
+  // A change over 15 samples or more is not a short event, whatever its size.
+  ShortEventSeries s;
+  s.group = "F";
+  s.before.assign(100, 0.0);
+  s.after.assign(100, 0.0);
+  for (int i = 30; i < 45; ++i) s.before[static_cast<size_t>(i)] = 10.0;
+  EXPECT_EQ(short_events({s}, 15, kShortAlpha).samples, 0);
+  for (int i = 44; i < 45; ++i) s.before[static_cast<size_t>(i)] = 0.0;
+  EXPECT_EQ(short_events({s}, 15, kShortAlpha).samples, 14);
+}
+
 using testing::one_recording;
 using testing::short_set;
 
