@@ -2025,8 +2025,10 @@ class Diagnoser {
       const std::vector<double> h = heldout_costs(f);
       double gain = 0.0;
       bool any_worse = false;
+      std::string per_recording;  // for the log: which held-out recording gains or loses
       for (int j = 0; j < pb_.size(); ++j) {
         const double g = current_heldout_[j] - h[j];
+        per_recording += fmt::format("{}{} {:.4g}", j ? ", " : "", pb_.prepared()[j].file, g);
         if (!std::isfinite(g)) {
           any_worse = true;
           continue;
@@ -2040,7 +2042,7 @@ class Diagnoser {
       }
       cs.heldout_gain = std::isfinite(gain) ? gain : 0.0;
       cs.validated = gain > opt_.significance && !any_worse;
-      log(fmt::format("  {}: held-out gain {:.4g}{}", id, gain,
+      log(fmt::format("  {}: held-out gain {:.4g} ({}){}", id, gain, per_recording,
                       *cs.validated ? "" : " (rejected)"));
       if (!*cs.validated) return false;
       current_heldout_ = h;
