@@ -190,15 +190,21 @@ inline constexpr EffectSpec kEffects[] = {
      "same at every speed, viscous friction grows with it)",
      "its proof set is not diagnosed: the drive's speed (a spline through the recorded z) is "
      "noise at standstill, which the breakaway law turns into force the recordings do not show "
-     "(on that set the truth itself fits the recorded z worse than Coulomb friction alone). Two "
-     "remedies were tried and not kept (figures in the notes of the stops that tried them): a "
-     "friction speed with that noise shrunk by its significance (the local slope, two standard "
-     "errors) makes the effect's fit significant in the BIC, all of it on the sine test, but the "
-     "held-out check rejects it (a held-out triangle gets worse: on the dwells the remaining "
-     "speed noise still becomes breakaway force), and it adds false names to the "
-     "false-discovery study (viscous_friction where the stand's friction is smoother than the "
-     "model's); a smoothing spline of the whole drive rounds the tests' starts and blends and "
-     "breaks most of the other proof sets"},
+     "(on that set the truth itself fits the recorded z worse than Coulomb friction alone). "
+     "Three remedies were tried and not kept (figures in the notes of the stops that tried "
+     "them). A friction speed with that noise shrunk by its significance makes the effect's "
+     "fit significant, but a held-out triangle vetoes it (the remaining speed noise on the "
+     "dwells still becomes breakaway force). A smoothing spline of the whole drive rounds the "
+     "tests' starts and blends and breaks most of the other proof sets. A friction speed from "
+     "windows that grow where the motion is smooth (local quadratics with the intersection of "
+     "confidence intervals rule) diagnoses this set and every other proof set when the stand "
+     "smooths its Coulomb friction as the diagnosis assumes (f tanh(zdot / 0.02 m/s)); but with "
+     "the speed's noise gone, a stand that smooths it otherwise (the false-discovery study's "
+     "nuisance) is read as breakaway friction or viscous friction, false names; and fitting "
+     "that smoothing speed as a stand property trades it against the breakaway force (the data "
+     "fix F_s / v_s, the law's slope at rest: F_s then misses by more than 25 %) and still "
+     "leaves false names. Telling them apart needs tests that dwell at 5 to 50 mm/s (a slow "
+     "sine, steady passes at several low speeds)"},
     {"wall_heating", EffectDomain::kDevice, EffectHook::kRightHandSide,
      "the cylinder walls warm up with the gas",
      "core/model.cpp rhs: each chamber's gas exchanges heat with its wall temperature T_w (two "

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -240,6 +241,19 @@ std::string TomlTable::where(std::string_view key) const {
 
 std::string TomlTable::at(std::string_view key) const {
   const toml::node* n = node(key);
+  if (n == nullptr && !key.empty() && key.back() == ']') {
+    // "values[1]": the element of an array key, where it stands in the file.
+    const size_t open = key.rfind('[');
+    const toml::node* whole = open == std::string_view::npos ? nullptr : node(key.substr(0, open));
+    const toml::array* array = whole ? whole->as_array() : nullptr;
+    if (array != nullptr) {
+      const std::string_view digits = key.substr(open + 1, key.size() - open - 2);
+      size_t index = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (ec == std::errc() && end == digits.data() + digits.size() && index < array->size())
+        n = array->get(index);
+    }
+  }
   if (n != nullptr && is_override_node(*n))
     return fmt::format("{} ({}): [{}] {}", source_, *n->source().path, name_, key);
   if (n == nullptr || !n->source().begin) return where(key);

@@ -11,10 +11,12 @@
 #include <mutex>
 #include <optional>
 
+#include "core/input_error.h"
 #include "core/scenario.h"
 #include "core/simulate.h"
 #include "core/text.h"
 #include "studies/display_units.h"
+#include "studies/study_file.h"
 #include "studies/summary.h"
 #include "studies/sweep_part.h"
 #include "tests/sweep_test_study.h"
@@ -26,6 +28,22 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kStudy = testing::kSweepStudy;
+
+// A value of a parameter's list outside its physical range is named with its line and column
+// (the element's own, not the list's).
+TEST(SweepStudy, AValueOutsideItsRangeIsNamedWhereItStands) {
+  std::string text = testing::kSweepStudy;
+  text.replace(text.find("values = [3.0, 5.0]"), 19, "values = [3.0, 1e300]");
+  try {
+    read_sweep_study(parse_study(text, "bad.toml", {"sweep"}));
+    FAIL() << "a speed of 1e300 m/s was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.toml:16:16: [sweep.parameter #1] values[1] = 1e+300"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("must be <= 500 m/s"), std::string::npos) << m;
+  }
+}
 
 TEST(Sweep, PointEqualsDirectSimulation) {
   const SweepStudy s = read_sweep_study(parse_study(kStudy, "test.toml", {"sweep"}));
