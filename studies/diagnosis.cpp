@@ -98,7 +98,7 @@ namespace {
 // sensor spikes are rare and large; trimming a normal sample's top 1 % of |x| scales its mean
 // square by kTrim1, corrected here). Assumption: 1 % trimming keeps the efficiency of the mean
 // square (a MAD-based variance measured 17 % high at rho 0.7 on 20000 samples: too noisy).
-double robust_variance(std::vector<double> v) {
+double trimmed_mean_square(std::vector<double> v) {
   if (v.size() < 8) return 0.0;
   for (double& x : v) x = x * x;
   const size_t keep = v.size() - v.size() / 100;
@@ -123,7 +123,7 @@ double smoothed_noise_sd(const std::vector<double>& residual, int w) {
     d1.push_back(residual[i] - residual[i - 1]);
     d2.push_back(residual[i] - residual[i - 2]);
   }
-  const double v1 = robust_variance(std::move(d1)), v2 = robust_variance(std::move(d2));
+  const double v1 = trimmed_mean_square(std::move(d1)), v2 = trimmed_mean_square(std::move(d2));
   if (!(v1 > 0.0)) return 0.0;
   const double rho = std::clamp(v2 / v1 - 1.0, 0.0, 0.95);  // 1 + rho = v2 / v1
   const double sigma2 = v1 / (2.0 * (1.0 - rho));
