@@ -32,6 +32,18 @@ TEST(DiagnosisFdr, TwoSetsWithStandNuisancesGetNoFalseName) {
   EXPECT_TRUE(r.sets[1].right_found) << r.sets[1].name;
 }
 
+// Sets k of the full study (20 + 20 sets, seed 1): each names its true effect and nothing else.
+void expect_the_right_effect_alone(std::initializer_list<int> sets) {
+  FdrSpec spec;
+  spec.sets = 20;
+  spec.seed = 1;
+  for (int k : sets) {
+    const FdrSetResult s = run_fdr_set(spec, k);
+    EXPECT_EQ(s.false_names, 0) << s.name << ": " << fmt::format("{}", fmt::join(s.named, ", "));
+    EXPECT_TRUE(s.right_found) << s.name;
+  }
+}
+
 // Sets of the study (seed 1, 20 + 20 sets) where channel_delay was named beside the true
 // effect: the 1 kHz viscous_friction_15, for a BIC gain of 116 on the recalibrated model that
 // shaved 0.08 % off its located mismatch; and the 50 Hz dead_volume_16, which got it (0.2 ms
@@ -40,14 +52,7 @@ TEST(DiagnosisFdr, TwoSetsWithStandNuisancesGetNoFalseName) {
 // backward elimination drops it by the practical margin (studies/diagnosis.cpp,
 // eliminate_backward).
 TEST(DiagnosisFdr, AnEarlyDelayThatTheTrueEffectMadeUselessIsDropped) {
-  FdrSpec spec;
-  spec.sets = 20;
-  spec.seed = 1;
-  for (int k : {34, 35}) {
-    const FdrSetResult s = run_fdr_set(spec, k);
-    EXPECT_EQ(s.false_names, 0) << s.name << ": " << fmt::format("{}", fmt::join(s.named, ", "));
-    EXPECT_TRUE(s.right_found) << s.name;
-  }
+  expect_the_right_effect_alone({34, 35});
 }
 
 // The 50 Hz piston_inertia_08 (k = 27, seed 28): 1.5 kg, 30 N in the drive's 12.5 ms blends, one
@@ -57,14 +62,7 @@ TEST(DiagnosisFdr, AnEarlyDelayThatTheTrueEffectMadeUselessIsDropped) {
 // (k = 21) names channel_delay first; on the final model the delay's short events stay beyond
 // the noise (141 -> 51 against 40): they are not located and backward elimination drops it.
 TEST(DiagnosisFdr, APistonInertiaOfOneOrTwoSamplesAnEventIsNamedOnItsShortEvents) {
-  FdrSpec spec;
-  spec.sets = 20;
-  spec.seed = 1;
-  for (int k : {27, 21}) {
-    const FdrSetResult s = run_fdr_set(spec, k);
-    EXPECT_EQ(s.false_names, 0) << s.name << ": " << fmt::format("{}", fmt::join(s.named, ", "));
-    EXPECT_TRUE(s.right_found) << s.name;
-  }
+  expect_the_right_effect_alone({27, 21});
 }
 
 }  // namespace
